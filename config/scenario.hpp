@@ -1,0 +1,92 @@
+#pragma once
+// The validated scenario: what every core is built from. Plain data, no yaml-cpp; produced only by
+// config/loader (which checks every field), so cores may trust it.
+#include "common/geometry.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+namespace swarm {
+
+enum class ClockMode { lockstep, realtime };
+
+struct ClockConfig {
+    ClockMode mode = ClockMode::lockstep;
+    double tick = 0.1;                 ///< s of sim time per tick (ARGoS default)
+    double duration = 60.0;            ///< s of sim time the run lasts
+    double dead_robot_timeout = 10.0;  ///< wall s without an acknowledgement before a robot is dead
+    double startup_timeout = 60.0;     ///< wall s the world waits for every node to come up
+};
+
+struct ArenaConfig {
+    double area = 7.0; ///< m², square
+    double side() const { return std::sqrt(area); }
+};
+
+struct SwarmConfig {
+    double density = 3.0; ///< robots per m²
+    int robots = 21;      ///< N = round(area × density), or set explicitly
+};
+
+struct RobotConfig {
+    double body_radius = 0.035;
+    double wheel_base = 0.053;
+    double cruise_speed = 0.10;
+    double max_wheel_speed = 0.129; ///< e-puck motor limit; the world clamps commands to it
+    double proximity_range = 0.10;
+    std::array<double, 8> proximity_angles_deg{17, 50, 90, 150, 210, 270, 310, 343};
+    /// Robot frame: x forward, y left, metres from the centre.
+    std::array<Vec2, 3> ground_sensors{Vec2{0.03, -0.009}, Vec2{0.03, 0.0}, Vec2{0.03, 0.009}};
+};
+
+struct RandomWalkConfig {
+    double mean_leg = 4.0;            ///< s, mean of the exponential straight-leg length
+    double max_turn = 0.8;            ///< s, turns last uniform [0, max_turn]
+    double avoid_threshold = 0.1;     ///< proximity reading above which a robot turns away
+};
+
+struct CommConfig {
+    double range = 0.40;      ///< m (paper, Table 1)
+    bool line_of_sight = true; ///< other robots' bodies block a link
+};
+
+struct FireConfig {
+    double diameter = 0.60; ///< m (paper, Table 1)
+};
+
+struct ChainConfig {
+    double period = 2.0; ///< s of sim time between blocks (Clique period)
+};
+
+struct GlbsConfig {
+    int r_est = 4;
+    int delta_r_sync = 2;
+    int delta_r_async = 1;
+    double imposed_delay = 10.0; ///< Δt, s
+    int r_sync() const { return r_est + delta_r_sync; }
+    int r_async() const { return r_sync() + delta_r_async; }
+};
+
+struct DdsConfig {
+    int domain = 0;
+};
+
+struct ScenarioConfig {
+    std::uint64_t seed = 1;
+    ClockConfig clock;
+    ArenaConfig arena;
+    SwarmConfig swarm;
+    RobotConfig robot;
+    RandomWalkConfig random_walk;
+    CommConfig comm;
+    FireConfig fire;
+    ChainConfig chain;
+    GlbsConfig glbs;
+    DdsConfig dds;
+
+    std::uint64_t total_ticks() const { return static_cast<std::uint64_t>(std::llround(clock.duration / clock.tick)); }
+};
+
+} // namespace swarm

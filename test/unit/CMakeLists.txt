@@ -1,0 +1,24 @@
+# One gtest binary per library, discovered with a per-library prefix.
+function(swarm_unit_test name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main swarm_warnings)
+    gtest_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+endfunction()
+
+swarm_unit_test(unit_config
+    SOURCES config/loader_test.cpp
+    LIBS swarm::config)
+target_compile_definitions(unit_config PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+swarm_unit_test(unit_world_core
+    SOURCES world/world_test.cpp
+    LIBS swarm::world_core)
+
+swarm_unit_test(unit_controller
+    SOURCES controller/random_walk_test.cpp
+    LIBS swarm::controller)
+
+swarm_unit_test(unit_msgs
+    SOURCES msgs/convert_test.cpp
+    LIBS swarm::dds)
