@@ -36,11 +36,8 @@ public:
 
     double uniform(double lo, double hi) noexcept { return lo + (hi - lo) * uniform01(); }
 
-    /// Uniform integer in [0, n), n > 0 (Lemire's rejection-free multiply is biased by < 2^-64·n; fine here).
-    std::uint64_t below(std::uint64_t n) noexcept
-    {
-        return static_cast<std::uint64_t>((static_cast<unsigned __int128>(next_u64()) * n) >> 64);
-    }
+    /// Uniform integer in [0, n), n > 0 (the modulo bias is below n / 2^64: negligible here).
+    std::uint64_t below(std::uint64_t n) noexcept { return next_u64() % n; }
 
     double exponential(double mean) noexcept { return -mean * std::log1p(-uniform01()); }
 

@@ -9,6 +9,7 @@ target_link_libraries(swarm_world_core PUBLIC swarm::scenario PRIVATE swarm_warn
 add_library(swarm_world_dds STATIC
     dds/world_adapter.cpp
     dds/trace_writer.cpp
+    dds/world_msgs.cpp
 )
 add_library(swarm::world_dds ALIAS swarm_world_dds)
 target_link_libraries(swarm_world_dds PUBLIC swarm::world_core swarm::dds PRIVATE swarm_warnings)

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Launch a swarm: one swarm-world and one swarm-node per robot, over Fast DDS on this machine.
+#
+#   launch/swarm.sh [CONFIG] [--set key=value ...] [--name NAME] [--runs DIR]
+#
+# Creates RUNS/NAME/ (default runs/<config>-<time>/) with the effective config (config.yaml),
+# logs/ (one per process), pids, the world trace (trace.tsv) and world-summary.json. Stops when
+# the world has run clock.duration of sim time, or on Ctrl-C, and leaves no process and no
+# /dev/shm segment of its own behind. Exits with the world's exit status.
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${SWARM_BUILD_DIR:-$here/build}
+world_bin=$build/world/swarm-world
+node_bin=$build/node/swarm-node
+
+config=$here/config/default.yaml
+sets=()
+name=
+runs=$here/runs
+while [ $# -gt 0 ]; do
+    case $1 in
+        --set) sets+=(--set "$2"); shift 2 ;;
+        --set=*) sets+=(--set "${1#--set=}"); shift ;;
+        --name) name=$2; shift 2 ;;
+        --runs) runs=$2; shift 2 ;;
+        -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+        -*) echo "swarm.sh: unknown option $1" >&2; exit 2 ;;
+        *) config=$1; shift ;;
+    esac
+done
+for bin in "$world_bin" "$node_bin"; do
+    [ -x "$bin" ] || { echo "swarm.sh: $bin is missing: build first (see README)" >&2; exit 2; }
+done
+[ -n "$name" ] || name=$(basename "$config" .yaml)-$(date +%Y%m%d-%H%M%S)
+run=$runs/$name
+mkdir -p "$run/logs"
+
+# Validate once, up front, and give every process the same snapshot.
+"$world_bin" --config "$config" ${sets[@]+"${sets[@]}"} --write-config "$run/config.yaml"
+robots=$(awk '/^swarm:/{s=1;next} /^[^ #]/{s=0} s && $1=="robots:"{print $2}' "$run/config.yaml")
+[ -n "$robots" ] || { echo "swarm.sh: no swarm.robots in $run/config.yaml" >&2; exit 1; }
+
+pids=()
+world_pid=
+cleanup() {
+    trap - INT TERM EXIT
+    # The world, asked to stop, publishes a final tick so that nodes exit on their own.
+    [ -n "$world_pid" ] && kill -TERM "$world_pid" 2>/dev/null || true
+    local deadline=$((SECONDS + 10))
+    for pid in "${pids[@]}"; do
+        while kill -0 "$pid" 2>/dev/null && [ $SECONDS -lt $deadline ]; do sleep 0.1; done
+    done
+    for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
+    sleep 0.5
+    for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
+    wait 2>/dev/null || true
+    # A killed process leaves its shared-memory segments; this removes only segments no live
+    # process holds.
+    if command -v fastdds >/dev/null 2>&1; then fastdds shm clean >/dev/null 2>&1 || true; fi
+}
+trap 'cleanup; exit 130' INT TERM
+trap cleanup EXIT
+
+for ((id = 0; id < robots; id++)); do
+    "$node_bin" --id "$id" --config "$run/config.yaml" >"$run/logs/node-$id.log" 2>&1 &
+    pids+=($!)
+    echo "node $id $!" >>"$run/pids"
+done
+"$world_bin" --config "$run/config.yaml" --run-dir "$run" >"$run/logs/world.log" 2>&1 &
+world_pid=$!
+pids+=("$world_pid")
+echo "world - $world_pid" >>"$run/pids"
+echo "swarm.sh: $robots robots, run directory $run" >&2
+
+status=0
+wait "$world_pid" || status=$?
+world_pid=
+cat "$run/logs/world.log" >&2
+cleanup
+exit "$status"

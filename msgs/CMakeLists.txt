@@ -1,0 +1,27 @@
+# The wire contract: IDL → fastddsgen at build time (generated code is never committed).
+set(SWARM_MSGS_GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
+set(SWARM_MSGS_SOURCES
+    ${SWARM_MSGS_GEN}/Swarm.cxx
+    ${SWARM_MSGS_GEN}/SwarmPubSubTypes.cxx
+    ${SWARM_MSGS_GEN}/SwarmTypeObject.cxx)
+add_custom_command(
+    OUTPUT ${SWARM_MSGS_SOURCES}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SWARM_MSGS_GEN}
+    COMMAND ${FASTDDSGEN} -typeobject -cs -replace -d ${SWARM_MSGS_GEN} ${CMAKE_CURRENT_SOURCE_DIR}/Swarm.idl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Swarm.idl
+    COMMENT "fastddsgen Swarm.idl"
+    VERBATIM)
+
+add_library(swarm_msgs STATIC ${SWARM_MSGS_SOURCES})
+add_library(swarm::msgs ALIAS swarm_msgs)
+target_include_directories(swarm_msgs SYSTEM PUBLIC ${SWARM_MSGS_GEN})
+target_link_libraries(swarm_msgs PUBLIC fastrtps fastcdr)
+
+# The DDS edge shared by every process: loopback participants, topic names and QoS, msg ↔ domain
+# conversions, and the typed reader/writer helpers.
+add_library(swarm_dds STATIC
+    participant.cpp
+    process.cpp
+    convert.cpp)
+add_library(swarm::dds ALIAS swarm_dds)
+target_link_libraries(swarm_dds PUBLIC swarm::msgs swarm::common PRIVATE swarm_warnings)

@@ -1,0 +1,149 @@
+#include "msgs/participant.hpp"
+
+#include "SwarmTypeObject.h"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+
+#include <memory>
+
+namespace swarm::dds {
+
+namespace {
+
+using eprosima::fastrtps::rtps::Locator_t;
+using eprosima::fastrtps::rtps::IPLocator;
+
+fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
+{
+    auto* factory = fdds::DomainParticipantFactory::get_instance();
+    // Without load_profiles() first, an XML default profile (FASTRTPS_DEFAULT_PROFILES_FILE)
+    // would be ignored by get_default_participant_qos() (measured, DESIGN.md).
+    factory->load_profiles();
+    fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
+    qos.name(options.name);
+    qos.wire_protocol().participant_id = options.participant_id;
+
+    qos.transport().use_builtin_transports = false;
+    qos.transport().user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    udp->maxInitialPeersRange = static_cast<std::uint32_t>(options.max_participant_id + 1);
+    qos.transport().user_transports.push_back(udp);
+
+    // Unicast discovery on loopback: probe the metatraffic ports of every expected participant id.
+    Locator_t peer;
+    peer.kind = LOCATOR_KIND_UDPv4;
+    IPLocator::setIPv4(peer, 127, 0, 0, 1);
+    auto& builtin = qos.wire_protocol().builtin;
+    builtin.initialPeersList.clear();
+    builtin.initialPeersList.push_back(peer);
+    builtin.metatrafficMulticastLocatorList.clear();
+    builtin.avoid_builtin_multicast = true;
+    builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(10, 0);
+    builtin.discovery_config.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(3, 0);
+    // Discovery goes unicast to every probed port: announce often at start so that a swarm of
+    // processes started together finds itself in a second or two.
+    builtin.discovery_config.initial_announcements.count = 5;
+    builtin.discovery_config.initial_announcements.period = eprosima::fastrtps::Duration_t(0, 200'000'000);
+    return qos;
+}
+
+} // namespace
+
+Participant::Participant(const ParticipantOptions& options)
+{
+    registerSwarmTypes(); // TypeObjects: content filters and generic tools need them
+    auto qos = loopback_qos(options);
+    m_participant = fdds::DomainParticipantFactory::get_instance()->create_participant(
+        static_cast<fdds::DomainId_t>(options.domain), qos);
+    if (m_participant == nullptr)
+        throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain));
+    m_publisher = m_participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    m_subscriber = m_participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    if (m_publisher == nullptr || m_subscriber == nullptr)
+        throw DdsError("cannot create a DDS publisher or subscriber");
+}
+
+Participant::~Participant()
+{
+    m_participant->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(m_participant);
+}
+
+fdds::Topic* Participant::find_or_create_topic(const std::string& name, const std::string& type_name)
+{
+    if (auto* existing = dynamic_cast<fdds::Topic*>(m_participant->lookup_topicdescription(name)))
+        return existing;
+    auto* topic = m_participant->create_topic(name, type_name, fdds::TOPIC_QOS_DEFAULT);
+    if (topic == nullptr)
+        throw DdsError("cannot create topic " + name);
+    return topic;
+}
+
+fdds::ContentFilteredTopic* Participant::filtered(fdds::Topic* topic, const std::string& name,
+                                                   const std::string& expression,
+                                                   const std::vector<std::string>& parameters)
+{
+    auto* cft = m_participant->create_contentfilteredtopic(name, topic, expression, parameters);
+    if (cft == nullptr)
+        throw DdsError("cannot create content filter '" + expression + "' on " + topic->get_name());
+    return cft;
+}
+
+namespace {
+
+template <class Qos>
+void apply(Qos& q, const TopicQos& t)
+{
+    q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+    q.durability().kind = t.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
+    q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+    q.history().depth = t.depth;
+    // Reader default max_instances is 10: a keyed topic of 40 robots would silently show 10.
+    q.resource_limits().max_instances = t.max_instances;
+    q.resource_limits().max_samples_per_instance = t.depth;
+    q.resource_limits().max_samples = t.depth * t.max_instances;
+    q.resource_limits().allocated_samples = std::min(q.resource_limits().max_samples, 64);
+}
+
+} // namespace
+
+fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const TopicQos& qos,
+                                             fdds::DataWriterListener* listener)
+{
+    fdds::DataWriterQos wq = m_publisher->get_default_datawriter_qos();
+    apply(wq, qos);
+    wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
+    auto* writer = m_publisher->create_datawriter(topic, wq, listener);
+    if (writer == nullptr)
+        throw DdsError("cannot create a writer on " + topic->get_name());
+    return writer;
+}
+
+fdds::DataReader* Participant::create_reader(fdds::TopicDescription* topic, const TopicQos& qos,
+                                             fdds::DataReaderListener* listener)
+{
+    fdds::DataReaderQos rq = m_subscriber->get_default_datareader_qos();
+    apply(rq, qos);
+    auto* reader = m_subscriber->create_datareader(topic, rq, listener);
+    if (reader == nullptr)
+        throw DdsError("cannot create a reader on " + topic->get_name());
+    return reader;
+}
+
+void Participant::delete_writer(fdds::DataWriter* writer)
+{
+    if (writer != nullptr)
+        m_publisher->delete_datawriter(writer);
+}
+
+void Participant::delete_reader(fdds::DataReader* reader)
+{
+    if (reader != nullptr)
+        m_subscriber->delete_datareader(reader);
+}
+
+} // namespace swarm::dds

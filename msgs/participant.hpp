@@ -1,0 +1,172 @@
+#pragma once
+// The DDS edge every process shares: a loopback-only participant, the project's QoS, and small
+// typed reader/writer wrappers whose listeners only convert-free enqueue (the main loop does work).
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <atomic>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace swarm::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+/// A failure to build a DDS entity: only at construction, turned into one message by main.
+class DdsError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct ParticipantOptions {
+    int domain = 0;
+    std::string name = "swarm";
+    /// Fixed participant ids give fixed ports, so unicast discovery can find every peer
+    /// (world = 0, robot k = k + 1); -1 lets Fast DDS choose (monitors).
+    int participant_id = -1;
+    /// Unicast discovery probes 127.0.0.1 for participant ids 0..max_participant_id.
+    int max_participant_id = 16;
+};
+
+/// How a topic keeps and delivers samples. Every topic here is reliable; state topics keep the
+/// last sample per instance for late joiners.
+struct TopicQos {
+    int depth = 1;              ///< KEEP_LAST depth per instance
+    int max_instances = 1;      ///< keyed topics: one instance per robot
+    bool transient_local = true;
+};
+
+/// A domain participant that never leaves this machine: shared memory plus UDPv4 bound to
+/// 127.0.0.1, and unicast discovery on loopback (multicast on `lo` is off on most hosts).
+class Participant {
+public:
+    explicit Participant(const ParticipantOptions& options);
+    ~Participant();
+    Participant(const Participant&) = delete;
+    Participant& operator=(const Participant&) = delete;
+
+    /// The topic `name` of type PubSub (registered on first use).
+    template <class PubSub>
+    fdds::Topic* topic(const std::string& name)
+    {
+        PubSub probe;
+        const std::string type_name = probe.getName();
+        if (m_participant->find_type(type_name).empty()) {
+            fdds::TypeSupport type(new PubSub());
+            if (type.register_type(m_participant) != ReturnCode_t::RETCODE_OK)
+                throw DdsError("cannot register type " + type_name);
+        }
+        return find_or_create_topic(name, type_name);
+    }
+
+    /// A content-filtered view of `topic` ("robot_id = %0" and the like).
+    fdds::ContentFilteredTopic* filtered(fdds::Topic* topic, const std::string& name, const std::string& expression,
+                                         const std::vector<std::string>& parameters);
+
+    fdds::DataWriter* create_writer(fdds::Topic* topic, const TopicQos& qos, fdds::DataWriterListener* listener);
+    fdds::DataReader* create_reader(fdds::TopicDescription* topic, const TopicQos& qos,
+                                    fdds::DataReaderListener* listener);
+    /// Deleting an entity before its listener dies keeps callbacks off freed memory.
+    void delete_writer(fdds::DataWriter* writer);
+    void delete_reader(fdds::DataReader* reader);
+
+private:
+    fdds::Topic* find_or_create_topic(const std::string& name, const std::string& type_name);
+
+    fdds::DomainParticipant* m_participant = nullptr;
+    fdds::Publisher* m_publisher = nullptr;
+    fdds::Subscriber* m_subscriber = nullptr;
+};
+
+/// A typed writer that counts its matched readers.
+template <class Msg, class PubSub>
+class Writer : private fdds::DataWriterListener {
+public:
+    Writer(Participant& participant, const std::string& topic_name, const TopicQos& qos)
+        : m_participant(participant)
+    {
+        m_writer = participant.create_writer(participant.topic<PubSub>(topic_name), qos, this);
+    }
+    ~Writer() override { m_participant.delete_writer(m_writer); }
+    Writer(const Writer&) = delete;
+    Writer& operator=(const Writer&) = delete;
+    bool write(const Msg& msg) { return m_writer->write(const_cast<Msg*>(&msg)); }
+    int matched() const { return m_matched.load(); }
+    /// Waits until every matched reader has every sample, or the timeout passes.
+    bool flush(double timeout_s)
+    {
+        return m_writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(timeout_s)) ==
+               ReturnCode_t::RETCODE_OK;
+    }
+
+private:
+    void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& status) override
+    {
+        m_matched = status.current_count;
+    }
+    Participant& m_participant;
+    std::atomic<int> m_matched{0};
+    fdds::DataWriter* m_writer = nullptr;
+};
+
+/// A typed reader that hands each valid sample to `on_sample` from the listener thread. The
+/// callback must only enqueue. `on_matched` sees the number of matched writers after a change.
+template <class Msg, class PubSub>
+class Reader : private fdds::DataReaderListener {
+public:
+    using SampleFn = std::function<void(Msg&&)>;
+    using MatchedFn = std::function<void(int)>;
+
+    Reader(Participant& participant, fdds::TopicDescription* topic, const TopicQos& qos, SampleFn on_sample,
+           MatchedFn on_matched = {})
+        : m_participant(participant), m_on_sample(std::move(on_sample)), m_on_matched(std::move(on_matched))
+    {
+        m_reader = participant.create_reader(topic, qos, this);
+    }
+    ~Reader() override { m_participant.delete_reader(m_reader); }
+    Reader(const Reader&) = delete;
+    Reader& operator=(const Reader&) = delete;
+    Reader(Participant& participant, const std::string& topic_name, const TopicQos& qos, SampleFn on_sample,
+           MatchedFn on_matched = {})
+        : Reader(participant, participant.topic<PubSub>(topic_name), qos, std::move(on_sample),
+                 std::move(on_matched))
+    {
+    }
+    int matched() const { return m_matched.load(); }
+
+private:
+    void on_data_available(fdds::DataReader* reader) override
+    {
+        Msg msg;
+        fdds::SampleInfo info;
+        while (reader->take_next_sample(&msg, &info) == ReturnCode_t::RETCODE_OK) {
+            if (info.valid_data)
+                m_on_sample(std::move(msg));
+        }
+    }
+    void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) override
+    {
+        m_matched = status.current_count;
+        if (m_on_matched)
+            m_on_matched(status.current_count);
+    }
+
+    Participant& m_participant;
+    SampleFn m_on_sample;
+    MatchedFn m_on_matched;
+    std::atomic<int> m_matched{0};
+    fdds::DataReader* m_reader = nullptr;
+};
+
+} // namespace swarm::dds

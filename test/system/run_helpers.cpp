@@ -1,0 +1,155 @@
+#include "run_helpers.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace swarm::systest {
+
+namespace fs = std::filesystem;
+
+std::string runs_root(const std::string& test_name)
+{
+    const fs::path root = fs::path(SWARM_BUILD_DIR) / "test-runs" / test_name;
+    fs::remove_all(root);
+    fs::create_directories(root);
+    return root.string();
+}
+
+int random_domain()
+{
+    std::random_device rd; // tests only: cores never use a non-seeded source
+    return static_cast<int>(rd() % 200) + 10;
+}
+
+pid_t start_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets)
+{
+    std::vector<std::string> args = {std::string(SWARM_SOURCE_DIR) + "/test/system/in_netns.sh",
+                                     std::string(SWARM_SOURCE_DIR) + "/launch/swarm.sh",
+                                     "--runs", runs, "--name", name};
+    for (const auto& s : sets) {
+        args.push_back("--set");
+        args.push_back(s);
+    }
+    const std::string shm_report = runs + "/" + name + ".shm";
+    const pid_t pid = fork();
+    if (pid < 0)
+        throw std::runtime_error("fork failed");
+    if (pid == 0) {
+        setpgid(0, 0);
+        setenv("SWARM_BUILD_DIR", SWARM_BUILD_DIR, 1);
+        setenv("SWARM_SHM_REPORT", shm_report.c_str(), 1);
+        std::vector<char*> argv;
+        for (auto& a : args)
+            argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execv(argv[0], argv.data());
+        _exit(127);
+    }
+    setpgid(pid, pid);
+    return pid;
+}
+
+SwarmRun wait_swarm(pid_t pid, const std::string& runs, const std::string& name)
+{
+    int status = 0;
+    waitpid(pid, &status, 0);
+    SwarmRun run;
+    run.dir = runs + "/" + name;
+    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    run.shm_left = read_file(runs + "/" + name + ".shm");
+    return run;
+}
+
+SwarmRun run_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets)
+{
+    return wait_swarm(start_swarm(runs, name, sets), runs, name);
+}
+
+std::string read_file(const std::string& path)
+{
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+bool wait_for_file_lines(const std::string& path, std::size_t lines, double timeout_s)
+{
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (std::chrono::steady_clock::now() < deadline) {
+        std::ifstream in(path);
+        std::size_t n = 0;
+        std::string line;
+        while (std::getline(in, line))
+            ++n;
+        if (n >= lines)
+            return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return false;
+}
+
+std::vector<TraceRow> read_trace(const std::string& path)
+{
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line); // header
+    std::vector<TraceRow> rows;
+    while (std::getline(in, line)) {
+        std::istringstream ss(line);
+        TraceRow r{};
+        ss >> r.tick >> r.robot >> r.x >> r.y >> r.theta >> r.behaviour;
+        rows.push_back(r);
+    }
+    return rows;
+}
+
+std::map<std::string, pid_t> read_pids(const std::string& run_dir)
+{
+    std::ifstream in(run_dir + "/pids");
+    std::map<std::string, pid_t> pids;
+    std::string kind, id;
+    pid_t pid = 0;
+    while (in >> kind >> id >> pid)
+        pids[kind == "world" ? "world" : "node-" + id] = pid;
+    return pids;
+}
+
+std::vector<double> summary_values(const std::string& json, const std::string& key)
+{
+    const auto at = json.find("\"" + key + "\":");
+    if (at == std::string::npos)
+        throw std::runtime_error("no key " + key + " in " + json);
+    std::size_t p = at + key.size() + 3;
+    std::vector<double> out;
+    const bool list = json[p] == '[';
+    if (list)
+        ++p;
+    while (p < json.size() && json[p] != ']' && json[p] != '}') {
+        if (json[p] == ',') {
+            if (!list)
+                break;
+            ++p;
+            continue;
+        }
+        char* end = nullptr;
+        const double v = std::strtod(json.c_str() + p, &end);
+        if (end == json.c_str() + p)
+            break; // not a number
+        out.push_back(v);
+        p = static_cast<std::size_t>(end - json.c_str());
+    }
+    return out;
+}
+
+} // namespace swarm::systest

@@ -1,0 +1,48 @@
+#pragma once
+// Helpers for system tests: run launch/swarm.sh in a private namespace, read what a run left.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace swarm::systest {
+
+struct SwarmRun {
+    std::string dir;      ///< the run directory
+    std::string shm_left; ///< what remained in the private /dev/shm after the launch script
+    int status = -1;      ///< the launch script's exit status
+};
+
+/// A fresh directory under the build tree for this test's runs.
+std::string runs_root(const std::string& test_name);
+
+/// A random DDS domain id, so that concurrent test runs never see each other.
+int random_domain();
+
+/// Starts launch/swarm.sh (in its own process group, like a terminal job) and returns its pid.
+pid_t start_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets);
+/// Waits for a started swarm; fills status and shm_left.
+SwarmRun wait_swarm(pid_t pid, const std::string& runs, const std::string& name);
+/// start + wait.
+SwarmRun run_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets);
+
+std::string read_file(const std::string& path);
+bool wait_for_file_lines(const std::string& path, std::size_t lines, double timeout_s);
+
+/// One row of trace.tsv.
+struct TraceRow {
+    std::uint64_t tick;
+    std::uint32_t robot;
+    double x, y, theta;
+    std::string behaviour;
+};
+std::vector<TraceRow> read_trace(const std::string& path);
+
+/// The pid of each process the launch script started, from RUN/pids ("node K PID" / "world - PID").
+std::map<std::string, pid_t> read_pids(const std::string& run_dir);
+
+/// A number or a list of numbers from world-summary.json by key (a flat JSON object).
+std::vector<double> summary_values(const std::string& json, const std::string& key);
+
+} // namespace swarm::systest

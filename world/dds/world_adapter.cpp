@@ -1,0 +1,239 @@
+#include "world/dds/world_adapter.hpp"
+
+#include "SwarmPubSubTypes.h"
+#include "msgs/convert.hpp"
+#include "msgs/participant.hpp"
+#include "msgs/process.hpp"
+#include "msgs/topics.hpp"
+#include "world/dds/world_msgs.hpp"
+
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <thread>
+
+namespace swarm::world {
+
+using dds::Mailbox;
+using dds::WallClock;
+
+namespace {
+
+/// The newest actuation of one robot, as the listener saw it.
+struct Latest {
+    std::int64_t tick = -2; ///< -2: nothing yet; -1: ready
+    swarm_msgs::Actuation msg;
+    WallClock::time_point received{};
+};
+
+} // namespace
+
+struct WorldAdapter::Impl {
+    Impl(const ScenarioConfig& cfg, World& w, TraceWriter& t)
+        : config(cfg), world(w), trace(t), latest(static_cast<std::size_t>(cfg.swarm.robots)),
+          participant(dds::ParticipantOptions{cfg.dds.domain, "swarm-world", 0, cfg.swarm.robots + 8}),
+          keyed{1, cfg.swarm.robots, true},
+          tick_writer(participant, topics::tick, dds::TopicQos{}),
+          sensors_writer(participant, topics::sensors, keyed),
+          links_writer(participant, topics::links, dds::TopicQos{}),
+          world_writer(participant, topics::world, dds::TopicQos{}),
+          actuation_reader(participant, topics::actuation, keyed, [this](swarm_msgs::Actuation&& a) {
+              const auto id = a.robot_id();
+              if (id >= latest.size())
+                  return; // not a robot of this run
+              mailbox.post([&] {
+                  auto& slot = latest[id];
+                  if (a.tick() < slot.tick)
+                      return; // late duplicate
+                  slot.tick = a.tick();
+                  slot.msg = std::move(a);
+                  slot.received = WallClock::now();
+              });
+          })
+    {
+    }
+
+    void publish(const std::vector<std::uint32_t>& chain_counts, bool final_tick);
+    void wait_for_nodes();
+    std::vector<Actuation> collect_lockstep(Tick k, RunSummary& summary);
+    std::vector<Actuation> collect_realtime(Tick k, RunSummary& summary);
+    void declare_dead(RobotId id, Tick k, RunSummary& summary);
+
+    ScenarioConfig config;
+    World& world;
+    TraceWriter& trace;
+    Mailbox mailbox;
+    std::vector<Latest> latest; ///< guarded by mailbox
+    dds::Participant participant;
+    dds::TopicQos keyed;
+    dds::Writer<swarm_msgs::Tick, swarm_msgs::TickPubSubType> tick_writer;
+    dds::Writer<swarm_msgs::Sensors, swarm_msgs::SensorsPubSubType> sensors_writer;
+    dds::Writer<swarm_msgs::Links, swarm_msgs::LinksPubSubType> links_writer;
+    dds::Writer<swarm_msgs::WorldState, swarm_msgs::WorldStatePubSubType> world_writer;
+    dds::Reader<swarm_msgs::Actuation, swarm_msgs::ActuationPubSubType> actuation_reader;
+    std::vector<Behaviour> behaviour; ///< last reported per robot, for the trace and monitors
+};
+
+WorldAdapter::WorldAdapter(const ScenarioConfig& config, World& world, TraceWriter& trace)
+    : m_impl(new Impl(config, world, trace))
+{
+    m_impl->behaviour.assign(world.robot_count(), Behaviour::detect_fire);
+}
+
+WorldAdapter::~WorldAdapter() { delete m_impl; }
+
+void WorldAdapter::Impl::publish(const std::vector<std::uint32_t>& chain_counts, bool final_tick)
+{
+    const auto n = static_cast<RobotId>(world.robot_count());
+    // Sensors before the tick: a node that sees tick k is about to see its readings of tick k.
+    if (!final_tick) {
+        for (RobotId id = 0; id < n; ++id)
+            if (world.alive(id))
+                sensors_writer.write(dds::to_msg(id, world.sense(id)));
+        links_writer.write(links_msg(world.tick(), world.links()));
+    }
+    world_writer.write(world_state_msg(world, behaviour));
+    tick_writer.write(tick_msg(world, chain_counts, final_tick));
+}
+
+void WorldAdapter::Impl::wait_for_nodes()
+{
+    const auto start = WallClock::now();
+    const bool all_ready = mailbox.wait(config.clock.startup_timeout, [&] {
+        for (const auto& l : latest)
+            if (l.tick < -1)
+                return false;
+        return true;
+    });
+    if (all_ready || dds::stop_requested())
+        return;
+    std::string missing;
+    std::lock_guard lock(mailbox.mutex());
+    for (std::size_t id = 0; id < latest.size(); ++id)
+        if (latest[id].tick < -1)
+            missing += (missing.empty() ? "" : ", ") + std::to_string(id);
+    throw StartupError("robots " + missing + " did not come up within " +
+                       std::to_string(seconds_since(start)) + " s (clock.startup_timeout)");
+}
+
+void WorldAdapter::Impl::declare_dead(RobotId id, Tick k, RunSummary& summary)
+{
+    world.set_alive(id, false);
+    summary.dead.push_back(id);
+    summary.died_at.push_back(k);
+    std::fprintf(stderr, "swarm-world: robot %u declared dead at tick %llu (no acknowledgement for %.1f s)\n", id,
+                 static_cast<unsigned long long>(k), config.clock.dead_robot_timeout);
+}
+
+std::vector<Actuation> WorldAdapter::Impl::collect_lockstep(Tick k, RunSummary& summary)
+{
+    const auto want = static_cast<std::int64_t>(k);
+    const auto n = world.robot_count();
+    auto all_acked = [&] {
+        for (RobotId id = 0; id < n; ++id)
+            if (world.alive(id) && latest[id].tick < want)
+                return false;
+        return true;
+    };
+    const auto start = WallClock::now();
+    while (!mailbox.wait(0.05, all_acked)) {
+        if (dds::stop_requested())
+            break;
+        if (seconds_since(start) < config.clock.dead_robot_timeout)
+            continue;
+        std::lock_guard lock(mailbox.mutex());
+        for (RobotId id = 0; id < n; ++id)
+            if (world.alive(id) && latest[id].tick < want)
+                declare_dead(id, k, summary);
+    }
+
+    std::vector<Actuation> out(n);
+    std::lock_guard lock(mailbox.mutex());
+    for (RobotId id = 0; id < n; ++id) {
+        if (!world.alive(id) || latest[id].tick != want)
+            continue;
+        ++summary.acknowledged[id];
+        if (auto a = dds::from_msg(latest[id].msg)) {
+            out[id] = *a;
+            behaviour[id] = a->behaviour;
+        } else {
+            ++summary.invalid_actuations;
+        }
+    }
+    return out;
+}
+
+std::vector<Actuation> WorldAdapter::Impl::collect_realtime(Tick k, RunSummary& summary)
+{
+    const auto n = world.robot_count();
+    std::vector<Actuation> out(n);
+    std::lock_guard lock(mailbox.mutex());
+    const auto now = WallClock::now();
+    for (RobotId id = 0; id < n; ++id) {
+        if (!world.alive(id))
+            continue;
+        const auto& l = latest[id];
+        if (std::chrono::duration<double>(now - l.received).count() > config.clock.dead_robot_timeout) {
+            declare_dead(id, k, summary);
+            continue;
+        }
+        if (l.tick == static_cast<std::int64_t>(k))
+            ++summary.acknowledged[id];
+        // Realtime: the newest command holds until the node sends another, as on a real robot.
+        if (auto a = dds::from_msg(l.msg)) {
+            out[id] = *a;
+            behaviour[id] = a->behaviour;
+        } else {
+            ++summary.invalid_actuations;
+        }
+    }
+    return out;
+}
+
+RunSummary WorldAdapter::run()
+{
+    auto& s = *m_impl;
+    const auto n = s.world.robot_count();
+    RunSummary summary;
+    summary.acknowledged.assign(n, 0);
+    s.wait_for_nodes();
+
+    const bool lockstep = s.config.clock.mode == ClockMode::lockstep;
+    const auto total = s.config.total_ticks();
+    const auto start = WallClock::now();
+    std::vector<std::uint32_t> chain_counts(n, 0);
+    while (s.world.tick() < total) {
+        if (dds::stop_requested()) {
+            summary.interrupted = true;
+            break;
+        }
+        const Tick k = s.world.tick();
+        s.publish(chain_counts, false);
+        std::vector<Actuation> actuation;
+        if (lockstep) {
+            actuation = s.collect_lockstep(k, summary);
+        } else {
+            const auto deadline = start + std::chrono::duration_cast<WallClock::duration>(
+                                              std::chrono::duration<double>(s.config.clock.tick * static_cast<double>(k + 1)));
+            while (WallClock::now() < deadline && !dds::stop_requested())
+                std::this_thread::sleep_until(std::min(deadline, WallClock::now() + std::chrono::milliseconds(50)));
+            actuation = s.collect_realtime(k, summary);
+        }
+        {
+            std::lock_guard lock(s.mailbox.mutex());
+            for (RobotId id = 0; id < n; ++id)
+                chain_counts[id] = s.latest[id].tick == static_cast<std::int64_t>(k) ? s.latest[id].msg.chain_sent() : 0;
+        }
+        for (RobotId id = 0; id < n; ++id)
+            s.trace.write(k, id, s.world.pose(id), s.behaviour[id]);
+        s.world.step(actuation);
+        summary.ticks = s.world.tick();
+    }
+    summary.wall_seconds = dds::seconds_since(start);
+    s.publish(chain_counts, true);
+    // Reliable delivery of the final tick before the participant goes away, so nodes exit cleanly.
+    s.tick_writer.flush(2.0);
+    return summary;
+}
+
+} // namespace swarm::world

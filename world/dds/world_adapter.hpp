@@ -1,0 +1,46 @@
+#pragma once
+#include "config/scenario.hpp"
+#include "world/core/world.hpp"
+#include "world/dds/trace_writer.hpp"
+
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+namespace swarm::world {
+
+/// What a run did, for world-summary.json and the tests that hold the clock to its rules.
+struct RunSummary {
+    Tick ticks = 0;                           ///< ticks simulated
+    std::vector<std::uint64_t> acknowledged;  ///< per robot: ticks it acknowledged in time
+    std::vector<RobotId> dead;                ///< robots declared dead, in order
+    std::vector<Tick> died_at;                ///< the tick each of them was declared dead
+    std::uint64_t invalid_actuations = 0;     ///< commands that could not be applied
+    double wall_seconds = 0.0;                ///< from tick 0 to the end
+    bool interrupted = false;                 ///< stopped by a signal before the duration
+};
+
+/// Not every robot came up before clock.startup_timeout.
+class StartupError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// The world's DDS edge: publishes the clock, each robot's sensors, the link mask and the world
+/// state; collects actuations; runs the clock in lockstep or realtime mode (DESIGN.md "Time").
+class WorldAdapter {
+public:
+    WorldAdapter(const ScenarioConfig& config, World& world, TraceWriter& trace);
+    ~WorldAdapter();
+    WorldAdapter(const WorldAdapter&) = delete;
+    WorldAdapter& operator=(const WorldAdapter&) = delete;
+
+    /// Waits for every node, then runs clock.duration of sim time (or until a stop signal).
+    RunSummary run();
+
+private:
+    struct Impl;
+    Impl* m_impl;
+};
+
+} // namespace swarm::world

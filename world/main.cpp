@@ -1,0 +1,92 @@
+// swarm-world [--config FILE] [--set key=value ...] [--run-dir DIR] [--write-config FILE]
+// The one world process: owns the clock, the arena, every body and the fire.
+#include "config/loader.hpp"
+#include "msgs/process.hpp"
+#include "world/core/world.hpp"
+#include "world/dds/trace_writer.hpp"
+#include "world/dds/world_adapter.hpp"
+
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <string>
+
+namespace {
+
+void usage()
+{
+    std::fprintf(stderr, "usage: swarm-world [--config FILE] [--set key=value ...] [--run-dir DIR]\n"
+                         "                   [--write-config FILE]   (validate, write the effective config, exit)\n");
+}
+
+void write_summary(const std::string& path, const swarm::world::RunSummary& s)
+{
+    std::ofstream out(path);
+    if (!out)
+        throw std::runtime_error("cannot create " + path);
+    auto list = [&](const auto& v) {
+        out << '[';
+        for (std::size_t i = 0; i < v.size(); ++i)
+            out << (i ? "," : "") << v[i];
+        out << ']';
+    };
+    out << "{\"ticks\":" << s.ticks << ",\"acknowledged\":";
+    list(s.acknowledged);
+    out << ",\"dead\":";
+    list(s.dead);
+    out << ",\"died_at\":";
+    list(s.died_at);
+    out << ",\"invalid_actuations\":" << s.invalid_actuations << ",\"wall_seconds\":" << s.wall_seconds
+        << ",\"interrupted\":" << (s.interrupted ? "true" : "false") << "}\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    try {
+        std::string config_path = "config/default.yaml";
+        std::string run_dir = ".";
+        std::string write_config;
+        std::vector<swarm::ConfigOverride> overrides;
+        for (int i = 1; i < argc; ++i) {
+            const std::string arg = argv[i];
+            const bool has_value = i + 1 < argc;
+            if (arg == "--config" && has_value)
+                config_path = argv[++i];
+            else if (arg == "--set" && has_value)
+                overrides.push_back(swarm::parse_override(argv[++i]));
+            else if (arg == "--run-dir" && has_value)
+                run_dir = argv[++i];
+            else if (arg == "--write-config" && has_value)
+                write_config = argv[++i];
+            else {
+                usage();
+                return 2;
+            }
+        }
+        const auto config = swarm::load_config(config_path, overrides);
+        if (!write_config.empty()) {
+            std::ofstream out(write_config);
+            if (!(out << swarm::to_yaml(config)))
+                throw std::runtime_error("cannot write " + write_config);
+            return 0;
+        }
+
+        swarm::dds::install_stop_handlers();
+        swarm::world::World world(config);
+        swarm::world::TraceWriter trace(run_dir + "/trace.tsv");
+        swarm::world::WorldAdapter adapter(config, world, trace);
+        std::fprintf(stderr, "swarm-world: %d robots, %.1f s of sim time, %s clock, domain %d\n", config.swarm.robots,
+                     config.clock.duration, config.clock.mode == swarm::ClockMode::lockstep ? "lockstep" : "realtime",
+                     config.dds.domain);
+        const auto summary = adapter.run();
+        write_summary(run_dir + "/world-summary.json", summary);
+        std::fprintf(stderr, "swarm-world: %llu ticks in %.2f wall s%s\n", static_cast<unsigned long long>(summary.ticks),
+                     summary.wall_seconds, summary.interrupted ? " (interrupted)" : "");
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "swarm-world: %s\n", e.what());
+        return 1;
+    }
+}
