@@ -18,9 +18,12 @@ struct Pose {
     friend bool operator==(const Pose&, const Pose&) = default;
 };
 
-/// Wraps an angle into [-pi, pi).
+/// Wraps an angle into [-pi, pi). An angle already there is returned bit for bit: a robot that
+/// does not turn keeps exactly its heading (the fmod round trip would perturb it).
 inline double wrap_angle(double a)
 {
+    if (a >= -std::numbers::pi && a < std::numbers::pi)
+        return a;
     constexpr double two_pi = 2.0 * std::numbers::pi;
     a = std::fmod(a + std::numbers::pi, two_pi);
     if (a < 0)

@@ -35,6 +35,7 @@ done
 [ -n "$name" ] || name=$(basename "$config" .yaml)-$(date +%Y%m%d-%H%M%S)
 run=$runs/$name
 mkdir -p "$run/logs"
+rm -f "$run/pids"
 
 # Validate once, up front, and give every process the same snapshot.
 "$world_bin" --config "$config" ${sets[@]+"${sets[@]}"} --write-config "$run/config.yaml"
@@ -55,9 +56,23 @@ cleanup() {
     sleep 0.5
     for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
     wait 2>/dev/null || true
-    # A killed process leaves its shared-memory segments; this removes only segments no live
-    # process holds.
-    if command -v fastdds >/dev/null 2>&1; then fastdds shm clean >/dev/null 2>&1 || true; fi
+    clean_shm
+}
+
+# Fast DDS removes its shared-memory files on a clean exit, but a killed process leaves its own
+# and keeps its peers from removing theirs (it still counted as a user). Remove the fastrtps
+# files that appeared during this run and that no live process maps or holds open; files that
+# were there before are someone else's.
+shm_before=$(ls -A /dev/shm 2>/dev/null | grep fastrtps_ || true)
+clean_shm() {
+    local in_use
+    in_use=$( { cat /proc/[0-9]*/maps; ls -l /proc/[0-9]*/fd; } 2>/dev/null | grep -o '/dev/shm/[^ ]*fastrtps_[^ ]*' | sort -u || true)
+    for f in /dev/shm/*fastrtps_*; do
+        [ -e "$f" ] || continue
+        grep -qxF "${f#/dev/shm/}" <<<"$shm_before" && continue
+        grep -qxF "$f" <<<"$in_use" && continue
+        rm -f "$f"
+    done
 }
 trap 'cleanup; exit 130' INT TERM
 trap cleanup EXIT

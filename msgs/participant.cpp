@@ -61,10 +61,36 @@ Participant::Participant(const ParticipantOptions& options)
         static_cast<fdds::DomainId_t>(options.domain), qos);
     if (m_participant == nullptr)
         throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain));
-    m_publisher = m_participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-    m_subscriber = m_participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    if (m_publisher == nullptr || m_subscriber == nullptr)
-        throw DdsError("cannot create a DDS publisher or subscriber");
+}
+
+std::string robot_partition(std::uint32_t id) { return "robot/" + std::to_string(id); }
+
+fdds::Publisher* Participant::publisher(const std::string& partition)
+{
+    auto& pub = m_publishers[partition];
+    if (pub == nullptr) {
+        fdds::PublisherQos qos = fdds::PUBLISHER_QOS_DEFAULT;
+        if (!partition.empty())
+            qos.partition().push_back(partition.c_str());
+        pub = m_participant->create_publisher(qos);
+        if (pub == nullptr)
+            throw DdsError("cannot create a DDS publisher for partition '" + partition + "'");
+    }
+    return pub;
+}
+
+fdds::Subscriber* Participant::subscriber(const std::string& partition)
+{
+    auto& sub = m_subscribers[partition];
+    if (sub == nullptr) {
+        fdds::SubscriberQos qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+        if (!partition.empty())
+            qos.partition().push_back(partition.c_str());
+        sub = m_participant->create_subscriber(qos);
+        if (sub == nullptr)
+            throw DdsError("cannot create a DDS subscriber for partition '" + partition + "'");
+    }
+    return sub;
 }
 
 Participant::~Participant()
@@ -81,16 +107,6 @@ fdds::Topic* Participant::find_or_create_topic(const std::string& name, const st
     if (topic == nullptr)
         throw DdsError("cannot create topic " + name);
     return topic;
-}
-
-fdds::ContentFilteredTopic* Participant::filtered(fdds::Topic* topic, const std::string& name,
-                                                   const std::string& expression,
-                                                   const std::vector<std::string>& parameters)
-{
-    auto* cft = m_participant->create_contentfilteredtopic(name, topic, expression, parameters);
-    if (cft == nullptr)
-        throw DdsError("cannot create content filter '" + expression + "' on " + topic->get_name());
-    return cft;
 }
 
 namespace {
@@ -114,10 +130,11 @@ void apply(Qos& q, const TopicQos& t)
 fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const TopicQos& qos,
                                              fdds::DataWriterListener* listener)
 {
-    fdds::DataWriterQos wq = m_publisher->get_default_datawriter_qos();
+    auto* pub = publisher(qos.partition);
+    fdds::DataWriterQos wq = pub->get_default_datawriter_qos();
     apply(wq, qos);
     wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
-    auto* writer = m_publisher->create_datawriter(topic, wq, listener);
+    auto* writer = pub->create_datawriter(topic, wq, listener);
     if (writer == nullptr)
         throw DdsError("cannot create a writer on " + topic->get_name());
     return writer;
@@ -126,9 +143,10 @@ fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const TopicQos&
 fdds::DataReader* Participant::create_reader(fdds::TopicDescription* topic, const TopicQos& qos,
                                              fdds::DataReaderListener* listener)
 {
-    fdds::DataReaderQos rq = m_subscriber->get_default_datareader_qos();
+    auto* sub = subscriber(qos.partition);
+    fdds::DataReaderQos rq = sub->get_default_datareader_qos();
     apply(rq, qos);
-    auto* reader = m_subscriber->create_datareader(topic, rq, listener);
+    auto* reader = sub->create_datareader(topic, rq, listener);
     if (reader == nullptr)
         throw DdsError("cannot create a reader on " + topic->get_name());
     return reader;
@@ -136,14 +154,20 @@ fdds::DataReader* Participant::create_reader(fdds::TopicDescription* topic, cons
 
 void Participant::delete_writer(fdds::DataWriter* writer)
 {
-    if (writer != nullptr)
-        m_publisher->delete_datawriter(writer);
+    if (writer == nullptr)
+        return;
+    for (auto& [partition, pub] : m_publishers)
+        if (pub == writer->get_publisher())
+            pub->delete_datawriter(writer);
 }
 
 void Participant::delete_reader(fdds::DataReader* reader)
 {
-    if (reader != nullptr)
-        m_subscriber->delete_datareader(reader);
+    if (reader == nullptr)
+        return;
+    for (auto& [partition, sub] : m_subscribers)
+        if (sub == reader->get_subscriber())
+            sub->delete_datareader(reader);
 }
 
 } // namespace swarm::dds

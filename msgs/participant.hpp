@@ -9,12 +9,12 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -45,7 +45,14 @@ struct TopicQos {
     int depth = 1;              ///< KEEP_LAST depth per instance
     int max_instances = 1;      ///< keyed topics: one instance per robot
     bool transient_local = true;
+    /// A DDS partition: entities match only within one. Addressing a sample to one robot by
+    /// partition costs nothing per sample, where a content filter is evaluated per sample and
+    /// reader (measured: it made the world CPU-bound at 21 robots).
+    std::string partition;
 };
+
+/// The partition that holds what is addressed to robot `id` alone.
+std::string robot_partition(std::uint32_t id);
 
 /// A domain participant that never leaves this machine: shared memory plus UDPv4 bound to
 /// 127.0.0.1, and unicast discovery on loopback (multicast on `lo` is off on most hosts).
@@ -70,10 +77,6 @@ public:
         return find_or_create_topic(name, type_name);
     }
 
-    /// A content-filtered view of `topic` ("robot_id = %0" and the like).
-    fdds::ContentFilteredTopic* filtered(fdds::Topic* topic, const std::string& name, const std::string& expression,
-                                         const std::vector<std::string>& parameters);
-
     fdds::DataWriter* create_writer(fdds::Topic* topic, const TopicQos& qos, fdds::DataWriterListener* listener);
     fdds::DataReader* create_reader(fdds::TopicDescription* topic, const TopicQos& qos,
                                     fdds::DataReaderListener* listener);
@@ -83,10 +86,12 @@ public:
 
 private:
     fdds::Topic* find_or_create_topic(const std::string& name, const std::string& type_name);
+    fdds::Publisher* publisher(const std::string& partition);
+    fdds::Subscriber* subscriber(const std::string& partition);
 
     fdds::DomainParticipant* m_participant = nullptr;
-    fdds::Publisher* m_publisher = nullptr;
-    fdds::Subscriber* m_subscriber = nullptr;
+    std::map<std::string, fdds::Publisher*> m_publishers;   ///< by partition
+    std::map<std::string, fdds::Subscriber*> m_subscribers; ///< by partition
 };
 
 /// A typed writer that counts its matched readers.

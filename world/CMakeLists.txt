@@ -1,6 +1,16 @@
 # Pure core: no DDS, no yaml-cpp, no clock.
 add_library(swarm_world_core STATIC
+    core/arena.cpp
+    core/collision.cpp
+    core/ground.cpp
+    core/intersect.cpp
+    core/kinematics.cpp
+    core/line_of_sight.cpp
     core/link_mask.cpp
+    core/placement.cpp
+    core/proximity.cpp
+    core/range_and_bearing.cpp
+    core/spatial_grid.cpp
     core/world.cpp
 )
 add_library(swarm::world_core ALIAS swarm_world_core)

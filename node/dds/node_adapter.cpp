@@ -40,15 +40,11 @@ struct NodeAdapter::Impl {
                                   inbox.world_lost = true;
                           });
                       }),
-          // Each node reads only its own key: with the filter known, the world's writer filters on
-          // its side, so a sensors sample crosses the wire once, to its robot.
-          sensors_reader(participant,
-                         participant.filtered(participant.topic<swarm_msgs::SensorsPubSubType>(topics::sensors),
-                                              "swarm/sensors/" + std::to_string(robot), "robot_id = %0",
-                                              {std::to_string(robot)}),
-                         dds::TopicQos{},
+          // The world addresses each robot's readings to that robot's partition: no other
+          // robot's sensors cross the wire to this process.
+          sensors_reader(participant, topics::sensors, dds::TopicQos{1, 1, true, dds::robot_partition(robot)},
                          [this](swarm_msgs::Sensors&& s) {
-                             if (s.robot_id() == id) // a filter is a hint, not a guarantee
+                             if (s.robot_id() == id)
                                  mailbox.post([&] { inbox.sensors = std::move(s); });
                          }),
           actuation_writer(participant, topics::actuation, dds::TopicQos{})

@@ -12,7 +12,12 @@ swarm_unit_test(unit_config
 target_compile_definitions(unit_config PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 swarm_unit_test(unit_world_core
-    SOURCES world/world_test.cpp
+    SOURCES
+        world/collision_test.cpp
+        world/kinematics_test.cpp
+        world/link_mask_test.cpp
+        world/sensors_test.cpp
+        world/world_test.cpp
     LIBS swarm::world_core)
 
 swarm_unit_test(unit_controller

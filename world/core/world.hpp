@@ -4,18 +4,15 @@
 // (sense → control happens outside → act + physics in step()).
 #include "common/robot_io.hpp"
 #include "config/scenario.hpp"
+#include "world/core/arena.hpp"
+#include "world/core/fire_patch.hpp"
 #include "world/core/link_mask.hpp"
+#include "world/core/spatial_grid.hpp"
 
 #include <span>
 #include <vector>
 
 namespace swarm::world {
-
-struct FirePatch {
-    Vec2 centre{0.0, 0.0};
-    double radius = 0.0;
-    bool burning = true;
-};
 
 class World {
 public:
@@ -43,7 +40,26 @@ public:
 
     /// Applies one actuation per robot (index = id) for one tick and advances tick() by one.
     /// Wheel speeds are clamped to robot.max_wheel_speed. Robots never overlap one another or a wall.
+    /// Robots without an actuation (span too short) get zero speed; extra entries are ignored.
     void step(std::span<const Actuation> actuation);
+
+    /// Puts robot `id` at `pose` (theta wrapped to [−π, π)), for tests and scripted scenes;
+    /// recomputes the link mask.
+    /// Not checked against overlap: the caller keeps bodies apart and inside the walls.
+    void place(RobotId id, const Pose& pose);
+
+private:
+    void refresh_grid_and_links();
+    void refresh_links();
+
+    ScenarioConfig m_config;
+    Arena m_arena;
+    FirePatch m_fire;
+    std::vector<Pose> m_poses;
+    std::vector<bool> m_alive;
+    Tick m_tick = 0;
+    SpatialGrid m_grid; ///< indexes m_poses; rebuilt whenever a pose changes
+    LinkMask m_links;   ///< of m_poses and m_alive; recomputed whenever either changes
 };
 
 } // namespace swarm::world

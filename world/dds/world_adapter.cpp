@@ -8,6 +8,7 @@
 #include "world/dds/world_msgs.hpp"
 
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 #include <thread>
@@ -16,6 +17,7 @@ namespace swarm::world {
 
 using dds::Mailbox;
 using dds::WallClock;
+using dds::seconds_since;
 
 namespace {
 
@@ -32,9 +34,8 @@ struct WorldAdapter::Impl {
     Impl(const ScenarioConfig& cfg, World& w, TraceWriter& t)
         : config(cfg), world(w), trace(t), latest(static_cast<std::size_t>(cfg.swarm.robots)),
           participant(dds::ParticipantOptions{cfg.dds.domain, "swarm-world", 0, cfg.swarm.robots + 8}),
-          keyed{1, cfg.swarm.robots, true},
+          keyed{1, cfg.swarm.robots, true, {}},
           tick_writer(participant, topics::tick, dds::TopicQos{}),
-          sensors_writer(participant, topics::sensors, keyed),
           links_writer(participant, topics::links, dds::TopicQos{}),
           world_writer(participant, topics::world, dds::TopicQos{}),
           actuation_reader(participant, topics::actuation, keyed, [this](swarm_msgs::Actuation&& a) {
@@ -51,6 +52,10 @@ struct WorldAdapter::Impl {
               });
           })
     {
+        // One writer per robot, each in that robot's partition: a sample reaches its robot only.
+        for (RobotId id = 0; id < latest.size(); ++id)
+            sensors_writers.push_back(std::make_unique<SensorsWriter>(
+                participant, topics::sensors, dds::TopicQos{1, 1, true, dds::robot_partition(id)}));
     }
 
     void publish(const std::vector<std::uint32_t>& chain_counts, bool final_tick);
@@ -67,7 +72,8 @@ struct WorldAdapter::Impl {
     dds::Participant participant;
     dds::TopicQos keyed;
     dds::Writer<swarm_msgs::Tick, swarm_msgs::TickPubSubType> tick_writer;
-    dds::Writer<swarm_msgs::Sensors, swarm_msgs::SensorsPubSubType> sensors_writer;
+    using SensorsWriter = dds::Writer<swarm_msgs::Sensors, swarm_msgs::SensorsPubSubType>;
+    std::vector<std::unique_ptr<SensorsWriter>> sensors_writers; ///< by robot id
     dds::Writer<swarm_msgs::Links, swarm_msgs::LinksPubSubType> links_writer;
     dds::Writer<swarm_msgs::WorldState, swarm_msgs::WorldStatePubSubType> world_writer;
     dds::Reader<swarm_msgs::Actuation, swarm_msgs::ActuationPubSubType> actuation_reader;
@@ -89,7 +95,7 @@ void WorldAdapter::Impl::publish(const std::vector<std::uint32_t>& chain_counts,
     if (!final_tick) {
         for (RobotId id = 0; id < n; ++id)
             if (world.alive(id))
-                sensors_writer.write(dds::to_msg(id, world.sense(id)));
+                sensors_writers[id]->write(dds::to_msg(id, world.sense(id)));
         links_writer.write(links_msg(world.tick(), world.links()));
     }
     world_writer.write(world_state_msg(world, behaviour));
@@ -229,7 +235,7 @@ RunSummary WorldAdapter::run()
         s.world.step(actuation);
         summary.ticks = s.world.tick();
     }
-    summary.wall_seconds = dds::seconds_since(start);
+    summary.wall_seconds = seconds_since(start);
     s.publish(chain_counts, true);
     // Reliable delivery of the final tick before the participant goes away, so nodes exit cleanly.
     s.tick_writer.flush(2.0);
