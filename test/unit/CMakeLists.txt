@@ -27,3 +27,11 @@ swarm_unit_test(unit_controller
 swarm_unit_test(unit_msgs
     SOURCES msgs/convert_test.cpp
     LIBS swarm::dds)
+
+swarm_unit_test(unit_chain
+    SOURCES chain/encoding_test.cpp
+    LIBS swarm::chain)
+
+swarm_unit_test(unit_contract
+    SOURCES contract/contract_test.cpp
+    LIBS swarm::chain)

@@ -1,0 +1,71 @@
+#pragma once
+// The chain's plain value types. Everything that is hashed or signed is encoded canonically
+// (encoding.hpp); nothing here is a float, so equal values always give equal bytes.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace swarm::chain {
+
+using Bytes = std::vector<std::uint8_t>;
+using Hash = std::array<std::uint8_t, 32>;      ///< SHA-256
+using Address = std::array<std::uint8_t, 20>;   ///< first 20 bytes of SHA-256(public key)
+using PublicKey = std::array<std::uint8_t, 32>; ///< Ed25519
+using Signature = std::array<std::uint8_t, 64>; ///< Ed25519 (deterministic: RFC 8032)
+using TimestampMs = std::uint64_t;              ///< milliseconds of simulated time
+using BlockNumber = std::uint64_t;
+using FireId = std::uint32_t; ///< index of the fire in report order
+
+/// The fire's location in the common frame, in millimetres: fixed point keeps the encoding
+/// canonical (a double has several encodings of "the same" value once rounded differently).
+struct Location {
+    std::int32_t x_mm = 0;
+    std::int32_t y_mm = 0;
+    friend bool operator==(const Location&, const Location&) = default;
+};
+
+// The GLBS contract's calls (DESIGN.md "GLBS contract").
+struct ReportFire {
+    Location location;
+    friend bool operator==(const ReportFire&, const ReportFire&) = default;
+};
+struct ConfirmFire {
+    FireId fire = 0;
+    friend bool operator==(const ConfirmFire&, const ConfirmFire&) = default;
+};
+struct ConfirmArrival {
+    FireId fire = 0;
+    friend bool operator==(const ConfirmArrival&, const ConfirmArrival&) = default;
+};
+using Call = std::variant<ReportFire, ConfirmFire, ConfirmArrival>;
+
+/// The GLBS contract's parameters, fixed in the genesis (DESIGN.md "GLBS contract").
+struct ContractParams {
+    std::uint32_t r_est = 4;
+    std::uint32_t delta_r_sync = 2;
+    std::uint32_t delta_r_async = 1;
+    std::uint64_t imposed_delay_ms = 10'000; ///< Δt
+    /// A report within this distance of a known fire is that fire again (two robots that find
+    /// the same fire before either hears of the other's report), and counts as a confirmation.
+    std::uint32_t same_fire_radius_mm = 600;
+    std::uint32_t r_sync() const { return r_est + delta_r_sync; }
+    std::uint32_t r_async() const { return r_sync() + delta_r_async; }
+    friend bool operator==(const ContractParams&, const ContractParams&) = default;
+};
+
+std::string to_hex(const std::uint8_t* data, std::size_t size);
+template <std::size_t N>
+std::string to_hex(const std::array<std::uint8_t, N>& a)
+{
+    return to_hex(a.data(), N);
+}
+/// A short prefix for logs: the first 4 bytes in hex.
+template <std::size_t N>
+std::string short_hex(const std::array<std::uint8_t, N>& a)
+{
+    return to_hex(a.data(), 4);
+}
+
+} // namespace swarm::chain
