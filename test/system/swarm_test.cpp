@@ -120,6 +120,26 @@ TEST(Swarm, CtrlCStopsEveryProcessAndLeavesNoSharedMemory)
     EXPECT_TRUE(run.shm_left.find("fastrtps_") == std::string::npos) << "left in /dev/shm:\n" << run.shm_left;
 }
 
+TEST(Swarm, RealtimeModeTicksOnTheWallClockAndRobotsMove)
+{
+    const auto runs = runs_root("realtime");
+    auto sets = small_swarm(4, 5.0, 8);
+    sets.push_back("clock.mode=realtime");
+    const auto run = run_swarm(runs, "run", sets);
+    ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
+    const auto summary = read_file(run.dir + "/world-summary.json");
+    EXPECT_EQ(summary_values(summary, "ticks"), std::vector<double>{50});
+    EXPECT_TRUE(summary_values(summary, "dead").empty()) << summary;
+    const auto ticks = by_tick(read_trace(run.dir + "/trace.tsv"));
+    ASSERT_EQ(ticks.size(), 50u);
+    const auto& first = ticks.begin()->second;
+    const auto& last = ticks.rbegin()->second;
+    double moved = 0;
+    for (std::size_t i = 0; i < 4; ++i)
+        moved += std::hypot(last[i].x - first[i].x, last[i].y - first[i].y);
+    EXPECT_GT(moved, 0.05) << "nobody moved: realtime commands did not reach the world";
+}
+
 TEST(Swarm, ABadConfigIsRefusedBeforeAnyProcessStarts)
 {
     const auto runs = runs_root("bad_config");
