@@ -1,7 +1,17 @@
 #pragma once
+#include "node/chain/encoding.hpp"
+#include "node/chain/keys.hpp"
+#include "node/chain/result.hpp"
 #include "node/chain/types.hpp"
 
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
 namespace swarm::chain {
+
+struct Genesis;
 
 /// A signed call to the GLBS contract. The signature covers (chain id, from, nonce, call).
 struct Transaction {
@@ -11,5 +21,47 @@ struct Transaction {
     Signature signature{};
     friend bool operator==(const Transaction&, const Transaction&) = default;
 };
+
+/// The format version that encode(const Transaction&) writes first.
+inline constexpr std::uint8_t transaction_format_version = 1;
+
+/// The call tags on the wire: the index of the alternative in Call.
+enum class CallTag : std::uint8_t { report_fire = 0, confirm_fire = 1, confirm_arrival = 2 };
+
+/// Version byte, from, nonce, call (tag byte, then its fields), signature.
+Bytes encode(const Transaction& tx);
+/// Appends encode(tx) to `out` (blocks embed transactions this way).
+void encode(Encoder& out, const Transaction& tx);
+/// Reads one transaction from `in`; on error `in` holds the reason and the result is unspecified.
+Transaction decode_transaction(Decoder& in);
+/// The inverse of encode(); the whole input must be one transaction.
+Result<Transaction, DecodeError> decode_transaction(const Bytes& data);
+
+/// What the sender signs: a domain tag, the chain id and every field but the signature. The chain
+/// id keeps a transaction of one swarm from being replayed on another with the same keys.
+Bytes signing_payload(std::uint32_t chain_id, const Transaction& tx);
+
+/// Sets tx.from to the key's address and tx.signature to its signature of signing_payload().
+void sign(Transaction& tx, std::uint32_t chain_id, const KeyPair& key);
+
+/// Tagged hash of the full encoding, signature included. Ed25519 signatures are not malleable
+/// (OpenSSL rejects S >= L, RFC 8032 §5.1.7), so a valid transaction has exactly one hash.
+Hash tx_hash(const Transaction& tx);
+
+/// Why a transaction is invalid on its own, without the chain state.
+enum class TxError {
+    malformed,      ///< the bytes do not decode, or the call holds no value
+    unknown_sender, ///< `from` is not a sealer of the genesis
+    bad_signature,  ///< the signature does not verify with the sender's key
+};
+std::string_view to_string(TxError e);
+
+/// Context-free check (Bitcoin Core's CheckTransaction): nullopt when the sender is a genesis
+/// sealer and the signature is that sealer's over signing_payload(genesis.chain_id, tx). Nonces
+/// and the contract's rules need the chain state and are checked elsewhere.
+[[nodiscard]] std::optional<TxError> check(const Transaction& tx, const Genesis& genesis);
+
+/// Decodes and checks a transaction received from a peer; a decoding failure is `malformed`.
+[[nodiscard]] Result<Transaction, TxError> decode_and_check_transaction(const Bytes& data, const Genesis& genesis);
 
 } // namespace swarm::chain

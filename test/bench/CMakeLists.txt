@@ -2,3 +2,8 @@
 add_executable(bench_world world_bench.cpp)
 target_link_libraries(bench_world PRIVATE swarm::world_core swarm_warnings)
 target_compile_options(bench_world PRIVATE -O2)
+
+# Ed25519 sign/verify rates and context-free block checks; chain_bench.sh adds `openssl speed`.
+add_executable(bench_chain chain_bench.cpp)
+target_link_libraries(bench_chain PRIVATE swarm::chain swarm_warnings)
+target_compile_options(bench_chain PRIVATE -O2)

@@ -29,9 +29,21 @@ swarm_unit_test(unit_msgs
     LIBS swarm::dds)
 
 swarm_unit_test(unit_chain
-    SOURCES chain/encoding_test.cpp
+    SOURCES
+        chain/encoding_test.cpp
+        chain/keys_test.cpp
+        chain/transaction_test.cpp
+        chain/block_test.cpp
+        chain/genesis_test.cpp
     LIBS swarm::chain)
 
 swarm_unit_test(unit_contract
-    SOURCES contract/contract_test.cpp
+    SOURCES
+        contract/contract_test.cpp
+        contract/chain_state_test.cpp
+    LIBS swarm::chain)
+
+swarm_unit_test(unit_consensus
+    SOURCES consensus/clique_test.cpp consensus/block_tree_test.cpp consensus/tx_pool_test.cpp
+            consensus/network_test.cpp
     LIBS swarm::chain)

@@ -1,0 +1,356 @@
+#include "node/chain/contract.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <limits>
+
+namespace swarm::chain {
+
+namespace {
+
+// Bumped whenever the encoding below changes, so old and new state roots can never collide.
+constexpr std::uint8_t contract_encoding_version = 1;
+
+bool contains(const std::vector<Address>& list, const Address& a)
+{
+    return std::find(list.begin(), list.end(), a) != list.end();
+}
+
+std::uint32_t count_of(const std::vector<Address>& list) { return static_cast<std::uint32_t>(list.size()); }
+
+// Squared distance in mm², saturated at the u64 maximum. Integer only, so every node agrees to
+// the last millimetre; each squared term fits (|d| < 2^32), only their sum can overflow, and a
+// saturated sum is still above any radius² (radius < 2^32).
+std::uint64_t distance_sq(const Location& a, const Location& b)
+{
+    const auto dx = static_cast<std::uint64_t>(std::llabs(std::int64_t{a.x_mm} - std::int64_t{b.x_mm}));
+    const auto dy = static_cast<std::uint64_t>(std::llabs(std::int64_t{a.y_mm} - std::int64_t{b.y_mm}));
+    const std::uint64_t x2 = dx * dx;
+    const std::uint64_t y2 = dy * dy;
+    constexpr auto max = std::numeric_limits<std::uint64_t>::max();
+    return x2 > max - y2 ? max : x2 + y2;
+}
+
+void encode_stamp(Encoder& out, const BlockStamp& s)
+{
+    out.u64(s.number);
+    out.u64(s.timestamp_ms);
+}
+
+void encode_optional_stamp(Encoder& out, const std::optional<BlockStamp>& s)
+{
+    out.boolean(s.has_value());
+    if (s)
+        encode_stamp(out, *s);
+}
+
+void encode_addresses(Encoder& out, const std::vector<Address>& list)
+{
+    out.count(list.size());
+    for (const auto& a : list)
+        out.fixed(a);
+}
+
+std::string location_text(const Location& l)
+{
+    return "(" + std::to_string(l.x_mm) + "," + std::to_string(l.y_mm) + ")mm";
+}
+
+std::string addresses_text(const std::vector<Address>& list)
+{
+    std::string s = "[";
+    for (std::size_t i = 0; i < list.size(); ++i)
+        s += (i ? "," : "") + short_hex(list[i]);
+    return s + "]";
+}
+
+std::string stamp_text(const BlockStamp& b)
+{
+    return "block=" + std::to_string(b.number) + " t=" + std::to_string(b.timestamp_ms) + "ms";
+}
+
+template <class... F>
+struct Overloaded : F... {
+    using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+} // namespace
+
+std::string_view to_string(CallError e)
+{
+    switch (e) {
+    case CallError::unknown_fire: return "unknown_fire";
+    case CallError::duplicate_confirmation: return "duplicate_confirmation";
+    case CallError::switch_already_on: return "switch_already_on";
+    case CallError::async_not_switched: return "async_not_switched";
+    case CallError::not_in_r_async: return "not_in_r_async";
+    case CallError::duplicate_arrival: return "duplicate_arrival";
+    case CallError::already_ready: return "already_ready";
+    }
+    return "unknown";
+}
+
+std::string to_string(const Event& e)
+{
+    return std::visit(
+        Overloaded{
+            [](const FireReported& r) {
+                return "FireReported fire=" + std::to_string(r.fire) + " at=" + location_text(r.location)
+                     + " reporter=" + short_hex(r.reporter);
+            },
+            [](const FireConfirmed& c) {
+                return "FireConfirmed fire=" + std::to_string(c.fire) + " robot=" + short_hex(c.robot)
+                     + " confirmations=" + std::to_string(c.confirmations);
+            },
+            [](const AsyncSwitched& s) {
+                return "AsyncSwitched fire=" + std::to_string(s.fire) + " r_async=" + addresses_text(s.r_async)
+                     + " " + stamp_text(s.block);
+            },
+            [](const ArrivalConfirmed& a) {
+                return "ArrivalConfirmed fire=" + std::to_string(a.fire) + " robot=" + short_hex(a.robot)
+                     + " arrivals=" + std::to_string(a.arrivals);
+            },
+            [](const SyncReady& r) {
+                return "SyncReady fire=" + std::to_string(r.fire) + " r_sync=" + addresses_text(r.r_sync)
+                     + " extinguishers=" + addresses_text(r.extinguishers)
+                     + " trigger=" + std::to_string(r.trigger_time_ms) + "ms " + stamp_text(r.block);
+            },
+        },
+        e);
+}
+
+GlbsContract::GlbsContract(ContractParams params) : m_params(params) {}
+
+Result<std::vector<Event>, CallError> GlbsContract::apply(const Address& from, const Call& call,
+                                                          const BlockStamp& block)
+{
+    return std::visit(Overloaded{
+                          [&](const ReportFire& c) { return report(from, c.location, block); },
+                          [&](const ConfirmFire& c) { return confirm(from, c.fire, block); },
+                          [&](const ConfirmArrival& c) { return arrive(from, c.fire, block); },
+                      },
+                      call);
+}
+
+Result<std::vector<Event>, CallError> GlbsContract::report(const Address& from, const Location& location,
+                                                           const BlockStamp& block)
+{
+    // Two robots that find the same fire before either has heard of the other's report both
+    // report it: the later report (in block order) is a confirmation of the earlier fire, with
+    // that call's rules (so it may revert as a duplicate or after the switch).
+    if (const auto near = fire_near(location))
+        return confirm(from, *near, block);
+
+    const auto id = static_cast<FireId>(m_fires.size());
+    Fire& fire = m_fires.emplace_back();
+    fire.location = location;
+    fire.reporter = from;
+    fire.reported = block;
+    std::vector<Event> events{FireReported{id, location, from}};
+    // DESIGN.md: the reporter's report counts as its confirmation.
+    confirm_unchecked(fire, id, from, block, events);
+    return events;
+}
+
+Result<std::vector<Event>, CallError> GlbsContract::confirm(const Address& from, FireId id,
+                                                            const BlockStamp& block)
+{
+    if (id >= m_fires.size())
+        return CallError::unknown_fire;
+    Fire& fire = m_fires[id];
+    // Checked before the switch so that a member of R_async that confirms again is told that
+    // it already counts, not merely that the switch is on.
+    if (contains(fire.confirmations, from))
+        return CallError::duplicate_confirmation;
+    // Once R_async is fixed, extra confirmations would not change it; refusing them keeps
+    // R_async exactly the first r_async confirmers.
+    if (fire.switched)
+        return CallError::switch_already_on;
+    std::vector<Event> events;
+    confirm_unchecked(fire, id, from, block, events);
+    return events;
+}
+
+void GlbsContract::confirm_unchecked(Fire& fire, FireId id, const Address& from, const BlockStamp& block,
+                                     std::vector<Event>& events)
+{
+    fire.confirmations.push_back(from);
+    events.push_back(FireConfirmed{id, from, count_of(fire.confirmations)});
+    // ≥ rather than ==: with (invalid) params r_async = 0 the first report still switches
+    // instead of never switching; with valid params the two are the same.
+    if (count_of(fire.confirmations) >= m_params.r_async()) {
+        fire.switched = block;
+        events.push_back(AsyncSwitched{id, fire.confirmations, block});
+    }
+}
+
+Result<std::vector<Event>, CallError> GlbsContract::arrive(const Address& from, FireId id,
+                                                           const BlockStamp& block)
+{
+    if (id >= m_fires.size())
+        return CallError::unknown_fire;
+    Fire& fire = m_fires[id];
+    if (!fire.switched)
+        return CallError::async_not_switched;
+    if (!contains(fire.confirmations, from))
+        return CallError::not_in_r_async;
+    if (contains(fire.arrivals, from))
+        return CallError::duplicate_arrival;
+    // Later arrivals would not change R_sync nor the extinguishers; refusing them keeps the
+    // ready block's facts final.
+    if (fire.ready)
+        return CallError::already_ready;
+
+    fire.arrivals.push_back(from);
+    std::vector<Event> events{ArrivalConfirmed{id, from, count_of(fire.arrivals)}};
+    if (count_of(fire.arrivals) >= m_params.r_sync()) {
+        fire.ready = block;
+        events.push_back(SyncReady{id, fire.arrivals, extinguishers_of(fire), trigger_of(block), block});
+    }
+    return events;
+}
+
+std::vector<Address> GlbsContract::extinguishers_of(const Fire& fire) const
+{
+    if (!fire.ready)
+        return {};
+    const auto n = std::min<std::size_t>(m_params.r_est, fire.arrivals.size());
+    return {fire.arrivals.begin(), fire.arrivals.begin() + static_cast<std::ptrdiff_t>(n)};
+}
+
+TimestampMs GlbsContract::trigger_of(const BlockStamp& ready) const
+{
+    // The ready block's timestamp is when its sealer, the first holder, made it (the paper's
+    // t_s2 as the robots can know it); Δt on top gives the others time to receive it.
+    return ready.timestamp_ms + m_params.imposed_delay_ms;
+}
+
+const GlbsContract::Fire* GlbsContract::find(FireId id) const
+{
+    return id < m_fires.size() ? &m_fires[id] : nullptr;
+}
+
+std::optional<FireView> GlbsContract::fire(FireId id) const
+{
+    const Fire* f = find(id);
+    if (!f)
+        return std::nullopt;
+    FireView v;
+    v.id = id;
+    v.location = f->location;
+    v.reporter = f->reporter;
+    v.reported = f->reported;
+    v.confirmations = f->confirmations;
+    v.switched = f->switched;
+    if (f->switched)
+        v.r_async = f->confirmations;
+    v.arrivals = f->arrivals;
+    v.ready = f->ready;
+    if (f->ready) {
+        v.r_sync = f->arrivals;
+        v.extinguishers = extinguishers_of(*f);
+        v.trigger_time_ms = trigger_of(*f->ready);
+    }
+    return v;
+}
+
+std::optional<FireId> GlbsContract::fire_near(const Location& location) const
+{
+    const std::uint64_t r = m_params.same_fire_radius_mm;
+    const std::uint64_t r2 = r * r;
+    std::optional<FireId> best;
+    std::uint64_t best_d2 = 0;
+    for (std::size_t i = 0; i < m_fires.size(); ++i) {
+        const auto d2 = distance_sq(location, m_fires[i].location);
+        // Strictly nearer only: on a tie the earlier (lower-id) fire keeps it.
+        if (d2 <= r2 && (!best || d2 < best_d2)) {
+            best = static_cast<FireId>(i);
+            best_d2 = d2;
+        }
+    }
+    return best;
+}
+
+std::optional<Location> GlbsContract::location(FireId id) const
+{
+    const Fire* f = find(id);
+    return f ? std::optional<Location>(f->location) : std::nullopt;
+}
+
+bool GlbsContract::async_switched(FireId id) const
+{
+    const Fire* f = find(id);
+    return f && f->switched;
+}
+
+bool GlbsContract::in_r_async(FireId id, const Address& robot) const
+{
+    const Fire* f = find(id);
+    return f && f->switched && contains(f->confirmations, robot);
+}
+
+bool GlbsContract::sync_ready(FireId id) const
+{
+    const Fire* f = find(id);
+    return f && f->ready;
+}
+
+bool GlbsContract::is_extinguisher(FireId id, const Address& robot) const
+{
+    const Fire* f = find(id);
+    return f && contains(extinguishers_of(*f), robot);
+}
+
+std::optional<TimestampMs> GlbsContract::trigger_time_ms(FireId id) const
+{
+    const Fire* f = find(id);
+    if (!f || !f->ready)
+        return std::nullopt;
+    return trigger_of(*f->ready);
+}
+
+bool GlbsContract::is_reporter(FireId id, const Address& robot) const
+{
+    const Fire* f = find(id);
+    return f && f->reporter == robot;
+}
+
+bool GlbsContract::has_confirmed(FireId id, const Address& robot) const
+{
+    const Fire* f = find(id);
+    return f && contains(f->confirmations, robot);
+}
+
+bool GlbsContract::has_arrived(FireId id, const Address& robot) const
+{
+    const Fire* f = find(id);
+    return f && contains(f->arrivals, robot);
+}
+
+void GlbsContract::encode(Encoder& out) const
+{
+    out.u8(contract_encoding_version);
+    // The params are fixed by the genesis, but covering them means two chains with different
+    // genesis params can never share a state root.
+    out.u32(m_params.r_est);
+    out.u32(m_params.delta_r_sync);
+    out.u32(m_params.delta_r_async);
+    out.u64(m_params.imposed_delay_ms);
+    out.u32(m_params.same_fire_radius_mm);
+    // Only the primary state: R_async, R_sync, extinguishers and the trigger time follow from it.
+    out.count(m_fires.size());
+    for (const Fire& f : m_fires) {
+        out.i32(f.location.x_mm);
+        out.i32(f.location.y_mm);
+        out.fixed(f.reporter);
+        encode_stamp(out, f.reported);
+        encode_addresses(out, f.confirmations);
+        encode_optional_stamp(out, f.switched);
+        encode_addresses(out, f.arrivals);
+        encode_optional_stamp(out, f.ready);
+    }
+}
+
+} // namespace swarm::chain

@@ -1,0 +1,146 @@
+#include "node/chain/genesis.hpp"
+
+#include "node/chain/hash.hpp"
+
+#include <algorithm>
+
+namespace swarm::chain {
+namespace {
+
+constexpr std::string_view k_hash_tag = "swarmswitch/genesis";
+
+bool by_address(const Sealer& a, const Sealer& b) { return a.address < b.address; }
+
+} // namespace
+
+std::optional<std::size_t> Genesis::sealer_index(const Address& address) const
+{
+    // Binary search: sealers are sorted by address (check() rejects a genesis where they are not).
+    const auto it = std::lower_bound(sealers.begin(), sealers.end(), address,
+                                     [](const Sealer& s, const Address& a) { return s.address < a; });
+    if (it == sealers.end() || it->address != address)
+        return std::nullopt;
+    return static_cast<std::size_t>(it - sealers.begin());
+}
+
+std::string_view to_string(GenesisError e)
+{
+    switch (e) {
+    case GenesisError::no_sealers: return "no_sealers";
+    case GenesisError::too_many_sealers: return "too_many_sealers";
+    case GenesisError::unsorted_sealers: return "unsorted_sealers";
+    case GenesisError::address_mismatch: return "address_mismatch";
+    case GenesisError::zero_period: return "zero_period";
+    case GenesisError::zero_r_est: return "zero_r_est";
+    }
+    return "unknown";
+}
+
+Genesis make_genesis(std::uint32_t chain_id, std::uint64_t period_ms, std::vector<PublicKey> keys,
+                     const ContractParams& contract)
+{
+    Genesis g;
+    g.chain_id = chain_id;
+    g.period_ms = period_ms;
+    g.contract = contract;
+    g.sealers.reserve(keys.size());
+    for (const auto& k : keys)
+        g.sealers.push_back(Sealer{address_of(k), k});
+    // EIP-225 (geth's Snapshot.signers()): the signer list is ordered by address, which fixes who
+    // is in turn. A key given twice is one sealer.
+    std::sort(g.sealers.begin(), g.sealers.end(), by_address);
+    g.sealers.erase(std::unique(g.sealers.begin(), g.sealers.end()), g.sealers.end());
+    return g;
+}
+
+std::optional<GenesisError> check(const Genesis& genesis)
+{
+    if (genesis.sealers.empty())
+        return GenesisError::no_sealers;
+    if (genesis.sealers.size() > max_sealers)
+        return GenesisError::too_many_sealers;
+    for (std::size_t i = 0; i < genesis.sealers.size(); ++i) {
+        const auto& s = genesis.sealers[i];
+        if (s.address != address_of(s.key))
+            return GenesisError::address_mismatch;
+        if (i > 0 && !(genesis.sealers[i - 1].address < s.address))
+            return GenesisError::unsorted_sealers;
+    }
+    // EIP-225: blocks are at least `period` apart; 0 would let a sealer flood the chain.
+    if (genesis.period_ms == 0)
+        return GenesisError::zero_period;
+    if (genesis.contract.r_est == 0)
+        return GenesisError::zero_r_est;
+    return std::nullopt;
+}
+
+Bytes encode(const Genesis& genesis)
+{
+    Encoder out;
+    out.u8(genesis_format_version);
+    out.u32(genesis.chain_id);
+    out.u64(genesis.period_ms);
+    out.count(genesis.sealers.size());
+    for (const auto& s : genesis.sealers) {
+        out.fixed(s.address);
+        out.fixed(s.key);
+    }
+    const auto& c = genesis.contract;
+    out.u32(c.r_est);
+    out.u32(c.delta_r_sync);
+    out.u32(c.delta_r_async);
+    out.u64(c.imposed_delay_ms);
+    out.u32(c.same_fire_radius_mm);
+    return out.take();
+}
+
+Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
+{
+    Decoder in(data);
+    Genesis g;
+    if (in.u8() != genesis_format_version) {
+        in.fail(DecodeError::unknown_version);
+        return *in.error();
+    }
+    g.chain_id = in.u32();
+    g.period_ms = in.u64();
+    const std::size_t n = in.count(max_sealers);
+    g.sealers.reserve(n); // bounded by max_sealers
+    for (std::size_t i = 0; i < n && in.ok(); ++i) {
+        Sealer s;
+        s.address = in.fixed<20>();
+        s.key = in.fixed<32>();
+        g.sealers.push_back(s);
+    }
+    auto& c = g.contract;
+    c.r_est = in.u32();
+    c.delta_r_sync = in.u32();
+    c.delta_r_async = in.u32();
+    c.imposed_delay_ms = in.u64();
+    c.same_fire_radius_mm = in.u32();
+    if (const auto e = in.finish())
+        return *e;
+    // Well-formed bytes of an unusable genesis (unsorted sealers, a wrong address, ...).
+    if (check(g))
+        return DecodeError::invalid_value;
+    return g;
+}
+
+Hash genesis_hash(const Genesis& genesis) { return tagged_hash(k_hash_tag, encode(genesis)); }
+
+Block genesis_block(const Genesis& /*genesis*/, const Hash& initial_state_root)
+{
+    // geth's genesis header has no signature either; every node builds the same block 0 itself.
+    Block b;
+    b.header.parent = Hash{};
+    b.header.number = 0;
+    b.header.timestamp = 0;
+    b.header.sealer = Address{};
+    b.header.difficulty = 0;
+    b.header.tx_root = tx_root({});
+    b.header.state_root = initial_state_root;
+    b.seal = Signature{};
+    return b;
+}
+
+} // namespace swarm::chain

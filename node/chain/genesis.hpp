@@ -1,0 +1,73 @@
+#pragma once
+// The genesis: what every robot agrees on before the first block (DESIGN.md "Genesis"). The launch
+// script writes it once (swarm-keygen); every node loads the same one, and genesis_hash() names it.
+#include "node/chain/block.hpp"
+#include "node/chain/encoding.hpp"
+#include "node/chain/result.hpp"
+#include "node/chain/types.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace swarm::chain {
+
+/// The format version that encode(const Genesis&) writes first.
+inline constexpr std::uint8_t genesis_format_version = 1;
+/// At most this many sealers (the config allows at most 1000 robots, every one a sealer).
+inline constexpr std::size_t max_sealers = 1024;
+
+/// A robot allowed to seal blocks and send transactions.
+struct Sealer {
+    Address address{}; ///< address_of(key)
+    PublicKey key{};
+    friend bool operator==(const Sealer&, const Sealer&) = default;
+};
+
+struct Genesis {
+    std::uint32_t chain_id = 1;
+    std::uint64_t period_ms = 2000; ///< Clique period, ms of sim time
+    /// Sorted by address, unique (make_genesis and decode_genesis guarantee it; check() tests it).
+    /// EIP-225: the in-turn sealer of block n is sealers[n mod N], so the order is consensus.
+    std::vector<Sealer> sealers;
+    ContractParams contract;
+
+    /// The position of `address` in `sealers`, or nullopt when it is not a sealer.
+    std::optional<std::size_t> sealer_index(const Address& address) const;
+    friend bool operator==(const Genesis&, const Genesis&) = default;
+};
+
+/// Why a genesis is unusable.
+enum class GenesisError {
+    no_sealers,       ///< nobody could seal a block
+    too_many_sealers, ///< more than max_sealers
+    unsorted_sealers, ///< not strictly increasing by address (unsorted or a duplicate)
+    address_mismatch, ///< a sealer's address is not address_of(its key)
+    zero_period,      ///< period_ms == 0
+    zero_r_est,       ///< contract.r_est == 0: a fire nobody needs to put out
+};
+std::string_view to_string(GenesisError e);
+
+/// The sealers from `keys` (sorted by address, duplicates dropped) and the given parameters.
+Genesis make_genesis(std::uint32_t chain_id, std::uint64_t period_ms, std::vector<PublicKey> keys,
+                     const ContractParams& contract);
+
+/// nullopt when `genesis` is usable; else the first rule it breaks.
+std::optional<GenesisError> check(const Genesis& genesis);
+
+/// Version byte, chain id, period, sealers (count, then address and key each), contract params.
+Bytes encode(const Genesis& genesis);
+/// The inverse of encode(). A genesis that decodes but fails check() is invalid_value.
+Result<Genesis, DecodeError> decode_genesis(const Bytes& data);
+
+/// Tagged hash of encode(genesis): two nodes with the same genesis hash follow the same rules.
+Hash genesis_hash(const Genesis& genesis);
+
+/// Block 0: parent all zero, timestamp 0, no sealer, difficulty 0, no transactions, the given
+/// state root (the chain state's root after loading the genesis), all-zero seal. It is built by
+/// every node, never received, so check(const Block&, ...) does not apply to it (difficulty 0).
+Block genesis_block(const Genesis& genesis, const Hash& initial_state_root);
+
+} // namespace swarm::chain

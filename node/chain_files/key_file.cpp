@@ -1,0 +1,89 @@
+#include "node/chain_files/key_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+namespace swarm::chain_files {
+namespace {
+
+// A PKCS#8 Ed25519 PEM is 119 bytes; anything much larger is the wrong file.
+constexpr std::size_t k_max_key_file_size = 64 * 1024;
+
+[[noreturn]] void fail(const std::string& path, const std::string& reason)
+{
+    throw std::runtime_error(path + ": " + reason);
+}
+
+std::string errno_text(int err) { return std::generic_category().message(err); }
+
+} // namespace
+
+void write_key_file(const std::string& path, const chain::KeyPair& key)
+{
+    const auto pem = key.to_pem();
+    if (!pem)
+        fail(path, "cannot encode the key: " + std::string(chain::to_string(pem.error())));
+    // open(2) with mode 0600 rather than an ofstream: the private key is never readable by others,
+    // not even between creating the file and a later chmod.
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, S_IRUSR | S_IWUSR);
+    if (fd < 0)
+        fail(path, "cannot create: " + errno_text(errno));
+    // An existing file keeps its old mode through O_TRUNC; tighten it.
+    if (::fchmod(fd, S_IRUSR | S_IWUSR) != 0) {
+        const int err = errno;
+        ::close(fd);
+        fail(path, "cannot set mode 0600: " + errno_text(err));
+    }
+    const std::string& text = *pem;
+    std::size_t done = 0;
+    while (done < text.size()) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0) {
+            const int err = errno;
+            ::close(fd);
+            fail(path, "cannot write: " + errno_text(err));
+        }
+        done += static_cast<std::size_t>(n);
+    }
+    if (::close(fd) != 0)
+        fail(path, "cannot write: " + errno_text(errno));
+}
+
+chain::KeyPair read_key_file(const std::string& path)
+{
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        fail(path, "cannot open: is a directory");
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        fail(path, "cannot open: " + errno_text(errno));
+    std::string text(k_max_key_file_size + 1, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    if (in.bad())
+        fail(path, "cannot read");
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (text.size() > k_max_key_file_size)
+        fail(path, "not a key file: larger than " + std::to_string(k_max_key_file_size) + " bytes");
+    auto key = chain::KeyPair::from_pem(text);
+    if (!key) {
+        switch (key.error()) {
+        case chain::KeyError::invalid_pem:
+            fail(path, "not an unencrypted PKCS#8 PEM private key (\"-----BEGIN PRIVATE KEY-----\")");
+        case chain::KeyError::not_ed25519: fail(path, "the private key is not an Ed25519 key");
+        case chain::KeyError::openssl_failure: fail(path, "OpenSSL could not load the key");
+        }
+        fail(path, "cannot load the key");
+    }
+    return std::move(key).value();
+}
+
+} // namespace swarm::chain_files

@@ -1,0 +1,223 @@
+// The genesis (node/chain/genesis.hpp): sealers sorted and unique, encoding round trip and refusal
+// of every malformed class, the genesis hash, block 0.
+#include "node/chain/genesis.hpp"
+
+#include "fixture.hpp"
+
+#include <gtest/gtest.h>
+
+namespace swarm::chain::test {
+namespace {
+
+class GenesisTest : public ChainFixture {};
+
+// Byte offsets in the encoding: version, chain id, period, sealer count.
+constexpr std::size_t k_count_offset = 1 + 4 + 8;
+constexpr std::size_t k_sealers_offset = k_count_offset + 4;
+constexpr std::size_t k_sealer_size = 20 + 32;
+
+TEST_F(GenesisTest, MakeGenesisSortsByAddressAndDropsDuplicates)
+{
+    std::vector<PublicKey> keys;
+    for (std::uint32_t i = 0; i < k_robots; ++i)
+        keys.push_back(robot_key(k_robots - 1 - i).public_key());
+    keys.push_back(robot_key(2).public_key()); // twice
+    const Genesis g = make_genesis(3, 1500, keys, ContractParams{});
+    ASSERT_EQ(g.sealers.size(), k_robots);
+    for (std::size_t i = 0; i < g.sealers.size(); ++i) {
+        EXPECT_EQ(g.sealers[i].address, address_of(g.sealers[i].key));
+        if (i > 0) {
+            EXPECT_LT(g.sealers[i - 1].address, g.sealers[i].address);
+        }
+    }
+    EXPECT_EQ(g.chain_id, 3u);
+    EXPECT_EQ(g.period_ms, 1500u);
+    // Order of the input does not matter.
+    EXPECT_EQ(make_genesis(3, 1500, {keys.rbegin(), keys.rend()}, ContractParams{}), g);
+}
+
+TEST_F(GenesisTest, SealerIndexFindsEverySealerAndOnlySealers)
+{
+    for (std::size_t i = 0; i < genesis.sealers.size(); ++i)
+        EXPECT_EQ(genesis.sealer_index(genesis.sealers[i].address), i);
+    EXPECT_EQ(genesis.sealer_index(outsider_key().address()), std::nullopt);
+    EXPECT_EQ(genesis.sealer_index(Address{}), std::nullopt);
+    Address high{};
+    high.fill(0xFF);
+    EXPECT_EQ(genesis.sealer_index(high), std::nullopt);
+    EXPECT_EQ(Genesis{}.sealer_index(Address{}), std::nullopt);
+}
+
+TEST_F(GenesisTest, RoundTrips)
+{
+    genesis.contract = ContractParams{5, 3, 2, 12'300, 450};
+    const auto back = decode_genesis(encode(genesis));
+    ASSERT_TRUE(back) << to_string(back.error());
+    EXPECT_EQ(*back, genesis);
+    EXPECT_EQ(encode(genesis)[0], genesis_format_version);
+}
+
+TEST_F(GenesisTest, EveryPrefixIsTruncated)
+{
+    const Bytes b = encode(genesis);
+    for (std::size_t n = 0; n < b.size(); ++n) {
+        const auto r = decode_genesis(prefix(b, n));
+        ASSERT_FALSE(r) << "prefix of " << n << " bytes";
+        EXPECT_EQ(r.error(), DecodeError::truncated) << "prefix of " << n << " bytes";
+    }
+}
+
+TEST_F(GenesisTest, TrailingBytesAreRefused)
+{
+    Bytes b = encode(genesis);
+    b.push_back(0);
+    EXPECT_EQ(decode_genesis(b).error(), DecodeError::trailing_bytes);
+}
+
+TEST_F(GenesisTest, UnknownVersionIsRefused)
+{
+    Bytes b = encode(genesis);
+    b[0] = 2;
+    EXPECT_EQ(decode_genesis(b).error(), DecodeError::unknown_version);
+}
+
+TEST_F(GenesisTest, SealerCountAboveTheBoundIsOversized)
+{
+    Bytes b = encode(genesis);
+    put_u32(b, k_count_offset, max_sealers + 1);
+    EXPECT_EQ(decode_genesis(b).error(), DecodeError::oversized);
+}
+
+TEST_F(GenesisTest, DecodedGenesisMustBeUsable)
+{
+    // Unsorted: swap the first two sealers in the bytes.
+    Bytes b = encode(genesis);
+    std::swap_ranges(b.begin() + k_sealers_offset, b.begin() + k_sealers_offset + k_sealer_size,
+                     b.begin() + k_sealers_offset + k_sealer_size);
+    EXPECT_EQ(decode_genesis(b).error(), DecodeError::invalid_value);
+    // An address that is not its key's.
+    Bytes m = encode(genesis);
+    m[k_sealers_offset + 20] ^= 1; // first byte of the first key
+    EXPECT_EQ(decode_genesis(m).error(), DecodeError::invalid_value);
+}
+
+TEST_F(GenesisTest, RandomBytesNeverCrash)
+{
+    for (auto b : random_inputs(2000, 300)) {
+        (void)decode_genesis(b);
+        if (!b.empty()) {
+            b[0] = genesis_format_version;
+            if (b.size() >= k_sealers_offset)
+                put_u32(b, k_count_offset, static_cast<std::uint32_t>(b[5] % 8));
+            (void)decode_genesis(b);
+        }
+    }
+    SUCCEED();
+}
+
+// ---- check: one accepted case and one violating case per reason ---------------------------------
+
+TEST_F(GenesisTest, CheckAcceptsTheDefault)
+{
+    EXPECT_EQ(check(genesis), std::nullopt);
+}
+
+TEST_F(GenesisTest, CheckRefusesNoSealers)
+{
+    genesis.sealers.clear();
+    EXPECT_EQ(check(genesis), GenesisError::no_sealers);
+}
+
+TEST_F(GenesisTest, CheckRefusesTooManySealers)
+{
+    std::vector<PublicKey> keys;
+    for (std::uint32_t i = 0; i <= max_sealers; ++i)
+        keys.push_back(derive_robot_key(k_seed, i).value().public_key());
+    const Genesis at_bound = make_genesis(1, 2000, std::vector<PublicKey>(keys.begin(), keys.end() - 1), {});
+    EXPECT_EQ(check(at_bound), std::nullopt);
+    EXPECT_EQ(check(make_genesis(1, 2000, keys, {})), GenesisError::too_many_sealers);
+}
+
+TEST_F(GenesisTest, CheckRefusesUnsortedOrDuplicateSealers)
+{
+    Genesis g = genesis;
+    std::swap(g.sealers[0], g.sealers[1]);
+    EXPECT_EQ(check(g), GenesisError::unsorted_sealers);
+    g = genesis;
+    g.sealers.push_back(g.sealers.back());
+    EXPECT_EQ(check(g), GenesisError::unsorted_sealers);
+}
+
+TEST_F(GenesisTest, CheckRefusesAddressMismatch)
+{
+    genesis.sealers[2].key = outsider_key().public_key();
+    EXPECT_EQ(check(genesis), GenesisError::address_mismatch);
+}
+
+TEST_F(GenesisTest, CheckRefusesZeroPeriodAndZeroREst)
+{
+    Genesis g = genesis;
+    g.period_ms = 0;
+    EXPECT_EQ(check(g), GenesisError::zero_period);
+    g = genesis;
+    g.contract.r_est = 0;
+    EXPECT_EQ(check(g), GenesisError::zero_r_est);
+}
+
+// ---- hashes and block 0 -------------------------------------------------------------------------
+
+TEST_F(GenesisTest, HashIsDeterministicAndCoversEveryField)
+{
+    EXPECT_EQ(genesis_hash(default_genesis()), genesis_hash(genesis));
+    std::vector<Genesis> changed(8, genesis);
+    changed[0].chain_id += 1;
+    changed[1].period_ms += 1;
+    changed[2].sealers.pop_back();
+    changed[3].contract.r_est += 1;
+    changed[4].contract.delta_r_sync += 1;
+    changed[5].contract.delta_r_async += 1;
+    changed[6].contract.imposed_delay_ms += 1;
+    changed[7].contract.same_fire_radius_mm += 1;
+    for (std::size_t i = 0; i < changed.size(); ++i)
+        EXPECT_NE(genesis_hash(changed[i]), genesis_hash(genesis)) << "field " << i;
+}
+
+TEST_F(GenesisTest, GenesisHashIsPinned)
+{
+    EXPECT_EQ(to_hex(genesis_hash(genesis)), "PIN_ME");
+}
+
+TEST_F(GenesisTest, GenesisBlockIsBlockZero)
+{
+    const Hash state_root = sha256(Bytes{'s'});
+    const Block b = genesis_block(genesis, state_root);
+    EXPECT_EQ(b.header.number, 0u);
+    EXPECT_EQ(b.header.parent, Hash{});
+    EXPECT_EQ(b.header.timestamp, 0u);
+    EXPECT_EQ(b.header.sealer, Address{});
+    EXPECT_EQ(b.header.difficulty, 0u);
+    EXPECT_EQ(b.header.tx_root, tx_root({}));
+    EXPECT_EQ(b.header.state_root, state_root);
+    EXPECT_TRUE(b.transactions.empty());
+    EXPECT_EQ(b.seal, Signature{});
+    EXPECT_EQ(block_hash(genesis_block(genesis, state_root)), block_hash(b));
+    EXPECT_NE(block_hash(genesis_block(genesis, sha256(Bytes{'t'}))), block_hash(b));
+    // Nobody seals block 0, so the context-free block check does not apply to it.
+    EXPECT_EQ(check(b, genesis), BlockError::bad_difficulty);
+    const auto back = decode_block(encode(b));
+    ASSERT_TRUE(back);
+    EXPECT_EQ(*back, b);
+}
+
+TEST(GenesisError, EveryReasonHasAName)
+{
+    EXPECT_EQ(to_string(GenesisError::no_sealers), "no_sealers");
+    EXPECT_EQ(to_string(GenesisError::too_many_sealers), "too_many_sealers");
+    EXPECT_EQ(to_string(GenesisError::unsorted_sealers), "unsorted_sealers");
+    EXPECT_EQ(to_string(GenesisError::address_mismatch), "address_mismatch");
+    EXPECT_EQ(to_string(GenesisError::zero_period), "zero_period");
+    EXPECT_EQ(to_string(GenesisError::zero_r_est), "zero_r_est");
+}
+
+} // namespace
+} // namespace swarm::chain::test
