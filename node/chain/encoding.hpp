@@ -51,6 +51,8 @@ class Decoder {
 public:
     Decoder(const std::uint8_t* data, std::size_t size) : m_data(data), m_size(size) {}
     explicit Decoder(const Bytes& b) : Decoder(b.data(), b.size()) {}
+    /// A decoder keeps a pointer to its input: a temporary would dangle.
+    explicit Decoder(Bytes&&) = delete;
 
     std::uint8_t u8();
     std::uint32_t u32();

@@ -128,11 +128,13 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
 
 Hash genesis_hash(const Genesis& genesis) { return tagged_hash(k_hash_tag, encode(genesis)); }
 
-Block genesis_block(const Genesis& /*genesis*/, const Hash& initial_state_root)
+Block genesis_block(const Genesis& genesis, const Hash& initial_state_root)
 {
     // geth's genesis header has no signature either; every node builds the same block 0 itself.
     Block b;
-    b.header.parent = Hash{};
+    // Block 0 commits to the whole genesis through its parent field, so two genesis configs never
+    // share a block 0 (even with equal initial state roots).
+    b.header.parent = genesis_hash(genesis);
     b.header.number = 0;
     b.header.timestamp = 0;
     b.header.sealer = Address{};

@@ -65,7 +65,7 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data);
 /// Tagged hash of encode(genesis): two nodes with the same genesis hash follow the same rules.
 Hash genesis_hash(const Genesis& genesis);
 
-/// Block 0: parent all zero, timestamp 0, no sealer, difficulty 0, no transactions, the given
+/// Block 0: parent = genesis_hash(genesis), timestamp 0, no sealer, difficulty 0, no transactions, the given
 /// state root (the chain state's root after loading the genesis), all-zero seal. It is built by
 /// every node, never received, so check(const Block&, ...) does not apply to it (difficulty 0).
 Block genesis_block(const Genesis& genesis, const Hash& initial_state_root);

@@ -26,7 +26,7 @@ constexpr std::string_view k_sealer_keys[] = {"address", "public_key"};
 constexpr std::string_view k_contract_keys[] = {"r_est", "delta_r_sync", "delta_r_async", "imposed_delay_ms",
                                                 "same_fire_radius_mm"};
 
-/// Keeps a message on one line, whatever the YAML text held.
+// Keeps a message on one line, whatever the YAML text held.
 std::string one_line(std::string_view text)
 {
     std::string out;
@@ -51,12 +51,12 @@ public:
         throw std::runtime_error(one_line(msg));
     }
 
-    /// `node` is a map whose keys are exactly `keys` (each once).
+    // `node` is a map whose keys are exactly `keys` (each once); `path` is "" for the top level.
     template <std::size_t N>
     void expect_keys(const YAML::Node& node, const std::string& path, const std::string_view (&keys)[N]) const
     {
         if (!node.IsMap())
-            fail(node, path, "expected a map, got " + describe(node));
+            fail(node, path.empty() ? "(top level)" : path, "expected a map, got " + describe(node));
         std::set<std::string> seen;
         for (const auto& kv : node) {
             const std::string key = kv.first.Scalar();
@@ -201,7 +201,7 @@ chain::Genesis genesis_from_yaml(const std::string& text, const std::string& nam
         throw std::runtime_error(one_line(name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg));
     }
     const Reader r(name);
-    r.expect_keys(root, "(top level)", k_top_keys);
+    r.expect_keys(root, "", k_top_keys);
 
     chain::Genesis g;
     g.chain_id = r.u32_value(root["chain_id"], "chain_id");

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <string>
 #include <vector>
 
 namespace {
@@ -87,10 +88,11 @@ int main(int argc, char** argv)
         rate(iterations, [&] { sink += decode_and_check_block(encoded, genesis).ok(); });
 
     std::printf("bench_chain: OpenSSL EVP Ed25519, %s\n", iterations ? "fixed iterations" : "1 s each");
-    std::printf("  ed25519 sign            %10.0f /s  (%zu-byte tx signing payload)\n", sign_rate, payload.size());
-    std::printf("  ed25519 verify          %10.0f /s\n", verify_rate);
-    std::printf("  check(block of 10 txs)  %10.0f blocks/s  (%.0f signature verifications/s)\n", check_rate,
+    std::printf("  %-30s %10.0f /s  (%zu-byte tx signing payload)\n", "ed25519 sign", sign_rate, payload.size());
+    std::printf("  %-30s %10.0f /s\n", "ed25519 verify", verify_rate);
+    std::printf("  %-30s %10.0f blocks/s  (%.0f signature verifications/s)\n", "check(block of 10 txs)", check_rate,
                 11 * check_rate);
-    std::printf("  decode+check (%zu B)  %10.0f blocks/s\n", encoded.size(), decode_check_rate);
+    const std::string label = "decode+check (" + std::to_string(encoded.size()) + " bytes)";
+    std::printf("  %-30s %10.0f blocks/s\n", label.c_str(), decode_check_rate);
     return sink == 0xFFFFFFFF ? 1 : 0;
 }

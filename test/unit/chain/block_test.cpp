@@ -140,7 +140,7 @@ TEST_F(BlockTest, SameInputsGiveTheSameHashes)
 TEST_F(BlockTest, BlockHashIsPinned)
 {
     // Any change to the encoding, the tags or the key derivation shows up here.
-    EXPECT_EQ(to_hex(block_hash(block)), "PIN_ME");
+    EXPECT_EQ(to_hex(block_hash(block)), "ccf04a23f93383d8942616ab90d4c816f5c085c3b75a11ea60689d89ee3d85bb");
 }
 
 TEST_F(BlockTest, SealHashCoversEveryHeaderField)

@@ -104,7 +104,8 @@ TEST(Decoder, TrailingBytesAreRefused)
 TEST(Decoder, BoolOtherThanZeroOrOneIsInvalid)
 {
     for (const std::uint8_t v : {std::uint8_t{2}, std::uint8_t{0x80}, std::uint8_t{0xFF}}) {
-        Decoder d(Bytes{v});
+        const Bytes b{v};
+        Decoder d(b); // the decoder reads `b` in place: keep it alive
         d.boolean();
         EXPECT_EQ(d.finish(), DecodeError::invalid_value) << int(v);
     }
@@ -144,7 +145,8 @@ TEST(Decoder, ByteStringLongerThanTheInputIsTruncated)
 
 TEST(Decoder, FirstErrorWinsAndLaterReadsFail)
 {
-    Decoder d(Bytes{2, 0, 0, 0, 0});
+    const Bytes b{2, 0, 0, 0, 0};
+    Decoder d(b);
     d.boolean(); // invalid_value
     EXPECT_FALSE(d.ok());
     EXPECT_EQ(d.u32(), 0u); // the bytes are there, but the decoder has failed
@@ -156,7 +158,8 @@ TEST(Decoder, FirstErrorWinsAndLaterReadsFail)
 
 TEST(Decoder, FailMarksASemanticError)
 {
-    Decoder d(Bytes{9});
+    const Bytes b{9};
+    Decoder d(b);
     d.u8();
     d.fail(DecodeError::unknown_tag);
     EXPECT_EQ(d.finish(), DecodeError::unknown_tag);

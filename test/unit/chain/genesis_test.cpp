@@ -184,7 +184,7 @@ TEST_F(GenesisTest, HashIsDeterministicAndCoversEveryField)
 
 TEST_F(GenesisTest, GenesisHashIsPinned)
 {
-    EXPECT_EQ(to_hex(genesis_hash(genesis)), "PIN_ME");
+    EXPECT_EQ(to_hex(genesis_hash(genesis)), "6b33582ec1c15bb9545d4b8509e92520a98db795536eb9857ad7d9ab7c51a4e5");
 }
 
 TEST_F(GenesisTest, GenesisBlockIsBlockZero)

@@ -209,7 +209,8 @@ TEST(DeriveRobotKey, IsDeterministic)
 TEST(DeriveRobotKey, IsPinned)
 {
     // Changing the derivation changes every run's keys and block hashes: do it on purpose only.
-    EXPECT_EQ(to_hex(derive_robot_key(1, 0).value().public_key()), "PIN_ME");
+    EXPECT_EQ(to_hex(derive_robot_key(1, 0).value().public_key()),
+              "6c491bd62ed1329568070bde9291b52f1da41381e5c885d36a78c43e72ec0ebd");
 }
 
 TEST(DeriveRobotKey, DiffersBySeedAndByRobot)
