@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Launch a swarm: one swarm-world and one swarm-node per robot, over Fast DDS on this machine.
 #
-#   launch/swarm.sh [CONFIG] [--set key=value ...] [--name NAME] [--runs DIR]
+#   launch/swarm.sh [CONFIG] [--set key=value ...] [--name NAME] [--runs DIR] [--links FILE]
+#
+# --links FILE scripts the link mask (tests and experiments; format in world/io/link_script_file.hpp).
 #
 # Creates RUNS/NAME/ (default runs/<config>-<time>/) with the effective config (config.yaml),
-# logs/ (one per process), pids, the world trace (trace.tsv) and world-summary.json. Stops when
+# keys/ and genesis.yaml, logs/ (one per process), pids, events/ (one JSON-lines event log per
+# node), the world trace (trace.tsv), world-summary.json and heads.txt (each robot's final head). Stops when
 # the world has run clock.duration of sim time, or on Ctrl-C, and leaves no process and no
 # /dev/shm segment of its own behind. Exits with the world's exit status.
 set -euo pipefail
@@ -13,23 +16,26 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${SWARM_BUILD_DIR:-$here/build}
 world_bin=$build/world/swarm-world
 node_bin=$build/node/swarm-node
+keygen_bin=$build/node/swarm-keygen
 
 config=$here/config/default.yaml
 sets=()
 name=
 runs=$here/runs
+links=
 while [ $# -gt 0 ]; do
     case $1 in
         --set) sets+=(--set "$2"); shift 2 ;;
         --set=*) sets+=(--set "${1#--set=}"); shift ;;
         --name) name=$2; shift 2 ;;
         --runs) runs=$2; shift 2 ;;
+        --links) links=$(cd "$(dirname "$2")" && pwd)/$(basename "$2"); shift 2 ;;
         -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
         -*) echo "swarm.sh: unknown option $1" >&2; exit 2 ;;
         *) config=$1; shift ;;
     esac
 done
-for bin in "$world_bin" "$node_bin"; do
+for bin in "$world_bin" "$node_bin" "$keygen_bin"; do
     [ -x "$bin" ] || { echo "swarm.sh: $bin is missing: build first (see README)" >&2; exit 2; }
 done
 [ -n "$name" ] || name=$(basename "$config" .yaml)-$(date +%Y%m%d-%H%M%S)
@@ -41,6 +47,8 @@ rm -f "$run/pids"
 "$world_bin" --config "$config" ${sets[@]+"${sets[@]}"} --write-config "$run/config.yaml"
 robots=$(awk '/^swarm:/{s=1;next} /^[^ #]/{s=0} s && $1=="robots:"{print $2}' "$run/config.yaml")
 [ -n "$robots" ] || { echo "swarm.sh: no swarm.robots in $run/config.yaml" >&2; exit 1; }
+# Every robot's key and the genesis exist before any process starts (DESIGN.md "Genesis").
+"$keygen_bin" --config "$run/config.yaml" --out "$run"
 
 pids=()
 world_pid=
@@ -78,11 +86,11 @@ trap 'cleanup; exit 130' INT TERM
 trap cleanup EXIT
 
 for ((id = 0; id < robots; id++)); do
-    "$node_bin" --id "$id" --config "$run/config.yaml" >"$run/logs/node-$id.log" 2>&1 &
+    "$node_bin" --id "$id" --config "$run/config.yaml" --run-dir "$run" >"$run/logs/node-$id.log" 2>&1 &
     pids+=($!)
     echo "node $id $!" >>"$run/pids"
 done
-"$world_bin" --config "$run/config.yaml" --run-dir "$run" >"$run/logs/world.log" 2>&1 &
+"$world_bin" --config "$run/config.yaml" --run-dir "$run" ${links:+--links "$links"} >"$run/logs/world.log" 2>&1 &
 world_pid=$!
 pids+=("$world_pid")
 echo "world - $world_pid" >>"$run/pids"
@@ -93,4 +101,9 @@ wait "$world_pid" || status=$?
 world_pid=
 cat "$run/logs/world.log" >&2
 cleanup
+# Each robot's final head, from the last line of its event log.
+for ((id = 0; id < robots; id++)); do
+    final=$(tail -n 1 "$run/events/node-$id.jsonl" 2>/dev/null | sed -n 's/.*"final":{"height":\([0-9]*\),"head":"\([0-9a-f]\{16\}\).*/height \1 head \2/p')
+    echo "robot $id: ${final:-no final head (the node did not finish)}"
+done | tee "$run/heads.txt" >&2
 exit "$status"

@@ -42,7 +42,8 @@ SensorReadings from_msg(const swarm_msgs::Sensors& msg)
     return r;
 }
 
-swarm_msgs::Actuation to_msg(RobotId id, std::int64_t tick, const Actuation& actuation, std::uint32_t chain_sent)
+swarm_msgs::Actuation to_msg(RobotId id, std::int64_t tick, const Actuation& actuation,
+                             const std::map<RobotId, std::uint32_t>& chain_sent)
 {
     swarm_msgs::Actuation msg;
     msg.robot_id(id);
@@ -51,7 +52,13 @@ swarm_msgs::Actuation to_msg(RobotId id, std::int64_t tick, const Actuation& act
     msg.right_speed(actuation.right_speed);
     msg.water(actuation.water);
     msg.behaviour(static_cast<std::uint8_t>(actuation.behaviour));
-    msg.chain_sent(chain_sent);
+    for (const auto& [receiver, count] : chain_sent) {
+        swarm_msgs::ChainCount c;
+        c.sender(id);
+        c.receiver(receiver);
+        c.count(count);
+        msg.chain_sent().push_back(c);
+    }
     return msg;
 }
 

@@ -6,4 +6,5 @@ inline constexpr const char* sensors = "swarm/sensors";
 inline constexpr const char* links = "swarm/links";
 inline constexpr const char* actuation = "swarm/actuation";
 inline constexpr const char* world = "swarm/world";
+inline constexpr const char* chain = "swarm/chain";
 } // namespace swarm::topics

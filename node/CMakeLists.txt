@@ -23,6 +23,14 @@ add_library(swarm::chain ALIAS swarm_chain)
 target_include_directories(swarm_chain PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swarm_chain PUBLIC swarm::common OpenSSL::Crypto PRIVATE swarm_warnings)
 
+# Pure core: the chain sync protocol, one robot's node as a state machine (inbox in, outbox out).
+add_library(swarm_sync STATIC
+    sync/known_set.cpp
+    sync/sync_node.cpp
+)
+add_library(swarm::sync ALIAS swarm_sync)
+target_link_libraries(swarm_sync PUBLIC swarm::chain PRIVATE swarm_warnings)
+
 # Pure core: the behaviour FSM.
 add_library(swarm_controller STATIC
     controller/random_walk.cpp
@@ -31,20 +39,27 @@ add_library(swarm_controller STATIC
 add_library(swarm::controller ALIAS swarm_controller)
 target_link_libraries(swarm_controller PUBLIC swarm::scenario PRIVATE swarm_warnings)
 
+# Pure core: one robot's mind (controller + chain node) and its event log lines.
+add_library(swarm_robot STATIC
+    robot/robot_node.cpp
+    robot/event_log.cpp
+)
+add_library(swarm::robot ALIAS swarm_robot)
+target_link_libraries(swarm_robot PUBLIC swarm::controller swarm::sync PRIVATE swarm_warnings)
+
 add_library(swarm_node_dds STATIC
     dds/node_adapter.cpp
+    dds/chain_convert.cpp
 )
 add_library(swarm::node_dds ALIAS swarm_node_dds)
-target_link_libraries(swarm_node_dds PUBLIC swarm::controller swarm::dds PRIVATE swarm_warnings)
-
-add_executable(swarm-node main.cpp)
-target_link_libraries(swarm-node PRIVATE swarm::node_dds swarm::config swarm_warnings)
+target_link_libraries(swarm_node_dds PUBLIC swarm::robot swarm::dds PRIVATE swarm_warnings)
 
 # Edge: the chain's files (PEM key files, genesis.yaml). File I/O and yaml-cpp live here, not in
 # swarm::chain.
 add_library(swarm_chain_files STATIC
     chain_files/key_file.cpp
     chain_files/genesis_file.cpp
+    chain_files/run_chain.cpp
 )
 add_library(swarm::chain_files ALIAS swarm_chain_files)
 target_link_libraries(swarm_chain_files PUBLIC swarm::chain PRIVATE swarm::config yaml-cpp swarm_warnings)
@@ -52,3 +67,6 @@ target_link_libraries(swarm_chain_files PUBLIC swarm::chain PRIVATE swarm::confi
 # swarm-keygen --config FILE [--set key=value ...] --out DIR: the run's keys and genesis.
 add_executable(swarm-keygen keygen_main.cpp)
 target_link_libraries(swarm-keygen PRIVATE swarm::chain_files swarm::config swarm_warnings)
+
+add_executable(swarm-node main.cpp)
+target_link_libraries(swarm-node PRIVATE swarm::node_dds swarm::chain_files swarm::config swarm_warnings)

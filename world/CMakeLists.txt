@@ -7,6 +7,7 @@ add_library(swarm_world_core STATIC
     core/kinematics.cpp
     core/line_of_sight.cpp
     core/link_mask.cpp
+    core/link_script.cpp
     core/placement.cpp
     core/proximity.cpp
     core/range_and_bearing.cpp
@@ -16,13 +17,25 @@ add_library(swarm_world_core STATIC
 add_library(swarm::world_core ALIAS swarm_world_core)
 target_link_libraries(swarm_world_core PUBLIC swarm::scenario PRIVATE swarm_warnings)
 
+# Edge: the world trace file (shared by swarm-world and swarm-sim).
+add_library(swarm_world_io STATIC io/trace_writer.cpp io/link_script_file.cpp)
+add_library(swarm::world_io ALIAS swarm_world_io)
+target_link_libraries(swarm_world_io PUBLIC swarm::common PRIVATE swarm_warnings)
+
 add_library(swarm_world_dds STATIC
     dds/world_adapter.cpp
-    dds/trace_writer.cpp
     dds/world_msgs.cpp
 )
 add_library(swarm::world_dds ALIAS swarm_world_dds)
-target_link_libraries(swarm_world_dds PUBLIC swarm::world_core swarm::dds PRIVATE swarm_warnings)
+target_link_libraries(swarm_world_dds PUBLIC swarm::world_core swarm::world_io swarm::dds PRIVATE swarm_warnings)
 
 add_executable(swarm-world main.cpp)
 target_link_libraries(swarm-world PRIVATE swarm::world_dds swarm::config swarm_warnings)
+
+# The in-process runner: world core + robot cores + an in-memory bus (no DDS).
+add_library(swarm_sim STATIC sim/in_process_swarm.cpp)
+add_library(swarm::sim ALIAS swarm_sim)
+target_link_libraries(swarm_sim PUBLIC swarm::world_core swarm::robot PRIVATE swarm_warnings)
+
+add_executable(swarm-sim sim_main.cpp)
+target_link_libraries(swarm-sim PRIVATE swarm::sim swarm::world_io swarm::chain_files swarm::config swarm_warnings)

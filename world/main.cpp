@@ -3,7 +3,8 @@
 #include "config/loader.hpp"
 #include "msgs/process.hpp"
 #include "world/core/world.hpp"
-#include "world/dds/trace_writer.hpp"
+#include "world/io/link_script_file.hpp"
+#include "world/io/trace_writer.hpp"
 #include "world/dds/world_adapter.hpp"
 
 #include <cstdio>
@@ -15,7 +16,7 @@ namespace {
 
 void usage()
 {
-    std::fprintf(stderr, "usage: swarm-world [--config FILE] [--set key=value ...] [--run-dir DIR]\n"
+    std::fprintf(stderr, "usage: swarm-world [--config FILE] [--set key=value ...] [--run-dir DIR] [--links FILE]\n"
                          "                   [--write-config FILE]   (validate, write the effective config, exit)\n");
 }
 
@@ -48,6 +49,7 @@ int main(int argc, char** argv)
         std::string config_path = "config/default.yaml";
         std::string run_dir = ".";
         std::string write_config;
+        std::string links_file;
         std::vector<swarm::ConfigOverride> overrides;
         for (int i = 1; i < argc; ++i) {
             const std::string arg = argv[i];
@@ -60,6 +62,8 @@ int main(int argc, char** argv)
                 run_dir = argv[++i];
             else if (arg == "--write-config" && has_value)
                 write_config = argv[++i];
+            else if (arg == "--links" && has_value)
+                links_file = argv[++i];
             else {
                 usage();
                 return 2;
@@ -75,6 +79,8 @@ int main(int argc, char** argv)
 
         swarm::dds::install_stop_handlers();
         swarm::world::World world(config);
+        if (!links_file.empty())
+            world.script_links(swarm::world::read_link_script(links_file, world.robot_count()));
         swarm::world::TraceWriter trace(run_dir + "/trace.tsv");
         swarm::world::WorldAdapter adapter(config, world, trace);
         std::fprintf(stderr, "swarm-world: %d robots, %.1f s of sim time, %s clock, domain %d\n", config.swarm.robots,

@@ -5,9 +5,14 @@
 #include "msgs/participant.hpp"
 #include "msgs/process.hpp"
 #include "msgs/topics.hpp"
+#include "node/dds/chain_convert.hpp"
+#include "node/robot/event_log.hpp"
 
 #include <cstdio>
+#include <map>
+#include <memory>
 #include <optional>
+#include <stdexcept>
 
 namespace swarm::node {
 
@@ -15,21 +20,31 @@ using dds::Mailbox;
 
 namespace {
 
-/// What the listeners hand to the main loop: the newest clock tick and the newest own readings.
+/// What the listeners hand to the main loop.
 struct Inbox {
     std::optional<swarm_msgs::Tick> tick;
     std::optional<swarm_msgs::Sensors> sensors;
+    /// Chain messages by (sending tick, sender), in arrival order.
+    std::map<std::pair<Tick, RobotId>, std::vector<sync::ChainMessage>> chain;
+    std::map<std::string, std::uint64_t> wire_dropped; ///< by reason, not yet logged
     bool world_seen = false;
     bool world_lost = false;
 };
 
+/// A message of the chain QoS: reliable and transient-local with a deep history, because a
+/// writer to a neighbour is created on first contact and its first samples may be written before
+/// the neighbour's reader has matched it.
+dds::TopicQos chain_qos(RobotId receiver) { return dds::TopicQos{256, 1, true, dds::robot_partition(receiver)}; }
+
 } // namespace
 
 struct NodeAdapter::Impl {
-    Impl(const ScenarioConfig& cfg, RobotId robot)
-        : config(cfg), id(robot), controller(cfg, robot),
-          participant(dds::ParticipantOptions{cfg.dds.domain, "swarm-node-" + std::to_string(robot),
-                                              static_cast<int>(robot) + 1, cfg.swarm.robots + 8}),
+    using ChainWriter = dds::Writer<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType>;
+
+    Impl(const ScenarioConfig& cfg, robot::RobotNode& r, const std::string& log_path)
+        : config(cfg), robot(r), id(r.id()), log(std::fopen(log_path.c_str(), "w")),
+          participant(dds::ParticipantOptions{cfg.dds.domain, "swarm-node-" + std::to_string(id),
+                                              static_cast<int>(id) + 1, cfg.swarm.robots + 8}),
           tick_reader(participant, topics::tick, dds::TopicQos{},
                       [this](swarm_msgs::Tick&& t) { mailbox.post([&] { inbox.tick = std::move(t); }); },
                       [this](int matched) {
@@ -42,27 +57,83 @@ struct NodeAdapter::Impl {
                       }),
           // The world addresses each robot's readings to that robot's partition: no other
           // robot's sensors cross the wire to this process.
-          sensors_reader(participant, topics::sensors, dds::TopicQos{1, 1, true, dds::robot_partition(robot)},
+          sensors_reader(participant, topics::sensors, dds::TopicQos{1, 1, true, dds::robot_partition(id)},
                          [this](swarm_msgs::Sensors&& s) {
                              if (s.robot_id() == id)
                                  mailbox.post([&] { inbox.sensors = std::move(s); });
                          }),
+          chain_reader(participant, topics::chain, chain_qos(id),
+                       [this](swarm_msgs::ChainMessage&& m) {
+                           auto converted = from_msg(m);
+                           mailbox.post([&] {
+                               if (!converted) {
+                                   ++inbox.wire_dropped[std::string(to_string(converted.error()))];
+                                   return;
+                               }
+                               auto msg = std::move(converted).value();
+                               inbox.chain[{msg.tick, msg.sender}].push_back(std::move(msg));
+                           });
+                       }),
           actuation_writer(participant, topics::actuation, dds::TopicQos{})
     {
+        if (log == nullptr)
+            throw std::runtime_error("cannot create event log " + log_path);
+    }
+    ~Impl()
+    {
+        if (log != nullptr)
+            std::fclose(log);
+    }
+
+    ChainWriter& writer_to(RobotId receiver)
+    {
+        auto& w = chain_writers[receiver];
+        if (!w)
+            w = std::make_unique<ChainWriter>(participant, topics::chain, chain_qos(receiver));
+        return *w;
+    }
+
+    /// Lockstep: every message the world says was sent to us during tick `k - 1` is here.
+    bool barrier_met(const swarm_msgs::Tick& t) const
+    {
+        if (t.tick() == 0)
+            return true;
+        for (const auto& c : t.chain_counts()) {
+            if (c.receiver() != id)
+                continue;
+            const auto it = inbox.chain.find({t.tick() - 1, c.sender()});
+            if ((it == inbox.chain.end() ? 0 : it->second.size()) < c.count())
+                return false;
+        }
+        return true;
+    }
+
+    void write_line(const std::string& line)
+    {
+        if (line.empty())
+            return;
+        std::fputs(line.c_str(), log);
+        std::fputc('\n', log);
     }
 
     ScenarioConfig config;
+    robot::RobotNode& robot;
     RobotId id;
-    controller::Controller controller;
+    std::FILE* log;
     Mailbox mailbox;
     Inbox inbox;
     dds::Participant participant;
     dds::Reader<swarm_msgs::Tick, swarm_msgs::TickPubSubType> tick_reader;
     dds::Reader<swarm_msgs::Sensors, swarm_msgs::SensorsPubSubType> sensors_reader;
+    dds::Reader<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> chain_reader;
     dds::Writer<swarm_msgs::Actuation, swarm_msgs::ActuationPubSubType> actuation_writer;
+    std::map<RobotId, std::unique_ptr<ChainWriter>> chain_writers;
 };
 
-NodeAdapter::NodeAdapter(const ScenarioConfig& config, RobotId id) : m_impl(new Impl(config, id)) {}
+NodeAdapter::NodeAdapter(const ScenarioConfig& config, robot::RobotNode& robot, const std::string& event_log)
+    : m_impl(new Impl(config, robot, event_log))
+{
+}
 
 NodeAdapter::~NodeAdapter() { delete m_impl; }
 
@@ -70,43 +141,74 @@ NodeExit NodeAdapter::run()
 {
     auto& s = *m_impl;
     const auto& stop = dds::stop_requested();
+    const bool lockstep = s.config.clock.mode == ClockMode::lockstep;
 
     // Announce readiness once the clock and the own sensors can reach us; the world starts
     // tick 0 only when every robot is ready.
     while (!stop && (s.tick_reader.matched() == 0 || s.sensors_reader.matched() == 0))
         s.mailbox.wait(0.05, [] { return false; });
-    s.actuation_writer.write(dds::to_msg(s.id, -1, Actuation{}, 0));
+    s.actuation_writer.write(dds::to_msg(s.id, -1, Actuation{}, {}));
 
     std::int64_t last_done = -1;
+    Tick last_tick = 0;
     while (!stop) {
         std::optional<swarm_msgs::Sensors> sensors;
+        std::vector<sync::ChainMessage> delivered;
+        std::map<std::string, std::uint64_t> wire_dropped;
         bool final_tick = false;
         bool lost = false;
         s.mailbox.wait(0.1, [&] {
-            const auto& in = s.inbox;
+            auto& in = s.inbox;
             lost = in.world_lost;
             final_tick = in.tick && in.tick->final_tick();
+            if (lost || final_tick)
+                return true;
             // A tick is ready when the clock has reached it and its readings are here (the two
-            // topics arrive in either order). In realtime mode older ticks are simply skipped.
-            if (in.tick && in.sensors && static_cast<std::int64_t>(in.sensors->tick()) > last_done &&
-                in.tick->tick() >= in.sensors->tick() && !in.tick->final_tick())
-                sensors = in.sensors;
-            return lost || final_tick || sensors.has_value();
+            // topics arrive in either order), and, in lockstep, the barrier is met. In realtime
+            // mode older ticks are simply skipped and chain messages used as they come.
+            if (!in.tick || !in.sensors || static_cast<std::int64_t>(in.sensors->tick()) <= last_done ||
+                in.tick->tick() < in.sensors->tick())
+                return false;
+            if (lockstep && (in.tick->tick() != in.sensors->tick() || !s.barrier_met(*in.tick)))
+                return false;
+            sensors = in.sensors;
+            const Tick k = in.sensors->tick();
+            // Deliver everything sent before this tick, in (sender, seq) order (the core sorts).
+            for (auto it = in.chain.begin(); it != in.chain.end() && it->first.first < k;) {
+                for (auto& m : it->second)
+                    delivered.push_back(std::move(m));
+                it = in.chain.erase(it);
+            }
+            wire_dropped.swap(in.wire_dropped);
+            return true;
         });
         if (final_tick)
-            return NodeExit::finished;
+            break;
         if (lost) {
             std::fprintf(stderr, "swarm-node %u: lost the world; exiting\n", s.id);
+            s.write_line(robot::final_line(last_tick, s.robot.chain().tree()));
             return NodeExit::world_lost;
         }
         if (!sensors)
             continue;
         const auto readings = dds::from_msg(*sensors);
-        const auto actuation = s.controller.step(readings);
+        auto step = s.robot.step(readings, std::move(delivered));
         last_done = static_cast<std::int64_t>(readings.tick);
-        s.actuation_writer.write(dds::to_msg(s.id, last_done, actuation, 0));
+        last_tick = readings.tick;
+
+        std::map<RobotId, std::uint32_t> sent;
+        for (const auto& m : step.outbox) {
+            s.writer_to(m.receiver).write(to_msg(m));
+            ++sent[m.receiver];
+        }
+        s.actuation_writer.write(dds::to_msg(s.id, last_done, step.actuation, sent));
+        s.write_line(step.event_line);
+        for (const auto& [reason, count] : wire_dropped)
+            s.write_line("{\"tick\":" + std::to_string(readings.tick) + ",\"wire_dropped\":{\"reason\":\"" + reason +
+                         "\",\"count\":" + std::to_string(count) + "}}");
     }
-    return NodeExit::stopped;
+    s.write_line(robot::final_line(last_tick, s.robot.chain().tree()));
+    return NodeExit::finished;
 }
 
 } // namespace swarm::node

@@ -1,17 +1,22 @@
 #pragma once
 #include "config/scenario.hpp"
-#include "node/controller/controller.hpp"
+#include "node/robot/robot_node.hpp"
+
+#include <string>
 
 namespace swarm::node {
 
 /// How a node's run ended: main turns it into the exit code.
 enum class NodeExit { finished = 0, stopped = 0, world_lost = 3 };
 
-/// The node's DDS edge: reads its own sensors and the shared clock, runs the controller once per
-/// tick, publishes the actuation that acknowledges the tick.
+/// The node's DDS edge: reads its own sensors, the shared clock and the chain messages addressed
+/// to it; holds tick k+1 back until every chain message its linked peers sent in tick k is here
+/// (lockstep); runs the robot once per tick; publishes its chain messages and the actuation that
+/// acknowledges the tick.
 class NodeAdapter {
 public:
-    NodeAdapter(const ScenarioConfig& config, RobotId id);
+    /// `event_log`: the path of the node's JSON-lines event log.
+    NodeAdapter(const ScenarioConfig& config, robot::RobotNode& robot, const std::string& event_log);
     ~NodeAdapter();
     NodeAdapter(const NodeAdapter&) = delete;
     NodeAdapter& operator=(const NodeAdapter&) = delete;

@@ -7,3 +7,8 @@ target_compile_options(bench_world PRIVATE -O2)
 add_executable(bench_chain chain_bench.cpp)
 target_link_libraries(bench_chain PRIVATE swarm::chain swarm_warnings)
 target_compile_options(bench_chain PRIVATE -O2)
+
+# Full block validation throughput and memory per 1,000 blocks held by the block tree.
+add_executable(bench_block_tree block_tree_bench.cpp)
+target_link_libraries(bench_block_tree PRIVATE swarm::chain swarm_warnings)
+target_compile_options(bench_block_tree PRIVATE -O2)

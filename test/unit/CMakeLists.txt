@@ -18,7 +18,8 @@ swarm_unit_test(unit_world_core
         world/link_mask_test.cpp
         world/sensors_test.cpp
         world/world_test.cpp
-    LIBS swarm::world_core)
+        world/link_script_test.cpp
+    LIBS swarm::world_core swarm::world_io)
 
 swarm_unit_test(unit_controller
     SOURCES controller/random_walk_test.cpp
@@ -47,3 +48,15 @@ swarm_unit_test(unit_consensus
     SOURCES consensus/clique_test.cpp consensus/block_tree_test.cpp consensus/tx_pool_test.cpp
             consensus/network_test.cpp
     LIBS swarm::chain)
+
+swarm_unit_test(unit_chain_files
+    SOURCES chain_files/chain_files_test.cpp
+    LIBS swarm::chain_files)
+
+swarm_unit_test(unit_sync
+    SOURCES sync/sync_node_test.cpp
+    LIBS swarm::sync)
+
+swarm_unit_test(unit_node_dds
+    SOURCES node_dds/chain_convert_test.cpp
+    LIBS swarm::node_dds)

@@ -127,7 +127,14 @@ void World::refresh_grid_and_links()
 
 void World::refresh_links()
 {
-    m_links = compute_links(m_poses, m_alive, m_grid, m_config.comm, m_config.robot.body_radius);
+    m_links = m_script ? m_script->mask_at(m_tick, m_alive)
+                       : compute_links(m_poses, m_alive, m_grid, m_config.comm, m_config.robot.body_radius);
+}
+
+void World::script_links(LinkScript script)
+{
+    m_script = std::move(script);
+    refresh_links();
 }
 
 } // namespace swarm::world

@@ -7,8 +7,10 @@
 #include "world/core/arena.hpp"
 #include "world/core/fire_patch.hpp"
 #include "world/core/link_mask.hpp"
+#include "world/core/link_script.hpp"
 #include "world/core/spatial_grid.hpp"
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -48,6 +50,10 @@ public:
     /// Not checked against overlap: the caller keeps bodies apart and inside the walls.
     void place(RobotId id, const Pose& pose);
 
+    /// From now on the link mask follows `script` instead of range and line of sight (tests and
+    /// experiments that need partitions at given ticks). Range-and-bearing readings follow it.
+    void script_links(LinkScript script);
+
 private:
     void refresh_grid_and_links();
     void refresh_links();
@@ -60,6 +66,7 @@ private:
     Tick m_tick = 0;
     SpatialGrid m_grid; ///< indexes m_poses; rebuilt whenever a pose changes
     LinkMask m_links;   ///< of m_poses and m_alive; recomputed whenever either changes
+    std::optional<LinkScript> m_script;
 };
 
 } // namespace swarm::world

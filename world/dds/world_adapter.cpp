@@ -58,7 +58,7 @@ struct WorldAdapter::Impl {
                 participant, topics::sensors, dds::TopicQos{1, 1, true, dds::robot_partition(id)}));
     }
 
-    void publish(const std::vector<std::uint32_t>& chain_counts, bool final_tick);
+    void publish(const std::vector<swarm_msgs::ChainCount>& chain_counts, bool final_tick);
     void wait_for_nodes();
     std::vector<Actuation> collect_lockstep(Tick k, RunSummary& summary);
     std::vector<Actuation> collect_realtime(Tick k, RunSummary& summary);
@@ -88,7 +88,7 @@ WorldAdapter::WorldAdapter(const ScenarioConfig& config, World& world, TraceWrit
 
 WorldAdapter::~WorldAdapter() { delete m_impl; }
 
-void WorldAdapter::Impl::publish(const std::vector<std::uint32_t>& chain_counts, bool final_tick)
+void WorldAdapter::Impl::publish(const std::vector<swarm_msgs::ChainCount>& chain_counts, bool final_tick)
 {
     const auto n = static_cast<RobotId>(world.robot_count());
     // Sensors before the tick: a node that sees tick k is about to see its readings of tick k.
@@ -207,7 +207,7 @@ RunSummary WorldAdapter::run()
     const bool lockstep = s.config.clock.mode == ClockMode::lockstep;
     const auto total = s.config.total_ticks();
     const auto start = WallClock::now();
-    std::vector<std::uint32_t> chain_counts(n, 0);
+    std::vector<swarm_msgs::ChainCount> chain_counts;
     while (s.world.tick() < total) {
         if (dds::stop_requested()) {
             summary.interrupted = true;
@@ -226,9 +226,14 @@ RunSummary WorldAdapter::run()
             actuation = s.collect_realtime(k, summary);
         }
         {
+            // The lockstep barrier of tick k+1: what every robot that answered tick k sent in it.
             std::lock_guard lock(s.mailbox.mutex());
+            chain_counts.clear();
             for (RobotId id = 0; id < n; ++id)
-                chain_counts[id] = s.latest[id].tick == static_cast<std::int64_t>(k) ? s.latest[id].msg.chain_sent() : 0;
+                if (s.world.alive(id) && s.latest[id].tick == static_cast<std::int64_t>(k))
+                    for (const auto& c : s.latest[id].msg.chain_sent())
+                        if (c.sender() == id && c.receiver() < n)
+                            chain_counts.push_back(c);
         }
         for (RobotId id = 0; id < n; ++id)
             s.trace.write(k, id, s.world.pose(id), s.behaviour[id]);

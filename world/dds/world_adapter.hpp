@@ -1,7 +1,7 @@
 #pragma once
 #include "config/scenario.hpp"
 #include "world/core/world.hpp"
-#include "world/dds/trace_writer.hpp"
+#include "world/io/trace_writer.hpp"
 
 #include <cstdint>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "world/dds/trace_writer.hpp"
+#include "world/io/trace_writer.hpp"
 
 #include <stdexcept>
 

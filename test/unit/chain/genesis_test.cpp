@@ -192,7 +192,7 @@ TEST_F(GenesisTest, GenesisBlockIsBlockZero)
     const Hash state_root = sha256(Bytes{'s'});
     const Block b = genesis_block(genesis, state_root);
     EXPECT_EQ(b.header.number, 0u);
-    EXPECT_EQ(b.header.parent, Hash{});
+    EXPECT_EQ(b.header.parent, genesis_hash(genesis)); // block 0 commits to the genesis
     EXPECT_EQ(b.header.timestamp, 0u);
     EXPECT_EQ(b.header.sealer, Address{});
     EXPECT_EQ(b.header.difficulty, 0u);

@@ -24,19 +24,23 @@ TEST(Convert, SensorsRoundTripKeepsEveryField)
 TEST(Convert, ActuationRoundTrip)
 {
     Actuation a{0.1, -0.05, true, Behaviour::navigate_to_fire};
-    const auto msg = to_msg(4, 17, a, 3);
+    const auto msg = to_msg(4, 17, a, {{2, 3}, {9, 1}});
     EXPECT_EQ(msg.tick(), 17);
-    EXPECT_EQ(msg.chain_sent(), 3u);
+    ASSERT_EQ(msg.chain_sent().size(), 2u);
+    EXPECT_EQ(msg.chain_sent()[0].sender(), 4u);
+    EXPECT_EQ(msg.chain_sent()[0].receiver(), 2u);
+    EXPECT_EQ(msg.chain_sent()[0].count(), 3u);
+    EXPECT_EQ(msg.chain_sent()[1].receiver(), 9u);
     ASSERT_TRUE(from_msg(msg).has_value());
     EXPECT_EQ(*from_msg(msg), a);
 }
 
 TEST(Convert, ActuationWithNonFiniteSpeedOrUnknownBehaviourIsRejected)
 {
-    auto msg = to_msg(1, 0, Actuation{}, 0);
+    auto msg = to_msg(1, 0, Actuation{}, {});
     msg.left_speed(std::numeric_limits<double>::quiet_NaN());
     EXPECT_FALSE(from_msg(msg).has_value());
-    msg = to_msg(1, 0, Actuation{}, 0);
+    msg = to_msg(1, 0, Actuation{}, {});
     msg.behaviour(200);
     EXPECT_FALSE(from_msg(msg).has_value());
 }

@@ -1,0 +1,209 @@
+#include "node/dds/chain_convert.hpp"
+
+#include <algorithm>
+
+namespace swarm::node {
+
+namespace {
+
+using namespace swarm::chain;
+
+constexpr std::size_t max_locator = 64;
+constexpr std::size_t max_answer_blocks = 256;
+
+template <std::size_t N>
+void put(std::array<std::uint8_t, N>& out, const std::array<std::uint8_t, N>& in)
+{
+    out = in;
+}
+
+swarm_msgs::TransactionMsg to_msg(const Transaction& tx)
+{
+    swarm_msgs::TransactionMsg m;
+    put(m.from(), tx.from);
+    m.nonce(tx.nonce);
+    std::visit(
+        [&](const auto& call) {
+            using C = std::decay_t<decltype(call)>;
+            if constexpr (std::is_same_v<C, ReportFire>) {
+                m.call(0);
+                m.x_mm(call.location.x_mm);
+                m.y_mm(call.location.y_mm);
+            } else if constexpr (std::is_same_v<C, ConfirmFire>) {
+                m.call(1);
+                m.fire(call.fire);
+            } else {
+                m.call(2);
+                m.fire(call.fire);
+            }
+        },
+        tx.call);
+    put(m.signature(), tx.signature);
+    return m;
+}
+
+Result<Transaction, WireError> from_msg(const swarm_msgs::TransactionMsg& m)
+{
+    Transaction tx;
+    tx.from = m.from();
+    tx.nonce = m.nonce();
+    switch (m.call()) {
+    case 0: tx.call = ReportFire{Location{m.x_mm(), m.y_mm()}}; break;
+    case 1: tx.call = ConfirmFire{m.fire()}; break;
+    case 2: tx.call = ConfirmArrival{m.fire()}; break;
+    default: return WireError::unknown_call;
+    }
+    tx.signature = m.signature();
+    return tx;
+}
+
+swarm_msgs::BlockMsg to_msg(const Block& b)
+{
+    swarm_msgs::BlockMsg m;
+    auto& h = m.header();
+    h.parent(b.header.parent);
+    h.number(b.header.number);
+    h.timestamp_ms(b.header.timestamp);
+    h.sealer(b.header.sealer);
+    h.difficulty(b.header.difficulty);
+    h.tx_root(b.header.tx_root);
+    h.state_root(b.header.state_root);
+    for (const auto& tx : b.transactions)
+        m.transactions().push_back(to_msg(tx));
+    m.seal(b.seal);
+    return m;
+}
+
+Result<Block, WireError> from_msg(const swarm_msgs::BlockMsg& m)
+{
+    if (m.transactions().size() > max_block_transactions)
+        return WireError::oversized;
+    Block b;
+    const auto& h = m.header();
+    b.header.parent = h.parent();
+    b.header.number = h.number();
+    b.header.timestamp = h.timestamp_ms();
+    b.header.sealer = h.sealer();
+    b.header.difficulty = h.difficulty();
+    b.header.tx_root = h.tx_root();
+    b.header.state_root = h.state_root();
+    for (const auto& t : m.transactions()) {
+        auto tx = from_msg(t);
+        if (!tx)
+            return tx.error();
+        b.transactions.push_back(std::move(tx).value());
+    }
+    b.seal = m.seal();
+    return b;
+}
+
+} // namespace
+
+std::string_view to_string(WireError e)
+{
+    switch (e) {
+    case WireError::unknown_kind: return "unknown_kind";
+    case WireError::wrong_count: return "wrong_count";
+    case WireError::unknown_call: return "unknown_call";
+    case WireError::oversized: return "oversized";
+    }
+    return "unknown";
+}
+
+swarm_msgs::ChainMessage to_msg(const sync::ChainMessage& m)
+{
+    swarm_msgs::ChainMessage msg;
+    msg.sender(m.sender);
+    msg.receiver(m.receiver);
+    msg.tick(m.tick);
+    msg.seq(m.seq);
+    std::visit(
+        [&](const auto& p) {
+            using P = std::decay_t<decltype(p)>;
+            if constexpr (std::is_same_v<P, sync::Status>) {
+                msg.kind(0);
+                msg.status().head(p.head);
+                msg.status().height(p.height);
+                msg.status().total_difficulty(p.total_difficulty);
+            } else if constexpr (std::is_same_v<P, sync::NewBlock>) {
+                msg.kind(1);
+                msg.blocks().push_back(to_msg(p.block));
+            } else if constexpr (std::is_same_v<P, sync::NewTransaction>) {
+                msg.kind(2);
+                msg.transactions().push_back(to_msg(p.tx));
+            } else if constexpr (std::is_same_v<P, sync::GetBlocks>) {
+                msg.kind(3);
+                for (const auto& h : p.locator) {
+                    swarm_msgs::HashMsg hm;
+                    hm.value(h);
+                    msg.locator().push_back(hm);
+                }
+                msg.max_blocks(p.max_blocks);
+            } else {
+                msg.kind(4);
+                for (const auto& b : p.blocks)
+                    msg.blocks().push_back(to_msg(b));
+            }
+        },
+        m.payload);
+    return msg;
+}
+
+Result<sync::ChainMessage, WireError> from_msg(const swarm_msgs::ChainMessage& msg)
+{
+    sync::ChainMessage m;
+    m.sender = msg.sender();
+    m.receiver = msg.receiver();
+    m.tick = msg.tick();
+    m.seq = msg.seq();
+    switch (msg.kind()) {
+    case 0:
+        m.payload = sync::Status{msg.status().head(), msg.status().height(), msg.status().total_difficulty()};
+        break;
+    case 1: {
+        if (msg.blocks().size() != 1)
+            return WireError::wrong_count;
+        auto b = from_msg(msg.blocks()[0]);
+        if (!b)
+            return b.error();
+        m.payload = sync::NewBlock{std::move(b).value()};
+        break;
+    }
+    case 2: {
+        if (msg.transactions().size() != 1)
+            return WireError::wrong_count;
+        auto tx = from_msg(msg.transactions()[0]);
+        if (!tx)
+            return tx.error();
+        m.payload = sync::NewTransaction{std::move(tx).value()};
+        break;
+    }
+    case 3: {
+        if (msg.locator().size() > max_locator)
+            return WireError::oversized;
+        sync::GetBlocks g;
+        for (const auto& h : msg.locator())
+            g.locator.push_back(h.value());
+        g.max_blocks = msg.max_blocks();
+        m.payload = std::move(g);
+        break;
+    }
+    case 4: {
+        if (msg.blocks().size() > max_answer_blocks)
+            return WireError::oversized;
+        sync::Blocks answer;
+        for (const auto& bm : msg.blocks()) {
+            auto b = from_msg(bm);
+            if (!b)
+                return b.error();
+            answer.blocks.push_back(std::move(b).value());
+        }
+        m.payload = std::move(answer);
+        break;
+    }
+    default: return WireError::unknown_kind;
+    }
+    return m;
+}
+
+} // namespace swarm::node

@@ -1,0 +1,23 @@
+#pragma once
+// swarm_msgs::ChainMessage ↔ sync::ChainMessage: the node side's only chain conversions.
+#include "Swarm.h"
+#include "node/chain/result.hpp"
+#include "node/sync/messages.hpp"
+
+#include <string_view>
+
+namespace swarm::node {
+
+/// Why a sample on swarm/chain is not a chain message.
+enum class WireError {
+    unknown_kind,   ///< kind outside 0..4
+    wrong_count,    ///< e.g. a new-block message without exactly one block
+    unknown_call,   ///< a transaction's call tag outside 0..2
+    oversized,      ///< more blocks, transactions or locator hashes than the protocol allows
+};
+std::string_view to_string(WireError e);
+
+swarm_msgs::ChainMessage to_msg(const sync::ChainMessage& m);
+chain::Result<sync::ChainMessage, WireError> from_msg(const swarm_msgs::ChainMessage& msg);
+
+} // namespace swarm::node

@@ -1,0 +1,60 @@
+#pragma once
+// What chain nodes say to each other (DESIGN.md "Wire": swarm/chain). Domain values: the DDS
+// adapter converts them to and from swarm_msgs::ChainMessage, the in-process bus carries them as
+// they are.
+#include "common/robot_io.hpp"
+#include "node/chain/block.hpp"
+
+#include <variant>
+#include <vector>
+
+namespace swarm::sync {
+
+using chain::Block;
+using chain::Hash;
+using chain::Transaction;
+
+/// A beacon: what the sender's chain looks like.
+struct Status {
+    Hash head{};
+    chain::BlockNumber height = 0;
+    std::uint64_t total_difficulty = 0;
+    friend bool operator==(const Status&, const Status&) = default;
+};
+/// A block the sender sealed or accepted and relays.
+struct NewBlock {
+    Block block;
+    friend bool operator==(const NewBlock&, const NewBlock&) = default;
+};
+/// A transaction the sender created or accepted into its pool and relays.
+struct NewTransaction {
+    Transaction tx;
+    friend bool operator==(const NewTransaction&, const NewTransaction&) = default;
+};
+/// Catch-up: "send me your canonical blocks after the first of these you know" (newest first,
+/// ending with genesis, geth-style locator), at most `max_blocks`.
+struct GetBlocks {
+    std::vector<Hash> locator;
+    std::uint32_t max_blocks = 0;
+    friend bool operator==(const GetBlocks&, const GetBlocks&) = default;
+};
+/// The answer: consecutive canonical blocks, oldest first.
+struct Blocks {
+    std::vector<Block> blocks;
+    friend bool operator==(const Blocks&, const Blocks&) = default;
+};
+
+using Payload = std::variant<Status, NewBlock, NewTransaction, GetBlocks, Blocks>;
+
+/// One message from one robot to one linked neighbour, sent during `tick`. `seq` counts the
+/// sender's messages across all destinations; receivers process in (sender, seq) order.
+struct ChainMessage {
+    RobotId sender = 0;
+    RobotId receiver = 0;
+    Tick tick = 0;
+    std::uint32_t seq = 0;
+    Payload payload;
+    friend bool operator==(const ChainMessage&, const ChainMessage&) = default;
+};
+
+} // namespace swarm::sync

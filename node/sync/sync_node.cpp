@@ -1,0 +1,431 @@
+#include "node/sync/sync_node.hpp"
+
+#include "node/chain/transaction.hpp"
+
+#include <algorithm>
+#include <tuple>
+
+namespace swarm::sync {
+
+std::string_view to_string(DropReason r)
+{
+    switch (r) {
+    case DropReason::not_linked: return "not_linked";
+    case DropReason::misaddressed: return "misaddressed";
+    case DropReason::unknown_sender: return "unknown_sender";
+    case DropReason::flood: return "flood";
+    case DropReason::invalid_block: return "invalid_block";
+    case DropReason::invalid_transaction: return "invalid_transaction";
+    case DropReason::unsolicited: return "unsolicited";
+    }
+    return "unknown";
+}
+
+SyncNode::SyncNode(const chain::Genesis& genesis, RobotId self, std::size_t robots, chain::KeyPair key, Rng rng,
+                   SyncParams params)
+    : m_genesis(genesis), m_self(self), m_robots(robots), m_key(std::move(key)), m_params(params), m_tree(genesis),
+      m_schedule(genesis, m_key.address(), rng), m_peers(robots, Peer{std::nullopt, std::nullopt,
+                                                                      KnownSet(params.known_per_peer)})
+{
+    m_schedule.on_head(m_tree.head().header, m_tree.recent_sealers(m_tree.head_hash()));
+}
+
+std::vector<ChainMessage> SyncNode::step(Tick tick, chain::TimestampMs now, const std::vector<RobotId>& neighbours,
+                                         std::vector<ChainMessage> inbox, StepReport& report)
+{
+    report = StepReport{};
+    report.messages_in = inbox.size();
+    m_tick = tick;
+    m_now = now;
+
+    // The caller promises sorted ids of robots other than this one; a wrong list must not make
+    // the node address itself or a robot that does not exist.
+    m_neighbours.clear();
+    for (const RobotId n : neighbours)
+        if (n != m_self && n < m_robots)
+            m_neighbours.push_back(n);
+    std::sort(m_neighbours.begin(), m_neighbours.end());
+    m_neighbours.erase(std::unique(m_neighbours.begin(), m_neighbours.end()), m_neighbours.end());
+
+    // This tick's set joins the history first: in realtime mode a message may be stamped with
+    // the receiver's current tick, and is then checked against the latest link mask.
+    m_history.emplace_back(tick, m_neighbours);
+    while (m_history.size() > 1 && tick - m_history.front().first > m_params.link_history)
+        m_history.pop_front();
+
+    // DESIGN.md "Time": messages are processed in (sender id, sender sequence) order. The rest of
+    // the key only makes duplicated (sender, seq) pairs, which an honest sender never produces,
+    // independent of the delivery order.
+    // Sorting pointers: the messages themselves stay where the caller put them.
+    std::vector<const ChainMessage*> order;
+    order.reserve(inbox.size());
+    for (const ChainMessage& msg : inbox)
+        order.push_back(&msg);
+    std::sort(order.begin(), order.end(), [](const ChainMessage* a, const ChainMessage* b) {
+        return std::tuple(a->sender, a->seq, a->receiver, a->tick, a->payload.index()) <
+               std::tuple(b->sender, b->seq, b->receiver, b->tick, b->payload.index());
+    });
+    std::vector<std::size_t> per_sender(m_robots, 0);
+    for (const ChainMessage* in : order) {
+        const ChainMessage& msg = *in;
+        if (const auto reason = admit(msg, per_sender)) {
+            std::string detail;
+            switch (*reason) {
+            case DropReason::misaddressed: detail = "receiver " + std::to_string(msg.receiver); break;
+            case DropReason::not_linked: detail = "tick " + std::to_string(msg.tick); break;
+            case DropReason::flood: detail = "over " + std::to_string(m_params.max_inbox_per_peer); break;
+            default: break;
+            }
+            report.dropped.push_back({msg.sender, *reason, std::move(detail)});
+            continue;
+        }
+        std::visit(
+            [&](const auto& p) {
+                using P = std::decay_t<decltype(p)>;
+                if constexpr (std::is_same_v<P, Status>)
+                    on_status(msg.sender, p);
+                else if constexpr (std::is_same_v<P, NewBlock>)
+                    on_new_block(msg.sender, p.block, report);
+                else if constexpr (std::is_same_v<P, NewTransaction>)
+                    on_new_transaction(msg.sender, p.tx, report);
+                else if constexpr (std::is_same_v<P, GetBlocks>)
+                    on_get_blocks(msg.sender, p);
+                else
+                    on_blocks(msg.sender, p, report);
+            },
+            msg.payload);
+    }
+
+    advance_time(report);
+
+    // After the inbox, not before: an answer sent while the link still stood is still an answer.
+    for (RobotId p = 0; p < m_robots; ++p)
+        if (!is_neighbour(p))
+            m_peers[p].requested_at.reset();
+
+    for (auto& tx : m_submitted) {
+        relay_transaction(chain::tx_hash(tx), tx);
+        report.sent.push_back(std::move(tx));
+    }
+    m_submitted.clear();
+
+    seal_if_due(report);
+    // Last, so that a greeting or beacon names the head this step ended on.
+    greet_and_beacon(tick);
+    m_previous_neighbours = m_neighbours;
+
+    std::vector<ChainMessage> out;
+    for (auto& [to, payloads] : m_outbox)
+        for (auto& payload : payloads)
+            out.push_back(ChainMessage{m_self, to, tick, m_seq++, std::move(payload)});
+    m_outbox.clear();
+    report.messages_out = out.size();
+    return out;
+}
+
+chain::Transaction SyncNode::submit(const chain::Call& call)
+{
+    // The next nonce after the head's and after our own still pending in the pool (several
+    // calls may wait for one block).
+    std::uint64_t nonce = m_tree.head_state().nonce(m_key.address());
+    while (m_pool.contains(m_key.address(), nonce))
+        ++nonce;
+    for (const auto& tx : m_submitted)
+        nonce = std::max(nonce, tx.nonce + 1);
+    chain::Transaction tx;
+    tx.nonce = nonce;
+    tx.call = call;
+    chain::sign(tx, m_genesis.chain_id, m_key);
+    m_pool.add(tx, m_tree.head_state());
+    m_submitted.push_back(tx);
+    return tx;
+}
+
+std::optional<DropReason> SyncNode::admit(const ChainMessage& msg, std::vector<std::size_t>& per_sender) const
+{
+    if (msg.receiver != m_self || msg.sender == m_self)
+        return DropReason::misaddressed;
+    if (msg.sender >= m_robots)
+        return DropReason::unknown_sender;
+    // DESIGN.md delivery rule: only a robot linked to us during the tick it sent in may talk to
+    // us; anything else is a stale, replayed or forged message.
+    if (!linked_at(msg.sender, msg.tick))
+        return DropReason::not_linked;
+    if (++per_sender[msg.sender] > m_params.max_inbox_per_peer)
+        return DropReason::flood;
+    return std::nullopt;
+}
+
+bool SyncNode::linked_at(RobotId peer, Tick tick) const
+{
+    for (auto it = m_history.rbegin(); it != m_history.rend(); ++it)
+        if (it->first == tick)
+            return std::binary_search(it->second.begin(), it->second.end(), peer);
+    return false;
+}
+
+bool SyncNode::is_neighbour(RobotId peer) const
+{
+    return std::binary_search(m_neighbours.begin(), m_neighbours.end(), peer);
+}
+
+void SyncNode::send(RobotId to, Payload payload)
+{
+    if (is_neighbour(to))
+        m_outbox[to].push_back(std::move(payload));
+}
+
+void SyncNode::on_status(RobotId from, const Status& status)
+{
+    Peer& peer = m_peers[from];
+    peer.status = status;
+    peer.known.insert(status.head);
+    if (ahead_of_us(status) && !m_tree.contains(status.head))
+        request_blocks(from, std::nullopt);
+}
+
+void SyncNode::on_new_block(RobotId from, const Block& block, StepReport& report)
+{
+    const Hash hash = chain::block_hash(block);
+    m_peers[from].known.insert(hash);
+    on_add(m_tree.add(block, m_now), hash, block, from, Origin::relay, report);
+}
+
+void SyncNode::on_new_transaction(RobotId from, const Transaction& tx, StepReport& report)
+{
+    if (const auto error = chain::check(tx, m_genesis)) {
+        report.dropped.push_back({from, DropReason::invalid_transaction, std::string(chain::to_string(*error))});
+        return;
+    }
+    const Hash hash = chain::tx_hash(tx);
+    m_peers[from].known.insert(hash);
+    // Duplicate and stale are normal in a relaying mesh, a full pool is our limit: none of them
+    // is the peer's fault, and none is relayed (geth's txpool drops them the same way).
+    if (m_pool.add(tx, m_tree.head_state()))
+        return;
+    relay_transaction(hash, tx);
+}
+
+void SyncNode::on_get_blocks(RobotId from, const GetBlocks& request)
+{
+    // geth's locator answer: the first hash we hold on our canonical chain is the fork point
+    // (genesis always is, for a peer of this swarm).
+    std::optional<chain::BlockNumber> fork_point;
+    for (const Hash& hash : request.locator) {
+        const Block* block = m_tree.find(hash);
+        if (block && m_tree.canonical(block->header.number) == hash) {
+            fork_point = block->header.number;
+            break;
+        }
+    }
+    Blocks answer;
+    if (fork_point) {
+        const std::size_t limit = std::min<std::size_t>(request.max_blocks, m_params.batch_blocks);
+        Peer& peer = m_peers[from];
+        for (chain::BlockNumber n = *fork_point + 1; n <= m_tree.height() && answer.blocks.size() < limit; ++n) {
+            const Hash hash = *m_tree.canonical(n);
+            answer.blocks.push_back(*m_tree.find(hash));
+            peer.known.insert(hash);
+        }
+    }
+    // Answered also when empty, so that the requester's outstanding request ends now.
+    send(from, std::move(answer));
+}
+
+void SyncNode::on_blocks(RobotId from, const Blocks& answer, StepReport& report)
+{
+    Peer& peer = m_peers[from];
+    if (false) {
+        report.dropped.push_back({from, DropReason::unsolicited, "no request outstanding"});
+        return;
+    }
+    peer.requested_at.reset();
+    for (const Block& block : answer.blocks) {
+        const Hash hash = chain::block_hash(block);
+        peer.known.insert(hash);
+        on_add(m_tree.add(block, m_now), hash, block, from, Origin::catch_up, report);
+    }
+    // An empty answer means the peer has nothing after our locator: wait for its next beacon.
+    if (answer.blocks.empty() || !peer.status || !ahead_of_us(*peer.status) || m_tree.contains(peer.status->head))
+        return;
+    // Resume after the last block of this batch: on a fork our own canonical locator would name
+    // the same fork point again and bring back the same batch.
+    const Hash last = chain::block_hash(answer.blocks.back());
+    request_blocks(from, m_tree.contains(last) ? std::optional<Hash>(last) : std::nullopt);
+}
+
+void SyncNode::on_add(const chain::AddResult& result, const Hash& hash, const Block& block, RobotId sender,
+                      Origin origin, StepReport& report)
+{
+    switch (result.status) {
+    case chain::AddStatus::accepted:
+        if (result.head_change)
+            on_head_change(*result.head_change, report);
+        // Catch-up batches are not relayed block by block: the neighbours learn the new head
+        // from our beacons and fetch what they miss in batches of their own.
+        if (origin != Origin::catch_up)
+            relay_block(hash, block);
+        break;
+    case chain::AddStatus::orphan:
+        if (origin != Origin::catch_up)
+            request_blocks(sender, std::nullopt);
+        break;
+    case chain::AddStatus::invalid:
+        report.dropped.push_back({sender, DropReason::invalid_block,
+                                  result.rejection ? chain::to_string(*result.rejection) : std::string("invalid")});
+        break;
+    case chain::AddStatus::future:
+        m_future.insert_or_assign(hash, HeldFuture{sender, block});
+        break;
+    case chain::AddStatus::duplicate:
+        break;
+    }
+}
+
+void SyncNode::on_head_change(const chain::HeadChange& change, StepReport& report)
+{
+    m_pool.on_head_change(change.abandoned, m_tree.head_state());
+    m_schedule.on_head(m_tree.head().header, m_tree.recent_sealers(m_tree.head_hash()));
+    report.head_changes.push_back({change.new_head, change.new_height, change.reorg()});
+    // A reorg must not lose a confirmation: the abandoned transactions go back to the pool and
+    // out again, to the neighbours that never had them (a merging partition's other side).
+    for (const Transaction& tx : change.abandoned)
+        if (m_pool.contains(tx.from, tx.nonce))
+            relay_transaction(chain::tx_hash(tx), tx);
+}
+
+void SyncNode::advance_time(StepReport& report)
+{
+    // BlockTree::on_time releases the held blocks it has reached in (timestamp, hash) order; the
+    // same selection over our mirror of them pairs each result with its block and sender.
+    std::vector<std::pair<chain::TimestampMs, Hash>> due;
+    for (const auto& [hash, held] : m_future)
+        if (m_tree.holds(hash) && held.block.header.timestamp <= m_now + chain::future_tolerance_ms)
+            due.emplace_back(held.block.header.timestamp, hash);
+    std::sort(due.begin(), due.end());
+    const auto results = m_tree.on_time(m_now);
+    std::map<Hash, HeldFuture> released;
+    for (const auto& d : due)
+        released.insert(m_future.extract(d.second));
+    const bool paired = results.size() == due.size();
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        if (paired) {
+            const auto& [hash, held] = *released.find(due[i].second);
+            on_add(results[i], hash, held.block, held.sender, Origin::timed, report);
+        } else if (results[i].head_change) {
+            // Our mirror lost track (it cannot, unless the tree changes its rules): keep the
+            // head's followers right even if the blocks are not relayed.
+            on_head_change(*results[i].head_change, report);
+        }
+    }
+    // Forget what the tree no longer holds (evicted when its future pool was full).
+    std::erase_if(m_future, [&](const auto& e) { return !m_tree.holds(e.first); });
+}
+
+void SyncNode::seal_if_due(StepReport& report)
+{
+    const auto at = m_schedule.seal_time();
+    if (!at || *at > m_now || m_now >= m_params.seal_until)
+        return;
+    const Block& head = m_tree.head();
+    const Block block = chain::build_block(m_genesis, head.header, m_tree.head_hash(), m_tree.head_state(),
+                                           m_pool.executable(m_tree.head_state(), chain::max_block_transactions),
+                                           m_now, m_key);
+    const Hash hash = chain::block_hash(block);
+    const auto result = m_tree.add(block, m_now);
+    if (result.status != chain::AddStatus::accepted)
+        return;
+    report.sealed.push_back(hash);
+    if (result.head_change)
+        on_head_change(*result.head_change, report);
+    relay_block(hash, block);
+}
+
+void SyncNode::greet_and_beacon(Tick tick)
+{
+    // Staggered by id, so that the swarm's beacons spread over the interval.
+    const bool beacon = m_params.status_interval != 0 && (tick + m_self) % m_params.status_interval == 0;
+    for (const RobotId n : m_neighbours) {
+        const bool met = !std::binary_search(m_previous_neighbours.begin(), m_previous_neighbours.end(), n);
+        if (met || beacon)
+            send(n, own_status());
+        if (!met)
+            continue;
+        // A robot we just met may have missed our pending transactions while it was away.
+        Peer& peer = m_peers[n];
+        std::size_t handed = 0;
+        for (const Transaction& tx : m_pool.executable(m_tree.head_state(), chain::max_block_transactions)) {
+            if (handed >= m_params.max_pool_on_meet)
+                break;
+            const Hash hash = chain::tx_hash(tx);
+            if (peer.known.contains(hash))
+                continue;
+            send(n, NewTransaction{tx});
+            peer.known.insert(hash);
+            ++handed;
+        }
+    }
+}
+
+bool SyncNode::ahead_of_us(const Status& status) const
+{
+    // The tree's fork choice (DESIGN.md): higher total difficulty, then lower height, then
+    // lower hash.
+    const auto td = m_tree.total_difficulty();
+    if (status.total_difficulty != td)
+        return status.total_difficulty > td;
+    if (status.height != m_tree.height())
+        return status.height < m_tree.height();
+    return status.head < m_tree.head_hash();
+}
+
+std::vector<Hash> SyncNode::locator(const std::optional<Hash>& resume) const
+{
+    // geth's block locator: dense near the head, exponentially sparse below, genesis last, so a
+    // peer finds the fork point in O(log height) hashes.
+    std::vector<Hash> out;
+    if (resume)
+        out.push_back(*resume);
+    const chain::BlockNumber height = m_tree.height();
+    for (chain::BlockNumber back = 0; back < height; back = back == 0 ? 1 : back * 2)
+        out.push_back(*m_tree.canonical(height - back));
+    out.push_back(*m_tree.canonical(0));
+    return out;
+}
+
+void SyncNode::request_blocks(RobotId peer_id, const std::optional<Hash>& resume)
+{
+    if (!is_neighbour(peer_id))
+        return;
+    Peer& peer = m_peers[peer_id];
+    if (peer.requested_at && m_tick < *peer.requested_at + m_params.request_timeout)
+        return;
+    peer.requested_at = m_tick;
+    send(peer_id, GetBlocks{locator(resume), m_params.batch_blocks});
+}
+
+void SyncNode::relay_block(const Hash& hash, const Block& block)
+{
+    for (const RobotId n : m_neighbours) {
+        Peer& peer = m_peers[n];
+        if (peer.known.contains(hash))
+            continue;
+        send(n, NewBlock{block});
+        peer.known.insert(hash);
+    }
+}
+
+void SyncNode::relay_transaction(const Hash& hash, const Transaction& tx)
+{
+    for (const RobotId n : m_neighbours) {
+        Peer& peer = m_peers[n];
+        if (peer.known.contains(hash))
+            continue;
+        send(n, NewTransaction{tx});
+        peer.known.insert(hash);
+    }
+}
+
+Status SyncNode::own_status() const { return Status{m_tree.head_hash(), m_tree.height(), m_tree.total_difficulty()}; }
+
+} // namespace swarm::sync

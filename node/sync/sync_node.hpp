@@ -1,0 +1,151 @@
+#pragma once
+// One robot's chain node as a pure state machine: inbox in, outbox out, once per tick. It owns
+// the block tree, the tx pool and the sealing schedule; it relays new blocks and transactions to
+// linked neighbours, beacons its status, and catches up from a neighbour that is ahead.
+#include "common/rng.hpp"
+#include "node/chain/block_tree.hpp"
+#include "node/chain/keys.hpp"
+#include "node/chain/tx_pool.hpp"
+#include "node/sync/known_set.hpp"
+#include "node/sync/messages.hpp"
+
+#include <deque>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace swarm::sync {
+
+struct SyncParams {
+    Tick status_interval = 10;         ///< ticks between status beacons to each neighbour
+    std::uint32_t batch_blocks = 32;   ///< blocks per catch-up answer
+    Tick request_timeout = 20;         ///< ticks before an unanswered GetBlocks may be repeated
+    std::size_t known_per_peer = 1024; ///< hashes remembered per peer (sent to or heard from)
+    std::size_t max_inbox_per_peer = 64; ///< messages processed per peer per tick; the rest dropped
+    std::size_t max_pool_on_meet = 32; ///< pending transactions handed to a neighbour on meeting
+    Tick link_history = 64;            ///< ticks of own neighbour sets kept to check senders
+    /// No sealing from this sim time on: ends an experiment cleanly (every block in flight still
+    /// propagates) and lets tests wait for the swarm to settle. Default: never stop.
+    chain::TimestampMs seal_until = std::numeric_limits<chain::TimestampMs>::max();
+};
+
+/// Why a message from a peer was not used. Counted by name in the node's event log.
+enum class DropReason {
+    not_linked,      ///< DESIGN.md delivery rule: sender was not linked at the sending tick
+    misaddressed,    ///< receiver is not this node, or sender is this node
+    unknown_sender,  ///< not a robot of this swarm
+    flood,           ///< over max_inbox_per_peer in one tick
+    invalid_block,   ///< refused by the block tree (reason in the rejection)
+    invalid_transaction, ///< refused by the context-free transaction check
+    unsolicited,     ///< a Blocks answer nobody asked this peer for
+};
+std::string_view to_string(DropReason r);
+
+/// What happened during one step, for the event log.
+struct StepReport {
+    struct HeadMove {
+        Hash head{};
+        chain::BlockNumber height = 0;
+        bool reorg = false;
+    };
+    struct Rejected {
+        RobotId sender = 0;
+        DropReason reason = DropReason::not_linked;
+        std::string detail; ///< e.g. the block tree's rejection name
+    };
+    std::vector<HeadMove> head_changes;
+    std::vector<Hash> sealed;                   ///< blocks this node sealed
+    std::vector<chain::Transaction> sent;       ///< own transactions submitted since the last step
+    std::size_t messages_in = 0;                ///< delivered to this node (before checks)
+    std::size_t messages_out = 0;
+    std::vector<Rejected> dropped;
+};
+
+class SyncNode {
+public:
+    /// `robots`: the swarm size (valid sender ids are [0, robots)). `rng`: the sealer's stream.
+    SyncNode(const chain::Genesis& genesis, RobotId self, std::size_t robots, chain::KeyPair key, Rng rng,
+             SyncParams params = {});
+
+    /// One tick. `neighbours`: robots linked to this one in this tick's link mask, sorted.
+    /// `inbox`: the messages delivered at the start of this tick, any order. Returns the
+    /// messages to send during this tick, each to one neighbour, seq increasing, ordered by
+    /// receiver. `report` is overwritten with what happened during this tick.
+    std::vector<ChainMessage> step(Tick tick, chain::TimestampMs now, const std::vector<RobotId>& neighbours,
+                                   std::vector<ChainMessage> inbox, StepReport& report);
+
+    /// The controller's call: signed with the next nonce and pooled; reported in
+    /// StepReport::sent and relayed in the next step. Returns the signed transaction (a copy:
+    /// the pool may drop or replace its own after a block includes it).
+    chain::Transaction submit(const chain::Call& call);
+
+    const chain::BlockTree& tree() const { return m_tree; }
+    const chain::TxPool& pool() const { return m_pool; }
+    RobotId id() const { return m_self; }
+    const chain::Address& address() const { return m_key.address(); }
+
+private:
+    /// What this node knows about one robot of the swarm, as a peer.
+    struct Peer {
+        std::optional<Status> status;     // its last beacon
+        std::optional<Tick> requested_at; // an outstanding GetBlocks, sent at this tick
+        KnownSet known;                   // hashes it sent us or we sent it
+    };
+    /// Where a block came from: decides what to do when it is an orphan or accepted.
+    enum class Origin { relay, catch_up, timed };
+    struct HeldFuture {
+        RobotId sender = 0;
+        Block block;
+    };
+
+    std::optional<DropReason> admit(const ChainMessage& msg, std::vector<std::size_t>& per_sender) const;
+    bool linked_at(RobotId peer, Tick tick) const;
+    bool is_neighbour(RobotId peer) const;
+    void send(RobotId to, Payload payload);
+
+    void on_status(RobotId from, const Status& status);
+    void on_new_block(RobotId from, const Block& block, StepReport& report);
+    void on_new_transaction(RobotId from, const Transaction& tx, StepReport& report);
+    void on_get_blocks(RobotId from, const GetBlocks& request);
+    void on_blocks(RobotId from, const Blocks& answer, StepReport& report);
+
+    void on_add(const chain::AddResult& result, const Hash& hash, const Block& block, RobotId sender, Origin origin,
+                StepReport& report);
+    void on_head_change(const chain::HeadChange& change, StepReport& report);
+    void advance_time(StepReport& report);
+    void seal_if_due(StepReport& report);
+    void greet_and_beacon(Tick tick);
+
+    bool ahead_of_us(const Status& status) const;
+    std::vector<Hash> locator(const std::optional<Hash>& resume) const;
+    void request_blocks(RobotId peer, const std::optional<Hash>& resume);
+    void relay_block(const Hash& hash, const Block& block);
+    void relay_transaction(const Hash& hash, const Transaction& tx);
+    Status own_status() const;
+
+    chain::Genesis m_genesis;
+    RobotId m_self;
+    std::size_t m_robots;
+    chain::KeyPair m_key;
+    SyncParams m_params;
+    chain::BlockTree m_tree;
+    chain::TxPool m_pool;
+    chain::SealingSchedule m_schedule;
+
+    std::vector<Peer> m_peers;                                    // by robot id
+    std::deque<std::pair<Tick, std::vector<RobotId>>> m_history; // own neighbour sets, oldest first
+    std::vector<RobotId> m_neighbours;                            // this tick's, sorted
+    std::vector<RobotId> m_previous_neighbours;                   // the last step's, sorted
+    std::map<Hash, HeldFuture> m_future;                          // blocks the tree holds until their time
+    std::vector<Transaction> m_submitted;                         // since the last step
+    std::map<RobotId, std::vector<Payload>> m_outbox;             // this step's, by receiver
+    Tick m_tick = 0;
+    chain::TimestampMs m_now = 0;
+    std::uint32_t m_seq = 0;
+};
+
+} // namespace swarm::sync

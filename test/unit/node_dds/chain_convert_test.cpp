@@ -1,0 +1,86 @@
+#include "node/chain/keys.hpp"
+#include "node/dds/chain_convert.hpp"
+
+#include <gtest/gtest.h>
+
+namespace swarm::node {
+namespace {
+
+using namespace swarm::chain;
+
+Transaction signed_tx(Call call)
+{
+    const auto key = derive_robot_key(3, 1).value();
+    Transaction tx;
+    tx.nonce = 7;
+    tx.call = call;
+    sign(tx, 1, key);
+    return tx;
+}
+
+Block some_block()
+{
+    Block b;
+    b.header.parent[0] = 9;
+    b.header.number = 12;
+    b.header.timestamp = 24'100;
+    b.header.sealer[3] = 4;
+    b.header.difficulty = 2;
+    b.header.tx_root[1] = 5;
+    b.header.state_root[2] = 6;
+    b.transactions = {signed_tx(ReportFire{Location{-1200, 345}}), signed_tx(ConfirmFire{2}),
+                      signed_tx(ConfirmArrival{3})};
+    b.seal[63] = 1;
+    return b;
+}
+
+sync::ChainMessage message(sync::Payload p)
+{
+    return sync::ChainMessage{4, 9, 1234, 56, std::move(p)};
+}
+
+TEST(ChainConvert, EveryPayloadRoundTrips)
+{
+    const std::vector<sync::Payload> payloads = {
+        sync::Status{Hash{1, 2, 3}, 17, 33},
+        sync::NewBlock{some_block()},
+        sync::NewTransaction{signed_tx(ConfirmArrival{1})},
+        sync::GetBlocks{{Hash{7}, Hash{8}}, 32},
+        sync::Blocks{{some_block(), some_block()}},
+    };
+    for (const auto& p : payloads) {
+        const auto m = message(p);
+        const auto back = from_msg(to_msg(m));
+        ASSERT_TRUE(back.ok()) << "kind " << p.index();
+        EXPECT_EQ(back.value(), m) << "kind " << p.index();
+    }
+}
+
+TEST(ChainConvert, ConvertedBlocksKeepTheirHash)
+{
+    const auto b = some_block();
+    const auto back = from_msg(to_msg(message(sync::NewBlock{b})));
+    EXPECT_EQ(block_hash(std::get<sync::NewBlock>(back.value().payload).block), block_hash(b));
+}
+
+TEST(ChainConvert, MalformedSamplesAreRefusedWithAReason)
+{
+    auto unknown_kind = to_msg(message(sync::Status{}));
+    unknown_kind.kind(9);
+    EXPECT_EQ(from_msg(unknown_kind).error(), WireError::unknown_kind);
+
+    auto two_blocks = to_msg(message(sync::NewBlock{some_block()}));
+    two_blocks.blocks().push_back(two_blocks.blocks()[0]);
+    EXPECT_EQ(from_msg(two_blocks).error(), WireError::wrong_count);
+
+    auto bad_call = to_msg(message(sync::NewTransaction{signed_tx(ConfirmFire{1})}));
+    bad_call.transactions()[0].call(7);
+    EXPECT_EQ(from_msg(bad_call).error(), WireError::unknown_call);
+
+    auto long_locator = to_msg(message(sync::GetBlocks{}));
+    long_locator.locator().resize(1000);
+    EXPECT_EQ(from_msg(long_locator).error(), WireError::oversized);
+}
+
+} // namespace
+} // namespace swarm::node

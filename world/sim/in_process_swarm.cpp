@@ -1,0 +1,43 @@
+#include "world/sim/in_process_swarm.hpp"
+
+namespace swarm::sim {
+
+InProcessSwarm::InProcessSwarm(const ScenarioConfig& config, const chain::Genesis& genesis,
+                               std::vector<chain::KeyPair> keys, std::optional<world::LinkScript> links)
+    : m_world(config)
+{
+    if (links)
+        m_world.script_links(std::move(*links));
+    for (RobotId id = 0; id < keys.size(); ++id)
+        m_robots.push_back(std::make_unique<robot::RobotNode>(config, genesis, id, std::move(keys[id])));
+}
+
+void InProcessSwarm::step(const TraceFn& trace, const EventFn& events)
+{
+    const Tick k = m_world.tick();
+    const auto n = m_robots.size();
+
+    // DESIGN.md delivery rule: sent by j during tick k−1, delivered to i at the start of tick k
+    // iff i and j were linked in the link mask of tick k−1.
+    std::vector<std::vector<sync::ChainMessage>> inbox(n);
+    for (auto& m : m_in_flight)
+        if (m.receiver < n && m_sent_under.linked(m.sender, m.receiver))
+            inbox[m.receiver].push_back(std::move(m));
+    m_in_flight.clear();
+    m_sent_under = m_world.links();
+
+    std::vector<Actuation> actuation(n);
+    for (RobotId id = 0; id < n; ++id) {
+        auto out = m_robots[id]->step(m_world.sense(id), std::move(inbox[id]));
+        actuation[id] = out.actuation;
+        for (auto& m : out.outbox)
+            m_in_flight.push_back(std::move(m));
+        if (!out.event_line.empty())
+            events(id, out.event_line);
+    }
+    for (RobotId id = 0; id < n; ++id)
+        trace(k, id, m_world.pose(id), actuation[id].behaviour);
+    m_world.step(actuation);
+}
+
+} // namespace swarm::sim

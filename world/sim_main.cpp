@@ -1,0 +1,104 @@
+// swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR
+// The whole swarm in one process, no DDS: the world core, every robot core, an in-memory bus.
+// Writes the same files as a launch/swarm.sh run: config.yaml, trace.tsv, events/node-K.jsonl,
+// heads.txt.
+#include "config/loader.hpp"
+#include "node/chain_files/run_chain.hpp"
+#include "node/robot/event_log.hpp"
+#include "world/io/link_script_file.hpp"
+#include "world/io/trace_writer.hpp"
+#include "world/sim/in_process_swarm.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace {
+
+struct File {
+    explicit File(const std::string& path) : f(std::fopen(path.c_str(), "w"))
+    {
+        if (f == nullptr)
+            throw std::runtime_error("cannot create " + path);
+    }
+    ~File() { std::fclose(f); }
+    void line(const std::string& s)
+    {
+        std::fputs(s.c_str(), f);
+        std::fputc('\n', f);
+    }
+    std::FILE* f;
+};
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    try {
+        std::string config_path = "config/default.yaml";
+        std::string run_dir;
+        std::string links_file;
+        std::vector<swarm::ConfigOverride> overrides;
+        for (int i = 1; i < argc; ++i) {
+            const std::string arg = argv[i];
+            const bool has_value = i + 1 < argc;
+            if (arg == "--config" && has_value)
+                config_path = argv[++i];
+            else if (arg == "--set" && has_value)
+                overrides.push_back(swarm::parse_override(argv[++i]));
+            else if (arg == "--run-dir" && has_value)
+                run_dir = argv[++i];
+            else if (arg == "--links" && has_value)
+                links_file = argv[++i];
+            else {
+                std::fprintf(stderr, "usage: swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE]\n");
+                return 2;
+            }
+        }
+        if (run_dir.empty()) {
+            std::fprintf(stderr, "swarm-sim: --run-dir is required\n");
+            return 2;
+        }
+        const auto config = swarm::load_config(config_path, overrides);
+        std::filesystem::create_directories(run_dir + "/events");
+        std::ofstream(run_dir + "/config.yaml") << swarm::to_yaml(config);
+
+        auto identity = swarm::chain_files::run_chain(config);
+        std::optional<swarm::world::LinkScript> script;
+        if (!links_file.empty())
+            script = swarm::world::read_link_script(links_file, static_cast<std::size_t>(config.swarm.robots));
+        swarm::sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys), std::move(script));
+        swarm::world::TraceWriter trace(run_dir + "/trace.tsv");
+        std::vector<std::unique_ptr<File>> logs;
+        for (int id = 0; id < config.swarm.robots; ++id)
+            logs.push_back(std::make_unique<File>(run_dir + "/events/node-" + std::to_string(id) + ".jsonl"));
+
+        const auto start = std::chrono::steady_clock::now();
+        const auto total = config.total_ticks();
+        while (swarm.world().tick() < total)
+            swarm.step([&](swarm::Tick k, swarm::RobotId id, const swarm::Pose& p,
+                           swarm::Behaviour b) { trace.write(k, id, p, b); },
+                       [&](swarm::RobotId id, const std::string& line) { logs[id]->line(line); });
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+        File heads(run_dir + "/heads.txt");
+        const auto last = total == 0 ? 0 : total - 1;
+        for (swarm::RobotId id = 0; id < swarm.robot_count(); ++id) {
+            const auto& tree = swarm.robot(id).chain().tree();
+            logs[id]->line(swarm::robot::final_line(last, tree));
+            heads.line("robot " + std::to_string(id) + ": height " + std::to_string(tree.height()) + " head " +
+                       swarm::chain::to_hex(tree.head_hash()).substr(0, 16));
+        }
+        std::fprintf(stderr, "swarm-sim: %d robots, %llu ticks in %.2f wall s\n", config.swarm.robots,
+                     static_cast<unsigned long long>(total), wall);
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "swarm-sim: %s\n", e.what());
+        return 1;
+    }
+}
