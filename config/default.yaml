@@ -43,6 +43,7 @@ fire:
 
 chain:
   period: 2.0                 # s of sim time between blocks (Clique period); the lab's default
+  seal_until: 0.0             # s of sim time after which nobody seals, >= 0 (0: until the end); swarmswitch default
 
 glbs:
   r_est: 4                    # robots needed to put the fire out, >= 1; paper, Table 1

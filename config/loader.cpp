@@ -40,7 +40,7 @@ constexpr std::string_view k_robot_keys[] = {"body_radius",     "wheel_base",   
 constexpr std::string_view k_random_walk_keys[] = {"mean_leg", "max_turn", "avoid_threshold"};
 constexpr std::string_view k_comm_keys[] = {"range", "line_of_sight"};
 constexpr std::string_view k_fire_keys[] = {"diameter"};
-constexpr std::string_view k_chain_keys[] = {"period"};
+constexpr std::string_view k_chain_keys[] = {"period", "seal_until"};
 constexpr std::string_view k_glbs_keys[] = {"r_est", "delta_r_sync", "delta_r_async", "imposed_delay"};
 constexpr std::string_view k_dds_keys[] = {"domain"};
 
@@ -631,6 +631,7 @@ ScenarioConfig Loader::build() const
 
     read_double("fire.diameter", c.fire.diameter, positive, "must be > 0");
     read_double("chain.period", c.chain.period, positive, "must be > 0");
+    read_double("chain.seal_until", c.chain.seal_until, non_negative, "must be >= 0");
 
     read_int("glbs.r_est", c.glbs.r_est, 1, k_max_robots, "must be in [1, " + std::to_string(k_max_robots) + "]");
     read_int("glbs.delta_r_sync", c.glbs.delta_r_sync, 0, k_max_robots,
@@ -800,6 +801,7 @@ std::string to_yaml(const ScenarioConfig& c)
     out << "  diameter: " << d(c.fire.diameter) << "\n";
     out << "chain:\n";
     out << "  period: " << d(c.chain.period) << "\n";
+    out << "  seal_until: " << d(c.chain.seal_until) << "\n";
     out << "glbs:\n";
     out << "  r_est: " << c.glbs.r_est << "\n";
     out << "  delta_r_sync: " << c.glbs.delta_r_sync << "\n";

@@ -58,6 +58,9 @@ struct FireConfig {
 
 struct ChainConfig {
     double period = 2.0; ///< s of sim time between blocks (Clique period)
+    /// s of sim time after which no robot seals (0: until the end). Lets an experiment or a test
+    /// watch the swarm converge on one head after the last block.
+    double seal_until = 0.0;
 };
 
 struct GlbsConfig {

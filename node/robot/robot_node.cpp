@@ -6,11 +6,23 @@
 
 namespace swarm::robot {
 
+namespace {
+
+sync::SyncParams sync_params(const ScenarioConfig& config)
+{
+    sync::SyncParams p;
+    if (config.chain.seal_until > 0.0)
+        p.seal_until = static_cast<chain::TimestampMs>(std::llround(config.chain.seal_until * 1000.0));
+    return p;
+}
+
+} // namespace
+
 RobotNode::RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis, RobotId id, chain::KeyPair key)
     : m_id(id), m_tick_ms(static_cast<chain::TimestampMs>(std::llround(config.clock.tick * 1000.0))),
       m_controller(config, id),
       m_chain(genesis, id, static_cast<std::size_t>(config.swarm.robots), std::move(key),
-              Rng(config.seed, rng_stream::sealer_base + id))
+              Rng(config.seed, rng_stream::sealer_base + id), sync_params(config))
 {
 }
 

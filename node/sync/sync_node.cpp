@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <tuple>
+#include <type_traits>
 
 namespace swarm::sync {
 
@@ -53,53 +54,12 @@ std::vector<ChainMessage> SyncNode::step(Tick tick, chain::TimestampMs now, cons
     while (m_history.size() > 1 && tick - m_history.front().first > m_params.link_history)
         m_history.pop_front();
 
-    // DESIGN.md "Time": messages are processed in (sender id, sender sequence) order. The rest of
-    // the key only makes duplicated (sender, seq) pairs, which an honest sender never produces,
-    // independent of the delivery order.
-    // Sorting pointers: the messages themselves stay where the caller put them.
-    std::vector<const ChainMessage*> order;
-    order.reserve(inbox.size());
-    for (const ChainMessage& msg : inbox)
-        order.push_back(&msg);
-    std::sort(order.begin(), order.end(), [](const ChainMessage* a, const ChainMessage* b) {
-        return std::tuple(a->sender, a->seq, a->receiver, a->tick, a->payload.index()) <
-               std::tuple(b->sender, b->seq, b->receiver, b->tick, b->payload.index());
-    });
-    std::vector<std::size_t> per_sender(m_robots, 0);
-    for (const ChainMessage* in : order) {
-        const ChainMessage& msg = *in;
-        if (const auto reason = admit(msg, per_sender)) {
-            std::string detail;
-            switch (*reason) {
-            case DropReason::misaddressed: detail = "receiver " + std::to_string(msg.receiver); break;
-            case DropReason::not_linked: detail = "tick " + std::to_string(msg.tick); break;
-            case DropReason::flood: detail = "over " + std::to_string(m_params.max_inbox_per_peer); break;
-            default: break;
-            }
-            report.dropped.push_back({msg.sender, *reason, std::move(detail)});
-            continue;
-        }
-        std::visit(
-            [&](const auto& p) {
-                using P = std::decay_t<decltype(p)>;
-                if constexpr (std::is_same_v<P, Status>)
-                    on_status(msg.sender, p);
-                else if constexpr (std::is_same_v<P, NewBlock>)
-                    on_new_block(msg.sender, p.block, report);
-                else if constexpr (std::is_same_v<P, NewTransaction>)
-                    on_new_transaction(msg.sender, p.tx, report);
-                else if constexpr (std::is_same_v<P, GetBlocks>)
-                    on_get_blocks(msg.sender, p);
-                else
-                    on_blocks(msg.sender, p, report);
-            },
-            msg.payload);
-    }
-
+    receive(inbox, report);
     advance_time(report);
 
     // After the inbox, not before: an answer sent while the link still stood is still an answer.
-    for (RobotId p = 0; p < m_robots; ++p)
+    // Requests only ever go to neighbours, so only last step's can be outstanding.
+    for (const RobotId p : m_previous_neighbours)
         if (!is_neighbour(p))
             m_peers[p].requested_at.reset();
 
@@ -123,6 +83,51 @@ std::vector<ChainMessage> SyncNode::step(Tick tick, chain::TimestampMs now, cons
     return out;
 }
 
+void SyncNode::receive(const std::vector<ChainMessage>& inbox, StepReport& report)
+{
+    // DESIGN.md "Time": messages are processed in (sender id, sender sequence) order. The rest of
+    // the key only orders duplicated (sender, seq) pairs, which an honest sender never produces,
+    // independently of the delivery order. Pointers are sorted, not the messages.
+    std::vector<const ChainMessage*> order;
+    order.reserve(inbox.size());
+    for (const ChainMessage& msg : inbox)
+        order.push_back(&msg);
+    std::sort(order.begin(), order.end(), [](const ChainMessage* a, const ChainMessage* b) {
+        return std::tuple(a->sender, a->seq, a->receiver, a->tick, a->payload.index()) <
+               std::tuple(b->sender, b->seq, b->receiver, b->tick, b->payload.index());
+    });
+    std::map<RobotId, std::size_t> per_sender;
+    for (const ChainMessage* msg : order) {
+        if (const auto reason = admit(*msg, per_sender)) {
+            std::string detail;
+            switch (*reason) {
+            case DropReason::misaddressed: detail = "receiver " + std::to_string(msg->receiver); break;
+            case DropReason::not_linked: detail = "tick " + std::to_string(msg->tick); break;
+            case DropReason::flood: detail = "over " + std::to_string(m_params.max_inbox_per_peer); break;
+            default: break;
+            }
+            report.dropped.push_back({msg->sender, *reason, std::move(detail)});
+            continue;
+        }
+        const RobotId from = msg->sender;
+        std::visit(
+            [&](const auto& p) {
+                using P = std::decay_t<decltype(p)>;
+                if constexpr (std::is_same_v<P, Status>)
+                    on_status(from, p);
+                else if constexpr (std::is_same_v<P, NewBlock>)
+                    on_new_block(from, p.block, report);
+                else if constexpr (std::is_same_v<P, NewTransaction>)
+                    on_new_transaction(from, p.tx, report);
+                else if constexpr (std::is_same_v<P, GetBlocks>)
+                    on_get_blocks(from, p);
+                else
+                    on_blocks(from, p, report);
+            },
+            msg->payload);
+    }
+}
+
 chain::Transaction SyncNode::submit(const chain::Call& call)
 {
     // The next nonce after the head's and after our own still pending in the pool (several
@@ -141,7 +146,7 @@ chain::Transaction SyncNode::submit(const chain::Call& call)
     return tx;
 }
 
-std::optional<DropReason> SyncNode::admit(const ChainMessage& msg, std::vector<std::size_t>& per_sender) const
+std::optional<DropReason> SyncNode::admit(const ChainMessage& msg, std::map<RobotId, std::size_t>& per_sender) const
 {
     if (msg.receiver != m_self || msg.sender == m_self)
         return DropReason::misaddressed;
@@ -235,7 +240,7 @@ void SyncNode::on_get_blocks(RobotId from, const GetBlocks& request)
 void SyncNode::on_blocks(RobotId from, const Blocks& answer, StepReport& report)
 {
     Peer& peer = m_peers[from];
-    if (false) {
+    if (!peer.requested_at) {
         report.dropped.push_back({from, DropReason::unsolicited, "no request outstanding"});
         return;
     }

@@ -89,20 +89,21 @@ public:
     const chain::Address& address() const { return m_key.address(); }
 
 private:
-    /// What this node knows about one robot of the swarm, as a peer.
+    // What this node knows about one robot of the swarm, as a peer.
     struct Peer {
         std::optional<Status> status;     // its last beacon
         std::optional<Tick> requested_at; // an outstanding GetBlocks, sent at this tick
         KnownSet known;                   // hashes it sent us or we sent it
     };
-    /// Where a block came from: decides what to do when it is an orphan or accepted.
+    // Where a block came from: decides what to do when it is an orphan or accepted.
     enum class Origin { relay, catch_up, timed };
     struct HeldFuture {
         RobotId sender = 0;
         Block block;
     };
 
-    std::optional<DropReason> admit(const ChainMessage& msg, std::vector<std::size_t>& per_sender) const;
+    void receive(const std::vector<ChainMessage>& inbox, StepReport& report);
+    std::optional<DropReason> admit(const ChainMessage& msg, std::map<RobotId, std::size_t>& per_sender) const;
     bool linked_at(RobotId peer, Tick tick) const;
     bool is_neighbour(RobotId peer) const;
     void send(RobotId to, Payload payload);

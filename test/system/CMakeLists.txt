@@ -1,9 +1,14 @@
 # System tests: the real swarm-world and swarm-node processes over Fast DDS, started by
 # launch/swarm.sh inside a private network namespace with a private /dev/shm (needs root).
-add_executable(system_swarm swarm_test.cpp run_helpers.cpp)
+add_executable(system_swarm swarm_test.cpp chain_test.cpp run_helpers.cpp)
 target_link_libraries(system_swarm PRIVATE GTest::gtest_main swarm_warnings)
 target_compile_definitions(system_swarm PRIVATE
     SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SWARM_BUILD_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(system_swarm swarm-world swarm-node)
 gtest_discover_tests(system_swarm TEST_PREFIX "system." PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 300 DISCOVERY_TIMEOUT 30)
+
+# A hostile participant for the chain system tests.
+add_executable(swarm-inject inject_main.cpp)
+target_link_libraries(swarm-inject PRIVATE swarm::node_dds swarm::chain_files swarm_warnings)
+add_dependencies(system_swarm swarm-inject swarm-sim swarm-keygen)

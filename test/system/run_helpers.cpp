@@ -31,7 +31,8 @@ int random_domain()
     return static_cast<int>(rd() % 200) + 10;
 }
 
-pid_t start_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets)
+pid_t start_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets,
+                  const std::vector<std::string>& extra)
 {
     std::vector<std::string> args = {std::string(SWARM_SOURCE_DIR) + "/test/system/in_netns.sh",
                                      std::string(SWARM_SOURCE_DIR) + "/launch/swarm.sh",
@@ -40,6 +41,7 @@ pid_t start_swarm(const std::string& runs, const std::string& name, const std::v
         args.push_back("--set");
         args.push_back(s);
     }
+    args.insert(args.end(), extra.begin(), extra.end());
     const std::string shm_report = runs + "/" + name + ".shm";
     const pid_t pid = fork();
     if (pid < 0)
@@ -70,9 +72,63 @@ SwarmRun wait_swarm(pid_t pid, const std::string& runs, const std::string& name)
     return run;
 }
 
-SwarmRun run_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets)
+SwarmRun run_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets,
+                   const std::vector<std::string>& extra)
 {
-    return wait_swarm(start_swarm(runs, name, sets), runs, name);
+    return wait_swarm(start_swarm(runs, name, sets, extra), runs, name);
+}
+
+pid_t start_command(const std::vector<std::string>& argv_in)
+{
+    std::vector<std::string> args = argv_in;
+    const pid_t pid = fork();
+    if (pid < 0)
+        throw std::runtime_error("fork failed");
+    if (pid == 0) {
+        std::vector<char*> argv;
+        for (auto& a : args)
+            argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execv(argv[0], argv.data());
+        _exit(127);
+    }
+    return pid;
+}
+
+int wait_command(pid_t pid)
+{
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int run_sim(const std::string& runs, const std::string& name, const std::vector<std::string>& sets,
+            const std::vector<std::string>& extra)
+{
+    std::vector<std::string> args = {std::string(SWARM_BUILD_DIR) + "/world/swarm-sim", "--run-dir", runs + "/" + name,
+                                     "--config", std::string(SWARM_SOURCE_DIR) + "/config/default.yaml"};
+    for (const auto& s : sets) {
+        args.push_back("--set");
+        args.push_back(s);
+    }
+    args.insert(args.end(), extra.begin(), extra.end());
+    return wait_command(start_command(args));
+}
+
+std::string write_file(const std::string& path, const std::string& content)
+{
+    std::ofstream(path) << content;
+    return path;
+}
+
+std::vector<std::string> read_lines(const std::string& path)
+{
+    std::ifstream in(path);
+    std::vector<std::string> lines;
+    std::string line;
+    while (std::getline(in, line))
+        lines.push_back(line);
+    return lines;
 }
 
 std::string read_file(const std::string& path)

@@ -21,11 +21,28 @@ std::string runs_root(const std::string& test_name);
 int random_domain();
 
 /// Starts launch/swarm.sh (in its own process group, like a terminal job) and returns its pid.
-pid_t start_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets);
+/// `extra`: more arguments for the script (e.g. {"--links", FILE}).
+pid_t start_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets,
+                  const std::vector<std::string>& extra = {});
 /// Waits for a started swarm; fills status and shm_left.
 SwarmRun wait_swarm(pid_t pid, const std::string& runs, const std::string& name);
 /// start + wait.
-SwarmRun run_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets);
+SwarmRun run_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets,
+                   const std::vector<std::string>& extra = {});
+
+/// Runs swarm-sim (in-process, no DDS) into RUNS/NAME; returns its exit status.
+int run_sim(const std::string& runs, const std::string& name, const std::vector<std::string>& sets,
+            const std::vector<std::string>& extra = {});
+
+/// Starts a command (argv[0] is a path) as a child of the test.
+pid_t start_command(const std::vector<std::string>& argv);
+int wait_command(pid_t pid);
+
+/// A file under the build tree with this content (a link script, say); returns its path.
+std::string write_file(const std::string& path, const std::string& content);
+
+/// The lines of a text file.
+std::vector<std::string> read_lines(const std::string& path);
 
 std::string read_file(const std::string& path);
 bool wait_for_file_lines(const std::string& path, std::size_t lines, double timeout_s);

@@ -39,6 +39,7 @@ void expect_same(const ScenarioConfig& a, const ScenarioConfig& b)
     EXPECT_EQ(a.comm.line_of_sight, b.comm.line_of_sight);
     EXPECT_EQ(a.fire.diameter, b.fire.diameter);
     EXPECT_EQ(a.chain.period, b.chain.period);
+    EXPECT_EQ(a.chain.seal_until, b.chain.seal_until);
     EXPECT_EQ(a.glbs.r_est, b.glbs.r_est);
     EXPECT_EQ(a.glbs.delta_r_sync, b.glbs.delta_r_sync);
     EXPECT_EQ(a.glbs.delta_r_async, b.glbs.delta_r_async);
@@ -196,6 +197,7 @@ TEST(LoaderErrors, OutOfRange)
     EXPECT_STARTS_WITH(error_of("comm:\n  range: 0\n"), "x.yaml:2: comm.range: must be > 0");
     EXPECT_STARTS_WITH(error_of("fire:\n  diameter: -1\n"), "x.yaml:2: fire.diameter: must be > 0");
     EXPECT_STARTS_WITH(error_of("chain:\n  period: 0\n"), "x.yaml:2: chain.period: must be > 0");
+    EXPECT_STARTS_WITH(error_of("chain:\n  seal_until: -1\n"), "x.yaml:2: chain.seal_until: must be >= 0");
     EXPECT_STARTS_WITH(error_of("seed: -1\n"), "x.yaml:1: seed: must be an integer in [0, 18446744073709551615]");
     EXPECT_STARTS_WITH(error_of("seed: 18446744073709551616\n"), "x.yaml:1: seed: must be an integer in [0, ");
     EXPECT_EQ(load_config_text("seed: 18446744073709551615\n", "x.yaml").seed, 18446744073709551615u);
@@ -364,6 +366,7 @@ TEST(ToYaml, RoundTripsEveryField)
     c.comm.line_of_sight = false;
     c.fire.diameter = 0.7;
     c.chain.period = 1.5;
+    c.chain.seal_until = 90.5;
     c.glbs.r_est = 3;
     c.glbs.delta_r_sync = 3;
     c.glbs.delta_r_async = 2;

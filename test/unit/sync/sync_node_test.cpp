@@ -241,14 +241,30 @@ TEST(SyncNode, HostileInputsAreDroppedWithTheirReasonAndTheNodeKeepsWorking)
 
 TEST(SyncNode, AForkDeeperThanOneBatchIsFetchedBatchAfterBatch)
 {
-    // One block per answer: the first does not outweigh the minority's two, so the head stays on
-    // the minority fork and the next request must resume after the fetched block, not name the
-    // same fork point again.
+    // The minority is the two sealers in turn right after the split: its two blocks weigh 4, so
+    // one block of the majority's chain per answer leaves the head on the minority fork, and the
+    // next request must resume after the fetched block instead of naming the same fork point.
+    constexpr Tick split = 100, merge = 600;
     SyncParams params = sealing_until(80'000);
     params.batch_blocks = 1;
-    Swarm swarm(5, 3, params, partitions({0, 1}, 100, 600));
-    swarm.run_until(600);
-    ASSERT_FALSE(swarm.heads_equal(swarm.all()));
+    std::set<RobotId> minority;
+    Swarm swarm(5, 3, params, [&](RobotId a, RobotId b, Tick k) {
+        return k < split || k >= merge || minority.count(a) == minority.count(b);
+    });
+    swarm.run_until(split);
+    ASSERT_TRUE(swarm.heads_equal(swarm.all()));
+    const auto& tree = swarm.nodes[0].tree();
+    const auto base = tree.height();
+    const auto base_td = tree.total_difficulty();
+    for (RobotId i = 0; i < 5; ++i) {
+        const auto index = *swarm.genesis.sealer_index(swarm.nodes[i].address());
+        if (index == (base + 1) % 5 || index == (base + 2) % 5)
+            minority.insert(i);
+    }
+    swarm.run_until(merge);
+    const RobotId in_minority = *minority.begin();
+    ASSERT_EQ(swarm.nodes[in_minority].tree().height(), base + 2);
+    ASSERT_EQ(swarm.nodes[in_minority].tree().total_difficulty(), base_td + 4) << "precondition: two blocks in turn";
     EXPECT_TRUE(swarm.settle(swarm.all(), 100)) << "caught up within 10 s of the merge";
 }
 
@@ -284,8 +300,8 @@ TEST(SyncNode, ABlockFromTheFutureIsHeldAndRelayedWhenItsTimeComes)
     swarm.run_until(100);
     const auto& tree = swarm.nodes[0].tree();
     const auto stamp = swarm.tick * tick_ms + 3'000;
-    const auto block =
-        chain::build_block(swarm.genesis, tree.head().header, tree.head_hash(), tree.head_state(), {}, stamp, robot_key(2));
+    const auto block = chain::build_block(swarm.genesis, tree.head().header, tree.head_hash(), tree.head_state(), {},
+                                          stamp, robot_key(2));
     const auto hash = chain::block_hash(block);
     const Tick at = swarm.tick;
     swarm.tamper = [&](Tick k, RobotId i, std::vector<ChainMessage>& inbox) {
@@ -306,6 +322,53 @@ TEST(SyncNode, ABlockFromTheFutureIsHeldAndRelayedWhenItsTimeComes)
     ASSERT_TRUE(relayed) << "relayed once accepted";
     EXPECT_EQ(*relayed, (stamp - chain::future_tolerance_ms) / tick_ms) << "as soon as the clock reaches it";
     EXPECT_TRUE(tree.contains(hash));
+}
+
+TEST(SyncNode, ARequestToAPeerThatLeftIsForgottenSoTheNextMeetingAsksAgainAtOnce)
+{
+    // Robots 1 and 2 seal; robot 0 meets 1 at tick T, asks it for blocks at T + 1, and the link
+    // breaks at T + 2 before the answer can come back. It is up again from T + 3.
+    constexpr Tick T = 200;
+    Swarm swarm(3, 11, {}, [](RobotId a, RobotId b, Tick k) {
+        if (a == 1 && b == 2)
+            return true;
+        return a == 0 && b == 1 && (k == T || k == T + 1 || k >= T + 3);
+    });
+    swarm.run_until(T + 3);
+    auto requests_at = [&](Tick k) {
+        std::size_t n = 0;
+        for (const auto& m : swarm.sent)
+            n += m.tick == k && m.sender == 0 && m.receiver == 1 && std::holds_alternative<GetBlocks>(m.payload);
+        return n;
+    };
+    ASSERT_EQ(requests_at(T + 1), 1u) << "precondition: robot 0 asked before the link broke";
+    ASSERT_LT(swarm.nodes[0].tree().height(), swarm.nodes[1].tree().height());
+    // Delivered at T + 2 although the link is gone: it was sent while linked (delivery rule).
+    EXPECT_TRUE(swarm.reports[1][T + 2].dropped.empty());
+    swarm.run_until(T + 5);
+    EXPECT_EQ(requests_at(T + 4), 1u) << "the unanswered request does not wait for its timeout";
+    EXPECT_TRUE(swarm.settle(swarm.all(), 4));
+}
+
+TEST(SyncNode, ARobotMetForTheFirstTimeGetsOurPendingTransactions)
+{
+    constexpr Tick meet = 50;
+    SyncParams params = sealing_until(0); // nobody seals: the transactions stay pending
+    params.max_pool_on_meet = 2;
+    Swarm swarm(2, 12, params, [](RobotId, RobotId, Tick k) { return k >= meet; });
+    swarm.run_until(10);
+    std::vector<chain::Transaction> txs;
+    for (int i = 0; i < 3; ++i)
+        txs.push_back(swarm.nodes[0].submit(chain::ConfirmFire{0}));
+    swarm.run_until(meet + 2);
+    std::vector<chain::Transaction> handed;
+    for (const auto& m : swarm.sent)
+        if (const auto* t = std::get_if<NewTransaction>(&m.payload); t && m.sender == 0) {
+            EXPECT_EQ(m.tick, meet);
+            handed.push_back(t->tx);
+        }
+    EXPECT_EQ(handed, (std::vector<chain::Transaction>{txs[0], txs[1]})) << "the first max_pool_on_meet, in order";
+    EXPECT_TRUE(swarm.nodes[1].pool().contains(swarm.nodes[0].address(), 1));
 }
 
 TEST(SyncNode, InAFullMeshEachBlockCrossesEachLinkAtMostOncePerDirectionAndNeverEchoes)

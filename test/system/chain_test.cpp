@@ -1,0 +1,148 @@
+// Robots keep one chain over DDS: the real processes, traffic only between linked robots.
+#include "run_helpers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+namespace swarm::systest {
+namespace {
+
+std::vector<std::string> eight_robots(double duration, std::uint64_t seed)
+{
+    return {"swarm.robots=8", "arena.area=1", "clock.duration=" + std::to_string(duration),
+            "seed=" + std::to_string(seed), "dds.domain=" + std::to_string(random_domain())};
+}
+
+std::vector<std::string> event_lines(const std::string& run_dir, int robot)
+{
+    return read_lines(run_dir + "/events/node-" + std::to_string(robot) + ".jsonl");
+}
+
+/// The number after "key": in a JSON line (flat enough for our logs).
+long long field(const std::string& line, const std::string& key)
+{
+    const auto at = line.find("\"" + key + "\":");
+    return at == std::string::npos ? -1 : std::stoll(line.substr(at + key.size() + 3));
+}
+
+std::set<std::string> distinct_heads(const std::string& run_dir)
+{
+    std::set<std::string> heads;
+    for (const auto& line : read_lines(run_dir + "/heads.txt"))
+        heads.insert(line.substr(line.find(':') + 1));
+    return heads;
+}
+
+TEST(Chain, EightRobotsInASmallArenaKeepOneChainSealedBySeveralRobots)
+{
+    const auto runs = runs_root("chain_eight");
+    auto sets = eight_robots(120.0, 3);
+    sets.push_back("chain.seal_until=110"); // then 10 s to converge
+    const auto run = run_swarm(runs, "run", sets);
+    ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
+    const auto heads = distinct_heads(run.dir);
+    ASSERT_EQ(read_lines(run.dir + "/heads.txt").size(), 8u);
+    EXPECT_EQ(heads.size(), 1u) << read_file(run.dir + "/heads.txt");
+    std::set<int> sealers;
+    long long height = 0;
+    for (int r = 0; r < 8; ++r)
+        for (const auto& line : event_lines(run.dir, r)) {
+            if (line.find("\"sealed\"") != std::string::npos)
+                sealers.insert(r);
+            height = std::max(height, field(line, "height"));
+        }
+    EXPECT_GE(sealers.size(), 4u) << "blocks come from several sealers";
+    EXPECT_GE(height, 40) << "about one block per 2 s period over 120 s";
+    EXPECT_TRUE(run.shm_left.find("fastrtps_") == std::string::npos);
+}
+
+TEST(Chain, AMinorityPartitionStallsAndIsReorganisedIntoTheMajorityChainOnMerge)
+{
+    // 8 sealers: a group of at most floor(8/2) = 4 may seal one block per member, then stalls.
+    const auto runs = runs_root("chain_partition");
+    const auto links = write_file(runs + "/links.txt", "0-299: all\n300-899: 0 1 2 | 3 4 5 6 7\n900-: all\n");
+    const auto run = run_swarm(runs, "run", eight_robots(130.0, 5), {"--links", links});
+    ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
+
+    for (int r : {0, 1, 2}) {
+        long long at_split = -1, last_in_partition = -1, changes_late = 0;
+        bool reorg_after_merge = false;
+        for (const auto& line : event_lines(run.dir, r)) {
+            const auto tick = field(line, "tick");
+            const auto h = field(line, "height");
+            if (h < 0 || line.find("\"final\"") != std::string::npos)
+                continue;
+            if (tick < 300)
+                at_split = h;
+            else if (tick < 900) {
+                last_in_partition = h;
+                changes_late += tick >= 500;
+            } else if (line.find("\"reorg\":true") != std::string::npos)
+                reorg_after_merge = true;
+        }
+        ASSERT_GE(at_split, 0);
+        if (last_in_partition >= 0) {
+            EXPECT_LE(last_in_partition - at_split, 3) << "robot " << r << ": at most one block per member";
+        }
+        EXPECT_EQ(changes_late, 0) << "robot " << r << ": the minority stalls";
+        EXPECT_TRUE(reorg_after_merge || last_in_partition < 0) << "robot " << r << " was not reorganised";
+    }
+    EXPECT_EQ(distinct_heads(run.dir).size(), 1u) << read_file(run.dir + "/heads.txt");
+}
+
+TEST(Chain, BadMessagesFromAHostileParticipantAreRejectedAndCountedAndNodesKeepRunning)
+{
+    const auto runs = runs_root("chain_hostile");
+    const auto links = write_file(runs + "/links.txt", "0-: all\n");
+    const int domain = random_domain();
+    std::ostringstream script;
+    // Inside one private namespace: the swarm, and the injector once the genesis exists.
+    script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '" << runs << "' --name run --links '" << links
+           << "' --set swarm.robots=4 --set arena.area=1 --set clock.duration=40 --set dds.domain=" << domain
+           << " & while [ ! -f '" << runs << "/run/genesis.yaml' ]; do sleep 0.1; done; '" << SWARM_BUILD_DIR
+           << "/test/system/swarm-inject' --domain " << domain << " --robots 4 --target 2 --at 150 --genesis '"
+           << runs << "/run/genesis.yaml' > '" << runs << "/inject.log' 2>&1; wait %1";
+    const auto status = wait_command(start_command(
+        {std::string(SWARM_SOURCE_DIR) + "/test/system/in_netns.sh", "/usr/bin/env",
+         "SWARM_BUILD_DIR=" + std::string(SWARM_BUILD_DIR), "bash", "-c", script.str()}));
+    ASSERT_EQ(status, 0) << read_file(runs + "/run/logs/world.log");
+    ASSERT_TRUE(read_file(runs + "/inject.log").find("sent 6 bad messages") != std::string::npos)
+        << read_file(runs + "/inject.log");
+
+    const auto log = read_file(runs + "/run/events/node-2.jsonl");
+    for (const auto* expected :
+         {"\"wire_dropped\":{\"reason\":\"unknown_kind\"", "\"wire_dropped\":{\"reason\":\"wrong_count\"",
+          "\"reason\":\"unknown_sender\"", "\"reason\":\"not_linked\"", "\"detail\":\"unknown_sealer\"",
+          "\"detail\":\"bad_signature\""})
+        EXPECT_TRUE(log.find(expected) != std::string::npos) << "node 2's log lacks " << expected;
+    EXPECT_EQ(read_lines(runs + "/run/heads.txt").size(), 4u);
+    EXPECT_EQ(distinct_heads(runs + "/run").size(), 1u) << read_file(runs + "/run/heads.txt");
+}
+
+TEST(Chain, SwarmSimAndTheMultiProcessDdsRunWriteByteIdenticalLogs)
+{
+    const auto runs = runs_root("chain_equivalence");
+    const auto sets = eight_robots(60.0, 9);
+    const auto dds = run_swarm(runs, "dds", sets);
+    ASSERT_EQ(dds.status, 0) << read_file(dds.dir + "/logs/world.log");
+    auto sim_sets = sets;
+    sim_sets.pop_back(); // the DDS domain does not matter in-process, nor does it reach the logs
+    ASSERT_EQ(run_sim(runs, "sim", sim_sets), 0);
+    const auto sim_dir = runs + "/sim";
+    std::size_t lines = 0;
+    for (int r = 0; r < 8; ++r) {
+        const auto name = "/events/node-" + std::to_string(r) + ".jsonl";
+        const auto a = read_file(dds.dir + name);
+        EXPECT_TRUE(a == read_file(sim_dir + name)) << "robot " << r << "'s event logs differ";
+        lines += read_lines(dds.dir + name).size();
+    }
+    EXPECT_GT(lines, 400u) << "the logs hold real traffic";
+    EXPECT_TRUE(read_file(dds.dir + "/trace.tsv") == read_file(sim_dir + "/trace.tsv"));
+    EXPECT_TRUE(read_file(dds.dir + "/heads.txt") == read_file(sim_dir + "/heads.txt"));
+}
+
+} // namespace
+} // namespace swarm::systest

@@ -1,0 +1,78 @@
+// swarm-inject: a hostile test participant. Joins a running swarm's DDS domain, waits for tick
+// --at, then sends robot --target one chain message of each bad kind: malformed samples, a
+// message from an unknown robot, one stamped at a tick when its sender was not linked, a block
+// sealed by a key outside the genesis, a transaction with a forged signature. Exits 0 when sent.
+#include "SwarmPubSubTypes.h"
+#include "msgs/participant.hpp"
+#include "msgs/process.hpp"
+#include "msgs/topics.hpp"
+#include "node/chain/block_tree.hpp"
+#include "node/chain/keys.hpp"
+#include "node/chain_files/genesis_file.hpp"
+#include "node/dds/chain_convert.hpp"
+
+#include <atomic>
+#include <cstdio>
+#include <string>
+#include <thread>
+
+int main(int argc, char** argv)
+{
+    using namespace swarm;
+    int domain = 0, robots = 0, target = 0;
+    Tick at = 50;
+    std::string genesis_path;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string a = argv[i];
+        if (a == "--domain") domain = std::stoi(argv[i + 1]);
+        else if (a == "--robots") robots = std::stoi(argv[i + 1]);
+        else if (a == "--target") target = std::stoi(argv[i + 1]);
+        else if (a == "--at") at = std::stoull(argv[i + 1]);
+        else if (a == "--genesis") genesis_path = argv[i + 1];
+    }
+    const auto genesis = chain_files::read_genesis_file(genesis_path);
+    const auto receiver = static_cast<RobotId>(target);
+    const RobotId sender = receiver == 0 ? 1 : 0; // a real robot, linked to the target
+
+    swarm::dds::Participant participant(swarm::dds::ParticipantOptions{domain, "swarm-inject", robots + 2, robots + 8});
+    std::atomic<Tick> now{0};
+    swarm::dds::Reader<swarm_msgs::Tick, swarm_msgs::TickPubSubType> ticks(
+        participant, topics::tick, swarm::dds::TopicQos{}, [&](swarm_msgs::Tick&& t) { now = t.tick(); });
+    swarm::dds::Writer<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> out(
+        participant, topics::chain, swarm::dds::TopicQos{256, 1, true, swarm::dds::robot_partition(receiver)});
+    at = std::max<Tick>(at, 100);
+    while (now < at)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const Tick k = now;
+
+    auto msg = [&](RobotId from, Tick tick, sync::Payload p) {
+        static std::uint32_t seq = 1'000'000;
+        return node::to_msg(sync::ChainMessage{from, receiver, tick, seq++, std::move(p)});
+    };
+    // Malformed on the wire.
+    auto bad_kind = msg(sender, k, sync::Status{});
+    bad_kind.kind(42);
+    out.write(bad_kind);
+    auto no_block = msg(sender, k, sync::NewBlock{});
+    no_block.blocks().clear();
+    out.write(no_block);
+    // Well-formed but from nobody, or from a robot not linked when it was "sent".
+    out.write(msg(static_cast<RobotId>(robots + 100), k, sync::Status{}));
+    out.write(msg(sender, k - 100, sync::Status{})); // older than any node keeps links for
+    // A block sealed by a key that is not a sealer of the genesis.
+    const chain::BlockTree tree(genesis);
+    const auto outsider = chain::derive_robot_key(987654321, 0).value();
+    auto block = chain::build_block(genesis, tree.head().header, tree.head_hash(), tree.head_state(), {},
+                                    genesis.period_ms, outsider);
+    out.write(msg(sender, k, sync::NewBlock{block}));
+    // A transaction claiming to be from a sealer, signed by the outsider.
+    chain::Transaction forged;
+    forged.call = chain::ReportFire{chain::Location{0, 0}};
+    chain::sign(forged, genesis.chain_id, outsider);
+    forged.from = genesis.sealers.at(0).address;
+    out.write(msg(sender, k, sync::NewTransaction{forged}));
+    out.flush(5.0);
+    std::printf("swarm-inject: sent 6 bad messages to robot %u at tick %llu\n", receiver,
+                static_cast<unsigned long long>(k));
+    return 0;
+}
