@@ -337,7 +337,9 @@ void GlbsContract::encode(Encoder& out) const
     out.u32(m_params.r_est);
     out.u32(m_params.delta_r_sync);
     out.u32(m_params.delta_r_async);
-    out.u64(m_params.imposed_delay_ms);
+    // Δt is left out on purpose: it is applied by whoever reads the ready stamp and changes no
+    // state transition, so swarms that differ only in Δt build identical chains up to the
+    // trigger, and one run answers every Δt (issue 5).
     out.u32(m_params.same_fire_radius_mm);
     // Only the primary state: R_async, R_sync, extinguishers and the trigger time follow from it.
     out.count(m_fires.size());

@@ -126,7 +126,15 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
     return g;
 }
 
-Hash genesis_hash(const Genesis& genesis) { return tagged_hash(k_hash_tag, encode(genesis)); }
+Hash genesis_hash(const Genesis& genesis)
+{
+    // Δt (imposed_delay_ms) is not consensus: it changes no block or state transition, only when
+    // robots act on a ready block. Leaving it out of the hash keeps chains identical across Δt up
+    // to the trigger, so one run answers every Δt (issue 5).
+    Genesis consensus = genesis;
+    consensus.contract.imposed_delay_ms = 0;
+    return tagged_hash(k_hash_tag, encode(consensus));
+}
 
 Block genesis_block(const Genesis& genesis, const Hash& initial_state_root)
 {

@@ -166,25 +166,34 @@ TEST_F(GenesisTest, CheckRefusesZeroPeriodAndZeroREst)
 
 // ---- hashes and block 0 -------------------------------------------------------------------------
 
-TEST_F(GenesisTest, HashIsDeterministicAndCoversEveryField)
+TEST_F(GenesisTest, HashIsDeterministicAndCoversEveryConsensusField)
 {
     EXPECT_EQ(genesis_hash(default_genesis()), genesis_hash(genesis));
-    std::vector<Genesis> changed(8, genesis);
+    std::vector<Genesis> changed(7, genesis);
     changed[0].chain_id += 1;
     changed[1].period_ms += 1;
     changed[2].sealers.pop_back();
     changed[3].contract.r_est += 1;
     changed[4].contract.delta_r_sync += 1;
     changed[5].contract.delta_r_async += 1;
-    changed[6].contract.imposed_delay_ms += 1;
-    changed[7].contract.same_fire_radius_mm += 1;
+    changed[6].contract.same_fire_radius_mm += 1;
     for (std::size_t i = 0; i < changed.size(); ++i)
         EXPECT_NE(genesis_hash(changed[i]), genesis_hash(genesis)) << "field " << i;
 }
 
+TEST_F(GenesisTest, TheImposedDelayIsNotConsensus)
+{
+    // Chains that differ only in Δt are identical up to the trigger (one run answers every Δt).
+    Genesis other = genesis;
+    other.contract.imposed_delay_ms += 7'000;
+    EXPECT_EQ(genesis_hash(other), genesis_hash(genesis));
+    EXPECT_NE(encode(other), encode(genesis)) << "the genesis file still carries it";
+}
+
+// Pinned: the genesis hash covers the consensus fields only (not Δt).
 TEST_F(GenesisTest, GenesisHashIsPinned)
 {
-    EXPECT_EQ(to_hex(genesis_hash(genesis)), "6b33582ec1c15bb9545d4b8509e92520a98db795536eb9857ad7d9ab7c51a4e5");
+    EXPECT_EQ(to_hex(genesis_hash(genesis)), "04d83f83be5c6c90b1255a8eaa5134ae36d292ef81700173e3788b7ea6512f4d");
 }
 
 TEST_F(GenesisTest, GenesisBlockIsBlockZero)

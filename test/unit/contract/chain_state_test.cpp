@@ -188,9 +188,10 @@ TEST_F(ChainStateTest, StateRootCoversTheBlockStamps)
     EXPECT_NE(a.state_root(), b.state_root());
 }
 
-TEST_F(ChainStateTest, StateRootCoversTheParams)
+TEST_F(ChainStateTest, StateRootCoversTheConsensusParamsButNotTheImposedDelay)
 {
-    EXPECT_NE(ChainState{}.state_root(), ChainState{ContractParams{.imposed_delay_ms = 5'000}}.state_root());
+    EXPECT_NE(ChainState{}.state_root(), ChainState{ContractParams{.r_est = 5}}.state_root());
+    EXPECT_EQ(ChainState{}.state_root(), ChainState{ContractParams{.imposed_delay_ms = 5'000}}.state_root());
 }
 
 TEST_F(ChainStateTest, CopiesAreIndependentValues)
