@@ -7,7 +7,7 @@ seed: 1                       # integer in [0, 2^64-1]; every random draw of the
 clock:
   mode: lockstep              # lockstep | realtime (DESIGN.md, "Time")
   tick: 0.1                   # s of sim time per tick, in (0, 1]; ARGoS experiments of the lab
-  duration: 60.0              # s of sim time the run lasts, in (0, 1e6]; swarmswitch default
+  duration: 300.0             # s of sim time the run lasts, in (0, 1e6]; swarmswitch default (the fire is out by then in most runs)
   dead_robot_timeout: 10.0    # wall s without an acknowledgement before a robot is dead; swarmswitch default
   startup_timeout: 60.0       # wall s the world waits for every node to come up; swarmswitch default
 

@@ -15,7 +15,7 @@ enum class ClockMode { lockstep, realtime };
 struct ClockConfig {
     ClockMode mode = ClockMode::lockstep;
     double tick = 0.1;                 ///< s of sim time per tick (ARGoS default)
-    double duration = 60.0;            ///< s of sim time the run lasts
+    double duration = 300.0;           ///< s of sim time the run lasts
     double dead_robot_timeout = 10.0;  ///< wall s without an acknowledgement before a robot is dead
     double startup_timeout = 60.0;     ///< wall s the world waits for every node to come up
 };

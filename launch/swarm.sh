@@ -7,7 +7,8 @@
 #
 # Creates RUNS/NAME/ (default runs/<config>-<time>/) with the effective config (config.yaml),
 # keys/ and genesis.yaml, logs/ (one per process), pids, events/ (one JSON-lines event log per
-# node), the world trace (trace.tsv), world-summary.json and heads.txt (each robot's final head). Stops when
+# node), the world trace (trace.tsv), fire.jsonl, world-summary.json, heads.txt (each robot's
+# final head) and result.json (the GLBS milestones, printed as a timeline). Stops when
 # the world has run clock.duration of sim time, or on Ctrl-C, and leaves no process and no
 # /dev/shm segment of its own behind. Exits with the world's exit status.
 set -euo pipefail
@@ -17,6 +18,7 @@ build=${SWARM_BUILD_DIR:-$here/build}
 world_bin=$build/world/swarm-world
 node_bin=$build/node/swarm-node
 keygen_bin=$build/node/swarm-keygen
+metrics_bin=$build/world/swarm-metrics
 
 config=$here/config/default.yaml
 sets=()
@@ -30,12 +32,12 @@ while [ $# -gt 0 ]; do
         --name) name=$2; shift 2 ;;
         --runs) runs=$2; shift 2 ;;
         --links) links=$(cd "$(dirname "$2")" && pwd)/$(basename "$2"); shift 2 ;;
-        -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+        -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
         -*) echo "swarm.sh: unknown option $1" >&2; exit 2 ;;
         *) config=$1; shift ;;
     esac
 done
-for bin in "$world_bin" "$node_bin" "$keygen_bin"; do
+for bin in "$world_bin" "$node_bin" "$keygen_bin" "$metrics_bin"; do
     [ -x "$bin" ] || { echo "swarm.sh: $bin is missing: build first (see README)" >&2; exit 2; }
 done
 [ -n "$name" ] || name=$(basename "$config" .yaml)-$(date +%Y%m%d-%H%M%S)
@@ -106,4 +108,8 @@ for ((id = 0; id < robots; id++)); do
     final=$(tail -n 1 "$run/events/node-$id.jsonl" 2>/dev/null | sed -n 's/.*"final":{"height":\([0-9]*\),"head":"\([0-9a-f]\{16\}\).*/height \1 head \2/p')
     echo "robot $id: ${final:-no final head (the node did not finish)}"
 done | tee "$run/heads.txt" >&2
+# The run's GLBS milestones (result.json) and its timeline, from the logs.
+if [ "$status" -eq 0 ]; then
+    "$metrics_bin" "$run" || status=$?
+fi
 exit "$status"

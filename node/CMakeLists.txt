@@ -33,7 +33,9 @@ target_link_libraries(swarm_sync PUBLIC swarm::chain PRIVATE swarm_warnings)
 
 # Pure core: the behaviour FSM.
 add_library(swarm_controller STATIC
+    controller/avoidance.cpp
     controller/random_walk.cpp
+    controller/navigator.cpp
     controller/controller.cpp
 )
 add_library(swarm::controller ALIAS swarm_controller)

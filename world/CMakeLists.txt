@@ -18,9 +18,9 @@ add_library(swarm::world_core ALIAS swarm_world_core)
 target_link_libraries(swarm_world_core PUBLIC swarm::scenario PRIVATE swarm_warnings)
 
 # Edge: the world trace file (shared by swarm-world and swarm-sim).
-add_library(swarm_world_io STATIC io/trace_writer.cpp io/link_script_file.cpp)
+add_library(swarm_world_io STATIC io/trace_writer.cpp io/link_script_file.cpp io/fire_log.cpp)
 add_library(swarm::world_io ALIAS swarm_world_io)
-target_link_libraries(swarm_world_io PUBLIC swarm::common PRIVATE swarm_warnings)
+target_link_libraries(swarm_world_io PUBLIC swarm::world_core PRIVATE swarm_warnings)
 
 add_library(swarm_world_dds STATIC
     dds/world_adapter.cpp
@@ -39,3 +39,17 @@ target_link_libraries(swarm_sim PUBLIC swarm::world_core swarm::robot PRIVATE sw
 
 add_executable(swarm-sim sim_main.cpp)
 target_link_libraries(swarm-sim PRIVATE swarm::sim swarm::world_io swarm::chain_files swarm::config swarm_warnings)
+
+# The paper's metrics (Section 5): a pure library over per-robot records ...
+add_library(swarm_metrics STATIC metrics/metrics.cpp)
+add_library(swarm::metrics ALIAS swarm_metrics)
+target_link_libraries(swarm_metrics PUBLIC swarm::scenario PRIVATE swarm_warnings)
+
+# ... the edge that reads a run directory's logs and writes result.json ...
+add_library(swarm_metrics_io STATIC metrics/run_logs.cpp metrics/json.cpp)
+add_library(swarm::metrics_io ALIAS swarm_metrics_io)
+target_link_libraries(swarm_metrics_io PUBLIC swarm::metrics PRIVATE swarm_warnings)
+
+# ... and the tool.
+add_executable(swarm-metrics metrics_main.cpp)
+target_link_libraries(swarm-metrics PRIVATE swarm::metrics_io swarm::config swarm_warnings)

@@ -82,7 +82,8 @@ int main(int argc, char** argv)
         if (!links_file.empty())
             world.script_links(swarm::world::read_link_script(links_file, world.robot_count()));
         swarm::world::TraceWriter trace(run_dir + "/trace.tsv");
-        swarm::world::WorldAdapter adapter(config, world, trace);
+        swarm::world::FireLog fire_log(run_dir + "/fire.jsonl");
+        swarm::world::WorldAdapter adapter(config, world, trace, fire_log);
         std::fprintf(stderr, "swarm-world: %d robots, %.1f s of sim time, %s clock, domain %d\n", config.swarm.robots,
                      config.clock.duration, config.clock.mode == swarm::ClockMode::lockstep ? "lockstep" : "realtime",
                      config.dds.domain);

@@ -1,10 +1,11 @@
 // swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR
 // The whole swarm in one process, no DDS: the world core, every robot core, an in-memory bus.
-// Writes the same files as a launch/swarm.sh run: config.yaml, trace.tsv, events/node-K.jsonl,
-// heads.txt.
+// Writes the same files as a launch/swarm.sh run: config.yaml, trace.tsv, fire.jsonl,
+// events/node-K.jsonl, heads.txt.
 #include "config/loader.hpp"
 #include "node/chain_files/run_chain.hpp"
 #include "node/robot/event_log.hpp"
+#include "world/io/fire_log.hpp"
 #include "world/io/link_script_file.hpp"
 #include "world/io/trace_writer.hpp"
 #include "world/sim/in_process_swarm.hpp"
@@ -74,16 +75,20 @@ int main(int argc, char** argv)
             script = swarm::world::read_link_script(links_file, static_cast<std::size_t>(config.swarm.robots));
         swarm::sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys), std::move(script));
         swarm::world::TraceWriter trace(run_dir + "/trace.tsv");
+        swarm::world::FireLog fire_log(run_dir + "/fire.jsonl");
         std::vector<std::unique_ptr<File>> logs;
         for (int id = 0; id < config.swarm.robots; ++id)
             logs.push_back(std::make_unique<File>(run_dir + "/events/node-" + std::to_string(id) + ".jsonl"));
 
         const auto start = std::chrono::steady_clock::now();
         const auto total = config.total_ticks();
-        while (swarm.world().tick() < total)
+        while (swarm.world().tick() < total) {
             swarm.step([&](swarm::Tick k, swarm::RobotId id, const swarm::Pose& p,
                            swarm::Behaviour b) { trace.write(k, id, p, b); },
                        [&](swarm::RobotId id, const std::string& line) { logs[id]->line(line); });
+            if (const auto& water = swarm.world().last_water())
+                fire_log.write(*water);
+        }
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
         File heads(run_dir + "/heads.txt");

@@ -1,5 +1,7 @@
 #include "node/controller/random_walk.hpp"
 
+#include "node/controller/avoidance.hpp"
+
 #include <cmath>
 
 namespace swarm::controller {
@@ -39,24 +41,13 @@ void RandomWalk::start_turn()
 
 WheelSpeeds RandomWalk::step(const std::array<double, proximity_sensor_count>& proximity)
 {
-    // Only sensors facing forward (|angle| < 90°) matter: something behind or beside the robot
-    // does not block the way it is heading. Their summed lateral push says which side is freer.
-    double front = 0.0;
-    double push_left = 0.0; // > 0: obstacles on the right, turn left
-    for (std::size_t i = 0; i < proximity_sensor_count; ++i) {
-        const double a = m_params.proximity_angles[i];
-        if (std::cos(a) <= 1e-9)
-            continue;
-        front = std::max(front, proximity[i]);
-        push_left -= proximity[i] * std::sin(a);
-    }
-
+    const auto obstacle = front_obstacle(proximity, m_params.proximity_angles);
     const double v = m_params.cruise_speed;
-    if (front > m_params.avoid_threshold) {
+    if (obstacle.nearest > m_params.avoid_threshold) {
         if (m_state != State::avoid) {
             m_state = State::avoid;
             // Keep turning the same way until clear, or the robot dithers in corners.
-            m_turn_left = push_left > 0.0 || (push_left == 0.0 && m_rng.coin());
+            m_turn_left = obstacle.push_left > 0.0 || (obstacle.push_left == 0.0 && m_rng.coin());
         }
         return m_turn_left ? WheelSpeeds{-v, v} : WheelSpeeds{v, -v};
     }

@@ -43,6 +43,7 @@ struct NodeAdapter::Impl {
 
     Impl(const ScenarioConfig& cfg, robot::RobotNode& r, const std::string& log_path)
         : config(cfg), robot(r), id(r.id()), log(std::fopen(log_path.c_str(), "w")),
+          stats_path(log_path.substr(0, log_path.rfind('.')) + ".stats.json"),
           participant(dds::ParticipantOptions{cfg.dds.domain, "swarm-node-" + std::to_string(id),
                                               static_cast<int>(id) + 1, cfg.swarm.robots + 8}),
           tick_reader(participant, topics::tick, dds::TopicQos{},
@@ -120,6 +121,7 @@ struct NodeAdapter::Impl {
     robot::RobotNode& robot;
     RobotId id;
     std::FILE* log;
+    std::string stats_path;
     Mailbox mailbox;
     Inbox inbox;
     dds::Participant participant;
@@ -128,6 +130,9 @@ struct NodeAdapter::Impl {
     dds::Reader<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> chain_reader;
     dds::Writer<swarm_msgs::Actuation, swarm_msgs::ActuationPubSubType> actuation_writer;
     std::map<RobotId, std::unique_ptr<ChainWriter>> chain_writers;
+    swarm_msgs::ChainMessagePubSubType chain_type; ///< for the serialized size of what is sent
+    std::uint64_t messages_out = 0;
+    std::uint64_t bytes_out = 0; ///< CDR payload bytes of chain messages (for the benchmark)
 };
 
 NodeAdapter::NodeAdapter(const ScenarioConfig& config, robot::RobotNode& robot, const std::string& event_log)
@@ -198,9 +203,12 @@ NodeExit NodeAdapter::run()
 
         std::map<RobotId, std::uint32_t> sent;
         for (const auto& m : step.outbox) {
-            s.writer_to(m.receiver).write(to_msg(m));
+            auto msg = to_msg(m);
+            s.bytes_out += s.chain_type.getSerializedSizeProvider(&msg)();
+            s.writer_to(m.receiver).write(msg);
             ++sent[m.receiver];
         }
+        s.messages_out += step.outbox.size();
         s.actuation_writer.write(dds::to_msg(s.id, last_done, step.actuation, sent));
         s.write_line(step.event_line);
         for (const auto& [reason, count] : wire_dropped)
@@ -208,6 +216,13 @@ NodeExit NodeAdapter::run()
                          "\",\"count\":" + std::to_string(count) + "}}");
     }
     s.write_line(robot::final_line(last_tick, s.robot.chain().tree()));
+    // Traffic figures go beside the event log, not into it: swarm-sim has no wire to measure.
+    if (auto* stats = std::fopen(s.stats_path.c_str(), "w")) {
+        std::fprintf(stats, "{\"ticks\":%llu,\"chain_messages_out\":%llu,\"chain_bytes_out\":%llu}\n",
+                     static_cast<unsigned long long>(last_tick + 1), static_cast<unsigned long long>(s.messages_out),
+                     static_cast<unsigned long long>(s.bytes_out));
+        std::fclose(stats);
+    }
     return NodeExit::finished;
 }
 

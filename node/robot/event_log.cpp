@@ -15,12 +15,22 @@ std::string_view call_name(const chain::Call& call)
     }
 }
 
+void string_list(std::ostringstream& out, const char* key, const std::vector<std::string>& items)
+{
+    if (items.empty())
+        return;
+    out << ",\"" << key << "\":[";
+    for (std::size_t i = 0; i < items.size(); ++i)
+        out << (i ? "," : "") << "\"" << items[i] << "\"";
+    out << "]";
+}
+
 } // namespace
 
-std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepReport& r)
+std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepReport& r, const RobotEvents& robot)
 {
     if (r.messages_in == 0 && r.messages_out == 0 && r.head_changes.empty() && r.sealed.empty() && r.sent.empty() &&
-        r.dropped.empty())
+        r.dropped.empty() && robot.empty())
         return {};
     std::ostringstream out;
     out << "{\"tick\":" << tick << ",\"t_ms\":" << now_ms << ",\"in\":" << r.messages_in << ",\"out\":" << r.messages_out;
@@ -55,6 +65,17 @@ std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepRep
         }
         out << "]";
     }
+    string_list(out, "request", robot.requests);
+    string_list(out, "glbs", robot.glbs);
+    string_list(out, "glbs_lost", robot.glbs_lost);
+    if (robot.ready_ms)
+        out << ",\"ready_ms\":" << *robot.ready_ms;
+    if (robot.trigger_ms)
+        out << ",\"trigger_ms\":" << *robot.trigger_ms;
+    if (robot.behaviour)
+        out << ",\"behaviour\":\"" << to_string(*robot.behaviour) << "\"";
+    if (robot.water)
+        out << ",\"water\":\"" << (*robot.water ? "on" : "off") << "\"";
     out << "}";
     return out.str();
 }

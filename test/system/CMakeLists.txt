@@ -1,7 +1,7 @@
 # System tests: the real swarm-world and swarm-node processes over Fast DDS, started by
 # launch/swarm.sh inside a private network namespace with a private /dev/shm (needs root).
-add_executable(system_swarm swarm_test.cpp chain_test.cpp run_helpers.cpp)
-target_link_libraries(system_swarm PRIVATE GTest::gtest_main swarm_warnings)
+add_executable(system_swarm swarm_test.cpp chain_test.cpp fire_test.cpp run_helpers.cpp)
+target_link_libraries(system_swarm PRIVATE swarm::metrics_io GTest::gtest_main swarm_warnings)
 target_compile_definitions(system_swarm PRIVATE
     SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SWARM_BUILD_DIR="${PROJECT_BINARY_DIR}")
@@ -11,4 +11,4 @@ gtest_discover_tests(system_swarm TEST_PREFIX "system." PROPERTIES LABELS system
 # A hostile participant for the chain system tests.
 add_executable(swarm-inject inject_main.cpp)
 target_link_libraries(swarm-inject PRIVATE swarm::node_dds swarm::chain_files swarm_warnings)
-add_dependencies(system_swarm swarm-inject swarm-sim swarm-keygen)
+add_dependencies(system_swarm swarm-inject swarm-sim swarm-keygen swarm-metrics)

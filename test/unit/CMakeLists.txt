@@ -19,10 +19,11 @@ swarm_unit_test(unit_world_core
         world/sensors_test.cpp
         world/world_test.cpp
         world/link_script_test.cpp
+        world/fire_test.cpp
     LIBS swarm::world_core swarm::world_io)
 
 swarm_unit_test(unit_controller
-    SOURCES controller/random_walk_test.cpp
+    SOURCES controller/random_walk_test.cpp controller/navigator_test.cpp controller/fire_fsm_test.cpp
     LIBS swarm::controller)
 
 swarm_unit_test(unit_msgs
@@ -60,3 +61,7 @@ swarm_unit_test(unit_sync
 swarm_unit_test(unit_node_dds
     SOURCES node_dds/chain_convert_test.cpp
     LIBS swarm::node_dds)
+
+swarm_unit_test(unit_metrics
+    SOURCES metrics/metrics_test.cpp metrics/run_logs_test.cpp
+    LIBS swarm::metrics swarm::metrics_io)

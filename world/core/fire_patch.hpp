@@ -1,5 +1,7 @@
 #pragma once
-#include "common/geometry.hpp"
+#include "common/robot_io.hpp"
+
+#include <vector>
 
 namespace swarm::world {
 
@@ -8,6 +10,14 @@ struct FirePatch {
     Vec2 centre{0.0, 0.0};
     double radius = 0.0;
     bool burning = true;
+};
+
+/// What the robots' water did in one tick (only ticks in which some robot turned it on).
+struct WaterEvent {
+    Tick tick = 0;
+    std::vector<RobotId> started;  ///< turned their water on in this tick
+    std::vector<RobotId> at_patch; ///< of those, the ones at the patch
+    bool put_out = false;          ///< the fire went out in this tick
 };
 
 } // namespace swarm::world

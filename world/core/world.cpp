@@ -35,6 +35,7 @@ World::World(const ScenarioConfig& config)
     Rng placement_rng(config.seed, rng_stream::placement);
     m_poses = place_robots(config.swarm.robots, m_arena, config.robot.body_radius, m_fire, placement_rng);
     m_alive.assign(m_poses.size(), true);
+    m_water.assign(m_poses.size(), false);
     m_grid = make_grid(config, m_arena.half_side);
     refresh_grid_and_links();
 }
@@ -92,6 +93,7 @@ void World::step(std::span<const Actuation> actuation)
     const double max_travel = std::max(0.0, robot.max_wheel_speed) * std::abs(dt);
     constexpr double rounding_slack = 1e-6;
 
+    apply_water(actuation);
     std::vector<RobotId> nearby;
     for (RobotId id = 0; id < m_poses.size(); ++id) {
         if (!m_alive[id])
@@ -117,6 +119,35 @@ void World::place(RobotId id, const Pose& pose)
 {
     m_poses.at(id) = Pose{pose.x, pose.y, wrap_angle(pose.theta)};
     refresh_grid_and_links();
+}
+
+bool World::at_patch(RobotId id) const
+{
+    return (m_poses.at(id).position() - m_fire.centre).norm() <= m_fire.radius + m_config.robot.body_radius;
+}
+
+void World::apply_water(std::span<const Actuation> actuation)
+{
+    m_last_water.reset();
+    WaterEvent event;
+    event.tick = m_tick;
+    for (RobotId id = 0; id < m_poses.size(); ++id) {
+        const bool on = m_alive[id] && id < actuation.size() && actuation[id].water;
+        if (on && !m_water[id]) {
+            event.started.push_back(id);
+            if (at_patch(id))
+                event.at_patch.push_back(id);
+        }
+        m_water[id] = on;
+    }
+    if (event.started.empty())
+        return;
+    // Paper, Section 4.1: only R_est robots starting together put the fire out.
+    if (m_fire.burning && event.at_patch.size() >= static_cast<std::size_t>(m_config.glbs.r_est)) {
+        m_fire.burning = false;
+        event.put_out = true;
+    }
+    m_last_water = std::move(event);
 }
 
 void World::refresh_grid_and_links()

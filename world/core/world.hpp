@@ -45,6 +45,13 @@ public:
     /// Robots without an actuation (span too short) get zero speed; extra entries are ignored.
     void step(std::span<const Actuation> actuation);
 
+    /// The water of the last step(), if some robot turned it on then. The fire goes out iff at
+    /// least glbs.r_est robots at the patch turn their water on in the same tick (the paper's
+    /// group-level requirement: a synchronous shot).
+    const std::optional<WaterEvent>& last_water() const { return m_last_water; }
+    /// A robot is at the patch when its body overlaps the fire disc.
+    bool at_patch(RobotId id) const;
+
     /// Puts robot `id` at `pose` (theta wrapped to [−π, π)), for tests and scripted scenes;
     /// recomputes the link mask.
     /// Not checked against overlap: the caller keeps bodies apart and inside the walls.
@@ -55,6 +62,7 @@ public:
     void script_links(LinkScript script);
 
 private:
+    void apply_water(std::span<const Actuation> actuation);
     void refresh_grid_and_links();
     void refresh_links();
 
@@ -67,6 +75,8 @@ private:
     SpatialGrid m_grid; ///< indexes m_poses; rebuilt whenever a pose changes
     LinkMask m_links;   ///< of m_poses and m_alive; recomputed whenever either changes
     std::optional<LinkScript> m_script;
+    std::vector<bool> m_water; ///< each robot's water in the last step
+    std::optional<WaterEvent> m_last_water;
 };
 
 } // namespace swarm::world

@@ -31,8 +31,8 @@ struct Latest {
 } // namespace
 
 struct WorldAdapter::Impl {
-    Impl(const ScenarioConfig& cfg, World& w, TraceWriter& t)
-        : config(cfg), world(w), trace(t), latest(static_cast<std::size_t>(cfg.swarm.robots)),
+    Impl(const ScenarioConfig& cfg, World& w, TraceWriter& t, FireLog& f)
+        : config(cfg), world(w), trace(t), fire_log(f), latest(static_cast<std::size_t>(cfg.swarm.robots)),
           participant(dds::ParticipantOptions{cfg.dds.domain, "swarm-world", 0, cfg.swarm.robots + 8}),
           keyed{1, cfg.swarm.robots, true, {}},
           tick_writer(participant, topics::tick, dds::TopicQos{}),
@@ -67,6 +67,7 @@ struct WorldAdapter::Impl {
     ScenarioConfig config;
     World& world;
     TraceWriter& trace;
+    FireLog& fire_log;
     Mailbox mailbox;
     std::vector<Latest> latest; ///< guarded by mailbox
     dds::Participant participant;
@@ -80,8 +81,8 @@ struct WorldAdapter::Impl {
     std::vector<Behaviour> behaviour; ///< last reported per robot, for the trace and monitors
 };
 
-WorldAdapter::WorldAdapter(const ScenarioConfig& config, World& world, TraceWriter& trace)
-    : m_impl(new Impl(config, world, trace))
+WorldAdapter::WorldAdapter(const ScenarioConfig& config, World& world, TraceWriter& trace, FireLog& fire_log)
+    : m_impl(new Impl(config, world, trace, fire_log))
 {
     m_impl->behaviour.assign(world.robot_count(), Behaviour::detect_fire);
 }
@@ -238,6 +239,8 @@ RunSummary WorldAdapter::run()
         for (RobotId id = 0; id < n; ++id)
             s.trace.write(k, id, s.world.pose(id), s.behaviour[id]);
         s.world.step(actuation);
+        if (const auto& water = s.world.last_water())
+            s.fire_log.write(*water);
         summary.ticks = s.world.tick();
     }
     summary.wall_seconds = seconds_since(start);

@@ -1,6 +1,7 @@
 #pragma once
 #include "config/scenario.hpp"
 #include "world/core/world.hpp"
+#include "world/io/fire_log.hpp"
 #include "world/io/trace_writer.hpp"
 
 #include <cstdint>
@@ -30,7 +31,7 @@ public:
 /// state; collects actuations; runs the clock in lockstep or realtime mode (DESIGN.md "Time").
 class WorldAdapter {
 public:
-    WorldAdapter(const ScenarioConfig& config, World& world, TraceWriter& trace);
+    WorldAdapter(const ScenarioConfig& config, World& world, TraceWriter& trace, FireLog& fire_log);
     ~WorldAdapter();
     WorldAdapter(const WorldAdapter&) = delete;
     WorldAdapter& operator=(const WorldAdapter&) = delete;

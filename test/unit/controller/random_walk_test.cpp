@@ -103,7 +103,7 @@ TEST(Controller, IsAFunctionOfSeedAndRobotId)
         Controller c(config, id);
         std::vector<Actuation> out;
         for (int k = 0; k < 2000; ++k)
-            out.push_back(c.step(SensorReadings{}));
+            out.push_back(c.step(SensorReadings{}, GlbsView{}).actuation);
         return out;
     };
     EXPECT_EQ(run(3, 1), run(3, 1));
@@ -114,7 +114,7 @@ TEST(Controller, IsAFunctionOfSeedAndRobotId)
 TEST(Controller, ExploresInTheDetectFireBehaviour)
 {
     Controller c(ScenarioConfig{}, 0);
-    const auto a = c.step(SensorReadings{});
+    const auto a = c.step(SensorReadings{}, GlbsView{}).actuation;
     EXPECT_EQ(a.behaviour, Behaviour::detect_fire);
     EXPECT_FALSE(a.water);
     EXPECT_GT(a.left_speed + a.right_speed, 0.0);

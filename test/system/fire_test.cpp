@@ -1,0 +1,110 @@
+// The fire scenario end to end (paper, Sections 4.1–4.2 and 5): A-GLBS, navigation, S-GLBS with
+// the imposed delay, the world's fire model and the milestones, over the real processes; and the
+// Δt sweep of one run held against real runs (in-process, which the chain tests hold
+// byte-identical to the DDS run).
+#include "run_helpers.hpp"
+#include "world/metrics/json.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace swarm::systest {
+namespace {
+
+using metrics::JsonValue;
+
+constexpr std::uint64_t seed = 2; // dissemination takes 1.4 s with this seed: Δt = 0.1 s is too short
+
+JsonValue result_of(const std::string& run_dir) { return metrics::parse_json(read_file(run_dir + "/result.json")); }
+
+double number(const JsonValue& v)
+{
+    return v.kind == JsonValue::Kind::integer ? static_cast<double>(v.integer) : v.number;
+}
+
+bool flag(const JsonValue& result, const char* section, const char* key)
+{
+    return result.find(section)->find(key)->boolean;
+}
+
+int metrics_for(const std::string& run_dir, const std::vector<std::string>& extra = {})
+{
+    std::vector<std::string> args = {std::string(SWARM_BUILD_DIR) + "/world/swarm-metrics", run_dir, "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return wait_command(start_command(args));
+}
+
+TEST(Fire, TheDefaultScenarioOverDdsPutsTheFireOutWithEveryMilestoneInOrder)
+{
+    const auto runs = runs_root("fire_default");
+    const auto run = run_swarm(runs, "run",
+                               {"seed=" + std::to_string(seed), "clock.duration=120",
+                                "dds.domain=" + std::to_string(random_domain())});
+    ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
+    ASSERT_EQ(read_lines(run.dir + "/heads.txt").size(), 21u) << "21 robots, one process each";
+    const auto result = result_of(run.dir);
+    EXPECT_EQ(result.find("failure")->kind, JsonValue::Kind::null);
+    EXPECT_TRUE(flag(result, "success", "ground_truth"));
+    EXPECT_TRUE(flag(result, "success", "criterion"));
+    const auto* m = result.find("milestones");
+    double last = 0.0;
+    for (const auto* key : {"t_a1", "t_a2", "t_a3", "t_s1", "t_s2", "t_s3"}) {
+        const auto* v = m->find(key);
+        ASSERT_TRUE(v && v->kind != JsonValue::Kind::null) << key << " not reached";
+        EXPECT_LE(last, number(*v)) << key << " out of order";
+        last = number(*v);
+    }
+    EXPECT_NEAR(number(*m->find("trigger")) - number(*m->find("t_s2")), 10.0, 0.11) << "trigger = ready block + Δt";
+    EXPECT_TRUE(read_file(run.dir + "/fire.jsonl").find("\"fire_out\":true") != std::string::npos);
+}
+
+std::vector<std::string> sim_sets(double delay)
+{
+    std::ostringstream d;
+    d << delay;
+    return {"seed=" + std::to_string(seed), "clock.duration=120", "glbs.imposed_delay=" + d.str()};
+}
+
+TEST(Fire, ATooShortImposedDelayFailsAndALargeOneSucceedsByCriterionAndByGroundTruth)
+{
+    const auto runs = runs_root("fire_delays");
+    ASSERT_EQ(run_sim(runs, "short", sim_sets(0.1)), 0);
+    ASSERT_EQ(run_sim(runs, "long", sim_sets(20.0)), 0);
+    ASSERT_EQ(metrics_for(runs + "/short"), 0);
+    ASSERT_EQ(metrics_for(runs + "/long"), 0);
+    const auto short_run = result_of(runs + "/short");
+    const auto long_run = result_of(runs + "/long");
+    EXPECT_FALSE(flag(short_run, "success", "criterion"));
+    EXPECT_FALSE(flag(short_run, "success", "ground_truth"));
+    EXPECT_EQ(short_run.find("failure")->string, "s_glbs_missed");
+    EXPECT_TRUE(read_file(runs + "/short/fire.jsonl").find("fire_out") == std::string::npos) << "the fire still burns";
+    EXPECT_TRUE(flag(long_run, "success", "criterion"));
+    EXPECT_TRUE(flag(long_run, "success", "ground_truth"));
+}
+
+TEST(Fire, EveryDelayFromOneRunAgreesWithRealRunsAtThatDelay)
+{
+    const auto runs = runs_root("fire_sweep");
+    ASSERT_EQ(run_sim(runs, "one", sim_sets(10.0)), 0);
+    ASSERT_EQ(metrics_for(runs + "/one", {"--delays", "0.1:3.0:0.1"}), 0);
+    const auto sweep = result_of(runs + "/one");
+    for (double delay : {0.1, 0.5, 1.0, 1.4, 1.5, 2.0, 3.0}) {
+        const auto name = "d" + std::to_string(static_cast<int>(std::lround(delay * 10)));
+        ASSERT_EQ(run_sim(runs, name, sim_sets(delay)), 0);
+        ASSERT_EQ(metrics_for(runs + "/" + name), 0);
+        const auto real = result_of(runs + "/" + name);
+        const JsonValue* predicted = nullptr;
+        for (const auto& row : sweep.find("by_delay")->array)
+            if (std::abs(number(*row.find("delay")) - delay) < 1e-9)
+                predicted = &row;
+        ASSERT_NE(predicted, nullptr) << delay;
+        EXPECT_EQ(predicted->find("criterion")->boolean, flag(real, "success", "criterion")) << "Δt " << delay;
+        EXPECT_EQ(predicted->find("ground_truth")->boolean, flag(real, "success", "ground_truth")) << "Δt " << delay;
+        EXPECT_NEAR(number(*predicted->find("s_glbs_time")), number(*real.find("s_glbs_time")), 1e-6) << delay;
+    }
+}
+
+} // namespace
+} // namespace swarm::systest

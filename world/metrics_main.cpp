@@ -1,0 +1,107 @@
+// swarm-metrics RUN [--delays A:B:STEP] [--quiet]: the paper's metrics of one run directory into
+// RUN/result.json, and a readable timeline on stdout. A failed experiment is a result (exit 0);
+// only unreadable input is an error.
+#include "config/loader.hpp"
+#include "world/metrics/metrics.hpp"
+#include "world/metrics/run_logs.hpp"
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace {
+
+using namespace swarm::metrics;
+
+void line(const char* label, const Milestone& m, const char* what) {
+    if (!m.time) {
+        std::printf("  %-7s     -    not reached (%s)\n", label, what);
+        return;
+    }
+    std::printf("  %-7s %6.1f s  robot %d %s\n", label, *m.time, m.robot.value_or(-1), what);
+}
+
+void span(const char* label, const std::optional<double>& t) {
+    if (t) std::printf("  %-19s %6.1f s\n", label, *t);
+    else std::printf("  %-19s      -\n", label);
+}
+
+void print_timeline(const RunMetrics& m) {
+    const Milestones& ms = m.milestones;
+    std::printf("run: seed %llu, %d robots, imposed delay %.1f s\n", static_cast<unsigned long long>(m.seed),
+                m.robots, m.imposed_delay);
+    line("t_a1", ms.t_a1, "reports the fire");
+    line("t_a2", ms.t_a2, "is the first to switch (A-GLBS on)");
+    line("t_a3", ms.t_a3, "is the last of R_async to switch");
+    line("t_s1", ms.t_s1, "sends the |R_sync|-th arrival confirmation");
+    line("t_s2", ms.t_s2, "is the first to hold the S-GLBS-ready chain");
+    line("t_s3", ms.t_s3, "is the R_est-th of R_sync to hold it");
+    if (ms.trigger) std::printf("  %-7s %6.1f s  extinguishers shoot\n", "trigger", *ms.trigger);
+    span("A-GLBS time", m.a_glbs_time);
+    span("navigation time", m.navigation_time);
+    span("dissemination time", m.dissemination_time);
+    span("S-GLBS time", m.s_glbs_time);
+    std::printf("  success: criterion %s / ground truth %s\n", m.criterion ? "yes" : "no",
+                !m.ground_truth ? "unknown" : (*m.ground_truth ? "yes" : "no"));
+    if (m.failure != Failure::none)
+        std::printf("  failure: %.*s\n", static_cast<int>(failure_name(m.failure).size()), failure_name(m.failure).data());
+}
+
+int usage() {
+    std::cerr << "usage: swarm-metrics RUN [--delays A:B:STEP] [--quiet]\n";
+    return 2;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::string run;
+    std::vector<double> delays = default_delays();
+    bool quiet = false;
+    try {
+        for (int i = 1; i < argc; ++i) {
+            const std::string arg = argv[i];
+            if (arg == "--quiet") quiet = true;
+            else if (arg == "--delays" && i + 1 < argc) delays = parse_delays(argv[++i]);
+            else if (!arg.empty() && arg[0] == '-') return usage();
+            else if (run.empty()) run = arg;
+            else return usage();
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "swarm-metrics: " << e.what() << "\n";
+        return 2;
+    }
+    if (run.empty()) return usage();
+
+    try {
+        const std::filesystem::path dir(run);
+        const swarm::ScenarioConfig config = swarm::load_config((dir / "config.yaml").string());
+        RunInput in;
+        in.seed = config.seed;
+        in.robots = config.swarm.robots;
+        in.tick = config.clock.tick;
+        in.glbs = config.glbs;
+        in.delays = delays;
+        for (int k = 0; k < config.swarm.robots; ++k) {
+            const std::string path = (dir / "events" / ("node-" + std::to_string(k) + ".jsonl")).string();
+            in.records.push_back(parse_robot_events(read_text_file(path), k, path));
+        }
+        const std::filesystem::path fire = dir / "fire.jsonl";
+        if (std::filesystem::exists(fire)) in.fire = parse_fire_log(read_text_file(fire.string()), fire.string());
+        else std::cerr << "swarm-metrics: warning: " << fire.string() << " missing; ground truth unknown\n";
+
+        const RunMetrics metrics = compute_metrics(in);
+        const std::filesystem::path out = dir / "result.json";
+        std::ofstream file(out);
+        file << to_json(metrics);
+        if (!file) throw LogError(out.string() + ": cannot write");
+        if (!quiet) print_timeline(metrics);
+    } catch (const std::exception& e) {
+        std::cerr << "swarm-metrics: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}
