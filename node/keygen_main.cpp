@@ -2,7 +2,7 @@
 // (DIR/keys/robot-K.pem) and the run's genesis (DIR/genesis.yaml) before any process starts
 // (DESIGN.md "Genesis"). The keys are derived from the scenario seed (chain::derive_robot_key), so
 // the same config gives the same keys and the same block hashes: simulation keys, not secrets.
-#include "config/loader.hpp"
+#include "config/command_line.hpp"
 #include "node/chain/genesis.hpp"
 #include "node/chain/keys.hpp"
 #include "node/chain_files/genesis_file.hpp"
@@ -33,28 +33,9 @@ int main(int argc, char** argv)
     namespace chain = swarm::chain;
     namespace fs = std::filesystem;
     try {
-        std::string config_path;
-        std::string out_dir;
-        std::vector<swarm::ConfigOverride> overrides;
-        for (int i = 1; i < argc; ++i) {
-            const std::string arg = argv[i];
-            const bool has_value = i + 1 < argc;
-            if (arg == "--config" && has_value)
-                config_path = argv[++i];
-            else if (arg == "--set" && has_value)
-                overrides.push_back(swarm::parse_override(argv[++i]));
-            else if (arg == "--out" && has_value)
-                out_dir = argv[++i];
-            else {
-                usage();
-                return 2;
-            }
-        }
-        if (config_path.empty() || out_dir.empty()) {
-            usage();
-            return 2;
-        }
-        const auto config = swarm::load_config(config_path, overrides);
+        const auto args = swarm::parse_command_line(argc, argv, {"--out"});
+        const std::string out_dir = args.required("--out");
+        const auto config = args.load();
 
         const fs::path keys_dir = fs::path(out_dir) / "keys";
         std::error_code ec;
@@ -73,6 +54,10 @@ int main(int argc, char** argv)
         std::printf("swarm-keygen: %zu keys in %s, genesis %s (hash %s)\n", run.keys.size(), keys_dir.c_str(),
                     genesis_path.c_str(), chain::to_hex(chain::genesis_hash(genesis)).c_str());
         return 0;
+    } catch (const swarm::UsageError& e) {
+        std::fprintf(stderr, "swarm-keygen: %s\n", e.what());
+        usage();
+        return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "swarm-keygen: %s\n", e.what());
         return 1;

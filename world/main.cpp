@@ -1,6 +1,6 @@
 // swarm-world [--config FILE] [--set key=value ...] [--run-dir DIR] [--write-config FILE]
 // The one world process: owns the clock, the arena, every body and the fire.
-#include "config/loader.hpp"
+#include "config/command_line.hpp"
 #include "msgs/process.hpp"
 #include "world/core/world.hpp"
 #include "world/io/link_script_file.hpp"
@@ -46,30 +46,11 @@ void write_summary(const std::string& path, const swarm::world::RunSummary& s)
 int main(int argc, char** argv)
 {
     try {
-        std::string config_path = "config/default.yaml";
-        std::string run_dir = ".";
-        std::string write_config;
-        std::string links_file;
-        std::vector<swarm::ConfigOverride> overrides;
-        for (int i = 1; i < argc; ++i) {
-            const std::string arg = argv[i];
-            const bool has_value = i + 1 < argc;
-            if (arg == "--config" && has_value)
-                config_path = argv[++i];
-            else if (arg == "--set" && has_value)
-                overrides.push_back(swarm::parse_override(argv[++i]));
-            else if (arg == "--run-dir" && has_value)
-                run_dir = argv[++i];
-            else if (arg == "--write-config" && has_value)
-                write_config = argv[++i];
-            else if (arg == "--links" && has_value)
-                links_file = argv[++i];
-            else {
-                usage();
-                return 2;
-            }
-        }
-        const auto config = swarm::load_config(config_path, overrides);
+        const auto args = swarm::parse_command_line(argc, argv, {"--run-dir", "--write-config", "--links"});
+        const std::string run_dir = args.option("--run-dir", ".");
+        const std::string write_config = args.option("--write-config");
+        const std::string links_file = args.option("--links");
+        const auto config = args.load();
         if (!write_config.empty()) {
             std::ofstream out(write_config);
             if (!(out << swarm::to_yaml(config)))
@@ -92,6 +73,10 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "swarm-world: %llu ticks in %.2f wall s%s\n", static_cast<unsigned long long>(summary.ticks),
                      summary.wall_seconds, summary.interrupted ? " (interrupted)" : "");
         return 0;
+    } catch (const swarm::UsageError& e) {
+        std::fprintf(stderr, "swarm-world: %s\n", e.what());
+        usage();
+        return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "swarm-world: %s\n", e.what());
         return 1;

@@ -2,7 +2,7 @@
 // The whole swarm in one process, no DDS: the world core, every robot core, an in-memory bus.
 // Writes the same files as a launch/swarm.sh run: config.yaml, trace.tsv, fire.jsonl,
 // events/node-K.jsonl, heads.txt.
-#include "config/loader.hpp"
+#include "config/command_line.hpp"
 #include "node/chain_files/run_chain.hpp"
 #include "node/robot/event_log.hpp"
 #include "world/io/fire_log.hpp"
@@ -41,31 +41,10 @@ struct File {
 int main(int argc, char** argv)
 {
     try {
-        std::string config_path = "config/default.yaml";
-        std::string run_dir;
-        std::string links_file;
-        std::vector<swarm::ConfigOverride> overrides;
-        for (int i = 1; i < argc; ++i) {
-            const std::string arg = argv[i];
-            const bool has_value = i + 1 < argc;
-            if (arg == "--config" && has_value)
-                config_path = argv[++i];
-            else if (arg == "--set" && has_value)
-                overrides.push_back(swarm::parse_override(argv[++i]));
-            else if (arg == "--run-dir" && has_value)
-                run_dir = argv[++i];
-            else if (arg == "--links" && has_value)
-                links_file = argv[++i];
-            else {
-                std::fprintf(stderr, "usage: swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE]\n");
-                return 2;
-            }
-        }
-        if (run_dir.empty()) {
-            std::fprintf(stderr, "swarm-sim: --run-dir is required\n");
-            return 2;
-        }
-        const auto config = swarm::load_config(config_path, overrides);
+        const auto args = swarm::parse_command_line(argc, argv, {"--run-dir", "--links"});
+        const std::string run_dir = args.required("--run-dir");
+        const std::string links_file = args.option("--links");
+        const auto config = args.load();
         std::filesystem::create_directories(run_dir + "/events");
         std::ofstream(run_dir + "/config.yaml") << swarm::to_yaml(config);
 
@@ -102,6 +81,10 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "swarm-sim: %d robots, %llu ticks in %.2f wall s\n", config.swarm.robots,
                      static_cast<unsigned long long>(total), wall);
         return 0;
+    } catch (const swarm::UsageError& e) {
+        std::fprintf(stderr, "swarm-sim: %s\nusage: swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE]\n",
+                     e.what());
+        return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "swarm-sim: %s\n", e.what());
         return 1;

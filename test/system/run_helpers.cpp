@@ -31,6 +31,35 @@ int random_domain()
     return static_cast<int>(rd() % 200) + 10;
 }
 
+namespace {
+
+/// fork + exec of argv (argv[0] a path) with extra environment; `own_group` puts the child in a
+/// process group of its own, as a terminal does with a job (so Ctrl-C can be sent to it all).
+pid_t spawn(std::vector<std::string> args, const std::vector<std::pair<std::string, std::string>>& env,
+            bool own_group)
+{
+    const pid_t pid = fork();
+    if (pid < 0)
+        throw std::runtime_error("fork failed");
+    if (pid == 0) {
+        if (own_group)
+            setpgid(0, 0);
+        for (const auto& [k, v] : env)
+            setenv(k.c_str(), v.c_str(), 1);
+        std::vector<char*> argv;
+        for (auto& a : args)
+            argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execv(argv[0], argv.data());
+        _exit(127);
+    }
+    if (own_group)
+        setpgid(pid, pid);
+    return pid;
+}
+
+} // namespace
+
 pid_t start_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets,
                   const std::vector<std::string>& extra)
 {
@@ -43,22 +72,7 @@ pid_t start_swarm(const std::string& runs, const std::string& name, const std::v
     }
     args.insert(args.end(), extra.begin(), extra.end());
     const std::string shm_report = runs + "/" + name + ".shm";
-    const pid_t pid = fork();
-    if (pid < 0)
-        throw std::runtime_error("fork failed");
-    if (pid == 0) {
-        setpgid(0, 0);
-        setenv("SWARM_BUILD_DIR", SWARM_BUILD_DIR, 1);
-        setenv("SWARM_SHM_REPORT", shm_report.c_str(), 1);
-        std::vector<char*> argv;
-        for (auto& a : args)
-            argv.push_back(a.data());
-        argv.push_back(nullptr);
-        execv(argv[0], argv.data());
-        _exit(127);
-    }
-    setpgid(pid, pid);
-    return pid;
+    return spawn(args, {{"SWARM_BUILD_DIR", SWARM_BUILD_DIR}, {"SWARM_SHM_REPORT", shm_report}}, true);
 }
 
 SwarmRun wait_swarm(pid_t pid, const std::string& runs, const std::string& name)
@@ -78,22 +92,7 @@ SwarmRun run_swarm(const std::string& runs, const std::string& name, const std::
     return wait_swarm(start_swarm(runs, name, sets, extra), runs, name);
 }
 
-pid_t start_command(const std::vector<std::string>& argv_in)
-{
-    std::vector<std::string> args = argv_in;
-    const pid_t pid = fork();
-    if (pid < 0)
-        throw std::runtime_error("fork failed");
-    if (pid == 0) {
-        std::vector<char*> argv;
-        for (auto& a : args)
-            argv.push_back(a.data());
-        argv.push_back(nullptr);
-        execv(argv[0], argv.data());
-        _exit(127);
-    }
-    return pid;
-}
+pid_t start_command(const std::vector<std::string>& argv) { return spawn(argv, {}, false); }
 
 int wait_command(pid_t pid)
 {

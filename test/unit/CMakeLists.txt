@@ -7,7 +7,7 @@ function(swarm_unit_test name)
 endfunction()
 
 swarm_unit_test(unit_config
-    SOURCES config/loader_test.cpp
+    SOURCES config/loader_test.cpp config/command_line_test.cpp
     LIBS swarm::config)
 target_compile_definitions(unit_config PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
