@@ -106,5 +106,20 @@ TEST(Fire, EveryDelayFromOneRunAgreesWithRealRunsAtThatDelay)
     }
 }
 
+TEST(Fire, FailuresAreResultsNotCrashes)
+{
+    const auto runs = runs_root("fire_failures");
+    // Too few robots for R_async (7): the swarm runs, the result says why nothing switched.
+    ASSERT_EQ(run_sim(runs, "few", {"swarm.robots=5", "clock.duration=60"}), 0);
+    ASSERT_EQ(metrics_for(runs + "/few"), 0);
+    EXPECT_EQ(result_of(runs + "/few").find("failure")->string, "too_few_robots");
+    // A run too short to find the fire.
+    ASSERT_EQ(run_sim(runs, "short", {"seed=" + std::to_string(seed), "clock.duration=0.2"}), 0);
+    ASSERT_EQ(metrics_for(runs + "/short"), 0);
+    const auto shortened = result_of(runs + "/short");
+    EXPECT_EQ(shortened.find("failure")->string, "fire_not_found");
+    EXPECT_EQ(shortened.find("milestones")->find("t_a1")->kind, JsonValue::Kind::null);
+}
+
 } // namespace
 } // namespace swarm::systest
