@@ -122,7 +122,11 @@ void apply(Qos& q, const TopicQos& t)
     q.resource_limits().max_instances = t.max_instances;
     q.resource_limits().max_samples_per_instance = t.depth;
     q.resource_limits().max_samples = t.depth * t.max_instances;
-    q.resource_limits().allocated_samples = std::min(q.resource_limits().max_samples, 64);
+    q.resource_limits().allocated_samples = std::min(q.resource_limits().max_samples, 16);
+    // Unbounded IDL sequences make fastddsgen assume 100 elements each: a chain message's "maximum"
+    // is megabytes, and the default (preallocated) history reserved that per sample, ~100 MiB per
+    // node (measured). Samples here are small; allocate them at their real size.
+    q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
 }
 
 } // namespace

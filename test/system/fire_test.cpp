@@ -60,6 +60,21 @@ TEST(Fire, TheDefaultScenarioOverDdsPutsTheFireOutWithEveryMilestoneInOrder)
     EXPECT_TRUE(read_file(run.dir + "/fire.jsonl").find("\"fire_out\":true") != std::string::npos);
 }
 
+TEST(Fire, OverDdsATooShortImposedDelayMissesTheSynchronousShot)
+{
+    const auto runs = runs_root("fire_dds_short");
+    const auto run = run_swarm(runs, "run",
+                               {"seed=" + std::to_string(seed), "clock.duration=75", "glbs.imposed_delay=0.1",
+                                "dds.domain=" + std::to_string(random_domain())});
+    ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
+    const auto result = result_of(run.dir);
+    EXPECT_FALSE(flag(result, "success", "criterion"));
+    EXPECT_FALSE(flag(result, "success", "ground_truth"));
+    EXPECT_EQ(result.find("failure")->string, "s_glbs_missed");
+    EXPECT_TRUE(read_file(run.dir + "/fire.jsonl").find("\"water_on\"") != std::string::npos) << "robots did shoot";
+    EXPECT_TRUE(read_file(run.dir + "/fire.jsonl").find("fire_out") == std::string::npos) << "but not together";
+}
+
 std::vector<std::string> sim_sets(double delay)
 {
     std::ostringstream d;
