@@ -50,7 +50,6 @@ Controller::Params Controller::params_from(const ScenarioConfig& config)
 
 Controller::Controller(const ScenarioConfig& config, RobotId id)
     : m_params(params_from(config)),
-      m_id(id),
       m_walk(m_params.walk, Rng(config.seed, rng_stream::controller_base + id)),
       m_navigator(m_params.navigate)
 {

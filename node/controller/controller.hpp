@@ -41,7 +41,6 @@ private:
     bool sees_only_white(const SensorReadings& sensors) const;
 
     Params m_params;
-    RobotId m_id;
     Behaviour m_behaviour = Behaviour::detect_fire;
     RandomWalk m_walk;
     Navigator m_navigator;

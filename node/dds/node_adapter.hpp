@@ -7,7 +7,7 @@
 namespace swarm::node {
 
 /// How a node's run ended: main turns it into the exit code.
-enum class NodeExit { finished = 0, stopped = 0, world_lost = 3 };
+enum class NodeExit { finished = 0, world_lost = 3 };
 
 /// The node's DDS edge: reads its own sensors, the shared clock and the chain messages addressed
 /// to it; holds tick k+1 back until every chain message its linked peers sent in tick k is here
@@ -21,7 +21,7 @@ public:
     NodeAdapter(const NodeAdapter&) = delete;
     NodeAdapter& operator=(const NodeAdapter&) = delete;
 
-    /// Runs until the world's final tick, a stop signal, or the world goes away.
+    /// Runs until the world's final tick or a stop signal (finished), or the world goes away.
     NodeExit run();
 
 private:
