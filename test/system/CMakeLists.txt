@@ -11,4 +11,4 @@ gtest_discover_tests(system_swarm TEST_PREFIX "system." PROPERTIES LABELS system
 # A hostile participant for the chain system tests.
 add_executable(swarm-inject inject_main.cpp)
 target_link_libraries(swarm-inject PRIVATE swarm::node_dds swarm::chain_files swarm_warnings)
-add_dependencies(system_swarm swarm-inject swarm-sim swarm-keygen swarm-metrics)
+add_dependencies(system_swarm swarm-inject swarm-sim swarm-keygen swarm-metrics swarm-monitor)

@@ -144,5 +144,26 @@ TEST(Chain, SwarmSimAndTheMultiProcessDdsRunWriteByteIdenticalLogs)
     EXPECT_TRUE(read_file(dds.dir + "/heads.txt") == read_file(sim_dir + "/heads.txt"));
 }
 
+TEST(Chain, AMonitorAttachedToARunningSwarmSeesTheWorldAndTheChainTraffic)
+{
+    const auto runs = runs_root("monitor");
+    const int domain = random_domain();
+    std::ostringstream script;
+    script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '" << runs
+           << "' --name run --set swarm.robots=6 --set arena.area=1 --set clock.duration=30 --set dds.domain=" << domain
+           << " >/dev/null 2>&1 & '" << SWARM_BUILD_DIR << "/msgs/swarm-monitor' --domain " << domain
+           << " --robots 6 --seconds 60 > '" << runs << "/monitor.txt'; wait %1";
+    const auto status = wait_command(start_command(
+        {std::string(SWARM_SOURCE_DIR) + "/test/system/in_netns.sh", "/usr/bin/env",
+         "SWARM_BUILD_DIR=" + std::string(SWARM_BUILD_DIR), "bash", "-c", script.str()}));
+    ASSERT_EQ(status, 0);
+    const auto lines = read_lines(runs + "/monitor.txt");
+    ASSERT_GE(lines.size(), 10u) << read_file(runs + "/monitor.txt");
+    EXPECT_EQ(lines.back().rfind("tick 300 ", 0), 0u) << "it follows the run to its end: " << lines.back();
+    EXPECT_TRUE(lines.back().find("status=") != std::string::npos) << lines.back();
+    EXPECT_TRUE(lines.back().find("block=") != std::string::npos) << lines.back();
+    EXPECT_EQ(read_lines(runs + "/run/heads.txt").size(), 6u) << "the swarm ran undisturbed";
+}
+
 } // namespace
 } // namespace swarm::systest

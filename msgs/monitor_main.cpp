@@ -1,0 +1,104 @@
+// swarm-monitor --domain D --robots N [--seconds S]
+// A passive participant: joins a running swarm's DDS domain (loopback only) and prints, once per
+// second of sim time, the tick, what the robots are doing, the fire, and the chain traffic it
+// saw (every robot's partition). Reads only; sends nothing.
+#include "SwarmPubSubTypes.h"
+#include "common/robot_io.hpp"
+#include "msgs/participant.hpp"
+#include "msgs/process.hpp"
+#include "msgs/topics.hpp"
+
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+namespace {
+
+struct Seen {
+    std::mutex mutex;
+    std::optional<swarm_msgs::WorldState> world;
+    std::uint64_t chain_messages = 0;
+    std::map<int, std::uint64_t> chain_by_kind;
+};
+
+const char* kind_name(int k)
+{
+    static const char* names[] = {"status", "block", "tx", "get_blocks", "blocks"};
+    return k >= 0 && k < 5 ? names[k] : "?";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    using namespace swarm;
+    int domain = 0, robots = 0;
+    double seconds = 0; // 0: until Ctrl-C
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string a = argv[i];
+        if (a == "--domain")
+            domain = std::stoi(argv[i + 1]);
+        else if (a == "--robots")
+            robots = std::stoi(argv[i + 1]);
+        else if (a == "--seconds")
+            seconds = std::stod(argv[i + 1]);
+        else {
+            std::fprintf(stderr, "usage: swarm-monitor --domain D --robots N [--seconds S]\n");
+            return 2;
+        }
+    }
+    if (robots <= 0) {
+        std::fprintf(stderr, "swarm-monitor: --robots N is required (it sizes unicast discovery)\n");
+        return 2;
+    }
+    try {
+        swarm::dds::install_stop_handlers();
+        Seen seen;
+        // A participant id above every robot's (robot k is k + 1), so the swarm's probes find it.
+        swarm::dds::Participant participant(swarm::dds::ParticipantOptions{domain, "swarm-monitor", robots + 3, robots + 8});
+        swarm::dds::Reader<swarm_msgs::WorldState, swarm_msgs::WorldStatePubSubType> world(
+            participant, topics::world, swarm::dds::TopicQos{}, [&](swarm_msgs::WorldState&& w) {
+                std::lock_guard lock(seen.mutex);
+                seen.world = std::move(w);
+            });
+        swarm::dds::Reader<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> chain(
+            participant, topics::chain, swarm::dds::TopicQos{256, 1, false, "robot/*"}, [&](swarm_msgs::ChainMessage&& m) {
+                std::lock_guard lock(seen.mutex);
+                ++seen.chain_messages;
+                ++seen.chain_by_kind[m.kind()];
+            });
+        const auto start = swarm::dds::WallClock::now();
+        std::uint64_t last_second = ~0ULL;
+        while (!swarm::dds::stop_requested() && (seconds <= 0 || swarm::dds::seconds_since(start) < seconds)) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            std::lock_guard lock(seen.mutex);
+            if (!seen.world)
+                continue;
+            const auto second = static_cast<std::uint64_t>(seen.world->sim_time());
+            if (second == last_second)
+                continue;
+            last_second = second;
+            std::map<std::string_view, int> behaviours;
+            for (const auto& r : seen.world->robots())
+                ++behaviours[r.alive() ? to_string(static_cast<Behaviour>(r.behaviour())) : "dead"];
+            std::printf("tick %llu  t %.1f s  fire %s ", static_cast<unsigned long long>(seen.world->tick()),
+                        seen.world->sim_time(), seen.world->fire().burning() ? "burning" : "out");
+            for (const auto& [name, count] : behaviours)
+                std::printf(" %.*s=%d", static_cast<int>(name.size()), name.data(), count);
+            std::printf("  chain msgs %llu (", static_cast<unsigned long long>(seen.chain_messages));
+            for (const auto& [kind, count] : seen.chain_by_kind)
+                std::printf(" %s=%llu", kind_name(kind), static_cast<unsigned long long>(count));
+            std::printf(" )\n");
+            std::fflush(stdout);
+            if (seen.world->tick() > 0 && world.matched() == 0)
+                break; // the world went away
+        }
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "swarm-monitor: %s\n", e.what());
+        return 1;
+    }
+}
