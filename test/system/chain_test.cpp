@@ -105,9 +105,7 @@ TEST(Chain, BadMessagesFromAHostileParticipantAreRejectedAndCountedAndNodesKeepR
            << " & while [ ! -f '" << runs << "/run/genesis.yaml' ]; do sleep 0.1; done; '" << SWARM_BUILD_DIR
            << "/test/system/swarm-inject' --domain " << domain << " --robots 4 --target 2 --at 150 --genesis '"
            << runs << "/run/genesis.yaml' > '" << runs << "/inject.log' 2>&1; wait %1";
-    const auto status = wait_command(start_command(
-        {std::string(SWARM_SOURCE_DIR) + "/test/system/in_netns.sh", "/usr/bin/env",
-         "SWARM_BUILD_DIR=" + std::string(SWARM_BUILD_DIR), "bash", "-c", script.str()}));
+    const auto status = run_script_in_netns(script.str());
     ASSERT_EQ(status, 0) << read_file(runs + "/run/logs/world.log");
     ASSERT_TRUE(read_file(runs + "/inject.log").find("sent 6 bad messages") != std::string::npos)
         << read_file(runs + "/inject.log");
@@ -153,9 +151,7 @@ TEST(Chain, AMonitorAttachedToARunningSwarmSeesTheWorldAndTheChainTraffic)
            << "' --name run --set swarm.robots=6 --set arena.area=1 --set clock.duration=30 --set dds.domain=" << domain
            << " >/dev/null 2>&1 & '" << SWARM_BUILD_DIR << "/msgs/swarm-monitor' --domain " << domain
            << " --robots 6 --seconds 60 > '" << runs << "/monitor.txt'; wait %1";
-    const auto status = wait_command(start_command(
-        {std::string(SWARM_SOURCE_DIR) + "/test/system/in_netns.sh", "/usr/bin/env",
-         "SWARM_BUILD_DIR=" + std::string(SWARM_BUILD_DIR), "bash", "-c", script.str()}));
+    const auto status = run_script_in_netns(script.str());
     ASSERT_EQ(status, 0);
     const auto lines = read_lines(runs + "/monitor.txt");
     ASSERT_GE(lines.size(), 10u) << read_file(runs + "/monitor.txt");

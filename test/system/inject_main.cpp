@@ -41,9 +41,15 @@ int main(int argc, char** argv)
     swarm::dds::Writer<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> out(
         participant, topics::chain, swarm::dds::TopicQos{256, 1, true, swarm::dds::robot_partition(receiver)});
     at = std::max<Tick>(at, 100);
+    // Matching a new writer can take longer than a small lockstep swarm needs for the nodes'
+    // link history (64 ticks): a message stamped before the match would arrive as "not linked".
+    while (out.matched() == 0)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
     while (now < at)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     const Tick k = now;
+    // Stamped with the sender's current tick, as a robot would.
+    const auto stamp = [&] { return Tick{now}; };
 
     auto msg = [&](RobotId from, Tick tick, sync::Payload p) {
         static std::uint32_t seq = 1'000'000;
@@ -64,13 +70,13 @@ int main(int argc, char** argv)
     const auto outsider = chain::derive_robot_key(987654321, 0).value();
     auto block = chain::build_block(genesis, tree.head().header, tree.head_hash(), tree.head_state(), {},
                                     genesis.period_ms, outsider);
-    out.write(msg(sender, k, sync::NewBlock{block}));
+    out.write(msg(sender, stamp(), sync::NewBlock{block}));
     // A transaction claiming to be from a sealer, signed by the outsider.
     chain::Transaction forged;
     forged.call = chain::ReportFire{chain::Location{0, 0}};
     chain::sign(forged, genesis.chain_id, outsider);
     forged.from = genesis.sealers.at(0).address;
-    out.write(msg(sender, k, sync::NewTransaction{forged}));
+    out.write(msg(sender, stamp(), sync::NewTransaction{forged}));
     out.flush(5.0);
     std::printf("swarm-inject: sent 6 bad messages to robot %u at tick %llu\n", receiver,
                 static_cast<unsigned long long>(k));

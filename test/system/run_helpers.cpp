@@ -114,6 +114,12 @@ int run_sim(const std::string& runs, const std::string& name, const std::vector<
     return wait_command(start_command(args));
 }
 
+int run_script_in_netns(const std::string& script)
+{
+    return wait_command(start_command({std::string(SWARM_SOURCE_DIR) + "/test/system/in_netns.sh", "/usr/bin/env",
+                                       "SWARM_BUILD_DIR=" + std::string(SWARM_BUILD_DIR), "bash", "-c", script}));
+}
+
 std::string write_file(const std::string& path, const std::string& content)
 {
     std::ofstream(path) << content;

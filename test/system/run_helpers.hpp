@@ -38,6 +38,10 @@ int run_sim(const std::string& runs, const std::string& name, const std::vector<
 pid_t start_command(const std::vector<std::string>& argv);
 int wait_command(pid_t pid);
 
+/// Runs a bash script in one private namespace (a swarm and its neighbours, e.g. a monitor);
+/// returns its exit status.
+int run_script_in_netns(const std::string& script);
+
 /// A file under the build tree with this content (a link script, say); returns its path.
 std::string write_file(const std::string& path, const std::string& content);
 
