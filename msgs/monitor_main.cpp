@@ -77,9 +77,14 @@ int main(int argc, char** argv)
             std::lock_guard lock(seen.mutex);
             if (!seen.world)
                 continue;
+            // The world's last sample is printed before leaving when the world goes away.
+            const bool world_gone = world.matched() == 0;
             const auto second = static_cast<std::uint64_t>(seen.world->sim_time());
-            if (second == last_second)
+            if (second == last_second) {
+                if (world_gone)
+                    break;
                 continue;
+            }
             last_second = second;
             std::map<std::string_view, int> behaviours;
             for (const auto& r : seen.world->robots())
@@ -93,8 +98,8 @@ int main(int argc, char** argv)
                 std::printf(" %s=%llu", kind_name(kind), static_cast<unsigned long long>(count));
             std::printf(" )\n");
             std::fflush(stdout);
-            if (seen.world->tick() > 0 && world.matched() == 0)
-                break; // the world went away
+            if (world_gone)
+                break;
         }
         return 0;
     } catch (const std::exception& e) {

@@ -245,8 +245,10 @@ RunSummary WorldAdapter::run()
     }
     summary.wall_seconds = seconds_since(start);
     s.publish(chain_counts, true);
-    // Reliable delivery of the final tick before the participant goes away, so nodes exit cleanly.
+    // Reliable delivery of the final tick (nodes exit on it) and the final state (monitors print
+    // it) before the participant goes away.
     s.tick_writer.flush(2.0);
+    s.world_writer.flush(2.0);
     return summary;
 }
 
