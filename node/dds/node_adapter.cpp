@@ -94,19 +94,20 @@ struct NodeAdapter::Impl {
         return *w;
     }
 
-    /// Lockstep: every message the world says was sent to us during tick `k - 1` is here.
-    bool barrier_met(const swarm_msgs::Tick& t) const
+    /// Lockstep: the senders of tick `k - 1` whose messages to us are not all here yet.
+    std::vector<RobotId> barrier_missing(const swarm_msgs::Tick& t) const
     {
+        std::vector<RobotId> missing;
         if (t.tick() == 0)
-            return true;
+            return missing;
         for (const auto& c : t.chain_counts()) {
             if (c.receiver() != id)
                 continue;
             const auto it = inbox.chain.find({t.tick() - 1, c.sender()});
             if ((it == inbox.chain.end() ? 0 : it->second.size()) < c.count())
-                return false;
+                missing.push_back(c.sender());
         }
-        return true;
+        return missing;
     }
 
     void write_line(const std::string& line)
@@ -156,7 +157,14 @@ NodeExit NodeAdapter::run()
 
     std::int64_t last_done = -1;
     Tick last_tick = 0;
+    // A peer killed right after acknowledging a tick takes its unsent messages with it, and the
+    // barrier would wait for them forever. A node gives up on them after half the dead-robot
+    // timeout, so that it still answers in time and only the killed robot is declared dead. This
+    // happens only when a process dies (a run is then not reproducible anyway) and is logged.
+    const double barrier_timeout = s.config.clock.dead_robot_timeout / 2.0;
+    std::optional<std::pair<Tick, dds::WallClock::time_point>> waiting_since;
     while (!stop) {
+        std::vector<RobotId> gave_up_on;
         std::optional<swarm_msgs::Sensors> sensors;
         std::vector<sync::ChainMessage> delivered;
         std::map<std::string, std::uint64_t> wire_dropped;
@@ -174,8 +182,18 @@ NodeExit NodeAdapter::run()
             if (!in.tick || !in.sensors || static_cast<std::int64_t>(in.sensors->tick()) <= last_done ||
                 in.tick->tick() < in.sensors->tick())
                 return false;
-            if (lockstep && (in.tick->tick() != in.sensors->tick() || !s.barrier_met(*in.tick)))
+            if (lockstep && in.tick->tick() != in.sensors->tick())
                 return false;
+            if (lockstep) {
+                const auto missing = s.barrier_missing(*in.tick);
+                if (!missing.empty()) {
+                    if (!waiting_since || waiting_since->first != in.tick->tick())
+                        waiting_since = {in.tick->tick(), dds::WallClock::now()};
+                    if (dds::seconds_since(waiting_since->second) < barrier_timeout)
+                        return false;
+                    gave_up_on = missing;
+                }
+            }
             sensors = in.sensors;
             const Tick k = in.sensors->tick();
             // Deliver everything sent before this tick, in (sender, seq) order (the core sorts).
@@ -197,6 +215,12 @@ NodeExit NodeAdapter::run()
         if (!sensors)
             continue;
         const auto readings = dds::from_msg(*sensors);
+        if (!gave_up_on.empty()) {
+            std::string ids;
+            for (auto r : gave_up_on)
+                ids += (ids.empty() ? "" : ",") + std::to_string(r);
+            s.write_line("{\"tick\":" + std::to_string(readings.tick) + ",\"barrier_gave_up_on\":[" + ids + "]}");
+        }
         auto step = s.robot.step(readings, std::move(delivered));
         last_done = static_cast<std::int64_t>(readings.tick);
         last_tick = readings.tick;
