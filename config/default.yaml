@@ -37,6 +37,10 @@ random_walk:
 comm:
   range: 0.40                 # m; paper, Table 1
   line_of_sight: true         # true | false: other robots' bodies block a link; paper, Table 1
+  profile: geth               # the network between linked robots: a file of config/comm/ (ideal | geth | radio),
+                              # which gives setup_delay, latency, jitter, bandwidth, queue and loss; any of those
+                              # keys set here or with --set wins over the profile's. geth reproduces the paper
+                              # (docs/network.md)
 
 fire:
   diameter: 0.60              # m, of the black patch, < arena side; paper, Table 1

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -38,7 +39,11 @@ constexpr std::string_view k_robot_keys[] = {"body_radius",     "wheel_base",   
                                              "max_wheel_speed", "proximity_range",      "proximity_angles_deg",
                                              "ground_sensors"};
 constexpr std::string_view k_random_walk_keys[] = {"mean_leg", "max_turn", "avoid_threshold"};
-constexpr std::string_view k_comm_keys[] = {"range", "line_of_sight"};
+constexpr std::string_view k_comm_keys[] = {"range",   "line_of_sight", "profile", "setup_delay", "latency",
+                                            "jitter",  "bandwidth",     "queue",   "loss"};
+/// What a config/comm/ profile file holds: the network model, not who is in range.
+constexpr std::string_view k_comm_model_keys[] = {"setup_delay", "latency", "jitter", "bandwidth", "queue", "loss"};
+constexpr SectionSchema k_profile_section{"comm", k_comm_model_keys};
 constexpr std::string_view k_fire_keys[] = {"diameter"};
 constexpr std::string_view k_chain_keys[] = {"period", "seal_until"};
 constexpr std::string_view k_glbs_keys[] = {"r_est", "delta_r_sync", "delta_r_async", "imposed_delay"};
@@ -221,6 +226,23 @@ Parse parse_integer(std::string_view text, Int& out)
     return Parse::ok;
 }
 
+std::string read_file(const std::string& path)
+{
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw ConfigError(one_line(path + ": cannot open: is a directory"));
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        const int err = errno;
+        throw ConfigError(one_line(path + ": cannot open: " + std::generic_category().message(err)));
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad())
+        throw ConfigError(one_line(path + ": cannot read"));
+    return text.str();
+}
+
 // ---- the collected document ---------------------------------------------------------------------
 
 /// One leaf key's value and where it came from.
@@ -236,6 +258,9 @@ public:
 
     void add_file(const std::string& text);
     void add_override(const ConfigOverride& o);
+    /// The comm model keys that neither the file nor an override gave come from the profile
+    /// named by comm.profile (default: CommConfig's), when one is named.
+    void add_profile();
     ScenarioConfig build() const;
 
 private:
@@ -248,6 +273,9 @@ private:
     const Entry* find(std::string_view path) const;
 
     void add_section(const SectionSchema& section, const YAML::Node& map, const std::string& override_label);
+    void add_root(const YAML::Node& root, std::span<const SectionSchema> sections);
+    YAML::Node load_root(const std::string& text) const;
+    void read_profile_name(std::string& out) const;
 
     // Field readers: absent keys keep the default already in `out`.
     void read_double(std::string_view path, double& out, const std::function<bool(double)>& ok,
@@ -316,7 +344,7 @@ void Loader::add_section(const SectionSchema& section, const YAML::Node& map, co
     }
 }
 
-void Loader::add_file(const std::string& text)
+YAML::Node Loader::load_root(const std::string& text) const
 {
     std::vector<YAML::Node> docs;
     try {
@@ -329,16 +357,31 @@ void Loader::add_file(const std::string& text)
         fail(m_name + ":" + std::to_string(line), "YAML syntax", msg);
     }
     if (docs.empty())
-        return; // an empty file: every key keeps its default
+        return YAML::Node(); // an empty file: every key keeps its default
     if (docs.size() > 1)
         fail(where_line(docs[1]), k_top_level,
              "expected one YAML document, got " + std::to_string(docs.size()));
-    const YAML::Node& root = docs.front();
+    return docs.front();
+}
+
+void Loader::add_file(const std::string& text) { add_root(load_root(text), k_sections); }
+
+void Loader::add_root(const YAML::Node& root, std::span<const SectionSchema> sections)
+{
     if (root.IsNull())
         return;
+    // A whole config, or a profile file (its sections only, no top-level values).
+    const bool whole_config = sections.data() == std::data(k_sections);
+    const auto allowed = [&] {
+        std::string out;
+        if (whole_config)
+            return allowed_top_level();
+        for (const auto& sec : sections)
+            out += (out.empty() ? "" : ", ") + std::string(sec.name);
+        return out;
+    };
     if (!root.IsMap())
-        fail(where_line(root), k_top_level,
-             "expected a map of sections (" + allowed_top_level() + "), got " + describe(root));
+        fail(where_line(root), k_top_level, "expected a map of sections (" + allowed() + "), got " + describe(root));
 
     std::map<std::string, int, std::less<>> seen;
     for (const auto& kv : root) {
@@ -350,9 +393,13 @@ void Loader::add_file(const std::string& text)
         const int line = key.Mark().line + 1;
         if (auto [it, fresh] = seen.emplace(name, line); !fresh)
             fail(where_line(key), name, "duplicate key (first at line " + std::to_string(it->second) + ")");
-        if (is_top_value(name)) {
+        const SectionSchema* section = nullptr;
+        for (const auto& sec : sections)
+            if (sec.name == name)
+                section = &sec;
+        if (whole_config && is_top_value(name)) {
             m_entries[name] = Entry{value, line, {}};
-        } else if (const SectionSchema* section = find_section(name)) {
+        } else if (section != nullptr) {
             if (value.IsNull())
                 continue; // "arena:" with nothing under it: all defaults
             if (!value.IsMap())
@@ -360,7 +407,7 @@ void Loader::add_file(const std::string& text)
                      "expected a map of keys (" + join(section->keys) + "), got " + describe(value));
             add_section(*section, value, {});
         } else {
-            fail(where_line(key), name, "unknown key; allowed at the top level: " + allowed_top_level());
+            fail(where_line(key), name, "unknown key; allowed at the top level: " + allowed());
         }
     }
 }
@@ -408,6 +455,52 @@ void Loader::add_override(const ConfigOverride& o)
     if (parts.size() > 2)
         fail(label, o.key, path + " is a value, not a section");
     m_entries[path] = Entry{value, 0, label};
+}
+
+void Loader::read_profile_name(std::string& out) const
+{
+    const Entry* e = find("comm.profile");
+    if (e == nullptr)
+        return;
+    const YAML::Node& node = e->value;
+    const auto valid = [](const std::string& name) {
+        return !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+            return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
+        });
+    };
+    if (!node.IsScalar() || !valid(node.Scalar()))
+        fail(where(*e), "comm.profile",
+             "expected the name of a file in config/comm/ (lower-case letters, digits, _ and -), got " +
+                 describe(node));
+    out = node.Scalar();
+}
+
+void Loader::add_profile()
+{
+    std::string name = CommConfig{}.profile;
+    read_profile_name(name);
+    const bool complete = std::all_of(std::begin(k_comm_model_keys), std::end(k_comm_model_keys),
+                                      [&](std::string_view key) { return find("comm." + std::string(key)); });
+    // A snapshot names its profile and spells out every value: it loads without the profile file.
+    if (complete || (find("comm.profile") == nullptr))
+        return;
+    // Beside the config first (a run directory or an experiment may bring its own), then the
+    // project's own config/comm/.
+    const std::filesystem::path beside = std::filesystem::path(m_name).parent_path() / "comm" / (name + ".yaml");
+    const std::filesystem::path shipped = std::filesystem::path(SWARM_CONFIG_DIR) / "comm" / (name + ".yaml");
+    std::error_code ec;
+    const std::filesystem::path path = std::filesystem::is_regular_file(beside, ec) ? beside : shipped;
+    if (!std::filesystem::is_regular_file(path, ec))
+        fail(where(*find("comm.profile")), "comm.profile",
+             "no profile '" + name + "': neither " + beside.string() + " nor " + shipped.string() + " exists");
+    Loader profile(path.string());
+    profile.add_root(profile.load_root(read_file(path.string())), std::span(&k_profile_section, 1));
+    for (auto& [key, entry] : profile.m_entries)
+        if (find(key) == nullptr) {
+            Entry e = entry;
+            e.override_label = profile.where(entry);
+            m_entries[key] = e;
+        }
 }
 
 // ---- field readers ------------------------------------------------------------------------------
@@ -628,6 +721,15 @@ ScenarioConfig Loader::build() const
 
     read_double("comm.range", c.comm.range, positive, "must be > 0");
     read_bool("comm.line_of_sight", c.comm.line_of_sight);
+    read_profile_name(c.comm.profile);
+    const auto seconds_up_to = [](double max) { return [max](double v) { return v >= 0.0 && v <= max; }; };
+    read_double("comm.setup_delay", c.comm.setup_delay, seconds_up_to(60.0), "must be in [0, 60] s");
+    read_double("comm.latency", c.comm.latency, seconds_up_to(10.0), "must be in [0, 10] s");
+    read_double("comm.jitter", c.comm.jitter, seconds_up_to(10.0), "must be in [0, 10] s");
+    read_double("comm.bandwidth", c.comm.bandwidth, non_negative, "must be >= 0 (0: unlimited)");
+    read_double("comm.queue", c.comm.queue, [](double v) { return v >= 1.0 && v <= 1e9; },
+                "must be in [1, 1e9] bytes");
+    read_double("comm.loss", c.comm.loss, [](double v) { return v >= 0.0 && v < 1.0; }, "must be in [0, 1)");
 
     read_double("fire.diameter", c.fire.diameter, positive, "must be > 0");
     read_double("chain.period", c.chain.period, positive, "must be > 0");
@@ -689,6 +791,12 @@ void Loader::check_consistency(ScenarioConfig& c) const
              "must be > 2 x robot.body_radius = " + short_number(clearance) + " m (robots never come closer), got " +
                  short_number(c.comm.range));
 
+    // The receiver keeps its links that long to judge a sender (node/net/delivery.hpp).
+    if (c.comm.bandwidth > 0.0 && c.comm.queue / c.comm.bandwidth > 60.0)
+        fail(where_any({"comm.queue", "comm.bandwidth"}), "comm.queue",
+             "comm.queue / comm.bandwidth = " + short_number(c.comm.queue / c.comm.bandwidth) +
+                 " s of waiting, must be <= 60 s");
+
     if (c.clock.duration < c.clock.tick)
         fail(where_any({"clock.duration", "clock.tick"}), "clock.duration",
              "must be at least one clock.tick (" + short_number(c.clock.tick) + " s), got " +
@@ -704,23 +812,6 @@ void Loader::check_consistency(ScenarioConfig& c) const
              "must be >= clock.tick (" + short_number(c.clock.tick) + " s), got " + short_number(c.chain.period));
     // Fewer robots than |R_async| is a valid experiment whose result is a failure (issue 5), not a
     // config error.
-}
-
-std::string read_file(const std::string& path)
-{
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw ConfigError(one_line(path + ": cannot open: is a directory"));
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        const int err = errno;
-        throw ConfigError(one_line(path + ": cannot open: " + std::generic_category().message(err)));
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad())
-        throw ConfigError(one_line(path + ": cannot read"));
-    return text.str();
 }
 
 } // namespace
@@ -755,6 +846,7 @@ ScenarioConfig load_config_text(const std::string& text, const std::string& name
     loader.add_file(text);
     for (const auto& o : overrides)
         loader.add_override(o);
+    loader.add_profile();
     return loader.build();
 }
 
@@ -797,6 +889,13 @@ std::string to_yaml(const ScenarioConfig& c)
     out << "comm:\n";
     out << "  range: " << d(c.comm.range) << "\n";
     out << "  line_of_sight: " << (c.comm.line_of_sight ? "true" : "false") << "\n";
+    out << "  profile: " << c.comm.profile << "\n";
+    out << "  setup_delay: " << d(c.comm.setup_delay) << "\n";
+    out << "  latency: " << d(c.comm.latency) << "\n";
+    out << "  jitter: " << d(c.comm.jitter) << "\n";
+    out << "  bandwidth: " << d(c.comm.bandwidth) << "\n";
+    out << "  queue: " << d(c.comm.queue) << "\n";
+    out << "  loss: " << d(c.comm.loss) << "\n";
     out << "fire:\n";
     out << "  diameter: " << d(c.fire.diameter) << "\n";
     out << "chain:\n";

@@ -47,9 +47,19 @@ struct RandomWalkConfig {
     double avoid_threshold = 0.1;     ///< proximity reading above which a robot turns away
 };
 
+/// Who can talk to whom (the link mask), and what the network between two linked robots does
+/// to a chain message (node/net/delivery.hpp). The model's defaults are config/comm/geth.yaml's,
+/// the profile that reproduces the paper (docs/network.md); `ideal` is one tick, no loss.
 struct CommConfig {
     double range = 0.40;      ///< m (paper, Table 1)
     bool line_of_sight = true; ///< other robots' bodies block a link
+    std::string profile = "geth"; ///< the config/comm/ file the model values below came from
+    double setup_delay = 1.0; ///< s of unbroken contact before a link carries chain messages
+    double latency = 0.25;    ///< s per message
+    double jitter = 0.5;      ///< s, uniform in [0, jitter] on top of the latency
+    double bandwidth = 0.0;   ///< bytes per s of sim time per directed link; 0 = unlimited
+    double queue = 65536.0;   ///< bytes that may wait on one link (with a bandwidth)
+    double loss = 0.0;        ///< probability that a message is lost, in [0, 1)
 };
 
 struct FireConfig {

@@ -31,6 +31,11 @@ add_library(swarm_sync STATIC
 add_library(swarm::sync ALIAS swarm_sync)
 target_link_libraries(swarm_sync PUBLIC swarm::chain PRIVATE swarm_warnings)
 
+# Pure core: the network between two linked robots (delivery rule and comm model), one per receiver.
+add_library(swarm_net STATIC net/delivery.cpp)
+add_library(swarm::net ALIAS swarm_net)
+target_link_libraries(swarm_net PUBLIC swarm::sync swarm::scenario PRIVATE swarm_warnings)
+
 # Pure core: the behaviour FSM.
 add_library(swarm_controller STATIC
     controller/avoidance.cpp
@@ -47,7 +52,7 @@ add_library(swarm_robot STATIC
     robot/event_log.cpp
 )
 add_library(swarm::robot ALIAS swarm_robot)
-target_link_libraries(swarm_robot PUBLIC swarm::controller swarm::sync PRIVATE swarm_warnings)
+target_link_libraries(swarm_robot PUBLIC swarm::controller swarm::sync swarm::net PRIVATE swarm_warnings)
 
 add_library(swarm_node_dds STATIC
     dds/node_adapter.cpp

@@ -1,7 +1,14 @@
-// swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR
+// swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE] [--stop-after-ready S]
 // The whole swarm in one process, no DDS: the world core, every robot core, an in-memory bus.
 // Writes the same files as a launch/swarm.sh run: config.yaml, trace.tsv, fire.jsonl,
 // events/node-K.jsonl, heads.txt.
+//
+// --stop-after-ready S ends the run S s of sim time after the first tick in which some robot's
+// head holds an S-GLBS-ready block (t_s2), instead of at clock.duration (whichever comes first).
+// Every metric of the run is fixed by then when S >= the largest Δt asked of swarm-metrics plus a
+// margin for a ready block that a reorg replaces (docs/metrics.md: nothing after the first shot
+// counts); launch/sweep.sh passes max(Δt) + its margin. Without the option the run and its files
+// are exactly those of the full duration.
 #include "config/command_line.hpp"
 #include "node/chain_files/run_chain.hpp"
 #include "node/robot/event_log.hpp"
@@ -11,6 +18,7 @@
 #include "world/sim/in_process_swarm.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -36,15 +44,45 @@ struct File {
     std::FILE* f;
 };
 
+/// The --stop-after-ready value in ticks (rounded up), or nothing when the option is absent.
+std::optional<swarm::Tick> stop_after_ready_ticks(const std::string& text, double tick)
+{
+    if (text.empty())
+        return std::nullopt;
+    std::size_t used = 0;
+    double seconds = -1.0;
+    try {
+        seconds = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || !std::isfinite(seconds) || seconds < 0.0 || seconds > 1e6)
+        throw swarm::UsageError("--stop-after-ready: '" + text + "' is not a number of seconds in [0, 1e6]");
+    // 1e-9: 40.0 s at 0.1 s/tick is 400 ticks, not 401.
+    return static_cast<swarm::Tick>(std::ceil(seconds / tick - 1e-9));
+}
+
+/// Whether some robot's own head holds an S-GLBS-ready block (the event logs' `sync_ready`).
+bool any_head_ready(const swarm::sim::InProcessSwarm& swarm)
+{
+    for (swarm::RobotId id = 0; id < swarm.robot_count(); ++id) {
+        const auto& chain = swarm.robot(id).chain();
+        if (swarm::robot::glbs_view(chain.tree().head_state(), chain.address()).sync_ready)
+            return true;
+    }
+    return false;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
     try {
-        const auto args = swarm::parse_command_line(argc, argv, {"--run-dir", "--links"});
+        const auto args = swarm::parse_command_line(argc, argv, {"--run-dir", "--links", "--stop-after-ready"});
         const std::string run_dir = args.required("--run-dir");
         const std::string links_file = args.option("--links");
         const auto config = args.load();
+        const auto stop_after = stop_after_ready_ticks(args.option("--stop-after-ready"), config.clock.tick);
         std::filesystem::create_directories(run_dir + "/events");
         std::ofstream(run_dir + "/config.yaml") << swarm::to_yaml(config);
 
@@ -61,28 +99,41 @@ int main(int argc, char** argv)
 
         const auto start = std::chrono::steady_clock::now();
         const auto total = config.total_ticks();
+        std::optional<swarm::Tick> ready_tick; // the first tick some head is ready (only with --stop-after-ready)
         while (swarm.world().tick() < total) {
             swarm.step([&](swarm::Tick k, swarm::RobotId id, const swarm::Pose& p,
                            swarm::Behaviour b) { trace.write(k, id, p, b); },
                        [&](swarm::RobotId id, const std::string& line) { logs[id]->line(line); });
             if (const auto& water = swarm.world().last_water())
                 fire_log.write(*water);
+            if (!stop_after)
+                continue;
+            const swarm::Tick done = swarm.world().tick(); // ticks 0 .. done-1 have run
+            if (!ready_tick && any_head_ready(swarm))
+                ready_tick = done - 1;
+            if (ready_tick && done > *ready_tick + *stop_after)
+                break; // the last tick run is ready_tick + stop_after: S s after t_s2
         }
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
         File heads(run_dir + "/heads.txt");
-        const auto last = total == 0 ? 0 : total - 1;
+        const auto ran = swarm.world().tick(); // == total unless stopped after readiness
+        const auto last = ran == 0 ? 0 : ran - 1;
         for (swarm::RobotId id = 0; id < swarm.robot_count(); ++id) {
             const auto& tree = swarm.robot(id).chain().tree();
-            logs[id]->line(swarm::robot::final_line(last, tree));
+            logs[id]->line(swarm::robot::final_line(last, swarm.robot(id).chain()));
             heads.line("robot " + std::to_string(id) + ": height " + std::to_string(tree.height()) + " head " +
                        swarm::chain::to_hex(tree.head_hash()).substr(0, 16));
         }
         std::fprintf(stderr, "swarm-sim: %d robots, %llu ticks in %.2f wall s\n", config.swarm.robots,
-                     static_cast<unsigned long long>(total), wall);
+                     static_cast<unsigned long long>(ran), wall);
+        if (ran < total)
+            std::fprintf(stderr, "swarm-sim: stopped at tick %llu of %llu, %s s after the first S-GLBS-ready head (tick %llu)\n",
+                         static_cast<unsigned long long>(ran), static_cast<unsigned long long>(total),
+                         args.option("--stop-after-ready").c_str(), static_cast<unsigned long long>(*ready_tick));
         return 0;
     } catch (const swarm::UsageError& e) {
-        std::fprintf(stderr, "swarm-sim: %s\nusage: swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE]\n",
+        std::fprintf(stderr, "swarm-sim: %s\nusage: swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE] [--stop-after-ready S]\n",
                      e.what());
         return 2;
     } catch (const std::exception& e) {

@@ -36,7 +36,7 @@ BlockTree::BlockTree(const Genesis& genesis, BlockTreeLimits limits) : m_genesis
     ChainState state(genesis.contract);
     Block block = genesis_block(genesis, state.state_root());
     const Hash hash = block_hash(block);
-    m_entries.emplace(hash, Entry{std::move(block), 0, 0, std::move(state)});
+    m_entries.emplace(hash, Entry{std::move(block), 0, 0, std::move(state), {}});
     m_canonical.push_back(hash);
 }
 
@@ -52,6 +52,12 @@ const ChainState* BlockTree::state_of(const Hash& hash) const
 {
     const auto it = m_entries.find(hash);
     return it == m_entries.end() ? nullptr : &it->second.state;
+}
+
+const std::vector<Receipt>* BlockTree::receipts_of(const Hash& hash) const
+{
+    const auto it = m_entries.find(hash);
+    return it == m_entries.end() ? nullptr : &it->second.receipts;
 }
 
 std::optional<std::uint64_t> BlockTree::total_difficulty_of(const Hash& hash) const
@@ -138,7 +144,7 @@ std::optional<Rejection> BlockTree::connect(const Hash& hash, const Block& block
     if (state.state_root() != block.header.state_root)
         return Rejection{TreeError::bad_state_root};
     m_entries.emplace(hash, Entry{block, parent.number + 1, parent.total_difficulty + block.header.difficulty,
-                                  std::move(state)});
+                                  std::move(state), std::move(receipts).value()});
     if (better_than_head(hash))
         set_head(hash);
     return std::nullopt;

@@ -83,6 +83,8 @@ public:
     bool holds(const Hash& hash) const;
     const Block* find(const Hash& hash) const;
     const ChainState* state_of(const Hash& hash) const;
+    /// What each of the block's transactions did, in block order (reverts included).
+    const std::vector<Receipt>* receipts_of(const Hash& hash) const;
     std::optional<std::uint64_t> total_difficulty_of(const Hash& hash) const;
     /// The canonical block at `number`, if the head is that high.
     std::optional<Hash> canonical(BlockNumber number) const;
@@ -99,6 +101,7 @@ private:
         BlockNumber number = 0;
         std::uint64_t total_difficulty = 0;
         ChainState state;
+        std::vector<Receipt> receipts;
     };
     struct Held {
         Block block;

@@ -64,6 +64,15 @@ bool TxPool::contains(const Address& from, std::uint64_t nonce) const
     return it != m_by_sender.end() && it->second.count(nonce) != 0;
 }
 
+std::vector<Transaction> TxPool::pending(const Address& from) const
+{
+    std::vector<Transaction> out;
+    if (const auto it = m_by_sender.find(from); it != m_by_sender.end())
+        for (const auto& [nonce, tx] : it->second)
+            out.push_back(tx);
+    return out;
+}
+
 void TxPool::prune(const ChainState& head)
 {
     for (auto it = m_by_sender.begin(); it != m_by_sender.end();) {

@@ -40,6 +40,8 @@ public:
 
     std::size_t size() const { return m_size; }
     bool contains(const Address& from, std::uint64_t nonce) const;
+    /// `from`'s waiting transactions, in nonce order.
+    std::vector<Transaction> pending(const Address& from) const;
 
 private:
     void prune(const ChainState& head);

@@ -21,6 +21,9 @@ struct GlbsView {
     bool in_r_sync = false;
     bool extinguisher = false;    ///< this robot is one of the first R_est arrivals
     std::optional<double> trigger_time; ///< s of sim time: the ready block's timestamp + Δt
+    bool report_pending = false;  ///< a report_fire transaction of this robot waits in its pool (not on its head chain)
+    bool confirm_pending = false; ///< likewise a confirm_fire
+    bool arrival_pending = false; ///< likewise a confirm_arrival
     friend bool operator==(const GlbsView&, const GlbsView&) = default;
 };
 

@@ -209,7 +209,7 @@ NodeExit NodeAdapter::run()
             break;
         if (lost) {
             std::fprintf(stderr, "swarm-node %u: lost the world; exiting\n", s.id);
-            s.write_line(robot::final_line(last_tick, s.robot.chain().tree()));
+            s.write_line(robot::final_line(last_tick, s.robot.chain()));
             return NodeExit::world_lost;
         }
         if (!sensors)
@@ -239,7 +239,7 @@ NodeExit NodeAdapter::run()
             s.write_line("{\"tick\":" + std::to_string(readings.tick) + ",\"wire_dropped\":{\"reason\":\"" + reason +
                          "\",\"count\":" + std::to_string(count) + "}}");
     }
-    s.write_line(robot::final_line(last_tick, s.robot.chain().tree()));
+    s.write_line(robot::final_line(last_tick, s.robot.chain()));
     // Traffic figures go beside the event log, not into it: swarm-sim has no wire to measure.
     if (auto* stats = std::fopen(s.stats_path.c_str(), "w")) {
         std::fprintf(stats, "{\"ticks\":%llu,\"chain_messages_out\":%llu,\"chain_bytes_out\":%llu}\n",

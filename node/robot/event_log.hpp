@@ -1,6 +1,7 @@
 #pragma once
 // The node's event log: one JSON line per tick in which anything happened. The text is a pure
 // function of the step's report, so the multi-process run and swarm-sim write the same bytes.
+#include "node/net/delivery.hpp"
 #include "node/sync/sync_node.hpp"
 
 #include <optional>
@@ -14,21 +15,36 @@ struct RobotEvents {
     std::vector<std::string> requests;  ///< transactions the controller asked for ("report_fire", ...)
     std::vector<std::string> glbs;      ///< GLBS facts that became true on the robot's head
     std::vector<std::string> glbs_lost; ///< facts a reorg took away
-    std::optional<chain::TimestampMs> ready_ms;   ///< the ready block's timestamp, when it changed
-    std::optional<chain::TimestampMs> trigger_ms; ///< the trigger time, with ready_ms
+    /// The head's A-GLBS switch block, when it changed (nullopt inside: the head has none now).
+    std::optional<std::optional<chain::Hash>> switch_block;
+    /// The head's S-GLBS ready block, when it changed; ready_ms and trigger_ms come with it.
+    std::optional<std::optional<chain::Hash>> ready_block;
+    std::optional<chain::TimestampMs> ready_ms;   ///< the ready block's timestamp
+    std::optional<chain::TimestampMs> trigger_ms; ///< the trigger time
     std::optional<Behaviour> behaviour; ///< the behaviour, when it changed
     std::optional<bool> water;          ///< the water, when it changed
+    net::DeliveryReport network;        ///< incoming messages the network lost
     bool empty() const
     {
-        return requests.empty() && glbs.empty() && glbs_lost.empty() && !ready_ms && !behaviour && !water;
+        return network.empty() && requests.empty() && glbs.empty() && glbs_lost.empty() && !switch_block && !ready_block && !behaviour &&
+               !water;
     }
 };
+
+/// The head's A-GLBS switch block and S-GLBS ready block of the scenario's fire, if any.
+struct GlbsBlocks {
+    std::optional<chain::Hash> switch_block;
+    std::optional<chain::Hash> ready_block;
+    friend bool operator==(const GlbsBlocks&, const GlbsBlocks&) = default;
+};
+GlbsBlocks head_glbs_blocks(const chain::BlockTree& tree);
 
 /// The line for `tick` (sim time `now_ms`), or "" when nothing happened. No trailing newline.
 std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepReport& report,
                        const RobotEvents& robot = {});
 
-/// The last line a node writes: its final head.
-std::string final_line(Tick tick, const chain::BlockTree& tree);
+/// The last line a node writes: its final head (hash, height, total difficulty), its own address
+/// and the head's GLBS facts, so that the metrics can follow the chain that won.
+std::string final_line(Tick tick, const sync::SyncNode& chain);
 
 } // namespace swarm::robot

@@ -12,6 +12,9 @@ namespace {
 sync::SyncParams sync_params(const ScenarioConfig& config)
 {
     sync::SyncParams p;
+    // A message may arrive this long after its sending tick; its sender must still be judged by
+    // the links of that tick.
+    p.link_history = std::max(p.link_history, net::Delivery::max_transit_ticks(config.comm, config.clock.tick) + 2);
     if (config.chain.seal_until > 0.0)
         p.seal_until = static_cast<chain::TimestampMs>(std::llround(config.chain.seal_until * 1000.0));
     return p;
@@ -22,6 +25,10 @@ sync::SyncParams sync_params(const ScenarioConfig& config)
 RobotNode::RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis, RobotId id, chain::KeyPair key)
     : m_id(id), m_tick_ms(static_cast<chain::TimestampMs>(std::llround(config.clock.tick * 1000.0))),
       m_controller(config, id),
+      m_network(config.clock.mode == ClockMode::lockstep
+                    ? std::optional<net::Delivery>(std::in_place, config.comm, config.clock.tick, config.seed, id,
+                                                   static_cast<std::size_t>(config.swarm.robots))
+                    : std::nullopt),
       m_chain(genesis, id, static_cast<std::size_t>(config.swarm.robots), std::move(key),
               Rng(config.seed, rng_stream::sealer_base + id), sync_params(config))
 {
@@ -48,6 +55,18 @@ controller::GlbsView glbs_view(const chain::ChainState& head, const chain::Addre
     if (fire->trigger_time_ms)
         view.trigger_time = static_cast<double>(*fire->trigger_time_ms) / 1000.0;
     return view;
+}
+
+void mark_pending(controller::GlbsView& view, const std::vector<chain::Transaction>& own_pending)
+{
+    for (const auto& tx : own_pending) {
+        if (std::holds_alternative<chain::ReportFire>(tx.call))
+            view.report_pending = true;
+        else if (std::holds_alternative<chain::ConfirmFire>(tx.call))
+            view.confirm_pending = true;
+        else
+            view.arrival_pending = true;
+    }
 }
 
 namespace {
@@ -102,30 +121,44 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     for (const auto& n : sensors.neighbours)
         neighbours.push_back(n.id);
 
+    RobotEvents events;
+    if (m_network) {
+        // Only established links are peers: the chain node talks to nobody else.
+        auto delivery = m_network->step(sensors.tick, neighbours, std::move(inbox));
+        inbox = std::move(delivery.delivered);
+        neighbours = std::move(delivery.peers);
+        events.network = delivery.report;
+    }
+
     const chain::TimestampMs now = sensors.tick * m_tick_ms;
     sync::StepReport report;
     RobotStep out;
     out.outbox = m_chain.step(sensors.tick, now, neighbours, std::move(inbox), report);
 
-    const auto view = glbs_view(m_chain.tree().head_state(), m_chain.address());
+    auto view = glbs_view(m_chain.tree().head_state(), m_chain.address());
+    mark_pending(view, m_chain.pool().pending(m_chain.address()));
     auto decision = m_controller.step(sensors, view);
-    RobotEvents events;
     for (const auto& request : decision.requests) {
         m_chain.submit(to_call(request));
         events.requests.push_back(request_name(request));
     }
     events.glbs = new_facts(m_view, view);
     events.glbs_lost = new_facts(view, m_view);
-    // The ready block can change in a reorg even while the S-GLBS stays ready: the metrics
-    // replay every change to answer every Δt (world/metrics).
-    std::optional<chain::TimestampMs> ready_ms;
-    if (view.sync_ready)
-        ready_ms = m_chain.tree().head_state().contract().fire(view.fire)->ready->timestamp_ms;
-    if (ready_ms && ready_ms != m_ready_ms) {
-        events.ready_ms = ready_ms;
-        events.trigger_ms = m_chain.tree().head_state().contract().trigger_time_ms(view.fire);
+    // The blocks that switched the A-GLBS and made the S-GLBS ready change in a reorg even while
+    // the facts stay: the metrics follow the final chain's blocks, and replay every change of the
+    // ready block to answer every Δt (world/metrics).
+    const auto blocks = head_glbs_blocks(m_chain.tree());
+    if (blocks.switch_block != m_blocks.switch_block)
+        events.switch_block = blocks.switch_block;
+    if (blocks.ready_block != m_blocks.ready_block) {
+        events.ready_block = blocks.ready_block;
+        if (blocks.ready_block) {
+            const auto& contract = m_chain.tree().head_state().contract();
+            events.ready_ms = contract.fire(view.fire)->ready->timestamp_ms;
+            events.trigger_ms = contract.trigger_time_ms(view.fire);
+        }
     }
-    m_ready_ms = ready_ms;
+    m_blocks = blocks;
     if (decision.actuation.behaviour != m_last_actuation.behaviour)
         events.behaviour = decision.actuation.behaviour;
     if (decision.actuation.water != m_last_actuation.water)

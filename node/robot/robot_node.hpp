@@ -5,6 +5,8 @@
 #include "common/robot_io.hpp"
 #include "config/scenario.hpp"
 #include "node/controller/controller.hpp"
+#include "node/net/delivery.hpp"
+#include "node/robot/event_log.hpp"
 #include "node/sync/sync_node.hpp"
 
 #include <optional>
@@ -21,13 +23,17 @@ struct RobotStep {
 
 /// What the robot's own chain head says about the first fire, as the controller sees it.
 controller::GlbsView glbs_view(const chain::ChainState& head, const chain::Address& self);
+/// Marks which of the robot's requests still wait in its pool (not yet on its head chain).
+void mark_pending(controller::GlbsView& view, const std::vector<chain::Transaction>& own_pending);
 
 class RobotNode {
 public:
     RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis, RobotId id, chain::KeyPair key);
 
-    /// Tick `sensors.tick`: the chain messages delivered at its start, then the controller on
-    /// the resulting head; its requests become transactions, relayed from the next tick.
+    /// Tick `sensors.tick`: the chain messages the transport brought since the last tick (sent
+    /// during the previous one) go through the network model; what it delivers now goes to the
+    /// chain node, then the controller runs on the resulting head; its requests become
+    /// transactions, relayed from the next tick.
     RobotStep step(const SensorReadings& sensors, std::vector<sync::ChainMessage> inbox);
 
     const sync::SyncNode& chain() const { return m_chain; }
@@ -37,9 +43,12 @@ private:
     RobotId m_id;
     chain::TimestampMs m_tick_ms;
     controller::Controller m_controller;
+    /// The network between this robot and its links (lockstep); realtime runs take what DDS
+    /// delivers, as a physical swarm would.
+    std::optional<net::Delivery> m_network;
     sync::SyncNode m_chain;
     controller::GlbsView m_view;      ///< as of the previous tick
-    std::optional<chain::TimestampMs> m_ready_ms; ///< the ready block's timestamp, previous tick
+    GlbsBlocks m_blocks;              ///< the head's switch and ready blocks, previous tick
     Actuation m_last_actuation;
 };
 

@@ -292,6 +292,15 @@ void SyncNode::on_head_change(const chain::HeadChange& change, StepReport& repor
     m_pool.on_head_change(change.abandoned, m_tree.head_state());
     m_schedule.on_head(m_tree.head().header, m_tree.recent_sealers(m_tree.head_hash()));
     report.head_changes.push_back({change.new_head, change.new_height, change.reorg()});
+    for (const Hash& hash : change.added) {
+        const Block* block = m_tree.find(hash);
+        const auto* receipts = m_tree.receipts_of(hash);
+        for (std::size_t i = 0; block && receipts && i < receipts->size(); ++i) {
+            const auto& r = (*receipts)[i];
+            if (r.from == m_key.address() && r.error)
+                report.reverted.push_back({r.nonce, block->transactions[i].call, *r.error});
+        }
+    }
     // A reorg must not lose a confirmation: the abandoned transactions go back to the pool and
     // out again, to the neighbours that never had them (a merging partition's other side).
     for (const Transaction& tx : change.abandoned)

@@ -57,7 +57,15 @@ struct StepReport {
         DropReason reason = DropReason::not_linked;
         std::string detail; ///< e.g. the block tree's rejection name
     };
+    /// An own transaction that the new head chain includes but whose call failed (Ethereum
+    /// semantics: included, nonce consumed, state unchanged).
+    struct Reverted {
+        std::uint64_t nonce = 0;
+        chain::Call call;
+        chain::CallError reason = chain::CallError::unknown_fire;
+    };
     std::vector<HeadMove> head_changes;
+    std::vector<Reverted> reverted;
     std::vector<Hash> sealed;                   ///< blocks this node sealed
     std::vector<chain::Transaction> sent;       ///< own transactions submitted since the last step
     std::size_t messages_in = 0;                ///< delivered to this node (before checks)

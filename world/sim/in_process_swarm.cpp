@@ -17,14 +17,14 @@ void InProcessSwarm::step(const TraceFn& trace, const EventFn& events)
     const Tick k = m_world.tick();
     const auto n = m_robots.size();
 
-    // DESIGN.md delivery rule: sent by j during tick k−1, delivered to i at the start of tick k
-    // iff i and j were linked in the link mask of tick k−1.
+    // The transport: what j sent during tick k−1 is in i's hands at the start of tick k. Whether
+    // and when the network delivers it is i's delivery core's business (node/net), as in the
+    // DDS run.
     std::vector<std::vector<sync::ChainMessage>> inbox(n);
     for (auto& m : m_in_flight)
-        if (m.receiver < n && m_sent_under.linked(m.sender, m.receiver))
+        if (m.receiver < n)
             inbox[m.receiver].push_back(std::move(m));
     m_in_flight.clear();
-    m_sent_under = m_world.links();
 
     std::vector<Actuation> actuation(n);
     for (RobotId id = 0; id < n; ++id) {

@@ -1,6 +1,7 @@
 #pragma once
-// The in-process runner's core: the world core, N robot cores and an in-memory bus that
-// implements exactly DESIGN.md's lockstep delivery rule. No DDS, no threads: the fast path for
+// The in-process runner's core: the world core, N robot cores and an in-memory bus that takes
+// each chain message to its receiver in one tick, as DDS and the lockstep barrier do; each robot's
+// delivery core (node/net) then plays the network. No DDS, no threads: the fast path for
 // experiment sweeps, held byte-identical to the multi-process run by a system test.
 #include "node/robot/robot_node.hpp"
 #include "world/core/world.hpp"
@@ -25,7 +26,7 @@ public:
     using EventFn = std::function<void(RobotId, const std::string&)>;
 
     /// One tick in the world's phase order: sense; each robot steps with the chain messages
-    /// sent to it in the previous tick (if linked then); act and physics.
+    /// sent to it in the previous tick; act and physics.
     void step(const TraceFn& trace, const EventFn& events);
 
     const world::World& world() const { return m_world; }
@@ -35,9 +36,8 @@ public:
 private:
     world::World m_world;
     std::vector<std::unique_ptr<robot::RobotNode>> m_robots;
-    /// Messages sent during the previous tick, with that tick's link mask.
+    /// Messages sent during the previous tick.
     std::vector<sync::ChainMessage> m_in_flight;
-    world::LinkMask m_sent_under;
 };
 
 } // namespace swarm::sim
