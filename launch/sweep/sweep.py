@@ -1,0 +1,391 @@
+"""launch/sweep.sh's body: runs an experiment's cells in parallel with swarm-sim, resumably, then
+writes runs.csv, fig3/fig4 and report.md. Usage: see USAGE below or launch/sweep.sh --help.
+
+Layout of DIR (--out):
+  sweep-spec.json          the effective spec (experiment + command line); a resume must match it
+  sessions.jsonl           one line per invocation: start, end, runs done, wall s
+  runs/a<A>-d<D>-r<RR>/    one swarm-sim run directory per run (config.yaml, events/, fire.jsonl,
+                           heads.txt, sim.log, sweep-run.json, result.json; trace.tsv only with
+                           --keep-trace)
+  runs.csv, fig3.png/.svg, fig4.png/.svg, report.md
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import experiment  # noqa: E402
+from experiment import ExperimentError, label  # noqa: E402
+
+USAGE = """usage: launch/sweep.sh [EXPERIMENT.yaml] [--arena A,...] [--density D,...] [--reps R]
+                      [--set key=value ...] [--jobs J] [--keep-trace] --out DIR
+  EXPERIMENT.yaml  default config/experiments/paper.yaml (format: config/experiments/README.md)
+  --arena, --density, --reps   replace the experiment's grid (comma-separated m², robots/m²)
+  --set key=value  a config override for every run (after the experiment's set:; repeatable)
+  --jobs J         parallel runs (default: nproc)
+  --keep-trace     keep each run's trace.tsv (deleted by default: ~10 MB a run, unused by metrics)
+  --out DIR        the sweep directory; rerun with the same DIR to resume"""
+
+RESULT_KEYS = ("seed", "robots", "imposed_delay", "milestones", "a_glbs_time", "navigation_time",
+               "dissemination_time", "s_glbs_time", "success", "failure", "per_robot", "by_delay")
+
+
+class UsageError(Exception):
+    pass
+
+
+@dataclass
+class Run:
+    area: float
+    density: float
+    rep: int
+    seed: int
+    robots: int
+    duration: float | None   # None: a clock.duration override decides
+
+    @property
+    def name(self) -> str:
+        return f"a{label(self.area)}-d{label(self.density)}-r{self.rep:02d}".replace(".", "p")
+
+    def overrides(self, spec) -> list[tuple[str, str]]:
+        out = [("seed", str(self.seed)), ("arena.area", repr(self.area)), ("swarm.density", repr(self.density))]
+        if self.duration is not None:
+            out.append(("clock.duration", repr(self.duration)))
+        return out + list(spec.overrides)
+
+
+def robots_of(area: float, density: float) -> int:
+    # config/loader: N = round(area × density) (C++ llround: halves away from zero)
+    x = area * density
+    return int(x + 0.5)
+
+
+def plan(spec) -> list[Run]:
+    runs = []
+    for a in spec.arenas:
+        for d in spec.densities:
+            for r in range(spec.repetitions):
+                runs.append(Run(a, d, r, experiment.seed_of(spec.seed, a, d, r), robots_of(a, d),
+                                spec.duration.get(label(a))))
+    return runs
+
+
+def load_result(path: str, n_delays: int):
+    """The run's result.json when it is complete (parses, has every key and every Δt), else None."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            result = json.load(f)
+    except (OSError, ValueError):
+        return None
+    if not isinstance(result, dict) or any(k not in result for k in RESULT_KEYS):
+        return None
+    if not isinstance(result["by_delay"], list) or len(result["by_delay"]) != n_delays:
+        return None
+    return result
+
+
+def finished(run_dir: str, n_delays: int) -> bool:
+    return os.path.exists(os.path.join(run_dir, "sweep-run.json")) and \
+        load_result(os.path.join(run_dir, "result.json"), n_delays) is not None
+
+
+class Progress:
+    """done/total, runs per minute, ETA on stderr: one \\r-rewritten line on a TTY, a plain line
+    every SWARM_SWEEP_PROGRESS_EVERY s (default 30) otherwise."""
+
+    def __init__(self, total: int, skipped: int, cost_total: float, cost_skipped: float):
+        self.total, self.done, self.skipped = total, skipped, skipped
+        self.cost_total, self.cost_done = cost_total, cost_skipped
+        self.cost_skipped = cost_skipped
+        self.failed = 0
+        self.start = time.monotonic()
+        self.tty = sys.stderr.isatty()
+        self.every = float(os.environ.get("SWARM_SWEEP_PROGRESS_EVERY", "30"))
+        self.last_print = 0.0
+        self.lock = threading.Lock()
+
+    def line(self) -> str:
+        elapsed = time.monotonic() - self.start
+        ran = self.done - self.skipped
+        rate = ran / elapsed * 60 if elapsed > 0 else 0.0
+        # ETA by cost (robots × sim s), not by count: a 168-robot run costs ~50 of a 7-robot one.
+        cost_ran = self.cost_done - self.cost_skipped
+        left = self.cost_total - self.cost_done
+        eta = "?" if cost_ran <= 0 else fmt_duration(elapsed * left / cost_ran)
+        width = 24
+        filled = int(width * self.done / self.total) if self.total else width
+        bar = "#" * filled + "." * (width - filled)
+        extra = f", {self.skipped} resumed" if self.skipped else ""
+        extra += f", {self.failed} FAILED" if self.failed else ""
+        return (f"sweep [{bar}] {self.done}/{self.total} runs{extra} | {rate:.1f} runs/min | "
+                f"elapsed {fmt_duration(elapsed)} | ETA {eta}")
+
+    def update(self, cost: float, ok: bool, force: bool = False) -> None:
+        with self.lock:
+            if cost:
+                self.done += 1
+                self.cost_done += cost
+                if not ok:
+                    self.failed += 1
+            now = time.monotonic()
+            if self.tty:
+                sys.stderr.write("\r\033[K" + self.line())
+                if force:
+                    sys.stderr.write("\n")
+                sys.stderr.flush()
+            elif force or now - self.last_print >= self.every:
+                self.last_print = now
+                sys.stderr.write(self.line() + "\n")
+                sys.stderr.flush()
+
+
+def fmt_duration(s: float) -> str:
+    s = int(round(s))
+    if s < 60:
+        return f"{s}s"
+    if s < 3600:
+        return f"{s // 60}m{s % 60:02d}s"
+    return f"{s // 3600}h{s % 3600 // 60:02d}m"
+
+
+class Runner:
+    def __init__(self, spec, out: str, build: str, keep_trace: bool):
+        self.spec, self.out, self.build, self.keep_trace = spec, out, build, keep_trace
+        self.sim = os.path.join(build, "world", "swarm-sim")
+        self.metrics = os.path.join(build, "world", "swarm-metrics")
+        self.delays_arg = "{:g}:{:g}:{:g}".format(*spec.delays)
+        self.procs: set[subprocess.Popen] = set()
+        self.lock = threading.Lock()
+        self.stopping = False
+
+    def sim_command(self, run: Run, run_dir: str) -> list[str]:
+        cmd = [self.sim, "--run-dir", run_dir, "--config", self.spec.base]
+        for k, v in run.overrides(self.spec):
+            cmd += ["--set", f"{k}={v}"]
+        if self.spec.stop_after_ready is not None:
+            cmd += ["--stop-after-ready", f"{self.spec.stop_after_ready:g}"]
+        return cmd
+
+    def call(self, cmd: list[str], log: str) -> int:
+        with open(log, "ab") as f:
+            with self.lock:
+                if self.stopping:
+                    return -signal.SIGINT
+                p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+                self.procs.add(p)
+            try:
+                return p.wait()
+            finally:
+                with self.lock:
+                    self.procs.discard(p)
+
+    def stop(self) -> None:
+        with self.lock:
+            self.stopping = True
+            for p in self.procs:
+                p.terminate()   # only the processes this sweep started, by pid
+
+    def execute(self, run: Run) -> tuple[bool, str]:
+        """One run from scratch: a half-written directory from an earlier attempt is removed."""
+        run_dir = os.path.join(self.out, "runs", run.name)
+        if os.path.exists(run_dir):
+            shutil.rmtree(run_dir)
+        os.makedirs(run_dir)
+        log = os.path.join(run_dir, "sim.log")
+        t0 = time.monotonic()
+        rc = self.call(self.sim_command(run, run_dir), log)
+        t_sim = time.monotonic() - t0
+        if rc != 0:
+            return False, f"{run.name}: swarm-sim exited {rc} (see {log})"
+        ticks = None
+        with open(log, encoding="utf-8", errors="replace") as f:
+            for line in f:
+                if " ticks in " in line and line.startswith("swarm-sim: "):
+                    ticks = int(line.split(" robots, ")[1].split(" ticks")[0])
+        if not self.keep_trace:
+            os.remove(os.path.join(run_dir, "trace.tsv"))
+        info = {"name": run.name, "area": run.area, "density": run.density, "rep": run.rep,
+                "seed": run.seed, "robots": run.robots, "overrides": run.overrides(self.spec),
+                "stop_after_ready": self.spec.stop_after_ready, "ticks_run": ticks,
+                "sim_wall_s": round(t_sim, 3)}
+        t1 = time.monotonic()
+        rc = self.call([self.metrics, run_dir, "--quiet", "--delays", self.delays_arg],
+                       os.path.join(run_dir, "metrics.log"))
+        info["metrics_wall_s"] = round(time.monotonic() - t1, 3)
+        info["wall_s"] = round(time.monotonic() - t0, 3)
+        if rc != 0:
+            return False, f"{run.name}: swarm-metrics exited {rc} (see {run_dir}/metrics.log)"
+        # sweep-run.json last: with result.json it marks the run finished.
+        tmp = os.path.join(run_dir, "sweep-run.json.tmp")
+        with open(tmp, "w", encoding="utf-8") as f:
+            json.dump(info, f, indent=1)
+        os.replace(tmp, os.path.join(run_dir, "sweep-run.json"))
+        return True, ""
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(prog="launch/sweep.sh", add_help=False, usage=argparse.SUPPRESS)
+    p.add_argument("experiment", nargs="?")
+    p.add_argument("--arena")
+    p.add_argument("--density")
+    p.add_argument("--reps")
+    p.add_argument("--set", action="append", default=[])
+    p.add_argument("--jobs")
+    p.add_argument("--out")
+    p.add_argument("--keep-trace", action="store_true")
+    p.add_argument("-h", "--help", action="store_true")
+
+    def error(message):
+        raise UsageError(message)
+    p.error = error
+    return p.parse_args(argv)
+
+
+def positive_int(option: str, text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        v = 0
+    if v < 1:
+        raise UsageError(f"{option}: '{text}' is not a whole number >= 1")
+    return v
+
+
+def check_spec(out: str, spec) -> None:
+    """Refuses to resume into a DIR made with another experiment or other overrides."""
+    path = os.path.join(out, "sweep-spec.json")
+    if os.path.exists(path):
+        with open(path, encoding="utf-8") as f:
+            old = json.load(f)
+        old_identity = {k: old.get(k) for k in spec.identity()}
+        new_identity = json.loads(json.dumps(spec.identity()))
+        if old_identity != new_identity:
+            diffs = [k for k in new_identity if old_identity.get(k) != new_identity[k]]
+            lines = [f"  {k}: was {json.dumps(old_identity.get(k))}, now {json.dumps(new_identity[k])}" for k in diffs]
+            raise UsageError(f"--out {out} holds a sweep of another experiment or other overrides; "
+                             f"use a new --out (or remove {out}):\n" + "\n".join(lines))
+    elif os.path.isdir(out) and os.listdir(out):
+        raise UsageError(f"--out {out} exists and is not a sweep directory (no sweep-spec.json)")
+    os.makedirs(out, exist_ok=True)
+    tmp = path + ".tmp"
+    with open(tmp, "w", encoding="utf-8") as f:
+        json.dump(spec.to_json(), f, indent=1)
+    os.replace(tmp, path)
+
+
+def preflight(runner: Runner, run: Run) -> None:
+    """Checks the base config and every override once with swarm-sim (0.1 s of sim time), so a
+    bad --set fails before the sweep starts, with swarm-sim's own message."""
+    import tempfile
+    with tempfile.TemporaryDirectory(prefix="sweep-check-") as tmp:
+        cmd = runner.sim_command(run, tmp) + ["--set", "clock.duration=0.1"]
+        p = subprocess.run(cmd, capture_output=True, text=True, stdin=subprocess.DEVNULL)
+        if p.returncode != 0:
+            msg = p.stderr.strip().splitlines()
+            raise UsageError("the experiment's config is refused by swarm-sim:\n  " + (msg[0] if msg else f"exit {p.returncode}"))
+
+
+def main(argv) -> int:
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.normpath(os.path.join(here, "..", ".."))
+    build = os.environ.get("SWARM_BUILD_DIR", os.path.join(root, "build"))
+    try:
+        a = parse_args(argv)
+        if a.help:
+            print(USAGE)
+            return 0
+        if not a.out:
+            raise UsageError("--out DIR is required (the sweep directory; rerun with it to resume)")
+        path = a.experiment or os.path.join(root, "config", "experiments", "paper.yaml")
+        spec = experiment.load(
+            path,
+            arenas=experiment.parse_list("--arena", a.arena) if a.arena is not None else None,
+            densities=experiment.parse_list("--density", a.density) if a.density is not None else None,
+            reps=positive_int("--reps", a.reps) if a.reps is not None else None,
+            cli_overrides=[experiment.parse_override(s) for s in a.set])
+        jobs = positive_int("--jobs", a.jobs) if a.jobs is not None else (os.cpu_count() or 1)
+        for tool in ("swarm-sim", "swarm-metrics"):
+            if not os.access(os.path.join(build, "world", tool), os.X_OK):
+                raise UsageError(f"{build}/world/{tool} not found: build first (launch/build.sh) "
+                                 f"or set SWARM_BUILD_DIR")
+        out = os.path.abspath(a.out)
+        runner = Runner(spec, out, build, a.keep_trace)
+        runs = plan(spec)
+        preflight(runner, runs[0])
+        check_spec(out, spec)
+    except (UsageError, ExperimentError) as e:
+        hint = "\n(launch/sweep.sh --help for usage)" if isinstance(e, UsageError) and "\n" not in str(e) else ""
+        sys.stderr.write(f"sweep: {e}{hint}\n")
+        return 2
+
+    n_delays = len(spec.delay_values())
+    todo = [r for r in runs if not finished(os.path.join(out, "runs", r.name), n_delays)]
+    cost = lambda r: r.robots * (r.duration or 300.0)  # noqa: E731
+    # Longest first, so the last runs to finish are short ones and every core stays busy.
+    todo.sort(key=cost, reverse=True)
+    skipped = len(runs) - len(todo)
+    sys.stderr.write(f"sweep: {spec.name}: {len(spec.arenas)} arenas × {len(spec.densities)} densities × "
+                     f"{spec.repetitions} reps = {len(runs)} runs; {skipped} already finished; "
+                     f"{len(todo)} to run on {jobs} jobs -> {out}\n")
+    progress = Progress(len(runs), skipped, sum(map(cost, runs)), sum(map(cost, runs)) - sum(map(cost, todo)))
+    progress.update(0, True)
+    started = time.time()
+    errors: list[str] = []
+    interrupted = False
+
+    def one(run: Run):
+        ok, msg = runner.execute(run)
+        if not ok and not runner.stopping:
+            errors.append(msg)
+        progress.update(cost(run), ok)
+
+    pool = ThreadPoolExecutor(max_workers=jobs)
+    futures = [pool.submit(one, r) for r in todo]
+    try:
+        for f in futures:
+            while not f.done():
+                time.sleep(0.2)
+                progress.update(0, True)
+            f.result()
+    except KeyboardInterrupt:
+        interrupted = True
+        runner.stop()
+        for f in futures:
+            f.cancel()
+    pool.shutdown(wait=True)
+    progress.update(0, True, force=True)
+    with open(os.path.join(out, "sessions.jsonl"), "a", encoding="utf-8") as f:
+        f.write(json.dumps({"start": started, "end": time.time(), "wall_s": round(time.time() - started, 3),
+                            "runs_run": progress.done - skipped, "jobs": jobs,
+                            "interrupted": interrupted}) + "\n")
+    if interrupted:
+        sys.stderr.write(f"sweep: interrupted; rerun with --out {out} to resume\n")
+        return 130
+    for e in errors:
+        sys.stderr.write(f"sweep: {e}\n")
+
+    import collect
+    rows = collect.write_runs_csv(out, spec, [r for r in runs if finished(os.path.join(out, "runs", r.name), n_delays)])
+    import figures
+    import report
+    figures.draw(out, spec, rows)
+    report.write(out, spec, rows)
+    sys.stderr.write(f"sweep: wrote {out}/runs.csv ({len(rows)} runs), fig3.png/.svg, fig4.png/.svg, report.md\n")
+    if errors:
+        sys.stderr.write(f"sweep: {len(errors)} runs failed; rerun with --out {out} to retry them\n")
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
