@@ -8,7 +8,8 @@ build=${SWARM_BUILD_DIR:-$here/build}
 packages=(build-essential cmake ninja-build pkg-config
           libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
           libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev
-          iproute2 util-linux procps)
+          iproute2 util-linux procps
+          python3-matplotlib python3-yaml)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -91,13 +91,16 @@ def findings(spec, cs, period: float) -> list[list[str]]:
         curve = analysis.failure_curve(c, nd)
         if c.n == 0 or nd < 2:
             continue
-        total += 1
-        falls = curve[-1] < curve[0]
-        hits += bool(falls)
         notes.append(f"{label(c.area)}/{label(c.density)}: {f1(curve[0], 0)}→{f1(curve[-1], 0)}%")
+        floor = 100.0 * sum(1 for r in c.rows if r["t_s2"] is None) / c.n  # never ready: fails at every Δt
+        if curve[0] <= floor + 1e-9:
+            continue  # nothing that a longer Δt could save
+        total += 1
+        hits += bool(curve[-1] < curve[0])
     out.append(["failed experiments fall as Δt grows (5.2, Fig. 4 top)", "yes",
-                f"cells whose failure % at Δt = {delays[-1]:g} s is below that at {delays[0]:g} s: {hits} of {total} "
-                f"(area/density: {', '.join(notes)})", verdict(hits, total)])
+                f"of the cells where Δt = {delays[0]:g} s loses runs that reached t_s2, those with fewer failures "
+                f"at Δt = {delays[-1]:g} s: {hits} of {total} (failed % first→last Δt, area/density: "
+                f"{', '.join(notes)})", verdict(hits, total)])
 
     # 5.2: ... at the cost of a longer S-GLBS time.
     hits, total, notes = 0, 0, []
@@ -208,6 +211,8 @@ def write(out: str, spec, rows) -> None:
                                                or "set by an override"),
               "- stop after ready: " + (f"{spec.stop_after_ready:g} s after the first S-GLBS-ready head "
                                         f"(max Δt + {spec.stop_margin:g} s)" if spec.stop_after_ready is not None else "off"),
+              "- network (comm, as the runs' config.yaml has it): " + (", ".join(
+                  f"{k} {v}" for k, v in first_cfg.get("comm", {}).items()) if first_cfg else "–"),
               "- overrides (in order, the later wins): " + (", ".join(f"`{k}={v}`" for k, v in spec.overrides) or "none"),
               f"- seeds: repetition r of cell (area, density) runs with seed = SHA-256(\"swarmswitch-sweep|{spec.seed}|"
               "<area>|<density>|<r>\")[0:8] >> 1 (runs.csv, column seed)"]
