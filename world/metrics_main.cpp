@@ -1,6 +1,7 @@
 // swarm-metrics RUN [--delays A:B:STEP] [--quiet]: the paper's metrics of one run directory into
 // RUN/result.json, and a readable timeline on stdout. A failed experiment is a result (exit 0);
-// only unreadable input is an error.
+// unreadable input, or logs that contradict each other (an impossible order of milestones), are
+// errors (exit 1, no result.json).
 #include "config/loader.hpp"
 #include "world/metrics/metrics.hpp"
 #include "world/metrics/run_logs.hpp"
@@ -11,6 +12,8 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <system_error>
+#include <vector>
 
 namespace {
 
@@ -33,6 +36,10 @@ void print_timeline(const RunMetrics& m) {
     const Milestones& ms = m.milestones;
     std::printf("run: seed %llu, %d robots, imposed delay %.1f s\n", static_cast<unsigned long long>(m.seed),
                 m.robots, m.imposed_delay);
+    const FinalChain& c = m.final_chain;
+    std::printf("  final chain: height %llu, head %.16s, td %llu (robot %d; %d robot(s) end on it)\n",
+                static_cast<unsigned long long>(c.height), c.head.c_str(), static_cast<unsigned long long>(c.td),
+                c.robot, c.holders);
     line("t_a1", ms.t_a1, "reports the fire");
     line("t_a2", ms.t_a2, "is the first to switch (A-GLBS on)");
     line("t_a3", ms.t_a3, "is the last of R_async to switch");
@@ -78,22 +85,22 @@ int main(int argc, char** argv) {
 
     try {
         const std::filesystem::path dir(run);
+        // A run that cannot be measured has no result.json, not the one of an earlier attempt.
+        std::error_code ignored;
+        std::filesystem::remove(dir / "result.json", ignored);
         const swarm::ScenarioConfig config = swarm::load_config((dir / "config.yaml").string());
-        RunInput in;
-        in.seed = config.seed;
-        in.robots = config.swarm.robots;
-        in.tick = config.clock.tick;
-        in.glbs = config.glbs;
+        std::vector<std::string> warnings;
+        RunInput in = read_run(run, config, warnings);
         in.delays = delays;
-        for (int k = 0; k < config.swarm.robots; ++k) {
-            const std::string path = (dir / "events" / ("node-" + std::to_string(k) + ".jsonl")).string();
-            in.records.push_back(parse_robot_events(read_text_file(path), k, path));
-        }
-        const std::filesystem::path fire = dir / "fire.jsonl";
-        if (std::filesystem::exists(fire)) in.fire = parse_fire_log(read_text_file(fire.string()), fire.string());
-        else std::cerr << "swarm-metrics: warning: " << fire.string() << " missing; ground truth unknown\n";
+        for (const std::string& w : warnings) std::cerr << "swarm-metrics: warning: " << w << "\n";
 
-        const RunMetrics metrics = compute_metrics(in);
+        RunMetrics metrics;
+        try {
+            metrics = compute_metrics(in);
+        } catch (const InconsistentRun& e) {
+            // Not a result: the logs contradict each other; result.json is not written.
+            throw InconsistentRun(run + ": " + e.what());
+        }
         const std::filesystem::path out = dir / "result.json";
         std::ofstream file(out);
         file << to_json(metrics);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <utility>
 
 namespace swarm::metrics {
@@ -16,17 +18,10 @@ struct Hit {
     int robot;
 };
 
-// Earliest (ties: lowest id) of a field over the robots that pass `keep`.
-template <typename Field, typename Keep>
-std::vector<Hit> hits(const std::vector<RobotRecord>& records, Field field, Keep keep) {
-    std::vector<Hit> out;
-    for (const RobotRecord& r : records) {
-        const std::optional<Tick>& t = r.*field;
-        if (keep(r) && t) out.push_back({*t, r.id});
-    }
-    std::sort(out.begin(), out.end(),
+// In tick order; ties: lowest id first.
+void sort_hits(std::vector<Hit>& hits) {
+    std::sort(hits.begin(), hits.end(),
               [](const Hit& a, const Hit& b) { return a.tick != b.tick ? a.tick < b.tick : a.robot < b.robot; });
-    return out;
 }
 
 // Via integer ms (the logs' resolution) so that tick 123 reads 12.3 s, not 12.300000000000001.
@@ -39,7 +34,10 @@ std::optional<double> seconds(const std::optional<Tick>& t, double tick) {
     return tick_seconds(*t, tick);
 }
 
-Milestone milestone(const Hit& hit, double tick) { return {tick_seconds(hit.tick, tick), hit.robot}; }
+Milestone milestone(const std::optional<Hit>& hit, double tick) {
+    if (!hit) return {};
+    return {tick_seconds(hit->tick, tick), hit->robot};
+}
 
 std::optional<double> difference(const Milestone& later, const Milestone& earlier) {
     if (!later.time || !earlier.time) return std::nullopt;
@@ -51,14 +49,88 @@ bool criterion_holds(const Milestones& m, double delay) {
     return *m.t_s3.time - *m.t_s2.time <= delay + k_time_epsilon;
 }
 
-// The world puts the fire out iff r_est robots at the patch start shooting in one tick. The
-// extinguishers are the robots at the patch the contract picked; each shoots at the trigger tick
-// if it holds the ready chain by then, or at once when it learns of it later.
-/// Ground truth at Δt = `delay`, replayed from one run. A robot shoots at the first tick at which
-/// its head names it an extinguisher of a ready block and the tick's sim time reaches that
-/// block's timestamp + Δt (node/controller: a robot that learns late shoots at once). The fire
-/// goes out iff r_est robots start in the same tick (world/core). Exact up to the first shot:
-/// nothing before it depends on Δt (docs/metrics.md).
+// The first tick at which the robot's head named `block` (a reorg may take it away and bring it
+// back: the first time counts).
+std::optional<Tick> first_held(const std::vector<BlockView>& views, const std::optional<std::string>& block) {
+    if (!block) return std::nullopt;
+    for (const BlockView& v : views)
+        if (v.block == block) return v.from;
+    return std::nullopt;
+}
+
+std::string short_hex(const std::string& hex) { return hex.substr(0, 16); }
+
+// The members of one of the final chain's lists, as robot ids. An address no robot's final line
+// gave belongs to a robot that did not finish (its id is unknown): counted, not named.
+struct Members {
+    std::vector<int> ids;
+    int unknown = 0;
+    bool contains(int id) const { return std::find(ids.begin(), ids.end(), id) != ids.end(); }
+    int size() const { return static_cast<int>(ids.size()) + unknown; }
+};
+
+Members members(const std::vector<std::string>& list, const std::map<std::string, int>& by_address,
+                int unfinished, const char* what) {
+    Members out;
+    for (const std::string& a : list) {
+        const auto it = by_address.find(a);
+        if (it != by_address.end()) out.ids.push_back(it->second);
+        else ++out.unknown;
+    }
+    if (out.unknown > unfinished)
+        throw InconsistentRun(std::string("the final chain's ") + what + " names " + std::to_string(out.unknown) +
+                              " address(es) that no robot's final line gives, but only " + std::to_string(unfinished) +
+                              " robot(s) did not finish");
+    return out;
+}
+
+std::string describe(const char* name, const Milestone& m) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s = %.1f s (robot %d)", name, m.time.value_or(0.0), m.robot.value_or(-1));
+    return buf;
+}
+
+// Orders no run can produce (docs/metrics.md "Impossible orders"). Compared in integer ms.
+void check_order(const Milestones& m, const std::optional<std::int64_t>& ready_ms) {
+    const auto ms = [](const Milestone& x) { return std::llround(*x.time * 1000.0); };
+    struct Rule {
+        const char* later_name;
+        const Milestone* later;
+        const char* earlier_name;
+        const Milestone* earlier;
+        const char* why;
+    };
+    const Rule rules[] = {
+        {"t_a2", &m.t_a2, "t_a1", &m.t_a1, "the switch block's chain holds a fire report, sent at t_a1 or later"},
+        {"t_s1", &m.t_s1, "t_a1", &m.t_a1,
+         "a robot confirms its arrival only after its head switched, which needs a report"},
+        {"t_a3", &m.t_a3, "t_a2", &m.t_a2, "t_a2 is the first of all robots to hold the switch block"},
+        {"t_s2", &m.t_s2, "t_a2", &m.t_a2, "the ready block's chain holds the switch block"},
+        {"t_s2", &m.t_s2, "t_s1", &m.t_s1, "the ready block holds every R_sync arrival, the last sent at t_s1"},
+        {"t_s3", &m.t_s3, "t_s2", &m.t_s2, "t_s2 is the first of all robots to hold the ready block"},
+    };
+    for (const Rule& r : rules) {
+        if (!r.later->time || !r.earlier->time || ms(*r.later) >= ms(*r.earlier)) continue;
+        throw InconsistentRun("impossible order: " + describe(r.later_name, *r.later) + " is before " +
+                              describe(r.earlier_name, *r.earlier) + ", but " + r.why);
+    }
+    if (!ready_ms) return;
+    char sealed[64];
+    std::snprintf(sealed, sizeof sealed, "the ready block's timestamp (%.3f s)", static_cast<double>(*ready_ms) / 1000.0);
+    if (m.t_s2.time && *ready_ms > ms(m.t_s2))
+        throw InconsistentRun(std::string("impossible order: ") + describe("t_s2", m.t_s2) + " is before " + sealed +
+                              ", but no robot can hold a block before its sealer made it");
+    if (m.t_s1.time && *ready_ms < ms(m.t_s1))
+        throw InconsistentRun(std::string("impossible order: ") + sealed + " is before " + describe("t_s1", m.t_s1) +
+                              ", but the ready block holds every R_sync arrival, the last sent at t_s1");
+}
+
+// Ground truth at Δt = `delay`, replayed from one run. A robot shoots at the first tick at which
+// its head names it an extinguisher of a ready block and the tick's sim time reaches that
+// block's timestamp + Δt (node/controller: a robot that learns late shoots at once). The fire
+// goes out iff r_est robots start in the same tick (world/core). Exact up to the first shot:
+// nothing before it depends on Δt (docs/metrics.md). The views are each robot's own head, on
+// whatever fork: that is what its controller acted on.
 bool extinguish_in_sync(const RunInput& in, double delay) {
     std::vector<Tick> shots;
     for (const RobotRecord& r : in.records) {
@@ -118,52 +190,156 @@ std::vector<double> delay_range(double from, double to, double step) {
 
 std::vector<double> default_delays() { return delay_range(2.0, 30.0, 0.1); }
 
+bool better_head(const FinalHead& a, const FinalHead& b) {
+    // DESIGN.md "Fork choice", as node/chain/block_tree.cpp: equal-length lowercase hex compares
+    // as the bytes do.
+    if (a.td != b.td) return a.td > b.td;
+    if (a.height != b.height) return a.height < b.height;
+    return a.head < b.head;
+}
+
 RunMetrics compute_metrics(const RunInput& in) {
     RunMetrics out;
     out.seed = in.seed;
     out.robots = in.robots;
     out.imposed_delay = in.glbs.imposed_delay;
     const double tick = in.tick;
-    const auto all = [](const RobotRecord&) { return true; };
-    const auto async_member = [](const RobotRecord& r) { return r.in_r_async; };
-    const auto sync_member = [](const RobotRecord& r) { return r.in_r_sync; };
 
+    // Robot ids by address, from each node's own final line.
+    std::map<std::string, int> by_address;
+    int unfinished = 0;
+    const RobotRecord* best = nullptr;
     for (const RobotRecord& r : in.records) {
-        out.robot_times.push_back({r.id, r.in_r_async, r.in_r_sync, r.extinguisher, seconds(r.report, tick),
-                                   seconds(r.confirm, tick), seconds(r.async_switched, tick),
-                                   seconds(r.arrival, tick), seconds(r.sync_ready, tick)});
+        if (!r.final) {
+            ++unfinished;
+            continue;
+        }
+        if (const auto [it, fresh] = by_address.emplace(r.final->address, r.id); !fresh)
+            throw InconsistentRun("robots " + std::to_string(it->second) + " and " + std::to_string(r.id) +
+                                  " give the same address " + r.final->address);
+        if (!best || better_head(*r.final, *best->final)) best = &r;
     }
+    if (!best) throw InconsistentRun("no robot's event log has a final line");
+
+    // The final chain: the best final head. Its fire is the run's fire.
+    const FinalHead& head = *best->final;
+    FinalChain& chain = out.final_chain;
+    chain.head = head.head;
+    chain.height = head.height;
+    chain.td = head.td;
+    chain.robot = best->id;
+    for (const RobotRecord& r : in.records) {
+        if (!r.final || r.final->head != head.head) continue;
+        ++chain.holders;
+        chain.robot = std::min(chain.robot, r.id);
+    }
+    const FinalFire none;
+    const FinalFire& fire = head.fire ? *head.fire : none;
+    const std::optional<std::string>& switch_block = fire.switch_block;
+    const std::optional<std::string>& ready_block = fire.ready_block;
+    chain.switch_block = switch_block;
+    chain.ready_block = ready_block;
+    if (ready_block && fire.ready_ms) chain.ready = static_cast<double>(*fire.ready_ms) / 1000.0;
+
+    // The contract's lists mean something only once their block exists; then they have the
+    // config's sizes (node/chain/contract.hpp).
+    const std::string where = " (the final chain, head " + short_hex(head.head) + " of robot " +
+                              std::to_string(chain.robot) + ")";
+    if (ready_block && !switch_block) throw InconsistentRun("a ready block without a switch block" + where);
+    if (ready_block && (!fire.ready_ms || !fire.trigger_ms))
+        throw InconsistentRun("a ready block without ready_ms and trigger_ms" + where);
+    const Members r_async = switch_block ? members(fire.r_async, by_address, unfinished, "R_async") : Members{};
+    const Members r_sync = ready_block ? members(fire.r_sync, by_address, unfinished, "R_sync") : Members{};
+    const Members extinguishers =
+        ready_block ? members(fire.extinguishers, by_address, unfinished, "extinguishers") : Members{};
+    const auto size_check = [&](const char* what, std::size_t have, int want) {
+        if (static_cast<int>(have) != want)
+            throw InconsistentRun(std::string(what) + " has " + std::to_string(have) + " members, the config says " +
+                                  std::to_string(want) + where);
+    };
+    if (switch_block) size_check("R_async", fire.r_async.size(), in.glbs.r_async());
+    if (ready_block) {
+        size_check("R_sync", fire.r_sync.size(), in.glbs.r_sync());
+        size_check("the extinguishers", fire.extinguishers.size(), in.glbs.r_est);
+        for (std::size_t i = 0; i < fire.extinguishers.size(); ++i)
+            if (fire.extinguishers[i] != fire.r_sync[i])
+                throw InconsistentRun("the extinguishers are not the first r_est of R_sync" + where);
+        for (const std::string& a : fire.r_sync)
+            if (std::find(fire.r_async.begin(), fire.r_async.end(), a) == fire.r_async.end())
+                throw InconsistentRun("R_sync member " + a + " is not in R_async" + where);
+    }
+
+    // Each robot's times, with the blocks of the final chain.
+    struct Held {
+        std::optional<Tick> switched, ready;
+    };
+    std::vector<Held> held;
+    for (const RobotRecord& r : in.records) {
+        const Held h{first_held(r.switch_views, switch_block), first_held(r.ready_views, ready_block)};
+        held.push_back(h);
+        RobotTimes t;
+        t.id = r.id;
+        if (r.final) t.address = r.final->address;
+        t.in_r_async = r_async.contains(r.id);
+        t.in_r_sync = r_sync.contains(r.id);
+        t.extinguisher = extinguishers.contains(r.id);
+        t.report = seconds(r.report, tick);
+        t.confirm = seconds(r.confirm, tick);
+        t.arrival = seconds(r.arrival, tick);
+        t.async_switched = seconds(h.switched, tick);
+        t.sync_ready = seconds(h.ready, tick);
+        t.reverted = r.reverted;
+        out.robot_times.push_back(t);
+        // A member's transaction is on the final chain, so its log must show the request.
+        if (t.in_r_async && !r.report && !r.confirm)
+            throw InconsistentRun("robot " + std::to_string(r.id) +
+                                  " is in the final R_async but its log has no report_fire or confirm_fire request");
+        if (t.in_r_sync && !r.arrival)
+            throw InconsistentRun("robot " + std::to_string(r.id) +
+                                  " is in the final R_sync but its log has no confirm_arrival request");
+    }
+
+    // Hits of one per-robot time, over all robots or over one list's members, in tick order.
+    const auto collect = [&](auto time_of, const Members* among) {
+        std::vector<Hit> hits;
+        for (std::size_t i = 0; i < in.records.size(); ++i) {
+            const RobotRecord& r = in.records[i];
+            if (among && !among->contains(r.id)) continue;
+            if (const std::optional<Tick> t = time_of(r, held[i])) hits.push_back({*t, r.id});
+        }
+        sort_hits(hits);
+        return hits;
+    };
+    const auto first = [](const std::vector<Hit>& hits) -> std::optional<Hit> {
+        if (hits.empty()) return std::nullopt;
+        return hits.front();
+    };
+    const auto nth = [](const std::vector<Hit>& hits, int n) -> std::optional<Hit> {
+        if (n < 1 || static_cast<int>(hits.size()) < n) return std::nullopt;
+        return hits[static_cast<std::size_t>(n - 1)];
+    };
+    const auto report_of = [](const RobotRecord& r, const Held&) { return r.report; };
+    const auto arrival_of = [](const RobotRecord& r, const Held&) { return r.arrival; };
+    const auto switched_of = [](const RobotRecord&, const Held& h) { return h.switched; };
+    const auto ready_of = [](const RobotRecord&, const Held& h) { return h.ready; };
 
     Milestones& m = out.milestones;
-    if (const auto reports = hits(in.records, &RobotRecord::report, all); !reports.empty())
-        m.t_a1 = milestone(reports.front(), tick);
-    if (const auto switched = hits(in.records, &RobotRecord::async_switched, all); !switched.empty())
-        m.t_a2 = milestone(switched.front(), tick);
-
-    // t_a3: every member of R_async has switched; a member that never did leaves it unreached.
-    int async_members = 0;
-    for (const RobotRecord& r : in.records) async_members += r.in_r_async ? 1 : 0;
-    const auto async_switches = hits(in.records, &RobotRecord::async_switched, async_member);
-    if (async_members >= in.glbs.r_async() && static_cast<int>(async_switches.size()) == async_members)
-        m.t_a3 = milestone(async_switches.back(), tick);
-
-    // t_s1 = t_a4: the |R_sync|-th arrival confirmation sent by a member of R_sync.
-    const auto arrivals = hits(in.records, &RobotRecord::arrival, sync_member);
-    if (static_cast<int>(arrivals.size()) >= in.glbs.r_sync())
-        m.t_s1 = milestone(arrivals[static_cast<std::size_t>(in.glbs.r_sync() - 1)], tick);
-
-    const auto ready_all = hits(in.records, &RobotRecord::sync_ready, all);
-    if (!ready_all.empty()) {
-        m.t_s2 = milestone(ready_all.front(), tick);
-        for (const RobotRecord& r : in.records) {
-            if (r.id != ready_all.front().robot) continue;
-            if (r.trigger_ms) m.trigger = static_cast<double>(*r.trigger_ms) / 1000.0;
-        }
+    m.t_a1 = milestone(first(collect(report_of, nullptr)), tick);
+    m.t_a2 = milestone(first(collect(switched_of, nullptr)), tick);
+    // t_a3: every member of the final R_async holds the switch block; a member that never did
+    // (or whose log ended first) leaves it unreached.
+    if (switch_block && r_async.size() == in.glbs.r_async() && r_async.unknown == 0) {
+        const auto switched = collect(switched_of, &r_async);
+        if (static_cast<int>(switched.size()) == r_async.size()) m.t_a3 = milestone(switched.back(), tick);
     }
-    // t_s3: r_est members of R_sync hold the ready chain.
-    const auto ready_sync = hits(in.records, &RobotRecord::sync_ready, sync_member);
-    if (in.glbs.r_est > 0 && static_cast<int>(ready_sync.size()) >= in.glbs.r_est)
-        m.t_s3 = milestone(ready_sync[static_cast<std::size_t>(in.glbs.r_est - 1)], tick);
+    if (ready_block) {
+        // t_s1 = t_a4: the |R_sync|-th arrival request of the final R_sync (every member's).
+        m.t_s1 = milestone(nth(collect(arrival_of, &r_sync), in.glbs.r_sync()), tick);
+        m.t_s2 = milestone(first(collect(ready_of, nullptr)), tick);
+        m.t_s3 = milestone(nth(collect(ready_of, &r_sync), in.glbs.r_est), tick);
+        m.trigger = static_cast<double>(*fire.trigger_ms) / 1000.0;
+    }
+    check_order(m, ready_block ? fire.ready_ms : std::nullopt);
 
     out.a_glbs_time = difference(m.t_a3, m.t_a1);
     out.navigation_time = difference(m.t_s1, m.t_a2);

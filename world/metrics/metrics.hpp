@@ -1,10 +1,16 @@
 #pragma once
 // The paper's metrics (Sections 4.2 and 5) computed from per-robot records. Pure: no I/O; the
 // edge (run_logs) turns a run directory into these records.
+//
+// Membership, the switch block and the ready block come from the final chain (the best of the
+// robots' final heads by the chain's fork choice), and every milestone is about those blocks: a
+// fork that was abandoned later is not a fact of the run (docs/metrics.md).
 #include "config/scenario.hpp"
 
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -12,25 +18,50 @@ namespace swarm::metrics {
 
 using Tick = std::int64_t;
 
-/// What one robot's event log says: the first tick of each fact (a fact may reappear after a
-/// reorg; only the first time counts).
+/// From tick `from` on, the robot's head names `block` (a block hash in hex); none: its head has
+/// no such block (yet, or any more after a reorg).
+struct BlockView {
+    Tick from = 0;
+    std::optional<std::string> block;
+    friend bool operator==(const BlockView&, const BlockView&) = default;
+};
+
+/// What a final head's contract says about the scenario's fire. Addresses and hashes in hex.
+struct FinalFire {
+    std::optional<std::string> switch_block; ///< the block that turned the A-GLBS switch on
+    std::optional<std::string> ready_block;  ///< the block that made the S-GLBS ready
+    std::optional<std::int64_t> ready_ms;    ///< the ready block's timestamp
+    std::optional<std::int64_t> trigger_ms;  ///< ready_ms + Δt
+    std::vector<std::string> r_async;        ///< in confirmation order (empty until switched)
+    std::vector<std::string> r_sync;         ///< in arrival order (empty until ready)
+    std::vector<std::string> extinguishers;  ///< the first r_est of r_sync
+};
+
+/// A node's last line: its head and what that head says.
+struct FinalHead {
+    std::uint64_t height = 0;
+    std::string head;               ///< hash, hex
+    std::uint64_t td = 0;           ///< total difficulty
+    std::string address;            ///< the robot's own address: maps the contract's lists to ids
+    std::optional<FinalFire> fire;  ///< none: the head knows no fire
+};
+
+/// What one robot's event log says.
 struct RobotRecord {
     int id = 0;
-    std::optional<Tick> report;         ///< first report_fire request
-    std::optional<Tick> confirm;        ///< first confirm_fire request
-    std::optional<Tick> arrival;        ///< first confirm_arrival request
-    std::optional<Tick> async_switched; ///< first tick its head holds the A-GLBS switch
-    std::optional<Tick> sync_ready;     ///< first tick its head holds the S-GLBS-ready block
-    bool in_r_async = false;
-    bool in_r_sync = false;
-    bool extinguisher = false;
-    std::optional<std::int64_t> ready_ms;   ///< ready block timestamp, on the first sync_ready line
-    std::optional<std::int64_t> trigger_ms; ///< trigger time, same line
+    std::optional<Tick> report;  ///< first report_fire request
+    std::optional<Tick> confirm; ///< first confirm_fire request
+    std::optional<Tick> arrival; ///< first confirm_arrival request
+    /// Every change of the head's A-GLBS switch block (resp. S-GLBS ready block), in tick order,
+    /// each differing from the one before: on which block the robot's head said the switch
+    /// turned on, through reorgs.
+    std::vector<BlockView> switch_views;
+    std::vector<BlockView> ready_views;
 
     /// What the robot's head said about shooting, from tick `from` on: the ready block's
     /// timestamp (none: not ready) and whether it names this robot an extinguisher. A reorg
     /// can move the ready block or take it away, and the controller follows its head, so the
-    /// Δt sweep replays this whole timeline, not just the first ready.
+    /// Δt sweep replays this whole timeline, on whatever fork the robot was.
     struct ShotView {
         Tick from = 0;
         std::optional<std::int64_t> ready_ms;
@@ -38,6 +69,8 @@ struct RobotRecord {
         friend bool operator==(const ShotView&, const ShotView&) = default;
     };
     std::vector<ShotView> shot_views; ///< in tick order, each differing from the one before
+    int reverted = 0;                 ///< own transactions reported reverted on a new head chain
+    std::optional<FinalHead> final;   ///< none: the node did not finish (it was declared dead)
 };
 
 /// The world's ground truth (fire.jsonl).
@@ -56,6 +89,14 @@ struct RunInput {
     std::vector<double> delays;     ///< Δt values to evaluate from this one run
 };
 
+/// The records contradict each other or the rules of the chain and the contract (two milestones
+/// in an order no run can produce, a final chain that does not fit the config, ...): an error,
+/// never a result. `what()` names what contradicts what.
+class InconsistentRun : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 /// A time in s of sim time and the robot it is about (null when not reached).
 struct Milestone {
     std::optional<double> time;
@@ -67,6 +108,17 @@ struct Milestones {
     std::optional<double> trigger; ///< s
 };
 
+/// The chain the metrics follow: the best final head.
+struct FinalChain {
+    std::string head;
+    std::uint64_t height = 0;
+    std::uint64_t td = 0;
+    int robot = 0;   ///< the lowest id whose final head it is
+    int holders = 0; ///< how many robots end on it
+    std::optional<std::string> switch_block, ready_block;
+    std::optional<double> ready; ///< the ready block's timestamp, s
+};
+
 enum class Failure { none, too_few_robots, fire_not_found, async_not_switched, sync_not_ready, s_glbs_missed };
 
 /// The result.json spelling ("none" is written as null).
@@ -74,10 +126,14 @@ std::string_view failure_name(Failure failure);
 
 struct RobotTimes {
     int id = 0;
-    bool in_r_async = false;
+    std::optional<std::string> address; ///< none: the node did not finish
+    bool in_r_async = false;            ///< all three: on the final chain
     bool in_r_sync = false;
     bool extinguisher = false;
-    std::optional<double> report, confirm, async_switched, arrival, sync_ready;
+    std::optional<double> report, confirm, arrival;
+    std::optional<double> async_switched; ///< first time its head held the final switch block
+    std::optional<double> sync_ready;     ///< first time its head held the final ready block
+    int reverted = 0;
 };
 
 /// One imposed delay evaluated on this run.
@@ -92,6 +148,7 @@ struct RunMetrics {
     std::uint64_t seed = 0;
     int robots = 0;
     double imposed_delay = 0.0;
+    FinalChain final_chain;
     Milestones milestones;
     std::optional<double> a_glbs_time, navigation_time, dissemination_time, s_glbs_time;
     bool criterion = false;
@@ -101,8 +158,12 @@ struct RunMetrics {
     std::vector<DelayResult> by_delay;
 };
 
-/// Every metric of one run.
+/// Every metric of one run; throws InconsistentRun (docs/metrics.md "Errors").
 [[nodiscard]] RunMetrics compute_metrics(const RunInput& input);
+
+/// True iff `a` beats `b` by the chain's fork choice (DESIGN.md): the higher total difficulty,
+/// then the lower height, then the lower hash.
+[[nodiscard]] bool better_head(const FinalHead& a, const FinalHead& b);
 
 /// Δt = from, from+step, ..., to (inclusive, rounded to 1e-9 s so 2.0:30.0:0.1 gives 281 values).
 [[nodiscard]] std::vector<double> delay_range(double from, double to, double step);

@@ -2,7 +2,9 @@
 
 #include "world/metrics/json.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -64,14 +66,125 @@ void first(std::optional<Tick>& slot, Tick tick) {
     if (!slot) slot = tick; // a fact regained after a reorg keeps its first time
 }
 
+bool is_hex(std::string_view s, std::size_t length) {
+    return s.size() == length &&
+           std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
+}
+
+constexpr std::size_t k_hash_hex = 64;    // SHA-256
+constexpr std::size_t k_address_hex = 40; // 20 bytes
+
+// A block hash or null; `key` names the field in errors.
+std::optional<std::string> block_or_null(const JsonValue& v, const char* key, const std::string& name,
+                                         std::size_t line) {
+    if (v.kind == JsonValue::Kind::null) return std::nullopt;
+    if (v.kind != JsonValue::Kind::string || !is_hex(v.string, k_hash_hex))
+        fail(name, line, std::string("\"") + key + "\" must be a block hash (64 lowercase hex digits) or null");
+    return v.string;
+}
+
+const JsonValue& member(const JsonValue& v, const char* key, const std::string& name, std::size_t line,
+                        const char* where) {
+    const JsonValue* m = v.find(key);
+    if (!m) fail(name, line, std::string(where) + " has no \"" + key + "\"");
+    return *m;
+}
+
+std::uint64_t count(const JsonValue& v, const char* key, const std::string& name, std::size_t line) {
+    if (v.kind != JsonValue::Kind::integer || v.integer < 0)
+        fail(name, line, std::string("\"") + key + "\" must be a non-negative integer");
+    return static_cast<std::uint64_t>(v.integer);
+}
+
+std::optional<std::int64_t> integer_or_null(const JsonValue& v, const char* key, const std::string& name,
+                                            std::size_t line) {
+    if (v.kind == JsonValue::Kind::null) return std::nullopt;
+    if (v.kind != JsonValue::Kind::integer) fail(name, line, std::string("\"") + key + "\" must be an integer or null");
+    return v.integer;
+}
+
+std::vector<std::string> addresses(const JsonValue& v, const char* key, const std::string& name, std::size_t line) {
+    if (v.kind != JsonValue::Kind::array) fail(name, line, std::string("\"") + key + "\" must be an array");
+    std::vector<std::string> out;
+    for (const JsonValue& e : v.array) {
+        if (e.kind != JsonValue::Kind::string || !is_hex(e.string, k_address_hex))
+            fail(name, line, std::string("\"") + key + "\" must hold addresses (40 lowercase hex digits)");
+        out.push_back(e.string);
+    }
+    return out;
+}
+
+// {"height":H,"head":"<hash>","td":TD,"address":"<addr>","fire":F}
+FinalHead parse_final(const JsonValue& f, const std::string& name, std::size_t line) {
+    if (f.kind != JsonValue::Kind::object) fail(name, line, "\"final\" must be an object");
+    const char* in_final = "the final line";
+    FinalHead h;
+    h.height = count(member(f, "height", name, line, in_final), "height", name, line);
+    const JsonValue& head = member(f, "head", name, line, in_final);
+    if (head.kind != JsonValue::Kind::string || !is_hex(head.string, k_hash_hex))
+        fail(name, line, "\"head\" must be a block hash (64 lowercase hex digits)");
+    h.head = head.string;
+    h.td = count(member(f, "td", name, line, in_final), "td", name, line);
+    const JsonValue& address = member(f, "address", name, line, in_final);
+    if (address.kind != JsonValue::Kind::string || !is_hex(address.string, k_address_hex))
+        fail(name, line, "\"address\" must be an address (40 lowercase hex digits)");
+    h.address = address.string;
+    const JsonValue& fire = member(f, "fire", name, line, in_final);
+    if (fire.kind == JsonValue::Kind::null) return h;
+    if (fire.kind != JsonValue::Kind::object) fail(name, line, "\"fire\" must be an object or null");
+    const char* in_fire = "the final line's \"fire\"";
+    FinalFire x;
+    x.switch_block = block_or_null(member(fire, "switch_block", name, line, in_fire), "switch_block", name, line);
+    x.ready_block = block_or_null(member(fire, "ready_block", name, line, in_fire), "ready_block", name, line);
+    x.ready_ms = integer_or_null(member(fire, "ready_ms", name, line, in_fire), "ready_ms", name, line);
+    x.trigger_ms = integer_or_null(member(fire, "trigger_ms", name, line, in_fire), "trigger_ms", name, line);
+    x.r_async = addresses(member(fire, "r_async", name, line, in_fire), "r_async", name, line);
+    x.r_sync = addresses(member(fire, "r_sync", name, line, in_fire), "r_sync", name, line);
+    x.extinguishers = addresses(member(fire, "extinguishers", name, line, in_fire), "extinguishers", name, line);
+    if (x.ready_block && !x.switch_block) fail(name, line, "a \"ready_block\" without a \"switch_block\"");
+    if (x.ready_block && (!x.ready_ms || !x.trigger_ms))
+        fail(name, line, "a \"ready_block\" needs \"ready_ms\" and \"trigger_ms\"");
+    h.fire = std::move(x);
+    return h;
+}
+
+// Appends a change of the head's block; the implicit start is "no block".
+void change(std::vector<BlockView>& views, Tick tick, std::optional<std::string> block) {
+    const std::optional<std::string> before = views.empty() ? std::nullopt : views.back().block;
+    if (block != before) views.push_back({tick, std::move(block)});
+}
+
 } // namespace
 
-RobotRecord parse_robot_events(std::string_view text, int id, const std::string& name) {
+RobotRecord parse_robot_events(std::string_view text, int id, const std::string& name, bool declared_dead) {
+    if (declared_dead && !text.empty() && text.back() != '\n') {
+        // A killed node's buffered output can stop mid-line: only whole lines are its events.
+        const std::size_t last = text.rfind('\n');
+        text = last == std::string_view::npos ? std::string_view() : text.substr(0, last + 1);
+    }
     RobotRecord r;
     r.id = id;
-    std::optional<Tick> in_r_async, in_r_sync, extinguisher;
     RobotRecord::ShotView shot;
+    std::size_t final_at = 0;
     for_each_line(text, name, [&](const JsonValue& v, Tick tick, std::size_t line) {
+        if (final_at)
+            fail(name, line, "a line after the final line (line " + std::to_string(final_at) + ")");
+        if (const JsonValue* f = v.find("final")) {
+            r.final = parse_final(*f, name, line);
+            final_at = line;
+            return;
+        }
+        if (const JsonValue* s = v.find("switch_block"))
+            change(r.switch_views, tick, block_or_null(*s, "switch_block", name, line));
+        const JsonValue* ready_block = v.find("ready_block");
+        std::optional<std::string> ready;
+        if (ready_block) {
+            ready = block_or_null(*ready_block, "ready_block", name, line);
+            if (ready && (!v.find("ready_ms") || !v.find("trigger_ms")))
+                fail(name, line, "a \"ready_block\" needs \"ready_ms\" and \"trigger_ms\"");
+            change(r.ready_views, tick, ready);
+        }
+
         RobotRecord::ShotView now = shot;
         now.from = tick;
         for (const std::string& fact : strings(v, "glbs", name, line))
@@ -80,31 +193,26 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
             if (fact == "extinguisher") now.extinguisher = false;
             if (fact == "sync_ready") now.ready_ms.reset();
         }
-        if (const auto ready = integer(v, "ready_ms", name, line)) now.ready_ms = ready;
+        if (ready_block && !ready) now.ready_ms.reset();
+        if (const auto ready_ms = integer(v, "ready_ms", name, line)) now.ready_ms = ready_ms;
         if (now.ready_ms != shot.ready_ms || now.extinguisher != shot.extinguisher) {
             r.shot_views.push_back(now);
             shot = now;
         }
+        (void)integer(v, "trigger_ms", name, line); // type-checked; the final chain's trigger counts
         for (const std::string& req : strings(v, "request", name, line)) {
             if (req == "report_fire") first(r.report, tick);
             else if (req == "confirm_fire") first(r.confirm, tick);
             else if (req == "confirm_arrival") first(r.arrival, tick);
         }
-        for (const std::string& fact : strings(v, "glbs", name, line)) {
-            if (fact == "async_switched") first(r.async_switched, tick);
-            else if (fact == "in_r_async") first(in_r_async, tick);
-            else if (fact == "in_r_sync") first(in_r_sync, tick);
-            else if (fact == "extinguisher") first(extinguisher, tick);
-            else if (fact == "sync_ready" && !r.sync_ready) {
-                r.sync_ready = tick;
-                r.ready_ms = integer(v, "ready_ms", name, line);
-                r.trigger_ms = integer(v, "trigger_ms", name, line);
-            }
+        if (const JsonValue* reverted = v.find("reverted")) {
+            if (reverted->kind != JsonValue::Kind::array) fail(name, line, "\"reverted\" must be an array");
+            r.reverted += static_cast<int>(reverted->array.size());
         }
     });
-    r.in_r_async = in_r_async.has_value();
-    r.in_r_sync = in_r_sync.has_value();
-    r.extinguisher = extinguisher.has_value();
+    if (!r.final && !declared_dead)
+        throw LogError(name + ": no final line (the node did not finish, and world-summary.json does not declare "
+                              "it dead; or the log predates the final line's address and fire)");
     return r;
 }
 
@@ -125,6 +233,50 @@ FireRecord parse_fire_log(std::string_view text, const std::string& name) {
         }
     });
     return f;
+}
+
+std::vector<int> parse_dead_robots(std::string_view text, const std::string& name) {
+    JsonValue v;
+    try {
+        v = parse_json(text);
+    } catch (const JsonError& e) {
+        throw LogError(name + ": " + e.what());
+    }
+    if (v.kind != JsonValue::Kind::object) throw LogError(name + ": expected a JSON object");
+    std::vector<int> out;
+    const JsonValue* dead = v.find("dead");
+    if (!dead) return out;
+    if (dead->kind != JsonValue::Kind::array) throw LogError(name + ": \"dead\" must be an array");
+    for (const JsonValue& e : dead->array) {
+        if (e.kind != JsonValue::Kind::integer) throw LogError(name + ": \"dead\" must hold robot ids");
+        out.push_back(static_cast<int>(e.integer));
+    }
+    return out;
+}
+
+RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vector<std::string>& warnings) {
+    const std::filesystem::path run(dir);
+    RunInput in;
+    in.seed = config.seed;
+    in.robots = config.swarm.robots;
+    in.tick = config.clock.tick;
+    in.glbs = config.glbs;
+    // swarm-sim writes no summary and no robot dies there; the DDS world says who it gave up on.
+    std::vector<int> dead;
+    const std::filesystem::path summary = run / "world-summary.json";
+    if (std::filesystem::exists(summary)) dead = parse_dead_robots(read_text_file(summary.string()), summary.string());
+    for (int k = 0; k < config.swarm.robots; ++k) {
+        const std::string path = (run / "events" / ("node-" + std::to_string(k) + ".jsonl")).string();
+        const bool declared_dead = std::find(dead.begin(), dead.end(), k) != dead.end();
+        in.records.push_back(parse_robot_events(read_text_file(path), k, path, declared_dead));
+        if (!in.records.back().final)
+            warnings.push_back(path + ": no final line (robot " + std::to_string(k) +
+                               " was declared dead): its events count, its address is unknown");
+    }
+    const std::filesystem::path fire = run / "fire.jsonl";
+    if (std::filesystem::exists(fire)) in.fire = parse_fire_log(read_text_file(fire.string()), fire.string());
+    else warnings.push_back(fire.string() + " missing; ground truth unknown");
+    return in;
 }
 
 std::string read_text_file(const std::string& path) {
@@ -159,6 +311,17 @@ std::string to_json(const RunMetrics& m) {
     w.key("seed").value(m.seed);
     w.key("robots").value(m.robots);
     w.key("imposed_delay").value(m.imposed_delay);
+    const FinalChain& c = m.final_chain;
+    w.key("final_chain").begin_object();
+    w.key("head").value(c.head);
+    w.key("height").value(c.height);
+    w.key("td").value(c.td);
+    w.key("robot").value(c.robot);
+    w.key("holders").value(c.holders);
+    w.key("switch_block").value(c.switch_block);
+    w.key("ready_block").value(c.ready_block);
+    w.key("ready").value(c.ready);
+    w.end_object();
     const Milestones& ms = m.milestones;
     w.key("milestones").begin_object();
     w.key("t_a1").value(ms.t_a1.time);
@@ -185,6 +348,7 @@ std::string to_json(const RunMetrics& m) {
     for (const RobotTimes& r : m.robot_times) {
         w.begin_object();
         w.key("id").value(r.id);
+        w.key("address").value(r.address);
         w.key("in_r_async").value(r.in_r_async);
         w.key("in_r_sync").value(r.in_r_sync);
         w.key("extinguisher").value(r.extinguisher);
@@ -193,6 +357,7 @@ std::string to_json(const RunMetrics& m) {
         w.key("async_switched").value(r.async_switched);
         w.key("arrival").value(r.arrival);
         w.key("sync_ready").value(r.sync_ready);
+        w.key("reverted").value(r.reverted);
         w.end_object();
     }
     w.end_array();

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace swarm::metrics {
 
@@ -15,14 +16,26 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// One robot's events (node-K.jsonl text); `name` stands for the file in errors.
-[[nodiscard]] RobotRecord parse_robot_events(std::string_view text, int id, const std::string& name);
+/// One robot's events (node-K.jsonl text); `name` stands for the file in errors. The log must
+/// end with its final line, unless `declared_dead`: then a node killed mid-run may have left no
+/// final line and an unterminated last line, which is ignored.
+[[nodiscard]] RobotRecord parse_robot_events(std::string_view text, int id, const std::string& name,
+                                             bool declared_dead = false);
 
 /// The world's fire.jsonl text.
 [[nodiscard]] FireRecord parse_fire_log(std::string_view text, const std::string& name);
 
+/// The robots world-summary.json declares dead.
+[[nodiscard]] std::vector<int> parse_dead_robots(std::string_view text, const std::string& name);
+
 /// A whole file's text; throws LogError if it cannot be read.
 [[nodiscard]] std::string read_text_file(const std::string& path);
+
+/// Everything but the delays from a run directory: events/node-K.jsonl for K = 0..N−1 (all
+/// required), fire.jsonl (missing: a warning, no ground truth), world-summary.json (when
+/// present, the robots it declares dead may lack a final line; each is a warning).
+[[nodiscard]] RunInput read_run(const std::string& dir, const ScenarioConfig& config,
+                                std::vector<std::string>& warnings);
 
 /// "A:B:STEP" as a list of Δt; throws std::invalid_argument.
 [[nodiscard]] std::vector<double> parse_delays(std::string_view spec);

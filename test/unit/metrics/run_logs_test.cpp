@@ -6,55 +6,82 @@
 namespace swarm::metrics {
 namespace {
 
-TEST(RunLogs, ReadsRequestsFactsAndReadyTimes) {
+std::string block(char digit) { return std::string(64, digit); }
+std::string address(char digit) { return std::string(40, digit); }
+std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+
+// A final line whose head knows no fire.
+std::string final_line(int tick, char address_digit = '1') {
+    return "{\"tick\":" + std::to_string(tick) + ",\"final\":{\"height\":40,\"head\":" + quoted(block('f')) +
+           ",\"td\":70,\"address\":" + quoted(address(address_digit)) + ",\"fire\":null}}\n";
+}
+
+TEST(RunLogs, ReadsRequestsBlockChangesRevertsAndTheFinalHead) {
     const std::string text =
         "{\"tick\":123,\"t_ms\":12300,\"request\":[\"report_fire\"]}\n"
         "{\"tick\":150,\"request\":[\"confirm_fire\"],\"behaviour\":\"detect_fire\"}\n"
         "\n"
         "{\"tick\":812,\"t_ms\":81200,\"in\":3,\"out\":2,\"glbs\":[\"async_switched\",\"in_r_async\"],"
-        "\"behaviour\":\"navigate_to_fire\"}\n"
+        "\"switch_block\":" + quoted(block('5')) + ",\"behaviour\":\"navigate_to_fire\"}\n"
         "{\"tick\":900,\"request\":[\"confirm_arrival\"],\"glbs\":[\"in_r_sync\",\"arrived\"]}\n"
-        "{\"tick\":950,\"glbs\":[\"sync_ready\",\"extinguisher\"],\"ready_ms\":94800,\"trigger_ms\":104800}\n"
+        "{\"tick\":950,\"glbs\":[\"sync_ready\",\"extinguisher\"],\"ready_block\":" + quoted(block('b')) +
+        ",\"ready_ms\":94800,\"trigger_ms\":104800,"
+        "\"reverted\":[{\"nonce\":3,\"call\":\"confirm_arrival\",\"reason\":\"not_in_r_async\"}]}\n"
         "{\"tick\":1048,\"water\":\"on\",\"behaviour\":\"extinguish\"}\n"
-        "{\"tick\":2000,\"final\":{\"height\":40,\"peers\":[1,2],\"nested\":{\"x\":1.5e3,\"ok\":true}}}\n";
+        "{\"tick\":2000,\"final\":{\"height\":40,\"head\":" + quoted(block('f')) + ",\"td\":70,\"address\":" +
+        quoted(address('a')) + ",\"fire\":{\"switch_block\":" + quoted(block('5')) + ",\"ready_block\":" +
+        quoted(block('b')) + ",\"ready_ms\":94800,\"trigger_ms\":104800,\"r_async\":[" + quoted(address('a')) + "," +
+        quoted(address('c')) + "],\"r_sync\":[" + quoted(address('c')) + "],\"extinguishers\":[]}}}\n";
     const RobotRecord r = parse_robot_events(text, 3, "node-3.jsonl");
     EXPECT_EQ(r.id, 3);
     EXPECT_EQ(*r.report, 123);
     EXPECT_EQ(*r.confirm, 150);
-    EXPECT_EQ(*r.async_switched, 812);
     EXPECT_EQ(*r.arrival, 900);
-    EXPECT_EQ(*r.sync_ready, 950);
-    EXPECT_EQ(*r.ready_ms, 94800);
-    EXPECT_EQ(*r.trigger_ms, 104800);
-    EXPECT_TRUE(r.in_r_async);
-    EXPECT_TRUE(r.in_r_sync);
-    EXPECT_TRUE(r.extinguisher);
+    EXPECT_EQ(r.switch_views, (std::vector<BlockView>{{812, block('5')}}));
+    EXPECT_EQ(r.ready_views, (std::vector<BlockView>{{950, block('b')}}));
+    EXPECT_EQ(r.reverted, 1);
+    ASSERT_TRUE(r.final.has_value());
+    EXPECT_EQ(r.final->height, 40u);
+    EXPECT_EQ(r.final->head, block('f'));
+    EXPECT_EQ(r.final->td, 70u);
+    EXPECT_EQ(r.final->address, address('a'));
+    ASSERT_TRUE(r.final->fire.has_value());
+    EXPECT_EQ(*r.final->fire->switch_block, block('5'));
+    EXPECT_EQ(*r.final->fire->ready_block, block('b'));
+    EXPECT_EQ(*r.final->fire->ready_ms, 94800);
+    EXPECT_EQ(*r.final->fire->trigger_ms, 104800);
+    EXPECT_EQ(r.final->fire->r_async, (std::vector<std::string>{address('a'), address('c')}));
+    EXPECT_EQ(r.final->fire->r_sync, (std::vector<std::string>{address('c')}));
+    EXPECT_TRUE(r.final->fire->extinguishers.empty());
 }
 
 TEST(RunLogs, UnknownFieldsAreIgnored) {
     const RobotRecord r = parse_robot_events(
-        "{\"tick\":5,\"whatever\":[{\"a\":null}],\"x\":-2.5,\"s\":\"q\\\"uote\",\"glbs\":[\"fire_known\",\"new_fact\"]}\n",
+        "{\"tick\":5,\"whatever\":[{\"a\":null}],\"x\":-2.5,\"s\":\"q\\\"uote\",\"glbs\":[\"fire_known\",\"new_fact\"],"
+        "\"net\":{\"lost\":1}}\n" + final_line(9),
         0, "n");
-    EXPECT_FALSE(r.async_switched.has_value());
-    EXPECT_FALSE(r.in_r_async);
+    EXPECT_TRUE(r.switch_views.empty());
+    EXPECT_FALSE(r.final->fire.has_value());
 }
 
-TEST(RunLogs, FirstOccurrenceWinsWhenAFactRepeats) {
+TEST(RunLogs, BlockViewsRecordEveryChangeThroughReorgs) {
     const RobotRecord r = parse_robot_events(
-        "{\"tick\":10,\"glbs\":[\"async_switched\"]}\n"
-        "{\"tick\":20,\"glbs\":[\"sync_ready\"],\"ready_ms\":1800,\"trigger_ms\":11800}\n"
-        "{\"tick\":30,\"glbs\":[\"async_switched\",\"sync_ready\"],\"ready_ms\":2800,\"trigger_ms\":12800}\n"
-        "{\"tick\":31,\"request\":[\"report_fire\"]}\n{\"tick\":40,\"request\":[\"report_fire\"]}\n",
+        "{\"tick\":8,\"switch_block\":null}\n" // no block yet: not a change
+        "{\"tick\":10,\"switch_block\":" + quoted(block('1')) + "}\n"
+        "{\"tick\":20,\"ready_block\":" + quoted(block('2')) + ",\"ready_ms\":1800,\"trigger_ms\":11800}\n"
+        "{\"tick\":30,\"switch_block\":" + quoted(block('5')) + ",\"ready_block\":null}\n"
+        "{\"tick\":31,\"request\":[\"report_fire\"]}\n{\"tick\":40,\"request\":[\"report_fire\"]}\n"
+        "{\"tick\":45,\"ready_block\":" + quoted(block('b')) + ",\"ready_ms\":4400,\"trigger_ms\":14400}\n" +
+            final_line(50),
         0, "n");
-    EXPECT_EQ(*r.async_switched, 10);
-    EXPECT_EQ(*r.sync_ready, 20);
-    EXPECT_EQ(*r.ready_ms, 1800);
-    EXPECT_EQ(*r.report, 31);
+    EXPECT_EQ(r.switch_views, (std::vector<BlockView>{{10, block('1')}, {30, block('5')}}));
+    EXPECT_EQ(r.ready_views, (std::vector<BlockView>{{20, block('2')}, {30, std::nullopt}, {45, block('b')}}));
+    EXPECT_EQ(*r.report, 31) << "the first request counts";
 }
 
-void expect_error(const std::string& text, const std::string& where) {
+void expect_error(const std::string& text, const std::string& where, bool declared_dead = false) {
     try {
-        (void)parse_robot_events(text, 0, "run/events/node-0.jsonl");
+        (void)parse_robot_events(text, 0, "run/events/node-0.jsonl", declared_dead);
         FAIL() << "no error for " << text;
     } catch (const LogError& e) {
         EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
@@ -67,7 +94,40 @@ TEST(RunLogs, ErrorsNameFileAndLine) {
     expect_error("[1,2]\n", "node-0.jsonl:1: expected a JSON object");
     expect_error("{\"tick\":1,\"glbs\":\"sync_ready\"}\n", ":1: \"glbs\" must be an array");
     expect_error("{\"tick\":1} x\n", ":1: column");
-    expect_error("{\"tick\":1,\"glbs\":[\"sync_ready\"],\"ready_ms\":\"soon\"}\n", ":1: \"ready_ms\"");
+    expect_error("{\"tick\":1,\"glbs\":[\"sync_ready\"],\"ready_ms\":\"soon\"}\n" + final_line(2), ":1: \"ready_ms\"");
+    expect_error("{\"tick\":1,\"switch_block\":\"ABC\"}\n", ":1: \"switch_block\" must be a block hash");
+    expect_error("{\"tick\":1,\"ready_block\":" + quoted(block('b')) + "}\n",
+                 ":1: a \"ready_block\" needs \"ready_ms\" and \"trigger_ms\"");
+    expect_error("{\"tick\":1,\"reverted\":{}}\n", ":1: \"reverted\" must be an array");
+}
+
+TEST(RunLogs, TheFinalLineIsRequiredAndChecked) {
+    expect_error("{\"tick\":1}\n", "run/events/node-0.jsonl: no final line");
+    expect_error("{\"tick\":1}\n{\"tick\":2,\"final\":{\"height\":4,\"head\":\"" + block('f') + "\"}}\n",
+                 "node-0.jsonl:2: the final line has no \"td\"");
+    expect_error("{\"tick\":2,\"final\":{\"height\":4,\"head\":\"" + block('f') + "\",\"td\":7,\"fire\":null}}\n",
+                 "node-0.jsonl:1: the final line has no \"address\"");
+    expect_error("{\"tick\":2,\"final\":{\"height\":4,\"head\":\"" + block('f') + "\",\"td\":7,\"address\":\"" +
+                     address('1') + "\"}}\n",
+                 ":1: the final line has no \"fire\"");
+    expect_error(final_line(5) + "{\"tick\":6}\n", ":2: a line after the final line (line 1)");
+    expect_error("{\"tick\":2,\"final\":{\"height\":4,\"head\":\"" + block('f') + "\",\"td\":7,\"address\":\"" +
+                     address('1') + "\",\"fire\":{\"switch_block\":null,\"ready_block\":" + quoted(block('b')) +
+                     ",\"ready_ms\":1,\"trigger_ms\":2,\"r_async\":[],\"r_sync\":[],\"extinguishers\":[]}}}\n",
+                 ":1: a \"ready_block\" without a \"switch_block\"");
+    expect_error("{\"tick\":2,\"final\":{\"height\":4,\"head\":\"" + block('f') + "\",\"td\":7,\"address\":\"" +
+                     address('1') + "\",\"fire\":{\"switch_block\":null,\"ready_block\":null,\"ready_ms\":null,"
+                     "\"trigger_ms\":null,\"r_async\":[\"robot-1\"],\"r_sync\":[],\"extinguishers\":[]}}}\n",
+                 ":1: \"r_async\" must hold addresses");
+}
+
+TEST(RunLogs, ARobotDeclaredDeadMayEndWithoutAFinalLineAndMidLine) {
+    const std::string cut = "{\"tick\":1,\"request\":[\"report_fire\"]}\n{\"tick\":2,\"glbs\":[\"fire_kn";
+    expect_error(cut, "node-0.jsonl:2:"); // alive: a broken log
+    const RobotRecord r = parse_robot_events(cut, 0, "node-0.jsonl", true);
+    EXPECT_EQ(*r.report, 1);
+    EXPECT_FALSE(r.final.has_value());
+    EXPECT_TRUE(parse_robot_events("", 0, "node-0.jsonl", true).shot_views.empty());
 }
 
 TEST(RunLogs, FireLog) {
@@ -86,6 +146,14 @@ TEST(RunLogs, FireLog) {
     }
 }
 
+TEST(RunLogs, DeadRobotsFromTheWorldSummary) {
+    EXPECT_EQ(parse_dead_robots("{\"ticks\":200,\"acknowledged\":[200,200,57,200],\"dead\":[2],\"died_at\":[57],"
+                                "\"invalid_actuations\":0,\"wall_seconds\":3.5,\"interrupted\":false}\n",
+                                "world-summary.json"),
+              (std::vector<int>{2}));
+    EXPECT_THROW((void)parse_dead_robots("{\"dead\":[\"two\"]}", "world-summary.json"), LogError);
+}
+
 TEST(RunLogs, Delays) {
     EXPECT_EQ(parse_delays("2:3:0.5"), (std::vector<double>{2.0, 2.5, 3.0}));
     EXPECT_THROW((void)parse_delays("2:3"), std::invalid_argument);
@@ -98,34 +166,55 @@ TEST(RunLogs, ResultJsonRoundTrips) {
     m.seed = 9;
     m.robots = 21;
     m.imposed_delay = 10.0;
+    m.final_chain.head = block('f');
+    m.final_chain.td = 70;
+    m.final_chain.holders = 20;
+    m.final_chain.switch_block = block('5');
     m.milestones.t_a1 = {12.3, 4};
     m.failure = Failure::sync_not_ready;
-    m.robot_times.push_back({4, true, false, false, 12.3, {}, {}, {}, {}});
+    RobotTimes t;
+    t.id = 4;
+    t.address = address('4');
+    t.in_r_async = true;
+    t.report = 12.3;
+    t.reverted = 2;
+    m.robot_times.push_back(t);
     m.by_delay.push_back({2.5, false, true, {}});
     const JsonValue v = parse_json(to_json(m));
     EXPECT_EQ(v.find("seed")->integer, 9);
     EXPECT_EQ(v.find("robots")->integer, 21);
+    EXPECT_EQ(v.find("final_chain")->find("head")->string, block('f'));
+    EXPECT_EQ(v.find("final_chain")->find("td")->integer, 70);
+    EXPECT_EQ(v.find("final_chain")->find("holders")->integer, 20);
+    EXPECT_EQ(v.find("final_chain")->find("switch_block")->string, block('5'));
+    EXPECT_EQ(v.find("final_chain")->find("ready_block")->kind, JsonValue::Kind::null);
     EXPECT_DOUBLE_EQ(v.find("milestones")->find("t_a1")->number, 12.3);
     EXPECT_EQ(v.find("milestones")->find("t_s2")->kind, JsonValue::Kind::null);
     EXPECT_EQ(v.find("failure")->string, "sync_not_ready");
     EXPECT_EQ(v.find("success")->find("ground_truth")->kind, JsonValue::Kind::null);
-    EXPECT_TRUE(v.find("per_robot")->array.at(0).find("in_r_async")->boolean);
+    const JsonValue& robot = v.find("per_robot")->array.at(0);
+    EXPECT_TRUE(robot.find("in_r_async")->boolean);
+    EXPECT_EQ(robot.find("address")->string, address('4'));
+    EXPECT_EQ(robot.find("reverted")->integer, 2);
     EXPECT_DOUBLE_EQ(v.find("by_delay")->array.at(0).find("delay")->number, 2.5);
     EXPECT_TRUE(v.find("by_delay")->array.at(0).find("ground_truth")->boolean);
 }
 
 TEST(RunLogs, ReadsEveryChangeOfTheShotView) {
     const std::string text =
-        "{\"tick\":600,\"glbs\":[\"sync_ready\",\"in_r_sync\",\"extinguisher\"],\"ready_ms\":59800,\"trigger_ms\":69800}\n"
-        "{\"tick\":605,\"glbs_lost\":[\"sync_ready\"]}\n"
-        "{\"tick\":640,\"glbs\":[\"sync_ready\"],\"ready_ms\":64000,\"trigger_ms\":74000}\n"
-        "{\"tick\":650,\"in\":2}\n";
+        "{\"tick\":600,\"glbs\":[\"sync_ready\",\"in_r_sync\",\"extinguisher\"],\"ready_block\":" + quoted(block('2')) +
+        ",\"ready_ms\":59800,\"trigger_ms\":69800}\n"
+        "{\"tick\":605,\"glbs_lost\":[\"sync_ready\"],\"ready_block\":null}\n"
+        "{\"tick\":640,\"glbs\":[\"sync_ready\"],\"ready_block\":" + quoted(block('b')) +
+        ",\"ready_ms\":64000,\"trigger_ms\":74000}\n"
+        "{\"tick\":645,\"ready_block\":null}\n" // the ready block goes, the fact not yet: not ready
+        "{\"tick\":650,\"in\":2}\n" + final_line(700);
     const RobotRecord r = parse_robot_events(text, 0, "node-0.jsonl");
-    ASSERT_EQ(r.shot_views.size(), 3u);
+    ASSERT_EQ(r.shot_views.size(), 4u);
     EXPECT_EQ(r.shot_views[0], (RobotRecord::ShotView{600, 59800, true}));
     EXPECT_EQ(r.shot_views[1], (RobotRecord::ShotView{605, std::nullopt, true}));
     EXPECT_EQ(r.shot_views[2], (RobotRecord::ShotView{640, 64000, true}));
-    EXPECT_EQ(*r.ready_ms, 59800) << "the milestones keep the first ready";
+    EXPECT_EQ(r.shot_views[3], (RobotRecord::ShotView{645, std::nullopt, true}));
 }
 
 } // namespace
