@@ -120,26 +120,46 @@ TEST(Chain, BadMessagesFromAHostileParticipantAreRejectedAndCountedAndNodesKeepR
     EXPECT_EQ(distinct_heads(runs + "/run").size(), 1u) << read_file(runs + "/run/heads.txt");
 }
 
-TEST(Chain, SwarmSimAndTheMultiProcessDdsRunWriteByteIdenticalLogs)
+/// Runs the same 8-robot swarm over DDS and in swarm-sim; every log must match byte for byte.
+/// `dds_dir` is set to the DDS run's directory.
+void expect_sim_equals_dds(const std::string& name, std::vector<std::string> sets, std::string& dds_dir)
 {
-    const auto runs = runs_root("chain_equivalence");
-    const auto sets = eight_robots(60.0, 9);
+    const auto runs = runs_root(name);
     const auto dds = run_swarm(runs, "dds", sets);
+    dds_dir = dds.dir;
     ASSERT_EQ(dds.status, 0) << read_file(dds.dir + "/logs/world.log");
-    auto sim_sets = sets;
-    sim_sets.pop_back(); // the DDS domain does not matter in-process, nor does it reach the logs
-    ASSERT_EQ(run_sim(runs, "sim", sim_sets), 0);
+    std::erase_if(sets, [](const std::string& s) { return s.rfind("dds.", 0) == 0; }); // in-process: no DDS
+    ASSERT_EQ(run_sim(runs, "sim", sets), 0);
     const auto sim_dir = runs + "/sim";
     std::size_t lines = 0;
     for (int r = 0; r < 8; ++r) {
-        const auto name = "/events/node-" + std::to_string(r) + ".jsonl";
-        const auto a = read_file(dds.dir + name);
-        EXPECT_TRUE(a == read_file(sim_dir + name)) << "robot " << r << "'s event logs differ";
-        lines += read_lines(dds.dir + name).size();
+        const auto file = "/events/node-" + std::to_string(r) + ".jsonl";
+        EXPECT_TRUE(read_file(dds.dir + file) == read_file(sim_dir + file)) << "robot " << r << "'s event logs differ";
+        lines += read_lines(dds.dir + file).size();
     }
     EXPECT_GT(lines, 400u) << "the logs hold real traffic";
     EXPECT_TRUE(read_file(dds.dir + "/trace.tsv") == read_file(sim_dir + "/trace.tsv"));
     EXPECT_TRUE(read_file(dds.dir + "/heads.txt") == read_file(sim_dir + "/heads.txt"));
+}
+
+TEST(Chain, SwarmSimAndTheMultiProcessDdsRunWriteByteIdenticalLogs)
+{
+    std::string dds;
+    expect_sim_equals_dds("chain_equivalence", eight_robots(60.0, 9), dds);
+}
+
+TEST(Chain, SwarmSimAndDdsStayByteIdenticalOverALossyQueuedDelayedNetwork)
+{
+    auto sets = eight_robots(60.0, 11);
+    for (const char* s : {"comm.profile=radio", "comm.loss=0.2", "comm.latency=0.3", "comm.jitter=0.4",
+                          "comm.bandwidth=4000", "comm.setup_delay=0.5"})
+        sets.emplace_back(s);
+    std::string dds;
+    expect_sim_equals_dds("chain_equivalence_lossy", sets, dds);
+    std::string logs;
+    for (int r = 0; r < 8; ++r)
+        logs += read_file(dds + "/events/node-" + std::to_string(r) + ".jsonl");
+    EXPECT_TRUE(logs.find("\"lost\":") != std::string::npos) << "the network lost nothing: not the model asked for";
 }
 
 TEST(Chain, AMonitorAttachedToARunningSwarmSeesTheWorldAndTheChainTraffic)

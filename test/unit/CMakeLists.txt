@@ -55,8 +55,12 @@ swarm_unit_test(unit_chain_files
     LIBS swarm::chain_files)
 
 swarm_unit_test(unit_sync
-    SOURCES sync/sync_node_test.cpp
-    LIBS swarm::sync)
+    SOURCES sync/sync_node_test.cpp sync/lossy_network_test.cpp
+    LIBS swarm::sync swarm::net)
+
+swarm_unit_test(unit_net
+    SOURCES net/delivery_test.cpp
+    LIBS swarm::net)
 
 swarm_unit_test(unit_node_dds
     SOURCES node_dds/chain_convert_test.cpp

@@ -1,10 +1,12 @@
 #pragma once
-// N sync nodes on a toy in-memory bus that implements exactly DESIGN.md's lockstep delivery
-// rule: a message sent by j during tick k is delivered to i at the start of tick k+1 iff i and j
-// are linked in the link mask of tick k. Link masks are a function of the tick. The bus checks
-// the node's side of the contract on every message (sender, linked receiver, increasing seq).
+// N sync nodes on a toy in-memory bus: what j sends during tick k is in i's hands at the start
+// of tick k+1, and i's delivery core (node/net, the same one the robots use) plays the network:
+// with the ideal model, delivered iff i and j are linked in the link mask of tick k (DESIGN.md).
+// Link masks are a function of the tick. The bus checks the node's side of the contract on every
+// message (sender, a peer as receiver, increasing seq).
 #include "node/chain/genesis.hpp"
 #include "node/chain/keys.hpp"
+#include "node/net/delivery.hpp"
 #include "node/sync/sync_node.hpp"
 
 #include <gtest/gtest.h>
@@ -32,6 +34,14 @@ inline chain::Genesis swarm_genesis(std::size_t n)
     return chain::make_genesis(1, 2000, keys, chain::ContractParams{});
 }
 
+/// The original delivery rule: one tick, nothing lost (config/comm/ideal.yaml).
+inline CommConfig ideal_network()
+{
+    CommConfig c;
+    c.setup_delay = c.latency = c.jitter = c.bandwidth = c.loss = 0.0;
+    return c;
+}
+
 /// Whether robots a and b (a != b) are linked during tick k.
 using Links = std::function<bool(RobotId a, RobotId b, Tick k)>;
 
@@ -55,12 +65,16 @@ class Swarm {
 public:
     /// `shuffle_seed` only changes the order in which each inbox is handed over.
     explicit Swarm(std::size_t n, std::uint64_t seed = 1, SyncParams params = {}, Links l = full(),
-                   std::uint64_t shuffle_seed = 0)
+                   std::uint64_t shuffle_seed = 0, CommConfig network = ideal_network())
         : links(std::move(l)), genesis(swarm_genesis(n)), m_shuffle(shuffle_seed, 99)
     {
-        for (RobotId i = 0; i < n; ++i)
+        params.link_history = std::max(params.link_history, net::Delivery::max_transit_ticks(network, 0.1) + 2);
+        for (RobotId i = 0; i < n; ++i) {
             nodes.emplace_back(genesis, i, n, robot_key(i), Rng(seed, rng_stream::sealer_base + i), params);
+            m_network.emplace_back(network, 0.1, seed, i, n);
+        }
         reports.resize(n);
+        network_reports.resize(n);
     }
 
     std::vector<RobotId> neighbours(RobotId i, Tick k) const
@@ -78,16 +92,19 @@ public:
         const Tick k = tick;
         std::vector<ChainMessage> next;
         for (RobotId i = 0; i < nodes.size(); ++i) {
-            std::vector<ChainMessage> inbox;
+            std::vector<ChainMessage> arrived;
             for (const auto& m : m_in_flight)
-                if (m.receiver == i && links(std::min(i, m.sender), std::max(i, m.sender), k - 1))
-                    inbox.push_back(m);
+                if (m.receiver == i)
+                    arrived.push_back(m);
+            auto delivery = m_network[i].step(k, neighbours(i, k), std::move(arrived));
+            network_reports[i].push_back(delivery.report);
+            auto inbox = std::move(delivery.delivered);
             // "Any order": the node must sort; a seeded shuffle proves it does.
             for (std::size_t j = inbox.size(); j > 1; --j)
                 std::swap(inbox[j - 1], inbox[m_shuffle.below(j)]);
             if (tamper)
                 tamper(k, i, inbox);
-            const auto nbrs = neighbours(i, k);
+            const auto nbrs = delivery.peers;
             StepReport report;
             auto out = nodes[i].step(k, k * tick_ms, nbrs, std::move(inbox), report);
             for (const auto& m : out) {
@@ -146,9 +163,11 @@ public:
     std::function<void(Tick, RobotId, std::vector<ChainMessage>&)> tamper;
     std::vector<ChainMessage> sent;               ///< every message, in sending order
     std::vector<std::vector<StepReport>> reports; ///< [robot][tick]
+    std::vector<std::vector<net::DeliveryReport>> network_reports; ///< [robot][tick]
     Tick tick = 0;
 
 private:
+    std::vector<net::Delivery> m_network;  // one per receiver
     std::vector<ChainMessage> m_in_flight; // sent during tick − 1
     std::map<RobotId, std::uint32_t> m_last_seq;
     Rng m_shuffle;
