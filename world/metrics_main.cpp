@@ -37,9 +37,10 @@ void print_timeline(const RunMetrics& m) {
     std::printf("run: seed %llu, %d robots, imposed delay %.1f s\n", static_cast<unsigned long long>(m.seed),
                 m.robots, m.imposed_delay);
     const FinalChain& c = m.final_chain;
-    std::printf("  final chain: height %llu, head %.16s, td %llu (robot %d; %d robot(s) end on it)\n",
+    std::printf("  final chain: height %llu, head %.16s, td %llu (robot %d; %d of %d robots end on it, %d agree "
+                "on its switch and ready blocks)\n",
                 static_cast<unsigned long long>(c.height), c.head.c_str(), static_cast<unsigned long long>(c.td),
-                c.robot, c.holders);
+                c.robot, c.holders, m.robots, c.agreeing);
     line("t_a1", ms.t_a1, "reports the fire");
     line("t_a2", ms.t_a2, "is the first to switch (A-GLBS on)");
     line("t_a3", ms.t_a3, "is the last of R_async to switch");
@@ -53,6 +54,8 @@ void print_timeline(const RunMetrics& m) {
     span("S-GLBS time", m.s_glbs_time);
     std::printf("  success: criterion %s / ground truth %s\n", m.criterion ? "yes" : "no",
                 !m.ground_truth ? "unknown" : (*m.ground_truth ? "yes" : "no"));
+    if (m.shot_on_final_chain && !*m.shot_on_final_chain)
+        std::printf("  note: the fire went out on a ready block of a fork that lost later\n");
     if (m.failure != Failure::none)
         std::printf("  failure: %.*s\n", static_cast<int>(failure_name(m.failure).size()), failure_name(m.failure).data());
 }

@@ -235,6 +235,11 @@ RunMetrics compute_metrics(const RunInput& in) {
     }
     const FinalFire none;
     const FinalFire& fire = head.fire ? *head.fire : none;
+    for (const RobotRecord& r : in.records) {
+        if (!r.final) continue;
+        const FinalFire& f = r.final->fire ? *r.final->fire : none;
+        chain.agreeing += f.switch_block == fire.switch_block && f.ready_block == fire.ready_block;
+    }
     const std::optional<std::string>& switch_block = fire.switch_block;
     const std::optional<std::string>& ready_block = fire.ready_block;
     chain.switch_block = switch_block;
@@ -347,6 +352,20 @@ RunMetrics compute_metrics(const RunInput& in) {
     if (out.dissemination_time) out.s_glbs_time = *out.dissemination_time + in.glbs.imposed_delay;
     out.criterion = criterion_holds(m, in.glbs.imposed_delay);
     if (in.fire) out.ground_truth = in.fire->fire_out.has_value();
+    if (in.fire && in.fire->fire_out) {
+        // The block each shooter's head named as ready when the fire went out.
+        bool on_final = !in.fire->shooters.empty();
+        for (const int shooter : in.fire->shooters) {
+            const auto it = std::find_if(in.records.begin(), in.records.end(),
+                                         [&](const RobotRecord& r) { return r.id == shooter; });
+            std::optional<std::string> named;
+            if (it != in.records.end())
+                for (const BlockView& v : it->ready_views)
+                    if (v.from <= *in.fire->fire_out) named = v.block;
+            on_final = on_final && ready_block && named == ready_block;
+        }
+        out.shot_on_final_chain = on_final;
+    }
 
     if (in.robots < in.glbs.r_async()) out.failure = Failure::too_few_robots;
     else if (!m.t_a1.time) out.failure = Failure::fire_not_found;

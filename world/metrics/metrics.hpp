@@ -115,6 +115,7 @@ struct FinalChain {
     std::uint64_t td = 0;
     int robot = 0;   ///< the lowest id whose final head it is
     int holders = 0; ///< how many robots end on it
+    int agreeing = 0; ///< how many robots end on a head with the same switch and ready blocks
     std::optional<std::string> switch_block, ready_block;
     std::optional<double> ready; ///< the ready block's timestamp, s
 };
@@ -153,6 +154,9 @@ struct RunMetrics {
     std::optional<double> a_glbs_time, navigation_time, dissemination_time, s_glbs_time;
     bool criterion = false;
     std::optional<bool> ground_truth; ///< null without fire.jsonl
+    /// Whether every robot that put the fire out held the final chain's ready block when it shot
+    /// (false: the shot came from a fork that lost later). Null unless the fire went out.
+    std::optional<bool> shot_on_final_chain;
     Failure failure = Failure::none;
     std::vector<RobotTimes> robot_times;
     std::vector<DelayResult> by_delay;

@@ -318,6 +318,7 @@ std::string to_json(const RunMetrics& m) {
     w.key("td").value(c.td);
     w.key("robot").value(c.robot);
     w.key("holders").value(c.holders);
+    w.key("agreeing").value(c.agreeing);
     w.key("switch_block").value(c.switch_block);
     w.key("ready_block").value(c.ready_block);
     w.key("ready").value(c.ready);
@@ -339,6 +340,7 @@ std::string to_json(const RunMetrics& m) {
     w.key("success").begin_object();
     w.key("criterion").value(m.criterion);
     w.key("ground_truth").value(m.ground_truth);
+    w.key("shot_on_final_chain").value(m.shot_on_final_chain);
     w.end_object();
     w.key("failure");
     if (m.failure == Failure::none) w.null();

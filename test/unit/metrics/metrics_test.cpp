@@ -219,6 +219,36 @@ TEST(Metrics, TheFinalChainIsTheBestFinalHeadByTotalDifficultyThenHeightThenHash
     EXPECT_EQ(m.final_chain.robot, 8);
 }
 
+TEST(Metrics, HowManyRobotsEndOnTheFinalChainOrAgreeWithIt) {
+    RunInput in = successful_run();
+    FinalFire unready = final_fire();
+    unready.ready_block.reset();
+    unready.ready_ms.reset();
+    unready.trigger_ms.reset();
+    unready.r_sync.clear();
+    unready.extinguishers.clear();
+    other_final(in, 7, 68, 39, block('c'), final_fire()); // behind, on the same blocks
+    other_final(in, 8, 66, 38, block('d'), unready);      // behind, not ready yet
+    const RunMetrics m = compute_metrics(in);
+    EXPECT_EQ(m.final_chain.holders, 7);
+    EXPECT_EQ(m.final_chain.agreeing, 8);
+}
+
+// The fire can go out on a fork's ready block, and the chain that wins can have another one: the
+// ground truth says yes, the criterion (on the final chain) may say no; the result says which.
+TEST(Metrics, WhetherTheShotCameFromTheFinalChain) {
+    RunInput in = successful_run();
+    in.fire = FireRecord{700, {0, 1, 2, 3}};
+    EXPECT_TRUE(*compute_metrics(in).shot_on_final_chain);
+    // Robot 2 held another ready block when it shot, and got the final one only later.
+    in.records[2].ready_views = {{560, block('2')}, {720, ready_b}};
+    const RunMetrics m = compute_metrics(in);
+    EXPECT_FALSE(*m.shot_on_final_chain);
+    EXPECT_TRUE(*m.ground_truth);
+    in.fire = FireRecord{};
+    EXPECT_FALSE(compute_metrics(in).shot_on_final_chain.has_value()) << "the fire did not go out";
+}
+
 TEST(Metrics, ImpossibleOrdersAreErrorsNamingBothMilestones) {
     EXPECT_EQ(inconsistency(successful_run()), "");
 

@@ -181,6 +181,7 @@ TEST(RunDir, MilestonesFollowTheChainThatWon) {
     EXPECT_EQ(m.failure, Failure::none);
     EXPECT_EQ(m.final_chain.head, final_head);
     EXPECT_EQ(m.final_chain.holders, robots);
+    EXPECT_TRUE(*m.shot_on_final_chain);
     ASSERT_EQ(m.by_delay.size(), 2u);
     EXPECT_FALSE(m.by_delay[0].ground_truth);
     EXPECT_TRUE(m.by_delay[1].ground_truth) << "the replay agrees with fire.jsonl at the run's Δt";

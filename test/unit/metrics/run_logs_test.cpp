@@ -169,6 +169,8 @@ TEST(RunLogs, ResultJsonRoundTrips) {
     m.final_chain.head = block('f');
     m.final_chain.td = 70;
     m.final_chain.holders = 20;
+    m.final_chain.agreeing = 21;
+    m.shot_on_final_chain = false;
     m.final_chain.switch_block = block('5');
     m.milestones.t_a1 = {12.3, 4};
     m.failure = Failure::sync_not_ready;
@@ -186,6 +188,8 @@ TEST(RunLogs, ResultJsonRoundTrips) {
     EXPECT_EQ(v.find("final_chain")->find("head")->string, block('f'));
     EXPECT_EQ(v.find("final_chain")->find("td")->integer, 70);
     EXPECT_EQ(v.find("final_chain")->find("holders")->integer, 20);
+    EXPECT_EQ(v.find("final_chain")->find("agreeing")->integer, 21);
+    EXPECT_FALSE(v.find("success")->find("shot_on_final_chain")->boolean);
     EXPECT_EQ(v.find("final_chain")->find("switch_block")->string, block('5'));
     EXPECT_EQ(v.find("final_chain")->find("ready_block")->kind, JsonValue::Kind::null);
     EXPECT_DOUBLE_EQ(v.find("milestones")->find("t_a1")->number, 12.3);
