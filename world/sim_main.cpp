@@ -4,11 +4,14 @@
 // events/node-K.jsonl, heads.txt.
 //
 // --stop-after-ready S ends the run S s of sim time after the first tick in which some robot's
-// head holds an S-GLBS-ready block (t_s2), instead of at clock.duration (whichever comes first).
-// Every metric of the run is fixed by then when S >= the largest Δt asked of swarm-metrics plus a
-// margin for a ready block that a reorg replaces (docs/metrics.md: nothing after the first shot
-// counts); launch/sweep.sh passes max(Δt) + its margin. Without the option the run and its files
-// are exactly those of the full duration.
+// head holds an S-GLBS-ready block (t_s2), or, when later, at the tick that completes the last
+// robot of R_async switching (t_a3) and the R_est-th robot of R_sync holding a ready head (t_s3);
+// at clock.duration if that comes first. With S >= the largest Δt asked of swarm-metrics plus a
+// margin for a ready block that a reorg replaces, every Δt's outcome is known by then
+// (docs/metrics.md: nothing after the first shot counts); launch/sweep.sh passes max(Δt) + its
+// margin. A metric taken from the final chain can still differ from the full run's when the chain
+// reorganises after the stop. Without the option the run and its files are exactly those of the
+// full duration.
 #include "config/command_line.hpp"
 #include "node/chain_files/run_chain.hpp"
 #include "node/robot/event_log.hpp"
@@ -26,6 +29,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -62,16 +66,46 @@ std::optional<swarm::Tick> stop_after_ready_ticks(const std::string& text, doubl
     return static_cast<swarm::Tick>(std::ceil(seconds / tick - 1e-9));
 }
 
-/// Whether some robot's own head holds an S-GLBS-ready block (the event logs' `sync_ready`).
-bool any_head_ready(const swarm::sim::InProcessSwarm& swarm)
-{
-    for (swarm::RobotId id = 0; id < swarm.robot_count(); ++id) {
-        const auto& chain = swarm.robot(id).chain();
-        if (swarm::robot::glbs_view(chain.tree().head_state(), chain.address()).sync_ready)
-            return true;
+/// What --stop-after-ready waits for, from each robot's own head as the event logs record it:
+/// the first ready head (t_s2), every member of R_async switched (t_a3) and R_est members of
+/// R_sync holding a ready head (t_s3). A robot counts once it has been seen so.
+class Outcome {
+public:
+    Outcome(std::size_t robots, const swarm::GlbsConfig& glbs)
+        : m_switched(robots, false), m_ready(robots, false),
+          m_r_async(static_cast<std::size_t>(glbs.r_async())),
+          m_r_est(static_cast<std::size_t>(glbs.r_est))
+    {
     }
-    return false;
-}
+
+    /// Looks at every head after a tick; true once all three are reached.
+    bool update(const swarm::sim::InProcessSwarm& swarm)
+    {
+        for (swarm::RobotId id = 0; id < swarm.robot_count(); ++id) {
+            if (m_switched[id] && m_ready[id])
+                continue;
+            const auto& chain = swarm.robot(id).chain();
+            const auto view = swarm::robot::glbs_view(chain.tree().head_state(), chain.address());
+            m_any_ready = m_any_ready || view.sync_ready;
+            if (!m_switched[id] && view.in_r_async && view.async_switched) {
+                m_switched[id] = true;
+                ++m_switched_count;
+            }
+            if (!m_ready[id] && view.in_r_sync && view.sync_ready) {
+                m_ready[id] = true;
+                ++m_ready_count;
+            }
+        }
+        return ready() && m_switched_count >= m_r_async && m_ready_count >= m_r_est;
+    }
+    bool ready() const { return m_any_ready; }
+
+private:
+    std::vector<bool> m_switched, m_ready;
+    std::size_t m_r_async, m_r_est;
+    std::size_t m_switched_count = 0, m_ready_count = 0;
+    bool m_any_ready = false;
+};
 
 } // namespace
 
@@ -100,6 +134,8 @@ int main(int argc, char** argv)
         const auto start = std::chrono::steady_clock::now();
         const auto total = config.total_ticks();
         std::optional<swarm::Tick> ready_tick; // the first tick some head is ready (only with --stop-after-ready)
+        bool settled = false;                  // t_a3 and t_s3 reached too
+        Outcome outcome(static_cast<std::size_t>(config.swarm.robots), config.glbs);
         while (swarm.world().tick() < total) {
             swarm.step([&](swarm::Tick k, swarm::RobotId id, const swarm::Pose& p,
                            swarm::Behaviour b) { trace.write(k, id, p, b); },
@@ -109,10 +145,12 @@ int main(int argc, char** argv)
             if (!stop_after)
                 continue;
             const swarm::Tick done = swarm.world().tick(); // ticks 0 .. done-1 have run
-            if (!ready_tick && any_head_ready(swarm))
+            if (!settled)
+                settled = outcome.update(swarm);
+            if (!ready_tick && outcome.ready())
                 ready_tick = done - 1;
-            if (ready_tick && done > *ready_tick + *stop_after)
-                break; // the last tick run is ready_tick + stop_after: S s after t_s2
+            if (settled && done > *ready_tick + *stop_after)
+                break; // the last tick run is ready_tick + stop_after: S s after t_s2, or t_a3/t_s3 if later
         }
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -128,7 +166,7 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "swarm-sim: %d robots, %llu ticks in %.2f wall s\n", config.swarm.robots,
                      static_cast<unsigned long long>(ran), wall);
         if (ran < total)
-            std::fprintf(stderr, "swarm-sim: stopped at tick %llu of %llu, %s s after the first S-GLBS-ready head (tick %llu)\n",
+            std::fprintf(stderr, "swarm-sim: stopped at tick %llu of %llu: t_a3 and t_s3 reached, %s s after the first S-GLBS-ready head (tick %llu)\n",
                          static_cast<unsigned long long>(ran), static_cast<unsigned long long>(total),
                          args.option("--stop-after-ready").c_str(), static_cast<unsigned long long>(*ready_tick));
         return 0;

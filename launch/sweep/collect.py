@@ -6,7 +6,9 @@ Columns (in this order; empty = not reached / unknown; booleans are 1/0):
   t_a1, t_a2, t_a3, t_s1, t_s2, t_s3, trigger        milestones, s of sim time (docs/metrics.md)
   a_glbs_time, navigation_time, dissemination_time, s_glbs_time   (s_glbs_time at the run's own Δt)
   criterion, ground_truth, failure                   at the run's own Δt (glbs.imposed_delay)
-  r_async             |R_async|: robots that the contract put in R_async
+  r_async             |R_async| as the metrics see it: robots that per_robot marks in_r_async (ever in
+                      R_async on their own head; more than R_est + ΔR_sync + ΔR_async when a reorg
+                      changed the set)
   async_completed     1 iff every robot of R_async switched (t_a3 reached)
   switch_completed    1 iff the whole GLBS completed at the run's own Δt: failure is empty and the
                       fire went out (ground truth)

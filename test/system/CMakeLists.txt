@@ -12,3 +12,8 @@ gtest_discover_tests(system_swarm TEST_PREFIX "system." PROPERTIES LABELS system
 add_executable(swarm-inject inject_main.cpp)
 target_link_libraries(swarm-inject PRIVATE swarm::node_dds swarm::chain_files swarm_warnings)
 add_dependencies(system_swarm swarm-inject swarm-sim swarm-keygen swarm-metrics swarm-monitor)
+
+# launch/sweep.sh end to end on a tiny grid (swarm-sim in-process: no DDS, no root).
+add_test(NAME sweep.end_to_end
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(sweep.end_to_end PROPERTIES LABELS sweep TIMEOUT 300 PROCESSORS 2)

@@ -1,0 +1,145 @@
+#!/usr/bin/env bash
+# launch/sweep.sh end to end (CTest label `sweep`, no root): a tiny sweep (7 m², densities 2 and 4,
+# 2 repetitions, 150 s) writes runs.csv with the right rows and columns, both figures and the
+# report; a rerun skips finished runs (their result.json untouched) and redoes a deleted and a
+# half-written one; another experiment into the same DIR and bad arguments fail with a clear
+# message; swarm-sim --stop-after-ready gives the same result.json as the full run.
+# usage: sweep_test.sh SOURCE_DIR BUILD_DIR
+set -euo pipefail
+src=$1
+build=$2
+py=/usr/bin/python3
+export SWARM_BUILD_DIR=$build SWARM_SWEEP_PROGRESS_EVERY=0
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/sweep-test.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+pass() { echo "ok: $*"; }
+# expect_fail NEEDLE CMD...: CMD exits 2 and its stderr contains NEEDLE
+expect_fail() {
+    local needle=$1; shift
+    local rc=0
+    "$@" >"$tmp/out" 2>"$tmp/err" || rc=$?
+    if [ "$rc" -ne 2 ]; then fail "exit $rc (want 2): $*"; cat "$tmp/err" >&2; return; fi
+    if ! grep -qF -- "$needle" "$tmp/err"; then fail "no '$needle' in the message of: $*"; cat "$tmp/err" >&2; return; fi
+    pass "refused with '$needle': ${*: -4}"
+}
+
+cat >"$tmp/tiny.yaml" <<EOF
+name: tiny
+base: $src/config/default.yaml
+seed: 7
+arenas: [7]
+densities: [2, 4]
+repetitions: 2
+delays: {from: 2.0, to: 30.0, step: 0.1}
+duration: {7: 150}
+stop_after_ready: {margin: 10}
+set:
+  glbs.r_est: 4
+  comm.line_of_sight: true
+EOF
+out=$tmp/sweep
+sweep=("$src/launch/sweep.sh" "$tmp/tiny.yaml" --jobs 2 --out "$out")
+
+# 1. The sweep end to end.
+"${sweep[@]}" 2>"$tmp/err1" || { cat "$tmp/err1" >&2; fail "the sweep failed"; exit 1; }
+grep -q '4/4 runs' "$tmp/err1" && grep -q 'runs/min' "$tmp/err1" && grep -q 'ETA' "$tmp/err1" \
+    && pass "progress lines" || { fail "no progress lines"; cat "$tmp/err1" >&2; }
+for f in fig3 fig4; do
+    [ -s "$out/$f.svg" ] || fail "$f.svg missing"
+    # a real picture: the PNG signature and more than a blank canvas's bytes
+    if [ "$(head -c 8 "$out/$f.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] \
+        && [ "$(stat -c %s "$out/$f.png")" -gt 20000 ]; then pass "$f.png ($(stat -c %s "$out/$f.png") bytes)"
+    else fail "$f.png missing or trivial"; fi
+done
+grep -q '## The paper' "$out/report.md" && grep -q '| A-GLBS time falls' "$out/report.md" \
+    && pass "report.md" || fail "report.md lacks the findings"
+
+"$py" - "$out" <<'EOF' || fail "runs.csv"
+import csv, hashlib, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/runs.csv")))
+cols = list(rows[0].keys())
+assert len(rows) == 4, f"{len(rows)} rows"
+assert sorted((r["arena"], r["density"], r["rep"]) for r in rows) == \
+    [("7", "2", "0"), ("7", "2", "1"), ("7", "4", "0"), ("7", "4", "1")], rows
+assert [r["robots"] for r in rows] == ["14", "14", "28", "28"], [r["robots"] for r in rows]
+want = ["arena", "density", "robots", "rep", "seed", "clock.duration", "glbs.r_est", "comm.line_of_sight",
+        "t_a1", "t_a2", "t_a3", "t_s1", "t_s2", "t_s3", "trigger", "a_glbs_time", "navigation_time",
+        "dissemination_time", "s_glbs_time", "criterion", "ground_truth", "failure", "r_async",
+        "async_completed", "switch_completed", "sync_delay", "ticks_run", "sim_s", "wall_s"]
+delays = [f"{2.0 + i / 10:.1f}" for i in range(281)]
+want += [f"ok_{d}" for d in delays] + [f"s_glbs_{d}" for d in delays]
+assert cols == want, [c for c in want if c not in cols] or [c for c in cols if c not in want]
+for r in rows:
+    text = f"swarmswitch-sweep|7|{r['arena']}|{r['density']}|{r['rep']}"
+    assert int(r["seed"]) == int.from_bytes(hashlib.sha256(text.encode()).digest()[:8], "big") >> 1, r["seed"]
+    assert float(r["clock.duration"]) == 150 and r["glbs.r_est"] == "4" and r["comm.line_of_sight"] == "true", r
+    assert float(r["sim_s"]) <= 150 and float(r["wall_s"]) > 0
+    # none yet, or R_est + ΔR_sync + ΔR_async = 7 (more when a reorg changed the set)
+    assert r["r_async"] == "0" or int(r["r_async"]) >= 7, r["r_async"]
+    assert all(r[f"ok_{d}"] in ("0", "1") for d in delays)
+    if r["t_s2"]:
+        # stop-after-ready: the run ended 40 s (max Δt + margin) after t_s2
+        assert abs(float(r["sim_s"]) - min(150.0, float(r["t_s2"]) + 40.1)) < 1e-6, (r["sim_s"], r["t_s2"])
+        assert abs(float(r["s_glbs_30.0"]) - float(r["dissemination_time"]) - 30) < 1e-6
+print("ok: runs.csv: 4 rows,", len(cols), "columns, seeds as documented")
+EOF
+
+# 2. Resume: finished runs are skipped, a deleted and a half-written run are redone.
+stamp() { stat -c '%i %Y %s' "$out/runs/$1/result.json"; }
+keep1=$(stamp a7-d2-r00) keep2=$(stamp a7-d4-r01)
+csv_before=$(cut -d, -f1-20 "$out/runs.csv" | sort)
+sleep 1.1   # so that a rewritten file would show another mtime
+rm -rf "$out/runs/a7-d2-r01"
+head -c 100 "$out/runs/a7-d4-r00/result.json" >"$tmp/half" && cp "$tmp/half" "$out/runs/a7-d4-r00/result.json"
+"${sweep[@]}" 2>"$tmp/err2" || { cat "$tmp/err2" >&2; fail "the resumed sweep failed"; }
+grep -q '2 already finished; 2 to run' "$tmp/err2" && pass "resume runs only the 2 unfinished runs" \
+    || { fail "resume did not skip"; cat "$tmp/err2" >&2; }
+[ "$(stamp a7-d2-r00)" = "$keep1" ] && [ "$(stamp a7-d4-r01)" = "$keep2" ] \
+    && pass "finished runs' result.json untouched" || fail "a finished run was redone"
+[ "$(cut -d, -f1-20 "$out/runs.csv" | sort)" = "$csv_before" ] \
+    && pass "redone runs give the same rows (deterministic)" || fail "redone runs differ"
+
+# 3. Refusals.
+expect_fail "another experiment or other overrides" "${sweep[@]}" --set chain.period=3.0
+expect_fail "--reps: '0' is not a whole number" "${sweep[@]}" --reps 0
+expect_fail "--arena: 'x' is not a number" "${sweep[@]}" --arena 7,x
+expect_fail "--out DIR is required" "$src/launch/sweep.sh" "$tmp/tiny.yaml"
+expect_fail "unrecognized arguments: --bogus" "${sweep[@]}" --bogus
+expect_fail "glbs.nope" "$src/launch/sweep.sh" "$tmp/tiny.yaml" --set glbs.nope=1 --out "$tmp/other"
+expect_fail "seed: is the sweep's own variable" "$src/launch/sweep.sh" "$tmp/tiny.yaml" --set seed=3 --out "$tmp/other"
+expect_fail "no clock.duration for arena 14" "$src/launch/sweep.sh" "$tmp/tiny.yaml" --arena 14 --out "$tmp/other"
+expect_fail "cannot read" "$src/launch/sweep.sh" "$tmp/missing.yaml" --out "$tmp/other"
+[ ! -e "$tmp/other" ] && pass "nothing written for a refused sweep" || fail "a refused sweep wrote $tmp/other"
+
+# 4. swarm-sim --stop-after-ready: the same outcome as the full run in fewer ticks. Equal: every
+# milestone but t_s1, the A-GLBS time, success, failure, and ground truth and criterion at every
+# Δt. Not compared: per-robot times after the stop, and t_s1, which counts arrivals among robots
+# that ever held R_sync, so a reorg long after the outcome can change it (sim_main.cpp).
+sim=$build/world/swarm-sim metrics=$build/world/swarm-metrics
+set_args=(--config "$src/config/default.yaml" --set seed=8 --set swarm.density=2 --set clock.duration=200)
+"$sim" "${set_args[@]}" --run-dir "$tmp/full" 2>/dev/null
+"$sim" "${set_args[@]}" --run-dir "$tmp/stop" --stop-after-ready 40 2>"$tmp/stop.err"
+"$metrics" "$tmp/full" --quiet && "$metrics" "$tmp/stop" --quiet
+if "$py" - "$tmp/full/result.json" "$tmp/stop/result.json" <<'EOF'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:])
+assert a["milestones"]["t_s2"] is not None, "this seed should reach t_s2 within 200 s"
+for k in ("t_a1", "t_a2", "t_a3", "t_s2", "t_s3", "trigger"):
+    assert a["milestones"][k] == b["milestones"][k], k
+for k in ("a_glbs_time", "success", "failure"):
+    assert a[k] == b[k], k
+for x, y in zip(a["by_delay"], b["by_delay"]):
+    assert (x["ground_truth"], x["criterion"]) == (y["ground_truth"], y["criterion"]), x["delay"]
+EOF
+then pass "stop-after-ready: same outcome ($(grep -o 'tick [0-9]* of [0-9]*' "$tmp/stop.err"))"
+else fail "stop-after-ready changes the outcome"; fi
+grep -q 'stopped at tick' "$tmp/stop.err" || fail "stop-after-ready did not stop early"
+expect_fail "--stop-after-ready: 'soon' is not a number" "$sim" --config "$src/config/default.yaml" --run-dir "$tmp/bad" --stop-after-ready soon
+
+if [ "$failures" -ne 0 ]; then
+    echo "$failures failed" >&2
+    exit 1
+fi
+echo "sweep test: all passed"
