@@ -21,4 +21,26 @@ FrontObstacle front_obstacle(const std::array<double, proximity_sensor_count>& p
     return o;
 }
 
+FrontObstacle black_ahead(const std::array<double, ground_sensor_count>& ground,
+                          const std::array<Vec2, ground_sensor_count>& positions, double black_below)
+{
+    // The ground sensors sit ahead of the centre, so black under one of them is the patch in the
+    // way, at that sensor's bearing: the same push as a proximity reading of 1 there.
+    FrontObstacle o;
+    for (std::size_t i = 0; i < ground_sensor_count; ++i) {
+        if (ground[i] >= black_below)
+            continue;
+        o.nearest = 1.0;
+        const double range = positions[i].norm();
+        if (range > 0.0)
+            o.push_left -= positions[i].y() / range;
+    }
+    return o;
+}
+
+FrontObstacle combine(const FrontObstacle& a, const FrontObstacle& b)
+{
+    return FrontObstacle{std::max(a.nearest, b.nearest), a.push_left + b.push_left};
+}
+
 } // namespace swarm::controller

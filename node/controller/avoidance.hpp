@@ -16,4 +16,13 @@ struct FrontObstacle {
 FrontObstacle front_obstacle(const std::array<double, proximity_sensor_count>& proximity,
                              const std::array<double, proximity_sensor_count>& angles);
 
+/// The fire patch as an obstacle: every ground sensor reading below `black_below` is a contact
+/// (reading 1) at that sensor's bearing. `positions` are the sensors' (x forward, y left) offsets in
+/// metres from the robot's centre, ordered as `ground`.
+FrontObstacle black_ahead(const std::array<double, ground_sensor_count>& ground,
+                          const std::array<Vec2, ground_sensor_count>& positions, double black_below);
+
+/// Both at once: the nearer of the two, and their pushes together.
+FrontObstacle combine(const FrontObstacle& a, const FrontObstacle& b);
+
 } // namespace swarm::controller

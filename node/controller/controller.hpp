@@ -5,6 +5,8 @@
 #include "node/controller/navigator.hpp"
 #include "node/controller/random_walk.hpp"
 
+#include <optional>
+
 namespace swarm::controller {
 
 /// One robot's behaviour FSM for the fire scenario (paper, Sections 4.1-4.2): sensor readings and
@@ -12,6 +14,14 @@ namespace swarm::controller {
 ///
 ///   detect_fire ──(A-GLBS switched, in R_async)──▶ navigate_to_fire ──(on the patch)──▶ at_fire
 ///   at_fire ──(S-GLBS ready, extinguisher, trigger time reached)──▶ extinguish ──▶ done
+///   navigate_to_fire, at_fire ──(no longer in R_async on the head)──▶ detect_fire
+///
+/// The robot acts on the chain it holds now: its role (member of R_async, of R_sync, extinguisher)
+/// is read from each tick's view, so a reorg that takes its membership away sends it back to
+/// exploring, and one that gives it back sends it to the fire again. Once shooting, it stays.
+/// A request whose transaction is neither on the head chain nor waiting in the pool (a reorg
+/// dropped it, or it reverted on the chain that included it) is sent again, as a wallet
+/// rebroadcasts, while it is still needed.
 ///
 /// Pure: no clock, no I/O; its randomness comes only from its seeded Rng.
 class Controller {
@@ -21,8 +31,16 @@ public:
         Navigator::Params navigate;
         double tick = 0.1;           ///< s of sim time per tick
         double black_below = 0.5;    ///< a ground reading below this is the fire patch
+        /// Robot frame (x forward, y left), m: where the ground sensors are, to turn away from black.
+        std::array<Vec2, ground_sensor_count> ground_sensors{Vec2{0.03, -0.009}, Vec2{0.03, 0.0}, Vec2{0.03, 0.009}};
         Tick on_patch_ticks = 5;     ///< driving on after the first black reading, to be on the patch
         Tick shoot_ticks = 10;       ///< water on for this long, unless the fire goes out first (0: never on)
+        /// Ticks after sending a request before the same request may go out again, if by then its
+        /// transaction is neither on the head chain nor pending.
+        Tick resend_after = 40;
+        /// Ticks of a full turn in place: a robot keeping off the patch that still sees black
+        /// after turning this long is on it, and drives off instead.
+        Tick full_turn_ticks = 17;
     };
     static Params params_from(const ScenarioConfig& config);
 
@@ -37,6 +55,11 @@ private:
     void navigate_to_fire(const SensorReadings& sensors, const GlbsView& view, ControllerOutput& out);
     void at_fire(const SensorReadings& sensors, const GlbsView& view, ControllerOutput& out);
     void extinguish(const SensorReadings& sensors, ControllerOutput& out);
+    void leave_navigation();
+    WheelSpeeds drive_onto_patch(const SensorReadings& sensors);
+    FrontObstacle patch_to_keep_off(const SensorReadings& sensors, const GlbsView& view);
+    void request(const SensorReadings& sensors, const GlbsView& view, ControllerOutput& out);
+    bool due(const std::optional<Tick>& last_sent, Tick now) const;
     bool sees_black(const SensorReadings& sensors) const;
     bool sees_only_white(const SensorReadings& sensors) const;
 
@@ -44,12 +67,15 @@ private:
     Behaviour m_behaviour = Behaviour::detect_fire;
     RandomWalk m_walk;
     Navigator m_navigator;
-    bool m_reported = false;           ///< report_fire requested
-    bool m_confirm_requested = false;  ///< confirm_fire requested (or made moot by a report)
-    bool m_arrival_requested = false;  ///< confirm_arrival requested
-    bool m_on_patch = false;           ///< navigating: the ground sensors have seen black
-    Tick m_ticks_left = 0;             ///< of driving onto the patch
-    Tick m_ticks_shot = 0;             ///< with the water on
+    std::optional<Vec2> m_sighting;        ///< where this robot saw a fire its chain did not know (what it reports)
+    std::optional<Tick> m_report_sent;     ///< tick of its last report_fire request
+    std::optional<Tick> m_confirm_sent;    ///< tick of its last confirm_fire request
+    std::optional<Tick> m_arrival_sent;    ///< tick of its last confirm_arrival request
+    bool m_on_patch = false;               ///< navigating: the ground sensors have seen black
+    Tick m_ticks_left = 0;                 ///< of driving onto the patch
+    Tick m_ticks_shot = 0;                 ///< with the water on
+    Tick m_black_ticks = 0;                ///< exploring: turning away from black for this long
+    bool m_leaving_patch = false;          ///< exploring: on the patch, driving off it over black
 };
 
 } // namespace swarm::controller

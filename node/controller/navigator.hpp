@@ -5,10 +5,15 @@
 
 namespace swarm::controller {
 
-/// Goal-directed driving: a proportional heading controller towards a point of the common frame,
-/// turning in place when the heading error is large, and turning away from what the front
-/// proximity sensors see, then driving straight for a few ticks to get past it before steering
-/// back (without that, the robot would turn straight back into the obstacle).
+/// Goal-directed driving to a reported fire: a proportional heading controller towards a point of
+/// the common frame, turning in place when the heading error is large, and turning away from what
+/// the front proximity sensors see, then driving straight for a few ticks to get past it before
+/// steering back (without that, the robot would turn straight back into the obstacle).
+///
+/// The point is where the reporter stood when its ground sensors first saw the patch: on the
+/// patch's rim, not its centre, and the patch may lie on any side of it. So on reaching the point
+/// the navigator searches around it, along an outward spiral centred on it, until the caller's
+/// ground sensors see black (the caller stops calling it then).
 class Navigator {
 public:
     enum class State { steer, avoid, escape };
@@ -17,11 +22,29 @@ public:
         double cruise_speed = 0.1;        ///< m/s
         double max_wheel_speed = 0.129;   ///< m/s: commands are scaled to stay within it
         double wheel_base = 0.053;        ///< m
+        double tick = 0.1;                ///< s of sim time per step
         double heading_gain = 3.0;        ///< 1/s: turn rate per radian of heading error
         double turn_in_place_error = 1.0; ///< rad: above this heading error, turn in place
         double avoid_threshold = 0.1;     ///< proximity reading above which the robot turns away
         Tick escape_ticks = 5;            ///< straight ticks after an obstacle is clear
         std::array<double, proximity_sensor_count> proximity_angles{}; ///< radians, CCW from heading
+        /// m: this close to the point, the search starts. The reporter's centre was about a ground
+        /// sensor's offset (3 cm) outside the patch; the heading controller brings the robot
+        /// within about this much of a point before it starts circling it.
+        double search_start = 0.06;
+        /// m of radius gained per turn of the spiral: less than a patch radius, so the first turns
+        /// cross a patch whose rim is at the point wherever it lies, and more than a body
+        /// diameter (0.07 m), so consecutive turns pass beside a robot already parked there.
+        double search_pitch = 0.1;
+        /// m: beyond this radius the spiral starts again from the point. A patch diameter
+        /// (0.6 m) covers every patch whose rim passes within search_start of the point; a robot
+        /// that got this far was pushed off by others.
+        double search_radius = 0.6;
+        /// m/s along the spiral of the point the robot follows, below cruise speed so that the
+        /// robot keeps up while it curves. The point moves on even when the robot is held up, so
+        /// a robot parked on the spiral never stalls the search.
+        double search_speed = 0.075;
+        double lookahead = 0.05; ///< m: the followed point stays at least this far ahead on the spiral
     };
     static Params params_from(const ScenarioConfig& config);
 
@@ -30,15 +53,25 @@ public:
     /// One tick towards `target` (m, common frame) from `pose`, given this tick's proximity readings.
     WheelSpeeds step(const Pose& pose, const Vec2& target,
                      const std::array<double, proximity_sensor_count>& proximity);
+    /// Back to aiming at the target, as newly built.
+    void reset();
     State state() const { return m_state; }
+    bool searching() const { return m_searching; }
 
 private:
     WheelSpeeds steer(const Pose& pose, const Vec2& target) const;
+    Vec2 search_point(const Pose& pose, const Vec2& target);
+    double spiral_radius(double angle) const;
+    Vec2 on_spiral(const Vec2& centre, double angle) const;
+    void start_spiral(const Pose& pose, const Vec2& centre);
 
     Params m_params;
     State m_state = State::steer;
     Tick m_ticks_left = 0; ///< of the escape
     bool m_turn_left = true;
+    bool m_searching = false;
+    double m_spiral_start = 0.0; ///< rad around the target where the spiral's radius is search_start
+    double m_spiral_angle = 0.0; ///< rad around the target of the followed point (unwrapped)
 };
 
 } // namespace swarm::controller

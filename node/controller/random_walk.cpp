@@ -1,7 +1,5 @@
 #include "node/controller/random_walk.hpp"
 
-#include "node/controller/avoidance.hpp"
-
 #include <cmath>
 
 namespace swarm::controller {
@@ -39,9 +37,9 @@ void RandomWalk::start_turn()
     m_ticks_left = m_rng.below(m_params.max_turn_ticks + 1);
 }
 
-WheelSpeeds RandomWalk::step(const std::array<double, proximity_sensor_count>& proximity)
+WheelSpeeds RandomWalk::step(const std::array<double, proximity_sensor_count>& proximity, const FrontObstacle& also)
 {
-    const auto obstacle = front_obstacle(proximity, m_params.proximity_angles);
+    const auto obstacle = combine(front_obstacle(proximity, m_params.proximity_angles), also);
     const double v = m_params.cruise_speed;
     if (obstacle.nearest > m_params.avoid_threshold) {
         if (m_state != State::avoid) {

@@ -2,6 +2,7 @@
 #include "common/rng.hpp"
 #include "common/robot_io.hpp"
 #include "config/scenario.hpp"
+#include "node/controller/avoidance.hpp"
 
 namespace swarm::controller {
 
@@ -29,8 +30,9 @@ public:
 
     RandomWalk(const Params& params, Rng rng);
 
-    /// One tick of the walk, given this tick's proximity readings.
-    WheelSpeeds step(const std::array<double, proximity_sensor_count>& proximity);
+    /// One tick of the walk, given this tick's proximity readings and anything else the robot
+    /// must turn away from as from an obstacle (`also`, e.g. the fire patch under its ground sensors).
+    WheelSpeeds step(const std::array<double, proximity_sensor_count>& proximity, const FrontObstacle& also = {});
     State state() const { return m_state; }
 
 private:

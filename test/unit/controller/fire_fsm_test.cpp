@@ -1,4 +1,5 @@
 #include "node/controller/controller.hpp"
+#include "test/unit/controller/script.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,90 +8,7 @@
 namespace swarm::controller {
 namespace {
 
-using Kind = ChainRequest::Kind;
-using Ground = std::array<double, ground_sensor_count>;
-using Proximity = std::array<double, proximity_sensor_count>;
-
-constexpr Ground white{1.0, 1.0, 1.0};
-constexpr Ground black{0.0, 0.0, 0.0};
-constexpr Ground edge{1.0, 0.3, 1.0}; // only the middle sensor is over the patch
-constexpr std::uint32_t fire_id = 3;
-
-GlbsView fire_known(bool confirmed = true)
-{
-    GlbsView v;
-    v.fire_known = true;
-    v.fire = fire_id;
-    v.fire_location = Vec2{0.8, 0.5};
-    v.confirmed = confirmed;
-    return v;
-}
-
-GlbsView switched(bool in_r_async = true)
-{
-    auto v = fire_known();
-    v.async_switched = true;
-    v.in_r_async = in_r_async;
-    return v;
-}
-
-GlbsView ready(double trigger_time, bool extinguisher = true)
-{
-    auto v = switched();
-    v.arrived = true;
-    v.sync_ready = true;
-    v.in_r_sync = true;
-    v.extinguisher = extinguisher;
-    v.trigger_time = trigger_time;
-    return v;
-}
-
-std::size_t count(const std::vector<ChainRequest>& requests, Kind kind)
-{
-    return static_cast<std::size_t>(
-        std::ranges::count_if(requests, [&](const ChainRequest& r) { return r.kind == kind; }));
-}
-
-/// Drives one controller tick by tick, collecting every request it makes.
-class Script {
-public:
-    explicit Script(RobotId id = 0, ScenarioConfig config = {}) : m_controller(config, id) {}
-
-    ControllerOutput step(const GlbsView& view, const Ground& ground = white, const Pose& pose = {})
-    {
-        SensorReadings s;
-        s.tick = m_tick++;
-        s.pose = pose;
-        s.ground = ground;
-        auto out = m_controller.step(s, view);
-        m_requests.insert(m_requests.end(), out.requests.begin(), out.requests.end());
-        return out;
-    }
-    void run(int ticks, const GlbsView& view, const Ground& ground = white)
-    {
-        for (int k = 0; k < ticks; ++k)
-            step(view, ground);
-    }
-    /// From exploring to at_fire: the switch, black ground, then on_patch_ticks of driving on.
-    void arrive()
-    {
-        step(switched(), black);
-        run(static_cast<int>(params().on_patch_ticks), switched(), black);
-        ASSERT_EQ(behaviour(), Behaviour::at_fire);
-    }
-
-    Tick tick() const { return m_tick; }
-    void skip_to(Tick t) { m_tick = t; }
-    Behaviour behaviour() const { return m_controller.behaviour(); }
-    const Controller::Params& params() const { return m_controller.params(); }
-    const std::vector<ChainRequest>& requests() const { return m_requests; }
-    std::size_t count(Kind kind) const { return controller::count(m_requests, kind); }
-
-private:
-    Controller m_controller;
-    Tick m_tick = 0;
-    std::vector<ChainRequest> m_requests;
-};
+using namespace test;
 
 // --- reporting -------------------------------------------------------------------------------
 
@@ -102,8 +20,8 @@ TEST(FireFsm, ReportsAFireOnceAtItsOwnPosition)
     ASSERT_EQ(out.requests.size(), 1u);
     EXPECT_EQ(out.requests[0].kind, Kind::report_fire);
     EXPECT_EQ(out.requests[0].location, pose.position());
-    // Its report is not on its chain yet, and it keeps seeing the fire: no second report.
-    s.run(100, GlbsView{}, black);
+    // Its report waits in its pool, and it keeps seeing the fire: no second report.
+    s.run(100, pending(GlbsView{}), black);
     EXPECT_EQ(s.requests().size(), 1u);
     EXPECT_EQ(s.behaviour(), Behaviour::detect_fire);
 }
@@ -121,22 +39,23 @@ TEST(FireFsm, DoesNotReportAFireItsChainAlreadyKnows)
     s.run(50, fire_known(true), black);
     EXPECT_TRUE(s.requests().empty());
     Script t;
-    t.run(50, fire_known(false), black);
+    t.step(fire_known(false), black);
+    t.run(100, pending(fire_known(false)), black);
     EXPECT_EQ(t.count(Kind::report_fire), 0u);
     EXPECT_EQ(t.count(Kind::confirm_fire), 1u);
 }
 
 // --- confirming ------------------------------------------------------------------------------
 
-TEST(FireFsm, ConfirmsAFireItsChainKnowsExactlyOnce)
+TEST(FireFsm, ConfirmsAFireItsChainKnowsOnceWhileItsTransactionWaits)
 {
     Script s;
     s.run(10, GlbsView{});
     const auto out = s.step(fire_known(false));
     ASSERT_EQ(out.requests.size(), 1u);
     EXPECT_EQ(out.requests[0], (ChainRequest{Kind::confirm_fire, Vec2{0.0, 0.0}, fire_id}));
-    // The confirmation is not on its chain yet: it must not send it again.
-    s.run(200, fire_known(false));
+    // The confirmation waits in its pool: it must not send it again.
+    s.run(200, pending(fire_known(false)));
     EXPECT_EQ(s.requests().size(), 1u);
     EXPECT_EQ(s.behaviour(), Behaviour::detect_fire);
 }
@@ -147,11 +66,14 @@ TEST(FireFsm, AReporterNeverConfirms)
     s.step(GlbsView{}, black);
     s.run(100, fire_known(true), black);
     EXPECT_EQ(s.count(Kind::confirm_fire), 0u);
-    // Another robot's report reached its chain first: its own report, once mined, confirms that
-    // fire (the contract joins reports of the same fire), so no separate confirmation.
+    // Another robot's report reached its chain first: its own report, waiting in its pool,
+    // confirms that fire once mined (the contract joins reports of the same fire), so no
+    // separate confirmation.
     Script t;
     t.step(GlbsView{}, black);
-    t.run(100, fire_known(false));
+    auto view = fire_known(false);
+    view.report_pending = true;
+    t.run(100, view);
     EXPECT_EQ(t.requests().size(), 1u);
     EXPECT_EQ(t.count(Kind::report_fire), 1u);
 }
@@ -172,15 +94,16 @@ TEST(FireFsm, KeepsExploringWhileTheSwitchIsOff)
 
 // --- the A-GLBS switch -----------------------------------------------------------------------
 
-TEST(FireFsm, OutsideRAsyncKeepsExploringAndConfirmsOnce)
+TEST(FireFsm, OutsideRAsyncKeepsExploringAndDoesNotConfirmAfterTheSwitch)
 {
+    // It learns of the fire only after the switch: a confirmation would revert
+    // (switch_already_on), so it sends none.
     Script s;
     auto view = switched(false);
-    view.confirmed = false; // it learns of the fire only after the switch
+    view.confirmed = false;
     s.run(500, view);
     EXPECT_EQ(s.behaviour(), Behaviour::detect_fire);
-    EXPECT_EQ(s.count(Kind::confirm_fire), 1u);
-    EXPECT_EQ(s.requests().size(), 1u);
+    EXPECT_TRUE(s.requests().empty());
 }
 
 TEST(FireFsm, InRAsyncNavigatesTowardsTheFire)
@@ -202,13 +125,15 @@ TEST(FireFsm, InRAsyncNavigatesTowardsTheFire)
     }
 }
 
-TEST(FireFsm, NavigationGetsWithinTenCentimetresOfTheFire)
+TEST(FireFsm, NavigationGetsToTheReportedPointThenSearchesAroundIt)
 {
     const ScenarioConfig config;
     Controller c(config, 0);
     const auto view = switched();
     Pose p{-1.0, -1.0, 2.5};
-    for (Tick k = 0; k < 600; ++k) {
+    double closest = 1e9;
+    double farthest_after = 0.0;
+    for (Tick k = 0; k < 1200; ++k) {
         SensorReadings s;
         s.tick = k;
         s.pose = p;
@@ -221,8 +146,15 @@ TEST(FireFsm, NavigationGetsWithinTenCentimetresOfTheFire)
         p.theta = wrap_angle(p.theta + omega * config.clock.tick);
         p.x += v * std::cos(p.theta) * config.clock.tick;
         p.y += v * std::sin(p.theta) * config.clock.tick;
+        const double distance = (p.position() - view.fire_location).norm();
+        closest = std::min(closest, distance);
+        if (closest < 0.1)
+            farthest_after = std::max(farthest_after, distance);
     }
-    EXPECT_LT((p.position() - view.fire_location).norm(), 0.1);
+    EXPECT_LT(closest, c.params().navigate.search_start);
+    // No patch under it: it searches around the point, and only there.
+    EXPECT_GT(farthest_after, 0.2);
+    EXPECT_LT(farthest_after, c.params().navigate.search_radius + 0.1);
 }
 
 // --- arrival ---------------------------------------------------------------------------------
@@ -233,10 +165,9 @@ TEST(FireFsm, DrivesOntoThePatchThenStopsAndConfirmsArrivalOnce)
     s.run(5, switched());
     const auto on_patch = s.params().on_patch_ticks;
     ASSERT_GT(on_patch, 0u);
-    // The first black reading, then on_patch_ticks - 1 more ticks of driving on (the ground
-    // under the sensors no longer matters).
+    // The first black reading, then on_patch_ticks - 1 more ticks of driving on.
     for (Tick k = 0; k < on_patch; ++k) {
-        const auto out = s.step(switched(), k == 0 ? edge : white);
+        const auto out = s.step(switched(), k == 0 ? edge : black);
         EXPECT_EQ(out.actuation.behaviour, Behaviour::navigate_to_fire) << k;
         EXPECT_GT(std::abs(out.actuation.left_speed) + std::abs(out.actuation.right_speed), 0.0) << k;
         EXPECT_TRUE(out.requests.empty());
@@ -245,10 +176,43 @@ TEST(FireFsm, DrivesOntoThePatchThenStopsAndConfirmsArrivalOnce)
     EXPECT_EQ(out.actuation, (Actuation{0.0, 0.0, false, Behaviour::at_fire}));
     ASSERT_EQ(out.requests.size(), 1u);
     EXPECT_EQ(out.requests[0], (ChainRequest{Kind::confirm_arrival, Vec2{0.0, 0.0}, fire_id}));
-    // Waits, without asking again while the arrival is not yet on its chain.
+    // Waits, without asking again while the arrival waits in its pool.
     for (int k = 0; k < 200; ++k)
-        EXPECT_EQ(s.step(switched(), black).actuation, (Actuation{0.0, 0.0, false, Behaviour::at_fire}));
+        EXPECT_EQ(s.step(pending(switched()), black).actuation, (Actuation{0.0, 0.0, false, Behaviour::at_fire}));
     EXPECT_EQ(s.count(Kind::confirm_arrival), 1u);
+}
+
+TEST(FireFsm, DrivingOntoThePatchTurnsTowardsTheBlackSide)
+{
+    // Met at a slant, the rim is under one sensor only: it curves into the patch.
+    for (const auto& [ground, left_turn] : {std::pair{left_edge, true}, std::pair{right_edge, false}}) {
+        Script s;
+        const auto out = s.step(switched(), ground);
+        EXPECT_EQ(s.behaviour(), Behaviour::navigate_to_fire);
+        EXPECT_GT(out.actuation.left_speed, 0.0);
+        EXPECT_GT(out.actuation.right_speed, 0.0);
+        if (left_turn)
+            EXPECT_GT(out.actuation.right_speed, out.actuation.left_speed);
+        else
+            EXPECT_GT(out.actuation.left_speed, out.actuation.right_speed);
+    }
+}
+
+TEST(FireFsm, StopsEarlyOnThePatchWhereARobotIsInTheWayOrTheBlackEnds)
+{
+    // Its sensors have seen black, so its body is at the patch: it stops there rather than push
+    // into the robot ahead or drive off the far side of a short chord.
+    Proximity robot_ahead{};
+    robot_ahead[0] = 0.6; // 17°: front left
+    Script blocked;
+    blocked.step(switched(), edge);
+    const auto out = blocked.step(switched(), black, Pose{}, robot_ahead);
+    EXPECT_EQ(out.actuation, (Actuation{0.0, 0.0, false, Behaviour::at_fire}));
+    EXPECT_EQ(blocked.count(Kind::confirm_arrival), 1u);
+
+    Script chord;
+    chord.step(switched(), right_edge);
+    EXPECT_EQ(chord.step(switched(), white).actuation, (Actuation{0.0, 0.0, false, Behaviour::at_fire}));
 }
 
 TEST(FireFsm, KeepsNavigatingOverWhiteGround)
@@ -364,6 +328,10 @@ TEST(FireFsm, SameSeedAndInputsGiveTheSameOutputs)
             s.ground = (k % 97 == 0 || k > 1000) ? black : white;
             s.proximity[k % proximity_sensor_count] = (k % 13 == 0) ? 0.6 : 0.0;
             GlbsView v = k < 300 ? GlbsView{} : k < 600 ? fire_known(false) : k < 1000 ? switched() : ready(120.0);
+            // A pool that keeps everything the robot sent.
+            v.report_pending = count(requests, Kind::report_fire) > 0;
+            v.confirm_pending = count(requests, Kind::confirm_fire) > 0;
+            v.arrival_pending = count(requests, Kind::confirm_arrival) > 0;
             auto out = c.step(s, v);
             actuations.push_back(out.actuation);
             requests.insert(requests.end(), out.requests.begin(), out.requests.end());

@@ -79,18 +79,49 @@ TEST(Navigator, NeverCommandsMoreThanTheMotorLimit)
 TEST(Navigator, ReachesTheTargetFromAnyStartInAnEmptyScene)
 {
     const Vec2 target{0.8, 0.5};
+    const auto params = Navigator::params_from(ScenarioConfig{});
     for (const Pose start : {Pose{-1.0, -1.0, 2.0}, Pose{1.2, 1.2, 0.0}, Pose{0.8, -0.7, -1.5}, Pose{-0.3, 0.5, 0.0}}) {
         auto nav = make_navigator();
         Pose p = start;
-        for (int k = 0; k < 600; ++k)
+        int k = 0;
+        for (; k < 600 && !nav.searching(); ++k)
             p = drive(p, nav.step(p, target, Proximity{}));
-        EXPECT_LT((p.position() - target).norm(), 0.1) << start.x << "," << start.y;
-        // And it stays there rather than orbiting away.
-        for (int k = 0; k < 200; ++k) {
-            p = drive(p, nav.step(p, target, Proximity{}));
-            ASSERT_LT((p.position() - target).norm(), 0.1) << k;
-        }
+        EXPECT_TRUE(nav.searching()) << start.x << "," << start.y;
+        EXPECT_LE((p.position() - target).norm(), params.search_start + 0.01) << start.x << "," << start.y;
     }
+}
+
+TEST(Navigator, SearchesAlongAnOutwardSpiralAroundTheTargetAndStartsAgain)
+{
+    // The target is where the reporter stood, on the patch's rim: the patch may lie on any side.
+    const Vec2 target{0.8, 0.5};
+    const auto params = Navigator::params_from(ScenarioConfig{});
+    auto nav = make_navigator();
+    Pose p{0.0, 0.0, 0.0};
+    while (!nav.searching())
+        p = drive(p, nav.step(p, target, Proximity{}));
+    double farthest = 0.0;
+    double unwrapped = 0.0;
+    auto bearing = [&] { return std::atan2(p.y - target.y(), p.x - target.x()); };
+    double previous = bearing();
+    bool back_near = false;
+    for (int k = 0; k < 3000; ++k) {
+        p = drive(p, nav.step(p, target, Proximity{}));
+        const double distance = (p.position() - target).norm();
+        unwrapped += wrap_angle(bearing() - previous);
+        previous = bearing();
+        farthest = std::max(farthest, distance);
+        // Never far from the target: the search is local.
+        ASSERT_LT(distance, params.search_radius + 0.1) << k;
+        if (farthest > params.search_radius - 0.05 && distance < 0.2)
+            back_near = true;
+    }
+    EXPECT_GT(farthest, params.search_radius - 0.05);
+    EXPECT_GT(unwrapped, 4.0 * std::numbers::pi); // around it, counter-clockwise, more than once
+    EXPECT_TRUE(back_near);                       // and it started again from the target
+    nav.reset();
+    EXPECT_FALSE(nav.searching());
+    EXPECT_EQ(nav.state(), Navigator::State::steer);
 }
 
 TEST(Navigator, TurnsAwayFromAnObstacleThenGetsPastItBeforeSteeringAgain)
