@@ -83,7 +83,8 @@ def fig4(out: str, spec, cs) -> None:
     n = len(spec.arenas)
     low = [d for d in spec.densities if d <= analysis.LOW_DENSITY_MAX]
     high = [d for d in spec.densities if d > analysis.LOW_DENSITY_MAX]
-    fig, axes = plt.subplots(3, n, figsize=(max(3.8 * n + 0.6, 5.0), 8.6), squeeze=False, sharex=True)
+    fig, axes = plt.subplots(3, n, figsize=(max(3.8 * n + 0.6, 5.0), 8.6), squeeze=False, sharex=True,
+                             sharey="row")
     for j, area in enumerate(spec.arenas):
         top = axes[0][j]
         for d in spec.densities:
@@ -94,22 +95,29 @@ def fig4(out: str, spec, cs) -> None:
         top.grid(alpha=0.3)
         for row, group, what in ((1, low, "≤ 3"), (2, high, "≥ 4")):
             ax = axes[row][j]
+            drawn, empty = 0, []
             for d in group:
                 c = analysis.cell(cs, area, d)
                 cur = analysis.s_glbs_curves(c, nd)
+                if not np.any(cur["n"] > 0):
+                    empty.append(label(d))
+                    continue
                 ax.plot(delays, cur["median"], color=colour(spec, d), lw=1.4, label=f"{label(d)}")
                 ax.fill_between(delays, cur["q1"], cur["q3"], color=colour(spec, d), alpha=0.25, lw=0)
-            if not group:
-                ax.text(0.5, 0.5, f"no density {what} in this sweep", transform=ax.transAxes,
-                        ha="center", va="center", fontsize=8, color="grey")
+                drawn += 1
+            note = (f"no density {what} in this sweep" if not group else
+                    f"no successful run at density {', '.join(empty)}" if empty else "")
+            if note:
+                ax.text(0.5, 0.92 if drawn else 0.5, note, transform=ax.transAxes, ha="center", va="center",
+                        fontsize=7, color="grey")
             ax.grid(alpha=0.3)
             if j == 0:
                 ax.set_ylabel(f"S-GLBS time (s)\ndensity {what} robots/m²")
-            if group and j == n - 1:
-                ax.legend(title="robots/m²", fontsize=7, title_fontsize=7, loc="upper left")
+            if drawn:
+                ax.legend(title="robots/m²", fontsize=7, title_fontsize=7, loc="lower right")
         axes[2][j].set_xlabel("imposed delay Δt (s)")
     axes[0][0].set_ylabel("failed experiments (%)")
-    axes[0][n - 1].legend(title="robots/m²", fontsize=7, title_fontsize=7, ncol=2, loc="upper right")
+    axes[0][n - 1].legend(title="robots/m²", fontsize=7, title_fontsize=7, ncol=2, loc="center right")
     fig.suptitle("S-GLBS: failed experiments and S-GLBS time vs imposed delay Δt\n"
                  f"{spec.repetitions} repetitions per cell; S-GLBS time over the successful runs: "
                  "median, IQR shaded", fontsize=9)

@@ -30,6 +30,10 @@ def f1(x: float, digits: int = 1) -> str:
     return "–" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{digits}f}"
 
 
+def iqr_text(s: dict) -> str:
+    return "–" if s["n"] == 0 else f"{f1(s['q1'])}–{f1(s['q3'])}"
+
+
 def pct(k: int, n: int) -> str:
     return "–" if n == 0 else f"{100.0 * k / n:.0f}%"
 
@@ -232,7 +236,7 @@ def write(out: str, spec, rows) -> None:
     for c in cs:
         s = analysis.a_glbs(c)
         trs.append([label(c.area), label(c.density), c.rows[0]["robots"] if c.rows else "–", f"{s['n']}/{c.n}",
-                    f1(s["median"]), f"{f1(s['q1'])}–{f1(s['q3'])}", f1(s["iqr"]), f1(s["min"]), f1(s["max"])])
+                    f1(s["median"]), iqr_text(s), f1(s["iqr"]), f1(s["min"]), f1(s["max"])])
     lines += table(["arena m²", "density", "N", "n", "median s", "IQR s", "IQR width", "min", "max"], trs)
 
     # Fig. 4 data.
@@ -250,7 +254,7 @@ def write(out: str, spec, rows) -> None:
         cells = []
         for _, i in shown:
             s = analysis.s_glbs(c, i)
-            cells.append("–" if s["n"] == 0 else f"{f1(s['median'])} ({f1(s['q1'])}–{f1(s['q3'])})")
+            cells.append("–" if s["n"] == 0 else f"{f1(s['median'])} ({iqr_text(s)})")
         trs.append([label(c.area), label(c.density)] + cells)
     lines += table(["arena m²", "density"] + [f"S-GLBS s Δt={d:g}" for d, _ in shown], trs)
 
@@ -276,7 +280,7 @@ def write(out: str, spec, rows) -> None:
         v = [r["sync_delay"] for r in c.rows if r["sync_delay"] is not None]
         every += v
         s = analysis.stats(v)
-        trs.append([label(c.area), label(c.density), f"{s['n']}/{c.n}", f1(s["median"]), f"{f1(s['q1'])}–{f1(s['q3'])}",
+        trs.append([label(c.area), label(c.density), f"{s['n']}/{c.n}", f1(s["median"]), iqr_text(s),
                     f1(s["min"]), f1(s["max"])] + [pct(sum(1 for x in v if x <= d + 1e-9), len(v)) for d in (0.0, 2.0, 5.0, 10.0)])
     lines += table(["arena m²", "density", "n", "median s", "IQR s", "min", "max", "= 0", "≤ 2 s", "≤ 5 s", "≤ 10 s"], trs)
     if every:
