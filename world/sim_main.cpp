@@ -3,15 +3,15 @@
 // Writes the same files as a launch/swarm.sh run: config.yaml, trace.tsv, fire.jsonl,
 // events/node-K.jsonl, heads.txt.
 //
-// --stop-after-ready S ends the run S s of sim time after the first tick in which some robot's
-// head holds an S-GLBS-ready block (t_s2), or, when later, at the tick that completes the last
-// robot of R_async switching (t_a3) and the R_est-th robot of R_sync holding a ready head (t_s3);
-// at clock.duration if that comes first. With S >= the largest Δt asked of swarm-metrics plus a
-// margin for a ready block that a reorg replaces, every Δt's outcome is known by then
-// (docs/metrics.md: nothing after the first shot counts); launch/sweep.sh passes max(Δt) + its
-// margin. A metric taken from the final chain can still differ from the full run's when the chain
-// reorganises after the stop. Without the option the run and its files are exactly those of the
-// full duration.
+// --stop-after-ready S ends the run S s of sim time after t_s2 (the first tick some robot's head
+// holds the ready block B of the best chain), or, when later, at the tick by which every member
+// of that chain's R_async has held its switch block (t_a3) and R_est members of its R_sync have
+// held B (t_s3); at clock.duration if that comes first. With S >= the largest Δt asked of
+// swarm-metrics plus a margin for a ready block that a reorg replaces, every Δt's outcome is known
+// by then (docs/metrics.md: nothing after the first shot counts); launch/sweep.sh passes
+// max(Δt) + its margin. The metrics' final chain is the best head at the stop: a reorg that the
+// full duration would have brought later is not seen. Without the option the run and its files
+// are exactly those of the full duration.
 #include "config/command_line.hpp"
 #include "node/chain_files/run_chain.hpp"
 #include "node/robot/event_log.hpp"
@@ -26,8 +26,10 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -66,45 +68,77 @@ std::optional<swarm::Tick> stop_after_ready_ticks(const std::string& text, doubl
     return static_cast<swarm::Tick>(std::ceil(seconds / tick - 1e-9));
 }
 
-/// What --stop-after-ready waits for, from each robot's own head as the event logs record it:
-/// the first ready head (t_s2), every member of R_async switched (t_a3) and R_est members of
-/// R_sync holding a ready head (t_s3). A robot counts once it has been seen so.
+/// What --stop-after-ready waits for, judged on the chain swarm-metrics will call final if the
+/// run ends now (docs/metrics.md, "The final chain": the best of the robots' heads by the fork
+/// choice): its ready block B held by some robot (t_s2), every member of its R_async having held
+/// its switch block S (t_a3) and R_est members of its R_sync having held B (t_s3). Checked every
+/// tick, since a reorg can change S, B and the lists.
 class Outcome {
 public:
-    Outcome(std::size_t robots, const swarm::GlbsConfig& glbs)
-        : m_switched(robots, false), m_ready(robots, false),
-          m_r_async(static_cast<std::size_t>(glbs.r_async())),
-          m_r_est(static_cast<std::size_t>(glbs.r_est))
+    Outcome(const swarm::sim::InProcessSwarm& swarm, const swarm::GlbsConfig& glbs)
+        : m_held(swarm.robot_count()), m_r_est(static_cast<std::size_t>(glbs.r_est))
     {
+        for (swarm::RobotId id = 0; id < swarm.robot_count(); ++id)
+            m_ids.emplace(swarm.robot(id).chain().address(), id);
     }
 
-    /// Looks at every head after a tick; true once all three are reached.
-    bool update(const swarm::sim::InProcessSwarm& swarm)
+    /// After tick `tick`: true when all three milestones are reached on the current best chain.
+    bool update(const swarm::sim::InProcessSwarm& swarm, swarm::Tick tick)
     {
+        std::optional<swarm::RobotId> best;
         for (swarm::RobotId id = 0; id < swarm.robot_count(); ++id) {
-            if (m_switched[id] && m_ready[id])
-                continue;
-            const auto& chain = swarm.robot(id).chain();
-            const auto view = swarm::robot::glbs_view(chain.tree().head_state(), chain.address());
-            m_any_ready = m_any_ready || view.sync_ready;
-            if (!m_switched[id] && view.in_r_async && view.async_switched) {
-                m_switched[id] = true;
-                ++m_switched_count;
+            const auto& tree = swarm.robot(id).chain().tree();
+            const auto blocks = swarm::robot::head_glbs_blocks(tree);
+            if (blocks.switch_block)
+                m_held[id].insert(*blocks.switch_block);
+            if (blocks.ready_block) {
+                m_held[id].insert(*blocks.ready_block);
+                m_first_held.emplace(*blocks.ready_block, tick); // keeps the first tick
             }
-            if (!m_ready[id] && view.in_r_sync && view.sync_ready) {
-                m_ready[id] = true;
-                ++m_ready_count;
-            }
+            if (!best || better(tree, swarm.robot(*best).chain().tree()))
+                best = id;
         }
-        return ready() && m_switched_count >= m_r_async && m_ready_count >= m_r_est;
+        m_ready_tick.reset();
+        if (!best)
+            return false;
+        const auto& tree = swarm.robot(*best).chain().tree();
+        const auto blocks = swarm::robot::head_glbs_blocks(tree);
+        const auto fire = tree.head_state().contract().fire(0);
+        if (!fire || !blocks.switch_block || !blocks.ready_block)
+            return false;
+        m_ready_tick = m_first_held.at(*blocks.ready_block);
+        for (const auto& member : fire->r_async)
+            if (!held(member, *blocks.switch_block))
+                return false;
+        std::size_t holders = 0;
+        for (const auto& member : fire->r_sync)
+            holders += held(member, *blocks.ready_block) ? 1 : 0;
+        return holders >= m_r_est;
     }
-    bool ready() const { return m_any_ready; }
+    /// The first tick some robot held the best chain's ready block (t_s2), when it has one.
+    std::optional<swarm::Tick> ready_tick() const { return m_ready_tick; }
 
 private:
-    std::vector<bool> m_switched, m_ready;
-    std::size_t m_r_async, m_r_est;
-    std::size_t m_switched_count = 0, m_ready_count = 0;
-    bool m_any_ready = false;
+    /// DESIGN.md "Fork choice": the highest total difficulty, then the lower height, then the lower hash.
+    static bool better(const swarm::chain::BlockTree& a, const swarm::chain::BlockTree& b)
+    {
+        if (a.total_difficulty() != b.total_difficulty())
+            return a.total_difficulty() > b.total_difficulty();
+        if (a.height() != b.height())
+            return a.height() < b.height();
+        return a.head_hash() < b.head_hash();
+    }
+    bool held(const swarm::chain::Address& robot, const swarm::chain::Hash& block) const
+    {
+        const auto it = m_ids.find(robot);
+        return it != m_ids.end() && m_held[it->second].count(block) != 0;
+    }
+
+    std::map<swarm::chain::Address, swarm::RobotId> m_ids;
+    std::vector<std::set<swarm::chain::Hash>> m_held; ///< every switch and ready block each robot's head named
+    std::map<swarm::chain::Hash, swarm::Tick> m_first_held;
+    std::optional<swarm::Tick> m_ready_tick;
+    std::size_t m_r_est;
 };
 
 } // namespace
@@ -133,9 +167,8 @@ int main(int argc, char** argv)
 
         const auto start = std::chrono::steady_clock::now();
         const auto total = config.total_ticks();
-        std::optional<swarm::Tick> ready_tick; // the first tick some head is ready (only with --stop-after-ready)
-        bool settled = false;                  // t_a3 and t_s3 reached too
-        Outcome outcome(static_cast<std::size_t>(config.swarm.robots), config.glbs);
+        Outcome outcome(swarm, config.glbs); // only used with --stop-after-ready
+        std::optional<swarm::Tick> ready_tick;
         while (swarm.world().tick() < total) {
             swarm.step([&](swarm::Tick k, swarm::RobotId id, const swarm::Pose& p,
                            swarm::Behaviour b) { trace.write(k, id, p, b); },
@@ -145,10 +178,8 @@ int main(int argc, char** argv)
             if (!stop_after)
                 continue;
             const swarm::Tick done = swarm.world().tick(); // ticks 0 .. done-1 have run
-            if (!settled)
-                settled = outcome.update(swarm);
-            if (!ready_tick && outcome.ready())
-                ready_tick = done - 1;
+            const bool settled = outcome.update(swarm, done - 1);
+            ready_tick = outcome.ready_tick();
             if (settled && done > *ready_tick + *stop_after)
                 break; // the last tick run is ready_tick + stop_after: S s after t_s2, or t_a3/t_s3 if later
         }

@@ -114,9 +114,10 @@ expect_fail "cannot read" "$src/launch/sweep.sh" "$tmp/missing.yaml" --out "$tmp
 [ ! -e "$tmp/other" ] && pass "nothing written for a refused sweep" || fail "a refused sweep wrote $tmp/other"
 
 # 4. swarm-sim --stop-after-ready: the same outcome as the full run in fewer ticks. Equal: every
-# milestone but t_s1, the A-GLBS time, success, failure, and ground truth and criterion at every
-# Δt. Not compared: per-robot times after the stop, and t_s1, which counts arrivals among robots
-# that ever held R_sync, so a reorg long after the outcome can change it (sim_main.cpp).
+# milestone, the A-GLBS and dissemination times, success, failure, and ground truth and criterion
+# at every Δt. Not compared: per-robot times after the stop (robots that learn of the switch or
+# readiness later), and in general a reorg after the stop could still move the final chain
+# (sim_main.cpp); this seed has none.
 sim=$build/world/swarm-sim metrics=$build/world/swarm-metrics
 set_args=(--config "$src/config/default.yaml" --set seed=8 --set swarm.density=2 --set clock.duration=200)
 "$sim" "${set_args[@]}" --run-dir "$tmp/full" 2>/dev/null
@@ -126,9 +127,9 @@ if "$py" - "$tmp/full/result.json" "$tmp/stop/result.json" <<'EOF'
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:])
 assert a["milestones"]["t_s2"] is not None, "this seed should reach t_s2 within 200 s"
-for k in ("t_a1", "t_a2", "t_a3", "t_s2", "t_s3", "trigger"):
+for k in ("t_a1", "t_a2", "t_a3", "t_s1", "t_s2", "t_s3", "trigger"):
     assert a["milestones"][k] == b["milestones"][k], k
-for k in ("a_glbs_time", "success", "failure"):
+for k in ("a_glbs_time", "dissemination_time", "success", "failure"):
     assert a[k] == b[k], k
 for x, y in zip(a["by_delay"], b["by_delay"]):
     assert (x["ground_truth"], x["criterion"]) == (y["ground_truth"], y["criterion"]), x["delay"]
