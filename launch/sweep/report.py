@@ -79,7 +79,9 @@ def findings(spec, cs, period: float) -> list[list[str]]:
                             ("IQR", "iqr", "the A-GLBS time's spread falls as the density grows, in every arena (5.1)")):
         hits, total, notes = 0, 0, []
         for a in spec.arenas:
-            vals = [analysis.a_glbs(analysis.cell(cs, a, d))[key] for d in spec.densities]
+            # a spread needs two runs; a median one
+            vals = [(st[key] if st["n"] >= (2 if key == "iqr" else 1) else math.nan)
+                    for st in (analysis.a_glbs(analysis.cell(cs, a, d)) for d in spec.densities)]
             t = trend(spec.densities, vals, -1)
             if t is None:
                 continue
@@ -96,13 +98,12 @@ def findings(spec, cs, period: float) -> list[list[str]]:
         if c.n == 0 or nd < 2:
             continue
         notes.append(f"{label(c.area)}/{label(c.density)}: {f1(curve[0], 0)}→{f1(curve[-1], 0)}%")
-        floor = 100.0 * sum(1 for r in c.rows if r["t_s2"] is None) / c.n  # never ready: fails at every Δt
-        if curve[0] <= floor + 1e-9:
-            continue  # nothing that a longer Δt could save
+        if np.all(curve == curve[0]):
+            continue  # the same at every Δt: nothing for Δt to change
         total += 1
         hits += bool(curve[-1] < curve[0])
     out.append(["failed experiments fall as Δt grows (5.2, Fig. 4 top)", "yes",
-                f"of the cells where Δt = {delays[0]:g} s loses runs that reached t_s2, those with fewer failures "
+                f"of the cells whose failure % depends on Δt at all, those with fewer failures "
                 f"at Δt = {delays[-1]:g} s: {hits} of {total} (failed % first→last Δt, area/density: "
                 f"{', '.join(notes)})", verdict(hits, total)])
 

@@ -313,7 +313,7 @@ def main(argv) -> int:
             densities=experiment.parse_list("--density", a.density) if a.density is not None else None,
             reps=positive_int("--reps", a.reps) if a.reps is not None else None,
             cli_overrides=[experiment.parse_override(s) for s in a.set])
-        jobs = positive_int("--jobs", a.jobs) if a.jobs is not None else (os.cpu_count() or 1)
+        jobs = positive_int("--jobs", a.jobs) if a.jobs is not None else len(os.sched_getaffinity(0))  # = nproc
         for tool in ("swarm-sim", "swarm-metrics"):
             if not os.access(os.path.join(build, "world", tool), os.X_OK):
                 raise UsageError(f"{build}/world/{tool} not found: build first (launch/build.sh) "
