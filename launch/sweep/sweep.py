@@ -295,7 +295,15 @@ def preflight(runner: Runner, run: Run) -> None:
             raise UsageError("the experiment's config is refused by swarm-sim:\n  " + (msg[0] if msg else f"exit {p.returncode}"))
 
 
+def on_term(signum, frame):
+    raise KeyboardInterrupt
+
+
 def main(argv) -> int:
+    # Ctrl-C or kill (TERM): stop the runs in flight, by pid; a rerun redoes them. SIGINT is set
+    # explicitly because a shell starts background jobs with it ignored.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, on_term)
     here = os.path.dirname(os.path.abspath(__file__))
     root = os.path.normpath(os.path.join(here, "..", ".."))
     build = os.environ.get("SWARM_BUILD_DIR", os.path.join(root, "build"))
@@ -345,7 +353,9 @@ def main(argv) -> int:
 
     def one(run: Run):
         ok, msg = runner.execute(run)
-        if not ok and not runner.stopping:
+        if runner.stopping:
+            return  # interrupted, not failed: a rerun redoes it
+        if not ok:
             errors.append(msg)
         progress.update(cost(run), ok)
 
