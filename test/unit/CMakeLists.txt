@@ -67,5 +67,8 @@ swarm_unit_test(unit_node_dds
     LIBS swarm::node_dds)
 
 swarm_unit_test(unit_metrics
-    SOURCES metrics/metrics_test.cpp metrics/run_logs_test.cpp
-    LIBS swarm::metrics swarm::metrics_io)
+    SOURCES metrics/metrics_test.cpp metrics/run_logs_test.cpp metrics/run_dir_test.cpp
+    LIBS swarm::metrics swarm::metrics_io swarm::config)
+# The run-directory tests also run the tool on them.
+add_dependencies(unit_metrics swarm-metrics)
+target_compile_definitions(unit_metrics PRIVATE SWARM_METRICS_BIN="$<TARGET_FILE:swarm-metrics>")
