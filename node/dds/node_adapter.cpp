@@ -196,7 +196,8 @@ NodeExit NodeAdapter::run()
             }
             sensors = in.sensors;
             const Tick k = in.sensors->tick();
-            // Deliver everything sent before this tick, in (sender, seq) order (the core sorts).
+            // Hand everything sent before this tick to the robot: its delivery core (node/net)
+            // decides what the network delivers now.
             for (auto it = in.chain.begin(); it != in.chain.end() && it->first.first < k;) {
                 for (auto& m : it->second)
                     delivered.push_back(std::move(m));
