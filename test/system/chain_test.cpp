@@ -64,7 +64,9 @@ TEST(Chain, AMinorityPartitionStallsAndIsReorganisedIntoTheMajorityChainOnMerge)
     // 8 sealers: a group of at most floor(8/2) = 4 may seal one block per member, then stalls.
     const auto runs = runs_root("chain_partition");
     const auto links = write_file(runs + "/links.txt", "0-299: all\n300-899: 0 1 2 | 3 4 5 6 7\n900-: all\n");
-    const auto run = run_swarm(runs, "run", eight_robots(130.0, 5), {"--links", links});
+    auto sets = eight_robots(130.0, 5);
+    sets.push_back("chain.seal_until=124"); // blocks take up to 0.75 s a hop (geth profile): 6 s to agree
+    const auto run = run_swarm(runs, "run", sets, {"--links", links});
     ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
 
     for (int r : {0, 1, 2}) {
