@@ -24,6 +24,7 @@ swarm_unit_test(unit_world_core
 
 swarm_unit_test(unit_controller
     SOURCES controller/random_walk_test.cpp controller/navigator_test.cpp controller/fire_fsm_test.cpp
+        controller/find_patch_test.cpp controller/chain_view_test.cpp
     LIBS swarm::controller)
 
 swarm_unit_test(unit_msgs
