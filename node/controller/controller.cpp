@@ -11,14 +11,19 @@ namespace {
 
 // Tunables the config does not carry, in physical units so they keep their meaning if the tick
 // changes.
-constexpr double on_patch_distance = 0.05; // m past the patch's edge: the ground sensors sit 3 cm
-                                           // ahead of the centre, so this puts the body on the patch
-constexpr double shoot_duration = 1.0;     // s of water
+constexpr double shoot_duration = 1.0; // s of water
+// m driven on past the patch's edge (the ground sensors sit 3 cm ahead of the centre): two thirds
+// of the 0.3 m radius, so members stop well inside and leave the rim, where the later ones come in,
+// free. Measured with swarm-sim on 20 seeds of 14 m² at density 4 with R_est 8, ΔR_sync 4,
+// ΔR_async 2 (14 members crowding in): the S-GLBS got ready in 15/20 runs at 5 cm, 15 at 10 cm
+// and 20 at 15, 20 and 25 cm (median navigation time 105, 85, 88, 71 and 82 s).
+constexpr double on_patch_distance = 0.20;
 // Block periods before a request whose transaction is neither on the head chain nor pending goes
-// out again. Within one period a competing block of the same height may still win and bring the
-// transaction back (the pool takes a reorg's abandoned transactions back in the same step); after
-// two, the in-turn sealer's next block has settled it. Shorter would double most requests while
-// a block is being agreed on; longer delays a robot whose transaction reverted.
+// out again. A reorg hands its abandoned transactions back to the pool in the same step, so the
+// bound is not for that: it covers a transaction in flight between the pool and a block, and a
+// competing block of the same height, which the next in-turn block (one period later) usually
+// decides. After two periods, one still missing was dropped or reverted. Shorter would double
+// requests while a block is being agreed on; longer delays a robot whose transaction reverted.
 constexpr double resend_periods = 2.0;
 // While driving onto the patch, the wheel on the side that sees black turns at this fraction of
 // the other: a curve of about 8 cm radius for the e-puck, so a robot that meets the rim at a slant

@@ -29,6 +29,9 @@ Navigator::Params Navigator::params_from(const ScenarioConfig& config)
     for (std::size_t i = 0; i < proximity_sensor_count; ++i)
         p.proximity_angles[i] = deg_to_rad(config.robot.proximity_angles_deg[i]);
     p.search_speed = 0.75 * config.robot.cruise_speed;
+    p.search_when_blocked = config.fire.diameter / 2.0;
+    p.search_radius = config.fire.diameter;
+    p.reachable_half_side = config.arena.side() / 2.0 - config.robot.body_radius - config.robot.proximity_range;
     return p;
 }
 
@@ -42,17 +45,19 @@ void Navigator::reset()
     m_searching = false;
     m_spiral_start = 0.0;
     m_spiral_angle = 0.0;
+    m_spiral_first_radius = 0.0;
 }
 
 WheelSpeeds Navigator::step(const Pose& pose, const Vec2& target,
                             const std::array<double, proximity_sensor_count>& proximity)
 {
+    const auto obstacle = front_obstacle(proximity, m_params.proximity_angles);
+    const bool blocked = obstacle.nearest > m_params.avoid_threshold;
     // The search's clock runs while the robot avoids, so what it follows moves on past a blocked
     // stretch of the spiral.
-    const Vec2 goal = search_point(pose, target);
+    const Vec2 goal = search_point(pose, target, blocked);
     const double v = m_params.cruise_speed;
-    const auto obstacle = front_obstacle(proximity, m_params.proximity_angles);
-    if (obstacle.nearest > m_params.avoid_threshold) {
+    if (blocked) {
         if (m_state != State::avoid) {
             m_state = State::avoid;
             // Keep turning the same way until clear, or the robot dithers. A head-on tie turns
@@ -77,8 +82,8 @@ WheelSpeeds Navigator::step(const Pose& pose, const Vec2& target,
 
 double Navigator::spiral_radius(double angle) const
 {
-    // Archimedean: the radius grows by search_pitch per turn from search_start.
-    return m_params.search_start + m_params.search_pitch * (angle - m_spiral_start) / two_pi;
+    // Archimedean: the radius grows by search_pitch per turn.
+    return m_spiral_first_radius + m_params.search_pitch * (angle - m_spiral_start) / two_pi;
 }
 
 Vec2 Navigator::on_spiral(const Vec2& centre, double angle) const
@@ -86,15 +91,16 @@ Vec2 Navigator::on_spiral(const Vec2& centre, double angle) const
     return centre + spiral_radius(angle) * Vec2{std::cos(angle), std::sin(angle)};
 }
 
-void Navigator::start_spiral(const Pose& pose, const Vec2& centre)
+void Navigator::start_spiral(const Pose& pose, const Vec2& centre, double radius)
 {
-    // Start where the robot is around the point, so it drives on without turning back.
+    // Start at the robot's bearing around the point, so it drives on without turning back.
     const Vec2 from = pose.position() - centre;
     m_spiral_start = from.norm() > 0.0 ? std::atan2(from.y(), from.x()) : pose.theta;
     m_spiral_angle = m_spiral_start;
+    m_spiral_first_radius = radius;
 }
 
-Vec2 Navigator::search_point(const Pose& pose, const Vec2& target)
+Vec2 Navigator::search_point(const Pose& pose, const Vec2& target, bool blocked)
 {
     const double distance = (target - pose.position()).norm();
     // A target far away again is a new one (the head now names another reporter's point) or the
@@ -102,17 +108,33 @@ Vec2 Navigator::search_point(const Pose& pose, const Vec2& target)
     if (m_searching && distance > 2.0 * m_params.search_radius)
         m_searching = false;
     if (!m_searching) {
-        if (distance > m_params.search_start)
+        // Robots already at the fire stand around the point: one in the way that close means the
+        // point is taken, and the search starts from where the robot is.
+        const bool taken = blocked && distance <= m_params.search_when_blocked;
+        if (distance > m_params.search_start && !taken)
             return target;
         m_searching = true;
-        start_spiral(pose, target);
+        start_spiral(pose, target, std::max(distance, m_params.search_start));
     }
-    // Counter-clockwise at search_speed, and never closer to the robot than the lookahead.
+    // Counter-clockwise at search_speed, never closer to the robot than the lookahead, and never
+    // where the walls keep the robot from following: steering at a point behind a wall, it would
+    // slide along the wall away from the fire.
     m_spiral_angle += m_params.search_speed * m_params.tick / spiral_radius(m_spiral_angle);
-    for (int k = 0; k < 64 && (on_spiral(target, m_spiral_angle) - pose.position()).norm() < m_params.lookahead; ++k)
+    const auto reachable = [&](const Vec2& q) {
+        return std::abs(q.x()) <= m_params.reachable_half_side && std::abs(q.y()) <= m_params.reachable_half_side;
+    };
+    // A whole turn of the widest spiral, in steps of a quarter lookahead.
+    const int max_steps = static_cast<int>(std::ceil(8.0 * std::numbers::pi * m_params.search_radius / m_params.lookahead));
+    for (int k = 0; k < max_steps; ++k) {
+        const Vec2 q = on_spiral(target, m_spiral_angle);
+        if ((q - pose.position()).norm() >= m_params.lookahead && reachable(q))
+            break;
         m_spiral_angle += 0.25 * m_params.lookahead / spiral_radius(m_spiral_angle);
+        if (spiral_radius(m_spiral_angle) > m_params.search_radius)
+            start_spiral(pose, target, m_params.search_start);
+    }
     if (spiral_radius(m_spiral_angle) > m_params.search_radius)
-        start_spiral(pose, target);
+        start_spiral(pose, target, m_params.search_start);
     return on_spiral(target, m_spiral_angle);
 }
 

@@ -3,6 +3,8 @@
 #include "config/scenario.hpp"
 #include "node/controller/random_walk.hpp"
 
+#include <limits>
+
 namespace swarm::controller {
 
 /// Goal-directed driving to a reported fire: a proportional heading controller towards a point of
@@ -32,11 +34,16 @@ public:
         /// sensor's offset (3 cm) outside the patch; the heading controller brings the robot
         /// within about this much of a point before it starts circling it.
         double search_start = 0.06;
+        /// m: this close to the point, an obstacle ahead starts the search where the robot is:
+        /// members that arrived first stand around the point and make it unreachable. Any circle
+        /// around a point of the rim smaller than a patch diameter crosses the patch, so the
+        /// search may start anywhere within a patch radius.
+        double search_when_blocked = 0.3;
         /// m of radius gained per turn of the spiral: less than a patch radius, so the first turns
         /// cross a patch whose rim is at the point wherever it lies, and more than a body
         /// diameter (0.07 m), so consecutive turns pass beside a robot already parked there.
         double search_pitch = 0.1;
-        /// m: beyond this radius the spiral starts again from the point. A patch diameter
+        /// m: beyond this radius the spiral starts again near the point. A patch diameter
         /// (0.6 m) covers every patch whose rim passes within search_start of the point; a robot
         /// that got this far was pushed off by others.
         double search_radius = 0.6;
@@ -45,6 +52,10 @@ public:
         /// a robot parked on the spiral never stalls the search.
         double search_speed = 0.075;
         double lookahead = 0.05; ///< m: the followed point stays at least this far ahead on the spiral
+        /// m: the arena's walls (common frame, centred at the origin) less a body radius and the
+        /// proximity range: a robot's centre reaches |x|, |y| up to this without turning away from
+        /// a wall. The search follows only points within it.
+        double reachable_half_side = std::numeric_limits<double>::infinity();
     };
     static Params params_from(const ScenarioConfig& config);
 
@@ -60,17 +71,18 @@ public:
 
 private:
     WheelSpeeds steer(const Pose& pose, const Vec2& target) const;
-    Vec2 search_point(const Pose& pose, const Vec2& target);
+    Vec2 search_point(const Pose& pose, const Vec2& target, bool blocked);
     double spiral_radius(double angle) const;
     Vec2 on_spiral(const Vec2& centre, double angle) const;
-    void start_spiral(const Pose& pose, const Vec2& centre);
+    void start_spiral(const Pose& pose, const Vec2& centre, double radius);
 
     Params m_params;
     State m_state = State::steer;
     Tick m_ticks_left = 0; ///< of the escape
     bool m_turn_left = true;
     bool m_searching = false;
-    double m_spiral_start = 0.0; ///< rad around the target where the spiral's radius is search_start
+    double m_spiral_start = 0.0;        ///< rad around the target where the spiral starts
+    double m_spiral_first_radius = 0.0; ///< m from the target where it starts
     double m_spiral_angle = 0.0; ///< rad around the target of the followed point (unwrapped)
 };
 
