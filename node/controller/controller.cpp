@@ -153,14 +153,32 @@ void Controller::navigate_to_fire(const SensorReadings& sensors, const GlbsView&
     if (!m_on_patch && sees_black(sensors)) {
         m_on_patch = true;
         m_ticks_left = m_params.on_patch_ticks;
+        m_turn_ticks = 0;
+        m_turning = false;
     }
     if (m_on_patch) {
-        // The ground sensors have seen black, so the body is at the patch: stop after driving in
-        // on_patch_ticks, or earlier where another robot is in the way, or where the sensors see
-        // only white again (it met the rim at a slant and is about to leave the patch).
-        const bool blocked =
-            front_obstacle(sensors.proximity, m_params.navigate.proximity_angles).nearest > m_params.navigate.avoid_threshold;
-        if (m_ticks_left == 0 || blocked || sees_only_white(sensors)) {
+        // The ground sensors have seen black, so the body is at the patch (turning in place keeps
+        // it there). It drives in on_patch_ticks; a robot in the way it turns away from, sweeping
+        // back to black if the turn took its sensors off the patch, for at most one full turn in
+        // all; it stops early where the sensors see only white ahead (it met the rim at a slant).
+        const auto obstacle = front_obstacle(sensors.proximity, m_params.navigate.proximity_angles);
+        const bool blocked = obstacle.nearest > m_params.navigate.avoid_threshold;
+        bool arrived = m_ticks_left == 0;
+        if (!arrived && (blocked || (m_turning && sees_only_white(sensors)))) {
+            if (!m_turning) {
+                m_turning = true;
+                m_turn_left = obstacle.push_left >= 0.0;
+            }
+            arrived = ++m_turn_ticks > m_params.full_turn_ticks;
+            if (!arrived) {
+                const double v = m_params.walk.cruise_speed;
+                out.actuation.left_speed = m_turn_left ? -v : v;
+                out.actuation.right_speed = m_turn_left ? v : -v;
+                return;
+            }
+        }
+        m_turning = false;
+        if (arrived || sees_only_white(sensors)) {
             m_behaviour = Behaviour::at_fire;
             at_fire(sensors, view, out);
             return;
@@ -196,6 +214,8 @@ void Controller::leave_navigation()
     m_navigator.reset();
     m_on_patch = false;
     m_ticks_left = 0;
+    m_turn_ticks = 0;
+    m_turning = false;
     m_black_ticks = 0;
     m_leaving_patch = false;
 }

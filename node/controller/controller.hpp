@@ -73,6 +73,9 @@ private:
     std::optional<Tick> m_arrival_sent;    ///< tick of its last confirm_arrival request
     bool m_on_patch = false;               ///< navigating: the ground sensors have seen black
     Tick m_ticks_left = 0;                 ///< of driving onto the patch
+    Tick m_turn_ticks = 0;                 ///< driving onto the patch: turned away from robots so long
+    bool m_turning = false;                ///< driving onto the patch: turning away from a robot
+    bool m_turn_left = true;
     Tick m_ticks_shot = 0;                 ///< with the water on
     Tick m_black_ticks = 0;                ///< exploring: turning away from black for this long
     bool m_leaving_patch = false;          ///< exploring: on the patch, driving off it over black

@@ -43,9 +43,9 @@ void Navigator::reset()
     m_ticks_left = 0;
     m_turn_left = true;
     m_searching = false;
-    m_spiral_start = 0.0;
     m_spiral_angle = 0.0;
-    m_spiral_first_radius = 0.0;
+    m_spiral_radius = 0.0;
+    m_spiral_direction = 1.0;
 }
 
 WheelSpeeds Navigator::step(const Pose& pose, const Vec2& target,
@@ -80,24 +80,30 @@ WheelSpeeds Navigator::step(const Pose& pose, const Vec2& target,
     return steer(pose, goal);
 }
 
-double Navigator::spiral_radius(double angle) const
-{
-    // Archimedean: the radius grows by search_pitch per turn.
-    return m_spiral_first_radius + m_params.search_pitch * (angle - m_spiral_start) / two_pi;
-}
-
-Vec2 Navigator::on_spiral(const Vec2& centre, double angle) const
-{
-    return centre + spiral_radius(angle) * Vec2{std::cos(angle), std::sin(angle)};
-}
-
 void Navigator::start_spiral(const Pose& pose, const Vec2& centre, double radius)
 {
     // Start at the robot's bearing around the point, so it drives on without turning back.
     const Vec2 from = pose.position() - centre;
-    m_spiral_start = from.norm() > 0.0 ? std::atan2(from.y(), from.x()) : pose.theta;
-    m_spiral_angle = m_spiral_start;
-    m_spiral_first_radius = radius;
+    m_spiral_angle = from.norm() > 0.0 ? std::atan2(from.y(), from.x()) : pose.theta;
+    m_spiral_radius = radius;
+}
+
+Vec2 Navigator::on_spiral(const Vec2& centre) const
+{
+    return centre + m_spiral_radius * Vec2{std::cos(m_spiral_angle), std::sin(m_spiral_angle)};
+}
+
+void Navigator::advance_spiral(double arc)
+{
+    // Archimedean: the radius grows by search_pitch per turn travelled, whichever way round.
+    const double angle = arc / m_spiral_radius;
+    m_spiral_angle = wrap_angle(m_spiral_angle + m_spiral_direction * angle);
+    m_spiral_radius += m_params.search_pitch * angle / two_pi;
+}
+
+bool Navigator::reachable(const Vec2& q) const
+{
+    return std::abs(q.x()) <= m_params.reachable_half_side && std::abs(q.y()) <= m_params.reachable_half_side;
 }
 
 Vec2 Navigator::search_point(const Pose& pose, const Vec2& target, bool blocked)
@@ -116,26 +122,31 @@ Vec2 Navigator::search_point(const Pose& pose, const Vec2& target, bool blocked)
         m_searching = true;
         start_spiral(pose, target, std::max(distance, m_params.search_start));
     }
-    // Counter-clockwise at search_speed, never closer to the robot than the lookahead, and never
-    // where the walls keep the robot from following: steering at a point behind a wall, it would
-    // slide along the wall away from the fire.
-    m_spiral_angle += m_params.search_speed * m_params.tick / spiral_radius(m_spiral_angle);
-    const auto reachable = [&](const Vec2& q) {
-        return std::abs(q.x()) <= m_params.reachable_half_side && std::abs(q.y()) <= m_params.reachable_half_side;
-    };
-    // A whole turn of the widest spiral, in steps of a quarter lookahead.
-    const int max_steps = static_cast<int>(std::ceil(8.0 * std::numbers::pi * m_params.search_radius / m_params.lookahead));
+    // The followed point moves on at search_speed and stays at least a lookahead ahead of the
+    // robot. It never goes where the walls keep the robot from following (steering at a point
+    // behind a wall, the robot would slide along the wall away from the fire): there it turns
+    // back, and the spiral sweeps the side of the point that the walls leave open.
+    const double step = 0.25 * m_params.lookahead;
+    // A whole turn of the widest spiral.
+    const int max_steps = static_cast<int>(std::ceil(two_pi * m_params.search_radius / step));
+    const double previous_angle = m_spiral_angle, previous_radius = m_spiral_radius;
+    advance_spiral(m_params.search_speed * m_params.tick);
+    bool turned = false;
     for (int k = 0; k < max_steps; ++k) {
-        const Vec2 q = on_spiral(target, m_spiral_angle);
-        if ((q - pose.position()).norm() >= m_params.lookahead && reachable(q))
-            break;
-        m_spiral_angle += 0.25 * m_params.lookahead / spiral_radius(m_spiral_angle);
-        if (spiral_radius(m_spiral_angle) > m_params.search_radius)
+        if (m_spiral_radius > m_params.search_radius)
             start_spiral(pose, target, m_params.search_start);
+        const Vec2 q = on_spiral(target);
+        if (!reachable(q) && !turned) {
+            turned = true;
+            m_spiral_direction = -m_spiral_direction;
+            m_spiral_angle = previous_angle;
+            m_spiral_radius = previous_radius;
+        } else if (reachable(q) && (q - pose.position()).norm() >= m_params.lookahead) {
+            break;
+        }
+        advance_spiral(step);
     }
-    if (spiral_radius(m_spiral_angle) > m_params.search_radius)
-        start_spiral(pose, target, m_params.search_start);
-    return on_spiral(target, m_spiral_angle);
+    return on_spiral(target);
 }
 
 WheelSpeeds Navigator::steer(const Pose& pose, const Vec2& target) const

@@ -72,18 +72,19 @@ public:
 private:
     WheelSpeeds steer(const Pose& pose, const Vec2& target) const;
     Vec2 search_point(const Pose& pose, const Vec2& target, bool blocked);
-    double spiral_radius(double angle) const;
-    Vec2 on_spiral(const Vec2& centre, double angle) const;
     void start_spiral(const Pose& pose, const Vec2& centre, double radius);
+    void advance_spiral(double arc);
+    Vec2 on_spiral(const Vec2& centre) const;
+    bool reachable(const Vec2& q) const;
 
     Params m_params;
     State m_state = State::steer;
     Tick m_ticks_left = 0; ///< of the escape
     bool m_turn_left = true;
     bool m_searching = false;
-    double m_spiral_start = 0.0;        ///< rad around the target where the spiral starts
-    double m_spiral_first_radius = 0.0; ///< m from the target where it starts
-    double m_spiral_angle = 0.0; ///< rad around the target of the followed point (unwrapped)
+    double m_spiral_angle = 0.0;     ///< rad around the target of the followed point
+    double m_spiral_radius = 0.0;    ///< m from the target of the followed point
+    double m_spiral_direction = 1.0; ///< +1 counter-clockwise, -1 clockwise (after meeting a wall)
 };
 
 } // namespace swarm::controller

@@ -79,9 +79,17 @@ struct Outcome {
     Vec2 position;
 };
 
+/// An arena big enough that its walls never matter here.
+ScenarioConfig open_arena()
+{
+    ScenarioConfig config;
+    config.arena.area = 28.0;
+    return config;
+}
+
 Outcome run(const Vec2& reported, const Floor& floor, Pose start, Tick max_ticks)
 {
-    const ScenarioConfig config;
+    const ScenarioConfig config = open_arena();
     Controller c(config, 0);
     const auto view = member_of_r_async(reported);
     Pose p = start;
@@ -115,11 +123,94 @@ TEST(FindPatch, FromTheReportersRimPointOntoThePatchFromEveryApproach)
             const auto outcome = run(reported, floor, start, bound);
             ++cases;
             EXPECT_EQ(outcome.behaviour, Behaviour::at_fire) << "patch " << i << " start " << j;
-            // On the patch, not beside it: the centre inside the black disc.
-            EXPECT_LT((outcome.position - floor.centre).norm(), patch_radius) << "patch " << i << " start " << j;
+            // On the patch, not on its rim: it drove on, so later members find the rim free.
+            EXPECT_LT((outcome.position - floor.centre).norm(), patch_radius - 0.03) << "patch " << i << " start " << j;
         }
     }
     EXPECT_EQ(cases, 64);
+}
+
+// --- later members, robots already at the fire, walls ------------------------------------------
+
+/// Robots standing still (at the fire) and the arena's walls, seen by the proximity sensors as the
+/// world computes them: a ray from the body's edge, reading 1 - distance / range.
+struct Obstacles {
+    std::vector<Vec2> robots;
+    double half_side = 1e9; ///< m: walls at |x|, |y| = half_side
+
+    double ray(const Vec2& origin, const Vec2& dir, double body_radius) const
+    {
+        double nearest = 1e9;
+        for (int axis = 0; axis < 2; ++axis)
+            if (dir[axis] != 0.0)
+                nearest = std::min(nearest, ((dir[axis] > 0 ? half_side : -half_side) - origin[axis]) / dir[axis]);
+        for (const auto& c : robots) {
+            // Ray against a disc of body_radius around c.
+            const Vec2 oc = origin - c;
+            const double b = oc.dot(dir), q = oc.squaredNorm() - body_radius * body_radius;
+            const double disc = b * b - q;
+            if (disc >= 0.0 && -b - std::sqrt(disc) >= 0.0)
+                nearest = std::min(nearest, -b - std::sqrt(disc));
+        }
+        return nearest;
+    }
+    bool collides(const Vec2& p, double body_radius) const
+    {
+        if (std::abs(p.x()) > half_side - body_radius || std::abs(p.y()) > half_side - body_radius)
+            return true;
+        return std::ranges::any_of(robots, [&](const Vec2& c) { return (p - c).norm() < 2.0 * body_radius; });
+    }
+};
+
+Outcome run_among(const ScenarioConfig& config, const Vec2& reported, const Floor& floor, const Obstacles& scene,
+                  Pose start, Tick max_ticks)
+{
+    Controller c(config, 0);
+    const auto view = member_of_r_async(reported);
+    Pose p = start;
+    for (Tick k = 0; k < max_ticks; ++k) {
+        auto s = sense(config, p, floor, k);
+        for (std::size_t i = 0; i < proximity_sensor_count; ++i) {
+            const double angle = p.theta + deg_to_rad(config.robot.proximity_angles_deg[i]);
+            const Vec2 dir{std::cos(angle), std::sin(angle)};
+            const double d = scene.ray(p.position() + config.robot.body_radius * dir, dir, config.robot.body_radius);
+            s.proximity[i] = d <= config.robot.proximity_range ? std::clamp(1.0 - d / config.robot.proximity_range, 0.0, 1.0) : 0.0;
+        }
+        const auto a = c.step(s, view).actuation;
+        if (a.behaviour == Behaviour::at_fire)
+            return {a.behaviour, k, p.position()};
+        // A move into a wall or a robot does not happen (the world would stop the body there).
+        const Pose next = drive(config, p, a);
+        p = scene.collides(next.position(), config.robot.body_radius) ? Pose{p.x, p.y, next.theta} : next;
+    }
+    return {c.behaviour(), max_ticks, p.position()};
+}
+
+TEST(FindPatch, ALaterMemberGetsPastTheRobotsAtTheReportedPointBesideAWall)
+{
+    // The reporter stood 13 cm from the east wall (its centre 3 cm outside the rim); the members
+    // that arrived first stopped on the rim on both sides of the point, 8 cm apart (a body and
+    // a centimetre). A later member still gets onto the patch within a minute: its search must
+    // not follow points behind the wall (it would slide along the wall, away from the fire).
+    ScenarioConfig config;
+    config.arena.area = 4.0; // walls at ±1 m
+    const Vec2 reported{0.87, 0.0};
+    const double outwards = deg_to_rad(-43.0); // from the patch's centre to the point
+    const Floor floor{reported - (patch_radius + 0.03) * Vec2{std::cos(outwards), std::sin(outwards)}};
+    Obstacles scene;
+    scene.half_side = 1.0;
+    for (int k = -3; k <= 3; ++k) {
+        const double a = outwards + k * 0.08 / (patch_radius - 0.03);
+        scene.robots.push_back(floor.centre + (patch_radius - 0.03) * Vec2{std::cos(a), std::sin(a)});
+    }
+    for (const Pose start : {Pose{0.9, -0.9, 1.6}, Pose{0.5, -0.9, 0.8}, Pose{0.9, 0.5, -1.6}, Pose{0.2, -0.9, 0.2}}) {
+        ASSERT_FALSE(scene.collides(start.position(), config.robot.body_radius));
+        ASSERT_FALSE(floor.black_at(start.position()));
+        const auto outcome = run_among(config, reported, floor, scene, start, 600);
+        EXPECT_EQ(outcome.behaviour, Behaviour::at_fire) << start.x << "," << start.y;
+        EXPECT_LT((outcome.position - floor.centre).norm(), patch_radius + config.robot.body_radius)
+            << start.x << "," << start.y;
+    }
 }
 
 // --- robots that are not members keep off the patch ---------------------------------------------

@@ -198,18 +198,42 @@ TEST(FireFsm, DrivingOntoThePatchTurnsTowardsTheBlackSide)
     }
 }
 
-TEST(FireFsm, StopsEarlyOnThePatchWhereARobotIsInTheWayOrTheBlackEnds)
+TEST(FireFsm, OnThePatchTurnsAwayFromARobotInTheWayThenDrivesOn)
 {
-    // Its sensors have seen black, so its body is at the patch: it stops there rather than push
-    // into the robot ahead or drive off the far side of a short chord.
+    // Members stopping where they meet one another would wall the rim off; turning in place keeps
+    // the body where it is, at the patch.
     Proximity robot_ahead{};
     robot_ahead[0] = 0.6; // 17°: front left
+    Script s;
+    s.step(switched(), edge);
+    auto out = s.step(switched(), black, Pose{}, robot_ahead);
+    EXPECT_EQ(out.actuation.behaviour, Behaviour::navigate_to_fire);
+    EXPECT_GT(out.actuation.left_speed, 0.0); // away from it, to the right, in place
+    EXPECT_DOUBLE_EQ(out.actuation.left_speed, -out.actuation.right_speed);
+    // The turn took the sensors off the patch: it turns on, back to black, and drives in.
+    out = s.step(switched(), white);
+    EXPECT_DOUBLE_EQ(out.actuation.left_speed, -out.actuation.right_speed);
+    EXPECT_GT(out.actuation.left_speed, 0.0);
+    out = s.step(switched(), black);
+    EXPECT_GT(out.actuation.left_speed, 0.0);
+    EXPECT_GT(out.actuation.right_speed, 0.0);
+    EXPECT_EQ(s.count(Kind::confirm_arrival), 0u);
+}
+
+TEST(FireFsm, StopsEarlyOnThePatchWhenBlockedForAFullTurnOrWhereTheBlackEnds)
+{
+    Proximity robot_ahead{};
+    robot_ahead[7] = 0.6; // 343°: front right
     Script blocked;
     blocked.step(switched(), edge);
+    const auto full_turn = blocked.params().full_turn_ticks;
+    for (Tick k = 0; k < full_turn; ++k)
+        ASSERT_EQ(blocked.step(switched(), black, Pose{}, robot_ahead).actuation.behaviour, Behaviour::navigate_to_fire) << k;
     const auto out = blocked.step(switched(), black, Pose{}, robot_ahead);
     EXPECT_EQ(out.actuation, (Actuation{0.0, 0.0, false, Behaviour::at_fire}));
     EXPECT_EQ(blocked.count(Kind::confirm_arrival), 1u);
 
+    // Met at a slant: it is about to leave the patch on a short chord.
     Script chord;
     chord.step(switched(), right_edge);
     EXPECT_EQ(chord.step(switched(), white).actuation, (Actuation{0.0, 0.0, false, Behaviour::at_fire}));

@@ -124,6 +124,50 @@ TEST(Navigator, SearchesAlongAnOutwardSpiralAroundTheTargetAndStartsAgain)
     EXPECT_EQ(nav.state(), Navigator::State::steer);
 }
 
+TEST(Navigator, SearchesFromWhereItIsWhenSomethingBlocksTheWayNearTheTarget)
+{
+    const Vec2 target{1.0, 0.0};
+    const auto params = Navigator::params_from(ScenarioConfig{});
+    // Far away, an obstacle is only avoided.
+    auto far = make_navigator();
+    far.step(Pose{}, target, only(0, 0.5));
+    EXPECT_FALSE(far.searching());
+    EXPECT_EQ(far.state(), Navigator::State::avoid);
+    // Within search_when_blocked of the target, it is most likely a robot already at the fire.
+    auto near = make_navigator();
+    const double distance = 0.2; // m: short of the target, beyond search_start
+    ASSERT_GT(distance, params.search_start);
+    near.step(Pose{target.x() - distance, 0.0, 0.0}, target, only(0, 0.5));
+    EXPECT_TRUE(near.searching());
+    EXPECT_EQ(near.state(), Navigator::State::avoid);
+}
+
+TEST(Navigator, TheSearchTurnsBackAtTheWalls)
+{
+    // The target 13 cm from a wall: the search sweeps the open side and never steers at a point
+    // the robot cannot reach.
+    ScenarioConfig config;
+    config.arena.area = 4.0; // walls at ±1 m
+    const auto params = Navigator::params_from(config);
+    ASSERT_NEAR(params.reachable_half_side, 1.0 - config.robot.body_radius - config.robot.proximity_range, 1e-12);
+    Navigator nav(params);
+    const Vec2 target{0.87, 0.0};
+    Pose p{0.5, -0.5, 0.0};
+    while (!nav.searching())
+        p = drive(p, nav.step(p, target, Proximity{}));
+    double west = 0.0, north = -1.0, south = 1.0;
+    for (int k = 0; k < 3000; ++k) {
+        p = drive(p, nav.step(p, target, Proximity{}));
+        ASSERT_LT(p.x, params.reachable_half_side + 0.05) << k;
+        west = std::min(west, p.x - target.x());
+        north = std::max(north, p.y);
+        south = std::min(south, p.y);
+    }
+    EXPECT_LT(west, -0.4);
+    EXPECT_GT(north, 0.3);
+    EXPECT_LT(south, -0.3);
+}
+
 TEST(Navigator, TurnsAwayFromAnObstacleThenGetsPastItBeforeSteeringAgain)
 {
     auto nav = make_navigator();
