@@ -157,36 +157,10 @@ void Controller::navigate_to_fire(const SensorReadings& sensors, const GlbsView&
         m_turning = false;
     }
     if (m_on_patch) {
-        // The ground sensors have seen black, so the body is at the patch (turning in place keeps
-        // it there). It drives in on_patch_ticks; a robot in the way it turns away from, sweeping
-        // back to black if the turn took its sensors off the patch, for at most one full turn in
-        // all; it stops early where the sensors see only white ahead (it met the rim at a slant).
-        const auto obstacle = front_obstacle(sensors.proximity, m_params.navigate.proximity_angles);
-        const bool blocked = obstacle.nearest > m_params.navigate.avoid_threshold;
-        bool arrived = m_ticks_left == 0;
-        if (!arrived && (blocked || (m_turning && sees_only_white(sensors)))) {
-            if (!m_turning) {
-                m_turning = true;
-                m_turn_left = obstacle.push_left >= 0.0;
-            }
-            arrived = ++m_turn_ticks > m_params.full_turn_ticks;
-            if (!arrived) {
-                const double v = m_params.walk.cruise_speed;
-                out.actuation.left_speed = m_turn_left ? -v : v;
-                out.actuation.right_speed = m_turn_left ? v : -v;
-                return;
-            }
-        }
-        m_turning = false;
-        if (arrived || sees_only_white(sensors)) {
+        if (drive_onto_patch(sensors, out.actuation)) {
             m_behaviour = Behaviour::at_fire;
             at_fire(sensors, view, out);
-            return;
         }
-        --m_ticks_left;
-        const auto wheels = drive_onto_patch(sensors);
-        out.actuation.left_speed = wheels.left;
-        out.actuation.right_speed = wheels.right;
         return;
     }
     const auto wheels = m_navigator.step(sensors.pose, view.fire_location, sensors.proximity);
@@ -194,16 +168,38 @@ void Controller::navigate_to_fire(const SensorReadings& sensors, const GlbsView&
     out.actuation.right_speed = wheels.right;
 }
 
-WheelSpeeds Controller::drive_onto_patch(const SensorReadings& sensors)
+bool Controller::drive_onto_patch(const SensorReadings& sensors, Actuation& actuation)
 {
+    // The ground sensors have seen black, so the body is at the patch, and turning in place keeps
+    // it there. It drives in on_patch_ticks; a robot in the way it turns away from, sweeping back
+    // to black if the turn took its sensors off the patch, for at most one full turn in all (a
+    // member that stopped where it met another would wall the rim off). It stops early where the
+    // sensors see only white ahead: it met the rim at a slant and is about to leave the patch.
     const double v = m_params.walk.cruise_speed;
+    const auto obstacle = front_obstacle(sensors.proximity, m_params.navigate.proximity_angles);
+    const bool blocked = obstacle.nearest > m_params.navigate.avoid_threshold;
+    if (m_ticks_left == 0)
+        return true;
+    if (blocked || (m_turning && sees_only_white(sensors))) {
+        if (!m_turning) {
+            m_turning = true;
+            m_turn_left = obstacle.push_left >= 0.0;
+        }
+        if (++m_turn_ticks > m_params.full_turn_ticks)
+            return true;
+        actuation.left_speed = m_turn_left ? -v : v;
+        actuation.right_speed = m_turn_left ? v : -v;
+        return false;
+    }
+    m_turning = false;
+    if (sees_only_white(sensors))
+        return true;
+    --m_ticks_left;
     // Black on one side only: the patch lies that way (black_ahead pushes away from it).
     const double push_left = black_ahead(sensors.ground, m_params.ground_sensors, m_params.black_below).push_left;
-    if (push_left < 0.0)
-        return WheelSpeeds{drive_in_inner_wheel * v, v};
-    if (push_left > 0.0)
-        return WheelSpeeds{v, drive_in_inner_wheel * v};
-    return WheelSpeeds{v, v};
+    actuation.left_speed = push_left < 0.0 ? drive_in_inner_wheel * v : v;
+    actuation.right_speed = push_left > 0.0 ? drive_in_inner_wheel * v : v;
+    return false;
 }
 
 void Controller::leave_navigation()

@@ -33,13 +33,14 @@ public:
         double black_below = 0.5;    ///< a ground reading below this is the fire patch
         /// Robot frame (x forward, y left), m: where the ground sensors are, to turn away from black.
         std::array<Vec2, ground_sensor_count> ground_sensors{Vec2{0.03, -0.009}, Vec2{0.03, 0.0}, Vec2{0.03, 0.009}};
-        Tick on_patch_ticks = 5;     ///< driving on after the first black reading, to be on the patch
+        Tick on_patch_ticks = 5;     ///< of driving on after the first black reading (turns not counted)
         Tick shoot_ticks = 10;       ///< water on for this long, unless the fire goes out first (0: never on)
         /// Ticks after sending a request before the same request may go out again, if by then its
         /// transaction is neither on the head chain nor pending.
         Tick resend_after = 40;
         /// Ticks of a full turn in place: a robot keeping off the patch that still sees black
-        /// after turning this long is on it, and drives off instead.
+        /// after turning this long is on it, and drives off instead; a member driving onto the
+        /// patch turns away from robots in its way for at most this long, then stops.
         Tick full_turn_ticks = 17;
     };
     static Params params_from(const ScenarioConfig& config);
@@ -56,7 +57,7 @@ private:
     void at_fire(const SensorReadings& sensors, const GlbsView& view, ControllerOutput& out);
     void extinguish(const SensorReadings& sensors, ControllerOutput& out);
     void leave_navigation();
-    WheelSpeeds drive_onto_patch(const SensorReadings& sensors);
+    bool drive_onto_patch(const SensorReadings& sensors, Actuation& actuation);
     FrontObstacle patch_to_keep_off(const SensorReadings& sensors, const GlbsView& view);
     void request(const SensorReadings& sensors, const GlbsView& view, ControllerOutput& out);
     bool due(const std::optional<Tick>& last_sent, Tick now) const;
@@ -75,7 +76,7 @@ private:
     Tick m_ticks_left = 0;                 ///< of driving onto the patch
     Tick m_turn_ticks = 0;                 ///< driving onto the patch: turned away from robots so long
     bool m_turning = false;                ///< driving onto the patch: turning away from a robot
-    bool m_turn_left = true;
+    bool m_turn_left = true;               ///< driving onto the patch: which way it turns
     Tick m_ticks_shot = 0;                 ///< with the water on
     Tick m_black_ticks = 0;                ///< exploring: turning away from black for this long
     bool m_leaving_patch = false;          ///< exploring: on the patch, driving off it over black

@@ -96,7 +96,7 @@ Vec2 Navigator::on_spiral(const Vec2& centre) const
 void Navigator::advance_spiral(double arc)
 {
     // Archimedean: the radius grows by search_pitch per turn travelled, whichever way round.
-    const double angle = arc / m_spiral_radius;
+    const double angle = arc / std::max(m_spiral_radius, m_params.lookahead);
     m_spiral_angle = wrap_angle(m_spiral_angle + m_spiral_direction * angle);
     m_spiral_radius += m_params.search_pitch * angle / two_pi;
 }

@@ -13,9 +13,10 @@ namespace swarm::controller {
 /// steering back (without that, the robot would turn straight back into the obstacle).
 ///
 /// The point is where the reporter stood when its ground sensors first saw the patch: on the
-/// patch's rim, not its centre, and the patch may lie on any side of it. So on reaching the point
-/// the navigator searches around it, along an outward spiral centred on it, until the caller's
-/// ground sensors see black (the caller stops calling it then).
+/// patch's rim, not its centre, and the patch may lie on any side of it. So on reaching the point,
+/// or on meeting a robot near it (those at the fire stand there), the navigator searches around
+/// it along an outward spiral centred on it, which turns back at the arena's walls, until the
+/// caller's ground sensors see black (the caller stops calling it then).
 class Navigator {
 public:
     enum class State { steer, avoid, escape };
