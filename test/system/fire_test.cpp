@@ -15,7 +15,7 @@ namespace {
 
 using metrics::JsonValue;
 
-constexpr std::uint64_t seed = 2; // dissemination takes 1.4 s with this seed: Δt = 0.1 s is too short
+constexpr std::uint64_t seed = 2; // R_sync needs 1.2 s to hold the ready block with this seed: Δt = 0.1 s is too short
 
 JsonValue result_of(const std::string& run_dir) { return metrics::parse_json(read_file(run_dir + "/result.json")); }
 
