@@ -5,12 +5,12 @@
 #
 # --links FILE scripts the link mask (tests and experiments; format in world/io/link_script_file.hpp).
 #
-# Creates RUNS/NAME/ (default runs/<config>-<time>/) with the effective config (config.yaml),
-# keys/ and genesis.yaml, logs/ (one per process), pids, events/ (one JSON-lines event log per
-# node), the world trace (trace.tsv), fire.jsonl, world-summary.json, heads.txt (each robot's
-# final head) and result.json (the GLBS milestones, printed as a timeline). Stops when
-# the world has run clock.duration of sim time, or on Ctrl-C, and leaves no process and no
-# /dev/shm segment of its own behind. Exits with the world's exit status.
+# Creates the run directory RUNS/NAME/ (default runs/<config>-<time>/; its files are listed in
+# run/layout.hpp): the effective config, keys and genesis, one event log per node, the world's
+# trace and fire log, each robot's final head and result.json (the GLBS milestones, printed as a
+# timeline); logs/ (each process's output) and pids are this script's own. Stops when the world
+# has run clock.duration of sim time, or on Ctrl-C, and leaves no process and no /dev/shm segment
+# of its own behind. Exits with the world's exit status.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -18,7 +18,7 @@ build=${SWARM_BUILD_DIR:-$here/build}
 world_bin=$build/world/swarm-world
 node_bin=$build/node/swarm-node
 keygen_bin=$build/node/swarm-keygen
-metrics_bin=$build/world/swarm-metrics
+metrics_bin=$build/run/swarm-metrics
 
 config=$here/config/default.yaml
 sets=()
@@ -103,11 +103,8 @@ wait "$world_pid" || status=$?
 world_pid=
 cat "$run/logs/world.log" >&2
 cleanup
-# Each robot's final head, from the last line of its event log.
-for ((id = 0; id < robots; id++)); do
-    final=$(tail -n 1 "$run/events/node-$id.jsonl" 2>/dev/null | sed -n 's/.*"final":{"height":\([0-9]*\),"head":"\([0-9a-f]\{16\}\).*/height \1 head \2/p')
-    echo "robot $id: ${final:-no final head (the node did not finish)}"
-done | tee "$run/heads.txt" >&2
+# Each robot's final head (heads.txt), from the last line of its event log.
+"$metrics_bin" --heads "$run" >&2 || status=$?
 # The run's GLBS milestones (result.json) and its timeline, from the logs.
 if [ "$status" -eq 0 ]; then
     "$metrics_bin" "$run" || status=$?

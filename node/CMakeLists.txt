@@ -46,10 +46,12 @@ add_library(swarm_controller STATIC
 add_library(swarm::controller ALIAS swarm_controller)
 target_link_libraries(swarm_controller PUBLIC swarm::scenario PRIVATE swarm_warnings)
 
-# Pure core: one robot's mind (controller + chain node) and its event log lines.
+# Pure core: one robot's mind (controller + chain node), its event log lines, and a run's chain
+# identity (keys and genesis) from the config.
 add_library(swarm_robot STATIC
     robot/robot_node.cpp
     robot/event_log.cpp
+    robot/run_chain.cpp
 )
 add_library(swarm::robot ALIAS swarm_robot)
 target_link_libraries(swarm_robot PUBLIC swarm::controller swarm::sync swarm::net PRIVATE swarm_warnings)
@@ -66,14 +68,13 @@ target_link_libraries(swarm_node_dds PUBLIC swarm::robot swarm::dds PRIVATE swar
 add_library(swarm_chain_files STATIC
     chain_files/key_file.cpp
     chain_files/genesis_file.cpp
-    chain_files/run_chain.cpp
 )
 add_library(swarm::chain_files ALIAS swarm_chain_files)
 target_link_libraries(swarm_chain_files PUBLIC swarm::chain PRIVATE swarm::config yaml-cpp swarm_warnings)
 
 # swarm-keygen --config FILE [--set key=value ...] --out DIR: the run's keys and genesis.
 add_executable(swarm-keygen keygen_main.cpp)
-target_link_libraries(swarm-keygen PRIVATE swarm::chain_files swarm::config swarm_warnings)
+target_link_libraries(swarm-keygen PRIVATE swarm::robot swarm::chain_files swarm::config swarm_warnings)
 
 add_executable(swarm-node main.cpp)
 target_link_libraries(swarm-node PRIVATE swarm::node_dds swarm::chain_files swarm::config swarm_warnings)

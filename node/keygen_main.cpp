@@ -7,7 +7,8 @@
 #include "node/chain/keys.hpp"
 #include "node/chain_files/genesis_file.hpp"
 #include "node/chain_files/key_file.hpp"
-#include "node/chain_files/run_chain.hpp"
+#include "node/robot/run_chain.hpp"
+#include "run/layout.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -34,21 +35,20 @@ int main(int argc, char** argv)
     namespace fs = std::filesystem;
     try {
         const auto args = swarm::parse_command_line(argc, argv, {"--out"});
-        const std::string out_dir = args.required("--out");
+        const swarm::run::RunDir dir(args.required("--out"));
         const auto config = args.load();
 
-        const fs::path keys_dir = fs::path(out_dir) / "keys";
+        const fs::path keys_dir = dir.keys();
         std::error_code ec;
         fs::create_directories(keys_dir, ec);
         if (ec)
             throw std::runtime_error(keys_dir.string() + ": cannot create: " + ec.message());
 
-        const auto run = swarm::chain_files::run_chain(config);
+        const auto run = swarm::robot::run_chain(config);
         for (std::size_t k = 0; k < run.keys.size(); ++k)
-            swarm::chain_files::write_key_file((keys_dir / ("robot-" + std::to_string(k) + ".pem")).string(),
-                                               run.keys[k]);
+            swarm::chain_files::write_key_file(dir.key(static_cast<swarm::RobotId>(k)).string(), run.keys[k]);
         const auto& genesis = run.genesis;
-        const fs::path genesis_path = fs::path(out_dir) / "genesis.yaml";
+        const fs::path genesis_path = dir.genesis();
         swarm::chain_files::write_genesis_file(genesis_path.string(), genesis);
 
         std::printf("swarm-keygen: %zu keys in %s, genesis %s (hash %s)\n", run.keys.size(), keys_dir.c_str(),

@@ -6,6 +6,7 @@
 #include "node/chain_files/genesis_file.hpp"
 #include "node/chain_files/key_file.hpp"
 #include "node/dds/node_adapter.hpp"
+#include "run/layout.hpp"
 
 #include <cstdio>
 #include <exception>
@@ -26,20 +27,20 @@ int main(int argc, char** argv)
     try {
         const auto args = swarm::parse_command_line(argc, argv, {"--id", "--run-dir"});
         const long id = std::stol(args.required("--id"));
-        const std::string run_dir = args.required("--run-dir");
+        const swarm::run::RunDir dir(args.required("--run-dir"));
         const auto config = args.load();
         if (id < 0 || id >= config.swarm.robots)
             throw swarm::UsageError("--id must be in [0, " + std::to_string(config.swarm.robots) + ")");
         const auto robot_id = static_cast<swarm::RobotId>(id);
-        const auto genesis = swarm::chain_files::read_genesis_file(run_dir + "/genesis.yaml");
-        auto key = swarm::chain_files::read_key_file(run_dir + "/keys/robot-" + std::to_string(id) + ".pem");
+        const auto genesis = swarm::chain_files::read_genesis_file(dir.genesis().string());
+        auto key = swarm::chain_files::read_key_file(dir.key(robot_id).string());
         if (!genesis.sealer_index(key.address()))
             throw std::runtime_error("robot " + std::to_string(id) + "'s key is not a sealer of the genesis");
-        std::filesystem::create_directories(run_dir + "/events");
+        std::filesystem::create_directories(dir.events());
 
         swarm::dds::install_stop_handlers();
         swarm::robot::RobotNode robot(config, genesis, robot_id, std::move(key));
-        swarm::node::NodeAdapter node(config, robot, run_dir + "/events/node-" + std::to_string(id) + ".jsonl");
+        swarm::node::NodeAdapter node(config, robot, dir.event_log(robot_id).string());
         return static_cast<int>(node.run());
     } catch (const swarm::UsageError& e) {
         std::fprintf(stderr, "swarm-node: %s\n", e.what());

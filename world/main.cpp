@@ -2,6 +2,7 @@
 // The one world process: owns the clock, the arena, every body and the fire.
 #include "config/command_line.hpp"
 #include "msgs/process.hpp"
+#include "run/layout.hpp"
 #include "world/core/world.hpp"
 #include "world/io/link_script_file.hpp"
 #include "world/io/trace_writer.hpp"
@@ -47,7 +48,7 @@ int main(int argc, char** argv)
 {
     try {
         const auto args = swarm::parse_command_line(argc, argv, {"--run-dir", "--write-config", "--links"});
-        const std::string run_dir = args.option("--run-dir", ".");
+        const swarm::run::RunDir dir(args.option("--run-dir", "."));
         const std::string write_config = args.option("--write-config");
         const std::string links_file = args.option("--links");
         const auto config = args.load();
@@ -62,14 +63,14 @@ int main(int argc, char** argv)
         swarm::world::World world(config);
         if (!links_file.empty())
             world.script_links(swarm::world::read_link_script(links_file, world.robot_count()));
-        swarm::world::TraceWriter trace(run_dir + "/trace.tsv");
-        swarm::world::FireLog fire_log(run_dir + "/fire.jsonl");
+        swarm::world::TraceWriter trace(dir.trace().string());
+        swarm::world::FireLog fire_log(dir.fire_log().string());
         swarm::world::WorldAdapter adapter(config, world, trace, fire_log);
         std::fprintf(stderr, "swarm-world: %d robots, %.1f s of sim time, %s clock, domain %d\n", config.swarm.robots,
                      config.clock.duration, config.clock.mode == swarm::ClockMode::lockstep ? "lockstep" : "realtime",
                      config.dds.domain);
         const auto summary = adapter.run();
-        write_summary(run_dir + "/world-summary.json", summary);
+        write_summary(dir.world_summary().string(), summary);
         std::fprintf(stderr, "swarm-world: %llu ticks in %.2f wall s%s\n", static_cast<unsigned long long>(summary.ticks),
                      summary.wall_seconds, summary.interrupted ? " (interrupted)" : "");
         return 0;

@@ -75,7 +75,7 @@ def step_decimals(step: float) -> int:
 
 
 def delay_values(start: float, stop: float, step: float) -> list[float]:
-    """The Δt grid, as swarm-metrics' delay_range (world/metrics/metrics.cpp) computes it."""
+    """The Δt grid, as swarm-metrics' delay_range (run/metrics/metrics.cpp) computes it."""
     n = math.floor((stop - start) / step + 1e-6)
     return [round((start + i * step) * 1e9) / 1e9 for i in range(n + 1)]
 

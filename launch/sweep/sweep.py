@@ -161,8 +161,8 @@ def fmt_duration(s: float) -> str:
 class Runner:
     def __init__(self, spec, out: str, build: str, keep_trace: bool):
         self.spec, self.out, self.build, self.keep_trace = spec, out, build, keep_trace
-        self.sim = os.path.join(build, "world", "swarm-sim")
-        self.metrics = os.path.join(build, "world", "swarm-metrics")
+        self.sim = os.path.join(build, "run", "swarm-sim")
+        self.metrics = os.path.join(build, "run", "swarm-metrics")
         self.delays_arg = "{:g}:{:g}:{:g}".format(*spec.delays)
         self.procs: set[subprocess.Popen] = set()
         self.lock = threading.Lock()

@@ -3,7 +3,7 @@
 // Δt sweep of one run held against real runs (in-process, which the chain tests hold
 // byte-identical to the DDS run).
 #include "run_helpers.hpp"
-#include "world/metrics/json.hpp"
+#include "common/json.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,11 +13,11 @@
 namespace swarm::systest {
 namespace {
 
-using metrics::JsonValue;
+using swarm::JsonValue;
 
 constexpr std::uint64_t seed = 2; // R_sync needs 1.2 s to hold the ready block with this seed: Δt = 0.1 s is too short
 
-JsonValue result_of(const std::string& run_dir) { return metrics::parse_json(read_file(run_dir + "/result.json")); }
+JsonValue result_of(const std::string& run_dir) { return swarm::parse_json(read_file(run_dir + "/result.json")); }
 
 double number(const JsonValue& v)
 {
@@ -31,7 +31,7 @@ bool flag(const JsonValue& result, const char* section, const char* key)
 
 int metrics_for(const std::string& run_dir, const std::vector<std::string>& extra = {})
 {
-    std::vector<std::string> args = {std::string(SWARM_BUILD_DIR) + "/world/swarm-metrics", run_dir, "--quiet"};
+    std::vector<std::string> args = {std::string(SWARM_BUILD_DIR) + "/run/swarm-metrics", run_dir, "--quiet"};
     args.insert(args.end(), extra.begin(), extra.end());
     return wait_command(start_command(args));
 }

@@ -104,7 +104,7 @@ int wait_command(pid_t pid)
 int run_sim(const std::string& runs, const std::string& name, const std::vector<std::string>& sets,
             const std::vector<std::string>& extra)
 {
-    std::vector<std::string> args = {std::string(SWARM_BUILD_DIR) + "/world/swarm-sim", "--run-dir", runs + "/" + name,
+    std::vector<std::string> args = {std::string(SWARM_BUILD_DIR) + "/run/swarm-sim", "--run-dir", runs + "/" + name,
                                      "--config", std::string(SWARM_SOURCE_DIR) + "/config/default.yaml"};
     for (const auto& s : sets) {
         args.push_back("--set");

@@ -118,7 +118,7 @@ expect_fail "cannot read" "$src/launch/sweep.sh" "$tmp/missing.yaml" --out "$tmp
 # at every Δt. Not compared: per-robot times after the stop (robots that learn of the switch or
 # readiness later), and in general a reorg after the stop could still move the final chain
 # (sim_main.cpp); this seed has none.
-sim=$build/world/swarm-sim metrics=$build/world/swarm-metrics
+sim=$build/run/swarm-sim metrics=$build/run/swarm-metrics
 set_args=(--config "$src/config/default.yaml" --set seed=8 --set swarm.density=2 --set clock.duration=200)
 "$sim" "${set_args[@]}" --run-dir "$tmp/full" 2>/dev/null
 "$sim" "${set_args[@]}" --run-dir "$tmp/stop" --stop-after-ready 40 2>"$tmp/stop.err"

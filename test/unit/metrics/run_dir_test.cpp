@@ -2,8 +2,8 @@
 // in the event log's format, fire.jsonl), read the way swarm-metrics reads them. The run has a
 // fork: an abandoned chain switched, and was even ready, before the chain that won.
 #include "config/loader.hpp"
-#include "world/metrics/metrics.hpp"
-#include "world/metrics/run_logs.hpp"
+#include "run/metrics/metrics.hpp"
+#include "run/metrics/run_logs.hpp"
 
 #include <gtest/gtest.h>
 

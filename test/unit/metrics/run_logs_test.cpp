@@ -1,5 +1,5 @@
-#include "world/metrics/json.hpp"
-#include "world/metrics/run_logs.hpp"
+#include "common/json.hpp"
+#include "run/metrics/run_logs.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,9 +2,13 @@
 // RUN/result.json, and a readable timeline on stdout. A failed experiment is a result (exit 0);
 // unreadable input, or logs that contradict each other (an impossible order of milestones), are
 // errors (exit 1, no result.json).
+// swarm-metrics --heads RUN: writes RUN/heads.txt (each robot's final head, from its event log)
+// and prints it; launch/swarm.sh calls it after every run, finished or not.
 #include "config/loader.hpp"
-#include "world/metrics/metrics.hpp"
-#include "world/metrics/run_logs.hpp"
+#include "run/layout.hpp"
+#include "run/metrics/heads.hpp"
+#include "run/metrics/metrics.hpp"
+#include "run/metrics/run_logs.hpp"
 
 #include <cstdio>
 #include <exception>
@@ -61,7 +65,8 @@ void print_timeline(const RunMetrics& m) {
 }
 
 int usage() {
-    std::cerr << "usage: swarm-metrics RUN [--delays A:B:STEP] [--quiet]\n";
+    std::cerr << "usage: swarm-metrics RUN [--delays A:B:STEP] [--quiet]\n"
+                 "       swarm-metrics --heads RUN\n";
     return 2;
 }
 
@@ -71,10 +76,12 @@ int main(int argc, char** argv) {
     std::string run;
     std::vector<double> delays = default_delays();
     bool quiet = false;
+    bool heads = false;
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string arg = argv[i];
             if (arg == "--quiet") quiet = true;
+            else if (arg == "--heads") heads = true;
             else if (arg == "--delays" && i + 1 < argc) delays = parse_delays(argv[++i]);
             else if (!arg.empty() && arg[0] == '-') return usage();
             else if (run.empty()) run = arg;
@@ -87,11 +94,17 @@ int main(int argc, char** argv) {
     if (run.empty()) return usage();
 
     try {
-        const std::filesystem::path dir(run);
+        const swarm::run::RunDir dir(run);
+        const swarm::ScenarioConfig config = swarm::load_config(dir.config().string());
+        if (heads) {
+            const std::string text = heads_text(dir, config.swarm.robots);
+            write_heads(dir, text);
+            std::cout << text;
+            return 0;
+        }
         // A run that cannot be measured has no result.json, not the one of an earlier attempt.
         std::error_code ignored;
-        std::filesystem::remove(dir / "result.json", ignored);
-        const swarm::ScenarioConfig config = swarm::load_config((dir / "config.yaml").string());
+        std::filesystem::remove(dir.result(), ignored);
         std::vector<std::string> warnings;
         RunInput in = read_run(run, config, warnings);
         in.delays = delays;
@@ -104,7 +117,7 @@ int main(int argc, char** argv) {
             // Not a result: the logs contradict each other; result.json is not written.
             throw InconsistentRun(run + ": " + e.what());
         }
-        const std::filesystem::path out = dir / "result.json";
+        const std::filesystem::path out = dir.result();
         std::ofstream file(out);
         file << to_json(metrics);
         if (!file) throw LogError(out.string() + ": cannot write");

@@ -1,10 +1,10 @@
-#include "world/metrics/json.hpp"
+#include "common/json.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 
-namespace swarm::metrics {
+namespace swarm {
 namespace {
 
 class Parser {
@@ -213,4 +213,4 @@ JsonWriter& JsonWriter::value(double number) {
 
 JsonWriter& JsonWriter::null() { separate(); m_out += "null"; return *this; }
 
-} // namespace swarm::metrics
+} // namespace swarm

@@ -13,12 +13,14 @@
 // full duration would have brought later is not seen. Without the option the run and its files
 // are exactly those of the full duration.
 #include "config/command_line.hpp"
-#include "node/chain_files/run_chain.hpp"
+#include "node/robot/run_chain.hpp"
 #include "node/robot/event_log.hpp"
+#include "run/layout.hpp"
+#include "run/metrics/heads.hpp"
 #include "world/io/fire_log.hpp"
 #include "world/io/link_script_file.hpp"
 #include "world/io/trace_writer.hpp"
-#include "world/sim/in_process_swarm.hpp"
+#include "run/sim/in_process_swarm.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -147,23 +149,23 @@ int main(int argc, char** argv)
 {
     try {
         const auto args = swarm::parse_command_line(argc, argv, {"--run-dir", "--links", "--stop-after-ready"});
-        const std::string run_dir = args.required("--run-dir");
+        const swarm::run::RunDir dir(args.required("--run-dir"));
         const std::string links_file = args.option("--links");
         const auto config = args.load();
         const auto stop_after = stop_after_ready_ticks(args.option("--stop-after-ready"), config.clock.tick);
-        std::filesystem::create_directories(run_dir + "/events");
-        std::ofstream(run_dir + "/config.yaml") << swarm::to_yaml(config);
+        std::filesystem::create_directories(dir.events());
+        std::ofstream(dir.config()) << swarm::to_yaml(config);
 
-        auto identity = swarm::chain_files::run_chain(config);
+        auto identity = swarm::robot::run_chain(config);
         std::optional<swarm::world::LinkScript> script;
         if (!links_file.empty())
             script = swarm::world::read_link_script(links_file, static_cast<std::size_t>(config.swarm.robots));
         swarm::sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys), std::move(script));
-        swarm::world::TraceWriter trace(run_dir + "/trace.tsv");
-        swarm::world::FireLog fire_log(run_dir + "/fire.jsonl");
+        swarm::world::TraceWriter trace(dir.trace().string());
+        swarm::world::FireLog fire_log(dir.fire_log().string());
         std::vector<std::unique_ptr<File>> logs;
-        for (int id = 0; id < config.swarm.robots; ++id)
-            logs.push_back(std::make_unique<File>(run_dir + "/events/node-" + std::to_string(id) + ".jsonl"));
+        for (swarm::RobotId id = 0; id < swarm.robot_count(); ++id)
+            logs.push_back(std::make_unique<File>(dir.event_log(id).string()));
 
         const auto start = std::chrono::steady_clock::now();
         const auto total = config.total_ticks();
@@ -185,15 +187,12 @@ int main(int argc, char** argv)
         }
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-        File heads(run_dir + "/heads.txt");
         const auto ran = swarm.world().tick(); // == total unless stopped after readiness
         const auto last = ran == 0 ? 0 : ran - 1;
-        for (swarm::RobotId id = 0; id < swarm.robot_count(); ++id) {
-            const auto& tree = swarm.robot(id).chain().tree();
+        for (swarm::RobotId id = 0; id < swarm.robot_count(); ++id)
             logs[id]->line(swarm::robot::final_line(last, swarm.robot(id).chain()));
-            heads.line("robot " + std::to_string(id) + ": height " + std::to_string(tree.height()) + " head " +
-                       swarm::chain::to_hex(tree.head_hash()).substr(0, 16));
-        }
+        logs.clear(); // closed: heads.txt is read from them, as after a DDS run
+        swarm::metrics::write_heads(dir, swarm::metrics::heads_text(dir, config.swarm.robots));
         std::fprintf(stderr, "swarm-sim: %d robots, %llu ticks in %.2f wall s\n", config.swarm.robots,
                      static_cast<unsigned long long>(ran), wall);
         if (ran < total)

@@ -1,4 +1,4 @@
-#include "world/metrics/metrics.hpp"
+#include "run/metrics/metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

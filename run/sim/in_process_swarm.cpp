@@ -1,4 +1,4 @@
-#include "world/sim/in_process_swarm.hpp"
+#include "run/sim/in_process_swarm.hpp"
 
 namespace swarm::sim {
 

@@ -1,10 +1,10 @@
-#include "node/chain_files/run_chain.hpp"
+#include "node/robot/run_chain.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace swarm::chain_files {
+namespace swarm::robot {
 
 namespace {
 
@@ -45,4 +45,4 @@ RunChain run_chain(const ScenarioConfig& config)
     return run;
 }
 
-} // namespace swarm::chain_files
+} // namespace swarm::robot

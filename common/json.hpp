@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-namespace swarm::metrics {
+namespace swarm {
 
 /// A parsed JSON value; integers are kept exact apart from other numbers.
 struct JsonValue {
@@ -61,4 +61,4 @@ private:
     bool m_after_key = false;
 };
 
-} // namespace swarm::metrics
+} // namespace swarm

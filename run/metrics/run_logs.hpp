@@ -1,7 +1,7 @@
 #pragma once
 // The edge of the metrics: reads a run directory's event logs and ground truth into records, and
 // writes result.json. Errors name the file and line.
-#include "world/metrics/metrics.hpp"
+#include "run/metrics/metrics.hpp"
 
 #include <stdexcept>
 #include <string>

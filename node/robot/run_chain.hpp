@@ -7,7 +7,7 @@
 
 #include <vector>
 
-namespace swarm::chain_files {
+namespace swarm::robot {
 
 /// The swarm's only chain; the id still goes into every transaction signature.
 inline constexpr std::uint32_t chain_id = 1;
@@ -25,4 +25,4 @@ chain::ContractParams contract_params(const ScenarioConfig& config);
 /// Throws std::runtime_error if a key cannot be derived or the genesis is invalid.
 RunChain run_chain(const ScenarioConfig& config);
 
-} // namespace swarm::chain_files
+} // namespace swarm::robot

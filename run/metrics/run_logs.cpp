@@ -1,6 +1,7 @@
-#include "world/metrics/run_logs.hpp"
+#include "run/metrics/run_logs.hpp"
 
-#include "world/metrics/json.hpp"
+#include "common/json.hpp"
+#include "run/layout.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -255,7 +256,7 @@ std::vector<int> parse_dead_robots(std::string_view text, const std::string& nam
 }
 
 RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vector<std::string>& warnings) {
-    const std::filesystem::path run(dir);
+    const run::RunDir run(dir);
     RunInput in;
     in.seed = config.seed;
     in.robots = config.swarm.robots;
@@ -263,17 +264,17 @@ RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vec
     in.glbs = config.glbs;
     // swarm-sim writes no summary and no robot dies there; the DDS world says who it gave up on.
     std::vector<int> dead;
-    const std::filesystem::path summary = run / "world-summary.json";
+    const std::filesystem::path summary = run.world_summary();
     if (std::filesystem::exists(summary)) dead = parse_dead_robots(read_text_file(summary.string()), summary.string());
     for (int k = 0; k < config.swarm.robots; ++k) {
-        const std::string path = (run / "events" / ("node-" + std::to_string(k) + ".jsonl")).string();
+        const std::string path = run.event_log(static_cast<RobotId>(k)).string();
         const bool declared_dead = std::find(dead.begin(), dead.end(), k) != dead.end();
         in.records.push_back(parse_robot_events(read_text_file(path), k, path, declared_dead));
         if (!in.records.back().final)
             warnings.push_back(path + ": no final line (robot " + std::to_string(k) +
                                " was declared dead): its events count, its address is unknown");
     }
-    const std::filesystem::path fire = run / "fire.jsonl";
+    const std::filesystem::path fire = run.fire_log();
     if (std::filesystem::exists(fire)) in.fire = parse_fire_log(read_text_file(fire.string()), fire.string());
     else warnings.push_back(fire.string() + " missing; ground truth unknown");
     return in;

@@ -1,0 +1,24 @@
+# The run layer: composes world/ and node/ into whole runs, above both. Nothing below includes it
+# but the programs' mains, for the run-directory layout (layout.hpp, header-only).
+
+# The in-process runner: world core + robot cores + an in-memory bus (no DDS).
+add_library(swarm_sim STATIC sim/in_process_swarm.cpp)
+add_library(swarm::sim ALIAS swarm_sim)
+target_link_libraries(swarm_sim PUBLIC swarm::world_core swarm::robot PRIVATE swarm_warnings)
+
+add_executable(swarm-sim sim_main.cpp)
+target_link_libraries(swarm-sim PRIVATE swarm::sim swarm::world_io swarm::metrics_io swarm::config swarm_warnings)
+
+# The paper's metrics (Section 5): a pure library over per-robot records ...
+add_library(swarm_metrics STATIC metrics/metrics.cpp)
+add_library(swarm::metrics ALIAS swarm_metrics)
+target_link_libraries(swarm_metrics PUBLIC swarm::scenario PRIVATE swarm_warnings)
+
+# ... the edge that reads a run directory's logs and writes result.json and heads.txt ...
+add_library(swarm_metrics_io STATIC metrics/run_logs.cpp metrics/heads.cpp)
+add_library(swarm::metrics_io ALIAS swarm_metrics_io)
+target_link_libraries(swarm_metrics_io PUBLIC swarm::metrics swarm::json PRIVATE swarm_warnings)
+
+# ... and the tool.
+add_executable(swarm-metrics metrics_main.cpp)
+target_link_libraries(swarm-metrics PRIVATE swarm::metrics_io swarm::config swarm_warnings)

@@ -1,0 +1,52 @@
+#pragma once
+// The run directory: where every program of a run reads and writes its files. The one place that
+// names them; programs get a RunDir from --run-dir (or --out, or RUN) and ask it for paths.
+//
+//   config.yaml               the effective config (swarm.sh via swarm-world --write-config, swarm-sim)
+//   keys/robot-K.pem          robot K's key (swarm-keygen; swarm-node reads it)
+//   genesis.yaml              the genesis (swarm-keygen; swarm-node reads it)
+//   events/node-K.jsonl       robot K's event log (swarm-node, swarm-sim; swarm-metrics reads it)
+//   events/node-K.stats.json  robot K's traffic figures (swarm-node)
+//   trace.tsv                 every robot's pose and behaviour per tick (swarm-world, swarm-sim)
+//   fire.jsonl                the fire's ground truth (swarm-world, swarm-sim)
+//   world-summary.json        ticks, acknowledgements, the dead (swarm-world)
+//   heads.txt                 each robot's final head (swarm-sim, swarm-metrics --heads)
+//   result.json               the GLBS milestones (swarm-metrics)
+//   logs/, pids               the processes' output and PIDs (launch/swarm.sh, which alone starts them)
+//
+// Header-only and free of every layer below: the programs' mains include it, no library does
+// (test/layering.sh checks it).
+#include "common/robot_io.hpp"
+
+#include <filesystem>
+#include <string>
+#include <utility>
+
+namespace swarm::run {
+
+class RunDir {
+public:
+    explicit RunDir(std::filesystem::path root) : m_root(std::move(root)) {}
+
+    const std::filesystem::path& root() const { return m_root; }
+
+    std::filesystem::path config() const { return m_root / "config.yaml"; }
+    std::filesystem::path keys() const { return m_root / "keys"; }
+    std::filesystem::path key(RobotId id) const { return keys() / ("robot-" + std::to_string(id) + ".pem"); }
+    std::filesystem::path genesis() const { return m_root / "genesis.yaml"; }
+    std::filesystem::path events() const { return m_root / "events"; }
+    std::filesystem::path event_log(RobotId id) const { return events() / (node(id) + ".jsonl"); }
+    std::filesystem::path stats(RobotId id) const { return events() / (node(id) + ".stats.json"); }
+    std::filesystem::path trace() const { return m_root / "trace.tsv"; }
+    std::filesystem::path fire_log() const { return m_root / "fire.jsonl"; }
+    std::filesystem::path world_summary() const { return m_root / "world-summary.json"; }
+    std::filesystem::path heads() const { return m_root / "heads.txt"; }
+    std::filesystem::path result() const { return m_root / "result.json"; }
+
+private:
+    static std::string node(RobotId id) { return "node-" + std::to_string(id); }
+
+    std::filesystem::path m_root;
+};
+
+} // namespace swarm::run
