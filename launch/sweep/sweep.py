@@ -323,8 +323,8 @@ def main(argv) -> int:
             cli_overrides=[experiment.parse_override(s) for s in a.set])
         jobs = positive_int("--jobs", a.jobs) if a.jobs is not None else len(os.sched_getaffinity(0))  # = nproc
         for tool in ("swarm-sim", "swarm-metrics"):
-            if not os.access(os.path.join(build, "world", tool), os.X_OK):
-                raise UsageError(f"{build}/world/{tool} not found: build first (launch/build.sh) "
+            if not os.access(os.path.join(build, "run", tool), os.X_OK):
+                raise UsageError(f"{build}/run/{tool} not found: build first (launch/build.sh) "
                                  f"or set SWARM_BUILD_DIR")
         out = os.path.abspath(a.out)
         runner = Runner(spec, out, build, a.keep_trace)
