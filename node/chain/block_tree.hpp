@@ -67,7 +67,7 @@ public:
 
     /// Adds a received or sealed block at local sim time `now`. Connects any held orphans that
     /// were waiting for it.
-    AddResult add(const Block& block, TimestampMs now);
+    [[nodiscard]] AddResult add(const Block& block, TimestampMs now);
     /// The clock moved: adds the held future blocks it has reached, oldest stamp first.
     std::vector<AddResult> on_time(TimestampMs now);
 

@@ -1,13 +1,14 @@
 #pragma once
 // A value or a typed reason (std::expected is C++23). Consensus code returns these instead of
-// throwing: an invalid peer message is a value, not an exception.
+// throwing: an invalid peer message is a value, not an exception. Discarding one would drop
+// the reason unseen, so the compiler refuses it.
 #include <utility>
 #include <variant>
 
 namespace swarm::chain {
 
 template <class T, class E>
-class Result {
+class [[nodiscard]] Result {
 public:
     Result(T value) : m_v(std::in_place_index<0>, std::move(value)) {}
     Result(E error) : m_v(std::in_place_index<1>, error) {}

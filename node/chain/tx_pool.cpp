@@ -53,8 +53,10 @@ std::vector<Transaction> TxPool::executable(const ChainState& head, std::size_t 
 
 void TxPool::on_head_change(const std::vector<Transaction>& abandoned, const ChainState& head)
 {
+    // Best effort, as geth's reorg reinjection: one the new head also includes is stale, one
+    // still waiting is a duplicate, and one that no longer fits is dropped like any other.
     for (const auto& tx : abandoned)
-        add(tx, head);
+        (void)add(tx, head);
     prune(head);
 }
 

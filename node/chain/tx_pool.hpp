@@ -28,7 +28,8 @@ public:
     explicit TxPool(TxPoolLimits limits = {}) : m_limits(limits) {}
 
     /// Adds a transaction that passed check(). `head` is the state of the current head.
-    std::optional<PoolError> add(const Transaction& tx, const ChainState& head);
+    /// Returns why it was not added, if it was not.
+    [[nodiscard]] std::optional<PoolError> add(const Transaction& tx, const ChainState& head);
 
     /// What a sealer on `head` can include, in order: each sender's transactions with
     /// consecutive nonces from head.nonce(sender), senders in address order.

@@ -141,7 +141,10 @@ chain::Transaction SyncNode::submit(const chain::Call& call)
     tx.nonce = nonce;
     tx.call = call;
     chain::sign(tx, m_genesis.chain_id, m_key);
-    m_pool.add(tx, m_tree.head_state());
+    // The nonce is at least the head's and not one of ours waiting, so the pool can refuse it
+    // only when full (sender_full, pool_full). It is reported and relayed all the same: a
+    // neighbour with room pools it and can seal it.
+    (void)m_pool.add(tx, m_tree.head_state());
     m_submitted.push_back(tx);
     return tx;
 }

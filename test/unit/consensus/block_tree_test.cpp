@@ -58,13 +58,13 @@ TEST_F(Tree, OrphansAreBoundedOldestFirst)
     std::vector<Block> chain;
     for (BlockNumber n = 1; n <= 4; ++n) {
         chain.push_back(child(builder, parent, in_turn_for(n), 2000 * n));
-        builder.add(chain.back(), 2000 * n);
+        ASSERT_EQ(builder.add(chain.back(), 2000 * n).status, AddStatus::accepted);
         parent = block_hash(chain.back());
     }
     for (int k : {1, 2, 3})
         EXPECT_EQ(small.add(chain[k], 10000).status, AddStatus::orphan);
     EXPECT_EQ(small.orphan_count(), 2u);
-    small.add(chain[0], 10000);
+    ASSERT_EQ(small.add(chain[0], 10000).status, AddStatus::accepted);
     EXPECT_EQ(small.height(), 1u) << "block 2 was evicted, so 3 and 4 cannot connect yet";
 }
 
@@ -94,7 +94,7 @@ TEST_F(Tree, ABlockWhoseStateRootLiesIsRejected)
 TEST_F(Tree, ABlockReplayingANonceIsRejected)
 {
     const auto b1 = child(tree, g, 1, 2000, {tx(0, 0)});
-    tree.add(b1, 2000);
+    ASSERT_EQ(tree.add(b1, 2000).status, AddStatus::accepted);
     auto b2 = child(tree, block_hash(b1), 2, 4000);
     b2.transactions = {tx(0, 0)};
     b2.header.tx_root = tx_root(b2.transactions);
@@ -117,7 +117,7 @@ TEST_F(Tree, ABadSealIsRejectedBeforeAnythingIsHeld)
 TEST_F(Tree, ABreachOfCliqueIsRejectedWithItsReason)
 {
     const auto b1 = child(tree, g, 1, 2000);
-    tree.add(b1, 2000);
+    ASSERT_EQ(tree.add(b1, 2000).status, AddStatus::accepted);
     const auto again = child(tree, block_hash(b1), 1, 4000);
     const auto r = tree.add(again, 4000);
     EXPECT_EQ(r.status, AddStatus::invalid);
@@ -127,7 +127,7 @@ TEST_F(Tree, ABreachOfCliqueIsRejectedWithItsReason)
 TEST_F(Tree, HigherTotalDifficultyWins)
 {
     const auto out = child(tree, g, 3, 2500); // out of turn: difficulty 1
-    tree.add(out, 2500);
+    ASSERT_EQ(tree.add(out, 2500).status, AddStatus::accepted);
     EXPECT_EQ(tree.head_hash(), block_hash(out));
     const auto in = child(tree, g, 1, 2000); // in turn: difficulty 2
     const auto r = tree.add(in, 2500);
@@ -140,13 +140,13 @@ TEST_F(Tree, OnEqualDifficultyTheLowerHeightWins)
 {
     // Two out-of-turn blocks (1 + 1) against one in-turn block (2).
     const auto a1 = child(tree, g, 3, 2500);
-    tree.add(a1, 2500);
+    ASSERT_EQ(tree.add(a1, 2500).status, AddStatus::accepted);
     const auto a2 = child(tree, block_hash(a1), 4, 4600); // block 2 is in turn for sealer 2
-    tree.add(a2, 4600);
+    ASSERT_EQ(tree.add(a2, 4600).status, AddStatus::accepted);
     ASSERT_EQ(tree.height(), 2u);
     ASSERT_EQ(tree.total_difficulty(), 2u);
     const auto b1 = child(tree, g, 1, 2000);
-    tree.add(b1, 4600);
+    ASSERT_EQ(tree.add(b1, 4600).status, AddStatus::accepted);
     EXPECT_EQ(tree.head_hash(), block_hash(b1));
 }
 
@@ -158,7 +158,7 @@ TEST_F(Tree, OnEqualDifficultyAndHeightTheLowerHashWins)
     for (const auto& order : {std::vector<Block>{x, y}, std::vector<Block>{y, x}}) {
         BlockTree t(genesis);
         for (const auto& b : order)
-            t.add(b, 2500);
+            ASSERT_EQ(t.add(b, 2500).status, AddStatus::accepted);
         EXPECT_EQ(t.head_hash(), low);
     }
 }
@@ -167,7 +167,7 @@ TEST_F(Tree, AReorgReturnsTheAbandonedTransactions)
 {
     const auto t0 = tx(0, 0);
     const auto side = child(tree, g, 3, 2500, {t0});
-    tree.add(side, 2500);
+    ASSERT_EQ(tree.add(side, 2500).status, AddStatus::accepted);
     const auto main = child(tree, g, 1, 2000);
     const auto r = tree.add(main, 2600);
     ASSERT_TRUE(r.head_change);
@@ -181,7 +181,7 @@ TEST_F(Tree, RecentSealersAreNewestFirstAndBounded)
     Hash parent = g;
     for (BlockNumber n = 1; n <= 4; ++n) {
         const auto b = child(tree, parent, in_turn_for(n), 2000 * n);
-        tree.add(b, 2000 * n);
+        ASSERT_EQ(tree.add(b, 2000 * n).status, AddStatus::accepted);
         parent = block_hash(b);
     }
     const auto recent = tree.recent_sealers(tree.head_hash());

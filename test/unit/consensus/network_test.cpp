@@ -65,8 +65,10 @@ public:
         if (const auto* b = std::get_if<Block>(&p)) {
             node.on_result(node.tree.add(*b, now));
         } else {
+            // A relaying mesh delivers duplicates and stale transactions; the pool refusing
+            // them is the behaviour under test, not a failure of the network.
             const auto& tx = std::get<Transaction>(p);
-            node.pool.add(tx, node.tree.head_state());
+            (void)node.pool.add(tx, node.tree.head_state());
         }
     }
 
@@ -179,7 +181,7 @@ TEST(Network, AMinorityPartitionSealsAtMostOneBlockPerMemberStallsAndIsReorganis
     const auto split_height = net.nodes[0].tree.height();
     // A transaction sent inside the minority right after the split.
     const auto t = net.tx(0, 0);
-    net.nodes[0].pool.add(t, net.nodes[0].tree.head_state());
+    ASSERT_EQ(net.nodes[0].pool.add(t, net.nodes[0].tree.head_state()), std::nullopt);
     net.send(0, t, split);
 
     net.run(split, merge);

@@ -30,8 +30,8 @@ TEST_F(Pool, DuplicatesAreRefused)
 
 TEST_F(Pool, StaleNoncesAreRefusedAndIncludedOnesDropped)
 {
-    pool.add(tx(1, 0), state);
-    pool.add(tx(1, 1), state);
+    ASSERT_EQ(pool.add(tx(1, 0), state), std::nullopt);
+    ASSERT_EQ(pool.add(tx(1, 1), state), std::nullopt);
     state.apply(tx(1, 0), 2000, 1);
     pool.on_head_change({}, state);
     EXPECT_FALSE(pool.contains(sealer(1).address(), 0));
