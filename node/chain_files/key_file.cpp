@@ -7,7 +7,6 @@
 #include <cerrno>
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
 #include <system_error>
 
 namespace swarm::chain_files {
@@ -18,7 +17,7 @@ constexpr std::size_t k_max_key_file_size = 64 * 1024;
 
 [[noreturn]] void fail(const std::string& path, const std::string& reason)
 {
-    throw std::runtime_error(path + ": " + reason);
+    throw KeyFileError(path + ": " + reason);
 }
 
 std::string errno_text(int err) { return std::generic_category().message(err); }

@@ -1,7 +1,6 @@
 #include "world/io/fire_log.hpp"
 
 #include <sstream>
-#include <stdexcept>
 
 namespace swarm::world {
 
@@ -20,7 +19,7 @@ std::string ids(const std::vector<RobotId>& v)
 FireLog::FireLog(const std::string& path) : m_file(std::fopen(path.c_str(), "w"))
 {
     if (m_file == nullptr)
-        throw std::runtime_error("cannot create fire log " + path);
+        throw FileError("cannot create fire log " + path);
 }
 
 FireLog::~FireLog() { std::fclose(m_file); }

@@ -3,6 +3,7 @@
 // robot turned its water on, and one when the fire went out. swarm-world and swarm-sim both
 // write it, byte for byte the same.
 #include "world/core/fire_patch.hpp"
+#include "world/io/file_error.hpp"
 
 #include <cstdio>
 #include <string>
@@ -11,7 +12,7 @@ namespace swarm::world {
 
 class FireLog {
 public:
-    /// Throws std::runtime_error when the file cannot be created.
+    /// Throws FileError when the file cannot be created.
     explicit FireLog(const std::string& path);
     ~FireLog();
     FireLog(const FireLog&) = delete;

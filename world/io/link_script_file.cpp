@@ -2,7 +2,6 @@
 
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
 
 namespace swarm::world {
 
@@ -10,7 +9,7 @@ namespace {
 
 [[noreturn]] void fail(const std::string& name, int line, const std::string& why)
 {
-    throw std::runtime_error(name + ":" + std::to_string(line) + ": " + why);
+    throw FileError(name + ":" + std::to_string(line) + ": " + why);
 }
 
 Tick parse_tick(const std::string& s, const std::string& name, int line)
@@ -78,7 +77,7 @@ LinkScript read_link_script(const std::string& path, std::size_t robots)
 {
     std::ifstream in(path);
     if (!in)
-        throw std::runtime_error(path + ": cannot open");
+        throw FileError(path + ": cannot open");
     std::stringstream ss;
     ss << in.rdbuf();
     return parse_link_script(ss.str(), path, robots);

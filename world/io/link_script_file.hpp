@@ -6,13 +6,14 @@
 //   400-899: 0 1 2 | 3 4 5 6 7
 //   900-: all
 #include "world/core/link_script.hpp"
+#include "world/io/file_error.hpp"
 
 #include <string>
 
 namespace swarm::world {
 
-/// Throws std::runtime_error "FILE:LINE: reason" for a line it cannot read, or a robot id not
-/// below `robots`.
+/// Throws FileError "FILE:LINE: reason" for a line it cannot read, or a robot id not
+/// below `robots`; FileError "FILE: cannot open" for a file it cannot open.
 LinkScript read_link_script(const std::string& path, std::size_t robots);
 LinkScript parse_link_script(const std::string& text, const std::string& name, std::size_t robots);
 

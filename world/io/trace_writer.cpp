@@ -1,13 +1,11 @@
 #include "world/io/trace_writer.hpp"
 
-#include <stdexcept>
-
 namespace swarm::world {
 
 TraceWriter::TraceWriter(const std::string& path) : m_file(std::fopen(path.c_str(), "w"))
 {
     if (m_file == nullptr)
-        throw std::runtime_error("cannot create trace file " + path);
+        throw FileError("cannot create trace file " + path);
     std::fputs("tick\trobot\tx\ty\ttheta\tbehaviour\n", m_file);
 }
 

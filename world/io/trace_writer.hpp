@@ -1,5 +1,6 @@
 #pragma once
 #include "common/robot_io.hpp"
+#include "world/io/file_error.hpp"
 
 #include <cstdio>
 #include <string>
@@ -10,7 +11,7 @@ namespace swarm::world {
 /// behaviour). Fixed-precision text, so two equal runs give byte-identical files.
 class TraceWriter {
 public:
-    /// Throws std::runtime_error when the file cannot be created.
+    /// Throws FileError when the file cannot be created.
     explicit TraceWriter(const std::string& path);
     ~TraceWriter();
     TraceWriter(const TraceWriter&) = delete;

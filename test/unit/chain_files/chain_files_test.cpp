@@ -79,7 +79,7 @@ TEST_F(ChainFilesTest, KeyFileErrorsNameTheFileAndTheReason)
     const auto message = [](const std::string& p) -> std::string {
         try {
             read_key_file(p);
-        } catch (const std::runtime_error& e) {
+        } catch (const KeyFileError& e) {
             return e.what();
         }
         return "(no error)";
@@ -90,7 +90,7 @@ TEST_F(ChainFilesTest, KeyFileErrorsNameTheFileAndTheReason)
     EXPECT_NE(message(path("junk.pem")).find(path("junk.pem") + ": not an unencrypted PKCS#8 PEM private key"),
               std::string::npos);
     EXPECT_THROW(write_key_file((dir / "no/such/dir/k.pem").string(), chain::derive_robot_key(1, 0).value()),
-                 std::runtime_error);
+                 KeyFileError);
 }
 
 TEST_F(ChainFilesTest, GenesisYamlRoundTrips)

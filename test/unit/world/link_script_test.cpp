@@ -43,15 +43,15 @@ TEST(LinkScript, DeadRobotsAndUnlistedRobotsHaveNoLinks)
 
 TEST(LinkScript, BadLinesNameTheFileAndLine)
 {
-    EXPECT_THROW(parse_link_script("0-9 0 1\n", "s", 4), std::runtime_error);
+    EXPECT_THROW(parse_link_script("0-9 0 1\n", "s", 4), FileError);
     try {
         parse_link_script("# ok\n0-9: 0 7\n", "links.txt", 4);
         FAIL();
-    } catch (const std::runtime_error& e) {
+    } catch (const FileError& e) {
         EXPECT_STREQ(e.what(), "links.txt:2: robot 7 does not exist (4 robots)");
     }
-    EXPECT_THROW(parse_link_script("9-3: all\n", "s", 4), std::runtime_error);
-    EXPECT_THROW(parse_link_script("x-: all\n", "s", 4), std::runtime_error);
+    EXPECT_THROW(parse_link_script("9-3: all\n", "s", 4), FileError);
+    EXPECT_THROW(parse_link_script("x-: all\n", "s", 4), FileError);
 }
 
 } // namespace
