@@ -20,6 +20,7 @@ swarm_unit_test(unit_world_core
         world/world_test.cpp
         world/link_script_test.cpp
         world/fire_test.cpp
+        world/placement_test.cpp
         world/world_files_test.cpp
     LIBS swarm::world_core swarm::world_io)
 

@@ -1,18 +1,17 @@
 #include "world/core/placement.hpp"
 
 #include <numbers>
-#include <stdexcept>
 #include <string>
 
 namespace swarm::world {
 
-FirePatch place_fire(const Arena& arena, double diameter, Rng& rng)
+Placed<FirePatch> place_fire(const Arena& arena, double diameter, Rng& rng)
 {
     const double radius = 0.5 * diameter;
     const double span = arena.half_side - radius;
     if (!(radius >= 0.0) || !(span >= 0.0))
-        throw std::invalid_argument("fire patch of diameter " + std::to_string(diameter) +
-            " m does not fit in an arena of side " + std::to_string(2.0 * arena.half_side) + " m");
+        return PlacementFailure{"fire patch of diameter " + std::to_string(diameter) +
+            " m does not fit in an arena of side " + std::to_string(2.0 * arena.half_side) + " m"};
     FirePatch fire;
     fire.radius = radius;
     fire.centre = Vec2{rng.uniform(-span, span), rng.uniform(-span, span)};
@@ -20,14 +19,15 @@ FirePatch place_fire(const Arena& arena, double diameter, Rng& rng)
     return fire;
 }
 
-std::vector<Pose> place_robots(int count, const Arena& arena, double body_radius, const FirePatch& fire, Rng& rng)
+Placed<std::vector<Pose>> place_robots(int count, const Arena& arena, double body_radius, const FirePatch& fire,
+                                       Rng& rng)
 {
     if (count < 0)
-        throw std::invalid_argument("swarm.robots must not be negative, got " + std::to_string(count));
+        return PlacementFailure{"swarm.robots must not be negative, got " + std::to_string(count)};
     const double span = arena.half_side - body_radius;
     if (count > 0 && !(span >= 0.0))
-        throw std::invalid_argument("a robot of radius " + std::to_string(body_radius) +
-            " m does not fit in an arena of side " + std::to_string(2.0 * arena.half_side) + " m");
+        return PlacementFailure{"a robot of radius " + std::to_string(body_radius) +
+            " m does not fit in an arena of side " + std::to_string(2.0 * arena.half_side) + " m"};
 
     const double min_distance2 = 4.0 * body_radius * body_radius;
     const double fire_clearance = fire.radius + body_radius;
@@ -53,11 +53,11 @@ std::vector<Pose> place_robots(int count, const Arena& arena, double body_radius
             placed = true;
         }
         if (!placed)
-            throw std::invalid_argument("cannot place robot " + std::to_string(robot) + " of " +
+            return PlacementFailure{"cannot place robot " + std::to_string(robot) + " of " +
                 std::to_string(count) + " without overlap in an arena of " +
                 std::to_string(4.0 * arena.half_side * arena.half_side) + " m² after " +
                 std::to_string(placement_attempts_per_robot) +
-                " attempts: lower swarm.robots or enlarge arena.area");
+                " attempts: lower swarm.robots or enlarge arena.area"};
     }
     return poses;
 }

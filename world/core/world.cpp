@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 
 namespace swarm::world {
 
@@ -24,6 +26,15 @@ SpatialGrid make_grid(const ScenarioConfig& config, double half_side)
     return SpatialGrid(half_side, std::max(config.comm.range, proximity_reach(config.robot)));
 }
 
+// An impossible layout is a config the World cannot be built from: the constructor's contract.
+template <class T>
+T placed_or_throw(Placed<T> placed)
+{
+    if (!placed)
+        throw std::invalid_argument(placed.reason());
+    return std::move(placed).value();
+}
+
 } // namespace
 
 World::World(const ScenarioConfig& config)
@@ -31,9 +42,10 @@ World::World(const ScenarioConfig& config)
     , m_arena{0.5 * config.arena.side()}
 {
     Rng fire_rng(config.seed, rng_stream::fire);
-    m_fire = place_fire(m_arena, config.fire.diameter, fire_rng);
+    m_fire = placed_or_throw(place_fire(m_arena, config.fire.diameter, fire_rng));
     Rng placement_rng(config.seed, rng_stream::placement);
-    m_poses = place_robots(config.swarm.robots, m_arena, config.robot.body_radius, m_fire, placement_rng);
+    m_poses = placed_or_throw(
+        place_robots(config.swarm.robots, m_arena, config.robot.body_radius, m_fire, placement_rng));
     m_alive.assign(m_poses.size(), true);
     m_water.assign(m_poses.size(), false);
     m_grid = make_grid(config, m_arena.half_side);

@@ -20,7 +20,8 @@ class World {
 public:
     /// Places the fire patch and then N robots at random (Rng streams rng_stream::fire and
     /// rng_stream::placement of config.seed), robots without overlap, off the fire patch and
-    /// inside the walls. Throws std::invalid_argument if they cannot be placed.
+    /// inside the walls. Throws std::invalid_argument with place_fire's or place_robots's reason
+    /// if they cannot be placed.
     explicit World(const ScenarioConfig& config);
 
     std::size_t robot_count() const;
