@@ -65,6 +65,26 @@ Participant::Participant(const ParticipantOptions& options)
 
 std::string robot_partition(std::uint32_t id) { return "robot/" + std::to_string(id); }
 
+TopicQos TopicQos::robot_state(std::uint32_t robot)
+{
+    return TopicQos{.depth = 1, .max_instances = 1, .transient_local = true, .partition = robot_partition(robot)};
+}
+
+TopicQos TopicQos::per_robot_state(int robots)
+{
+    return TopicQos{.depth = 1, .max_instances = robots, .transient_local = true, .partition = {}};
+}
+
+TopicQos TopicQos::chain_to(std::uint32_t receiver)
+{
+    return TopicQos{.depth = 256, .max_instances = 1, .transient_local = true, .partition = robot_partition(receiver)};
+}
+
+TopicQos TopicQos::chain_observer()
+{
+    return TopicQos{.depth = 256, .max_instances = 1, .transient_local = false, .partition = every_robot_partition};
+}
+
 fdds::Publisher* Participant::publisher(const std::string& partition)
 {
     auto& pub = m_publishers[partition];

@@ -49,10 +49,27 @@ struct TopicQos {
     /// partition costs nothing per sample, where a content filter is evaluated per sample and
     /// reader (measured: it made the world CPU-bound at 21 robots).
     std::string partition;
+
+    // The project's non-default QoS, by what they carry (TopicQos{} is a state topic: the clock,
+    // the link mask, the world state, a robot's actuation).
+
+    /// State addressed to one robot (its sensor readings), in that robot's partition.
+    static TopicQos robot_state(std::uint32_t robot);
+    /// A keyed state topic read by one participant from every robot: one instance per robot.
+    static TopicQos per_robot_state(int robots);
+    /// The chain messages to one robot, in its partition: transient-local with a deep history,
+    /// because a writer to a neighbour is created on first contact and its first samples may be
+    /// written before the neighbour's reader has matched it.
+    static TopicQos chain_to(std::uint32_t receiver);
+    /// Every robot's chain messages, for a passive observer: volatile, so that it counts the
+    /// traffic from when it joined rather than each writer's retained history.
+    static TopicQos chain_observer();
 };
 
 /// The partition that holds what is addressed to robot `id` alone.
 std::string robot_partition(std::uint32_t id);
+/// A partition pattern that matches every robot_partition().
+inline constexpr const char* every_robot_partition = "robot/*";
 
 /// A domain participant that never leaves this machine: shared memory plus UDPv4 bound to
 /// 127.0.0.1, and unicast discovery on loopback (multicast on `lo` is off on most hosts).

@@ -34,7 +34,7 @@ struct WorldAdapter::Impl {
     Impl(const ScenarioConfig& cfg, World& w, TraceWriter& t, FireLog& f)
         : config(cfg), world(w), trace(t), fire_log(f), latest(static_cast<std::size_t>(cfg.swarm.robots)),
           participant(dds::ParticipantOptions{cfg.dds.domain, "swarm-world", 0, cfg.swarm.robots + 8}),
-          keyed{1, cfg.swarm.robots, true, {}},
+          keyed(dds::TopicQos::per_robot_state(cfg.swarm.robots)),
           tick_writer(participant, topics::tick, dds::TopicQos{}),
           links_writer(participant, topics::links, dds::TopicQos{}),
           world_writer(participant, topics::world, dds::TopicQos{}),
@@ -55,7 +55,7 @@ struct WorldAdapter::Impl {
         // One writer per robot, each in that robot's partition: a sample reaches its robot only.
         for (RobotId id = 0; id < latest.size(); ++id)
             sensors_writers.push_back(std::make_unique<SensorsWriter>(
-                participant, topics::sensors, dds::TopicQos{1, 1, true, dds::robot_partition(id)}));
+                participant, topics::sensors, dds::TopicQos::robot_state(id)));
     }
 
     void publish(const std::vector<swarm_msgs::ChainCount>& chain_counts, bool final_tick);
@@ -82,12 +82,13 @@ struct WorldAdapter::Impl {
 };
 
 WorldAdapter::WorldAdapter(const ScenarioConfig& config, World& world, TraceWriter& trace, FireLog& fire_log)
-    : m_impl(new Impl(config, world, trace, fire_log))
+    : m_impl(std::make_unique<Impl>(config, world, trace, fire_log))
 {
     m_impl->behaviour.assign(world.robot_count(), Behaviour::detect_fire);
 }
 
-WorldAdapter::~WorldAdapter() { delete m_impl; }
+// Here, where Impl is complete.
+WorldAdapter::~WorldAdapter() = default;
 
 void WorldAdapter::Impl::publish(const std::vector<swarm_msgs::ChainCount>& chain_counts, bool final_tick)
 {
