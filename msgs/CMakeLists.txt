@@ -28,4 +28,4 @@ target_link_libraries(swarm_dds PUBLIC swarm::msgs swarm::common PRIVATE swarm_w
 
 # swarm-monitor: a passive participant that prints what a running swarm does.
 add_executable(swarm-monitor monitor_main.cpp)
-target_link_libraries(swarm-monitor PRIVATE swarm::dds swarm_warnings)
+target_link_libraries(swarm-monitor PRIVATE swarm::dds swarm::config swarm_warnings)

@@ -4,6 +4,7 @@
 // saw (every robot's partition). Reads only; sends nothing.
 #include "SwarmPubSubTypes.h"
 #include "common/robot_io.hpp"
+#include "config/command_line.hpp"
 #include "msgs/participant.hpp"
 #include "msgs/process.hpp"
 #include "msgs/topics.hpp"
@@ -12,6 +13,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -30,6 +32,8 @@ const char* kind_name(int k)
     return k >= 0 && k < 5 ? names[k] : "?";
 }
 
+void usage() { std::fprintf(stderr, "usage: swarm-monitor --domain D --robots N [--seconds S]\n"); }
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -37,18 +41,23 @@ int main(int argc, char** argv)
     using namespace swarm;
     int domain = 0, robots = 0;
     double seconds = 0; // 0: until Ctrl-C
-    for (int i = 1; i + 1 < argc; i += 2) {
-        const std::string a = argv[i];
-        if (a == "--domain")
-            domain = std::stoi(argv[i + 1]);
-        else if (a == "--robots")
-            robots = std::stoi(argv[i + 1]);
-        else if (a == "--seconds")
-            seconds = std::stod(argv[i + 1]);
-        else {
-            std::fprintf(stderr, "usage: swarm-monitor --domain D --robots N [--seconds S]\n");
-            return 2;
+    try {
+        const auto args = parse_command_line(argc, argv, {"--domain", "--robots", "--seconds"});
+        // The monitor loads no scenario (the swarm it joins has its own), so the shared --config
+        // and --set would be silently ignored: refuse them, as before.
+        if (!args.overrides.empty() || args.config_path != CommandLine{}.config_path)
+            throw UsageError("--config and --set are not options of swarm-monitor");
+        try {
+            domain = std::stoi(args.option("--domain", "0"));
+            robots = std::stoi(args.option("--robots", "0"));
+            seconds = std::stod(args.option("--seconds", "0"));
+        } catch (const std::logic_error&) { // std::stoi's invalid_argument and out_of_range
+            throw UsageError("--domain, --robots and --seconds take numbers");
         }
+    } catch (const std::exception& e) { // UsageError, or ConfigError for a malformed --set
+        std::fprintf(stderr, "swarm-monitor: %s\n", e.what());
+        usage();
+        return 2;
     }
     if (robots <= 0) {
         std::fprintf(stderr, "swarm-monitor: --robots N is required (it sizes unicast discovery)\n");
@@ -65,7 +74,7 @@ int main(int argc, char** argv)
                 seen.world = std::move(w);
             });
         swarm::dds::Reader<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> chain(
-            participant, topics::chain, swarm::dds::TopicQos{256, 1, false, "robot/*"}, [&](swarm_msgs::ChainMessage&& m) {
+            participant, topics::chain, swarm::dds::TopicQos::chain_observer(), [&](swarm_msgs::ChainMessage&& m) {
                 std::lock_guard lock(seen.mutex);
                 ++seen.chain_messages;
                 ++seen.chain_by_kind[m.kind()];
