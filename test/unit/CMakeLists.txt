@@ -20,6 +20,8 @@ swarm_unit_test(unit_world_core
         world/world_test.cpp
         world/link_script_test.cpp
         world/fire_test.cpp
+        world/placement_test.cpp
+        world/world_files_test.cpp
     LIBS swarm::world_core swarm::world_io)
 
 swarm_unit_test(unit_controller
@@ -28,7 +30,7 @@ swarm_unit_test(unit_controller
     LIBS swarm::controller)
 
 swarm_unit_test(unit_msgs
-    SOURCES msgs/convert_test.cpp
+    SOURCES msgs/convert_test.cpp msgs/topic_qos_test.cpp
     LIBS swarm::dds)
 
 swarm_unit_test(unit_chain
