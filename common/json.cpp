@@ -1,5 +1,6 @@
 #include "common/json.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -102,17 +103,43 @@ private:
             case 'r': out += '\r'; break;
             case 'b': out += '\b'; break;
             case 'f': out += '\f'; break;
-            case 'u':
-                // The logs are ASCII; keep \u escapes verbatim rather than decode UTF-16.
-                if (m_pos + 4 > m_text.size()) fail("short \\u escape");
-                out += "\\u";
-                out += m_text.substr(m_pos, 4);
-                m_pos += 4;
-                break;
+            case 'u': append_utf8(out, code_point()); break;
             default: fail(std::string("bad escape '\\") + e + "'");
             }
         }
         fail("unterminated string");
+    }
+
+    // A \u escape names a UTF-16 unit; a character beyond the BMP takes a surrogate pair of them.
+    unsigned hex4() {
+        if (m_pos + 4 > m_text.size()) fail("short \\u escape");
+        unsigned v = 0;
+        const auto [ptr, ec] = std::from_chars(m_text.data() + m_pos, m_text.data() + m_pos + 4, v, 16);
+        if (ec != std::errc() || ptr != m_text.data() + m_pos + 4) fail("bad \\u escape");
+        m_pos += 4;
+        return v;
+    }
+    unsigned code_point() {
+        const unsigned first = hex4();
+        if (first >= 0xDC00 && first <= 0xDFFF) fail("unpaired surrogate in \\u escape");
+        if (first < 0xD800 || first > 0xDBFF) return first;
+        if (m_text.substr(m_pos, 2) != "\\u") fail("unpaired surrogate in \\u escape");
+        m_pos += 2;
+        const unsigned second = hex4();
+        if (second < 0xDC00 || second > 0xDFFF) fail("unpaired surrogate in \\u escape");
+        return 0x10000 + ((first - 0xD800) << 10) + (second - 0xDC00);
+    }
+    static void append_utf8(std::string& out, unsigned cp) {
+        auto byte = [&](unsigned b) { out += static_cast<char>(b); };
+        if (cp < 0x80) byte(cp);
+        else if (cp < 0x800) { byte(0xC0 | (cp >> 6)); byte(0x80 | (cp & 0x3F)); }
+        else if (cp < 0x10000) { byte(0xE0 | (cp >> 12)); byte(0x80 | ((cp >> 6) & 0x3F)); byte(0x80 | (cp & 0x3F)); }
+        else {
+            byte(0xF0 | (cp >> 18));
+            byte(0x80 | ((cp >> 12) & 0x3F));
+            byte(0x80 | ((cp >> 6) & 0x3F));
+            byte(0x80 | (cp & 0x3F));
+        }
     }
 
     JsonValue number() {
@@ -136,7 +163,10 @@ private:
         if (!fractional) {
             v.kind = JsonValue::Kind::integer;
             const auto [ptr, ec] = std::from_chars(first, last, v.integer);
-            if (ec == std::errc() && ptr == last) return v;
+            if (ec == std::errc() && ptr == last) {
+                v.number = static_cast<double>(v.integer);
+                return v;
+            }
         }
         v.kind = JsonValue::Kind::number;
         const auto [ptr, ec] = std::from_chars(first, last, v.number);
@@ -163,37 +193,60 @@ JsonValue parse_json(std::string_view text) { return Parser(text).document(); }
 
 void JsonWriter::separate() {
     if (m_after_key) { m_after_key = false; return; }
-    if (!m_first.empty()) {
-        if (!m_first.back()) m_out += ',';
-        m_first.back() = false;
+    if (m_open.empty()) {
+        if (!m_out.empty()) throw std::logic_error("JsonWriter: a second value after the document");
+        return;
     }
+    if (m_open.back().object) throw std::logic_error("JsonWriter: a value in an object needs a key first");
+    if (!m_open.back().first) m_out += ',';
+    m_open.back().first = false;
 }
 
-JsonWriter& JsonWriter::begin_object() { separate(); m_out += '{'; m_first.push_back(true); return *this; }
-JsonWriter& JsonWriter::end_object() { m_out += '}'; m_first.pop_back(); return *this; }
-JsonWriter& JsonWriter::begin_array() { separate(); m_out += '['; m_first.push_back(true); return *this; }
-JsonWriter& JsonWriter::end_array() { m_out += ']'; m_first.pop_back(); return *this; }
+void JsonWriter::close(bool object) {
+    if (m_open.empty() || m_open.back().object != object || m_after_key)
+        throw std::logic_error(object ? "JsonWriter: end_object without its begin_object or after a key"
+                                      : "JsonWriter: end_array without its begin_array");
+    m_out += object ? '}' : ']';
+    m_open.pop_back();
+}
+
+JsonWriter& JsonWriter::begin_object() { separate(); m_out += '{'; m_open.push_back({true, true}); return *this; }
+JsonWriter& JsonWriter::end_object() { close(true); return *this; }
+JsonWriter& JsonWriter::begin_array() { separate(); m_out += '['; m_open.push_back({false, true}); return *this; }
+JsonWriter& JsonWriter::end_array() { close(false); return *this; }
 
 JsonWriter& JsonWriter::key(std::string_view name) {
-    value(name);
+    if (m_open.empty() || !m_open.back().object || m_after_key)
+        throw std::logic_error("JsonWriter: key \"" + std::string(name) + "\" outside an object or after a key");
+    if (!m_open.back().first) m_out += ',';
+    m_open.back().first = false;
+    append_string(name);
     m_out += ':';
     m_after_key = true;
     return *this;
 }
 
-JsonWriter& JsonWriter::value(std::string_view text) {
-    separate();
+void JsonWriter::append_string(std::string_view text) {
     m_out += '"';
     for (const char c : text) {
-        if (c == '"' || c == '\\') { m_out += '\\'; m_out += c; }
-        else if (c == '\n') m_out += "\\n";
-        else if (static_cast<unsigned char>(c) < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-            m_out += buf;
-        } else m_out += c;
+        switch (c) {
+        case '"': m_out += "\\\""; break;
+        case '\\': m_out += "\\\\"; break;
+        case '\n': m_out += "\\n"; break;
+        default:
+            if (static_cast<unsigned char>(c) < 0x20) {
+                char buf[8];
+                std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+                m_out += buf;
+            } else m_out += c; // UTF-8 passes through
+        }
     }
     m_out += '"';
+}
+
+JsonWriter& JsonWriter::value(std::string_view text) {
+    separate();
+    append_string(text);
     return *this;
 }
 
@@ -204,10 +257,18 @@ JsonWriter& JsonWriter::value(std::uint64_t number) { separate(); m_out += std::
 JsonWriter& JsonWriter::value(double number) {
     if (!std::isfinite(number)) return null();
     separate();
-    // Shortest text that reads back as the same double: 12.3 stays 12.3.
     char buf[32];
     const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, number);
     m_out.append(buf, ec == std::errc() ? ptr : buf);
+    return *this;
+}
+
+JsonWriter& JsonWriter::value(double number, int precision) {
+    if (!std::isfinite(number)) return null();
+    separate();
+    char buf[64];
+    const int n = std::snprintf(buf, sizeof buf, "%.*g", precision, number);
+    m_out.append(buf, n > 0 ? std::min(static_cast<std::size_t>(n), sizeof buf - 1) : 0);
     return *this;
 }
 

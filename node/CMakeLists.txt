@@ -54,7 +54,7 @@ add_library(swarm_robot STATIC
     robot/run_chain.cpp
 )
 add_library(swarm::robot ALIAS swarm_robot)
-target_link_libraries(swarm_robot PUBLIC swarm::controller swarm::sync swarm::net PRIVATE swarm_warnings)
+target_link_libraries(swarm_robot PUBLIC swarm::controller swarm::sync swarm::net PRIVATE swarm::json swarm_warnings)
 
 add_library(swarm_node_dds STATIC
     dds/node_adapter.cpp

@@ -20,14 +20,16 @@ target_link_libraries(swarm_world_core PUBLIC swarm::scenario PRIVATE swarm_warn
 # Edge: the world trace file (shared by swarm-world and swarm-sim).
 add_library(swarm_world_io STATIC io/trace_writer.cpp io/link_script_file.cpp io/fire_log.cpp)
 add_library(swarm::world_io ALIAS swarm_world_io)
-target_link_libraries(swarm_world_io PUBLIC swarm::world_core PRIVATE swarm_warnings)
+target_link_libraries(swarm_world_io PUBLIC swarm::world_core PRIVATE swarm::json swarm_warnings)
 
 add_library(swarm_world_dds STATIC
     dds/world_adapter.cpp
     dds/world_msgs.cpp
+    dds/world_summary.cpp
 )
 add_library(swarm::world_dds ALIAS swarm_world_dds)
-target_link_libraries(swarm_world_dds PUBLIC swarm::world_core swarm::world_io swarm::dds PRIVATE swarm_warnings)
+target_link_libraries(swarm_world_dds PUBLIC swarm::world_core swarm::world_io swarm::dds
+                      PRIVATE swarm::json swarm_warnings)
 
 add_executable(swarm-world main.cpp)
 target_link_libraries(swarm-world PRIVATE swarm::world_dds swarm::config swarm_warnings)

@@ -7,6 +7,7 @@
 #include "world/io/link_script_file.hpp"
 #include "world/io/trace_writer.hpp"
 #include "world/dds/world_adapter.hpp"
+#include "world/dds/world_summary.hpp"
 
 #include <cstdio>
 #include <exception>
@@ -19,27 +20,6 @@ void usage()
 {
     std::fprintf(stderr, "usage: swarm-world [--config FILE] [--set key=value ...] [--run-dir DIR] [--links FILE]\n"
                          "                   [--write-config FILE]   (validate, write the effective config, exit)\n");
-}
-
-void write_summary(const std::string& path, const swarm::world::RunSummary& s)
-{
-    std::ofstream out(path);
-    if (!out)
-        throw std::runtime_error("cannot create " + path);
-    auto list = [&](const auto& v) {
-        out << '[';
-        for (std::size_t i = 0; i < v.size(); ++i)
-            out << (i ? "," : "") << v[i];
-        out << ']';
-    };
-    out << "{\"ticks\":" << s.ticks << ",\"acknowledged\":";
-    list(s.acknowledged);
-    out << ",\"dead\":";
-    list(s.dead);
-    out << ",\"died_at\":";
-    list(s.died_at);
-    out << ",\"invalid_actuations\":" << s.invalid_actuations << ",\"wall_seconds\":" << s.wall_seconds
-        << ",\"interrupted\":" << (s.interrupted ? "true" : "false") << "}\n";
 }
 
 } // namespace
@@ -70,7 +50,7 @@ int main(int argc, char** argv)
                      config.clock.duration, config.clock.mode == swarm::ClockMode::lockstep ? "lockstep" : "realtime",
                      config.dds.domain);
         const auto summary = adapter.run();
-        write_summary(dir.world_summary().string(), summary);
+        swarm::world::write_summary(dir.world_summary().string(), summary);
         std::fprintf(stderr, "swarm-world: %llu ticks in %.2f wall s%s\n", static_cast<unsigned long long>(summary.ticks),
                      summary.wall_seconds, summary.interrupted ? " (interrupted)" : "");
         return 0;

@@ -1,41 +1,43 @@
 #include "node/robot/event_log.hpp"
 
-#include <sstream>
+#include "common/json.hpp"
+#include "node/robot/event_fields.hpp"
 
 namespace swarm::robot {
 
 namespace {
 
+namespace f = fields;
+
 std::string_view call_name(const chain::Call& call)
 {
     switch (call.index()) {
-    case 0: return "report_fire";
-    case 1: return "confirm_fire";
-    default: return "confirm_arrival";
+    case 0: return values::report_fire;
+    case 1: return values::confirm_fire;
+    default: return values::confirm_arrival;
     }
 }
 
-void string_list(std::ostringstream& out, const char* key, const std::vector<std::string>& items)
+void hash_or_null(JsonWriter& w, const std::optional<chain::Hash>& hash)
 {
-    if (items.empty())
-        return;
-    out << ",\"" << key << "\":[";
-    for (std::size_t i = 0; i < items.size(); ++i)
-        out << (i ? "," : "") << "\"" << items[i] << "\"";
-    out << "]";
+    if (hash)
+        w.value(chain::to_hex(*hash));
+    else
+        w.null();
 }
 
-std::string hash_or_null(const std::optional<chain::Hash>& hash)
+template <typename Bytes> void hex_list(JsonWriter& w, const std::vector<Bytes>& items)
 {
-    return hash ? "\"" + chain::to_hex(*hash) + "\"" : std::string("null");
+    w.begin_array();
+    for (const auto& item : items)
+        w.value(chain::to_hex(item));
+    w.end_array();
 }
 
-void address_list(std::ostringstream& out, const char* key, const std::vector<chain::Address>& items)
+void string_list(JsonWriter& w, std::string_view key, const std::vector<std::string>& items)
 {
-    out << ",\"" << key << "\":[";
-    for (std::size_t i = 0; i < items.size(); ++i)
-        out << (i ? "," : "") << "\"" << chain::to_hex(items[i]) << "\"";
-    out << "]";
+    if (!items.empty())
+        w.key(key).array(items);
 }
 
 } // namespace
@@ -45,99 +47,118 @@ std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepRep
     if (r.messages_in == 0 && r.messages_out == 0 && r.head_changes.empty() && r.sealed.empty() && r.sent.empty() &&
         r.dropped.empty() && r.reverted.empty() && robot.empty())
         return {};
-    std::ostringstream out;
-    out << "{\"tick\":" << tick << ",\"t_ms\":" << now_ms << ",\"in\":" << r.messages_in << ",\"out\":" << r.messages_out;
+    JsonWriter w;
+    w.begin_object();
+    w.key(f::tick).value(tick);
+    w.key(f::t_ms).value(now_ms);
+    w.key(f::in).value(r.messages_in);
+    w.key(f::out).value(r.messages_out);
     if (!r.head_changes.empty()) {
-        out << ",\"head\":[";
-        for (std::size_t i = 0; i < r.head_changes.size(); ++i) {
-            const auto& h = r.head_changes[i];
-            out << (i ? "," : "") << "{\"hash\":\"" << chain::to_hex(h.head) << "\",\"height\":" << h.height
-                << ",\"reorg\":" << (h.reorg ? "true" : "false") << "}";
+        w.key(f::head).begin_array();
+        for (const auto& h : r.head_changes) {
+            w.begin_object();
+            w.key(f::hash).value(chain::to_hex(h.head));
+            w.key(f::height).value(h.height);
+            w.key(f::reorg).value(h.reorg);
+            w.end_object();
         }
-        out << "]";
+        w.end_array();
     }
     if (!r.sealed.empty()) {
-        out << ",\"sealed\":[";
-        for (std::size_t i = 0; i < r.sealed.size(); ++i)
-            out << (i ? "," : "") << "\"" << chain::to_hex(r.sealed[i]) << "\"";
-        out << "]";
+        w.key(f::sealed);
+        hex_list(w, r.sealed);
     }
     if (!r.sent.empty()) {
-        out << ",\"tx\":[";
-        for (std::size_t i = 0; i < r.sent.size(); ++i)
-            out << (i ? "," : "") << "{\"nonce\":" << r.sent[i].nonce << ",\"call\":\"" << call_name(r.sent[i].call)
-                << "\"}";
-        out << "]";
+        w.key(f::tx).begin_array();
+        for (const auto& t : r.sent)
+            w.begin_object().key(f::nonce).value(t.nonce).key(f::call).value(call_name(t.call)).end_object();
+        w.end_array();
     }
     if (!r.dropped.empty()) {
-        out << ",\"dropped\":[";
-        for (std::size_t i = 0; i < r.dropped.size(); ++i) {
-            const auto& d = r.dropped[i];
-            out << (i ? "," : "") << "{\"from\":" << d.sender << ",\"reason\":\"" << sync::to_string(d.reason)
-                << "\",\"detail\":\"" << d.detail << "\"}";
+        w.key(f::dropped).begin_array();
+        for (const auto& d : r.dropped) {
+            w.begin_object();
+            w.key(f::from).value(d.sender);
+            w.key(f::reason).value(sync::to_string(d.reason));
+            w.key(f::detail).value(d.detail);
+            w.end_object();
         }
-        out << "]";
+        w.end_array();
     }
     if (!r.reverted.empty()) {
-        out << ",\"reverted\":[";
-        for (std::size_t i = 0; i < r.reverted.size(); ++i) {
-            const auto& v = r.reverted[i];
-            out << (i ? "," : "") << "{\"nonce\":" << v.nonce << ",\"call\":\"" << call_name(v.call)
-                << "\",\"reason\":\"" << chain::to_string(v.reason) << "\"}";
+        w.key(f::reverted).begin_array();
+        for (const auto& v : r.reverted) {
+            w.begin_object();
+            w.key(f::nonce).value(v.nonce);
+            w.key(f::call).value(call_name(v.call));
+            w.key(f::reason).value(chain::to_string(v.reason));
+            w.end_object();
         }
-        out << "]";
+        w.end_array();
     }
-    if (!robot.network.empty())
-        out << ",\"net\":{\"lost\":" << robot.network.lost << ",\"cut\":" << robot.network.cut
-            << ",\"overflow\":" << robot.network.overflow << "}";
-    string_list(out, "request", robot.requests);
-    string_list(out, "glbs", robot.glbs);
-    string_list(out, "glbs_lost", robot.glbs_lost);
+    if (!robot.network.empty()) {
+        w.key(f::net).begin_object();
+        w.key(f::lost).value(robot.network.lost);
+        w.key(f::cut).value(robot.network.cut);
+        w.key(f::overflow).value(robot.network.overflow);
+        w.end_object();
+    }
+    string_list(w, f::request, robot.requests);
+    string_list(w, f::glbs, robot.glbs);
+    string_list(w, f::glbs_lost, robot.glbs_lost);
     if (robot.switch_block)
-        out << ",\"switch_block\":" << hash_or_null(*robot.switch_block);
+        hash_or_null(w.key(f::switch_block), *robot.switch_block);
     if (robot.ready_block)
-        out << ",\"ready_block\":" << hash_or_null(*robot.ready_block);
+        hash_or_null(w.key(f::ready_block), *robot.ready_block);
     if (robot.ready_ms)
-        out << ",\"ready_ms\":" << *robot.ready_ms;
+        w.key(f::ready_ms).value(*robot.ready_ms);
     if (robot.trigger_ms)
-        out << ",\"trigger_ms\":" << *robot.trigger_ms;
+        w.key(f::trigger_ms).value(*robot.trigger_ms);
     if (robot.behaviour)
-        out << ",\"behaviour\":\"" << to_string(*robot.behaviour) << "\"";
+        w.key(f::behaviour).value(to_string(*robot.behaviour));
     if (robot.water)
-        out << ",\"water\":\"" << (*robot.water ? "on" : "off") << "\"";
-    out << "}";
-    return out.str();
+        w.key(f::water).value(*robot.water ? "on" : "off");
+    w.end_object();
+    return w.str();
 }
 
 std::string final_line(Tick tick, const sync::SyncNode& chain)
 {
     const auto& tree = chain.tree();
-    std::ostringstream out;
-    out << "{\"tick\":" << tick << ",\"final\":{\"height\":" << tree.height() << ",\"head\":\""
-        << chain::to_hex(tree.head_hash()) << "\",\"td\":" << tree.total_difficulty() << ",\"address\":\""
-        << chain::to_hex(chain.address()) << "\",\"fire\":";
-    const auto head = head_glbs_blocks(tree);
+    JsonWriter w;
+    w.begin_object();
+    w.key(f::tick).value(tick);
+    w.key(f::final_head).begin_object();
+    w.key(f::height).value(tree.height());
+    w.key(f::head).value(chain::to_hex(tree.head_hash()));
+    w.key(f::td).value(tree.total_difficulty());
+    w.key(f::address).value(chain::to_hex(chain.address()));
+    w.key(f::fire);
     const auto fire = tree.head_state().contract().fire(0);
     if (!fire) {
-        out << "null}}";
-        return out.str();
+        w.null();
+    } else {
+        const auto head = head_glbs_blocks(tree);
+        w.begin_object();
+        hash_or_null(w.key(f::switch_block), head.switch_block);
+        hash_or_null(w.key(f::ready_block), head.ready_block);
+        w.key(f::ready_ms);
+        if (fire->ready)
+            w.value(fire->ready->timestamp_ms);
+        else
+            w.null();
+        w.key(f::trigger_ms).value(fire->trigger_time_ms);
+        w.key(f::r_async);
+        hex_list(w, fire->r_async);
+        w.key(f::r_sync);
+        hex_list(w, fire->r_sync);
+        w.key(f::extinguishers);
+        hex_list(w, fire->extinguishers);
+        w.end_object();
     }
-    out << "{\"switch_block\":" << hash_or_null(head.switch_block) << ",\"ready_block\":" << hash_or_null(head.ready_block);
-    out << ",\"ready_ms\":";
-    if (fire->ready)
-        out << fire->ready->timestamp_ms;
-    else
-        out << "null";
-    out << ",\"trigger_ms\":";
-    if (fire->trigger_time_ms)
-        out << *fire->trigger_time_ms;
-    else
-        out << "null";
-    address_list(out, "r_async", fire->r_async);
-    address_list(out, "r_sync", fire->r_sync);
-    address_list(out, "extinguishers", fire->extinguishers);
-    out << "}}}";
-    return out.str();
+    w.end_object();
+    w.end_object();
+    return w.str();
 }
 
 GlbsBlocks head_glbs_blocks(const chain::BlockTree& tree)

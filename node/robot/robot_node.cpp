@@ -1,5 +1,6 @@
 #include "node/robot/robot_node.hpp"
 
+#include "node/robot/event_fields.hpp"
 #include "node/robot/event_log.hpp"
 
 #include <algorithm>
@@ -88,9 +89,9 @@ std::string request_name(const controller::ChainRequest& r)
 {
     using Kind = controller::ChainRequest::Kind;
     switch (r.kind) {
-    case Kind::report_fire: return "report_fire";
-    case Kind::confirm_fire: return "confirm_fire";
-    case Kind::confirm_arrival: return "confirm_arrival";
+    case Kind::report_fire: return std::string(values::report_fire);
+    case Kind::confirm_fire: return std::string(values::confirm_fire);
+    case Kind::confirm_arrival: return std::string(values::confirm_arrival);
     }
     return "unknown";
 }
@@ -99,11 +100,12 @@ std::string request_name(const controller::ChainRequest& r)
 std::vector<std::string> new_facts(const controller::GlbsView& before, const controller::GlbsView& now)
 {
     std::vector<std::string> out;
-    const std::pair<bool controller::GlbsView::*, const char*> facts[] = {
-        {&controller::GlbsView::fire_known, "fire_known"},     {&controller::GlbsView::confirmed, "confirmed"},
-        {&controller::GlbsView::async_switched, "async_switched"}, {&controller::GlbsView::in_r_async, "in_r_async"},
-        {&controller::GlbsView::arrived, "arrived"},           {&controller::GlbsView::sync_ready, "sync_ready"},
-        {&controller::GlbsView::in_r_sync, "in_r_sync"},       {&controller::GlbsView::extinguisher, "extinguisher"},
+    using controller::GlbsView;
+    const std::pair<bool GlbsView::*, std::string_view> facts[] = {
+        {&GlbsView::fire_known, values::fire_known},         {&GlbsView::confirmed, values::confirmed},
+        {&GlbsView::async_switched, values::async_switched}, {&GlbsView::in_r_async, values::in_r_async},
+        {&GlbsView::arrived, values::arrived},               {&GlbsView::sync_ready, values::sync_ready},
+        {&GlbsView::in_r_sync, values::in_r_sync},           {&GlbsView::extinguisher, values::extinguisher},
     };
     for (const auto& [member, name] : facts)
         if (now.*member && !(before.*member))

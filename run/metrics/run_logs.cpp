@@ -1,7 +1,9 @@
 #include "run/metrics/run_logs.hpp"
 
 #include "common/json.hpp"
+#include "node/robot/event_fields.hpp"
 #include "run/layout.hpp"
+#include "world/io/log_fields.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -13,9 +15,15 @@
 namespace swarm::metrics {
 namespace {
 
+namespace ev = robot::fields;
+namespace fire_f = world::fire_fields;
+namespace summary_f = world::summary_fields;
+
 [[noreturn]] void fail(const std::string& name, std::size_t line, const std::string& reason) {
     throw LogError(name + ":" + std::to_string(line) + ": " + reason);
 }
+
+std::string quoted(std::string_view key) { return "\"" + std::string(key) + "\""; }
 
 // Calls `each(object, line)` for every non-blank line, which must be a JSON object with "tick".
 void for_each_line(std::string_view text, const std::string& name,
@@ -36,30 +44,31 @@ void for_each_line(std::string_view text, const std::string& name,
             fail(name, line_no, e.what());
         }
         if (v.kind != JsonValue::Kind::object) fail(name, line_no, "expected a JSON object");
-        const JsonValue* tick = v.find("tick");
+        const JsonValue* tick = v.find(ev::tick);
         if (!tick || tick->kind != JsonValue::Kind::integer || tick->integer < 0)
-            fail(name, line_no, "missing or bad \"tick\" (a non-negative integer)");
+            fail(name, line_no, "missing or bad " + quoted(ev::tick) + " (a non-negative integer)");
         each(v, tick->integer, line_no);
     }
 }
 
-std::vector<std::string> strings(const JsonValue& v, const char* key, const std::string& name, std::size_t line) {
+std::vector<std::string> strings(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line) {
     std::vector<std::string> out;
     const JsonValue* a = v.find(key);
     if (!a) return out;
-    if (a->kind != JsonValue::Kind::array) fail(name, line, std::string("\"") + key + "\" must be an array");
+    if (a->kind != JsonValue::Kind::array) fail(name, line, quoted(key) + " must be an array");
     for (const JsonValue& e : a->array) {
         if (e.kind != JsonValue::Kind::string)
-            fail(name, line, std::string("\"") + key + "\" must hold strings");
+            fail(name, line, quoted(key) + " must hold strings");
         out.push_back(e.string);
     }
     return out;
 }
 
-std::optional<std::int64_t> integer(const JsonValue& v, const char* key, const std::string& name, std::size_t line) {
+std::optional<std::int64_t> integer(const JsonValue& v, std::string_view key, const std::string& name,
+                                    std::size_t line) {
     const JsonValue* i = v.find(key);
     if (!i) return std::nullopt;
-    if (i->kind != JsonValue::Kind::integer) fail(name, line, std::string("\"") + key + "\" must be an integer");
+    if (i->kind != JsonValue::Kind::integer) fail(name, line, quoted(key) + " must be an integer");
     return i->integer;
 }
 
@@ -76,75 +85,85 @@ constexpr std::size_t k_hash_hex = 64;    // SHA-256
 constexpr std::size_t k_address_hex = 40; // 20 bytes
 
 // A block hash or null; `key` names the field in errors.
-std::optional<std::string> block_or_null(const JsonValue& v, const char* key, const std::string& name,
+std::optional<std::string> block_or_null(const JsonValue& v, std::string_view key, const std::string& name,
                                          std::size_t line) {
     if (v.kind == JsonValue::Kind::null) return std::nullopt;
     if (v.kind != JsonValue::Kind::string || !is_hex(v.string, k_hash_hex))
-        fail(name, line, std::string("\"") + key + "\" must be a block hash (64 lowercase hex digits) or null");
+        fail(name, line, quoted(key) + " must be a block hash (64 lowercase hex digits) or null");
     return v.string;
 }
 
-const JsonValue& member(const JsonValue& v, const char* key, const std::string& name, std::size_t line,
+const JsonValue& member(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line,
                         const char* where) {
     const JsonValue* m = v.find(key);
-    if (!m) fail(name, line, std::string(where) + " has no \"" + key + "\"");
+    if (!m) fail(name, line, std::string(where) + " has no " + quoted(key));
     return *m;
 }
 
-std::uint64_t count(const JsonValue& v, const char* key, const std::string& name, std::size_t line) {
+std::uint64_t count(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line) {
     if (v.kind != JsonValue::Kind::integer || v.integer < 0)
-        fail(name, line, std::string("\"") + key + "\" must be a non-negative integer");
+        fail(name, line, quoted(key) + " must be a non-negative integer");
     return static_cast<std::uint64_t>(v.integer);
 }
 
-std::optional<std::int64_t> integer_or_null(const JsonValue& v, const char* key, const std::string& name,
+std::optional<std::int64_t> integer_or_null(const JsonValue& v, std::string_view key, const std::string& name,
                                             std::size_t line) {
     if (v.kind == JsonValue::Kind::null) return std::nullopt;
-    if (v.kind != JsonValue::Kind::integer) fail(name, line, std::string("\"") + key + "\" must be an integer or null");
+    if (v.kind != JsonValue::Kind::integer) fail(name, line, quoted(key) + " must be an integer or null");
     return v.integer;
 }
 
-std::vector<std::string> addresses(const JsonValue& v, const char* key, const std::string& name, std::size_t line) {
-    if (v.kind != JsonValue::Kind::array) fail(name, line, std::string("\"") + key + "\" must be an array");
+std::vector<std::string> addresses(const JsonValue& v, std::string_view key, const std::string& name,
+                                   std::size_t line) {
+    if (v.kind != JsonValue::Kind::array) fail(name, line, quoted(key) + " must be an array");
     std::vector<std::string> out;
     for (const JsonValue& e : v.array) {
         if (e.kind != JsonValue::Kind::string || !is_hex(e.string, k_address_hex))
-            fail(name, line, std::string("\"") + key + "\" must hold addresses (40 lowercase hex digits)");
+            fail(name, line, quoted(key) + " must hold addresses (40 lowercase hex digits)");
         out.push_back(e.string);
     }
     return out;
 }
 
+std::string ready_needs_times() {
+    return "a " + quoted(ev::ready_block) + " needs " + quoted(ev::ready_ms) + " and " + quoted(ev::trigger_ms);
+}
+
 // {"height":H,"head":"<hash>","td":TD,"address":"<addr>","fire":F}
 FinalHead parse_final(const JsonValue& f, const std::string& name, std::size_t line) {
-    if (f.kind != JsonValue::Kind::object) fail(name, line, "\"final\" must be an object");
-    const char* in_final = "the final line";
+    if (f.kind != JsonValue::Kind::object) fail(name, line, quoted(ev::final_head) + " must be an object");
+    const auto in_final = [&](std::string_view key) -> const JsonValue& {
+        return member(f, key, name, line, "the final line");
+    };
     FinalHead h;
-    h.height = count(member(f, "height", name, line, in_final), "height", name, line);
-    const JsonValue& head = member(f, "head", name, line, in_final);
+    h.height = count(in_final(ev::height), ev::height, name, line);
+    const JsonValue& head = in_final(ev::head);
     if (head.kind != JsonValue::Kind::string || !is_hex(head.string, k_hash_hex))
-        fail(name, line, "\"head\" must be a block hash (64 lowercase hex digits)");
+        fail(name, line, quoted(ev::head) + " must be a block hash (64 lowercase hex digits)");
     h.head = head.string;
-    h.td = count(member(f, "td", name, line, in_final), "td", name, line);
-    const JsonValue& address = member(f, "address", name, line, in_final);
+    h.td = count(in_final(ev::td), ev::td, name, line);
+    const JsonValue& address = in_final(ev::address);
     if (address.kind != JsonValue::Kind::string || !is_hex(address.string, k_address_hex))
-        fail(name, line, "\"address\" must be an address (40 lowercase hex digits)");
+        fail(name, line, quoted(ev::address) + " must be an address (40 lowercase hex digits)");
     h.address = address.string;
-    const JsonValue& fire = member(f, "fire", name, line, in_final);
+    const JsonValue& fire = in_final(ev::fire);
     if (fire.kind == JsonValue::Kind::null) return h;
-    if (fire.kind != JsonValue::Kind::object) fail(name, line, "\"fire\" must be an object or null");
-    const char* in_fire = "the final line's \"fire\"";
+    if (fire.kind != JsonValue::Kind::object) fail(name, line, quoted(ev::fire) + " must be an object or null");
+    const std::string where = "the final line's " + quoted(ev::fire);
+    const auto in_fire = [&](std::string_view key) -> const JsonValue& {
+        return member(fire, key, name, line, where.c_str());
+    };
     FinalFire x;
-    x.switch_block = block_or_null(member(fire, "switch_block", name, line, in_fire), "switch_block", name, line);
-    x.ready_block = block_or_null(member(fire, "ready_block", name, line, in_fire), "ready_block", name, line);
-    x.ready_ms = integer_or_null(member(fire, "ready_ms", name, line, in_fire), "ready_ms", name, line);
-    x.trigger_ms = integer_or_null(member(fire, "trigger_ms", name, line, in_fire), "trigger_ms", name, line);
-    x.r_async = addresses(member(fire, "r_async", name, line, in_fire), "r_async", name, line);
-    x.r_sync = addresses(member(fire, "r_sync", name, line, in_fire), "r_sync", name, line);
-    x.extinguishers = addresses(member(fire, "extinguishers", name, line, in_fire), "extinguishers", name, line);
-    if (x.ready_block && !x.switch_block) fail(name, line, "a \"ready_block\" without a \"switch_block\"");
-    if (x.ready_block && (!x.ready_ms || !x.trigger_ms))
-        fail(name, line, "a \"ready_block\" needs \"ready_ms\" and \"trigger_ms\"");
+    x.switch_block = block_or_null(in_fire(ev::switch_block), ev::switch_block, name, line);
+    x.ready_block = block_or_null(in_fire(ev::ready_block), ev::ready_block, name, line);
+    x.ready_ms = integer_or_null(in_fire(ev::ready_ms), ev::ready_ms, name, line);
+    x.trigger_ms = integer_or_null(in_fire(ev::trigger_ms), ev::trigger_ms, name, line);
+    x.r_async = addresses(in_fire(ev::r_async), ev::r_async, name, line);
+    x.r_sync = addresses(in_fire(ev::r_sync), ev::r_sync, name, line);
+    x.extinguishers = addresses(in_fire(ev::extinguishers), ev::extinguishers, name, line);
+    if (x.ready_block && !x.switch_block)
+        fail(name, line, "a " + quoted(ev::ready_block) + " without a " + quoted(ev::switch_block));
+    if (x.ready_block && (!x.ready_ms || !x.trigger_ms)) fail(name, line, ready_needs_times());
     h.fire = std::move(x);
     return h;
 }
@@ -170,44 +189,43 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
     for_each_line(text, name, [&](const JsonValue& v, Tick tick, std::size_t line) {
         if (final_at)
             fail(name, line, "a line after the final line (line " + std::to_string(final_at) + ")");
-        if (const JsonValue* f = v.find("final")) {
+        if (const JsonValue* f = v.find(ev::final_head)) {
             r.final = parse_final(*f, name, line);
             final_at = line;
             return;
         }
-        if (const JsonValue* s = v.find("switch_block"))
-            change(r.switch_views, tick, block_or_null(*s, "switch_block", name, line));
-        const JsonValue* ready_block = v.find("ready_block");
+        if (const JsonValue* s = v.find(ev::switch_block))
+            change(r.switch_views, tick, block_or_null(*s, ev::switch_block, name, line));
+        const JsonValue* ready_block = v.find(ev::ready_block);
         std::optional<std::string> ready;
         if (ready_block) {
-            ready = block_or_null(*ready_block, "ready_block", name, line);
-            if (ready && (!v.find("ready_ms") || !v.find("trigger_ms")))
-                fail(name, line, "a \"ready_block\" needs \"ready_ms\" and \"trigger_ms\"");
+            ready = block_or_null(*ready_block, ev::ready_block, name, line);
+            if (ready && (!v.find(ev::ready_ms) || !v.find(ev::trigger_ms))) fail(name, line, ready_needs_times());
             change(r.ready_views, tick, ready);
         }
 
         RobotRecord::ShotView now = shot;
         now.from = tick;
-        for (const std::string& fact : strings(v, "glbs", name, line))
-            if (fact == "extinguisher") now.extinguisher = true;
-        for (const std::string& fact : strings(v, "glbs_lost", name, line)) {
-            if (fact == "extinguisher") now.extinguisher = false;
-            if (fact == "sync_ready") now.ready_ms.reset();
+        for (const std::string& fact : strings(v, ev::glbs, name, line))
+            if (fact == robot::values::extinguisher) now.extinguisher = true;
+        for (const std::string& fact : strings(v, ev::glbs_lost, name, line)) {
+            if (fact == robot::values::extinguisher) now.extinguisher = false;
+            if (fact == robot::values::sync_ready) now.ready_ms.reset();
         }
         if (ready_block && !ready) now.ready_ms.reset();
-        if (const auto ready_ms = integer(v, "ready_ms", name, line)) now.ready_ms = ready_ms;
+        if (const auto ready_ms = integer(v, ev::ready_ms, name, line)) now.ready_ms = ready_ms;
         if (now.ready_ms != shot.ready_ms || now.extinguisher != shot.extinguisher) {
             r.shot_views.push_back(now);
             shot = now;
         }
-        (void)integer(v, "trigger_ms", name, line); // type-checked; the final chain's trigger counts
-        for (const std::string& req : strings(v, "request", name, line)) {
-            if (req == "report_fire") first(r.report, tick);
-            else if (req == "confirm_fire") first(r.confirm, tick);
-            else if (req == "confirm_arrival") first(r.arrival, tick);
+        (void)integer(v, ev::trigger_ms, name, line); // type-checked; the final chain's trigger counts
+        for (const std::string& req : strings(v, ev::request, name, line)) {
+            if (req == robot::values::report_fire) first(r.report, tick);
+            else if (req == robot::values::confirm_fire) first(r.confirm, tick);
+            else if (req == robot::values::confirm_arrival) first(r.arrival, tick);
         }
-        if (const JsonValue* reverted = v.find("reverted")) {
-            if (reverted->kind != JsonValue::Kind::array) fail(name, line, "\"reverted\" must be an array");
+        if (const JsonValue* reverted = v.find(ev::reverted)) {
+            if (reverted->kind != JsonValue::Kind::array) fail(name, line, quoted(ev::reverted) + " must be an array");
             r.reverted += static_cast<int>(reverted->array.size());
         }
     });
@@ -220,15 +238,16 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
 FireRecord parse_fire_log(std::string_view text, const std::string& name) {
     FireRecord f;
     for_each_line(text, name, [&](const JsonValue& v, Tick tick, std::size_t line) {
-        const JsonValue* out = v.find("fire_out");
+        const JsonValue* out = v.find(fire_f::fire_out);
         if (!out) return;
-        if (out->kind != JsonValue::Kind::boolean) fail(name, line, "\"fire_out\" must be a boolean");
+        if (out->kind != JsonValue::Kind::boolean) fail(name, line, quoted(fire_f::fire_out) + " must be a boolean");
         if (!out->boolean || f.fire_out) return;
         f.fire_out = tick;
-        if (const JsonValue* s = v.find("shooters")) {
-            if (s->kind != JsonValue::Kind::array) fail(name, line, "\"shooters\" must be an array");
+        if (const JsonValue* s = v.find(fire_f::shooters)) {
+            const std::string shooters = quoted(fire_f::shooters);
+            if (s->kind != JsonValue::Kind::array) fail(name, line, shooters + " must be an array");
             for (const JsonValue& e : s->array) {
-                if (e.kind != JsonValue::Kind::integer) fail(name, line, "\"shooters\" must hold robot ids");
+                if (e.kind != JsonValue::Kind::integer) fail(name, line, shooters + " must hold robot ids");
                 f.shooters.push_back(static_cast<int>(e.integer));
             }
         }
@@ -245,11 +264,12 @@ std::vector<int> parse_dead_robots(std::string_view text, const std::string& nam
     }
     if (v.kind != JsonValue::Kind::object) throw LogError(name + ": expected a JSON object");
     std::vector<int> out;
-    const JsonValue* dead = v.find("dead");
+    const JsonValue* dead = v.find(summary_f::dead);
     if (!dead) return out;
-    if (dead->kind != JsonValue::Kind::array) throw LogError(name + ": \"dead\" must be an array");
+    const std::string key = quoted(summary_f::dead);
+    if (dead->kind != JsonValue::Kind::array) throw LogError(name + ": " + key + " must be an array");
     for (const JsonValue& e : dead->array) {
-        if (e.kind != JsonValue::Kind::integer) throw LogError(name + ": \"dead\" must hold robot ids");
+        if (e.kind != JsonValue::Kind::integer) throw LogError(name + ": " + key + " must hold robot ids");
         out.push_back(static_cast<int>(e.integer));
     }
     return out;

@@ -6,6 +6,10 @@ function(swarm_unit_test name)
     gtest_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 endfunction()
 
+swarm_unit_test(unit_json
+    SOURCES json/json_test.cpp
+    LIBS swarm::json)
+
 swarm_unit_test(unit_config
     SOURCES config/loader_test.cpp config/command_line_test.cpp
     LIBS swarm::config)
@@ -20,6 +24,7 @@ swarm_unit_test(unit_world_core
         world/world_test.cpp
         world/link_script_test.cpp
         world/fire_test.cpp
+        world/fire_log_test.cpp
     LIBS swarm::world_core swarm::world_io)
 
 swarm_unit_test(unit_controller
@@ -63,13 +68,17 @@ swarm_unit_test(unit_net
     SOURCES net/delivery_test.cpp
     LIBS swarm::net)
 
+swarm_unit_test(unit_world_dds
+    SOURCES world_dds/world_summary_test.cpp
+    LIBS swarm::world_dds)
+
 swarm_unit_test(unit_node_dds
     SOURCES node_dds/chain_convert_test.cpp
     LIBS swarm::node_dds)
 
 swarm_unit_test(unit_metrics
-    SOURCES metrics/metrics_test.cpp metrics/run_logs_test.cpp metrics/run_dir_test.cpp
-    LIBS swarm::metrics swarm::metrics_io swarm::config)
+    SOURCES metrics/metrics_test.cpp metrics/run_logs_test.cpp metrics/run_dir_test.cpp metrics/event_line_test.cpp
+    LIBS swarm::metrics swarm::metrics_io swarm::robot swarm::config)
 # The run-directory tests also run the tool on them.
 add_dependencies(unit_metrics swarm-metrics)
 target_compile_definitions(unit_metrics PRIVATE SWARM_METRICS_BIN="$<TARGET_FILE:swarm-metrics>")

@@ -1,18 +1,18 @@
 #include "world/io/fire_log.hpp"
 
-#include <sstream>
+#include "common/json.hpp"
+#include "world/io/log_fields.hpp"
+
 #include <stdexcept>
 
 namespace swarm::world {
 
 namespace {
 
-std::string ids(const std::vector<RobotId>& v)
+void write_line(std::FILE* file, const JsonWriter& w)
 {
-    std::string s = "[";
-    for (std::size_t i = 0; i < v.size(); ++i)
-        s += (i ? "," : "") + std::to_string(v[i]);
-    return s + "]";
+    std::fputs(w.str().c_str(), file);
+    std::fputc('\n', file);
 }
 
 } // namespace
@@ -27,11 +27,17 @@ FireLog::~FireLog() { std::fclose(m_file); }
 
 void FireLog::write(const WaterEvent& e)
 {
-    std::fprintf(m_file, "{\"tick\":%llu,\"water_on\":%s,\"at_patch\":%s}\n", static_cast<unsigned long long>(e.tick),
-                 ids(e.started).c_str(), ids(e.at_patch).c_str());
-    if (e.put_out)
-        std::fprintf(m_file, "{\"tick\":%llu,\"fire_out\":true,\"shooters\":%s}\n",
-                     static_cast<unsigned long long>(e.tick), ids(e.at_patch).c_str());
+    namespace f = fire_fields;
+    JsonWriter water;
+    water.begin_object().key(f::tick).value(e.tick);
+    water.key(f::water_on).array(e.started).key(f::at_patch).array(e.at_patch).end_object();
+    write_line(m_file, water);
+    if (e.put_out) {
+        JsonWriter out;
+        out.begin_object().key(f::tick).value(e.tick).key(f::fire_out).value(true);
+        out.key(f::shooters).array(e.at_patch).end_object();
+        write_line(m_file, out);
+    }
 }
 
 } // namespace swarm::world

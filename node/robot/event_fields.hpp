@@ -1,0 +1,72 @@
+#pragma once
+// The field names of the event log (events/node-K.jsonl), and the values the metrics look for.
+// The node writes them and the metrics (run/metrics/run_logs.cpp) read them: one spelling, so
+// the two cannot drift apart.
+#include <string_view>
+
+namespace swarm::robot::fields {
+
+// Every line.
+inline constexpr std::string_view tick = "tick";
+
+// An event line; each field but the first four only when it happened.
+inline constexpr std::string_view t_ms = "t_ms";
+inline constexpr std::string_view in = "in";
+inline constexpr std::string_view out = "out";
+inline constexpr std::string_view head = "head"; ///< head moves: [{hash, height, reorg}]
+inline constexpr std::string_view hash = "hash";
+inline constexpr std::string_view height = "height";
+inline constexpr std::string_view reorg = "reorg";
+inline constexpr std::string_view sealed = "sealed";
+inline constexpr std::string_view tx = "tx"; ///< own transactions sent: [{nonce, call}]
+inline constexpr std::string_view nonce = "nonce";
+inline constexpr std::string_view call = "call";
+inline constexpr std::string_view dropped = "dropped"; ///< [{from, reason, detail}]
+inline constexpr std::string_view from = "from";
+inline constexpr std::string_view reason = "reason";
+inline constexpr std::string_view detail = "detail";
+inline constexpr std::string_view reverted = "reverted"; ///< [{nonce, call, reason}]
+inline constexpr std::string_view net = "net";           ///< {lost, cut, overflow}
+inline constexpr std::string_view lost = "lost";
+inline constexpr std::string_view cut = "cut";
+inline constexpr std::string_view overflow = "overflow";
+inline constexpr std::string_view request = "request";
+inline constexpr std::string_view glbs = "glbs";
+inline constexpr std::string_view glbs_lost = "glbs_lost";
+inline constexpr std::string_view switch_block = "switch_block";
+inline constexpr std::string_view ready_block = "ready_block";
+inline constexpr std::string_view ready_ms = "ready_ms";
+inline constexpr std::string_view trigger_ms = "trigger_ms";
+inline constexpr std::string_view behaviour = "behaviour";
+inline constexpr std::string_view water = "water";
+
+// The final line: {tick, final: {height, head, td, address, fire}}; fire is null or holds
+// switch_block, ready_block, ready_ms, trigger_ms and the three address lists.
+inline constexpr std::string_view final_head = "final";
+inline constexpr std::string_view td = "td";
+inline constexpr std::string_view address = "address";
+inline constexpr std::string_view fire = "fire";
+inline constexpr std::string_view r_async = "r_async";
+inline constexpr std::string_view r_sync = "r_sync";
+inline constexpr std::string_view extinguishers = "extinguishers";
+
+} // namespace swarm::robot::fields
+
+// The values the metrics match on: the calls (in request, tx and reverted) and the GLBS facts
+// (in glbs and glbs_lost).
+namespace swarm::robot::values {
+
+inline constexpr std::string_view report_fire = "report_fire";
+inline constexpr std::string_view confirm_fire = "confirm_fire";
+inline constexpr std::string_view confirm_arrival = "confirm_arrival";
+
+inline constexpr std::string_view fire_known = "fire_known";
+inline constexpr std::string_view confirmed = "confirmed";
+inline constexpr std::string_view async_switched = "async_switched";
+inline constexpr std::string_view in_r_async = "in_r_async";
+inline constexpr std::string_view arrived = "arrived";
+inline constexpr std::string_view sync_ready = "sync_ready";
+inline constexpr std::string_view in_r_sync = "in_r_sync";
+inline constexpr std::string_view extinguisher = "extinguisher";
+
+} // namespace swarm::robot::values

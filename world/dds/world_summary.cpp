@@ -1,0 +1,36 @@
+#include "world/dds/world_summary.hpp"
+
+#include "common/json.hpp"
+#include "world/io/log_fields.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+namespace swarm::world {
+
+std::string summary_json(const RunSummary& s)
+{
+    namespace f = summary_fields;
+    JsonWriter w;
+    w.begin_object();
+    w.key(f::ticks).value(s.ticks);
+    w.key(f::acknowledged).array(s.acknowledged);
+    w.key(f::dead).array(s.dead);
+    w.key(f::died_at).array(s.died_at);
+    w.key(f::invalid_actuations).value(s.invalid_actuations);
+    // Six significant digits, as the file had when an ostream wrote it.
+    w.key(f::wall_seconds).value(s.wall_seconds, 6);
+    w.key(f::interrupted).value(s.interrupted);
+    w.end_object();
+    return w.str() + "\n";
+}
+
+void write_summary(const std::string& path, const RunSummary& summary)
+{
+    std::ofstream out(path);
+    if (!out)
+        throw std::runtime_error("cannot create " + path);
+    out << summary_json(summary);
+}
+
+} // namespace swarm::world
