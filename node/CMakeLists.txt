@@ -54,12 +54,18 @@ add_library(swarm_robot STATIC
 add_library(swarm::robot ALIAS swarm_robot)
 target_link_libraries(swarm_robot PUBLIC swarm::controller swarm::sync swarm::net PRIVATE swarm_warnings)
 
+# Pure core of the node's DDS edge: the lockstep barrier (transport completeness, before delivery).
+add_library(swarm_lockstep STATIC dds/lockstep_barrier.cpp)
+add_library(swarm::lockstep ALIAS swarm_lockstep)
+target_link_libraries(swarm_lockstep PUBLIC swarm::sync PRIVATE swarm_warnings)
+
 add_library(swarm_node_dds STATIC
     dds/node_adapter.cpp
     dds/chain_convert.cpp
+    dds/adapter_lines.cpp
 )
 add_library(swarm::node_dds ALIAS swarm_node_dds)
-target_link_libraries(swarm_node_dds PUBLIC swarm::robot swarm::dds PRIVATE swarm_warnings)
+target_link_libraries(swarm_node_dds PUBLIC swarm::robot swarm::lockstep swarm::dds PRIVATE swarm_warnings)
 
 # Edge: the chain's files (PEM key files, genesis.yaml). File I/O and yaml-cpp live here, not in
 # swarm::chain.

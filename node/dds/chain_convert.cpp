@@ -206,4 +206,15 @@ Result<sync::ChainMessage, WireError> from_msg(const swarm_msgs::ChainMessage& m
     return m;
 }
 
+TickAnnouncement from_msg(const swarm_msgs::Tick& msg)
+{
+    TickAnnouncement a;
+    a.tick = msg.tick();
+    a.final_tick = msg.final_tick();
+    a.chain_counts.reserve(msg.chain_counts().size());
+    for (const auto& c : msg.chain_counts())
+        a.chain_counts.push_back(ChainCount{c.sender(), c.receiver(), c.count()});
+    return a;
+}
+
 } // namespace swarm::node

@@ -2,6 +2,7 @@
 // swarm_msgs::ChainMessage ↔ sync::ChainMessage: the node side's only chain conversions.
 #include "Swarm.h"
 #include "node/chain/result.hpp"
+#include "node/dds/lockstep_barrier.hpp"
 #include "node/sync/messages.hpp"
 
 #include <string_view>
@@ -19,5 +20,8 @@ std::string_view to_string(WireError e);
 
 swarm_msgs::ChainMessage to_msg(const sync::ChainMessage& m);
 chain::Result<sync::ChainMessage, WireError> from_msg(const swarm_msgs::ChainMessage& msg);
+
+/// The clock's tick and the chain-message counts it relays for the lockstep barrier.
+TickAnnouncement from_msg(const swarm_msgs::Tick& msg);
 
 } // namespace swarm::node

@@ -2,6 +2,7 @@
 #include "config/scenario.hpp"
 #include "node/robot/robot_node.hpp"
 
+#include <memory>
 #include <string>
 
 namespace swarm::node {
@@ -26,7 +27,7 @@ public:
 
 private:
     struct Impl;
-    Impl* m_impl;
+    std::unique_ptr<Impl> m_impl;
 };
 
 } // namespace swarm::node

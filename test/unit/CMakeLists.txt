@@ -64,8 +64,13 @@ swarm_unit_test(unit_net
     LIBS swarm::net)
 
 swarm_unit_test(unit_node_dds
-    SOURCES node_dds/chain_convert_test.cpp
+    SOURCES node_dds/chain_convert_test.cpp node_dds/adapter_lines_test.cpp
     LIBS swarm::node_dds)
+
+# Links the barrier alone: it needs no DDS.
+swarm_unit_test(unit_lockstep
+    SOURCES lockstep/lockstep_barrier_test.cpp
+    LIBS swarm::lockstep)
 
 swarm_unit_test(unit_metrics
     SOURCES metrics/metrics_test.cpp metrics/run_logs_test.cpp metrics/run_dir_test.cpp

@@ -82,5 +82,22 @@ TEST(ChainConvert, MalformedSamplesAreRefusedWithAReason)
     EXPECT_EQ(from_msg(long_locator).error(), WireError::oversized);
 }
 
+TEST(ChainConvert, TheTickKeepsItsNumberFinalFlagAndChainCountsInOrder)
+{
+    swarm_msgs::Tick msg;
+    msg.tick(41);
+    msg.final_tick(true);
+    swarm_msgs::ChainCount a;
+    a.sender(3);
+    a.receiver(1);
+    a.count(2);
+    swarm_msgs::ChainCount b;
+    b.sender(0);
+    b.receiver(4);
+    b.count(5);
+    msg.chain_counts({a, b});
+    EXPECT_EQ(from_msg(msg), (TickAnnouncement{41, true, {{3, 1, 2}, {0, 4, 5}}}));
+}
+
 } // namespace
 } // namespace swarm::node

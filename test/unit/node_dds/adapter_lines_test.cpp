@@ -1,0 +1,28 @@
+// The adapter's own lines, byte for byte: the metrics and the benchmarks read them.
+#include "node/dds/adapter_lines.hpp"
+
+#include <gtest/gtest.h>
+
+namespace swarm::node {
+namespace {
+
+TEST(AdapterLines, ABarrierGivenUpNamesItsTickAndSenders)
+{
+    EXPECT_EQ(barrier_gave_up_line(42, {3}), R"({"tick":42,"barrier_gave_up_on":[3]})");
+    EXPECT_EQ(barrier_gave_up_line(7, {1, 4, 2}), R"({"tick":7,"barrier_gave_up_on":[1,4,2]})");
+}
+
+TEST(AdapterLines, AWireDropNamesItsReasonAndCount)
+{
+    EXPECT_EQ(wire_dropped_line(12, "unknown_kind", 3),
+              R"({"tick":12,"wire_dropped":{"reason":"unknown_kind","count":3}})");
+}
+
+TEST(AdapterLines, TheStatsAreOneObjectOfThreeCounts)
+{
+    EXPECT_EQ(stats_json({.ticks = 6001, .chain_messages_out = 123456, .chain_bytes_out = 18446744073709551615u}),
+              R"({"ticks":6001,"chain_messages_out":123456,"chain_bytes_out":18446744073709551615})");
+}
+
+} // namespace
+} // namespace swarm::node
