@@ -6,8 +6,14 @@ add_library(swarm_sim STATIC sim/in_process_swarm.cpp)
 add_library(swarm::sim ALIAS swarm_sim)
 target_link_libraries(swarm_sim PUBLIC swarm::world_core swarm::robot PRIVATE swarm_warnings)
 
+# ... one whole run into a run directory (swarm-sim's body, and the in-process scenario tests) ...
+add_library(swarm_sim_run STATIC sim/sim_run.cpp)
+add_library(swarm::sim_run ALIAS swarm_sim_run)
+target_link_libraries(swarm_sim_run PUBLIC swarm::sim PRIVATE swarm::world_io swarm::metrics_io swarm::config swarm_warnings)
+
+# ... and the tool.
 add_executable(swarm-sim sim_main.cpp)
-target_link_libraries(swarm-sim PRIVATE swarm::sim swarm::world_io swarm::metrics_io swarm::config swarm_warnings)
+target_link_libraries(swarm-sim PRIVATE swarm::sim_run swarm::world_io swarm::config swarm_warnings)
 
 # The paper's metrics (Section 5): a pure library over per-robot records ...
 add_library(swarm_metrics STATIC metrics/metrics.cpp)
