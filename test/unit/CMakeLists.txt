@@ -63,6 +63,10 @@ swarm_unit_test(unit_net
     SOURCES net/delivery_test.cpp
     LIBS swarm::net)
 
+swarm_unit_test(unit_robot
+    SOURCES robot/robot_node_test.cpp robot/event_log_test.cpp robot/run_chain_test.cpp
+    LIBS swarm::robot)
+
 swarm_unit_test(unit_node_dds
     SOURCES node_dds/chain_convert_test.cpp
     LIBS swarm::node_dds)
@@ -73,3 +77,9 @@ swarm_unit_test(unit_metrics
 # The run-directory tests also run the tool on them.
 add_dependencies(unit_metrics swarm-metrics)
 target_compile_definitions(unit_metrics PRIVATE SWARM_METRICS_BIN="$<TARGET_FILE:swarm-metrics>")
+
+# The in-process runner and the run layer; the fire scenario tests run whole swarms in-process.
+swarm_unit_test(unit_run
+    SOURCES run/in_process_swarm_test.cpp run/sim_run_test.cpp run/heads_test.cpp run/fire_scenario_test.cpp
+    LIBS swarm::sim_run swarm::metrics_io swarm::config)
+target_compile_definitions(unit_run PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,84 @@
+#pragma once
+// What the run-layer tests share: configs loaded as swarm-sim loads them (config/default.yaml and
+// --set overrides), a private temporary directory per test (ctest runs tests in parallel), and
+// swarm-metrics' steps from a run directory to result.json, in-process.
+#include "common/json.hpp"
+#include "config/loader.hpp"
+#include "run/layout.hpp"
+#include "run/metrics/metrics.hpp"
+#include "run/metrics/run_logs.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace swarm::run::test {
+
+/// config/default.yaml with `sets` ("key=value", as swarm-sim --set).
+inline ScenarioConfig scenario(const std::vector<std::string>& sets = {})
+{
+    std::vector<ConfigOverride> overrides;
+    for (const auto& s : sets)
+        overrides.push_back(parse_override(s));
+    return load_config(std::string(SWARM_SOURCE_DIR) + "/config/default.yaml", overrides);
+}
+
+inline std::string read_file(const std::filesystem::path& path)
+{
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+inline std::vector<std::string> read_lines(const std::filesystem::path& path)
+{
+    std::ifstream in(path);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);)
+        lines.push_back(line);
+    return lines;
+}
+
+/// A JSON number, written as an integer or not.
+inline double number(const JsonValue& v)
+{
+    return v.kind == JsonValue::Kind::integer ? static_cast<double>(v.integer) : v.number;
+}
+
+/// swarm-metrics RUN [--delays ...] without the process: result.json's text, parsed.
+inline JsonValue result_of(const RunDir& dir, const ScenarioConfig& config,
+                           const std::vector<double>& delays = metrics::default_delays())
+{
+    std::vector<std::string> warnings;
+    auto in = metrics::read_run(dir.root().string(), config, warnings);
+    in.delays = delays;
+    return parse_json(metrics::to_json(metrics::compute_metrics(in)));
+}
+
+/// A fresh directory for this test's runs, removed afterwards.
+class RunsFixture : public ::testing::Test {
+protected:
+    RunsFixture()
+    {
+        const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+        m_root = std::filesystem::temp_directory_path() /
+                 ("swarm-unit-run-" + std::to_string(getpid()) + "-" + test->test_suite_name() + "." + test->name());
+        std::filesystem::remove_all(m_root);
+        std::filesystem::create_directories(m_root);
+    }
+    ~RunsFixture() override { std::filesystem::remove_all(m_root); }
+
+    RunDir run_dir(const std::string& name) const { return RunDir(m_root / name); }
+
+private:
+    std::filesystem::path m_root;
+};
+
+} // namespace swarm::run::test
