@@ -123,7 +123,9 @@ public:
     ~Writer() override { m_participant.delete_writer(m_writer); }
     Writer(const Writer&) = delete;
     Writer& operator=(const Writer&) = delete;
-    bool write(const Msg& msg) { return m_writer->write(const_cast<Msg*>(&msg)); }
+    /// False when DDS refused the sample (e.g. a reliable history still full after its blocking
+    /// time): the caller decides what a lost sample means for its protocol.
+    [[nodiscard]] bool write(const Msg& msg) { return m_writer->write(const_cast<Msg*>(&msg)); }
     int matched() const { return m_matched.load(); }
     /// Waits until every matched reader has every sample, or the timeout passes.
     bool flush(double timeout_s)

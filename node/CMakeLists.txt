@@ -67,7 +67,7 @@ add_library(swarm_node_dds STATIC
     dds/adapter_lines.cpp
 )
 add_library(swarm::node_dds ALIAS swarm_node_dds)
-target_link_libraries(swarm_node_dds PUBLIC swarm::robot swarm::lockstep swarm::dds PRIVATE swarm_warnings)
+target_link_libraries(swarm_node_dds PUBLIC swarm::robot swarm::lockstep swarm::dds PRIVATE swarm::json swarm_warnings)
 
 # Edge: the chain's files (PEM key files, genesis.yaml). File I/O and yaml-cpp live here, not in
 # swarm::chain.

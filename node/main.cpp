@@ -40,7 +40,7 @@ int main(int argc, char** argv)
 
         swarm::dds::install_stop_handlers();
         swarm::robot::RobotNode robot(config, genesis, robot_id, std::move(key));
-        swarm::node::NodeAdapter node(config, robot, dir.event_log(robot_id).string());
+        swarm::node::NodeAdapter node(config, robot, dir.event_log(robot_id).string(), dir.stats(robot_id).string());
         return static_cast<int>(node.run());
     } catch (const swarm::UsageError& e) {
         std::fprintf(stderr, "swarm-node: %s\n", e.what());

@@ -1,26 +1,34 @@
 #include "node/dds/adapter_lines.hpp"
 
+#include "common/json.hpp"
+#include "node/robot/event_fields.hpp"
+
 namespace swarm::node {
+
+namespace f = robot::fields;
 
 std::string barrier_gave_up_line(Tick tick, const std::vector<RobotId>& senders)
 {
-    std::string ids;
-    for (auto r : senders)
-        ids += (ids.empty() ? "" : ",") + std::to_string(r);
-    return "{\"tick\":" + std::to_string(tick) + ",\"barrier_gave_up_on\":[" + ids + "]}";
+    JsonWriter w;
+    w.begin_object().key(f::tick).value(tick).key(f::barrier_gave_up_on).array(senders).end_object();
+    return w.str();
 }
 
 std::string wire_dropped_line(Tick tick, std::string_view reason, std::uint64_t count)
 {
-    return "{\"tick\":" + std::to_string(tick) + ",\"wire_dropped\":{\"reason\":\"" + std::string(reason) +
-           "\",\"count\":" + std::to_string(count) + "}}";
+    JsonWriter w;
+    w.begin_object().key(f::tick).value(tick).key(f::wire_dropped).begin_object();
+    w.key(f::reason).value(reason).key(f::count).value(count).end_object().end_object();
+    return w.str();
 }
 
 std::string stats_json(const TrafficStats& stats)
 {
-    return "{\"ticks\":" + std::to_string(stats.ticks) +
-           ",\"chain_messages_out\":" + std::to_string(stats.chain_messages_out) +
-           ",\"chain_bytes_out\":" + std::to_string(stats.chain_bytes_out) + "}";
+    JsonWriter w;
+    w.begin_object().key("ticks").value(stats.ticks);
+    w.key("chain_messages_out").value(stats.chain_messages_out);
+    w.key("chain_bytes_out").value(stats.chain_bytes_out).end_object();
+    return w.str();
 }
 
 } // namespace swarm::node

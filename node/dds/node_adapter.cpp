@@ -16,6 +16,7 @@
 #include <optional>
 #include <stdexcept>
 #include <utility>
+#include <string_view>
 
 namespace swarm::node {
 
@@ -57,23 +58,14 @@ struct TickReport {
     std::map<std::string, std::uint64_t> wire_dropped;
 };
 
-/// A message of the chain QoS: reliable and transient-local with a deep history, because a
-/// writer to a neighbour is created on first contact and its first samples may be written before
-/// the neighbour's reader has matched it.
-dds::TopicQos chain_qos(RobotId receiver)
-{
-    return dds::TopicQos{.depth = 256, .max_instances = 1, .transient_local = true,
-                         .partition = dds::robot_partition(receiver)};
-}
-
 } // namespace
 
 struct NodeAdapter::Impl {
     using ChainWriter = dds::Writer<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType>;
 
-    Impl(const ScenarioConfig& cfg, robot::RobotNode& r, const std::string& log_path)
+    Impl(const ScenarioConfig& cfg, robot::RobotNode& r, const std::string& log_path, std::string stats)
         : config(cfg), robot(r), id(r.id()), lockstep(cfg.clock.mode == ClockMode::lockstep),
-          log(std::fopen(log_path.c_str(), "w")), stats_path(log_path.substr(0, log_path.rfind('.')) + ".stats.json"),
+          log(std::fopen(log_path.c_str(), "w")), stats_path(std::move(stats)),
           // A node gives up on a killed peer's unsent messages after half the dead-robot timeout,
           // so that it still answers in time and only the killed robot is declared dead.
           inbox(r.id(), cfg.clock.dead_robot_timeout / 2.0),
@@ -95,15 +87,14 @@ struct NodeAdapter::Impl {
           // The world addresses each robot's readings to that robot's partition: no other
           // robot's sensors cross the wire to this process.
           sensors_reader(participant, topics::sensors,
-                         dds::TopicQos{.depth = 1, .max_instances = 1, .transient_local = true,
-                                       .partition = dds::robot_partition(id)},
+                         dds::TopicQos::robot_state(id),
                          [this](swarm_msgs::Sensors&& s) {
                              if (s.robot_id() != id)
                                  return;
                              auto readings = dds::from_msg(s);
                              mailbox.post([&] { inbox.sensors = std::move(readings); });
                          }),
-          chain_reader(participant, topics::chain, chain_qos(id),
+          chain_reader(participant, topics::chain, dds::TopicQos::chain_to(id),
                        [this](swarm_msgs::ChainMessage&& m) {
                            auto converted = from_msg(m);
                            mailbox.post([&] {
@@ -131,7 +122,7 @@ struct NodeAdapter::Impl {
         const auto& stop = dds::stop_requested();
         while (!stop && (tick_reader.matched() == 0 || sensors_reader.matched() == 0))
             mailbox.wait(0.05, [] { return false; });
-        actuation_writer.write(dds::to_msg(id, -1, Actuation{}, {}));
+        send(actuation_writer, dds::to_msg(id, -1, Actuation{}, {}), topics::actuation);
     }
 
     /// Waits (a bounded while, so that the caller sees a stop) for the next tick to step, and
@@ -192,11 +183,11 @@ struct NodeAdapter::Impl {
         for (const auto& m : report.step.outbox) {
             auto msg = to_msg(m);
             bytes_out += chain_type.getSerializedSizeProvider(&msg)();
-            writer_to(m.receiver).write(msg);
+            send(writer_to(m.receiver), msg, topics::chain);
             ++sent[m.receiver];
         }
         messages_out += report.step.outbox.size();
-        actuation_writer.write(dds::to_msg(id, last_done, report.step.actuation, sent));
+        send(actuation_writer, dds::to_msg(id, last_done, report.step.actuation, sent), topics::actuation);
 
         if (!report.gave_up_on.empty())
             write_line(barrier_gave_up_line(report.tick, report.gave_up_on));
@@ -231,8 +222,18 @@ struct NodeAdapter::Impl {
     {
         auto& w = chain_writers[receiver];
         if (!w)
-            w = std::make_unique<ChainWriter>(participant, topics::chain, chain_qos(receiver));
+            w = std::make_unique<ChainWriter>(participant, topics::chain, dds::TopicQos::chain_to(receiver));
         return *w;
+    }
+
+    /// A sample DDS refused never arrives: the peers' barrier gives up on it, the world's
+    /// dead-robot timeout on a lost actuation. Said here, so that a stalled run names its cause.
+    template <class Writer, class Msg>
+    void send(Writer& writer, const Msg& msg, std::string_view topic)
+    {
+        if (!writer.write(msg))
+            std::fprintf(stderr, "swarm-node %u: tick %llu: DDS refused a sample on %.*s\n", id,
+                         static_cast<unsigned long long>(last_tick), static_cast<int>(topic.size()), topic.data());
     }
 
     void write_line(const std::string& line)
@@ -265,8 +266,9 @@ struct NodeAdapter::Impl {
     std::uint64_t bytes_out = 0; ///< CDR payload bytes of chain messages (for the benchmark)
 };
 
-NodeAdapter::NodeAdapter(const ScenarioConfig& config, robot::RobotNode& robot, const std::string& event_log)
-    : m_impl(std::make_unique<Impl>(config, robot, event_log))
+NodeAdapter::NodeAdapter(const ScenarioConfig& config, robot::RobotNode& robot, const std::string& event_log,
+                         const std::string& stats)
+    : m_impl(std::make_unique<Impl>(config, robot, event_log, stats))
 {
 }
 

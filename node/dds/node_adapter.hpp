@@ -16,8 +16,9 @@ enum class NodeExit { finished = 0, world_lost = 3 };
 /// acknowledges the tick.
 class NodeAdapter {
 public:
-    /// `event_log`: the path of the node's JSON-lines event log.
-    NodeAdapter(const ScenarioConfig& config, robot::RobotNode& robot, const std::string& event_log);
+    /// `event_log`: the path of the node's JSON-lines event log; `stats`: of its traffic figures.
+    NodeAdapter(const ScenarioConfig& config, robot::RobotNode& robot, const std::string& event_log,
+                const std::string& stats);
     ~NodeAdapter();
     NodeAdapter(const NodeAdapter&) = delete;
     NodeAdapter& operator=(const NodeAdapter&) = delete;

@@ -40,6 +40,11 @@ inline constexpr std::string_view trigger_ms = "trigger_ms";
 inline constexpr std::string_view behaviour = "behaviour";
 inline constexpr std::string_view water = "water";
 
+// Lines only a DDS node writes (node/dds/adapter_lines.cpp): what only a wire can do.
+inline constexpr std::string_view barrier_gave_up_on = "barrier_gave_up_on"; ///< [sender, ...]
+inline constexpr std::string_view wire_dropped = "wire_dropped";             ///< {reason, count}
+inline constexpr std::string_view count = "count";
+
 // The final line: {tick, final: {height, head, td, address, fire}}; fire is null or holds
 // switch_block, ready_block, ready_ms, trigger_ms and the three address lists.
 inline constexpr std::string_view final_head = "final";

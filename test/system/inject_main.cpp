@@ -12,6 +12,7 @@
 #include "node/dds/chain_convert.hpp"
 
 #include <atomic>
+#include <stdexcept>
 #include <cstdio>
 #include <string>
 #include <thread>
@@ -39,7 +40,12 @@ int main(int argc, char** argv)
     swarm::dds::Reader<swarm_msgs::Tick, swarm_msgs::TickPubSubType> ticks(
         participant, topics::tick, swarm::dds::TopicQos{}, [&](swarm_msgs::Tick&& t) { now = t.tick(); });
     swarm::dds::Writer<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> out(
-        participant, topics::chain, swarm::dds::TopicQos{256, 1, true, swarm::dds::robot_partition(receiver)});
+        participant, topics::chain, swarm::dds::TopicQos::chain_to(receiver));
+    // The test counts the nodes' rejections; a sample DDS refused would make it fail unexplained.
+    auto send = [&](const swarm_msgs::ChainMessage& m) {
+        if (!out.write(m))
+            throw std::runtime_error("DDS refused a sample");
+    };
     at = std::max<Tick>(at, 100);
     // Matching a new writer can take longer than a small lockstep swarm needs for the nodes'
     // link history (64 ticks): a message stamped before the match would arrive as "not linked".
@@ -58,25 +64,25 @@ int main(int argc, char** argv)
     // Malformed on the wire.
     auto bad_kind = msg(sender, k, sync::Status{});
     bad_kind.kind(42);
-    out.write(bad_kind);
+    send(bad_kind);
     auto no_block = msg(sender, k, sync::NewBlock{});
     no_block.blocks().clear();
-    out.write(no_block);
+    send(no_block);
     // Well-formed but from nobody, or from a robot not linked when it was "sent".
-    out.write(msg(static_cast<RobotId>(robots + 100), k, sync::Status{}));
-    out.write(msg(sender, k - 100, sync::Status{})); // older than any node keeps links for
+    send(msg(static_cast<RobotId>(robots + 100), k, sync::Status{}));
+    send(msg(sender, k - 100, sync::Status{})); // older than any node keeps links for
     // A block sealed by a key that is not a sealer of the genesis.
     const chain::BlockTree tree(genesis);
     const auto outsider = chain::derive_robot_key(987654321, 0).value();
     auto block = chain::build_block(genesis, tree.head().header, tree.head_hash(), tree.head_state(), {},
                                     genesis.period_ms, outsider);
-    out.write(msg(sender, stamp(), sync::NewBlock{block}));
+    send(msg(sender, stamp(), sync::NewBlock{block}));
     // A transaction claiming to be from a sealer, signed by the outsider.
     chain::Transaction forged;
     forged.call = chain::ReportFire{chain::Location{0, 0}};
     chain::sign(forged, genesis.chain_id, outsider);
     forged.from = genesis.sealers.at(0).address;
-    out.write(msg(sender, stamp(), sync::NewTransaction{forged}));
+    send(msg(sender, stamp(), sync::NewTransaction{forged}));
     out.flush(5.0);
     std::printf("swarm-inject: sent 6 bad messages to robot %u at tick %llu\n", receiver,
                 static_cast<unsigned long long>(k));
