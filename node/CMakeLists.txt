@@ -69,7 +69,8 @@ add_library(swarm_chain_files STATIC
     chain_files/run_chain.cpp
 )
 add_library(swarm::chain_files ALIAS swarm_chain_files)
-target_link_libraries(swarm_chain_files PUBLIC swarm::chain PRIVATE swarm::config yaml-cpp swarm_warnings)
+target_link_libraries(swarm_chain_files PUBLIC swarm::chain PRIVATE swarm::config swarm::yaml_read yaml-cpp
+                      swarm_warnings)
 
 # swarm-keygen --config FILE [--set key=value ...] --out DIR: the run's keys and genesis.
 add_executable(swarm-keygen keygen_main.cpp)

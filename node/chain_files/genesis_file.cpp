@@ -1,12 +1,12 @@
 #include "node/chain_files/genesis_file.hpp"
 
+#include "config/yaml_read.hpp"
 #include "node/chain/hash.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
 #include <charconv>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -26,7 +26,9 @@ constexpr std::string_view k_sealer_keys[] = {"address", "public_key"};
 constexpr std::string_view k_contract_keys[] = {"r_est", "delta_r_sync", "delta_r_async", "imposed_delay_ms",
                                                 "same_fire_radius_mm"};
 
-// Keeps a message on one line, whatever the YAML text held.
+// Keeps a message on one line, whatever the YAML text held. Unlike the config loader's
+// yaml::one_line, a line break becomes a space (and a tab stays): genesis messages have always
+// read so.
 std::string one_line(std::string_view text)
 {
     std::string out;
@@ -44,9 +46,9 @@ public:
     [[noreturn]] void fail(const YAML::Node& at, const std::string& path, const std::string& reason) const
     {
         std::string msg = m_name;
-        // yaml-cpp counts lines from 0; a node that is not in the file has no line.
-        if (at.IsDefined() && at.Mark().line >= 0)
-            msg += ":" + std::to_string(at.Mark().line + 1);
+        // A node that is not in the file (a missing key) has no line.
+        if (const auto line = yaml::line_of(at))
+            msg += ":" + std::to_string(*line);
         msg += ": " + path + ": " + reason;
         throw std::runtime_error(one_line(msg));
     }
@@ -75,11 +77,12 @@ public:
 
     std::uint64_t unsigned_value(const YAML::Node& node, const std::string& path, std::uint64_t max) const
     {
-        // Quoted scalars (tag "!") are strings, not numbers.
-        if (!node.IsScalar() || node.Tag() == "!")
+        if (!node.IsScalar() || yaml::is_quoted(node))
             fail(node, path, "expected an integer in [0, " + std::to_string(max) + "], got " + describe(node));
         const std::string& s = node.Scalar();
         std::uint64_t v = 0;
+        // Stricter than yaml::parse_integer: no '+' (swarm-keygen writes bare digits), and too many
+        // digits is out of range even with junk after them.
         const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
         if (s.empty() || ec == std::errc::result_out_of_range || (ec == std::errc{} && v > max))
             fail(node, path, "must be in [0, " + std::to_string(max) + "], got " + s);
@@ -149,24 +152,6 @@ private:
 
     std::string m_name;
 };
-
-std::string read_whole_file(const std::string& path)
-{
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw std::runtime_error(path + ": cannot open: is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw std::runtime_error(path + ": cannot open: " + errno_text(errno));
-    std::string text(k_max_genesis_file_size + 1, '\0');
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    if (in.bad())
-        throw std::runtime_error(path + ": cannot read");
-    text.resize(static_cast<std::size_t>(in.gcount()));
-    if (text.size() > k_max_genesis_file_size)
-        throw std::runtime_error(path + ": larger than " + std::to_string(k_max_genesis_file_size) + " bytes");
-    return text;
-}
 
 } // namespace
 
@@ -266,7 +251,7 @@ void write_genesis_file(const std::string& path, const chain::Genesis& genesis)
 
 chain::Genesis read_genesis_file(const std::string& path)
 {
-    return genesis_from_yaml(read_whole_file(path), path);
+    return genesis_from_yaml(yaml::read_text_file(path, k_max_genesis_file_size), path);
 }
 
 } // namespace swarm::chain_files
