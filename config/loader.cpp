@@ -2,7 +2,14 @@
 // --set overrides into one table (path → value and where it came from), then reads and checks each
 // field, then checks the fields against each other. Every error is one line,
 // "FILE:LINE: key.path: reason" (or "--set KEY=VALUE: key.path: reason" for an override).
+//
+// One field table (fields(), below) says which keys there are, how each is read and checked and
+// how it is written to the snapshot; the key lists, build() and to_yaml() all come from it. A new
+// key is one row of the table, its member in config/scenario.hpp and its line in default.yaml
+// (test/unit/config/fields_test.cpp checks that the three agree).
 #include "config/loader.hpp"
+
+#include "config/yaml_read.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -11,53 +18,23 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <string_view>
 #include <system_error>
+#include <utility>
 
 namespace swarm {
 namespace {
 
-// ---- schema -------------------------------------------------------------------------------------
-
-struct SectionSchema {
-    std::string_view name;
-    std::span<const std::string_view> keys;
-};
-
-constexpr std::string_view k_clock_keys[] = {"mode", "tick", "duration", "dead_robot_timeout",
-                                             "startup_timeout"};
-constexpr std::string_view k_arena_keys[] = {"area"};
-constexpr std::string_view k_swarm_keys[] = {"density", "robots"};
-constexpr std::string_view k_robot_keys[] = {"body_radius",     "wheel_base",           "cruise_speed",
-                                             "max_wheel_speed", "proximity_range",      "proximity_angles_deg",
-                                             "ground_sensors"};
-constexpr std::string_view k_random_walk_keys[] = {"mean_leg", "max_turn", "avoid_threshold"};
-constexpr std::string_view k_comm_keys[] = {"range",   "line_of_sight", "profile", "setup_delay", "latency",
-                                            "jitter",  "bandwidth",     "queue",   "loss"};
-/// What a config/comm/ profile file holds: the network model, not who is in range.
-constexpr std::string_view k_comm_model_keys[] = {"setup_delay", "latency", "jitter", "bandwidth", "queue", "loss"};
-constexpr SectionSchema k_profile_section{"comm", k_comm_model_keys};
-constexpr std::string_view k_fire_keys[] = {"diameter"};
-constexpr std::string_view k_chain_keys[] = {"period", "seal_until"};
-constexpr std::string_view k_glbs_keys[] = {"r_est", "delta_r_sync", "delta_r_async", "imposed_delay"};
-constexpr std::string_view k_dds_keys[] = {"domain"};
-
-constexpr SectionSchema k_sections[] = {
-    {"clock", k_clock_keys}, {"arena", k_arena_keys}, {"swarm", k_swarm_keys},
-    {"robot", k_robot_keys}, {"random_walk", k_random_walk_keys}, {"comm", k_comm_keys},
-    {"fire", k_fire_keys},   {"chain", k_chain_keys}, {"glbs", k_glbs_keys},
-    {"dds", k_dds_keys},
-};
-
-/// Top-level keys that hold a value rather than a section.
-constexpr std::string_view k_top_values[] = {"seed"};
+using yaml::is_quoted;
+using yaml::one_line;
+using yaml::Parse;
 
 constexpr std::string_view k_top_level = "(top level)";
 
@@ -65,68 +42,7 @@ constexpr int k_max_robots = 1000;
 constexpr int k_max_dds_domain = 232; // Fast DDS: the highest domain id whose default ports fit in 16 bits
 constexpr double k_max_total_ticks = 1e9;
 
-const SectionSchema* find_section(std::string_view name)
-{
-    for (const auto& s : k_sections)
-        if (s.name == name)
-            return &s;
-    return nullptr;
-}
-
-bool is_top_value(std::string_view name)
-{
-    for (auto v : k_top_values)
-        if (v == name)
-            return true;
-    return false;
-}
-
-bool has_key(const SectionSchema& s, std::string_view key)
-{
-    for (auto k : s.keys)
-        if (k == key)
-            return true;
-    return false;
-}
-
-std::string join(std::span<const std::string_view> names)
-{
-    std::string out;
-    for (auto n : names) {
-        if (!out.empty())
-            out += ", ";
-        out += n;
-    }
-    return out;
-}
-
-std::string allowed_top_level()
-{
-    std::string out = join(k_top_values);
-    for (const auto& s : k_sections)
-        out += std::string(", ") + std::string(s.name);
-    return out;
-}
-
 // ---- messages -----------------------------------------------------------------------------------
-
-/// Keeps a message on one line, whatever the YAML text held.
-std::string one_line(std::string_view text)
-{
-    std::string out;
-    out.reserve(text.size());
-    for (char ch : text) {
-        if (ch == '\n')
-            out += "\\n";
-        else if (ch == '\r')
-            out += "\\r";
-        else if (ch == '\t')
-            out += ' ';
-        else
-            out += ch;
-    }
-    return out;
-}
 
 [[noreturn]] void fail(const std::string& where, std::string_view path, const std::string& reason)
 {
@@ -137,9 +53,6 @@ std::string one_line(std::string_view text)
     msg += reason;
     throw ConfigError(one_line(msg));
 }
-
-/// Quoted and block scalars (yaml-cpp tags them "!") are strings, never numbers or booleans.
-bool is_quoted(const YAML::Node& n) { return n.Tag() == "!"; }
 
 /// What a node is, for "expected X, got Y".
 std::string describe(const YAML::Node& n)
@@ -189,61 +102,28 @@ std::string short_number(double v)
     return std::string(buf.data(), res.ptr);
 }
 
-// ---- scalar parsing (strict: the whole text, plain scalars only) ---------------------------------
-
-enum class Parse { ok, not_a_number, out_of_range };
-
-Parse parse_double(std::string_view text, double& out)
+template <class Names>
+std::string join(const Names& names, std::string_view separator = ", ")
 {
-    if (!text.empty() && text.front() == '+')
-        text.remove_prefix(1);
-    if (text.empty() || text.front() == '+' || text.front() == ' ')
-        return Parse::not_a_number;
-    const char* end = text.data() + text.size();
-    auto res = std::from_chars(text.data(), end, out, std::chars_format::general);
-    if (res.ptr != end)
-        return Parse::not_a_number;
-    if (res.ec == std::errc::result_out_of_range)
-        return Parse::out_of_range;
-    if (res.ec != std::errc{})
-        return Parse::not_a_number;
-    return std::isfinite(out) ? Parse::ok : Parse::out_of_range; // "inf", "nan"
-}
-
-template <class Int>
-Parse parse_integer(std::string_view text, Int& out)
-{
-    if (!text.empty() && text.front() == '+')
-        text.remove_prefix(1);
-    if (text.empty() || text.front() == '+')
-        return Parse::not_a_number;
-    const char* end = text.data() + text.size();
-    auto res = std::from_chars(text.data(), end, out, 10);
-    if (res.ec == std::errc::result_out_of_range && res.ptr == end)
-        return Parse::out_of_range;
-    if (res.ec != std::errc{} || res.ptr != end)
-        return Parse::not_a_number;
-    return Parse::ok;
+    std::string out;
+    for (const auto& n : names) {
+        if (!out.empty())
+            out += separator;
+        out += n;
+    }
+    return out;
 }
 
 std::string read_file(const std::string& path)
 {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw ConfigError(one_line(path + ": cannot open: is a directory"));
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        const int err = errno;
-        throw ConfigError(one_line(path + ": cannot open: " + std::generic_category().message(err)));
+    try {
+        return yaml::read_text_file(path);
+    } catch (const std::runtime_error& e) {
+        throw ConfigError(one_line(e.what()));
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad())
-        throw ConfigError(one_line(path + ": cannot read"));
-    return text.str();
 }
 
-// ---- the collected document ---------------------------------------------------------------------
+// ---- one given value ----------------------------------------------------------------------------
 
 /// One leaf key's value and where it came from.
 struct Entry {
@@ -251,6 +131,514 @@ struct Entry {
     int key_line = 0;           ///< 1-based line of the key in the file (file entries)
     std::string override_label; ///< "--set KEY=VALUE" for an override, empty for the file
 };
+
+std::string where_line(const std::string& file, const YAML::Node& node)
+{
+    return file + ":" + std::to_string(yaml::line_of(node).value_or(1));
+}
+
+/// A given value as a field reads it: its node, where its errors are reported, and the strict
+/// number readers.
+class Value {
+public:
+    Value(const Entry& entry, const std::string& file) : m_entry(entry), m_file(file) {}
+
+    const YAML::Node& node() const { return m_entry.value; }
+    std::string where() const { return where(m_entry.value); }
+    /// Where an error about `part` (the value or an item of it) is reported.
+    std::string where(const YAML::Node& part) const;
+
+    double number(const YAML::Node& part, const std::string& path) const;
+    /// The value as an integer; beyond long long, the nearest long long (out of every range).
+    long long integer(const std::string& path) const;
+
+private:
+    const Entry& m_entry;
+    const std::string& m_file;
+};
+
+std::string Value::where(const YAML::Node& part) const
+{
+    if (!m_entry.override_label.empty())
+        return m_entry.override_label;
+    // A null value's mark points past it (often at the next line): name the key's line instead.
+    if (part.IsNull() || part.Mark().is_null())
+        return m_file + ":" + std::to_string(m_entry.key_line);
+    return where_line(m_file, part);
+}
+
+double Value::number(const YAML::Node& part, const std::string& path) const
+{
+    if (!part.IsScalar() || is_quoted(part))
+        fail(where(part), path, "expected a number, got " + describe(part));
+    double v = 0.0;
+    switch (yaml::parse_double(part.Scalar(), v)) {
+    case Parse::ok:
+        return v;
+    case Parse::out_of_range:
+        fail(where(part), path, "expected a finite number, got " + describe(part));
+    case Parse::not_a_number:
+        break;
+    }
+    fail(where(part), path, "expected a number, got " + describe(part));
+}
+
+long long Value::integer(const std::string& path) const
+{
+    const YAML::Node& node = m_entry.value;
+    if (!node.IsScalar() || is_quoted(node))
+        fail(where(), path, "expected an integer, got " + describe(node));
+    long long v = 0;
+    switch (yaml::parse_integer(node.Scalar(), v)) {
+    case Parse::ok:
+        return v;
+    case Parse::out_of_range:
+        return v < 0 ? std::numeric_limits<long long>::min() : std::numeric_limits<long long>::max();
+    case Parse::not_a_number:
+        break;
+    }
+    fail(where(), path, "expected an integer, got " + describe(node));
+}
+
+// ---- kinds of field -----------------------------------------------------------------------------
+
+/// One key: how its given value is read and checked into a ScenarioConfig, and how the
+/// ScenarioConfig's value is written back as YAML.
+struct Field {
+    std::string_view path; ///< "section.key", or "key" for a top-level value
+    /// Only called when the key was given; the fields before it in the table are read already.
+    std::function<void(const Value&, ScenarioConfig&)> read;
+    std::function<std::string(const ScenarioConfig&)> write;
+    std::string_view example; ///< a valid value other than the default (the tests set each)
+    bool from_profile = false; ///< a comm model key: config/comm/NAME.yaml may give it
+};
+
+/// Where a field lives in ScenarioConfig: a member of one of its sections ...
+template <class Section, class T>
+struct Member {
+    Section ScenarioConfig::*section;
+    T Section::*member;
+    T& operator()(ScenarioConfig& c) const { return c.*section.*member; }
+    const T& operator()(const ScenarioConfig& c) const { return c.*section.*member; }
+};
+
+/// ... or a member of its own (a top-level value).
+template <class T>
+struct Top {
+    T ScenarioConfig::*member;
+    T& operator()(ScenarioConfig& c) const { return c.*member; }
+    const T& operator()(const ScenarioConfig& c) const { return c.*member; }
+};
+
+/// A range check and how the message states it.
+struct Rule {
+    bool (*ok)(double);
+    std::string_view text;
+};
+
+constexpr Rule k_positive{[](double v) { return v > 0.0; }, "must be > 0"};
+constexpr Rule k_non_negative{[](double v) { return v >= 0.0; }, "must be >= 0"};
+
+/// A comm model key, which a profile gives when the config does not.
+Field from_profile(Field f)
+{
+    f.from_profile = true;
+    return f;
+}
+
+template <class At>
+Field number(std::string_view path, At at, Rule rule, std::string_view example)
+{
+    return Field{.path = path,
+                 .read =
+                     [=](const Value& v, ScenarioConfig& c) {
+                         const std::string p(path);
+                         const double x = v.number(v.node(), p);
+                         if (!rule.ok(x))
+                             fail(v.where(), p, std::string(rule.text) + ", got " + describe(v.node()));
+                         at(c) = x;
+                     },
+                 .write = [=](const ScenarioConfig& c) { return format_double(at(c)); },
+                 .example = example};
+}
+
+/// An int in [lo, hi]; `note` follows the range in the message.
+template <class At>
+Field integer(std::string_view path, At at, int lo, int hi, std::string_view example, std::string_view note = {})
+{
+    return Field{.path = path,
+                 .read =
+                     [=](const Value& v, ScenarioConfig& c) {
+                         const std::string p(path);
+                         const long long x = v.integer(p);
+                         if (x < lo || x > hi)
+                             fail(v.where(), p,
+                                  "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]" +
+                                      std::string(note) + ", got " + describe(v.node()));
+                         at(c) = static_cast<int>(x);
+                     },
+                 .write = [=](const ScenarioConfig& c) { return std::to_string(at(c)); },
+                 .example = example};
+}
+
+/// Any std::uint64_t.
+template <class At>
+Field unsigned64(std::string_view path, At at, std::string_view example)
+{
+    return Field{
+        .path = path,
+        .read =
+            [=](const Value& v, ScenarioConfig& c) {
+                const std::string p(path);
+                const YAML::Node& node = v.node();
+                const std::string rule =
+                    "must be an integer in [0, " + std::to_string(std::numeric_limits<std::uint64_t>::max()) + "]";
+                if (!node.IsScalar() || is_quoted(node))
+                    fail(v.where(), p, "expected a non-negative integer, got " + describe(node));
+                std::uint64_t x = 0;
+                switch (yaml::parse_integer(node.Scalar(), x)) {
+                case Parse::ok:
+                    at(c) = x;
+                    return;
+                case Parse::out_of_range:
+                    fail(v.where(), p, rule + ", got " + describe(node));
+                case Parse::not_a_number:
+                    break;
+                }
+                long long negative = 0;
+                if (yaml::parse_integer(node.Scalar(), negative) != Parse::not_a_number)
+                    fail(v.where(), p, rule + ", got " + describe(node));
+                fail(v.where(), p, "expected a non-negative integer, got " + describe(node));
+            },
+        .write = [=](const ScenarioConfig& c) { return std::to_string(at(c)); },
+        .example = example};
+}
+
+template <class At>
+Field boolean(std::string_view path, At at, std::string_view example)
+{
+    return Field{.path = path,
+                 .read =
+                     [=](const Value& v, ScenarioConfig& c) {
+                         const YAML::Node& node = v.node();
+                         if (node.IsScalar() && !is_quoted(node)) {
+                             // YAML 1.2 core schema booleans only: yes/no/on/off are not booleans there.
+                             const std::string& s = node.Scalar();
+                             if (s == "true" || s == "True" || s == "TRUE") {
+                                 at(c) = true;
+                                 return;
+                             }
+                             if (s == "false" || s == "False" || s == "FALSE") {
+                                 at(c) = false;
+                                 return;
+                             }
+                         }
+                         fail(v.where(), path, "expected true or false, got " + describe(node));
+                     },
+                 .write = [=](const ScenarioConfig& c) { return std::string(at(c) ? "true" : "false"); },
+                 .example = example};
+}
+
+/// One of a few names, each standing for a value of an enum.
+template <class At, class Enum>
+Field choice(std::string_view path, At at, std::vector<std::pair<std::string_view, Enum>> names,
+             std::string_view example)
+{
+    return Field{.path = path,
+                 .read =
+                     [=](const Value& v, ScenarioConfig& c) {
+                         const YAML::Node& node = v.node();
+                         if (node.IsScalar())
+                             for (const auto& [name, value] : names)
+                                 if (node.Scalar() == name) {
+                                     at(c) = value;
+                                     return;
+                                 }
+                         std::vector<std::string_view> alternatives;
+                         for (const auto& name : names)
+                             alternatives.push_back(name.first);
+                         const std::string_view last = alternatives.back();
+                         alternatives.pop_back();
+                         fail(v.where(), path,
+                              "expected " + join(alternatives) + " or " + std::string(last) + ", got " +
+                                  describe(node));
+                     },
+                 .write =
+                     [=](const ScenarioConfig& c) {
+                         for (const auto& [name, value] : names)
+                             if (at(c) == value)
+                                 return std::string(name);
+                         return std::string();
+                     },
+                 .example = example};
+}
+
+/// A name, written unquoted; `valid` keeps it a plain YAML scalar. `expected` says what it names.
+template <class At>
+Field name(std::string_view path, At at, bool (*valid)(const std::string&), std::string_view expected,
+           std::string_view example)
+{
+    return Field{.path = path,
+                 .read =
+                     [=](const Value& v, ScenarioConfig& c) {
+                         const YAML::Node& node = v.node();
+                         if (!node.IsScalar() || !valid(node.Scalar()))
+                             fail(v.where(), path, "expected " + std::string(expected) + ", got " + describe(node));
+                         at(c) = node.Scalar();
+                     },
+                 .write = [=](const ScenarioConfig& c) { return at(c); },
+                 .example = example};
+}
+
+/// Exactly N numbers, each within `rule`, in `unit`.
+template <std::size_t N, class At>
+Field numbers(std::string_view path, At at, Rule rule, std::string_view unit, std::string_view example)
+{
+    return Field{.path = path,
+                 .read =
+                     [=](const Value& v, ScenarioConfig& c) {
+                         const std::string p(path);
+                         const YAML::Node& seq = v.node();
+                         if (!seq.IsSequence())
+                             fail(v.where(), p,
+                                  "expected a sequence of " + std::to_string(N) + " numbers (" + std::string(unit) +
+                                      "), got " + describe(seq));
+                         if (seq.size() != N)
+                             fail(v.where(), p,
+                                  "expected exactly " + std::to_string(N) + " numbers, got " +
+                                      std::to_string(seq.size()));
+                         std::array<double, N> out{};
+                         for (std::size_t i = 0; i < N; ++i) {
+                             const YAML::Node item = seq[i];
+                             const std::string item_path = p + "[" + std::to_string(i) + "]";
+                             const double x = v.number(item, item_path);
+                             if (!rule.ok(x))
+                                 fail(v.where(item), item_path, std::string(rule.text) + ", got " + describe(item));
+                             out[i] = x;
+                         }
+                         at(c) = out;
+                     },
+                 .write =
+                     [=](const ScenarioConfig& c) {
+                         std::vector<std::string> items;
+                         for (const double x : at(c))
+                             items.push_back(format_double(x));
+                         return "[" + join(items) + "]";
+                     },
+                 .example = example};
+}
+
+/// Why a point may not be where it is (nothing when it may), from the fields read before it.
+using PointCheck = std::optional<std::string> (*)(const Vec2& point, const ScenarioConfig& c);
+
+/// Exactly N [x, y] points in `unit`, each passing `check`.
+template <std::size_t N, class At>
+Field points(std::string_view path, At at, PointCheck check, std::string_view unit, std::string_view example)
+{
+    return Field{.path = path,
+                 .read =
+                     [=](const Value& v, ScenarioConfig& c) {
+                         const std::string p(path);
+                         const YAML::Node& seq = v.node();
+                         if (!seq.IsSequence())
+                             fail(v.where(), p,
+                                  "expected a sequence of " + std::to_string(N) + " [x, y] pairs (" +
+                                      std::string(unit) + "), got " + describe(seq));
+                         if (seq.size() != N)
+                             fail(v.where(), p,
+                                  "expected exactly " + std::to_string(N) + " [x, y] pairs, got " +
+                                      std::to_string(seq.size()));
+                         std::array<Vec2, N> out;
+                         for (std::size_t i = 0; i < N; ++i) {
+                             const YAML::Node pair = seq[i];
+                             const std::string item_path = p + "[" + std::to_string(i) + "]";
+                             if (!pair.IsSequence() || pair.size() != 2)
+                                 fail(v.where(pair), item_path, "expected an [x, y] pair, got " + describe(pair));
+                             const double x = v.number(pair[0], item_path + "[0]");
+                             const double y = v.number(pair[1], item_path + "[1]");
+                             out[i] = Vec2{x, y};
+                             if (const auto why = check(out[i], c))
+                                 fail(v.where(pair), item_path, *why);
+                         }
+                         at(c) = out;
+                     },
+                 .write =
+                     [=](const ScenarioConfig& c) {
+                         std::vector<std::string> items;
+                         for (const Vec2& q : at(c))
+                             items.push_back("[" + format_double(q.x()) + ", " + format_double(q.y()) + "]");
+                         return "[" + join(items) + "]";
+                     },
+                 .example = example};
+}
+
+// ---- the field table ----------------------------------------------------------------------------
+
+bool is_profile_name(const std::string& name)
+{
+    return !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+        return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
+    });
+}
+
+/// Every key, in the order of the snapshot and of reading (a field's check may use the fields
+/// above it). The ranges are what the cores can run with; the defaults are scenario.hpp's.
+const std::vector<Field>& fields()
+{
+    using C = ScenarioConfig;
+    const auto seconds_up_to_60 = [](double v) { return v >= 0.0 && v <= 60.0; };
+    const auto seconds_up_to_10 = [](double v) { return v >= 0.0 && v <= 10.0; };
+    static const std::vector<Field> table = {
+        unsigned64("seed", Top{&C::seed}, "18446744073709551615"),
+
+        choice("clock.mode", Member{&C::clock, &ClockConfig::mode},
+               std::vector<std::pair<std::string_view, ClockMode>>{{"lockstep", ClockMode::lockstep},
+                                                                   {"realtime", ClockMode::realtime}},
+               "realtime"),
+        number("clock.tick", Member{&C::clock, &ClockConfig::tick},
+               {[](double v) { return v > 0.0 && v <= 1.0; }, "must be in (0, 1]"}, "0.05"),
+        number("clock.duration", Member{&C::clock, &ClockConfig::duration},
+               {[](double v) { return v > 0.0 && v <= 1e6; }, "must be in (0, 1e6]"}, "120.5"),
+        number("clock.dead_robot_timeout", Member{&C::clock, &ClockConfig::dead_robot_timeout}, k_positive, "2.5"),
+        number("clock.startup_timeout", Member{&C::clock, &ClockConfig::startup_timeout}, k_positive, "30"),
+
+        number("arena.area", Member{&C::arena, &ArenaConfig::area},
+               {[](double v) { return v > 0.0 && v <= 10000.0; }, "must be in (0, 10000]"}, "14"),
+
+        number("swarm.density", Member{&C::swarm, &SwarmConfig::density}, k_non_negative, "2"),
+        integer("swarm.robots", Member{&C::swarm, &SwarmConfig::robots}, 1, k_max_robots, "10"),
+
+        number("robot.body_radius", Member{&C::robot, &RobotConfig::body_radius}, k_positive, "0.04"),
+        number("robot.wheel_base", Member{&C::robot, &RobotConfig::wheel_base}, k_positive, "0.05"),
+        number("robot.cruise_speed", Member{&C::robot, &RobotConfig::cruise_speed}, k_positive, "0.08"),
+        number("robot.max_wheel_speed", Member{&C::robot, &RobotConfig::max_wheel_speed}, k_positive, "0.15"),
+        number("robot.proximity_range", Member{&C::robot, &RobotConfig::proximity_range}, k_positive, "0.12"),
+        numbers<8>("robot.proximity_angles_deg", Member{&C::robot, &RobotConfig::proximity_angles_deg},
+                   {[](double v) { return v >= 0.0 && v < 360.0; }, "must be in [0, 360)"}, "degrees",
+                   "[0, 45, 90, 135, 180, 225, 270, 315]"),
+        points<3>(
+            "robot.ground_sensors", Member{&C::robot, &RobotConfig::ground_sensors},
+            [](const Vec2& sensor, const ScenarioConfig& c) -> std::optional<std::string> {
+                // A ground sensor looks at the floor under the robot: it cannot stick out of the body.
+                if (!(sensor.norm() > c.robot.body_radius))
+                    return std::nullopt;
+                return "must lie under the body: distance " + short_number(sensor.norm()) +
+                       " m from the centre exceeds robot.body_radius " + short_number(c.robot.body_radius) + " m";
+            },
+            "m", "[[0.02, -0.01], [0.02, 0.0], [0.02, 0.01]]"),
+
+        number("random_walk.mean_leg", Member{&C::random_walk, &RandomWalkConfig::mean_leg}, k_positive, "3.5"),
+        number("random_walk.max_turn", Member{&C::random_walk, &RandomWalkConfig::max_turn}, k_positive, "0.5"),
+        // Proximity readings are normalised to [0, 1] (ARGoS e-puck model).
+        number("random_walk.avoid_threshold", Member{&C::random_walk, &RandomWalkConfig::avoid_threshold},
+               {[](double v) { return v > 0.0 && v < 1.0; }, "must be in (0, 1)"}, "0.3"),
+
+        number("comm.range", Member{&C::comm, &CommConfig::range}, k_positive, "0.5"),
+        boolean("comm.line_of_sight", Member{&C::comm, &CommConfig::line_of_sight}, "false"),
+        name("comm.profile", Member{&C::comm, &CommConfig::profile}, is_profile_name,
+             "the name of a file in config/comm/ (lower-case letters, digits, _ and -)", "ideal"),
+        from_profile(number("comm.setup_delay", Member{&C::comm, &CommConfig::setup_delay},
+                            {seconds_up_to_60, "must be in [0, 60] s"}, "2")),
+        from_profile(number("comm.latency", Member{&C::comm, &CommConfig::latency},
+                            {seconds_up_to_10, "must be in [0, 10] s"}, "0.5")),
+        from_profile(number("comm.jitter", Member{&C::comm, &CommConfig::jitter},
+                            {seconds_up_to_10, "must be in [0, 10] s"}, "0.1")),
+        from_profile(number("comm.bandwidth", Member{&C::comm, &CommConfig::bandwidth},
+                            {k_non_negative.ok, "must be >= 0 (0: unlimited)"}, "50000")),
+        from_profile(number("comm.queue", Member{&C::comm, &CommConfig::queue},
+                            {[](double v) { return v >= 1.0 && v <= 1e9; }, "must be in [1, 1e9] bytes"}, "1024")),
+        from_profile(number("comm.loss", Member{&C::comm, &CommConfig::loss},
+                            {[](double v) { return v >= 0.0 && v < 1.0; }, "must be in [0, 1)"}, "0.1")),
+
+        number("fire.diameter", Member{&C::fire, &FireConfig::diameter}, k_positive, "0.5"),
+
+        number("chain.period", Member{&C::chain, &ChainConfig::period}, k_positive, "1.5"),
+        number("chain.seal_until", Member{&C::chain, &ChainConfig::seal_until}, k_non_negative, "100"),
+
+        integer("glbs.r_est", Member{&C::glbs, &GlbsConfig::r_est}, 1, k_max_robots, "5"),
+        integer("glbs.delta_r_sync", Member{&C::glbs, &GlbsConfig::delta_r_sync}, 0, k_max_robots, "3"),
+        integer("glbs.delta_r_async", Member{&C::glbs, &GlbsConfig::delta_r_async}, 0, k_max_robots, "2"),
+        number("glbs.imposed_delay", Member{&C::glbs, &GlbsConfig::imposed_delay}, k_non_negative, "2.5"),
+
+        integer("dds.domain", Member{&C::dds, &DdsConfig::domain}, 0, k_max_dds_domain, "7",
+                " (Fast DDS default ports)"),
+    };
+    return table;
+}
+
+const Field& field(std::string_view path)
+{
+    for (const Field& f : fields())
+        if (f.path == path)
+            return f;
+    throw std::logic_error("no field " + std::string(path));
+}
+
+// ---- the key lists, from the table --------------------------------------------------------------
+
+struct Section {
+    std::string name;
+    std::vector<std::string> keys;
+};
+
+struct Schema {
+    std::vector<std::string> top_values; ///< top-level keys that hold a value rather than a section
+    std::vector<Section> sections;
+    Section profile; ///< what a config/comm/ profile file holds: the network model, not who is in range
+};
+
+const Schema& schema()
+{
+    static const Schema s = [] {
+        Schema out;
+        out.profile.name = "comm";
+        for (const Field& f : fields()) {
+            const auto dot = f.path.find('.');
+            if (dot == std::string_view::npos) {
+                out.top_values.emplace_back(f.path);
+                continue;
+            }
+            const std::string section(f.path.substr(0, dot));
+            const std::string key(f.path.substr(dot + 1));
+            if (out.sections.empty() || out.sections.back().name != section)
+                out.sections.push_back(Section{section, {}});
+            out.sections.back().keys.push_back(key);
+            if (f.from_profile)
+                out.profile.keys.push_back(key);
+        }
+        return out;
+    }();
+    return s;
+}
+
+const Section* find_section(std::string_view name)
+{
+    for (const auto& s : schema().sections)
+        if (s.name == name)
+            return &s;
+    return nullptr;
+}
+
+bool is_top_value(std::string_view name)
+{
+    const auto& values = schema().top_values;
+    return std::find(values.begin(), values.end(), name) != values.end();
+}
+
+bool has_key(const Section& s, std::string_view key)
+{
+    return std::find(s.keys.begin(), s.keys.end(), key) != s.keys.end();
+}
+
+std::string allowed_top_level()
+{
+    std::string out = join(schema().top_values);
+    for (const auto& s : schema().sections)
+        out += ", " + s.name;
+    return out;
+}
+
+// ---- the collected document ---------------------------------------------------------------------
 
 class Loader {
 public:
@@ -264,53 +652,22 @@ public:
     ScenarioConfig build() const;
 
 private:
-    /// Where an error about `node` (part of `e`'s value) is reported.
-    std::string where(const Entry& e, const YAML::Node& node) const;
-    std::string where(const Entry& e) const { return where(e, e.value); }
-    std::string where_line(const YAML::Node& node) const;
+    /// Where an error about `e`'s value is reported.
+    std::string where(const Entry& e) const { return Value(e, m_name).where(); }
+    std::string where_line(const YAML::Node& node) const { return swarm::where_line(m_name, node); }
     /// Where the first of `paths` that was given is; the file name when none was.
     std::string where_any(std::initializer_list<std::string_view> paths) const;
     const Entry* find(std::string_view path) const;
 
-    void add_section(const SectionSchema& section, const YAML::Node& map, const std::string& override_label);
-    void add_root(const YAML::Node& root, std::span<const SectionSchema> sections);
+    void add_section(const Section& section, const YAML::Node& map, const std::string& override_label);
+    void add_root(const YAML::Node& root, std::span<const Section> sections, bool whole_config);
     YAML::Node load_root(const std::string& text) const;
-    void read_profile_name(std::string& out) const;
-
-    // Field readers: absent keys keep the default already in `out`.
-    void read_double(std::string_view path, double& out, const std::function<bool(double)>& ok,
-                     const std::string& rule) const;
-    void read_int(std::string_view path, int& out, long long lo, long long hi, const std::string& rule) const;
-    void read_seed(std::uint64_t& out) const;
-    void read_bool(std::string_view path, bool& out) const;
-    void read_clock_mode(ClockMode& out) const;
-    void read_angles(std::array<double, 8>& out) const;
-    void read_ground_sensors(std::array<Vec2, 3>& out, double body_radius) const;
-
-    double number_at(const Entry& e, const YAML::Node& node, const std::string& path) const;
-    long long integer_at(const Entry& e, const std::string& path) const;
 
     void check_consistency(ScenarioConfig& c) const;
 
     std::string m_name;
     std::map<std::string, Entry, std::less<>> m_entries;
 };
-
-std::string Loader::where_line(const YAML::Node& node) const
-{
-    const auto& mark = node.Mark();
-    return m_name + ":" + std::to_string(mark.is_null() ? 1 : mark.line + 1);
-}
-
-std::string Loader::where(const Entry& e, const YAML::Node& node) const
-{
-    if (!e.override_label.empty())
-        return e.override_label;
-    // A null value's mark points past it (often at the next line): name the key's line instead.
-    if (node.IsNull() || node.Mark().is_null())
-        return m_name + ":" + std::to_string(e.key_line);
-    return where_line(node);
-}
 
 std::string Loader::where_any(std::initializer_list<std::string_view> paths) const
 {
@@ -326,7 +683,7 @@ const Entry* Loader::find(std::string_view path) const
     return it == m_entries.end() ? nullptr : &it->second;
 }
 
-void Loader::add_section(const SectionSchema& section, const YAML::Node& map, const std::string& override_label)
+void Loader::add_section(const Section& section, const YAML::Node& map, const std::string& override_label)
 {
     std::map<std::string, int, std::less<>> seen;
     for (const auto& kv : map) {
@@ -336,7 +693,7 @@ void Loader::add_section(const SectionSchema& section, const YAML::Node& map, co
             fail(where_key, section.name, "keys must be plain names, got " + describe(key));
         const std::string path = std::string(section.name) + "." + key.Scalar();
         if (!has_key(section, key.Scalar()))
-            fail(where_key, path, "unknown key; allowed in " + std::string(section.name) + ": " + join(section.keys));
+            fail(where_key, path, "unknown key; allowed in " + section.name + ": " + join(section.keys));
         const int line = key.Mark().line + 1;
         if (auto [it, fresh] = seen.emplace(key.Scalar(), line); !fresh)
             fail(where_key, path, "duplicate key (first at line " + std::to_string(it->second) + ")");
@@ -364,20 +721,19 @@ YAML::Node Loader::load_root(const std::string& text) const
     return docs.front();
 }
 
-void Loader::add_file(const std::string& text) { add_root(load_root(text), k_sections); }
+void Loader::add_file(const std::string& text) { add_root(load_root(text), schema().sections, true); }
 
-void Loader::add_root(const YAML::Node& root, std::span<const SectionSchema> sections)
+void Loader::add_root(const YAML::Node& root, std::span<const Section> sections, bool whole_config)
 {
     if (root.IsNull())
         return;
     // A whole config, or a profile file (its sections only, no top-level values).
-    const bool whole_config = sections.data() == std::data(k_sections);
     const auto allowed = [&] {
         std::string out;
         if (whole_config)
             return allowed_top_level();
         for (const auto& sec : sections)
-            out += (out.empty() ? "" : ", ") + std::string(sec.name);
+            out += (out.empty() ? "" : ", ") + sec.name;
         return out;
     };
     if (!root.IsMap())
@@ -393,7 +749,7 @@ void Loader::add_root(const YAML::Node& root, std::span<const SectionSchema> sec
         const int line = key.Mark().line + 1;
         if (auto [it, fresh] = seen.emplace(name, line); !fresh)
             fail(where_line(key), name, "duplicate key (first at line " + std::to_string(it->second) + ")");
-        const SectionSchema* section = nullptr;
+        const Section* section = nullptr;
         for (const auto& sec : sections)
             if (sec.name == name)
                 section = &sec;
@@ -439,7 +795,7 @@ void Loader::add_override(const ConfigOverride& o)
         m_entries[top] = Entry{value, 0, label};
         return;
     }
-    const SectionSchema* section = find_section(top);
+    const Section* section = find_section(top);
     if (section == nullptr)
         fail(label, top, "unknown key; allowed at the top level: " + allowed_top_level());
     if (parts.size() == 1) {
@@ -457,32 +813,20 @@ void Loader::add_override(const ConfigOverride& o)
     m_entries[path] = Entry{value, 0, label};
 }
 
-void Loader::read_profile_name(std::string& out) const
-{
-    const Entry* e = find("comm.profile");
-    if (e == nullptr)
-        return;
-    const YAML::Node& node = e->value;
-    const auto valid = [](const std::string& name) {
-        return !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
-            return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
-        });
-    };
-    if (!node.IsScalar() || !valid(node.Scalar()))
-        fail(where(*e), "comm.profile",
-             "expected the name of a file in config/comm/ (lower-case letters, digits, _ and -), got " +
-                 describe(node));
-    out = node.Scalar();
-}
-
 void Loader::add_profile()
 {
     std::string name = CommConfig{}.profile;
-    read_profile_name(name);
-    const bool complete = std::all_of(std::begin(k_comm_model_keys), std::end(k_comm_model_keys),
-                                      [&](std::string_view key) { return find("comm." + std::string(key)); });
+    const Entry* named = find("comm.profile");
+    if (named != nullptr) {
+        ScenarioConfig c;
+        field("comm.profile").read(Value(*named, m_name), c);
+        name = c.comm.profile;
+    }
+    const Section& model = schema().profile;
+    const bool complete = std::all_of(model.keys.begin(), model.keys.end(),
+                                      [&](const std::string& key) { return find(model.name + "." + key); });
     // A snapshot names its profile and spells out every value: it loads without the profile file.
-    if (complete || (find("comm.profile") == nullptr))
+    if (complete || named == nullptr)
         return;
     // Beside the config first (a run directory or an experiment may bring its own), then the
     // project's own config/comm/.
@@ -491,10 +835,10 @@ void Loader::add_profile()
     std::error_code ec;
     const std::filesystem::path path = std::filesystem::is_regular_file(beside, ec) ? beside : shipped;
     if (!std::filesystem::is_regular_file(path, ec))
-        fail(where(*find("comm.profile")), "comm.profile",
+        fail(where(*named), "comm.profile",
              "no profile '" + name + "': neither " + beside.string() + " nor " + shipped.string() + " exists");
     Loader profile(path.string());
-    profile.add_root(profile.load_root(read_file(path.string())), std::span(&k_profile_section, 1));
+    profile.add_root(profile.load_root(read_file(path.string())), std::span(&model, 1), false);
     for (auto& [key, entry] : profile.m_entries)
         if (find(key) == nullptr) {
             Entry e = entry;
@@ -503,248 +847,12 @@ void Loader::add_profile()
         }
 }
 
-// ---- field readers ------------------------------------------------------------------------------
-
-double Loader::number_at(const Entry& e, const YAML::Node& node, const std::string& path) const
-{
-    if (!node.IsScalar() || is_quoted(node))
-        fail(where(e, node), path, "expected a number, got " + describe(node));
-    double v = 0.0;
-    switch (parse_double(node.Scalar(), v)) {
-    case Parse::ok:
-        return v;
-    case Parse::out_of_range:
-        fail(where(e, node), path, "expected a finite number, got " + describe(node));
-    case Parse::not_a_number:
-        break;
-    }
-    fail(where(e, node), path, "expected a number, got " + describe(node));
-}
-
-long long Loader::integer_at(const Entry& e, const std::string& path) const
-{
-    const YAML::Node& node = e.value;
-    if (!node.IsScalar() || is_quoted(node))
-        fail(where(e), path, "expected an integer, got " + describe(node));
-    long long v = 0;
-    switch (parse_integer(node.Scalar(), v)) {
-    case Parse::ok:
-        return v;
-    case Parse::out_of_range:
-        return v < 0 ? std::numeric_limits<long long>::min() : std::numeric_limits<long long>::max();
-    case Parse::not_a_number:
-        break;
-    }
-    fail(where(e), path, "expected an integer, got " + describe(node));
-}
-
-void Loader::read_double(std::string_view path, double& out, const std::function<bool(double)>& ok,
-                         const std::string& rule) const
-{
-    const Entry* e = find(path);
-    if (e == nullptr)
-        return;
-    const std::string p(path);
-    const double v = number_at(*e, e->value, p);
-    if (!ok(v))
-        fail(where(*e), p, rule + ", got " + describe(e->value));
-    out = v;
-}
-
-void Loader::read_int(std::string_view path, int& out, long long lo, long long hi, const std::string& rule) const
-{
-    const Entry* e = find(path);
-    if (e == nullptr)
-        return;
-    const std::string p(path);
-    const long long v = integer_at(*e, p);
-    if (v < lo || v > hi)
-        fail(where(*e), p, rule + ", got " + describe(e->value));
-    out = static_cast<int>(v);
-}
-
-void Loader::read_seed(std::uint64_t& out) const
-{
-    const Entry* e = find("seed");
-    if (e == nullptr)
-        return;
-    const YAML::Node& node = e->value;
-    const std::string rule = "must be an integer in [0, 18446744073709551615]";
-    if (!node.IsScalar() || is_quoted(node))
-        fail(where(*e), "seed", "expected a non-negative integer, got " + describe(node));
-    std::uint64_t v = 0;
-    switch (parse_integer(node.Scalar(), v)) {
-    case Parse::ok:
-        out = v;
-        return;
-    case Parse::out_of_range:
-        fail(where(*e), "seed", rule + ", got " + describe(node));
-    case Parse::not_a_number:
-        break;
-    }
-    long long negative = 0;
-    if (parse_integer(node.Scalar(), negative) != Parse::not_a_number)
-        fail(where(*e), "seed", rule + ", got " + describe(node));
-    fail(where(*e), "seed", "expected a non-negative integer, got " + describe(node));
-}
-
-void Loader::read_bool(std::string_view path, bool& out) const
-{
-    const Entry* e = find(path);
-    if (e == nullptr)
-        return;
-    const YAML::Node& node = e->value;
-    if (node.IsScalar() && !is_quoted(node)) {
-        // YAML 1.2 core schema booleans only: yes/no/on/off are not booleans there.
-        const std::string& s = node.Scalar();
-        if (s == "true" || s == "True" || s == "TRUE") {
-            out = true;
-            return;
-        }
-        if (s == "false" || s == "False" || s == "FALSE") {
-            out = false;
-            return;
-        }
-    }
-    fail(where(*e), path, "expected true or false, got " + describe(node));
-}
-
-void Loader::read_clock_mode(ClockMode& out) const
-{
-    const Entry* e = find("clock.mode");
-    if (e == nullptr)
-        return;
-    const YAML::Node& node = e->value;
-    if (node.IsScalar()) {
-        if (node.Scalar() == "lockstep") {
-            out = ClockMode::lockstep;
-            return;
-        }
-        if (node.Scalar() == "realtime") {
-            out = ClockMode::realtime;
-            return;
-        }
-    }
-    fail(where(*e), "clock.mode", "expected lockstep or realtime, got " + describe(node));
-}
-
-void Loader::read_angles(std::array<double, 8>& out) const
-{
-    constexpr std::string_view path = "robot.proximity_angles_deg";
-    const Entry* e = find(path);
-    if (e == nullptr)
-        return;
-    const YAML::Node& seq = e->value;
-    const std::string p(path);
-    if (!seq.IsSequence())
-        fail(where(*e), p, "expected a sequence of 8 numbers (degrees), got " + describe(seq));
-    if (seq.size() != out.size())
-        fail(where(*e), p, "expected exactly 8 numbers, got " + std::to_string(seq.size()));
-    std::array<double, 8> angles{};
-    for (std::size_t i = 0; i < angles.size(); ++i) {
-        const YAML::Node item = seq[i];
-        const std::string item_path = p + "[" + std::to_string(i) + "]";
-        const double v = number_at(*e, item, item_path);
-        if (!(v >= 0.0 && v < 360.0))
-            fail(where(*e, item), item_path, "must be in [0, 360), got " + describe(item));
-        angles[i] = v;
-    }
-    out = angles;
-}
-
-void Loader::read_ground_sensors(std::array<Vec2, 3>& out, double body_radius) const
-{
-    constexpr std::string_view path = "robot.ground_sensors";
-    const Entry* e = find(path);
-    if (e == nullptr)
-        return;
-    const YAML::Node& seq = e->value;
-    const std::string p(path);
-    if (!seq.IsSequence())
-        fail(where(*e), p, "expected a sequence of 3 [x, y] pairs (m), got " + describe(seq));
-    if (seq.size() != out.size())
-        fail(where(*e), p, "expected exactly 3 [x, y] pairs, got " + std::to_string(seq.size()));
-    std::array<Vec2, 3> sensors;
-    for (std::size_t i = 0; i < sensors.size(); ++i) {
-        const YAML::Node pair = seq[i];
-        const std::string item_path = p + "[" + std::to_string(i) + "]";
-        if (!pair.IsSequence() || pair.size() != 2)
-            fail(where(*e, pair), item_path, "expected an [x, y] pair, got " + describe(pair));
-        const double x = number_at(*e, pair[0], item_path + "[0]");
-        const double y = number_at(*e, pair[1], item_path + "[1]");
-        sensors[i] = Vec2{x, y};
-        // A ground sensor looks at the floor under the robot: it cannot stick out of the body.
-        if (sensors[i].norm() > body_radius)
-            fail(where(*e, pair), item_path,
-                 "must lie under the body: distance " + short_number(sensors[i].norm()) +
-                     " m from the centre exceeds robot.body_radius " + short_number(body_radius) + " m");
-    }
-    out = sensors;
-}
-
-// ---- the config ---------------------------------------------------------------------------------
-
 ScenarioConfig Loader::build() const
 {
     ScenarioConfig c;
-    const auto positive = [](double v) { return v > 0.0; };
-    const auto non_negative = [](double v) { return v >= 0.0; };
-
-    read_seed(c.seed);
-
-    read_clock_mode(c.clock.mode);
-    read_double("clock.tick", c.clock.tick, [](double v) { return v > 0.0 && v <= 1.0; }, "must be in (0, 1]");
-    read_double("clock.duration", c.clock.duration, [](double v) { return v > 0.0 && v <= 1e6; },
-                "must be in (0, 1e6]");
-    read_double("clock.dead_robot_timeout", c.clock.dead_robot_timeout, positive, "must be > 0");
-    read_double("clock.startup_timeout", c.clock.startup_timeout, positive, "must be > 0");
-
-    read_double("arena.area", c.arena.area, [](double v) { return v > 0.0 && v <= 10000.0; },
-                "must be in (0, 10000]");
-
-    read_double("swarm.density", c.swarm.density, non_negative, "must be >= 0");
-    read_int("swarm.robots", c.swarm.robots, 1, k_max_robots, "must be in [1, " + std::to_string(k_max_robots) + "]");
-
-    read_double("robot.body_radius", c.robot.body_radius, positive, "must be > 0");
-    read_double("robot.wheel_base", c.robot.wheel_base, positive, "must be > 0");
-    read_double("robot.cruise_speed", c.robot.cruise_speed, positive, "must be > 0");
-    read_double("robot.max_wheel_speed", c.robot.max_wheel_speed, positive, "must be > 0");
-    read_double("robot.proximity_range", c.robot.proximity_range, positive, "must be > 0");
-    read_angles(c.robot.proximity_angles_deg);
-    read_ground_sensors(c.robot.ground_sensors, c.robot.body_radius);
-
-    read_double("random_walk.mean_leg", c.random_walk.mean_leg, positive, "must be > 0");
-    read_double("random_walk.max_turn", c.random_walk.max_turn, positive, "must be > 0");
-    // Proximity readings are normalised to [0, 1] (ARGoS e-puck model).
-    read_double("random_walk.avoid_threshold", c.random_walk.avoid_threshold,
-                [](double v) { return v > 0.0 && v < 1.0; }, "must be in (0, 1)");
-
-    read_double("comm.range", c.comm.range, positive, "must be > 0");
-    read_bool("comm.line_of_sight", c.comm.line_of_sight);
-    read_profile_name(c.comm.profile);
-    const auto seconds_up_to = [](double max) { return [max](double v) { return v >= 0.0 && v <= max; }; };
-    read_double("comm.setup_delay", c.comm.setup_delay, seconds_up_to(60.0), "must be in [0, 60] s");
-    read_double("comm.latency", c.comm.latency, seconds_up_to(10.0), "must be in [0, 10] s");
-    read_double("comm.jitter", c.comm.jitter, seconds_up_to(10.0), "must be in [0, 10] s");
-    read_double("comm.bandwidth", c.comm.bandwidth, non_negative, "must be >= 0 (0: unlimited)");
-    read_double("comm.queue", c.comm.queue, [](double v) { return v >= 1.0 && v <= 1e9; },
-                "must be in [1, 1e9] bytes");
-    read_double("comm.loss", c.comm.loss, [](double v) { return v >= 0.0 && v < 1.0; }, "must be in [0, 1)");
-
-    read_double("fire.diameter", c.fire.diameter, positive, "must be > 0");
-    read_double("chain.period", c.chain.period, positive, "must be > 0");
-    read_double("chain.seal_until", c.chain.seal_until, non_negative, "must be >= 0");
-
-    read_int("glbs.r_est", c.glbs.r_est, 1, k_max_robots, "must be in [1, " + std::to_string(k_max_robots) + "]");
-    read_int("glbs.delta_r_sync", c.glbs.delta_r_sync, 0, k_max_robots,
-             "must be in [0, " + std::to_string(k_max_robots) + "]");
-    read_int("glbs.delta_r_async", c.glbs.delta_r_async, 0, k_max_robots,
-             "must be in [0, " + std::to_string(k_max_robots) + "]");
-    read_double("glbs.imposed_delay", c.glbs.imposed_delay, non_negative, "must be >= 0");
-
-    read_int("dds.domain", c.dds.domain, 0, k_max_dds_domain,
-             "must be in [0, " + std::to_string(k_max_dds_domain) + "] (Fast DDS default ports)");
-
+    for (const Field& f : fields())
+        if (const Entry* e = find(f.path))
+            f.read(Value(*e, m_name), c);
     check_consistency(c);
     return c;
 }
@@ -852,63 +960,31 @@ ScenarioConfig load_config_text(const std::string& text, const std::string& name
 
 std::string to_yaml(const ScenarioConfig& c)
 {
-    const auto d = [](double v) { return format_double(v); };
     std::ostringstream out;
     out << "# swarmswitch effective scenario config: every key, swarm.robots explicit.\n";
-    out << "seed: " << c.seed << "\n";
-    out << "clock:\n";
-    out << "  mode: " << (c.clock.mode == ClockMode::lockstep ? "lockstep" : "realtime") << "\n";
-    out << "  tick: " << d(c.clock.tick) << "\n";
-    out << "  duration: " << d(c.clock.duration) << "\n";
-    out << "  dead_robot_timeout: " << d(c.clock.dead_robot_timeout) << "\n";
-    out << "  startup_timeout: " << d(c.clock.startup_timeout) << "\n";
-    out << "arena:\n";
-    out << "  area: " << d(c.arena.area) << "\n";
-    out << "swarm:\n";
-    out << "  density: " << d(c.swarm.density) << "\n";
-    out << "  robots: " << c.swarm.robots << "\n";
-    out << "robot:\n";
-    out << "  body_radius: " << d(c.robot.body_radius) << "\n";
-    out << "  wheel_base: " << d(c.robot.wheel_base) << "\n";
-    out << "  cruise_speed: " << d(c.robot.cruise_speed) << "\n";
-    out << "  max_wheel_speed: " << d(c.robot.max_wheel_speed) << "\n";
-    out << "  proximity_range: " << d(c.robot.proximity_range) << "\n";
-    out << "  proximity_angles_deg: [";
-    for (std::size_t i = 0; i < c.robot.proximity_angles_deg.size(); ++i)
-        out << (i == 0 ? "" : ", ") << d(c.robot.proximity_angles_deg[i]);
-    out << "]\n";
-    out << "  ground_sensors: [";
-    for (std::size_t i = 0; i < c.robot.ground_sensors.size(); ++i)
-        out << (i == 0 ? "" : ", ") << "[" << d(c.robot.ground_sensors[i].x()) << ", "
-            << d(c.robot.ground_sensors[i].y()) << "]";
-    out << "]\n";
-    out << "random_walk:\n";
-    out << "  mean_leg: " << d(c.random_walk.mean_leg) << "\n";
-    out << "  max_turn: " << d(c.random_walk.max_turn) << "\n";
-    out << "  avoid_threshold: " << d(c.random_walk.avoid_threshold) << "\n";
-    out << "comm:\n";
-    out << "  range: " << d(c.comm.range) << "\n";
-    out << "  line_of_sight: " << (c.comm.line_of_sight ? "true" : "false") << "\n";
-    out << "  profile: " << c.comm.profile << "\n";
-    out << "  setup_delay: " << d(c.comm.setup_delay) << "\n";
-    out << "  latency: " << d(c.comm.latency) << "\n";
-    out << "  jitter: " << d(c.comm.jitter) << "\n";
-    out << "  bandwidth: " << d(c.comm.bandwidth) << "\n";
-    out << "  queue: " << d(c.comm.queue) << "\n";
-    out << "  loss: " << d(c.comm.loss) << "\n";
-    out << "fire:\n";
-    out << "  diameter: " << d(c.fire.diameter) << "\n";
-    out << "chain:\n";
-    out << "  period: " << d(c.chain.period) << "\n";
-    out << "  seal_until: " << d(c.chain.seal_until) << "\n";
-    out << "glbs:\n";
-    out << "  r_est: " << c.glbs.r_est << "\n";
-    out << "  delta_r_sync: " << c.glbs.delta_r_sync << "\n";
-    out << "  delta_r_async: " << c.glbs.delta_r_async << "\n";
-    out << "  imposed_delay: " << d(c.glbs.imposed_delay) << "\n";
-    out << "dds:\n";
-    out << "  domain: " << c.dds.domain << "\n";
+    std::string_view section;
+    for (const Field& f : fields()) {
+        const auto dot = f.path.find('.');
+        if (dot == std::string_view::npos) {
+            out << f.path << ": " << f.write(c) << "\n";
+            section = {};
+            continue;
+        }
+        if (f.path.substr(0, dot) != section) {
+            section = f.path.substr(0, dot);
+            out << section << ":\n";
+        }
+        out << "  " << f.path.substr(dot + 1) << ": " << f.write(c) << "\n";
+    }
     return out.str();
+}
+
+std::vector<ConfigKey> config_keys()
+{
+    std::vector<ConfigKey> out;
+    for (const Field& f : fields())
+        out.push_back(ConfigKey{std::string(f.path), std::string(f.example), f.from_profile});
+    return out;
 }
 
 } // namespace swarm

@@ -34,4 +34,14 @@ ScenarioConfig load_config_text(const std::string& text, const std::string& name
 /// back the same ScenarioConfig.
 std::string to_yaml(const ScenarioConfig& config);
 
+/// One key of the config, as the loader's field table has it.
+struct ConfigKey {
+    std::string path;    ///< "section.key", or "key" for a top-level value
+    std::string example; ///< a valid YAML value other than the default, for tests
+    bool from_profile;   ///< a comm model key, which a config/comm/ profile gives when the config does not
+};
+
+/// Every key the loader reads and to_yaml() writes, in the snapshot's order.
+std::vector<ConfigKey> config_keys();
+
 } // namespace swarm

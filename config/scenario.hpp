@@ -1,6 +1,7 @@
 #pragma once
 // The validated scenario: what every core is built from. Plain data, no yaml-cpp; produced only by
-// config/loader (which checks every field), so cores may trust it.
+// config/loader (which checks every field), so cores may trust it. A new field also needs its row
+// in config/loader.cpp's field table and its line in config/default.yaml.
 #include "common/geometry.hpp"
 
 #include <array>
@@ -18,16 +19,19 @@ struct ClockConfig {
     double duration = 300.0;           ///< s of sim time the run lasts
     double dead_robot_timeout = 10.0;  ///< wall s without an acknowledgement before a robot is dead
     double startup_timeout = 60.0;     ///< wall s the world waits for every node to come up
+    friend bool operator==(const ClockConfig&, const ClockConfig&) = default;
 };
 
 struct ArenaConfig {
     double area = 7.0; ///< m², square
     double side() const { return std::sqrt(area); }
+    friend bool operator==(const ArenaConfig&, const ArenaConfig&) = default;
 };
 
 struct SwarmConfig {
     double density = 3.0; ///< robots per m²
     int robots = 21;      ///< N = round(area × density), or set explicitly
+    friend bool operator==(const SwarmConfig&, const SwarmConfig&) = default;
 };
 
 struct RobotConfig {
@@ -39,12 +43,14 @@ struct RobotConfig {
     std::array<double, 8> proximity_angles_deg{17, 50, 90, 150, 210, 270, 310, 343};
     /// Robot frame: x forward, y left, metres from the centre.
     std::array<Vec2, 3> ground_sensors{Vec2{0.03, -0.009}, Vec2{0.03, 0.0}, Vec2{0.03, 0.009}};
+    friend bool operator==(const RobotConfig&, const RobotConfig&) = default;
 };
 
 struct RandomWalkConfig {
     double mean_leg = 4.0;            ///< s, mean of the exponential straight-leg length
     double max_turn = 0.8;            ///< s, turns last uniform [0, max_turn]
     double avoid_threshold = 0.1;     ///< proximity reading above which a robot turns away
+    friend bool operator==(const RandomWalkConfig&, const RandomWalkConfig&) = default;
 };
 
 /// Who can talk to whom (the link mask), and what the network between two linked robots does
@@ -60,10 +66,12 @@ struct CommConfig {
     double bandwidth = 0.0;   ///< bytes per s of sim time per directed link; 0 = unlimited
     double queue = 65536.0;   ///< bytes that may wait on one link (with a bandwidth)
     double loss = 0.0;        ///< probability that a message is lost, in [0, 1)
+    friend bool operator==(const CommConfig&, const CommConfig&) = default;
 };
 
 struct FireConfig {
     double diameter = 0.60; ///< m (paper, Table 1)
+    friend bool operator==(const FireConfig&, const FireConfig&) = default;
 };
 
 struct ChainConfig {
@@ -71,6 +79,7 @@ struct ChainConfig {
     /// s of sim time after which no robot seals (0: until the end). Lets an experiment or a test
     /// watch the swarm converge on one head after the last block.
     double seal_until = 0.0;
+    friend bool operator==(const ChainConfig&, const ChainConfig&) = default;
 };
 
 struct GlbsConfig {
@@ -80,10 +89,12 @@ struct GlbsConfig {
     double imposed_delay = 10.0; ///< Δt, s
     int r_sync() const { return r_est + delta_r_sync; }
     int r_async() const { return r_sync() + delta_r_async; }
+    friend bool operator==(const GlbsConfig&, const GlbsConfig&) = default;
 };
 
 struct DdsConfig {
     int domain = 0;
+    friend bool operator==(const DdsConfig&, const DdsConfig&) = default;
 };
 
 struct ScenarioConfig {
@@ -100,6 +111,8 @@ struct ScenarioConfig {
     DdsConfig dds;
 
     std::uint64_t total_ticks() const { return static_cast<std::uint64_t>(std::llround(clock.duration / clock.tick)); }
+
+    friend bool operator==(const ScenarioConfig&, const ScenarioConfig&) = default;
 };
 
 } // namespace swarm

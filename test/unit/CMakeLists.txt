@@ -7,8 +7,8 @@ function(swarm_unit_test name)
 endfunction()
 
 swarm_unit_test(unit_config
-    SOURCES config/loader_test.cpp config/command_line_test.cpp
-    LIBS swarm::config)
+    SOURCES config/loader_test.cpp config/fields_test.cpp config/command_line_test.cpp
+    LIBS swarm::config yaml-cpp)
 target_compile_definitions(unit_config PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 swarm_unit_test(unit_world_core

@@ -1,4 +1,5 @@
 #include "config/loader.hpp"
+#include "test/unit/config/print_config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,43 +10,6 @@ namespace swarm {
 namespace {
 
 const std::string k_default_yaml = std::string(SWARM_SOURCE_DIR) + "/config/default.yaml";
-
-/// Field-by-field equality with a readable failure (ScenarioConfig has no operator==).
-void expect_same(const ScenarioConfig& a, const ScenarioConfig& b)
-{
-    EXPECT_EQ(a.seed, b.seed);
-    EXPECT_EQ(a.clock.mode, b.clock.mode);
-    EXPECT_EQ(a.clock.tick, b.clock.tick);
-    EXPECT_EQ(a.clock.duration, b.clock.duration);
-    EXPECT_EQ(a.clock.dead_robot_timeout, b.clock.dead_robot_timeout);
-    EXPECT_EQ(a.clock.startup_timeout, b.clock.startup_timeout);
-    EXPECT_EQ(a.arena.area, b.arena.area);
-    EXPECT_EQ(a.swarm.density, b.swarm.density);
-    EXPECT_EQ(a.swarm.robots, b.swarm.robots);
-    EXPECT_EQ(a.robot.body_radius, b.robot.body_radius);
-    EXPECT_EQ(a.robot.wheel_base, b.robot.wheel_base);
-    EXPECT_EQ(a.robot.cruise_speed, b.robot.cruise_speed);
-    EXPECT_EQ(a.robot.max_wheel_speed, b.robot.max_wheel_speed);
-    EXPECT_EQ(a.robot.proximity_range, b.robot.proximity_range);
-    EXPECT_EQ(a.robot.proximity_angles_deg, b.robot.proximity_angles_deg);
-    for (std::size_t i = 0; i < a.robot.ground_sensors.size(); ++i) {
-        EXPECT_EQ(a.robot.ground_sensors[i].x(), b.robot.ground_sensors[i].x()) << "ground sensor " << i;
-        EXPECT_EQ(a.robot.ground_sensors[i].y(), b.robot.ground_sensors[i].y()) << "ground sensor " << i;
-    }
-    EXPECT_EQ(a.random_walk.mean_leg, b.random_walk.mean_leg);
-    EXPECT_EQ(a.random_walk.max_turn, b.random_walk.max_turn);
-    EXPECT_EQ(a.random_walk.avoid_threshold, b.random_walk.avoid_threshold);
-    EXPECT_EQ(a.comm.range, b.comm.range);
-    EXPECT_EQ(a.comm.line_of_sight, b.comm.line_of_sight);
-    EXPECT_EQ(a.fire.diameter, b.fire.diameter);
-    EXPECT_EQ(a.chain.period, b.chain.period);
-    EXPECT_EQ(a.chain.seal_until, b.chain.seal_until);
-    EXPECT_EQ(a.glbs.r_est, b.glbs.r_est);
-    EXPECT_EQ(a.glbs.delta_r_sync, b.glbs.delta_r_sync);
-    EXPECT_EQ(a.glbs.delta_r_async, b.glbs.delta_r_async);
-    EXPECT_EQ(a.glbs.imposed_delay, b.glbs.imposed_delay);
-    EXPECT_EQ(a.dds.domain, b.dds.domain);
-}
 
 /// The message of the ConfigError that loading `text` as "x.yaml" throws ("" if none).
 std::string error_of(const std::string& text, const std::vector<ConfigOverride>& overrides = {})
@@ -74,7 +38,7 @@ std::string error_of_set(const std::string& argument, const std::string& text = 
 TEST(Loader, DefaultYamlEqualsStructDefaultsWith21Robots)
 {
     const ScenarioConfig c = load_config(k_default_yaml);
-    expect_same(c, ScenarioConfig{});
+    EXPECT_EQ(c, ScenarioConfig{});
     EXPECT_EQ(c.swarm.robots, 21);
     EXPECT_EQ(c.seed, 1u);
     EXPECT_EQ(c.arena.area, 7.0);
@@ -108,8 +72,8 @@ TEST(Loader, ExplicitRobotsWinOverDensity)
 
 TEST(Loader, MissingKeysKeepDefaults)
 {
-    expect_same(load_config_text("", "empty.yaml"), ScenarioConfig{});
-    expect_same(load_config_text("# nothing\narena:\n", "x.yaml"), ScenarioConfig{});
+    EXPECT_EQ(load_config_text("", "empty.yaml"), ScenarioConfig{});
+    EXPECT_EQ(load_config_text("# nothing\narena:\n", "x.yaml"), ScenarioConfig{});
 
     const ScenarioConfig c = load_config_text("seed: 7\nclock:\n  mode: realtime\ncomm:\n  line_of_sight: false\n"
                                               "glbs: {imposed_delay: 2.5}\n",
@@ -119,7 +83,7 @@ TEST(Loader, MissingKeysKeepDefaults)
     expected.clock.mode = ClockMode::realtime;
     expected.comm.line_of_sight = false;
     expected.glbs.imposed_delay = 2.5;
-    expect_same(c, expected);
+    EXPECT_EQ(c, expected);
 }
 
 TEST(Loader, SequencesAreRead)
@@ -340,7 +304,7 @@ TEST(Overrides, FileErrorsStillNameTheFileLine)
 TEST(ToYaml, RoundTripsEveryField)
 {
     ScenarioConfig c = load_config(k_default_yaml);
-    expect_same(load_config_text(to_yaml(c), "snap"), c);
+    EXPECT_EQ(load_config_text(to_yaml(c), "snap"), c);
 
     // Values with no short decimal form, and every field away from its default.
     c.seed = 18446744073709551615u;
@@ -375,7 +339,7 @@ TEST(ToYaml, RoundTripsEveryField)
 
     const std::string text = to_yaml(c);
     EXPECT_CONTAINS(text, "  robots: 17\n");
-    expect_same(load_config_text(text, "snap"), c);
+    EXPECT_EQ(load_config_text(text, "snap"), c);
 }
 
 TEST(ToYaml, DefaultSnapshotWritesRobotsExplicitly)
