@@ -1,7 +1,7 @@
 #pragma once
 // The validated scenario: what every core is built from. Plain data, no yaml-cpp; produced only by
 // config/loader (which checks every field), so cores may trust it. A new field also needs its row
-// in config/loader.cpp's field table and its line in config/default.yaml.
+// in config/fields.cpp's field table and its line in config/default.yaml.
 #include "common/geometry.hpp"
 
 #include <array>
