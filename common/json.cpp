@@ -21,7 +21,7 @@ public:
 
 private:
     // Deep nesting only comes from a broken file; stop before the stack does.
-    static constexpr int k_max_depth = 64;
+    static constexpr int max_depth = 64;
 
     [[noreturn]] void fail(const std::string& reason) const {
         throw JsonError("column " + std::to_string(m_pos + 1) + ": " + reason);
@@ -47,7 +47,7 @@ private:
     }
 
     JsonValue value(int depth) {
-        if (depth > k_max_depth) fail("nesting too deep");
+        if (depth > max_depth) fail("nesting too deep");
         JsonValue v;
         const char c = peek();
         if (c == '{') {

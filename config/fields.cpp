@@ -112,7 +112,7 @@ long long Value::integer(const std::string& path) const
 namespace {
 
 // Fast DDS: the highest domain id whose default ports fit in 16 bits.
-constexpr int k_max_dds_domain = 232;
+constexpr int max_dds_domain = 232;
 
 /// Shortest text that reads back to exactly `v`, always with a '.' so that every YAML reader
 /// (also YAML 1.1 ones such as PyYAML) sees a float: 7 → "7.0", 1e6 → "1.0e+06".
@@ -158,8 +158,8 @@ struct Rule {
     std::string_view text;
 };
 
-constexpr Rule k_positive{[](double v) { return v > 0.0; }, "must be > 0"};
-constexpr Rule k_non_negative{[](double v) { return v >= 0.0; }, "must be >= 0"};
+constexpr Rule positive{[](double v) { return v > 0.0; }, "must be > 0"};
+constexpr Rule non_negative{[](double v) { return v >= 0.0; }, "must be >= 0"};
 
 /// A comm model key, which a profile gives when the config does not.
 Field from_profile(Field f)
@@ -423,20 +423,20 @@ const std::vector<Field>& fields()
                {[](double v) { return v > 0.0 && v <= 1.0; }, "must be in (0, 1]"}, "0.05"),
         number("clock.duration", Member{&C::clock, &ClockConfig::duration},
                {[](double v) { return v > 0.0 && v <= 1e6; }, "must be in (0, 1e6]"}, "120.5"),
-        number("clock.dead_robot_timeout", Member{&C::clock, &ClockConfig::dead_robot_timeout}, k_positive, "2.5"),
-        number("clock.startup_timeout", Member{&C::clock, &ClockConfig::startup_timeout}, k_positive, "30"),
+        number("clock.dead_robot_timeout", Member{&C::clock, &ClockConfig::dead_robot_timeout}, positive, "2.5"),
+        number("clock.startup_timeout", Member{&C::clock, &ClockConfig::startup_timeout}, positive, "30"),
 
         number("arena.area", Member{&C::arena, &ArenaConfig::area},
                {[](double v) { return v > 0.0 && v <= 10000.0; }, "must be in (0, 10000]"}, "14"),
 
-        number("swarm.density", Member{&C::swarm, &SwarmConfig::density}, k_non_negative, "2"),
-        integer("swarm.robots", Member{&C::swarm, &SwarmConfig::robots}, 1, k_max_robots, "10"),
+        number("swarm.density", Member{&C::swarm, &SwarmConfig::density}, non_negative, "2"),
+        integer("swarm.robots", Member{&C::swarm, &SwarmConfig::robots}, 1, max_robots, "10"),
 
-        number("robot.body_radius", Member{&C::robot, &RobotConfig::body_radius}, k_positive, "0.04"),
-        number("robot.wheel_base", Member{&C::robot, &RobotConfig::wheel_base}, k_positive, "0.05"),
-        number("robot.cruise_speed", Member{&C::robot, &RobotConfig::cruise_speed}, k_positive, "0.08"),
-        number("robot.max_wheel_speed", Member{&C::robot, &RobotConfig::max_wheel_speed}, k_positive, "0.15"),
-        number("robot.proximity_range", Member{&C::robot, &RobotConfig::proximity_range}, k_positive, "0.12"),
+        number("robot.body_radius", Member{&C::robot, &RobotConfig::body_radius}, positive, "0.04"),
+        number("robot.wheel_base", Member{&C::robot, &RobotConfig::wheel_base}, positive, "0.05"),
+        number("robot.cruise_speed", Member{&C::robot, &RobotConfig::cruise_speed}, positive, "0.08"),
+        number("robot.max_wheel_speed", Member{&C::robot, &RobotConfig::max_wheel_speed}, positive, "0.15"),
+        number("robot.proximity_range", Member{&C::robot, &RobotConfig::proximity_range}, positive, "0.12"),
         numbers<8>("robot.proximity_angles_deg", Member{&C::robot, &RobotConfig::proximity_angles_deg},
                    {[](double v) { return v >= 0.0 && v < 360.0; }, "must be in [0, 360)"}, "degrees",
                    "[0, 45, 90, 135, 180, 225, 270, 315]"),
@@ -451,13 +451,13 @@ const std::vector<Field>& fields()
             },
             "m", "[[0.02, -0.01], [0.02, 0.0], [0.02, 0.01]]"),
 
-        number("random_walk.mean_leg", Member{&C::random_walk, &RandomWalkConfig::mean_leg}, k_positive, "3.5"),
-        number("random_walk.max_turn", Member{&C::random_walk, &RandomWalkConfig::max_turn}, k_positive, "0.5"),
+        number("random_walk.mean_leg", Member{&C::random_walk, &RandomWalkConfig::mean_leg}, positive, "3.5"),
+        number("random_walk.max_turn", Member{&C::random_walk, &RandomWalkConfig::max_turn}, positive, "0.5"),
         // Proximity readings are normalised to [0, 1] (ARGoS e-puck model).
         number("random_walk.avoid_threshold", Member{&C::random_walk, &RandomWalkConfig::avoid_threshold},
                {[](double v) { return v > 0.0 && v < 1.0; }, "must be in (0, 1)"}, "0.3"),
 
-        number("comm.range", Member{&C::comm, &CommConfig::range}, k_positive, "0.5"),
+        number("comm.range", Member{&C::comm, &CommConfig::range}, positive, "0.5"),
         boolean("comm.line_of_sight", Member{&C::comm, &CommConfig::line_of_sight}, "false"),
         name("comm.profile", Member{&C::comm, &CommConfig::profile}, is_profile_name,
              "the name of a file in config/comm/ (lower-case letters, digits, _ and -)", "ideal"),
@@ -468,23 +468,23 @@ const std::vector<Field>& fields()
         from_profile(number("comm.jitter", Member{&C::comm, &CommConfig::jitter},
                             {seconds_up_to_10, "must be in [0, 10] s"}, "0.1")),
         from_profile(number("comm.bandwidth", Member{&C::comm, &CommConfig::bandwidth},
-                            {k_non_negative.ok, "must be >= 0 (0: unlimited)"}, "50000")),
+                            {non_negative.ok, "must be >= 0 (0: unlimited)"}, "50000")),
         from_profile(number("comm.queue", Member{&C::comm, &CommConfig::queue},
                             {[](double v) { return v >= 1.0 && v <= 1e9; }, "must be in [1, 1e9] bytes"}, "1024")),
         from_profile(number("comm.loss", Member{&C::comm, &CommConfig::loss},
                             {[](double v) { return v >= 0.0 && v < 1.0; }, "must be in [0, 1)"}, "0.1")),
 
-        number("fire.diameter", Member{&C::fire, &FireConfig::diameter}, k_positive, "0.5"),
+        number("fire.diameter", Member{&C::fire, &FireConfig::diameter}, positive, "0.5"),
 
-        number("chain.period", Member{&C::chain, &ChainConfig::period}, k_positive, "1.5"),
-        number("chain.seal_until", Member{&C::chain, &ChainConfig::seal_until}, k_non_negative, "100"),
+        number("chain.period", Member{&C::chain, &ChainConfig::period}, positive, "1.5"),
+        number("chain.seal_until", Member{&C::chain, &ChainConfig::seal_until}, non_negative, "100"),
 
-        integer("glbs.r_est", Member{&C::glbs, &GlbsConfig::r_est}, 1, k_max_robots, "5"),
-        integer("glbs.delta_r_sync", Member{&C::glbs, &GlbsConfig::delta_r_sync}, 0, k_max_robots, "3"),
-        integer("glbs.delta_r_async", Member{&C::glbs, &GlbsConfig::delta_r_async}, 0, k_max_robots, "2"),
-        number("glbs.imposed_delay", Member{&C::glbs, &GlbsConfig::imposed_delay}, k_non_negative, "2.5"),
+        integer("glbs.r_est", Member{&C::glbs, &GlbsConfig::r_est}, 1, max_robots, "5"),
+        integer("glbs.delta_r_sync", Member{&C::glbs, &GlbsConfig::delta_r_sync}, 0, max_robots, "3"),
+        integer("glbs.delta_r_async", Member{&C::glbs, &GlbsConfig::delta_r_async}, 0, max_robots, "2"),
+        number("glbs.imposed_delay", Member{&C::glbs, &GlbsConfig::imposed_delay}, non_negative, "2.5"),
 
-        integer("dds.domain", Member{&C::dds, &DdsConfig::domain}, 0, k_max_dds_domain, "7",
+        integer("dds.domain", Member{&C::dds, &DdsConfig::domain}, 0, max_dds_domain, "7",
                 " (Fast DDS default ports)"),
     };
     return table;

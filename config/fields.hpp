@@ -14,7 +14,7 @@
 
 namespace swarm::config_fields {
 
-constexpr int k_max_robots = 1000;
+constexpr int max_robots = 1000;
 
 // ---- messages: "WHERE: key.path: reason" ---------------------------------------------------------
 

@@ -37,14 +37,14 @@ using config_fields::fail;
 using config_fields::Field;
 using config_fields::fields;
 using config_fields::join;
-using config_fields::k_max_robots;
+using config_fields::max_robots;
 using config_fields::short_number;
 using config_fields::Value;
 using yaml::one_line;
 
-constexpr std::string_view k_top_level = "(top level)";
+constexpr std::string_view top_level = "(top level)";
 
-constexpr double k_max_total_ticks = 1e9;
+constexpr double max_total_ticks = 1e9;
 
 std::string read_file(const std::string& path)
 {
@@ -197,7 +197,7 @@ YAML::Node Loader::load_root(const std::string& text) const
     if (docs.empty())
         return YAML::Node(); // an empty file: every key keeps its default
     if (docs.size() > 1)
-        fail(where_line(docs[1]), k_top_level,
+        fail(where_line(docs[1]), top_level,
              "expected one YAML document, got " + std::to_string(docs.size()));
     return docs.front();
 }
@@ -218,14 +218,14 @@ void Loader::add_root(const YAML::Node& root, std::span<const Section> sections,
         return out;
     };
     if (!root.IsMap())
-        fail(where_line(root), k_top_level, "expected a map of sections (" + allowed() + "), got " + describe(root));
+        fail(where_line(root), top_level, "expected a map of sections (" + allowed() + "), got " + describe(root));
 
     std::map<std::string, int, std::less<>> seen;
     for (const auto& kv : root) {
         const YAML::Node& key = kv.first;
         const YAML::Node& value = kv.second;
         if (!key.IsScalar())
-            fail(where_line(key), k_top_level, "keys must be plain names, got " + describe(key));
+            fail(where_line(key), top_level, "keys must be plain names, got " + describe(key));
         const std::string& name = key.Scalar();
         const int line = key.Mark().line + 1;
         if (auto [it, fresh] = seen.emplace(name, line); !fresh)
@@ -343,11 +343,11 @@ void Loader::check_consistency(ScenarioConfig& c) const
     // N: explicit swarm.robots wins; otherwise N = round(area × density), as in the paper's Table 1.
     if (find("swarm.robots") == nullptr) {
         const double n = std::round(c.arena.area * c.swarm.density);
-        if (!(n >= 1.0 && n <= k_max_robots))
+        if (!(n >= 1.0 && n <= max_robots))
             fail(where_any({"swarm.density", "arena.area"}), "swarm.density",
                  "round(arena.area x swarm.density) = round(" + short_number(c.arena.area) + " x " +
                      short_number(c.swarm.density) + ") gives " + short_number(n) + " robots, must be in [1, " +
-                     std::to_string(k_max_robots) + "] (or set swarm.robots)");
+                     std::to_string(max_robots) + "] (or set swarm.robots)");
         c.swarm.robots = static_cast<int>(n);
     }
 
@@ -390,7 +390,7 @@ void Loader::check_consistency(ScenarioConfig& c) const
         fail(where_any({"clock.duration", "clock.tick"}), "clock.duration",
              "must be at least one clock.tick (" + short_number(c.clock.tick) + " s), got " +
                  short_number(c.clock.duration));
-    if (c.clock.duration / c.clock.tick > k_max_total_ticks)
+    if (c.clock.duration / c.clock.tick > max_total_ticks)
         fail(where_any({"clock.tick", "clock.duration"}), "clock.duration",
              "clock.duration / clock.tick = " + short_number(c.clock.duration / c.clock.tick) +
                  " ticks, must be <= 1e9");

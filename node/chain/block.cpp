@@ -6,19 +6,19 @@
 namespace swarm::chain {
 namespace {
 
-constexpr std::string_view k_seal_tag = "swarmswitch/block/seal";
-constexpr std::string_view k_hash_tag = "swarmswitch/block";
-constexpr std::string_view k_tx_root_tag = "swarmswitch/block/tx_root";
+constexpr std::string_view seal_tag = "swarmswitch/block/seal";
+constexpr std::string_view hash_tag = "swarmswitch/block";
+constexpr std::string_view tx_root_tag = "swarmswitch/block/tx_root";
 
 // EIP-225: DIFF_NOTURN = 1, DIFF_INTURN = 2.
-constexpr std::uint32_t k_diff_noturn = 1;
-constexpr std::uint32_t k_diff_inturn = 2;
+constexpr std::uint32_t diff_noturn = 1;
+constexpr std::uint32_t diff_inturn = 2;
 
 // The encoded sizes, to show that max_block_transactions keeps every block within max_block_size,
 // so check() of a decoded or locally built block needs no second size bound.
-constexpr std::size_t k_header_size = 1 + 32 + 8 + 8 + 20 + 4 + 32 + 32;
-constexpr std::size_t k_max_tx_size = 1 + 20 + 8 + 1 + 8 + 64; // report_fire is the longest call
-static_assert(k_header_size + 4 + max_block_transactions * k_max_tx_size + 64 <= max_block_size);
+constexpr std::size_t header_size = 1 + 32 + 8 + 8 + 20 + 4 + 32 + 32;
+constexpr std::size_t max_tx_size = 1 + 20 + 8 + 1 + 8 + 64; // report_fire is the longest call
+static_assert(header_size + 4 + max_block_transactions * max_tx_size + 64 <= max_block_size);
 
 } // namespace
 
@@ -97,14 +97,14 @@ Result<Block, DecodeError> decode_block(const Bytes& data)
     return block;
 }
 
-Hash seal_hash(const BlockHeader& header) { return tagged_hash(k_seal_tag, encode(header)); }
+Hash seal_hash(const BlockHeader& header) { return tagged_hash(seal_tag, encode(header)); }
 
 Hash block_hash(const Block& block)
 {
     Encoder out;
     encode(out, block.header);
     out.fixed(block.seal);
-    return tagged_hash(k_hash_tag, out.data());
+    return tagged_hash(hash_tag, out.data());
 }
 
 Hash tx_root(const std::vector<Transaction>& transactions)
@@ -117,7 +117,7 @@ Hash tx_root(const std::vector<Transaction>& transactions)
         const Hash h = tx_hash(tx);
         hashes.insert(hashes.end(), h.begin(), h.end());
     }
-    return tagged_hash(k_tx_root_tag, hashes);
+    return tagged_hash(tx_root_tag, hashes);
 }
 
 void seal(Block& block, const KeyPair& key)
@@ -149,7 +149,7 @@ std::optional<BlockError> check(const Block& block, const Genesis& genesis)
     const auto& h = block.header;
     // EIP-225: difficulty is DIFF_INTURN (2) or DIFF_NOTURN (1); which one is right depends on the
     // parent's number and is checked with the Clique rules.
-    if (h.difficulty != k_diff_noturn && h.difficulty != k_diff_inturn)
+    if (h.difficulty != diff_noturn && h.difficulty != diff_inturn)
         return BlockError::bad_difficulty;
     // EIP-225 lets sealers vote signers in and out; this swarm's signer set is fixed in the
     // genesis (every robot is a sealer, DESIGN.md "Genesis"), so only genesis sealers may seal.

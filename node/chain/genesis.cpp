@@ -7,7 +7,7 @@
 namespace swarm::chain {
 namespace {
 
-constexpr std::string_view k_hash_tag = "swarmswitch/genesis";
+constexpr std::string_view hash_tag = "swarmswitch/genesis";
 
 bool by_address(const Sealer& a, const Sealer& b) { return a.address < b.address; }
 
@@ -133,7 +133,7 @@ Hash genesis_hash(const Genesis& genesis)
     // to the trigger, so one run answers every Δt (issue 5).
     Genesis consensus = genesis;
     consensus.contract.imposed_delay_ms = 0;
-    return tagged_hash(k_hash_tag, encode(consensus));
+    return tagged_hash(hash_tag, encode(consensus));
 }
 
 Block genesis_block(const Genesis& genesis, const Hash& initial_state_root)

@@ -29,7 +29,7 @@ using MdCtxPtr = std::unique_ptr<EVP_MD_CTX, MdCtxFree>;
 using PkeyPtr = std::unique_ptr<EVP_PKEY, PkeyFree>;
 
 // A PEM that large is not a key; the bound also keeps the length inside BIO_new_mem_buf's int.
-constexpr std::size_t k_max_pem_size = 64 * 1024;
+constexpr std::size_t max_pem_size = 64 * 1024;
 
 // OpenSSL records why a call failed in a per-thread queue; we report our own reason instead, and
 // clear the queue so that an old entry never shows up in someone else's error later.
@@ -48,8 +48,8 @@ int no_password(char*, int, int, void*) { return 0; }
 // may hand us one, so point at a real (unused) byte instead.
 const std::uint8_t* nonnull(const std::uint8_t* p)
 {
-    static constexpr std::uint8_t k_empty = 0;
-    return p ? p : &k_empty;
+    static constexpr std::uint8_t no_bytes = 0;
+    return p ? p : &no_bytes;
 }
 
 } // namespace
@@ -96,7 +96,7 @@ Result<KeyPair, KeyError> KeyPair::from_seed(const KeySeed& seed)
 
 Result<KeyPair, KeyError> KeyPair::from_pem(std::string_view pem)
 {
-    if (pem.empty() || pem.size() > k_max_pem_size)
+    if (pem.empty() || pem.size() > max_pem_size)
         return KeyError::invalid_pem;
     BioPtr bio(BIO_new_mem_buf(pem.data(), static_cast<int>(pem.size())));
     if (!bio)

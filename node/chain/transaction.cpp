@@ -8,8 +8,8 @@
 namespace swarm::chain {
 namespace {
 
-constexpr std::string_view k_sign_tag = "swarmswitch/tx/sign";
-constexpr std::string_view k_hash_tag = "swarmswitch/tx";
+constexpr std::string_view sign_tag = "swarmswitch/tx/sign";
+constexpr std::string_view hash_tag = "swarmswitch/tx";
 
 // Every field but the signature, in wire order (shared by the encoding and the signing payload so
 // that the two can never disagree about what a transaction says).
@@ -92,7 +92,7 @@ Bytes signing_payload(std::uint32_t chain_id, const Transaction& tx)
     Encoder out;
     // Domain separation: the tag (and its terminating zero) makes a transaction payload differ from
     // every other message a sealer signs (block seals use their own tag).
-    for (const char ch : k_sign_tag)
+    for (const char ch : sign_tag)
         out.u8(static_cast<std::uint8_t>(ch));
     out.u8(0);
     out.u8(transaction_format_version);
@@ -107,7 +107,7 @@ void sign(Transaction& tx, std::uint32_t chain_id, const KeyPair& key)
     tx.signature = key.sign(signing_payload(chain_id, tx));
 }
 
-Hash tx_hash(const Transaction& tx) { return tagged_hash(k_hash_tag, encode(tx)); }
+Hash tx_hash(const Transaction& tx) { return tagged_hash(hash_tag, encode(tx)); }
 
 std::string_view to_string(TxError e)
 {

@@ -19,11 +19,11 @@ namespace swarm::chain_files {
 namespace {
 
 // A genesis of max_sealers sealers is about 150 KiB of YAML.
-constexpr std::size_t k_max_genesis_file_size = 4 * 1024 * 1024;
+constexpr std::size_t max_genesis_file_size = 4 * 1024 * 1024;
 
-constexpr std::string_view k_top_keys[] = {"chain_id", "period_ms", "sealers", "contract"};
-constexpr std::string_view k_sealer_keys[] = {"address", "public_key"};
-constexpr std::string_view k_contract_keys[] = {"r_est", "delta_r_sync", "delta_r_async", "imposed_delay_ms",
+constexpr std::string_view top_keys[] = {"chain_id", "period_ms", "sealers", "contract"};
+constexpr std::string_view sealer_keys[] = {"address", "public_key"};
+constexpr std::string_view contract_keys[] = {"r_est", "delta_r_sync", "delta_r_async", "imposed_delay_ms",
                                                 "same_fire_radius_mm"};
 
 // Keeps a message on one line, whatever the YAML text held. Unlike the config loader's
@@ -186,7 +186,7 @@ chain::Genesis genesis_from_yaml(const std::string& text, const std::string& nam
         throw std::runtime_error(one_line(name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg));
     }
     const Reader r(name);
-    r.expect_keys(root, "", k_top_keys);
+    r.expect_keys(root, "", top_keys);
 
     chain::Genesis g;
     g.chain_id = r.u32_value(root["chain_id"], "chain_id");
@@ -204,7 +204,7 @@ chain::Genesis genesis_from_yaml(const std::string& text, const std::string& nam
     for (std::size_t i = 0; i < sealers.size(); ++i) {
         const YAML::Node s = sealers[i];
         const std::string path = "sealers[" + std::to_string(i) + "]";
-        r.expect_keys(s, path, k_sealer_keys);
+        r.expect_keys(s, path, sealer_keys);
         chain::Sealer sealer;
         sealer.address = r.hex_value<20>(s["address"], path + ".address");
         sealer.key = r.hex_value<32>(s["public_key"], path + ".public_key");
@@ -219,7 +219,7 @@ chain::Genesis genesis_from_yaml(const std::string& text, const std::string& nam
     }
 
     const YAML::Node contract = root["contract"];
-    r.expect_keys(contract, "contract", k_contract_keys);
+    r.expect_keys(contract, "contract", contract_keys);
     auto& c = g.contract;
     c.r_est = r.u32_value(contract["r_est"], "contract.r_est");
     if (c.r_est == 0)
@@ -251,7 +251,7 @@ void write_genesis_file(const std::string& path, const chain::Genesis& genesis)
 
 chain::Genesis read_genesis_file(const std::string& path)
 {
-    return genesis_from_yaml(yaml::read_text_file(path, k_max_genesis_file_size), path);
+    return genesis_from_yaml(yaml::read_text_file(path, max_genesis_file_size), path);
 }
 
 } // namespace swarm::chain_files

@@ -13,7 +13,7 @@ namespace swarm::chain_files {
 namespace {
 
 // A PKCS#8 Ed25519 PEM is 119 bytes; anything much larger is the wrong file.
-constexpr std::size_t k_max_key_file_size = 64 * 1024;
+constexpr std::size_t max_key_file_size = 64 * 1024;
 
 [[noreturn]] void fail(const std::string& path, const std::string& reason)
 {
@@ -65,13 +65,13 @@ chain::KeyPair read_key_file(const std::string& path)
     std::ifstream in(path, std::ios::binary);
     if (!in)
         fail(path, "cannot open: " + errno_text(errno));
-    std::string text(k_max_key_file_size + 1, '\0');
+    std::string text(max_key_file_size + 1, '\0');
     in.read(text.data(), static_cast<std::streamsize>(text.size()));
     if (in.bad())
         fail(path, "cannot read");
     text.resize(static_cast<std::size_t>(in.gcount()));
-    if (text.size() > k_max_key_file_size)
-        fail(path, "not a key file: larger than " + std::to_string(k_max_key_file_size) + " bytes");
+    if (text.size() > max_key_file_size)
+        fail(path, "not a key file: larger than " + std::to_string(max_key_file_size) + " bytes");
     auto key = chain::KeyPair::from_pem(text);
     if (!key) {
         switch (key.error()) {

@@ -11,7 +11,7 @@ namespace {
 
 // Ticks and Δt are both "nice" decimals in s; compare with a tolerance far below one tick so that
 // e.g. 3 ticks × 0.1 s is not found to exceed 0.3 s.
-constexpr double k_time_epsilon = 1e-9;
+constexpr double time_epsilon = 1e-9;
 
 struct Hit {
     Tick tick;
@@ -46,7 +46,7 @@ std::optional<double> difference(const Milestone& later, const Milestone& earlie
 
 bool criterion_holds(const Milestones& m, double delay) {
     if (!m.t_s2.time || !m.t_s3.time) return false;
-    return *m.t_s3.time - *m.t_s2.time <= delay + k_time_epsilon;
+    return *m.t_s3.time - *m.t_s2.time <= delay + time_epsilon;
 }
 
 // The first tick at which the robot's head named `block` (a reorg may take it away and bring it
@@ -180,7 +180,7 @@ Tick trigger_tick(std::int64_t ready_ms, double delay_s, double tick_s) {
 std::vector<double> delay_range(double from, double to, double step) {
     std::vector<double> out;
     if (step <= 0.0 || to < from) return out;
-    const auto n = static_cast<long long>(std::floor((to - from) / step + k_time_epsilon * 1e3));
+    const auto n = static_cast<long long>(std::floor((to - from) / step + time_epsilon * 1e3));
     for (long long i = 0; i <= n; ++i) {
         const double d = from + static_cast<double>(i) * step;
         out.push_back(std::round(d * 1e9) / 1e9);

@@ -81,14 +81,14 @@ bool is_hex(std::string_view s, std::size_t length) {
            std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
 }
 
-constexpr std::size_t k_hash_hex = 64;    // SHA-256
-constexpr std::size_t k_address_hex = 40; // 20 bytes
+constexpr std::size_t hash_hex = 64;    // SHA-256
+constexpr std::size_t address_hex = 40; // 20 bytes
 
 // A block hash or null; `key` names the field in errors.
 std::optional<std::string> block_or_null(const JsonValue& v, std::string_view key, const std::string& name,
                                          std::size_t line) {
     if (v.kind == JsonValue::Kind::null) return std::nullopt;
-    if (v.kind != JsonValue::Kind::string || !is_hex(v.string, k_hash_hex))
+    if (v.kind != JsonValue::Kind::string || !is_hex(v.string, hash_hex))
         fail(name, line, quoted(key) + " must be a block hash (64 lowercase hex digits) or null");
     return v.string;
 }
@@ -118,7 +118,7 @@ std::vector<std::string> addresses(const JsonValue& v, std::string_view key, con
     if (v.kind != JsonValue::Kind::array) fail(name, line, quoted(key) + " must be an array");
     std::vector<std::string> out;
     for (const JsonValue& e : v.array) {
-        if (e.kind != JsonValue::Kind::string || !is_hex(e.string, k_address_hex))
+        if (e.kind != JsonValue::Kind::string || !is_hex(e.string, address_hex))
             fail(name, line, quoted(key) + " must hold addresses (40 lowercase hex digits)");
         out.push_back(e.string);
     }
@@ -138,12 +138,12 @@ FinalHead parse_final(const JsonValue& f, const std::string& name, std::size_t l
     FinalHead h;
     h.height = count(in_final(ev::height), ev::height, name, line);
     const JsonValue& head = in_final(ev::head);
-    if (head.kind != JsonValue::Kind::string || !is_hex(head.string, k_hash_hex))
+    if (head.kind != JsonValue::Kind::string || !is_hex(head.string, hash_hex))
         fail(name, line, quoted(ev::head) + " must be a block hash (64 lowercase hex digits)");
     h.head = head.string;
     h.td = count(in_final(ev::td), ev::td, name, line);
     const JsonValue& address = in_final(ev::address);
-    if (address.kind != JsonValue::Kind::string || !is_hex(address.string, k_address_hex))
+    if (address.kind != JsonValue::Kind::string || !is_hex(address.string, address_hex))
         fail(name, line, quoted(ev::address) + " must be an address (40 lowercase hex digits)");
     h.address = address.string;
     const JsonValue& fire = in_final(ev::fire);

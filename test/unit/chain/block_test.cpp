@@ -14,12 +14,12 @@ protected:
     Block block = sealed_block(robot_key(1), some_txs());
 };
 
-constexpr std::size_t k_header_size = 1 + 32 + 8 + 8 + 20 + 4 + 32 + 32;
+constexpr std::size_t header_size = 1 + 32 + 8 + 8 + 20 + 4 + 32 + 32;
 
 TEST_F(BlockTest, HeaderRoundTrips)
 {
     const Bytes b = encode(block.header);
-    EXPECT_EQ(b.size(), k_header_size);
+    EXPECT_EQ(b.size(), header_size);
     EXPECT_EQ(b[0], block_format_version);
     const auto back = decode_header(b);
     ASSERT_TRUE(back) << to_string(back.error());
@@ -63,7 +63,7 @@ TEST_F(BlockTest, TransactionCountAboveTheBoundIsOversized)
 {
     for (const std::uint32_t n : {std::uint32_t{max_block_transactions + 1}, std::uint32_t{0xFFFFFFFF}}) {
         Bytes b = encode(block);
-        put_u32(b, k_header_size, n);
+        put_u32(b, header_size, n);
         EXPECT_EQ(decode_block(b).error(), DecodeError::oversized) << n;
     }
 }
@@ -94,14 +94,14 @@ TEST_F(BlockTest, UnknownVersionIsRefused)
     EXPECT_EQ(decode_header(h).error(), DecodeError::unknown_version);
     // The first embedded transaction's version byte.
     Bytes t = encode(block);
-    t[k_header_size + 4] = 9;
+    t[header_size + 4] = 9;
     EXPECT_EQ(decode_block(t).error(), DecodeError::unknown_version);
 }
 
 TEST_F(BlockTest, UnknownCallTagInATransactionIsRefused)
 {
     Bytes b = encode(block);
-    b[k_header_size + 4 + 1 + 20 + 8] = 7;
+    b[header_size + 4 + 1 + 20 + 8] = 7;
     EXPECT_EQ(decode_block(b).error(), DecodeError::unknown_tag);
 }
 
@@ -130,7 +130,7 @@ TEST_F(BlockTest, RandomBytesAndMutatedBlocksNeverCrash)
 TEST_F(BlockTest, SameInputsGiveTheSameHashes)
 {
     // Two independent builds from derived keys: reruns of a (config, seed) give identical chains.
-    const Block again = sealed_block(derive_robot_key(k_seed, 1).value(), some_txs());
+    const Block again = sealed_block(derive_robot_key(fixture_seed, 1).value(), some_txs());
     EXPECT_EQ(again, block);
     EXPECT_EQ(block_hash(again), block_hash(block));
     EXPECT_EQ(seal_hash(again.header), seal_hash(block.header));
@@ -199,7 +199,7 @@ TEST_F(BlockTest, SealSetsTheSealerAndSignsTheSealHash)
 
 TEST_F(BlockTest, CheckAcceptsBlocksOfEverySealerInAndOutOfTurn)
 {
-    for (std::uint32_t r = 0; r < k_robots; ++r)
+    for (std::uint32_t r = 0; r < fixture_robots; ++r)
         for (const std::uint32_t difficulty : {1u, 2u})
             EXPECT_EQ(check(sealed_block(robot_key(r), some_txs(), difficulty), genesis), std::nullopt)
                 << "robot " << r << " difficulty " << difficulty;
@@ -273,7 +273,7 @@ TEST_F(BlockTest, DecodeAndCheck)
     EXPECT_EQ(*ok, block);
     EXPECT_EQ(decode_and_check_block(prefix(encode(block), 50), genesis).error(), BlockError::malformed);
     Bytes big = encode(block);
-    put_u32(big, k_header_size, max_block_transactions + 1);
+    put_u32(big, header_size, max_block_transactions + 1);
     EXPECT_EQ(decode_and_check_block(big, genesis).error(), BlockError::oversized);
     Bytes tampered = encode(block);
     tampered.back() ^= 1; // last byte of the seal

@@ -17,22 +17,22 @@
 
 namespace swarm::chain::test {
 
-inline constexpr std::uint64_t k_seed = 42;
-inline constexpr std::uint32_t k_chain_id = 7;
-inline constexpr std::uint32_t k_robots = 5;
+inline constexpr std::uint64_t fixture_seed = 42;
+inline constexpr std::uint32_t fixture_chain_id = 7;
+inline constexpr std::uint32_t fixture_robots = 5;
 
 /// Robot `i`'s key in every test (derive_robot_key is deterministic).
-inline KeyPair robot_key(std::uint32_t i) { return derive_robot_key(k_seed, i).value(); }
+inline KeyPair robot_key(std::uint32_t i) { return derive_robot_key(fixture_seed, i).value(); }
 
 /// A key that is not in the genesis.
-inline KeyPair outsider_key() { return derive_robot_key(k_seed + 1, 0).value(); }
+inline KeyPair outsider_key() { return derive_robot_key(fixture_seed + 1, 0).value(); }
 
 inline Genesis default_genesis()
 {
     std::vector<PublicKey> keys;
-    for (std::uint32_t i = 0; i < k_robots; ++i)
+    for (std::uint32_t i = 0; i < fixture_robots; ++i)
         keys.push_back(robot_key(i).public_key());
-    return make_genesis(k_chain_id, 2000, keys, ContractParams{});
+    return make_genesis(fixture_chain_id, 2000, keys, ContractParams{});
 }
 
 /// One call of each kind.
@@ -42,7 +42,7 @@ inline std::vector<Call> every_call()
 }
 
 inline Transaction signed_tx(const KeyPair& key, std::uint64_t nonce, const Call& call,
-                             std::uint32_t chain_id = k_chain_id)
+                             std::uint32_t chain_id = fixture_chain_id)
 {
     Transaction tx;
     tx.nonce = nonce;

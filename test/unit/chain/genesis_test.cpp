@@ -12,18 +12,18 @@ namespace {
 class GenesisTest : public ChainFixture {};
 
 // Byte offsets in the encoding: version, chain id, period, sealer count.
-constexpr std::size_t k_count_offset = 1 + 4 + 8;
-constexpr std::size_t k_sealers_offset = k_count_offset + 4;
-constexpr std::size_t k_sealer_size = 20 + 32;
+constexpr std::size_t count_offset = 1 + 4 + 8;
+constexpr std::size_t sealers_offset = count_offset + 4;
+constexpr std::size_t sealer_size = 20 + 32;
 
 TEST_F(GenesisTest, MakeGenesisSortsByAddressAndDropsDuplicates)
 {
     std::vector<PublicKey> keys;
-    for (std::uint32_t i = 0; i < k_robots; ++i)
-        keys.push_back(robot_key(k_robots - 1 - i).public_key());
+    for (std::uint32_t i = 0; i < fixture_robots; ++i)
+        keys.push_back(robot_key(fixture_robots - 1 - i).public_key());
     keys.push_back(robot_key(2).public_key()); // twice
     const Genesis g = make_genesis(3, 1500, keys, ContractParams{});
-    ASSERT_EQ(g.sealers.size(), k_robots);
+    ASSERT_EQ(g.sealers.size(), fixture_robots);
     for (std::size_t i = 0; i < g.sealers.size(); ++i) {
         EXPECT_EQ(g.sealers[i].address, address_of(g.sealers[i].key));
         if (i > 0) {
@@ -84,7 +84,7 @@ TEST_F(GenesisTest, UnknownVersionIsRefused)
 TEST_F(GenesisTest, SealerCountAboveTheBoundIsOversized)
 {
     Bytes b = encode(genesis);
-    put_u32(b, k_count_offset, max_sealers + 1);
+    put_u32(b, count_offset, max_sealers + 1);
     EXPECT_EQ(decode_genesis(b).error(), DecodeError::oversized);
 }
 
@@ -92,12 +92,12 @@ TEST_F(GenesisTest, DecodedGenesisMustBeUsable)
 {
     // Unsorted: swap the first two sealers in the bytes.
     Bytes b = encode(genesis);
-    std::swap_ranges(b.begin() + k_sealers_offset, b.begin() + k_sealers_offset + k_sealer_size,
-                     b.begin() + k_sealers_offset + k_sealer_size);
+    std::swap_ranges(b.begin() + sealers_offset, b.begin() + sealers_offset + sealer_size,
+                     b.begin() + sealers_offset + sealer_size);
     EXPECT_EQ(decode_genesis(b).error(), DecodeError::invalid_value);
     // An address that is not its key's.
     Bytes m = encode(genesis);
-    m[k_sealers_offset + 20] ^= 1; // first byte of the first key
+    m[sealers_offset + 20] ^= 1; // first byte of the first key
     EXPECT_EQ(decode_genesis(m).error(), DecodeError::invalid_value);
 }
 
@@ -107,8 +107,8 @@ TEST_F(GenesisTest, RandomBytesNeverCrash)
         (void)decode_genesis(b);
         if (!b.empty()) {
             b[0] = genesis_format_version;
-            if (b.size() >= k_sealers_offset)
-                put_u32(b, k_count_offset, static_cast<std::uint32_t>(b[5] % 8));
+            if (b.size() >= sealers_offset)
+                put_u32(b, count_offset, static_cast<std::uint32_t>(b[5] % 8));
             (void)decode_genesis(b);
         }
     }
@@ -132,7 +132,7 @@ TEST_F(GenesisTest, CheckRefusesTooManySealers)
 {
     std::vector<PublicKey> keys;
     for (std::uint32_t i = 0; i <= max_sealers; ++i)
-        keys.push_back(derive_robot_key(k_seed, i).value().public_key());
+        keys.push_back(derive_robot_key(fixture_seed, i).value().public_key());
     const Genesis at_bound = make_genesis(1, 2000, std::vector<PublicKey>(keys.begin(), keys.end() - 1), {});
     EXPECT_EQ(check(at_bound), std::nullopt);
     EXPECT_EQ(check(make_genesis(1, 2000, keys, {})), GenesisError::too_many_sealers);

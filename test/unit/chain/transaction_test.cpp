@@ -15,7 +15,7 @@ protected:
 };
 
 // Byte offsets in the encoding: version, from (20), nonce (8), then the call tag.
-constexpr std::size_t k_tag_offset = 1 + 20 + 8;
+constexpr std::size_t tag_offset = 1 + 20 + 8;
 
 TEST_F(TransactionTest, RoundTripsEveryCall)
 {
@@ -34,7 +34,7 @@ TEST_F(TransactionTest, EncodingStartsWithTheVersionAndTagsTheCall)
         const Bytes b = encode(signed_tx(robot_key(1), 0, calls[i]));
         EXPECT_EQ(b[0], transaction_format_version);
         EXPECT_EQ(b[0], 1);
-        EXPECT_EQ(b[k_tag_offset], i) << "call " << i; // 0 ReportFire, 1 ConfirmFire, 2 ConfirmArrival
+        EXPECT_EQ(b[tag_offset], i) << "call " << i; // 0 ReportFire, 1 ConfirmFire, 2 ConfirmArrival
     }
     // version + from + nonce + tag + two i32 + signature
     EXPECT_EQ(encode(tx).size(), 1u + 20 + 8 + 1 + 8 + 64);
@@ -72,7 +72,7 @@ TEST_F(TransactionTest, UnknownCallTagIsRefused)
 {
     for (const std::uint8_t tag : {std::uint8_t{3}, std::uint8_t{0xFF}}) {
         Bytes b = encode(tx);
-        b[k_tag_offset] = tag;
+        b[tag_offset] = tag;
         EXPECT_EQ(decode_transaction(b).error(), DecodeError::unknown_tag) << int(tag);
     }
 }
@@ -83,9 +83,9 @@ TEST_F(TransactionTest, RandomBytesNeverCrash)
     // valid tag makes the decoder walk every field. ASan/UBSan builds catch out-of-bounds reads.
     for (auto b : random_inputs(3000, 120)) {
         (void)decode_transaction(b);
-        if (b.size() > k_tag_offset) {
+        if (b.size() > tag_offset) {
             b[0] = transaction_format_version;
-            b[k_tag_offset] = static_cast<std::uint8_t>(b[k_tag_offset] % 4);
+            b[tag_offset] = static_cast<std::uint8_t>(b[tag_offset] % 4);
             (void)decode_transaction(b);
         }
     }
@@ -96,31 +96,31 @@ TEST_F(TransactionTest, SigningPayloadExcludesTheSignature)
 {
     Transaction other = tx;
     other.signature = Signature{};
-    EXPECT_EQ(signing_payload(k_chain_id, other), signing_payload(k_chain_id, tx));
+    EXPECT_EQ(signing_payload(fixture_chain_id, other), signing_payload(fixture_chain_id, tx));
 }
 
 TEST_F(TransactionTest, SigningPayloadCoversChainIdFromNonceAndCall)
 {
-    const Bytes base = signing_payload(k_chain_id, tx);
-    EXPECT_NE(signing_payload(k_chain_id + 1, tx), base);
+    const Bytes base = signing_payload(fixture_chain_id, tx);
+    EXPECT_NE(signing_payload(fixture_chain_id + 1, tx), base);
     Transaction t = tx;
     t.from = robot_key(1).address();
-    EXPECT_NE(signing_payload(k_chain_id, t), base);
+    EXPECT_NE(signing_payload(fixture_chain_id, t), base);
     t = tx;
     t.nonce += 1;
-    EXPECT_NE(signing_payload(k_chain_id, t), base);
+    EXPECT_NE(signing_payload(fixture_chain_id, t), base);
     t = tx;
     t.call = ReportFire{Location{-1, 3}};
-    EXPECT_NE(signing_payload(k_chain_id, t), base);
+    EXPECT_NE(signing_payload(fixture_chain_id, t), base);
     t = tx;
     t.call = ConfirmFire{0};
-    EXPECT_NE(signing_payload(k_chain_id, t), base);
+    EXPECT_NE(signing_payload(fixture_chain_id, t), base);
 }
 
 TEST_F(TransactionTest, SigningPayloadIsDomainTagged)
 {
     const std::string tag = "swarmswitch/tx/sign";
-    const Bytes p = signing_payload(k_chain_id, tx);
+    const Bytes p = signing_payload(fixture_chain_id, tx);
     ASSERT_GT(p.size(), tag.size());
     EXPECT_TRUE(std::equal(tag.begin(), tag.end(), p.begin()));
     EXPECT_EQ(p[tag.size()], 0);
@@ -132,9 +132,9 @@ TEST_F(TransactionTest, SignSetsFromAndSignature)
     Transaction t;
     t.nonce = 1;
     t.call = ConfirmFire{0};
-    sign(t, k_chain_id, k);
+    sign(t, fixture_chain_id, k);
     EXPECT_EQ(t.from, k.address());
-    EXPECT_TRUE(verify(k.public_key(), signing_payload(k_chain_id, t), t.signature));
+    EXPECT_TRUE(verify(k.public_key(), signing_payload(fixture_chain_id, t), t.signature));
 }
 
 TEST_F(TransactionTest, TxHashIsDeterministicAndCoversEveryField)
@@ -153,7 +153,7 @@ TEST_F(TransactionTest, TxHashIsDeterministicAndCoversEveryField)
 
 TEST_F(TransactionTest, CheckAcceptsEveryCallSignedByAnySealer)
 {
-    for (std::uint32_t r = 0; r < k_robots; ++r)
+    for (std::uint32_t r = 0; r < fixture_robots; ++r)
         for (const auto& call : every_call())
             EXPECT_EQ(check(signed_tx(robot_key(r), 0, call), genesis), std::nullopt) << "robot " << r;
 }
@@ -189,7 +189,7 @@ TEST_F(TransactionTest, CheckRefusesAChangedFieldAfterSigning)
 TEST_F(TransactionTest, CheckRefusesAnotherChainsTransaction)
 {
     // Same keys, another chain id: a replay from another swarm.
-    EXPECT_EQ(check(signed_tx(robot_key(0), 0, ConfirmFire{0}, k_chain_id + 1), genesis), TxError::bad_signature);
+    EXPECT_EQ(check(signed_tx(robot_key(0), 0, ConfirmFire{0}, fixture_chain_id + 1), genesis), TxError::bad_signature);
 }
 
 TEST_F(TransactionTest, DecodeAndCheck)

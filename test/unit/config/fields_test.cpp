@@ -17,7 +17,7 @@
 namespace swarm {
 namespace {
 
-const std::string k_config_dir = std::string(SWARM_SOURCE_DIR) + "/config";
+const std::string config_dir = std::string(SWARM_SOURCE_DIR) + "/config";
 
 /// The leaf keys of a config file, "section.key" (or "key" at the top level), in file order.
 std::vector<std::string> leaf_keys(const YAML::Node& root)
@@ -47,7 +47,7 @@ std::string file_text(const std::string& path)
 
 TEST(ConfigKeys, EveryKeySetAloneChangesTheConfigAndRoundTripsThroughTheSnapshot)
 {
-    const ScenarioConfig defaults = load_config(k_config_dir + "/default.yaml");
+    const ScenarioConfig defaults = load_config(config_dir + "/default.yaml");
     // The snapshot spells out every key (swarm.robots and the profile's too), so an override of
     // one key changes that field and nothing else.
     const std::string snapshot = to_yaml(defaults);
@@ -71,13 +71,13 @@ TEST(ConfigKeys, AreTheKeysOfDefaultYamlAndOfTheCommProfiles)
 
     // default.yaml leaves swarm.robots out on purpose (N then follows the density) and says so.
     in_default.erase("swarm.robots");
-    const std::string default_yaml = k_config_dir + "/default.yaml";
+    const std::string default_yaml = config_dir + "/default.yaml";
     EXPECT_NE(file_text(default_yaml).find("\n  # robots: N "), std::string::npos);
     EXPECT_EQ(as_set(leaf_keys(YAML::LoadFile(default_yaml))), in_default);
 
     // Every profile gives the whole network model.
     int profiles = 0;
-    for (const auto& file : std::filesystem::directory_iterator(k_config_dir + "/comm")) {
+    for (const auto& file : std::filesystem::directory_iterator(config_dir + "/comm")) {
         SCOPED_TRACE(file.path().string());
         EXPECT_EQ(as_set(leaf_keys(YAML::LoadFile(file.path().string()))), from_profile);
         ++profiles;

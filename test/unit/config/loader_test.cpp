@@ -9,7 +9,7 @@
 namespace swarm {
 namespace {
 
-const std::string k_default_yaml = std::string(SWARM_SOURCE_DIR) + "/config/default.yaml";
+const std::string default_yaml = std::string(SWARM_SOURCE_DIR) + "/config/default.yaml";
 
 /// The message of the ConfigError that loading `text` as "x.yaml" throws ("" if none).
 std::string error_of(const std::string& text, const std::vector<ConfigOverride>& overrides = {})
@@ -37,7 +37,7 @@ std::string error_of_set(const std::string& argument, const std::string& text = 
 
 TEST(Loader, DefaultYamlEqualsStructDefaultsWith21Robots)
 {
-    const ScenarioConfig c = load_config(k_default_yaml);
+    const ScenarioConfig c = load_config(default_yaml);
     EXPECT_EQ(c, ScenarioConfig{});
     EXPECT_EQ(c.swarm.robots, 21);
     EXPECT_EQ(c.seed, 1u);
@@ -47,7 +47,7 @@ TEST(Loader, DefaultYamlEqualsStructDefaultsWith21Robots)
 
 TEST(Loader, AreaOverrideOnDefaultYamlGives42Robots)
 {
-    const ScenarioConfig c = load_config(k_default_yaml, {parse_override("arena.area=14")});
+    const ScenarioConfig c = load_config(default_yaml, {parse_override("arena.area=14")});
     EXPECT_EQ(c.arena.area, 14.0);
     EXPECT_EQ(c.swarm.robots, 42);
 }
@@ -65,7 +65,7 @@ TEST(Loader, ExplicitRobotsWinOverDensity)
     EXPECT_EQ(load_config_text("swarm:\n  robots: 10\n", "x.yaml", {parse_override("swarm.robots=12")})
                   .swarm.robots,
               12);
-    EXPECT_EQ(load_config(k_default_yaml, {parse_override("swarm.robots=9"), parse_override("arena.area=14")})
+    EXPECT_EQ(load_config(default_yaml, {parse_override("swarm.robots=9"), parse_override("arena.area=14")})
                   .swarm.robots,
               9);
 }
@@ -303,7 +303,7 @@ TEST(Overrides, FileErrorsStillNameTheFileLine)
 
 TEST(ToYaml, RoundTripsEveryField)
 {
-    ScenarioConfig c = load_config(k_default_yaml);
+    ScenarioConfig c = load_config(default_yaml);
     EXPECT_EQ(load_config_text(to_yaml(c), "snap"), c);
 
     // Values with no short decimal form, and every field away from its default.
@@ -344,7 +344,7 @@ TEST(ToYaml, RoundTripsEveryField)
 
 TEST(ToYaml, DefaultSnapshotWritesRobotsExplicitly)
 {
-    const std::string text = to_yaml(load_config(k_default_yaml));
+    const std::string text = to_yaml(load_config(default_yaml));
     EXPECT_CONTAINS(text, "  robots: 21\n");
     // With robots explicit, changing the area keeps N (the snapshot reproduces the run).
     EXPECT_EQ(load_config_text(text, "snap", {parse_override("arena.area=14")}).swarm.robots, 21);
