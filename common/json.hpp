@@ -62,9 +62,11 @@ public:
     JsonWriter& null();
     template <typename T> JsonWriter& value(const std::optional<T>& v) { return v ? value(*v) : null(); }
     /// An array of `items`, each written by value().
-    template <typename Range> JsonWriter& array(const Range& items) {
+    template <typename Range> JsonWriter& array(const Range& items)
+    {
         begin_array();
-        for (const auto& item : items) value(item);
+        for (const auto& item : items)
+            value(item);
         return end_array();
     }
     const std::string& str() const { return m_out; }

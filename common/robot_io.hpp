@@ -37,7 +37,7 @@ struct SensorReadings {
 
 /// The controller's top-level behaviour, shown to monitors and written to the trace.
 enum class Behaviour : std::uint8_t {
-    detect_fire = 0,   ///< random walk with obstacle avoidance
+    detect_fire = 0, ///< random walk with obstacle avoidance
     navigate_to_fire = 1,
     at_fire = 2,
     extinguish = 3,

@@ -23,8 +23,8 @@ CommandLine parse_command_line(int argc, char** argv, std::initializer_list<std:
     CommandLine line;
     for (int i = 1; i < argc; ++i) {
         const std::string_view arg = argv[i];
-        const bool known = arg == "--config" || arg == "--set" ||
-                           std::find(options.begin(), options.end(), arg) != options.end();
+        const bool known =
+            arg == "--config" || arg == "--set" || std::find(options.begin(), options.end(), arg) != options.end();
         if (!known)
             throw UsageError("unknown option '" + std::string(arg) + "'");
         if (i + 1 >= argc)

@@ -36,14 +36,10 @@ std::string describe(const YAML::Node& n)
 {
     switch (n.Type()) {
     case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null:
-        return "nothing (null)";
-    case YAML::NodeType::Sequence:
-        return "a sequence";
-    case YAML::NodeType::Map:
-        return "a map";
-    case YAML::NodeType::Scalar:
-        break;
+    case YAML::NodeType::Null: return "nothing (null)";
+    case YAML::NodeType::Sequence: return "a sequence";
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Scalar: break;
     }
     std::string text = n.Scalar();
     constexpr std::size_t max_shown = 40;
@@ -82,12 +78,9 @@ double Value::number(const YAML::Node& part, const std::string& path) const
         fail(where(part), path, "expected a number, got " + describe(part));
     double v = 0.0;
     switch (yaml::parse_double(part.Scalar(), v)) {
-    case Parse::ok:
-        return v;
-    case Parse::out_of_range:
-        fail(where(part), path, "expected a finite number, got " + describe(part));
-    case Parse::not_a_number:
-        break;
+    case Parse::ok: return v;
+    case Parse::out_of_range: fail(where(part), path, "expected a finite number, got " + describe(part));
+    case Parse::not_a_number: break;
     }
     fail(where(part), path, "expected a number, got " + describe(part));
 }
@@ -99,12 +92,10 @@ long long Value::integer(const std::string& path) const
         fail(where(), path, "expected an integer, got " + describe(node));
     long long v = 0;
     switch (yaml::parse_integer(node.Scalar(), v)) {
-    case Parse::ok:
-        return v;
+    case Parse::ok: return v;
     case Parse::out_of_range:
         return v < 0 ? std::numeric_limits<long long>::min() : std::numeric_limits<long long>::max();
-    case Parse::not_a_number:
-        break;
+    case Parse::not_a_number: break;
     }
     fail(where(), path, "expected an integer, got " + describe(node));
 }
@@ -136,8 +127,7 @@ std::string format_double(double v)
 // ---- kinds of field -----------------------------------------------------------------------------
 
 /// Where a field lives in ScenarioConfig: a member of one of its sections ...
-template <class Section, class T>
-struct Member {
+template <class Section, class T> struct Member {
     Section ScenarioConfig::*section;
     T Section::*member;
     T& operator()(ScenarioConfig& c) const { return c.*section.*member; }
@@ -145,8 +135,7 @@ struct Member {
 };
 
 /// ... or a member of its own (a top-level value).
-template <class T>
-struct Top {
+template <class T> struct Top {
     T ScenarioConfig::*member;
     T& operator()(ScenarioConfig& c) const { return c.*member; }
     const T& operator()(const ScenarioConfig& c) const { return c.*member; }
@@ -168,8 +157,7 @@ Field from_profile(Field f)
     return f;
 }
 
-template <class At>
-Field number(std::string_view path, At at, Rule rule, std::string_view example)
+template <class At> Field number(std::string_view path, At at, Rule rule, std::string_view example)
 {
     return Field{.path = path,
                  .read =
@@ -204,40 +192,33 @@ Field integer(std::string_view path, At at, int lo, int hi, std::string_view exa
 }
 
 /// Any std::uint64_t.
-template <class At>
-Field unsigned64(std::string_view path, At at, std::string_view example)
+template <class At> Field unsigned64(std::string_view path, At at, std::string_view example)
 {
-    return Field{
-        .path = path,
-        .read =
-            [=](const Value& v, ScenarioConfig& c) {
-                const std::string p(path);
-                const YAML::Node& node = v.node();
-                const std::string rule =
-                    "must be an integer in [0, " + std::to_string(std::numeric_limits<std::uint64_t>::max()) + "]";
-                if (!node.IsScalar() || is_quoted(node))
-                    fail(v.where(), p, "expected a non-negative integer, got " + describe(node));
-                std::uint64_t x = 0;
-                switch (yaml::parse_integer(node.Scalar(), x)) {
-                case Parse::ok:
-                    at(c) = x;
-                    return;
-                case Parse::out_of_range:
-                    fail(v.where(), p, rule + ", got " + describe(node));
-                case Parse::not_a_number:
-                    break;
-                }
-                long long negative = 0;
-                if (yaml::parse_integer(node.Scalar(), negative) != Parse::not_a_number)
-                    fail(v.where(), p, rule + ", got " + describe(node));
-                fail(v.where(), p, "expected a non-negative integer, got " + describe(node));
-            },
-        .write = [=](const ScenarioConfig& c) { return std::to_string(at(c)); },
-        .example = example};
+    return Field{.path = path,
+                 .read =
+                     [=](const Value& v, ScenarioConfig& c) {
+                         const std::string p(path);
+                         const YAML::Node& node = v.node();
+                         const std::string rule = "must be an integer in [0, " +
+                                                  std::to_string(std::numeric_limits<std::uint64_t>::max()) + "]";
+                         if (!node.IsScalar() || is_quoted(node))
+                             fail(v.where(), p, "expected a non-negative integer, got " + describe(node));
+                         std::uint64_t x = 0;
+                         switch (yaml::parse_integer(node.Scalar(), x)) {
+                         case Parse::ok: at(c) = x; return;
+                         case Parse::out_of_range: fail(v.where(), p, rule + ", got " + describe(node));
+                         case Parse::not_a_number: break;
+                         }
+                         long long negative = 0;
+                         if (yaml::parse_integer(node.Scalar(), negative) != Parse::not_a_number)
+                             fail(v.where(), p, rule + ", got " + describe(node));
+                         fail(v.where(), p, "expected a non-negative integer, got " + describe(node));
+                     },
+                 .write = [=](const ScenarioConfig& c) { return std::to_string(at(c)); },
+                 .example = example};
 }
 
-template <class At>
-Field boolean(std::string_view path, At at, std::string_view example)
+template <class At> Field boolean(std::string_view path, At at, std::string_view example)
 {
     return Field{.path = path,
                  .read =
@@ -484,8 +465,7 @@ const std::vector<Field>& fields()
         integer("glbs.delta_r_async", Member{&C::glbs, &GlbsConfig::delta_r_async}, 0, max_robots, "2"),
         number("glbs.imposed_delay", Member{&C::glbs, &GlbsConfig::imposed_delay}, non_negative, "2.5"),
 
-        integer("dds.domain", Member{&C::dds, &DdsConfig::domain}, 0, max_dds_domain, "7",
-                " (Fast DDS default ports)"),
+        integer("dds.domain", Member{&C::dds, &DdsConfig::domain}, 0, max_dds_domain, "7", " (Fast DDS default ports)"),
     };
     return table;
 }

@@ -27,8 +27,7 @@ std::string describe(const YAML::Node& n);
 /// A number in a message: six significant digits are enough to see what is wrong.
 std::string short_number(double v);
 
-template <class Names>
-std::string join(const Names& names, std::string_view separator = ", ")
+template <class Names> std::string join(const Names& names, std::string_view separator = ", ")
 {
     std::string out;
     for (const auto& n : names) {
@@ -80,7 +79,7 @@ struct Field {
     /// Only called when the key was given; the fields before it in the table are read already.
     std::function<void(const Value&, ScenarioConfig&)> read;
     std::function<std::string(const ScenarioConfig&)> write;
-    std::string_view example; ///< a valid value other than the default (the tests set each)
+    std::string_view example;  ///< a valid value other than the default (the tests set each)
     bool from_profile = false; ///< a comm model key: config/comm/NAME.yaml may give it
 };
 

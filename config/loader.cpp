@@ -197,8 +197,7 @@ YAML::Node Loader::load_root(const std::string& text) const
     if (docs.empty())
         return YAML::Node(); // an empty file: every key keeps its default
     if (docs.size() > 1)
-        fail(where_line(docs[1]), top_level,
-             "expected one YAML document, got " + std::to_string(docs.size()));
+        fail(where_line(docs[1]), top_level, "expected one YAML document, got " + std::to_string(docs.size()));
     return docs.front();
 }
 
@@ -355,9 +354,9 @@ void Loader::check_consistency(ScenarioConfig& c) const
     const double covered = c.swarm.robots * std::numbers::pi * clearance * clearance;
     if (covered > 0.5 * c.arena.area)
         fail(where_any({"swarm.robots", "swarm.density", "arena.area", "robot.body_radius"}), "swarm.robots",
-             std::to_string(c.swarm.robots) + " robots do not fit the arena: N x pi x (2 x robot.body_radius)^2 = " +
-                 short_number(covered) + " m^2 exceeds half of arena.area (" + short_number(0.5 * c.arena.area) +
-                 " m^2)");
+             std::to_string(c.swarm.robots) +
+                 " robots do not fit the arena: N x pi x (2 x robot.body_radius)^2 = " + short_number(covered) +
+                 " m^2 exceeds half of arena.area (" + short_number(0.5 * c.arena.area) + " m^2)");
 
     if (c.fire.diameter >= c.arena.side())
         fail(where_any({"fire.diameter", "arena.area"}), "fire.diameter",

@@ -15,10 +15,10 @@ enum class ClockMode { lockstep, realtime };
 
 struct ClockConfig {
     ClockMode mode = ClockMode::lockstep;
-    double tick = 0.1;                 ///< s of sim time per tick (ARGoS default)
-    double duration = 300.0;           ///< s of sim time the run lasts
-    double dead_robot_timeout = 10.0;  ///< wall s without an acknowledgement before a robot is dead
-    double startup_timeout = 60.0;     ///< wall s the world waits for every node to come up
+    double tick = 0.1;                ///< s of sim time per tick (ARGoS default)
+    double duration = 300.0;          ///< s of sim time the run lasts
+    double dead_robot_timeout = 10.0; ///< wall s without an acknowledgement before a robot is dead
+    double startup_timeout = 60.0;    ///< wall s the world waits for every node to come up
     friend bool operator==(const ClockConfig&, const ClockConfig&) = default;
 };
 
@@ -47,9 +47,9 @@ struct RobotConfig {
 };
 
 struct RandomWalkConfig {
-    double mean_leg = 4.0;            ///< s, mean of the exponential straight-leg length
-    double max_turn = 0.8;            ///< s, turns last uniform [0, max_turn]
-    double avoid_threshold = 0.1;     ///< proximity reading above which a robot turns away
+    double mean_leg = 4.0;        ///< s, mean of the exponential straight-leg length
+    double max_turn = 0.8;        ///< s, turns last uniform [0, max_turn]
+    double avoid_threshold = 0.1; ///< proximity reading above which a robot turns away
     friend bool operator==(const RandomWalkConfig&, const RandomWalkConfig&) = default;
 };
 
@@ -57,15 +57,15 @@ struct RandomWalkConfig {
 /// to a chain message (node/net/delivery.hpp). The model's defaults are config/comm/geth.yaml's,
 /// the profile that reproduces the paper (docs/network.md); `ideal` is one tick, no loss.
 struct CommConfig {
-    double range = 0.40;      ///< m (paper, Table 1)
-    bool line_of_sight = true; ///< other robots' bodies block a link
+    double range = 0.40;          ///< m (paper, Table 1)
+    bool line_of_sight = true;    ///< other robots' bodies block a link
     std::string profile = "geth"; ///< the config/comm/ file the model values below came from
-    double setup_delay = 1.0; ///< s of unbroken contact before a link carries chain messages
-    double latency = 0.25;    ///< s per message
-    double jitter = 0.5;      ///< s, uniform in [0, jitter] on top of the latency
-    double bandwidth = 0.0;   ///< bytes per s of sim time per directed link; 0 = unlimited
-    double queue = 65536.0;   ///< bytes that may wait on one link (with a bandwidth)
-    double loss = 0.0;        ///< probability that a message is lost, in [0, 1)
+    double setup_delay = 1.0;     ///< s of unbroken contact before a link carries chain messages
+    double latency = 0.25;        ///< s per message
+    double jitter = 0.5;          ///< s, uniform in [0, jitter] on top of the latency
+    double bandwidth = 0.0;       ///< bytes per s of sim time per directed link; 0 = unlimited
+    double queue = 65536.0;       ///< bytes that may wait on one link (with a bandwidth)
+    double loss = 0.0;            ///< probability that a message is lost, in [0, 1)
     friend bool operator==(const CommConfig&, const CommConfig&) = default;
 };
 

@@ -28,8 +28,7 @@ inline bool is_quoted(const YAML::Node& node) { return node.Tag() == "!"; }
 
 /// The whole of the file at `path`. Throws std::runtime_error "PATH: cannot open: REASON",
 /// "PATH: cannot read" or "PATH: larger than N bytes".
-std::string read_text_file(const std::string& path,
-                           std::size_t max_size = std::numeric_limits<std::size_t>::max());
+std::string read_text_file(const std::string& path, std::size_t max_size = std::numeric_limits<std::size_t>::max());
 
 enum class Parse { ok, not_a_number, out_of_range };
 
@@ -38,8 +37,7 @@ enum class Parse { ok, not_a_number, out_of_range };
 Parse parse_double(std::string_view text, double& out);
 
 /// A decimal integer, the whole text (one leading '+' allowed).
-template <class Int>
-Parse parse_integer(std::string_view text, Int& out)
+template <class Int> Parse parse_integer(std::string_view text, Int& out)
 {
     if (!text.empty() && text.front() == '+')
         text.remove_prefix(1);

@@ -9,6 +9,7 @@ packages=(build-essential cmake ninja-build pkg-config
           libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
           libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev
           iproute2 util-linux procps
+          clang-format
           python3-matplotlib python3-yaml)
 missing=()
 for p in "${packages[@]}"; do

@@ -12,8 +12,8 @@ namespace swarm::dds {
 
 namespace {
 
-using eprosima::fastrtps::rtps::Locator_t;
 using eprosima::fastrtps::rtps::IPLocator;
+using eprosima::fastrtps::rtps::Locator_t;
 
 fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
 {
@@ -131,8 +131,7 @@ fdds::Topic* Participant::find_or_create_topic(const std::string& name, const st
 
 namespace {
 
-template <class Qos>
-void apply(Qos& q, const TopicQos& t)
+template <class Qos> void apply(Qos& q, const TopicQos& t)
 {
     q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
     q.durability().kind = t.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;

@@ -42,8 +42,8 @@ struct ParticipantOptions {
 /// How a topic keeps and delivers samples. Every topic here is reliable; state topics keep the
 /// last sample per instance for late joiners.
 struct TopicQos {
-    int depth = 1;              ///< KEEP_LAST depth per instance
-    int max_instances = 1;      ///< keyed topics: one instance per robot
+    int depth = 1;         ///< KEEP_LAST depth per instance
+    int max_instances = 1; ///< keyed topics: one instance per robot
     bool transient_local = true;
     /// A DDS partition: entities match only within one. Addressing a sample to one robot by
     /// partition costs nothing per sample, where a content filter is evaluated per sample and
@@ -81,8 +81,7 @@ public:
     Participant& operator=(const Participant&) = delete;
 
     /// The topic `name` of type PubSub (registered on first use).
-    template <class PubSub>
-    fdds::Topic* topic(const std::string& name)
+    template <class PubSub> fdds::Topic* topic(const std::string& name)
     {
         PubSub probe;
         const std::string type_name = probe.getName();
@@ -112,11 +111,9 @@ private:
 };
 
 /// A typed writer that counts its matched readers.
-template <class Msg, class PubSub>
-class Writer : private fdds::DataWriterListener {
+template <class Msg, class PubSub> class Writer : private fdds::DataWriterListener {
 public:
-    Writer(Participant& participant, const std::string& topic_name, const TopicQos& qos)
-        : m_participant(participant)
+    Writer(Participant& participant, const std::string& topic_name, const TopicQos& qos) : m_participant(participant)
     {
         m_writer = participant.create_writer(participant.topic<PubSub>(topic_name), qos, this);
     }
@@ -146,8 +143,7 @@ private:
 
 /// A typed reader that hands each valid sample to `on_sample` from the listener thread. The
 /// callback must only enqueue. `on_matched` sees the number of matched writers after a change.
-template <class Msg, class PubSub>
-class Reader : private fdds::DataReaderListener {
+template <class Msg, class PubSub> class Reader : private fdds::DataReaderListener {
 public:
     using SampleFn = std::function<void(Msg&&)>;
     using MatchedFn = std::function<void(int)>;
@@ -163,8 +159,7 @@ public:
     Reader& operator=(const Reader&) = delete;
     Reader(Participant& participant, const std::string& topic_name, const TopicQos& qos, SampleFn on_sample,
            MatchedFn on_matched = {})
-        : Reader(participant, participant.topic<PubSub>(topic_name), qos, std::move(on_sample),
-                 std::move(on_matched))
+        : Reader(participant, participant.topic<PubSub>(topic_name), qos, std::move(on_sample), std::move(on_matched))
     {
     }
     int matched() const { return m_matched.load(); }

@@ -22,8 +22,7 @@ inline double seconds_since(WallClock::time_point start)
 /// Waits are bounded so that the loop re-checks stop_requested() promptly.
 class Mailbox {
 public:
-    template <class Fn>
-    void post(Fn&& fn)
+    template <class Fn> void post(Fn&& fn)
     {
         {
             std::lock_guard lock(m_mutex);
@@ -32,8 +31,7 @@ public:
         m_cv.notify_all();
     }
     /// Waits until pred() (called under the lock) holds or `timeout_s` passes; returns pred().
-    template <class Pred>
-    bool wait(double timeout_s, Pred pred)
+    template <class Pred> bool wait(double timeout_s, Pred pred)
     {
         std::unique_lock lock(m_mutex);
         return m_cv.wait_for(lock, std::chrono::duration<double>(timeout_s), pred);

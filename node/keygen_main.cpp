@@ -21,11 +21,7 @@
 
 namespace {
 
-
-void usage()
-{
-    std::fprintf(stderr, "usage: swarm-keygen --config FILE [--set key=value ...] --out DIR\n");
-}
+void usage() { std::fprintf(stderr, "usage: swarm-keygen --config FILE [--set key=value ...] --out DIR\n"); }
 
 } // namespace
 

@@ -15,10 +15,7 @@
 
 namespace {
 
-void usage()
-{
-    std::fprintf(stderr, "usage: swarm-node --id K --run-dir DIR [--config FILE] [--set key=value ...]\n");
-}
+void usage() { std::fprintf(stderr, "usage: swarm-node --id K --run-dir DIR [--config FILE] [--set key=value ...]\n"); }
 
 } // namespace
 

@@ -23,7 +23,8 @@ namespace {
 
 using namespace swarm::metrics;
 
-void line(const char* label, const Milestone& m, const char* what) {
+void line(const char* label, const Milestone& m, const char* what)
+{
     if (!m.time) {
         std::printf("  %-7s     -    not reached (%s)\n", label, what);
         return;
@@ -31,15 +32,19 @@ void line(const char* label, const Milestone& m, const char* what) {
     std::printf("  %-7s %6.1f s  robot %d %s\n", label, *m.time, m.robot.value_or(-1), what);
 }
 
-void span(const char* label, const std::optional<double>& t) {
-    if (t) std::printf("  %-19s %6.1f s\n", label, *t);
-    else std::printf("  %-19s      -\n", label);
+void span(const char* label, const std::optional<double>& t)
+{
+    if (t)
+        std::printf("  %-19s %6.1f s\n", label, *t);
+    else
+        std::printf("  %-19s      -\n", label);
 }
 
-void print_timeline(const RunMetrics& m) {
+void print_timeline(const RunMetrics& m)
+{
     const Milestones& ms = m.milestones;
-    std::printf("run: seed %llu, %d robots, imposed delay %.1f s\n", static_cast<unsigned long long>(m.seed),
-                m.robots, m.imposed_delay);
+    std::printf("run: seed %llu, %d robots, imposed delay %.1f s\n", static_cast<unsigned long long>(m.seed), m.robots,
+                m.imposed_delay);
     const FinalChain& c = m.final_chain;
     std::printf("  final chain: height %llu, head %.16s, td %llu (robot %d; %d of %d robots end on it, %d agree "
                 "on its switch and ready blocks)\n",
@@ -51,7 +56,8 @@ void print_timeline(const RunMetrics& m) {
     line("t_s1", ms.t_s1, "sends the |R_sync|-th arrival confirmation");
     line("t_s2", ms.t_s2, "is the first to hold the S-GLBS-ready chain");
     line("t_s3", ms.t_s3, "is the R_est-th of R_sync to hold it");
-    if (ms.trigger) std::printf("  %-7s %6.1f s  extinguishers shoot\n", "trigger", *ms.trigger);
+    if (ms.trigger)
+        std::printf("  %-7s %6.1f s  extinguishers shoot\n", "trigger", *ms.trigger);
     span("A-GLBS time", m.a_glbs_time);
     span("navigation time", m.navigation_time);
     span("dissemination time", m.dissemination_time);
@@ -61,10 +67,12 @@ void print_timeline(const RunMetrics& m) {
     if (m.shot_on_final_chain && !*m.shot_on_final_chain)
         std::printf("  note: the fire went out on a ready block of a fork that lost later\n");
     if (m.failure != Failure::none)
-        std::printf("  failure: %.*s\n", static_cast<int>(failure_name(m.failure).size()), failure_name(m.failure).data());
+        std::printf("  failure: %.*s\n", static_cast<int>(failure_name(m.failure).size()),
+                    failure_name(m.failure).data());
 }
 
-int usage() {
+int usage()
+{
     std::cerr << "usage: swarm-metrics RUN [--delays A:B:STEP] [--quiet]\n"
                  "       swarm-metrics --heads RUN\n";
     return 2;
@@ -72,7 +80,8 @@ int usage() {
 
 } // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv)
+{
     std::string run;
     std::vector<double> delays = default_delays();
     bool quiet = false;
@@ -80,18 +89,25 @@ int main(int argc, char** argv) {
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string arg = argv[i];
-            if (arg == "--quiet") quiet = true;
-            else if (arg == "--heads") heads = true;
-            else if (arg == "--delays" && i + 1 < argc) delays = parse_delays(argv[++i]);
-            else if (!arg.empty() && arg[0] == '-') return usage();
-            else if (run.empty()) run = arg;
-            else return usage();
+            if (arg == "--quiet")
+                quiet = true;
+            else if (arg == "--heads")
+                heads = true;
+            else if (arg == "--delays" && i + 1 < argc)
+                delays = parse_delays(argv[++i]);
+            else if (!arg.empty() && arg[0] == '-')
+                return usage();
+            else if (run.empty())
+                run = arg;
+            else
+                return usage();
         }
     } catch (const std::exception& e) {
         std::cerr << "swarm-metrics: " << e.what() << "\n";
         return 2;
     }
-    if (run.empty()) return usage();
+    if (run.empty())
+        return usage();
 
     try {
         const swarm::run::RunDir dir(run);
@@ -108,7 +124,8 @@ int main(int argc, char** argv) {
         std::vector<std::string> warnings;
         RunInput in = read_run(run, config, warnings);
         in.delays = delays;
-        for (const std::string& w : warnings) std::cerr << "swarm-metrics: warning: " << w << "\n";
+        for (const std::string& w : warnings)
+            std::cerr << "swarm-metrics: warning: " << w << "\n";
 
         RunMetrics metrics;
         try {
@@ -120,8 +137,10 @@ int main(int argc, char** argv) {
         const std::filesystem::path out = dir.result();
         std::ofstream file(out);
         file << to_json(metrics);
-        if (!file) throw LogError(out.string() + ": cannot write");
-        if (!quiet) print_timeline(metrics);
+        if (!file)
+            throw LogError(out.string() + ": cannot write");
+        if (!quiet)
+            print_timeline(metrics);
     } catch (const std::exception& e) {
         std::cerr << "swarm-metrics: " << e.what() << "\n";
         return 1;

@@ -64,12 +64,17 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "swarm-sim: %d robots, %llu ticks in %.2f wall s\n", config.swarm.robots,
                      static_cast<unsigned long long>(result.ticks), result.wall_s);
         if (result.ticks < total)
-            std::fprintf(stderr, "swarm-sim: stopped at tick %llu of %llu: t_a3 and t_s3 reached, %s s after the first S-GLBS-ready head (tick %llu)\n",
+            std::fprintf(stderr,
+                         "swarm-sim: stopped at tick %llu of %llu: t_a3 and t_s3 reached, %s s after the first "
+                         "S-GLBS-ready head (tick %llu)\n",
                          static_cast<unsigned long long>(result.ticks), static_cast<unsigned long long>(total),
-                         args.option("--stop-after-ready").c_str(), static_cast<unsigned long long>(*result.ready_tick));
+                         args.option("--stop-after-ready").c_str(),
+                         static_cast<unsigned long long>(*result.ready_tick));
         return 0;
     } catch (const swarm::UsageError& e) {
-        std::fprintf(stderr, "swarm-sim: %s\nusage: swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE] [--stop-after-ready S]\n",
+        std::fprintf(stderr,
+                     "swarm-sim: %s\nusage: swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR [--links "
+                     "FILE] [--stop-after-ready S]\n",
                      e.what());
         return 2;
     } catch (const std::exception& e) {

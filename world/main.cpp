@@ -4,10 +4,10 @@
 #include "msgs/process.hpp"
 #include "run/layout.hpp"
 #include "world/core/world.hpp"
-#include "world/io/link_script_file.hpp"
-#include "world/io/trace_writer.hpp"
 #include "world/dds/world_adapter.hpp"
 #include "world/dds/world_summary.hpp"
+#include "world/io/link_script_file.hpp"
+#include "world/io/trace_writer.hpp"
 
 #include <cstdio>
 #include <exception>
@@ -51,8 +51,9 @@ int main(int argc, char** argv)
                      config.dds.domain);
         const auto summary = adapter.run();
         swarm::world::write_summary(dir.world_summary().string(), summary);
-        std::fprintf(stderr, "swarm-world: %llu ticks in %.2f wall s%s\n", static_cast<unsigned long long>(summary.ticks),
-                     summary.wall_seconds, summary.interrupted ? " (interrupted)" : "");
+        std::fprintf(stderr, "swarm-world: %llu ticks in %.2f wall s%s\n",
+                     static_cast<unsigned long long>(summary.ticks), summary.wall_seconds,
+                     summary.interrupted ? " (interrupted)" : "");
         return 0;
     } catch (const swarm::UsageError& e) {
         std::fprintf(stderr, "swarm-world: %s\n", e.what());

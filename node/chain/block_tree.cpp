@@ -175,8 +175,8 @@ void BlockTree::hold(std::map<Hash, Held>& pool, std::size_t limit, const Hash& 
     if (limit == 0)
         return;
     if (pool.size() >= limit) {
-        auto oldest = std::min_element(pool.begin(), pool.end(),
-                                       [](const auto& a, const auto& b) { return a.second.arrival < b.second.arrival; });
+        auto oldest = std::min_element(
+            pool.begin(), pool.end(), [](const auto& a, const auto& b) { return a.second.arrival < b.second.arrival; });
         pool.erase(oldest);
     }
     pool.emplace(hash, Held{block, m_arrivals++});

@@ -57,7 +57,7 @@ Receipt ChainState::apply(const Transaction& tx, TimestampMs block_time_ms, Bloc
 }
 
 Result<std::vector<Receipt>, TxRejection> ChainState::apply_block(const std::vector<Transaction>& txs,
-                                                                   TimestampMs block_time_ms, BlockNumber number)
+                                                                  TimestampMs block_time_ms, BlockNumber number)
 {
     // First pass: nonces only, tracking the block's own earlier transactions. Calls cannot make
     // a transaction invalid (they revert), so after this pass the second cannot fail and the

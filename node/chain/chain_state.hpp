@@ -63,8 +63,8 @@ public:
     /// Validates and applies a block's transactions in order (a sender may have several, with
     /// consecutive nonces). All or nothing: if any fails validation the state is unchanged and
     /// the first failure is returned.
-    [[nodiscard]] Result<std::vector<Receipt>, TxRejection>
-    apply_block(const std::vector<Transaction>& txs, TimestampMs block_time_ms, BlockNumber number);
+    [[nodiscard]] Result<std::vector<Receipt>, TxRejection> apply_block(const std::vector<Transaction>& txs,
+                                                                        TimestampMs block_time_ms, BlockNumber number);
 
     const GlbsContract& contract() const { return m_contract; }
 

@@ -36,8 +36,8 @@ bool signed_recently(std::size_t sealers, const Address& sealer, std::span<const
 
 } // namespace
 
-std::optional<CliqueError> validate_clique(const Genesis& genesis, const BlockHeader& header,
-                                           const BlockHeader& parent, std::span<const Address> recent_sealers)
+std::optional<CliqueError> validate_clique(const Genesis& genesis, const BlockHeader& header, const BlockHeader& parent,
+                                           std::span<const Address> recent_sealers)
 {
     if (header.number != parent.number + 1)
         return CliqueError::wrong_number;
@@ -84,8 +84,8 @@ Block build_block(const Genesis& genesis, const BlockHeader& parent, const Hash&
     block.header.number = parent.number + 1;
     block.header.timestamp = now;
     block.header.sealer = key.address();
-    block.header.difficulty = in_turn(genesis, block.header.number, key.address()) ? difficulty_in_turn
-                                                                                    : difficulty_out_of_turn;
+    block.header.difficulty =
+        in_turn(genesis, block.header.number, key.address()) ? difficulty_in_turn : difficulty_out_of_turn;
     ChainState state = parent_state;
     for (const auto& tx : candidates) {
         if (block.transactions.size() >= max_block_transactions)

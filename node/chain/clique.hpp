@@ -21,11 +21,11 @@ inline constexpr std::uint32_t difficulty_out_of_turn = 1;
 
 /// Why a block breaks a Clique rule against its parent.
 enum class CliqueError {
-    wrong_number,       ///< not parent.number + 1
-    timestamp_too_early,///< EIP-225: timestamp < parent.timestamp + period
-    unauthorized_sealer,///< not in the genesis sealers
-    wrong_difficulty,   ///< EIP-225: 2 if in turn (sealers[n mod N]), else 1
-    recently_signed,    ///< EIP-225: at most one of floor(N/2)+1 consecutive blocks per sealer
+    wrong_number,        ///< not parent.number + 1
+    timestamp_too_early, ///< EIP-225: timestamp < parent.timestamp + period
+    unauthorized_sealer, ///< not in the genesis sealers
+    wrong_difficulty,    ///< EIP-225: 2 if in turn (sealers[n mod N]), else 1
+    recently_signed,     ///< EIP-225: at most one of floor(N/2)+1 consecutive blocks per sealer
 };
 std::string_view to_string(CliqueError e);
 

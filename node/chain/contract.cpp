@@ -69,12 +69,10 @@ std::string stamp_text(const BlockStamp& b)
     return "block=" + std::to_string(b.number) + " t=" + std::to_string(b.timestamp_ms) + "ms";
 }
 
-template <class... F>
-struct Overloaded : F... {
+template <class... F> struct Overloaded : F... {
     using F::operator()...;
 };
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
+template <class... F> Overloaded(F...) -> Overloaded<F...>;
 
 } // namespace
 
@@ -94,31 +92,31 @@ std::string_view to_string(CallError e)
 
 std::string to_string(const Event& e)
 {
-    return std::visit(
-        Overloaded{
-            [](const FireReported& r) {
-                return "FireReported fire=" + std::to_string(r.fire) + " at=" + location_text(r.location)
-                     + " reporter=" + short_hex(r.reporter);
-            },
-            [](const FireConfirmed& c) {
-                return "FireConfirmed fire=" + std::to_string(c.fire) + " robot=" + short_hex(c.robot)
-                     + " confirmations=" + std::to_string(c.confirmations);
-            },
-            [](const AsyncSwitched& s) {
-                return "AsyncSwitched fire=" + std::to_string(s.fire) + " r_async=" + addresses_text(s.r_async)
-                     + " " + stamp_text(s.block);
-            },
-            [](const ArrivalConfirmed& a) {
-                return "ArrivalConfirmed fire=" + std::to_string(a.fire) + " robot=" + short_hex(a.robot)
-                     + " arrivals=" + std::to_string(a.arrivals);
-            },
-            [](const SyncReady& r) {
-                return "SyncReady fire=" + std::to_string(r.fire) + " r_sync=" + addresses_text(r.r_sync)
-                     + " extinguishers=" + addresses_text(r.extinguishers)
-                     + " trigger=" + std::to_string(r.trigger_time_ms) + "ms " + stamp_text(r.block);
-            },
-        },
-        e);
+    return std::visit(Overloaded{
+                          [](const FireReported& r) {
+                              return "FireReported fire=" + std::to_string(r.fire) +
+                                     " at=" + location_text(r.location) + " reporter=" + short_hex(r.reporter);
+                          },
+                          [](const FireConfirmed& c) {
+                              return "FireConfirmed fire=" + std::to_string(c.fire) + " robot=" + short_hex(c.robot) +
+                                     " confirmations=" + std::to_string(c.confirmations);
+                          },
+                          [](const AsyncSwitched& s) {
+                              return "AsyncSwitched fire=" + std::to_string(s.fire) +
+                                     " r_async=" + addresses_text(s.r_async) + " " + stamp_text(s.block);
+                          },
+                          [](const ArrivalConfirmed& a) {
+                              return "ArrivalConfirmed fire=" + std::to_string(a.fire) +
+                                     " robot=" + short_hex(a.robot) + " arrivals=" + std::to_string(a.arrivals);
+                          },
+                          [](const SyncReady& r) {
+                              return "SyncReady fire=" + std::to_string(r.fire) +
+                                     " r_sync=" + addresses_text(r.r_sync) +
+                                     " extinguishers=" + addresses_text(r.extinguishers) +
+                                     " trigger=" + std::to_string(r.trigger_time_ms) + "ms " + stamp_text(r.block);
+                          },
+                      },
+                      e);
 }
 
 GlbsContract::GlbsContract(ContractParams params) : m_params(params) {}
@@ -154,8 +152,7 @@ Result<std::vector<Event>, CallError> GlbsContract::report(const Address& from, 
     return events;
 }
 
-Result<std::vector<Event>, CallError> GlbsContract::confirm(const Address& from, FireId id,
-                                                            const BlockStamp& block)
+Result<std::vector<Event>, CallError> GlbsContract::confirm(const Address& from, FireId id, const BlockStamp& block)
 {
     if (id >= m_fires.size())
         return CallError::unknown_fire;
@@ -186,8 +183,7 @@ void GlbsContract::confirm_unchecked(Fire& fire, FireId id, const Address& from,
     }
 }
 
-Result<std::vector<Event>, CallError> GlbsContract::arrive(const Address& from, FireId id,
-                                                           const BlockStamp& block)
+Result<std::vector<Event>, CallError> GlbsContract::arrive(const Address& from, FireId id, const BlockStamp& block)
 {
     if (id >= m_fires.size())
         return CallError::unknown_fire;
@@ -227,10 +223,7 @@ TimestampMs GlbsContract::trigger_of(const BlockStamp& ready) const
     return ready.timestamp_ms + m_params.imposed_delay_ms;
 }
 
-const GlbsContract::Fire* GlbsContract::find(FireId id) const
-{
-    return id < m_fires.size() ? &m_fires[id] : nullptr;
-}
+const GlbsContract::Fire* GlbsContract::find(FireId id) const { return id < m_fires.size() ? &m_fires[id] : nullptr; }
 
 std::optional<FireView> GlbsContract::fire(FireId id) const
 {

@@ -87,13 +87,13 @@ struct FireView {
     Location location;
     Address reporter{};
     BlockStamp reported;
-    std::vector<Address> confirmations; ///< in order, the reporter first; equals r_async once switched
-    std::optional<BlockStamp> switched; ///< the block that turned the A-GLBS switch on
-    std::vector<Address> r_async;       ///< empty until switched
-    std::vector<Address> arrivals;      ///< in order; equals r_sync once ready
-    std::optional<BlockStamp> ready;    ///< the block that made the S-GLBS ready
-    std::vector<Address> r_sync;        ///< empty until ready
-    std::vector<Address> extinguishers; ///< the first r_est of r_sync; empty until ready
+    std::vector<Address> confirmations;         ///< in order, the reporter first; equals r_async once switched
+    std::optional<BlockStamp> switched;         ///< the block that turned the A-GLBS switch on
+    std::vector<Address> r_async;               ///< empty until switched
+    std::vector<Address> arrivals;              ///< in order; equals r_sync once ready
+    std::optional<BlockStamp> ready;            ///< the block that made the S-GLBS ready
+    std::vector<Address> r_sync;                ///< empty until ready
+    std::vector<Address> extinguishers;         ///< the first r_est of r_sync; empty until ready
     std::optional<TimestampMs> trigger_time_ms; ///< ready->timestamp_ms + Δt
     bool async_switched() const { return switched.has_value(); }
     bool sync_ready() const { return ready.has_value(); }

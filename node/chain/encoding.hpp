@@ -12,12 +12,12 @@ namespace swarm::chain {
 
 /// Why a decoder refused its input.
 enum class DecodeError {
-    truncated,        ///< the input ended inside a value
-    oversized,        ///< a length or count above its bound
-    trailing_bytes,   ///< bytes left after the value
-    unknown_version,  ///< a format version this code does not know
-    unknown_tag,      ///< a variant tag this code does not know
-    invalid_value,    ///< a field outside its domain (e.g. a bool byte of 2)
+    truncated,       ///< the input ended inside a value
+    oversized,       ///< a length or count above its bound
+    trailing_bytes,  ///< bytes left after the value
+    unknown_version, ///< a format version this code does not know
+    unknown_tag,     ///< a variant tag this code does not know
+    invalid_value,   ///< a field outside its domain (e.g. a bool byte of 2)
 };
 std::string_view to_string(DecodeError e);
 
@@ -28,8 +28,7 @@ public:
     void u64(std::uint64_t v);
     void i32(std::int32_t v) { u32(static_cast<std::uint32_t>(v)); }
     void boolean(bool v) { u8(v ? 1 : 0); }
-    template <std::size_t N>
-    void fixed(const std::array<std::uint8_t, N>& a)
+    template <std::size_t N> void fixed(const std::array<std::uint8_t, N>& a)
     {
         m_out.insert(m_out.end(), a.begin(), a.end());
     }
@@ -59,8 +58,7 @@ public:
     std::uint64_t u64();
     std::int32_t i32() { return static_cast<std::int32_t>(u32()); }
     bool boolean();
-    template <std::size_t N>
-    std::array<std::uint8_t, N> fixed()
+    template <std::size_t N> std::array<std::uint8_t, N> fixed()
     {
         std::array<std::uint8_t, N> a{};
         if (take(N))

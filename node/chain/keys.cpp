@@ -33,8 +33,7 @@ constexpr std::size_t max_pem_size = 64 * 1024;
 
 // OpenSSL records why a call failed in a per-thread queue; we report our own reason instead, and
 // clear the queue so that an old entry never shows up in someone else's error later.
-template <class T, class E>
-Result<T, E> fail(E e)
+template <class T, class E> Result<T, E> fail(E e)
 {
     ERR_clear_error();
     return e;

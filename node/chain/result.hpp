@@ -7,8 +7,7 @@
 
 namespace swarm::chain {
 
-template <class T, class E>
-class [[nodiscard]] Result {
+template <class T, class E> class [[nodiscard]] Result {
 public:
     Result(T value) : m_v(std::in_place_index<0>, std::move(value)) {}
     Result(E error) : m_v(std::in_place_index<1>, error) {}

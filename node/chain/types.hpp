@@ -56,16 +56,8 @@ struct ContractParams {
 };
 
 std::string to_hex(const std::uint8_t* data, std::size_t size);
-template <std::size_t N>
-std::string to_hex(const std::array<std::uint8_t, N>& a)
-{
-    return to_hex(a.data(), N);
-}
+template <std::size_t N> std::string to_hex(const std::array<std::uint8_t, N>& a) { return to_hex(a.data(), N); }
 /// A short prefix for logs: the first 4 bytes in hex.
-template <std::size_t N>
-std::string short_hex(const std::array<std::uint8_t, N>& a)
-{
-    return to_hex(a.data(), 4);
-}
+template <std::size_t N> std::string short_hex(const std::array<std::uint8_t, N>& a) { return to_hex(a.data(), 4); }
 
 } // namespace swarm::chain

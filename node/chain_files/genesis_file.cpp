@@ -24,7 +24,7 @@ constexpr std::size_t max_genesis_file_size = 4 * 1024 * 1024;
 constexpr std::string_view top_keys[] = {"chain_id", "period_ms", "sealers", "contract"};
 constexpr std::string_view sealer_keys[] = {"address", "public_key"};
 constexpr std::string_view contract_keys[] = {"r_est", "delta_r_sync", "delta_r_async", "imposed_delay_ms",
-                                                "same_fire_radius_mm"};
+                                              "same_fire_radius_mm"};
 
 // Keeps a message on one line, whatever the YAML text held. Unlike the config loader's
 // yaml::one_line, a line break becomes a space (and a tab stays): genesis messages have always
@@ -131,8 +131,7 @@ private:
     {
         return path.empty() ? key : path + "." + key;
     }
-    template <std::size_t N>
-    static std::string list(const std::string_view (&keys)[N])
+    template <std::size_t N> static std::string list(const std::string_view (&keys)[N])
     {
         std::string out;
         for (const auto k : keys)

@@ -15,10 +15,7 @@ namespace {
 // A PKCS#8 Ed25519 PEM is 119 bytes; anything much larger is the wrong file.
 constexpr std::size_t max_key_file_size = 64 * 1024;
 
-[[noreturn]] void fail(const std::string& path, const std::string& reason)
-{
-    throw KeyFileError(path + ": " + reason);
-}
+[[noreturn]] void fail(const std::string& path, const std::string& reason) { throw KeyFileError(path + ": " + reason); }
 
 std::string errno_text(int err) { return std::generic_category().message(err); }
 

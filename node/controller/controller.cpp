@@ -83,8 +83,7 @@ Controller::Params Controller::params_from(const ScenarioConfig& config)
 }
 
 Controller::Controller(const ScenarioConfig& config, RobotId id)
-    : m_params(params_from(config)),
-      m_walk(m_params.walk, Rng(config.seed, rng_stream::controller_base + id)),
+    : m_params(params_from(config)), m_walk(m_params.walk, Rng(config.seed, rng_stream::controller_base + id)),
       m_navigator(m_params.navigate)
 {
 }
@@ -262,14 +261,14 @@ void Controller::request(const SensorReadings& sensors, const GlbsView& view, Co
     // The contract counts a report as the reporter's confirmation (a report of a fire already
     // reported confirms it), so a report sent or pending stands for one. After the switch a
     // confirmation would revert (switch_already_on).
-    if (view.fire_known && !view.confirmed && !view.async_switched && !view.confirm_pending && !view.report_pending
-        && due(latest(m_confirm_sent, m_report_sent), now)) {
+    if (view.fire_known && !view.confirmed && !view.async_switched && !view.confirm_pending && !view.report_pending &&
+        due(latest(m_confirm_sent, m_report_sent), now)) {
         out.requests.push_back(about_fire(ChainRequest::Kind::confirm_fire, view.fire));
         m_confirm_sent = now;
     }
     // Once the S-GLBS is ready an arrival would revert (already_ready).
-    if (m_behaviour == Behaviour::at_fire && in_r_async(view) && !view.arrived && !view.sync_ready
-        && !view.arrival_pending && due(m_arrival_sent, now)) {
+    if (m_behaviour == Behaviour::at_fire && in_r_async(view) && !view.arrived && !view.sync_ready &&
+        !view.arrival_pending && due(m_arrival_sent, now)) {
         out.requests.push_back(about_fire(ChainRequest::Kind::confirm_arrival, view.fire));
         m_arrival_sent = now;
     }

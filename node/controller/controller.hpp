@@ -29,12 +29,12 @@ public:
     struct Params {
         RandomWalk::Params walk;
         Navigator::Params navigate;
-        double tick = 0.1;           ///< s of sim time per tick
-        double black_below = 0.5;    ///< a ground reading below this is the fire patch
+        double tick = 0.1;        ///< s of sim time per tick
+        double black_below = 0.5; ///< a ground reading below this is the fire patch
         /// Robot frame (x forward, y left), m: where the ground sensors are, to turn away from black.
         std::array<Vec2, ground_sensor_count> ground_sensors{Vec2{0.03, -0.009}, Vec2{0.03, 0.0}, Vec2{0.03, 0.009}};
-        Tick on_patch_ticks = 5;     ///< of driving on after the first black reading (turns not counted)
-        Tick shoot_ticks = 10;       ///< water on for this long, unless the fire goes out first (0: never on)
+        Tick on_patch_ticks = 5; ///< of driving on after the first black reading (turns not counted)
+        Tick shoot_ticks = 10;   ///< water on for this long, unless the fire goes out first (0: never on)
         /// Ticks after sending a request before the same request may go out again, if by then its
         /// transaction is neither on the head chain nor pending.
         Tick resend_after = 40;
@@ -68,18 +68,18 @@ private:
     Behaviour m_behaviour = Behaviour::detect_fire;
     RandomWalk m_walk;
     Navigator m_navigator;
-    std::optional<Vec2> m_sighting;        ///< where this robot saw a fire its chain did not know (what it reports)
-    std::optional<Tick> m_report_sent;     ///< tick of its last report_fire request
-    std::optional<Tick> m_confirm_sent;    ///< tick of its last confirm_fire request
-    std::optional<Tick> m_arrival_sent;    ///< tick of its last confirm_arrival request
-    bool m_on_patch = false;               ///< navigating: the ground sensors have seen black
-    Tick m_ticks_left = 0;                 ///< of driving onto the patch
-    Tick m_turn_ticks = 0;                 ///< driving onto the patch: turned away from robots so long
-    bool m_turning = false;                ///< driving onto the patch: turning away from a robot
-    bool m_turn_left = true;               ///< driving onto the patch: which way it turns
-    Tick m_ticks_shot = 0;                 ///< with the water on
-    Tick m_black_ticks = 0;                ///< exploring: turning away from black for this long
-    bool m_leaving_patch = false;          ///< exploring: on the patch, driving off it over black
+    std::optional<Vec2> m_sighting;     ///< where this robot saw a fire its chain did not know (what it reports)
+    std::optional<Tick> m_report_sent;  ///< tick of its last report_fire request
+    std::optional<Tick> m_confirm_sent; ///< tick of its last confirm_fire request
+    std::optional<Tick> m_arrival_sent; ///< tick of its last confirm_arrival request
+    bool m_on_patch = false;            ///< navigating: the ground sensors have seen black
+    Tick m_ticks_left = 0;              ///< of driving onto the patch
+    Tick m_turn_ticks = 0;              ///< driving onto the patch: turned away from robots so long
+    bool m_turning = false;             ///< driving onto the patch: turning away from a robot
+    bool m_turn_left = true;            ///< driving onto the patch: which way it turns
+    Tick m_ticks_shot = 0;              ///< with the water on
+    Tick m_black_ticks = 0;             ///< exploring: turning away from black for this long
+    bool m_leaving_patch = false;       ///< exploring: on the patch, driving off it over black
 };
 
 } // namespace swarm::controller

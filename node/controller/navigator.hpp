@@ -63,8 +63,7 @@ public:
     explicit Navigator(const Params& params);
 
     /// One tick towards `target` (m, common frame) from `pose`, given this tick's proximity readings.
-    WheelSpeeds step(const Pose& pose, const Vec2& target,
-                     const std::array<double, proximity_sensor_count>& proximity);
+    WheelSpeeds step(const Pose& pose, const Vec2& target, const std::array<double, proximity_sensor_count>& proximity);
     /// Back to aiming at the target, as newly built.
     void reset();
     State state() const { return m_state; }

@@ -11,11 +11,7 @@ using namespace swarm::chain;
 constexpr std::size_t max_locator = 64;
 constexpr std::size_t max_answer_blocks = 256;
 
-template <std::size_t N>
-void put(std::array<std::uint8_t, N>& out, const std::array<std::uint8_t, N>& in)
-{
-    out = in;
-}
+template <std::size_t N> void put(std::array<std::uint8_t, N>& out, const std::array<std::uint8_t, N>& in) { out = in; }
 
 swarm_msgs::TransactionMsg to_msg(const Transaction& tx)
 {

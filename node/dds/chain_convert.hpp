@@ -11,10 +11,10 @@ namespace swarm::node {
 
 /// Why a sample on swarm/chain is not a chain message.
 enum class WireError {
-    unknown_kind,   ///< kind outside 0..4
-    wrong_count,    ///< e.g. a new-block message without exactly one block
-    unknown_call,   ///< a transaction's call tag outside 0..2
-    oversized,      ///< more blocks, transactions or locator hashes than the protocol allows
+    unknown_kind, ///< kind outside 0..4
+    wrong_count,  ///< e.g. a new-block message without exactly one block
+    unknown_call, ///< a transaction's call tag outside 0..2
+    oversized,    ///< more blocks, transactions or locator hashes than the protocol allows
 };
 std::string_view to_string(WireError e);
 

@@ -15,8 +15,8 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
-#include <utility>
 #include <string_view>
+#include <utility>
 
 namespace swarm::node {
 
@@ -71,23 +71,23 @@ struct NodeAdapter::Impl {
           inbox(r.id(), cfg.clock.dead_robot_timeout / 2.0),
           participant(dds::ParticipantOptions{cfg.dds.domain, "swarm-node-" + std::to_string(id),
                                               static_cast<int>(id) + 1, cfg.swarm.robots + 8}),
-          tick_reader(participant, topics::tick, dds::TopicQos{},
-                      [this](swarm_msgs::Tick&& t) {
-                          auto announced = from_msg(t);
-                          mailbox.post([&] { inbox.tick = std::move(announced); });
-                      },
-                      [this](int matched) {
-                          mailbox.post([&] {
-                              if (matched > 0)
-                                  inbox.world_seen = true;
-                              else if (inbox.world_seen)
-                                  inbox.world_lost = true;
-                          });
-                      }),
+          tick_reader(
+              participant, topics::tick, dds::TopicQos{},
+              [this](swarm_msgs::Tick&& t) {
+                  auto announced = from_msg(t);
+                  mailbox.post([&] { inbox.tick = std::move(announced); });
+              },
+              [this](int matched) {
+                  mailbox.post([&] {
+                      if (matched > 0)
+                          inbox.world_seen = true;
+                      else if (inbox.world_seen)
+                          inbox.world_lost = true;
+                  });
+              }),
           // The world addresses each robot's readings to that robot's partition: no other
           // robot's sensors cross the wire to this process.
-          sensors_reader(participant, topics::sensors,
-                         dds::TopicQos::robot_state(id),
+          sensors_reader(participant, topics::sensors, dds::TopicQos::robot_state(id),
                          [this](swarm_msgs::Sensors&& s) {
                              if (s.robot_id() != id)
                                  return;
@@ -228,8 +228,7 @@ struct NodeAdapter::Impl {
 
     /// A sample DDS refused never arrives: the peers' barrier gives up on it, the world's
     /// dead-robot timeout on a lost actuation. Said here, so that a stalled run names its cause.
-    template <class Writer, class Msg>
-    void send(Writer& writer, const Msg& msg, std::string_view topic)
+    template <class Writer, class Msg> void send(Writer& writer, const Msg& msg, std::string_view topic)
     {
         if (!writer.write(msg))
             std::fprintf(stderr, "swarm-node %u: tick %llu: DDS refused a sample on %.*s\n", id,
@@ -251,7 +250,7 @@ struct NodeAdapter::Impl {
     std::FILE* log;
     std::string stats_path;
     dds::WallClock::time_point started = dds::WallClock::now(); ///< the barrier's wall clock
-    std::int64_t last_done = -1; ///< the last tick stepped; -1 before tick 0
+    std::int64_t last_done = -1;                                ///< the last tick stepped; -1 before tick 0
     Tick last_tick = 0;
     Mailbox mailbox;
     Inbox inbox;

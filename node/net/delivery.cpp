@@ -114,8 +114,8 @@ Delivery::Step Delivery::step(Tick k, const std::vector<RobotId>& links, std::ve
 
     // Everything due by the start of tick k: its link stood through tick k−1 (a break empties it).
     for (auto& [sender, l] : m_links) {
-        auto due_end = std::find_if(l.in_flight.begin(), l.in_flight.end(),
-                                    [&](const InFlight& f) { return f.due > k; });
+        auto due_end =
+            std::find_if(l.in_flight.begin(), l.in_flight.end(), [&](const InFlight& f) { return f.due > k; });
         for (auto f = l.in_flight.begin(); f != due_end; ++f)
             out.delivered.push_back(std::move(f->message));
         l.in_flight.erase(l.in_flight.begin(), due_end);

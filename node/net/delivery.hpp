@@ -70,10 +70,10 @@ private:
     // Times in integer microseconds of sim time: exact, so every bus computes the same ticks.
     struct Link {
         explicit Link(Rng r) : rng(r) {}
-        std::optional<Tick> up_since;    ///< first tick of the current contact
-        std::int64_t busy_until_us = 0;  ///< when the link has sent everything queued
+        std::optional<Tick> up_since;     ///< first tick of the current contact
+        std::int64_t busy_until_us = 0;   ///< when the link has sent everything queued
         std::int64_t last_arrival_us = 0; ///< messages arrive in order
-        std::vector<InFlight> in_flight; ///< in sending order (so also by due tick)
+        std::vector<InFlight> in_flight;  ///< in sending order (so also by due tick)
         Rng rng;
     };
 

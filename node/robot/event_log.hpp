@@ -21,13 +21,13 @@ struct RobotEvents {
     std::optional<std::optional<chain::Hash>> ready_block;
     std::optional<chain::TimestampMs> ready_ms;   ///< the ready block's timestamp
     std::optional<chain::TimestampMs> trigger_ms; ///< the trigger time
-    std::optional<Behaviour> behaviour; ///< the behaviour, when it changed
-    std::optional<bool> water;          ///< the water, when it changed
-    net::DeliveryReport network;        ///< incoming messages the network lost
+    std::optional<Behaviour> behaviour;           ///< the behaviour, when it changed
+    std::optional<bool> water;                    ///< the water, when it changed
+    net::DeliveryReport network;                  ///< incoming messages the network lost
     bool empty() const
     {
-        return network.empty() && requests.empty() && glbs.empty() && glbs_lost.empty() && !switch_block && !ready_block && !behaviour &&
-               !water;
+        return network.empty() && requests.empty() && glbs.empty() && glbs_lost.empty() && !switch_block &&
+               !ready_block && !behaviour && !water;
     }
 };
 

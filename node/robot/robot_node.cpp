@@ -102,10 +102,14 @@ std::vector<std::string> new_facts(const controller::GlbsView& before, const con
     std::vector<std::string> out;
     using controller::GlbsView;
     const std::pair<bool GlbsView::*, std::string_view> facts[] = {
-        {&GlbsView::fire_known, values::fire_known},         {&GlbsView::confirmed, values::confirmed},
-        {&GlbsView::async_switched, values::async_switched}, {&GlbsView::in_r_async, values::in_r_async},
-        {&GlbsView::arrived, values::arrived},               {&GlbsView::sync_ready, values::sync_ready},
-        {&GlbsView::in_r_sync, values::in_r_sync},           {&GlbsView::extinguisher, values::extinguisher},
+        {&GlbsView::fire_known, values::fire_known},
+        {&GlbsView::confirmed, values::confirmed},
+        {&GlbsView::async_switched, values::async_switched},
+        {&GlbsView::in_r_async, values::in_r_async},
+        {&GlbsView::arrived, values::arrived},
+        {&GlbsView::sync_ready, values::sync_ready},
+        {&GlbsView::in_r_sync, values::in_r_sync},
+        {&GlbsView::extinguisher, values::extinguisher},
     };
     for (const auto& [member, name] : facts)
         if (now.*member && !(before.*member))

@@ -47,8 +47,8 @@ private:
     /// delivers, as a physical swarm would.
     std::optional<net::Delivery> m_network;
     sync::SyncNode m_chain;
-    controller::GlbsView m_view;      ///< as of the previous tick
-    GlbsBlocks m_blocks;              ///< the head's switch and ready blocks, previous tick
+    controller::GlbsView m_view; ///< as of the previous tick
+    GlbsBlocks m_blocks;         ///< the head's switch and ready blocks, previous tick
     Actuation m_last_actuation;
 };
 

@@ -38,8 +38,8 @@ RunChain run_chain(const ScenarioConfig& config)
         public_keys.push_back(key->public_key());
         run.keys.push_back(std::move(key).value());
     }
-    run.genesis = chain::make_genesis(chain_id, to_ms(config.chain.period), std::move(public_keys),
-                                      contract_params(config));
+    run.genesis =
+        chain::make_genesis(chain_id, to_ms(config.chain.period), std::move(public_keys), contract_params(config));
     if (const auto e = chain::check(run.genesis))
         throw std::runtime_error("the config gives an invalid genesis: " + std::string(chain::to_string(*e)));
     return run;

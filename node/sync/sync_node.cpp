@@ -25,8 +25,8 @@ std::string_view to_string(DropReason r)
 SyncNode::SyncNode(const chain::Genesis& genesis, RobotId self, std::size_t robots, chain::KeyPair key, Rng rng,
                    SyncParams params)
     : m_genesis(genesis), m_self(self), m_robots(robots), m_key(std::move(key)), m_params(params), m_tree(genesis),
-      m_schedule(genesis, m_key.address(), rng), m_peers(robots, Peer{std::nullopt, std::nullopt,
-                                                                      KnownSet(params.known_per_peer)})
+      m_schedule(genesis, m_key.address(), rng),
+      m_peers(robots, Peer{std::nullopt, std::nullopt, KnownSet(params.known_per_peer)})
 {
     m_schedule.on_head(m_tree.head().header, m_tree.recent_sealers(m_tree.head_hash()));
 }
@@ -282,11 +282,8 @@ void SyncNode::on_add(const chain::AddResult& result, const Hash& hash, const Bl
         report.dropped.push_back({sender, DropReason::invalid_block,
                                   result.rejection ? chain::to_string(*result.rejection) : std::string("invalid")});
         break;
-    case chain::AddStatus::future:
-        m_future.insert_or_assign(hash, HeldFuture{sender, block});
-        break;
-    case chain::AddStatus::duplicate:
-        break;
+    case chain::AddStatus::future: m_future.insert_or_assign(hash, HeldFuture{sender, block}); break;
+    case chain::AddStatus::duplicate: break;
     }
 }
 
@@ -345,9 +342,9 @@ void SyncNode::seal_if_due(StepReport& report)
     if (!at || *at > m_now || m_now >= m_params.seal_until)
         return;
     const Block& head = m_tree.head();
-    const Block block = chain::build_block(m_genesis, head.header, m_tree.head_hash(), m_tree.head_state(),
-                                           m_pool.executable(m_tree.head_state(), chain::max_block_transactions),
-                                           m_now, m_key);
+    const Block block =
+        chain::build_block(m_genesis, head.header, m_tree.head_hash(), m_tree.head_state(),
+                           m_pool.executable(m_tree.head_state(), chain::max_block_transactions), m_now, m_key);
     const Hash hash = chain::block_hash(block);
     const auto result = m_tree.add(block, m_now);
     if (result.status != chain::AddStatus::accepted)

@@ -21,13 +21,13 @@
 namespace swarm::sync {
 
 struct SyncParams {
-    Tick status_interval = 10;         ///< ticks between status beacons to each neighbour
-    std::uint32_t batch_blocks = 32;   ///< blocks per catch-up answer
-    Tick request_timeout = 20;         ///< ticks before an unanswered GetBlocks may be repeated
-    std::size_t known_per_peer = 1024; ///< hashes remembered per peer (sent to or heard from)
+    Tick status_interval = 10;           ///< ticks between status beacons to each neighbour
+    std::uint32_t batch_blocks = 32;     ///< blocks per catch-up answer
+    Tick request_timeout = 20;           ///< ticks before an unanswered GetBlocks may be repeated
+    std::size_t known_per_peer = 1024;   ///< hashes remembered per peer (sent to or heard from)
     std::size_t max_inbox_per_peer = 64; ///< messages processed per peer per tick; the rest dropped
-    std::size_t max_pool_on_meet = 32; ///< pending transactions handed to a neighbour on meeting
-    Tick link_history = 64;            ///< ticks of own neighbour sets kept to check senders
+    std::size_t max_pool_on_meet = 32;   ///< pending transactions handed to a neighbour on meeting
+    Tick link_history = 64;              ///< ticks of own neighbour sets kept to check senders
     /// No sealing from this sim time on: ends an experiment cleanly (every block in flight still
     /// propagates) and lets tests wait for the swarm to settle. Default: never stop.
     chain::TimestampMs seal_until = std::numeric_limits<chain::TimestampMs>::max();
@@ -35,13 +35,13 @@ struct SyncParams {
 
 /// Why a message from a peer was not used. Counted by name in the node's event log.
 enum class DropReason {
-    not_linked,      ///< DESIGN.md delivery rule: sender was not linked at the sending tick
-    misaddressed,    ///< receiver is not this node, or sender is this node
-    unknown_sender,  ///< not a robot of this swarm
-    flood,           ///< over max_inbox_per_peer in one tick
-    invalid_block,   ///< refused by the block tree (reason in the rejection)
+    not_linked,          ///< DESIGN.md delivery rule: sender was not linked at the sending tick
+    misaddressed,        ///< receiver is not this node, or sender is this node
+    unknown_sender,      ///< not a robot of this swarm
+    flood,               ///< over max_inbox_per_peer in one tick
+    invalid_block,       ///< refused by the block tree (reason in the rejection)
     invalid_transaction, ///< refused by the context-free transaction check
-    unsolicited,     ///< a Blocks answer nobody asked this peer for
+    unsolicited,         ///< a Blocks answer nobody asked this peer for
 };
 std::string_view to_string(DropReason r);
 
@@ -66,9 +66,9 @@ struct StepReport {
     };
     std::vector<HeadMove> head_changes;
     std::vector<Reverted> reverted;
-    std::vector<Hash> sealed;                   ///< blocks this node sealed
-    std::vector<chain::Transaction> sent;       ///< own transactions submitted since the last step
-    std::size_t messages_in = 0;                ///< delivered to this node (before checks)
+    std::vector<Hash> sealed;             ///< blocks this node sealed
+    std::vector<chain::Transaction> sent; ///< own transactions submitted since the last step
+    std::size_t messages_in = 0;          ///< delivered to this node (before checks)
     std::size_t messages_out = 0;
     std::vector<Rejected> dropped;
 };
@@ -145,13 +145,13 @@ private:
     chain::TxPool m_pool;
     chain::SealingSchedule m_schedule;
 
-    std::vector<Peer> m_peers;                                    // by robot id
+    std::vector<Peer> m_peers;                                   // by robot id
     std::deque<std::pair<Tick, std::vector<RobotId>>> m_history; // own neighbour sets, oldest first
-    std::vector<RobotId> m_neighbours;                            // this tick's, sorted
-    std::vector<RobotId> m_previous_neighbours;                   // the last step's, sorted
-    std::map<Hash, HeldFuture> m_future;                          // blocks the tree holds until their time
-    std::vector<Transaction> m_submitted;                         // since the last step
-    std::map<RobotId, std::vector<Payload>> m_outbox;             // this step's, by receiver
+    std::vector<RobotId> m_neighbours;                           // this tick's, sorted
+    std::vector<RobotId> m_previous_neighbours;                  // the last step's, sorted
+    std::map<Hash, HeldFuture> m_future;                         // blocks the tree holds until their time
+    std::vector<Transaction> m_submitted;                        // since the last step
+    std::map<RobotId, std::vector<Payload>> m_outbox;            // this step's, by receiver
     Tick m_tick = 0;
     chain::TimestampMs m_now = 0;
     std::uint32_t m_seq = 0;

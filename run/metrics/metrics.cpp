@@ -19,42 +19,52 @@ struct Hit {
 };
 
 // In tick order; ties: lowest id first.
-void sort_hits(std::vector<Hit>& hits) {
+void sort_hits(std::vector<Hit>& hits)
+{
     std::sort(hits.begin(), hits.end(),
               [](const Hit& a, const Hit& b) { return a.tick != b.tick ? a.tick < b.tick : a.robot < b.robot; });
 }
 
 // Via integer ms (the logs' resolution) so that tick 123 reads 12.3 s, not 12.300000000000001.
-double tick_seconds(Tick t, double tick) {
-    return static_cast<double>(t * std::llround(tick * 1000.0)) / 1000.0;
-}
+double tick_seconds(Tick t, double tick) { return static_cast<double>(t * std::llround(tick * 1000.0)) / 1000.0; }
 
-std::optional<double> seconds(const std::optional<Tick>& t, double tick) {
-    if (!t) return std::nullopt;
+std::optional<double> seconds(const std::optional<Tick>& t, double tick)
+{
+    if (!t)
+        return std::nullopt;
     return tick_seconds(*t, tick);
 }
 
-Milestone milestone(const std::optional<Hit>& hit, double tick) {
-    if (!hit) return {};
+Milestone milestone(const std::optional<Hit>& hit, double tick)
+{
+    if (!hit)
+        return {};
     return {tick_seconds(hit->tick, tick), hit->robot};
 }
 
-std::optional<double> difference(const Milestone& later, const Milestone& earlier) {
-    if (!later.time || !earlier.time) return std::nullopt;
+std::optional<double> difference(const Milestone& later, const Milestone& earlier)
+{
+    if (!later.time || !earlier.time)
+        return std::nullopt;
     return *later.time - *earlier.time;
 }
 
-bool criterion_holds(const Milestones& m, double delay) {
-    if (!m.t_s2.time || !m.t_s3.time) return false;
+bool criterion_holds(const Milestones& m, double delay)
+{
+    if (!m.t_s2.time || !m.t_s3.time)
+        return false;
     return *m.t_s3.time - *m.t_s2.time <= delay + time_epsilon;
 }
 
 // The first tick at which the robot's head named `block` (a reorg may take it away and bring it
 // back: the first time counts).
-std::optional<Tick> first_held(const std::vector<BlockView>& views, const std::optional<std::string>& block) {
-    if (!block) return std::nullopt;
+std::optional<Tick> first_held(const std::vector<BlockView>& views, const std::optional<std::string>& block)
+{
+    if (!block)
+        return std::nullopt;
     for (const BlockView& v : views)
-        if (v.block == block) return v.from;
+        if (v.block == block)
+            return v.from;
     return std::nullopt;
 }
 
@@ -69,13 +79,16 @@ struct Members {
     int size() const { return static_cast<int>(ids.size()) + unknown; }
 };
 
-Members members(const std::vector<std::string>& list, const std::map<std::string, int>& by_address,
-                int unfinished, const char* what) {
+Members members(const std::vector<std::string>& list, const std::map<std::string, int>& by_address, int unfinished,
+                const char* what)
+{
     Members out;
     for (const std::string& a : list) {
         const auto it = by_address.find(a);
-        if (it != by_address.end()) out.ids.push_back(it->second);
-        else ++out.unknown;
+        if (it != by_address.end())
+            out.ids.push_back(it->second);
+        else
+            ++out.unknown;
     }
     if (out.unknown > unfinished)
         throw InconsistentRun(std::string("the final chain's ") + what + " names " + std::to_string(out.unknown) +
@@ -84,14 +97,16 @@ Members members(const std::vector<std::string>& list, const std::map<std::string
     return out;
 }
 
-std::string describe(const char* name, const Milestone& m) {
+std::string describe(const char* name, const Milestone& m)
+{
     char buf[96];
     std::snprintf(buf, sizeof buf, "%s = %.1f s (robot %d)", name, m.time.value_or(0.0), m.robot.value_or(-1));
     return buf;
 }
 
 // Orders no run can produce (docs/metrics.md "Impossible orders"). Compared in integer ms.
-void check_order(const Milestones& m, const std::optional<std::int64_t>& ready_ms) {
+void check_order(const Milestones& m, const std::optional<std::int64_t>& ready_ms)
+{
     const auto ms = [](const Milestone& x) { return std::llround(*x.time * 1000.0); };
     struct Rule {
         const char* later_name;
@@ -110,13 +125,16 @@ void check_order(const Milestones& m, const std::optional<std::int64_t>& ready_m
         {"t_s3", &m.t_s3, "t_s2", &m.t_s2, "t_s2 is the first of all robots to hold the ready block"},
     };
     for (const Rule& r : rules) {
-        if (!r.later->time || !r.earlier->time || ms(*r.later) >= ms(*r.earlier)) continue;
+        if (!r.later->time || !r.earlier->time || ms(*r.later) >= ms(*r.earlier))
+            continue;
         throw InconsistentRun("impossible order: " + describe(r.later_name, *r.later) + " is before " +
                               describe(r.earlier_name, *r.earlier) + ", but " + r.why);
     }
-    if (!ready_ms) return;
+    if (!ready_ms)
+        return;
     char sealed[64];
-    std::snprintf(sealed, sizeof sealed, "the ready block's timestamp (%.3f s)", static_cast<double>(*ready_ms) / 1000.0);
+    std::snprintf(sealed, sizeof sealed, "the ready block's timestamp (%.3f s)",
+                  static_cast<double>(*ready_ms) / 1000.0);
     if (m.t_s2.time && *ready_ms > ms(m.t_s2))
         throw InconsistentRun(std::string("impossible order: ") + describe("t_s2", m.t_s2) + " is before " + sealed +
                               ", but no robot can hold a block before its sealer made it");
@@ -131,14 +149,17 @@ void check_order(const Milestones& m, const std::optional<std::int64_t>& ready_m
 // goes out iff r_est robots start in the same tick (world/core). Exact up to the first shot:
 // nothing before it depends on Δt (docs/metrics.md). The views are each robot's own head, on
 // whatever fork: that is what its controller acted on.
-bool extinguish_in_sync(const RunInput& in, double delay) {
+bool extinguish_in_sync(const RunInput& in, double delay)
+{
     std::vector<Tick> shots;
     for (const RobotRecord& r : in.records) {
         for (std::size_t i = 0; i < r.shot_views.size(); ++i) {
             const auto& view = r.shot_views[i];
-            if (!view.ready_ms || !view.extinguisher) continue;
+            if (!view.ready_ms || !view.extinguisher)
+                continue;
             const Tick at = std::max(view.from, trigger_tick(*view.ready_ms, delay, in.tick));
-            if (i + 1 < r.shot_views.size() && at >= r.shot_views[i + 1].from) continue; // the view changed first
+            if (i + 1 < r.shot_views.size() && at >= r.shot_views[i + 1].from)
+                continue; // the view changed first
             shots.push_back(at);
             break;
         }
@@ -146,8 +167,10 @@ bool extinguish_in_sync(const RunInput& in, double delay) {
     std::sort(shots.begin(), shots.end());
     for (std::size_t i = 0; i < shots.size();) {
         std::size_t j = i;
-        while (j < shots.size() && shots[j] == shots[i]) ++j;
-        if (static_cast<int>(j - i) >= in.glbs.r_est) return true;
+        while (j < shots.size() && shots[j] == shots[i])
+            ++j;
+        if (static_cast<int>(j - i) >= in.glbs.r_est)
+            return true;
         // Paper, Section 4.1: a shot that is not synchronous does not put the fire out; those
         // robots are done, so later shots cannot join it.
         i = j;
@@ -157,7 +180,8 @@ bool extinguish_in_sync(const RunInput& in, double delay) {
 
 } // namespace
 
-std::string_view failure_name(Failure failure) {
+std::string_view failure_name(Failure failure)
+{
     switch (failure) {
     case Failure::none: return "none";
     case Failure::too_few_robots: return "too_few_robots";
@@ -169,7 +193,8 @@ std::string_view failure_name(Failure failure) {
     return "unknown";
 }
 
-Tick trigger_tick(std::int64_t ready_ms, double delay_s, double tick_s) {
+Tick trigger_tick(std::int64_t ready_ms, double delay_s, double tick_s)
+{
     // Integer ms, as the controller's timestamps: avoids 2.1 s × 1000 landing a hair above 2100.
     const std::int64_t trigger_ms = ready_ms + std::llround(delay_s * 1000.0);
     const std::int64_t tick_ms = std::llround(tick_s * 1000.0);
@@ -177,9 +202,11 @@ Tick trigger_tick(std::int64_t ready_ms, double delay_s, double tick_s) {
     return (trigger_ms % tick_ms != 0 && trigger_ms > 0) ? q + 1 : q;
 }
 
-std::vector<double> delay_range(double from, double to, double step) {
+std::vector<double> delay_range(double from, double to, double step)
+{
     std::vector<double> out;
-    if (step <= 0.0 || to < from) return out;
+    if (step <= 0.0 || to < from)
+        return out;
     const auto n = static_cast<long long>(std::floor((to - from) / step + time_epsilon * 1e3));
     for (long long i = 0; i <= n; ++i) {
         const double d = from + static_cast<double>(i) * step;
@@ -190,15 +217,19 @@ std::vector<double> delay_range(double from, double to, double step) {
 
 std::vector<double> default_delays() { return delay_range(2.0, 30.0, 0.1); }
 
-bool better_head(const FinalHead& a, const FinalHead& b) {
+bool better_head(const FinalHead& a, const FinalHead& b)
+{
     // DESIGN.md "Fork choice", as node/chain/block_tree.cpp: equal-length lowercase hex compares
     // as the bytes do.
-    if (a.td != b.td) return a.td > b.td;
-    if (a.height != b.height) return a.height < b.height;
+    if (a.td != b.td)
+        return a.td > b.td;
+    if (a.height != b.height)
+        return a.height < b.height;
     return a.head < b.head;
 }
 
-RunMetrics compute_metrics(const RunInput& in) {
+RunMetrics compute_metrics(const RunInput& in)
+{
     RunMetrics out;
     out.seed = in.seed;
     out.robots = in.robots;
@@ -217,9 +248,11 @@ RunMetrics compute_metrics(const RunInput& in) {
         if (const auto [it, fresh] = by_address.emplace(r.final->address, r.id); !fresh)
             throw InconsistentRun("robots " + std::to_string(it->second) + " and " + std::to_string(r.id) +
                                   " give the same address " + r.final->address);
-        if (!best || better_head(*r.final, *best->final)) best = &r;
+        if (!best || better_head(*r.final, *best->final))
+            best = &r;
     }
-    if (!best) throw InconsistentRun("no robot's event log has a final line");
+    if (!best)
+        throw InconsistentRun("no robot's event log has a final line");
 
     // The final chain: the best final head. Its fire is the run's fire.
     const FinalHead& head = *best->final;
@@ -229,14 +262,16 @@ RunMetrics compute_metrics(const RunInput& in) {
     chain.td = head.td;
     chain.robot = best->id;
     for (const RobotRecord& r : in.records) {
-        if (!r.final || r.final->head != head.head) continue;
+        if (!r.final || r.final->head != head.head)
+            continue;
         ++chain.holders;
         chain.robot = std::min(chain.robot, r.id);
     }
     const FinalFire none;
     const FinalFire& fire = head.fire ? *head.fire : none;
     for (const RobotRecord& r : in.records) {
-        if (!r.final) continue;
+        if (!r.final)
+            continue;
         const FinalFire& f = r.final->fire ? *r.final->fire : none;
         chain.agreeing += f.switch_block == fire.switch_block && f.ready_block == fire.ready_block;
     }
@@ -244,13 +279,15 @@ RunMetrics compute_metrics(const RunInput& in) {
     const std::optional<std::string>& ready_block = fire.ready_block;
     chain.switch_block = switch_block;
     chain.ready_block = ready_block;
-    if (ready_block && fire.ready_ms) chain.ready = static_cast<double>(*fire.ready_ms) / 1000.0;
+    if (ready_block && fire.ready_ms)
+        chain.ready = static_cast<double>(*fire.ready_ms) / 1000.0;
 
     // The contract's lists mean something only once their block exists; then they have the
     // config's sizes (node/chain/contract.hpp).
-    const std::string where = " (the final chain, head " + short_hex(head.head) + " of robot " +
-                              std::to_string(chain.robot) + ")";
-    if (ready_block && !switch_block) throw InconsistentRun("a ready block without a switch block" + where);
+    const std::string where =
+        " (the final chain, head " + short_hex(head.head) + " of robot " + std::to_string(chain.robot) + ")";
+    if (ready_block && !switch_block)
+        throw InconsistentRun("a ready block without a switch block" + where);
     if (ready_block && (!fire.ready_ms || !fire.trigger_ms))
         throw InconsistentRun("a ready block without ready_ms and trigger_ms" + where);
     const Members r_async = switch_block ? members(fire.r_async, by_address, unfinished, "R_async") : Members{};
@@ -262,7 +299,8 @@ RunMetrics compute_metrics(const RunInput& in) {
             throw InconsistentRun(std::string(what) + " has " + std::to_string(have) + " members, the config says " +
                                   std::to_string(want) + where);
     };
-    if (switch_block) size_check("R_async", fire.r_async.size(), in.glbs.r_async());
+    if (switch_block)
+        size_check("R_async", fire.r_async.size(), in.glbs.r_async());
     if (ready_block) {
         size_check("R_sync", fire.r_sync.size(), in.glbs.r_sync());
         size_check("the extinguishers", fire.extinguishers.size(), in.glbs.r_est);
@@ -284,7 +322,8 @@ RunMetrics compute_metrics(const RunInput& in) {
         held.push_back(h);
         RobotTimes t;
         t.id = r.id;
-        if (r.final) t.address = r.final->address;
+        if (r.final)
+            t.address = r.final->address;
         t.in_r_async = r_async.contains(r.id);
         t.in_r_sync = r_sync.contains(r.id);
         t.extinguisher = extinguishers.contains(r.id);
@@ -309,18 +348,22 @@ RunMetrics compute_metrics(const RunInput& in) {
         std::vector<Hit> hits;
         for (std::size_t i = 0; i < in.records.size(); ++i) {
             const RobotRecord& r = in.records[i];
-            if (among && !among->contains(r.id)) continue;
-            if (const std::optional<Tick> t = time_of(r, held[i])) hits.push_back({*t, r.id});
+            if (among && !among->contains(r.id))
+                continue;
+            if (const std::optional<Tick> t = time_of(r, held[i]))
+                hits.push_back({*t, r.id});
         }
         sort_hits(hits);
         return hits;
     };
     const auto first = [](const std::vector<Hit>& hits) -> std::optional<Hit> {
-        if (hits.empty()) return std::nullopt;
+        if (hits.empty())
+            return std::nullopt;
         return hits.front();
     };
     const auto nth = [](const std::vector<Hit>& hits, int n) -> std::optional<Hit> {
-        if (n < 1 || static_cast<int>(hits.size()) < n) return std::nullopt;
+        if (n < 1 || static_cast<int>(hits.size()) < n)
+            return std::nullopt;
         return hits[static_cast<std::size_t>(n - 1)];
     };
     const auto report_of = [](const RobotRecord& r, const Held&) { return r.report; };
@@ -335,7 +378,8 @@ RunMetrics compute_metrics(const RunInput& in) {
     // (or whose log ended first) leaves it unreached.
     if (switch_block && r_async.size() == in.glbs.r_async() && r_async.unknown == 0) {
         const auto switched = collect(switched_of, &r_async);
-        if (static_cast<int>(switched.size()) == r_async.size()) m.t_a3 = milestone(switched.back(), tick);
+        if (static_cast<int>(switched.size()) == r_async.size())
+            m.t_a3 = milestone(switched.back(), tick);
     }
     if (ready_block) {
         // t_s1 = t_a4: the |R_sync|-th arrival request of the final R_sync (every member's).
@@ -349,9 +393,11 @@ RunMetrics compute_metrics(const RunInput& in) {
     out.a_glbs_time = difference(m.t_a3, m.t_a1);
     out.navigation_time = difference(m.t_s1, m.t_a2);
     out.dissemination_time = difference(m.t_s2, m.t_s1);
-    if (out.dissemination_time) out.s_glbs_time = *out.dissemination_time + in.glbs.imposed_delay;
+    if (out.dissemination_time)
+        out.s_glbs_time = *out.dissemination_time + in.glbs.imposed_delay;
     out.criterion = criterion_holds(m, in.glbs.imposed_delay);
-    if (in.fire) out.ground_truth = in.fire->fire_out.has_value();
+    if (in.fire)
+        out.ground_truth = in.fire->fire_out.has_value();
     if (in.fire && in.fire->fire_out) {
         // The block each shooter's head named as ready when the fire went out.
         bool on_final = !in.fire->shooters.empty();
@@ -361,24 +407,31 @@ RunMetrics compute_metrics(const RunInput& in) {
             std::optional<std::string> named;
             if (it != in.records.end())
                 for (const BlockView& v : it->ready_views)
-                    if (v.from <= *in.fire->fire_out) named = v.block;
+                    if (v.from <= *in.fire->fire_out)
+                        named = v.block;
             on_final = on_final && ready_block && named == ready_block;
         }
         out.shot_on_final_chain = on_final;
     }
 
-    if (in.robots < in.glbs.r_async()) out.failure = Failure::too_few_robots;
-    else if (!m.t_a1.time) out.failure = Failure::fire_not_found;
-    else if (!m.t_a3.time) out.failure = Failure::async_not_switched;
-    else if (!m.t_s2.time) out.failure = Failure::sync_not_ready;
-    else if (!out.criterion) out.failure = Failure::s_glbs_missed;
+    if (in.robots < in.glbs.r_async())
+        out.failure = Failure::too_few_robots;
+    else if (!m.t_a1.time)
+        out.failure = Failure::fire_not_found;
+    else if (!m.t_a3.time)
+        out.failure = Failure::async_not_switched;
+    else if (!m.t_s2.time)
+        out.failure = Failure::sync_not_ready;
+    else if (!out.criterion)
+        out.failure = Failure::s_glbs_missed;
 
     for (const double d : in.delays) {
         DelayResult r;
         r.delay = d;
         r.criterion = criterion_holds(m, d);
         r.ground_truth = extinguish_in_sync(in, d);
-        if (out.dissemination_time) r.s_glbs_time = *out.dissemination_time + d;
+        if (out.dissemination_time)
+            r.s_glbs_time = *out.dissemination_time + d;
         out.by_delay.push_back(r);
     }
     return out;

@@ -40,10 +40,10 @@ struct FinalFire {
 /// A node's last line: its head and what that head says.
 struct FinalHead {
     std::uint64_t height = 0;
-    std::string head;               ///< hash, hex
-    std::uint64_t td = 0;           ///< total difficulty
-    std::string address;            ///< the robot's own address: maps the contract's lists to ids
-    std::optional<FinalFire> fire;  ///< none: the head knows no fire
+    std::string head;              ///< hash, hex
+    std::uint64_t td = 0;          ///< total difficulty
+    std::string address;           ///< the robot's own address: maps the contract's lists to ids
+    std::optional<FinalFire> fire; ///< none: the head knows no fire
 };
 
 /// What one robot's event log says.
@@ -81,8 +81,8 @@ struct FireRecord {
 
 struct RunInput {
     std::uint64_t seed = 0;
-    int robots = 0;     ///< N, from the config
-    double tick = 0.1;  ///< s per tick
+    int robots = 0;    ///< N, from the config
+    double tick = 0.1; ///< s per tick
     GlbsConfig glbs;
     std::vector<RobotRecord> records;
     std::optional<FireRecord> fire; ///< absent: no ground truth for the imposed delay
@@ -113,8 +113,8 @@ struct FinalChain {
     std::string head;
     std::uint64_t height = 0;
     std::uint64_t td = 0;
-    int robot = 0;   ///< the lowest id whose final head it is
-    int holders = 0; ///< how many robots end on it
+    int robot = 0;    ///< the lowest id whose final head it is
+    int holders = 0;  ///< how many robots end on it
     int agreeing = 0; ///< how many robots end on a head with the same switch and ready blocks
     std::optional<std::string> switch_block, ready_block;
     std::optional<double> ready; ///< the ready block's timestamp, s

@@ -19,7 +19,8 @@ namespace ev = robot::fields;
 namespace fire_f = world::fire_fields;
 namespace summary_f = world::summary_fields;
 
-[[noreturn]] void fail(const std::string& name, std::size_t line, const std::string& reason) {
+[[noreturn]] void fail(const std::string& name, std::size_t line, const std::string& reason)
+{
     throw LogError(name + ":" + std::to_string(line) + ": " + reason);
 }
 
@@ -27,23 +28,27 @@ std::string quoted(std::string_view key) { return "\"" + std::string(key) + "\""
 
 // Calls `each(object, line)` for every non-blank line, which must be a JSON object with "tick".
 void for_each_line(std::string_view text, const std::string& name,
-                   const std::function<void(const JsonValue&, Tick, std::size_t)>& each) {
+                   const std::function<void(const JsonValue&, Tick, std::size_t)>& each)
+{
     std::size_t line_no = 0;
     std::size_t start = 0;
     while (start < text.size()) {
         std::size_t end = text.find('\n', start);
-        if (end == std::string_view::npos) end = text.size();
+        if (end == std::string_view::npos)
+            end = text.size();
         const std::string_view line = text.substr(start, end - start);
         start = end + 1;
         ++line_no;
-        if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
+        if (line.find_first_not_of(" \t\r") == std::string_view::npos)
+            continue;
         JsonValue v;
         try {
             v = parse_json(line);
         } catch (const JsonError& e) {
             fail(name, line_no, e.what());
         }
-        if (v.kind != JsonValue::Kind::object) fail(name, line_no, "expected a JSON object");
+        if (v.kind != JsonValue::Kind::object)
+            fail(name, line_no, "expected a JSON object");
         const JsonValue* tick = v.find(ev::tick);
         if (!tick || tick->kind != JsonValue::Kind::integer || tick->integer < 0)
             fail(name, line_no, "missing or bad " + quoted(ev::tick) + " (a non-negative integer)");
@@ -51,11 +56,14 @@ void for_each_line(std::string_view text, const std::string& name,
     }
 }
 
-std::vector<std::string> strings(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line) {
+std::vector<std::string> strings(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line)
+{
     std::vector<std::string> out;
     const JsonValue* a = v.find(key);
-    if (!a) return out;
-    if (a->kind != JsonValue::Kind::array) fail(name, line, quoted(key) + " must be an array");
+    if (!a)
+        return out;
+    if (a->kind != JsonValue::Kind::array)
+        fail(name, line, quoted(key) + " must be an array");
     for (const JsonValue& e : a->array) {
         if (e.kind != JsonValue::Kind::string)
             fail(name, line, quoted(key) + " must hold strings");
@@ -64,19 +72,24 @@ std::vector<std::string> strings(const JsonValue& v, std::string_view key, const
     return out;
 }
 
-std::optional<std::int64_t> integer(const JsonValue& v, std::string_view key, const std::string& name,
-                                    std::size_t line) {
+std::optional<std::int64_t> integer(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line)
+{
     const JsonValue* i = v.find(key);
-    if (!i) return std::nullopt;
-    if (i->kind != JsonValue::Kind::integer) fail(name, line, quoted(key) + " must be an integer");
+    if (!i)
+        return std::nullopt;
+    if (i->kind != JsonValue::Kind::integer)
+        fail(name, line, quoted(key) + " must be an integer");
     return i->integer;
 }
 
-void first(std::optional<Tick>& slot, Tick tick) {
-    if (!slot) slot = tick; // a fact regained after a reorg keeps its first time
+void first(std::optional<Tick>& slot, Tick tick)
+{
+    if (!slot)
+        slot = tick; // a fact regained after a reorg keeps its first time
 }
 
-bool is_hex(std::string_view s, std::size_t length) {
+bool is_hex(std::string_view s, std::size_t length)
+{
     return s.size() == length &&
            std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
 }
@@ -86,36 +99,45 @@ constexpr std::size_t address_hex = 40; // 20 bytes
 
 // A block hash or null; `key` names the field in errors.
 std::optional<std::string> block_or_null(const JsonValue& v, std::string_view key, const std::string& name,
-                                         std::size_t line) {
-    if (v.kind == JsonValue::Kind::null) return std::nullopt;
+                                         std::size_t line)
+{
+    if (v.kind == JsonValue::Kind::null)
+        return std::nullopt;
     if (v.kind != JsonValue::Kind::string || !is_hex(v.string, hash_hex))
         fail(name, line, quoted(key) + " must be a block hash (64 lowercase hex digits) or null");
     return v.string;
 }
 
 const JsonValue& member(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line,
-                        const char* where) {
+                        const char* where)
+{
     const JsonValue* m = v.find(key);
-    if (!m) fail(name, line, std::string(where) + " has no " + quoted(key));
+    if (!m)
+        fail(name, line, std::string(where) + " has no " + quoted(key));
     return *m;
 }
 
-std::uint64_t count(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line) {
+std::uint64_t count(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line)
+{
     if (v.kind != JsonValue::Kind::integer || v.integer < 0)
         fail(name, line, quoted(key) + " must be a non-negative integer");
     return static_cast<std::uint64_t>(v.integer);
 }
 
 std::optional<std::int64_t> integer_or_null(const JsonValue& v, std::string_view key, const std::string& name,
-                                            std::size_t line) {
-    if (v.kind == JsonValue::Kind::null) return std::nullopt;
-    if (v.kind != JsonValue::Kind::integer) fail(name, line, quoted(key) + " must be an integer or null");
+                                            std::size_t line)
+{
+    if (v.kind == JsonValue::Kind::null)
+        return std::nullopt;
+    if (v.kind != JsonValue::Kind::integer)
+        fail(name, line, quoted(key) + " must be an integer or null");
     return v.integer;
 }
 
-std::vector<std::string> addresses(const JsonValue& v, std::string_view key, const std::string& name,
-                                   std::size_t line) {
-    if (v.kind != JsonValue::Kind::array) fail(name, line, quoted(key) + " must be an array");
+std::vector<std::string> addresses(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line)
+{
+    if (v.kind != JsonValue::Kind::array)
+        fail(name, line, quoted(key) + " must be an array");
     std::vector<std::string> out;
     for (const JsonValue& e : v.array) {
         if (e.kind != JsonValue::Kind::string || !is_hex(e.string, address_hex))
@@ -125,13 +147,16 @@ std::vector<std::string> addresses(const JsonValue& v, std::string_view key, con
     return out;
 }
 
-std::string ready_needs_times() {
+std::string ready_needs_times()
+{
     return "a " + quoted(ev::ready_block) + " needs " + quoted(ev::ready_ms) + " and " + quoted(ev::trigger_ms);
 }
 
 // {"height":H,"head":"<hash>","td":TD,"address":"<addr>","fire":F}
-FinalHead parse_final(const JsonValue& f, const std::string& name, std::size_t line) {
-    if (f.kind != JsonValue::Kind::object) fail(name, line, quoted(ev::final_head) + " must be an object");
+FinalHead parse_final(const JsonValue& f, const std::string& name, std::size_t line)
+{
+    if (f.kind != JsonValue::Kind::object)
+        fail(name, line, quoted(ev::final_head) + " must be an object");
     const auto in_final = [&](std::string_view key) -> const JsonValue& {
         return member(f, key, name, line, "the final line");
     };
@@ -147,8 +172,10 @@ FinalHead parse_final(const JsonValue& f, const std::string& name, std::size_t l
         fail(name, line, quoted(ev::address) + " must be an address (40 lowercase hex digits)");
     h.address = address.string;
     const JsonValue& fire = in_final(ev::fire);
-    if (fire.kind == JsonValue::Kind::null) return h;
-    if (fire.kind != JsonValue::Kind::object) fail(name, line, quoted(ev::fire) + " must be an object or null");
+    if (fire.kind == JsonValue::Kind::null)
+        return h;
+    if (fire.kind != JsonValue::Kind::object)
+        fail(name, line, quoted(ev::fire) + " must be an object or null");
     const std::string where = "the final line's " + quoted(ev::fire);
     const auto in_fire = [&](std::string_view key) -> const JsonValue& {
         return member(fire, key, name, line, where.c_str());
@@ -163,20 +190,24 @@ FinalHead parse_final(const JsonValue& f, const std::string& name, std::size_t l
     x.extinguishers = addresses(in_fire(ev::extinguishers), ev::extinguishers, name, line);
     if (x.ready_block && !x.switch_block)
         fail(name, line, "a " + quoted(ev::ready_block) + " without a " + quoted(ev::switch_block));
-    if (x.ready_block && (!x.ready_ms || !x.trigger_ms)) fail(name, line, ready_needs_times());
+    if (x.ready_block && (!x.ready_ms || !x.trigger_ms))
+        fail(name, line, ready_needs_times());
     h.fire = std::move(x);
     return h;
 }
 
 // Appends a change of the head's block; the implicit start is "no block".
-void change(std::vector<BlockView>& views, Tick tick, std::optional<std::string> block) {
+void change(std::vector<BlockView>& views, Tick tick, std::optional<std::string> block)
+{
     const std::optional<std::string> before = views.empty() ? std::nullopt : views.back().block;
-    if (block != before) views.push_back({tick, std::move(block)});
+    if (block != before)
+        views.push_back({tick, std::move(block)});
 }
 
 } // namespace
 
-RobotRecord parse_robot_events(std::string_view text, int id, const std::string& name, bool declared_dead) {
+RobotRecord parse_robot_events(std::string_view text, int id, const std::string& name, bool declared_dead)
+{
     if (declared_dead && !text.empty() && text.back() != '\n') {
         // A killed node's buffered output can stop mid-line: only whole lines are its events.
         const std::size_t last = text.rfind('\n');
@@ -200,32 +231,42 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
         std::optional<std::string> ready;
         if (ready_block) {
             ready = block_or_null(*ready_block, ev::ready_block, name, line);
-            if (ready && (!v.find(ev::ready_ms) || !v.find(ev::trigger_ms))) fail(name, line, ready_needs_times());
+            if (ready && (!v.find(ev::ready_ms) || !v.find(ev::trigger_ms)))
+                fail(name, line, ready_needs_times());
             change(r.ready_views, tick, ready);
         }
 
         RobotRecord::ShotView now = shot;
         now.from = tick;
         for (const std::string& fact : strings(v, ev::glbs, name, line))
-            if (fact == robot::values::extinguisher) now.extinguisher = true;
+            if (fact == robot::values::extinguisher)
+                now.extinguisher = true;
         for (const std::string& fact : strings(v, ev::glbs_lost, name, line)) {
-            if (fact == robot::values::extinguisher) now.extinguisher = false;
-            if (fact == robot::values::sync_ready) now.ready_ms.reset();
+            if (fact == robot::values::extinguisher)
+                now.extinguisher = false;
+            if (fact == robot::values::sync_ready)
+                now.ready_ms.reset();
         }
-        if (ready_block && !ready) now.ready_ms.reset();
-        if (const auto ready_ms = integer(v, ev::ready_ms, name, line)) now.ready_ms = ready_ms;
+        if (ready_block && !ready)
+            now.ready_ms.reset();
+        if (const auto ready_ms = integer(v, ev::ready_ms, name, line))
+            now.ready_ms = ready_ms;
         if (now.ready_ms != shot.ready_ms || now.extinguisher != shot.extinguisher) {
             r.shot_views.push_back(now);
             shot = now;
         }
         (void)integer(v, ev::trigger_ms, name, line); // type-checked; the final chain's trigger counts
         for (const std::string& req : strings(v, ev::request, name, line)) {
-            if (req == robot::values::report_fire) first(r.report, tick);
-            else if (req == robot::values::confirm_fire) first(r.confirm, tick);
-            else if (req == robot::values::confirm_arrival) first(r.arrival, tick);
+            if (req == robot::values::report_fire)
+                first(r.report, tick);
+            else if (req == robot::values::confirm_fire)
+                first(r.confirm, tick);
+            else if (req == robot::values::confirm_arrival)
+                first(r.arrival, tick);
         }
         if (const JsonValue* reverted = v.find(ev::reverted)) {
-            if (reverted->kind != JsonValue::Kind::array) fail(name, line, quoted(ev::reverted) + " must be an array");
+            if (reverted->kind != JsonValue::Kind::array)
+                fail(name, line, quoted(ev::reverted) + " must be an array");
             r.reverted += static_cast<int>(reverted->array.size());
         }
     });
@@ -235,19 +276,25 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
     return r;
 }
 
-FireRecord parse_fire_log(std::string_view text, const std::string& name) {
+FireRecord parse_fire_log(std::string_view text, const std::string& name)
+{
     FireRecord f;
     for_each_line(text, name, [&](const JsonValue& v, Tick tick, std::size_t line) {
         const JsonValue* out = v.find(fire_f::fire_out);
-        if (!out) return;
-        if (out->kind != JsonValue::Kind::boolean) fail(name, line, quoted(fire_f::fire_out) + " must be a boolean");
-        if (!out->boolean || f.fire_out) return;
+        if (!out)
+            return;
+        if (out->kind != JsonValue::Kind::boolean)
+            fail(name, line, quoted(fire_f::fire_out) + " must be a boolean");
+        if (!out->boolean || f.fire_out)
+            return;
         f.fire_out = tick;
         if (const JsonValue* s = v.find(fire_f::shooters)) {
             const std::string shooters = quoted(fire_f::shooters);
-            if (s->kind != JsonValue::Kind::array) fail(name, line, shooters + " must be an array");
+            if (s->kind != JsonValue::Kind::array)
+                fail(name, line, shooters + " must be an array");
             for (const JsonValue& e : s->array) {
-                if (e.kind != JsonValue::Kind::integer) fail(name, line, shooters + " must hold robot ids");
+                if (e.kind != JsonValue::Kind::integer)
+                    fail(name, line, shooters + " must hold robot ids");
                 f.shooters.push_back(static_cast<int>(e.integer));
             }
         }
@@ -255,27 +302,33 @@ FireRecord parse_fire_log(std::string_view text, const std::string& name) {
     return f;
 }
 
-std::vector<int> parse_dead_robots(std::string_view text, const std::string& name) {
+std::vector<int> parse_dead_robots(std::string_view text, const std::string& name)
+{
     JsonValue v;
     try {
         v = parse_json(text);
     } catch (const JsonError& e) {
         throw LogError(name + ": " + e.what());
     }
-    if (v.kind != JsonValue::Kind::object) throw LogError(name + ": expected a JSON object");
+    if (v.kind != JsonValue::Kind::object)
+        throw LogError(name + ": expected a JSON object");
     std::vector<int> out;
     const JsonValue* dead = v.find(summary_f::dead);
-    if (!dead) return out;
+    if (!dead)
+        return out;
     const std::string key = quoted(summary_f::dead);
-    if (dead->kind != JsonValue::Kind::array) throw LogError(name + ": " + key + " must be an array");
+    if (dead->kind != JsonValue::Kind::array)
+        throw LogError(name + ": " + key + " must be an array");
     for (const JsonValue& e : dead->array) {
-        if (e.kind != JsonValue::Kind::integer) throw LogError(name + ": " + key + " must hold robot ids");
+        if (e.kind != JsonValue::Kind::integer)
+            throw LogError(name + ": " + key + " must hold robot ids");
         out.push_back(static_cast<int>(e.integer));
     }
     return out;
 }
 
-RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vector<std::string>& warnings) {
+RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vector<std::string>& warnings)
+{
     const run::RunDir run(dir);
     RunInput in;
     in.seed = config.seed;
@@ -285,7 +338,8 @@ RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vec
     // swarm-sim writes no summary and no robot dies there; the DDS world says who it gave up on.
     std::vector<int> dead;
     const std::filesystem::path summary = run.world_summary();
-    if (std::filesystem::exists(summary)) dead = parse_dead_robots(read_text_file(summary.string()), summary.string());
+    if (std::filesystem::exists(summary))
+        dead = parse_dead_robots(read_text_file(summary.string()), summary.string());
     for (int k = 0; k < config.swarm.robots; ++k) {
         const std::string path = run.event_log(static_cast<RobotId>(k)).string();
         const bool declared_dead = std::find(dead.begin(), dead.end(), k) != dead.end();
@@ -295,26 +349,33 @@ RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vec
                                " was declared dead): its events count, its address is unknown");
     }
     const std::filesystem::path fire = run.fire_log();
-    if (std::filesystem::exists(fire)) in.fire = parse_fire_log(read_text_file(fire.string()), fire.string());
-    else warnings.push_back(fire.string() + " missing; ground truth unknown");
+    if (std::filesystem::exists(fire))
+        in.fire = parse_fire_log(read_text_file(fire.string()), fire.string());
+    else
+        warnings.push_back(fire.string() + " missing; ground truth unknown");
     return in;
 }
 
-std::string read_text_file(const std::string& path) {
+std::string read_text_file(const std::string& path)
+{
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw LogError(path + ": cannot open");
+    if (!in)
+        throw LogError(path + ": cannot open");
     std::ostringstream s;
     s << in.rdbuf();
-    if (in.bad()) throw LogError(path + ": read error");
+    if (in.bad())
+        throw LogError(path + ": read error");
     return s.str();
 }
 
-std::vector<double> parse_delays(std::string_view spec) {
+std::vector<double> parse_delays(std::string_view spec)
+{
     double parts[3] = {0, 0, 0};
     std::size_t start = 0;
     for (int i = 0; i < 3; ++i) {
         const std::size_t end = i < 2 ? spec.find(':', start) : spec.size();
-        if (end == std::string_view::npos) throw std::invalid_argument("--delays wants A:B:STEP");
+        if (end == std::string_view::npos)
+            throw std::invalid_argument("--delays wants A:B:STEP");
         const std::string_view part = spec.substr(start, end - start);
         const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), parts[i]);
         if (ec != std::errc() || ptr != part.data() + part.size() || part.empty())
@@ -326,7 +387,8 @@ std::vector<double> parse_delays(std::string_view spec) {
     return delay_range(parts[0], parts[1], parts[2]);
 }
 
-std::string to_json(const RunMetrics& m) {
+std::string to_json(const RunMetrics& m)
+{
     JsonWriter w;
     w.begin_object();
     w.key("seed").value(m.seed);
@@ -364,8 +426,10 @@ std::string to_json(const RunMetrics& m) {
     w.key("shot_on_final_chain").value(m.shot_on_final_chain);
     w.end_object();
     w.key("failure");
-    if (m.failure == Failure::none) w.null();
-    else w.value(failure_name(m.failure));
+    if (m.failure == Failure::none)
+        w.null();
+    else
+        w.value(failure_name(m.failure));
     w.key("per_robot");
     w.begin_array();
     for (const RobotTimes& r : m.robot_times) {

@@ -67,7 +67,8 @@ int main()
         const auto& head = builder.head();
         chain.push_back(build_block(genesis, head.header, builder.head_hash(), builder.head_state(), txs, n * 2000,
                                     *by_turn[n % sealers]));
-        if (chain.back().transactions.size() != txs_per_block || builder.add(chain.back(), n * 2000).status != AddStatus::accepted) {
+        if (chain.back().transactions.size() != txs_per_block ||
+            builder.add(chain.back(), n * 2000).status != AddStatus::accepted) {
             std::fprintf(stderr, "block_tree_bench: block %llu did not build\n", static_cast<unsigned long long>(n));
             return 1;
         }

@@ -25,8 +25,7 @@ double now_s()
 }
 
 /// Calls `op` for 1 s (iterations == 0) or `iterations` times; returns calls per second.
-template <class Op>
-double rate(unsigned long iterations, Op&& op)
+template <class Op> double rate(unsigned long iterations, Op&& op)
 {
     const double start = now_s();
     unsigned long n = 0;
@@ -84,8 +83,7 @@ int main(int argc, char** argv)
     }
     const Bytes encoded = encode(block);
     const double check_rate = rate(iterations, [&] { sink += check(block, genesis).has_value(); });
-    const double decode_check_rate =
-        rate(iterations, [&] { sink += decode_and_check_block(encoded, genesis).ok(); });
+    const double decode_check_rate = rate(iterations, [&] { sink += decode_and_check_block(encoded, genesis).ok(); });
 
     std::printf("bench_chain: OpenSSL EVP Ed25519, %s\n", iterations ? "fixed iterations" : "1 s each");
     std::printf("  %-30s %10.0f /s  (%zu-byte tx signing payload)\n", "ed25519 sign", sign_rate, payload.size());

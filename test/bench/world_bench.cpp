@@ -32,8 +32,8 @@ Result run(int robots, int ticks)
     config.arena.area = robots / config.swarm.density;
     swarm::world::World world(config);
 
-    const std::vector<swarm::Actuation> cruise(
-        world.robot_count(), swarm::Actuation{config.robot.cruise_speed, config.robot.cruise_speed});
+    const std::vector<swarm::Actuation> cruise(world.robot_count(),
+                                               swarm::Actuation{config.robot.cruise_speed, config.robot.cruise_speed});
     Result result;
     double step_s = 0.0;
     double sense_s = 0.0;
@@ -44,7 +44,8 @@ Result run(int robots, int ticks)
         const double t1 = cpu_seconds();
         for (swarm::RobotId id = 0; id < world.robot_count(); ++id) {
             const swarm::SensorReadings readings = world.sense(id);
-            result.checksum += readings.proximity[0] + readings.ground[1] + static_cast<double>(readings.neighbours.size());
+            result.checksum +=
+                readings.proximity[0] + readings.ground[1] + static_cast<double>(readings.neighbours.size());
         }
         const swarm::world::LinkMask& mask = world.links();
         for (swarm::RobotId id = 0; id < mask.size(); ++id)
@@ -63,11 +64,12 @@ Result run(int robots, int ticks)
 int main()
 {
     constexpr int ticks = 1000;
-    std::printf("%8s %10s %12s %12s %12s %14s\n", "robots", "area_m2", "step_ms", "sense_ms", "total_ms", "links/robot");
+    std::printf("%8s %10s %12s %12s %12s %14s\n", "robots", "area_m2", "step_ms", "sense_ms", "total_ms",
+                "links/robot");
     for (const int robots : {21, 42, 168}) {
         const Result r = run(robots, ticks);
         std::printf("%8d %10.2f %12.4f %12.4f %12.4f %14.2f\n", robots, robots / 6.0, r.step_ms, r.sense_ms,
-            r.step_ms + r.sense_ms, r.links_per_robot);
+                    r.step_ms + r.sense_ms, r.links_per_robot);
         if (r.checksum < 0)
             return 1; // keeps the sensing from being optimised away
     }

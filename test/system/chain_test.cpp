@@ -105,8 +105,8 @@ TEST(Chain, BadMessagesFromAHostileParticipantAreRejectedAndCountedAndNodesKeepR
     script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '" << runs << "' --name run --links '" << links
            << "' --set swarm.robots=4 --set arena.area=1 --set clock.duration=40 --set dds.domain=" << domain
            << " & swarm=$!; while [ ! -f '" << runs << "/run/genesis.yaml' ]; do sleep 0.1; done; '" << SWARM_BUILD_DIR
-           << "/test/system/swarm-inject' --domain " << domain << " --robots 4 --target 2 --at 150 --genesis '"
-           << runs << "/run/genesis.yaml' > '" << runs << "/inject.log' 2>&1; wait $swarm";
+           << "/test/system/swarm-inject' --domain " << domain << " --robots 4 --target 2 --at 150 --genesis '" << runs
+           << "/run/genesis.yaml' > '" << runs << "/inject.log' 2>&1; wait $swarm";
     const auto status = run_script_in_netns(script.str());
     ASSERT_EQ(status, 0) << read_file(runs + "/run/logs/world.log");
     ASSERT_TRUE(read_file(runs + "/inject.log").find("sent 6 bad messages") != std::string::npos)

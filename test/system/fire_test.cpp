@@ -2,8 +2,8 @@
 // A-GLBS, navigation, S-GLBS with the imposed delay, the world's fire model and the milestones.
 // The in-process scenarios (imposed delays, the Δt sweep against real runs, failures as results)
 // are unit tests: test/unit/run/fire_scenario_test.cpp.
-#include "run_helpers.hpp"
 #include "common/json.hpp"
+#include "run_helpers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -29,9 +29,9 @@ bool flag(const JsonValue& result, const char* section, const char* key)
 TEST(Fire, TheDefaultScenarioOverDdsPutsTheFireOutWithEveryMilestoneInOrder)
 {
     const auto runs = runs_root("fire_default");
-    const auto run = run_swarm(runs, "run",
-                               {"seed=" + std::to_string(seed), "clock.duration=120",
-                                "dds.domain=" + std::to_string(random_domain())});
+    const auto run = run_swarm(
+        runs, "run",
+        {"seed=" + std::to_string(seed), "clock.duration=120", "dds.domain=" + std::to_string(random_domain())});
     ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
     ASSERT_EQ(read_lines(run.dir + "/heads.txt").size(), 21u) << "21 robots, one process each";
     const auto result = result_of(run.dir);

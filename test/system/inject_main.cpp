@@ -12,8 +12,8 @@
 #include "node/dds/chain_convert.hpp"
 
 #include <atomic>
-#include <stdexcept>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -25,11 +25,16 @@ int main(int argc, char** argv)
     std::string genesis_path;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string a = argv[i];
-        if (a == "--domain") domain = std::stoi(argv[i + 1]);
-        else if (a == "--robots") robots = std::stoi(argv[i + 1]);
-        else if (a == "--target") target = std::stoi(argv[i + 1]);
-        else if (a == "--at") at = std::stoull(argv[i + 1]);
-        else if (a == "--genesis") genesis_path = argv[i + 1];
+        if (a == "--domain")
+            domain = std::stoi(argv[i + 1]);
+        else if (a == "--robots")
+            robots = std::stoi(argv[i + 1]);
+        else if (a == "--target")
+            target = std::stoi(argv[i + 1]);
+        else if (a == "--at")
+            at = std::stoull(argv[i + 1]);
+        else if (a == "--genesis")
+            genesis_path = argv[i + 1];
     }
     const auto genesis = chain_files::read_genesis_file(genesis_path);
     const auto receiver = static_cast<RobotId>(target);

@@ -35,8 +35,7 @@ namespace {
 
 /// fork + exec of argv (argv[0] a path) with extra environment; `own_group` puts the child in a
 /// process group of its own, as a terminal does with a job (so Ctrl-C can be sent to it all).
-pid_t spawn(std::vector<std::string> args, const std::vector<std::pair<std::string, std::string>>& env,
-            bool own_group)
+pid_t spawn(std::vector<std::string> args, const std::vector<std::pair<std::string, std::string>>& env, bool own_group)
 {
     const pid_t pid = fork();
     if (pid < 0)
@@ -65,7 +64,10 @@ pid_t start_swarm(const std::string& runs, const std::string& name, const std::v
 {
     std::vector<std::string> args = {std::string(SWARM_SOURCE_DIR) + "/test/system/in_netns.sh",
                                      std::string(SWARM_SOURCE_DIR) + "/launch/swarm.sh",
-                                     "--runs", runs, "--name", name};
+                                     "--runs",
+                                     runs,
+                                     "--name",
+                                     name};
     for (const auto& s : sets) {
         args.push_back("--set");
         args.push_back(s);

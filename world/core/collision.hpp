@@ -33,6 +33,6 @@ inline constexpr int collision_bisection_steps = 32;
 /// A tick's translation (≤ 13 mm) is much shorter than a body, so the only way across an obstacle
 /// within one tick is a graze (< 0.3 mm deep); the pose at the end of every tick is always free.
 Vec2 free_translation(const Vec2& from, const Vec2& to, const Obstacles& obstacles,
-    int steps = collision_bisection_steps);
+                      int steps = collision_bisection_steps);
 
 } // namespace swarm::world

@@ -4,8 +4,8 @@
 
 namespace swarm::world {
 
-std::array<double, ground_sensor_count> ground_readings(
-    const Pose& pose, const std::array<Vec2, ground_sensor_count>& sensors, const FirePatch& fire)
+std::array<double, ground_sensor_count>
+ground_readings(const Pose& pose, const std::array<Vec2, ground_sensor_count>& sensors, const FirePatch& fire)
 {
     std::array<double, ground_sensor_count> readings{};
     const double c = std::cos(pose.theta);

@@ -6,8 +6,8 @@ namespace swarm::world {
 
 namespace {
 
-bool clear_line_of_sight(RobotId a, RobotId b, std::span<const Pose> poses, const SpatialGrid& grid,
-    double body_radius, std::vector<RobotId>& scratch)
+bool clear_line_of_sight(RobotId a, RobotId b, std::span<const Pose> poses, const SpatialGrid& grid, double body_radius,
+                         std::vector<RobotId>& scratch)
 {
     const Vec2 pa = poses[a].position();
     const Vec2 pb = poses[b].position();
@@ -28,7 +28,7 @@ bool clear_line_of_sight(RobotId a, RobotId b, std::span<const Pose> poses, cons
 } // namespace
 
 LinkMask compute_links(std::span<const Pose> poses, const std::vector<bool>& alive, const SpatialGrid& grid,
-    const CommConfig& comm, double body_radius)
+                       const CommConfig& comm, double body_radius)
 {
     LinkMask mask(poses.size());
     const double range2 = comm.range * comm.range;

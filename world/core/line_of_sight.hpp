@@ -14,6 +14,6 @@ namespace swarm::world {
 /// comm.line_of_sight, the segment between the centres crosses no third body (alive or dead:
 /// a dead e-puck's body still blocks the infrared signal). `grid` must hold `poses`.
 LinkMask compute_links(std::span<const Pose> poses, const std::vector<bool>& alive, const SpatialGrid& grid,
-    const CommConfig& comm, double body_radius);
+                       const CommConfig& comm, double body_radius);
 
 } // namespace swarm::world

@@ -11,9 +11,9 @@ namespace swarm::world {
 
 struct LinkScript {
     struct Phase {
-        Tick from = 0;                                ///< first tick
-        Tick to = std::numeric_limits<Tick>::max();   ///< last tick, inclusive
-        std::vector<std::vector<RobotId>> groups;     ///< robots in no group have no links
+        Tick from = 0;                              ///< first tick
+        Tick to = std::numeric_limits<Tick>::max(); ///< last tick, inclusive
+        std::vector<std::vector<RobotId>> groups;   ///< robots in no group have no links
     };
     std::vector<Phase> phases; ///< the first phase containing a tick applies; none: no links
 

@@ -11,7 +11,7 @@ Placed<FirePatch> place_fire(const Arena& arena, double diameter, Rng& rng)
     const double span = arena.half_side - radius;
     if (!(radius >= 0.0) || !(span >= 0.0))
         return PlacementFailure{"fire patch of diameter " + std::to_string(diameter) +
-            " m does not fit in an arena of side " + std::to_string(2.0 * arena.half_side) + " m"};
+                                " m does not fit in an arena of side " + std::to_string(2.0 * arena.half_side) + " m"};
     FirePatch fire;
     fire.radius = radius;
     fire.centre = Vec2{rng.uniform(-span, span), rng.uniform(-span, span)};
@@ -27,7 +27,7 @@ Placed<std::vector<Pose>> place_robots(int count, const Arena& arena, double bod
     const double span = arena.half_side - body_radius;
     if (count > 0 && !(span >= 0.0))
         return PlacementFailure{"a robot of radius " + std::to_string(body_radius) +
-            " m does not fit in an arena of side " + std::to_string(2.0 * arena.half_side) + " m"};
+                                " m does not fit in an arena of side " + std::to_string(2.0 * arena.half_side) + " m"};
 
     const double min_distance2 = 4.0 * body_radius * body_radius;
     const double fire_clearance = fire.radius + body_radius;
@@ -53,11 +53,11 @@ Placed<std::vector<Pose>> place_robots(int count, const Arena& arena, double bod
             placed = true;
         }
         if (!placed)
-            return PlacementFailure{"cannot place robot " + std::to_string(robot) + " of " +
-                std::to_string(count) + " without overlap in an arena of " +
-                std::to_string(4.0 * arena.half_side * arena.half_side) + " m² after " +
-                std::to_string(placement_attempts_per_robot) +
-                " attempts: lower swarm.robots or enlarge arena.area"};
+            return PlacementFailure{"cannot place robot " + std::to_string(robot) + " of " + std::to_string(count) +
+                                    " without overlap in an arena of " +
+                                    std::to_string(4.0 * arena.half_side * arena.half_side) + " m² after " +
+                                    std::to_string(placement_attempts_per_robot) +
+                                    " attempts: lower swarm.robots or enlarge arena.area"};
     }
     return poses;
 }

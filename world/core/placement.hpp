@@ -23,8 +23,7 @@ struct PlacementFailure {
 
 /// A layout, or why there is none. The core returns it; the World constructor, an edge to its
 /// caller, turns a failure into an exception.
-template <class T>
-class [[nodiscard]] Placed {
+template <class T> class [[nodiscard]] Placed {
 public:
     Placed(T value) : m_v(std::in_place_index<0>, std::move(value)) {}
     Placed(PlacementFailure failure) : m_v(std::in_place_index<1>, std::move(failure)) {}

@@ -8,7 +8,8 @@
 namespace swarm::world {
 
 std::array<double, proximity_sensor_count> proximity_readings(RobotId self, std::span<const Pose> poses,
-    std::span<const RobotId> nearby, const RobotConfig& robot, const Arena& arena)
+                                                              std::span<const RobotId> nearby, const RobotConfig& robot,
+                                                              const Arena& arena)
 {
     std::array<double, proximity_sensor_count> readings{};
     const Pose& pose = poses[self];

@@ -14,6 +14,7 @@ namespace swarm::world {
 /// (centre + radius·dir) along heading + angle, of length robot.proximity_range; it sees the walls
 /// and the bodies listed in `nearby` (alive or dead). reading = 1 − d/range for the nearest hit.
 std::array<double, proximity_sensor_count> proximity_readings(RobotId self, std::span<const Pose> poses,
-    std::span<const RobotId> nearby, const RobotConfig& robot, const Arena& arena);
+                                                              std::span<const RobotId> nearby, const RobotConfig& robot,
+                                                              const Arena& arena);
 
 } // namespace swarm::world

@@ -11,8 +11,7 @@ namespace {
 constexpr std::size_t max_cells_per_side = 1024;
 } // namespace
 
-SpatialGrid::SpatialGrid(double half_extent, double cell_size)
-    : m_origin(-half_extent)
+SpatialGrid::SpatialGrid(double half_extent, double cell_size) : m_origin(-half_extent)
 {
     const double extent = 2.0 * std::max(half_extent, 0.0);
     const double wanted = cell_size > 0.0 ? std::ceil(extent / cell_size) : 1.0;
@@ -57,7 +56,7 @@ void SpatialGrid::candidates(const Vec2& centre, double radius, std::vector<Robo
         for (std::size_t cx = x0; cx <= x1; ++cx) {
             const std::size_t c = cy * m_cells_per_side + cx;
             out.insert(out.end(), m_ids.begin() + static_cast<std::ptrdiff_t>(m_cell_begin[c]),
-                m_ids.begin() + static_cast<std::ptrdiff_t>(m_cell_begin[c + 1]));
+                       m_ids.begin() + static_cast<std::ptrdiff_t>(m_cell_begin[c + 1]));
         }
     }
 }

@@ -27,8 +27,7 @@ SpatialGrid make_grid(const ScenarioConfig& config, double half_side)
 }
 
 // An impossible layout is a config the World cannot be built from: the constructor's contract.
-template <class T>
-T placed_or_throw(Placed<T> placed)
+template <class T> T placed_or_throw(Placed<T> placed)
 {
     if (!placed)
         throw std::invalid_argument(placed.reason());
@@ -37,15 +36,13 @@ T placed_or_throw(Placed<T> placed)
 
 } // namespace
 
-World::World(const ScenarioConfig& config)
-    : m_config(config)
-    , m_arena{0.5 * config.arena.side()}
+World::World(const ScenarioConfig& config) : m_config(config), m_arena{0.5 * config.arena.side()}
 {
     Rng fire_rng(config.seed, rng_stream::fire);
     m_fire = placed_or_throw(place_fire(m_arena, config.fire.diameter, fire_rng));
     Rng placement_rng(config.seed, rng_stream::placement);
-    m_poses = placed_or_throw(
-        place_robots(config.swarm.robots, m_arena, config.robot.body_radius, m_fire, placement_rng));
+    m_poses =
+        placed_or_throw(place_robots(config.swarm.robots, m_arena, config.robot.body_radius, m_fire, placement_rng));
     m_alive.assign(m_poses.size(), true);
     m_water.assign(m_poses.size(), false);
     m_grid = make_grid(config, m_arena.half_side);

@@ -16,8 +16,8 @@
 namespace swarm::world {
 
 using dds::Mailbox;
-using dds::WallClock;
 using dds::seconds_since;
+using dds::WallClock;
 
 namespace {
 
@@ -54,15 +54,14 @@ struct WorldAdapter::Impl {
     {
         // One writer per robot, each in that robot's partition: a sample reaches its robot only.
         for (RobotId id = 0; id < latest.size(); ++id)
-            sensors_writers.push_back(std::make_unique<SensorsWriter>(
-                participant, topics::sensors, dds::TopicQos::robot_state(id)));
+            sensors_writers.push_back(
+                std::make_unique<SensorsWriter>(participant, topics::sensors, dds::TopicQos::robot_state(id)));
     }
 
     void publish(const std::vector<swarm_msgs::ChainCount>& chain_counts, bool final_tick);
     /// A sample DDS refused never arrives: a node that misses its tick or readings stalls and
     /// is declared dead. Said here, so that such a run names its cause.
-    template <class Writer, class Msg>
-    void send(Writer& writer, const Msg& msg, const char* topic)
+    template <class Writer, class Msg> void send(Writer& writer, const Msg& msg, const char* topic)
     {
         if (!writer.write(msg))
             std::fprintf(stderr, "swarm-world: tick %llu: DDS refused a sample on %s\n",
@@ -129,8 +128,8 @@ void WorldAdapter::Impl::wait_for_nodes()
     for (std::size_t id = 0; id < latest.size(); ++id)
         if (latest[id].tick < -1)
             missing += (missing.empty() ? "" : ", ") + std::to_string(id);
-    throw StartupError("robots " + missing + " did not come up within " +
-                       std::to_string(seconds_since(start)) + " s (clock.startup_timeout)");
+    throw StartupError("robots " + missing + " did not come up within " + std::to_string(seconds_since(start)) +
+                       " s (clock.startup_timeout)");
 }
 
 void WorldAdapter::Impl::declare_dead(RobotId id, Tick k, RunSummary& summary)
@@ -230,8 +229,8 @@ RunSummary WorldAdapter::run()
         if (lockstep) {
             actuation = s.collect_lockstep(k, summary);
         } else {
-            const auto deadline = start + std::chrono::duration_cast<WallClock::duration>(
-                                              std::chrono::duration<double>(s.config.clock.tick * static_cast<double>(k + 1)));
+            const auto deadline = start + std::chrono::duration_cast<WallClock::duration>(std::chrono::duration<double>(
+                                              s.config.clock.tick * static_cast<double>(k + 1)));
             while (WallClock::now() < deadline && !dds::stop_requested())
                 std::this_thread::sleep_until(std::min(deadline, WallClock::now() + std::chrono::milliseconds(50)));
             actuation = s.collect_realtime(k, summary);

@@ -13,13 +13,13 @@ namespace swarm::world {
 
 /// What a run did, for world-summary.json and the tests that hold the clock to its rules.
 struct RunSummary {
-    Tick ticks = 0;                           ///< ticks simulated
-    std::vector<std::uint64_t> acknowledged;  ///< per robot: ticks it acknowledged in time
-    std::vector<RobotId> dead;                ///< robots declared dead, in order
-    std::vector<Tick> died_at;                ///< the tick each of them was declared dead
-    std::uint64_t invalid_actuations = 0;     ///< commands that could not be applied
-    double wall_seconds = 0.0;                ///< from tick 0 to the end
-    bool interrupted = false;                 ///< stopped by a signal before the duration
+    Tick ticks = 0;                          ///< ticks simulated
+    std::vector<std::uint64_t> acknowledged; ///< per robot: ticks it acknowledged in time
+    std::vector<RobotId> dead;               ///< robots declared dead, in order
+    std::vector<Tick> died_at;               ///< the tick each of them was declared dead
+    std::uint64_t invalid_actuations = 0;    ///< commands that could not be applied
+    double wall_seconds = 0.0;               ///< from tick 0 to the end
+    bool interrupted = false;                ///< stopped by a signal before the duration
 };
 
 /// Not every robot came up before clock.startup_timeout.

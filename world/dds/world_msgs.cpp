@@ -38,8 +38,7 @@ swarm_msgs::WorldState world_state_msg(const World& world, const std::vector<Beh
     return msg;
 }
 
-swarm_msgs::Tick tick_msg(const World& world, const std::vector<swarm_msgs::ChainCount>& chain_counts,
-                          bool final_tick)
+swarm_msgs::Tick tick_msg(const World& world, const std::vector<swarm_msgs::ChainCount>& chain_counts, bool final_tick)
 {
     swarm_msgs::Tick msg;
     msg.tick(world.tick());

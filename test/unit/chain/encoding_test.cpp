@@ -206,8 +206,7 @@ TEST(Hex, IsLowercaseTwoDigitsPerByte)
 TEST(Hash, Sha256MatchesTheFips180Vector)
 {
     // FIPS 180-2, appendix B.1: SHA-256("abc").
-    EXPECT_EQ(to_hex(sha256(Bytes{'a', 'b', 'c'})),
-              "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+    EXPECT_EQ(to_hex(sha256(Bytes{'a', 'b', 'c'})), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
 }
 
 TEST(Hash, TaggedHashSeparatesDomains)

@@ -98,8 +98,7 @@ inline Bytes flip_bit(Bytes b, std::size_t bit)
     b[bit / 8] = static_cast<std::uint8_t>(b[bit / 8] ^ (1u << (bit % 8)));
     return b;
 }
-template <std::size_t N>
-std::array<std::uint8_t, N> flip_bit(std::array<std::uint8_t, N> a, std::size_t bit)
+template <std::size_t N> std::array<std::uint8_t, N> flip_bit(std::array<std::uint8_t, N> a, std::size_t bit)
 {
     a[bit / 8] = static_cast<std::uint8_t>(a[bit / 8] ^ (1u << (bit % 8)));
     return a;
@@ -112,7 +111,10 @@ inline void put_u32(Bytes& b, std::size_t offset, std::uint32_t v)
         b[offset + i] = static_cast<std::uint8_t>(v >> (24 - 8 * i));
 }
 
-inline Bytes prefix(const Bytes& b, std::size_t n) { return Bytes(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(n)); }
+inline Bytes prefix(const Bytes& b, std::size_t n)
+{
+    return Bytes(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(n));
+}
 
 class ChainFixture : public ::testing::Test {
 protected:

@@ -117,10 +117,7 @@ TEST_F(GenesisTest, RandomBytesNeverCrash)
 
 // ---- check: one accepted case and one violating case per reason ---------------------------------
 
-TEST_F(GenesisTest, CheckAcceptsTheDefault)
-{
-    EXPECT_EQ(check(genesis), std::nullopt);
-}
+TEST_F(GenesisTest, CheckAcceptsTheDefault) { EXPECT_EQ(check(genesis), std::nullopt); }
 
 TEST_F(GenesisTest, CheckRefusesNoSealers)
 {

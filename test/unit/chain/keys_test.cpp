@@ -11,8 +11,7 @@
 namespace swarm::chain::test {
 namespace {
 
-template <std::size_t N>
-std::array<std::uint8_t, N> from_hex(const std::string& s)
+template <std::size_t N> std::array<std::uint8_t, N> from_hex(const std::string& s)
 {
     std::array<std::uint8_t, N> out{};
     for (std::size_t i = 0; i < N; ++i)
@@ -23,30 +22,29 @@ std::array<std::uint8_t, N> from_hex(const std::string& s)
 // RFC 8032 §7.1, TEST 1 (empty message) and TEST 2 (one byte, 0x72).
 const auto rfc_seed_1 = from_hex<32>("9d61b19deffd5a60ba844af492ec2cc44449c5697b326919703bac031cae7f60");
 const auto rfc_public_1 = from_hex<32>("d75a980182b10ab7d54bfed3c964073a0ee172f3daa62325af021a68f707511a");
-const auto rfc_signature_1 = from_hex<64>(
-    "e5564300c360ac729086e2cc806e828a84877f1eb8e5d974d873e065224901555fb8821590a33bacc61e39701cf9b46bd25bf5f0595bbe24655141438e7a100b");
+const auto rfc_signature_1 = from_hex<64>("e5564300c360ac729086e2cc806e828a84877f1eb8e5d974d873e065224901555fb8821590a3"
+                                          "3bacc61e39701cf9b46bd25bf5f0595bbe24655141438e7a100b");
 const auto rfc_seed_2 = from_hex<32>("4ccd089b28ff96da9db6c346ec114e0f5b8a319f35aba624da8cf6ed4fb8a6fb");
 const auto rfc_public_2 = from_hex<32>("3d4017c3e843895a92b70aa74d1b7ebc9c982ccf2ec4968cc0cd55f12af4660c");
-const auto rfc_signature_2 = from_hex<64>(
-    "92a009a9f0d4cab8720e820b5f642540a2b27b5416503f8fb3762223ebdb69da085ac1e43e15996e458f3613d0f11d8c387b2eaeb4302aeeb00d291612bb0c00");
+const auto rfc_signature_2 = from_hex<64>("92a009a9f0d4cab8720e820b5f642540a2b27b5416503f8fb3762223ebdb69da085ac1e43e15"
+                                          "996e458f3613d0f11d8c387b2eaeb4302aeeb00d291612bb0c00");
 
 // Made with `openssl genpkey -algorithm ed25519` and `openssl pkey -pubout` (OpenSSL 3.0).
 const std::string openssl_ed25519_pem = "-----BEGIN PRIVATE KEY-----\n"
-                                          "MC4CAQAwBQYDK2VwBCIEIKGg1hrdEJkA9xeElFW+zBGqryxcLvpfKCIJxvVeU8VD\n"
-                                          "-----END PRIVATE KEY-----\n";
-const auto openssl_ed25519_public =
-    from_hex<32>("8762128543de9e45db1be8f5e1942fd1376635e99616bc7a29cf5cd714f7cddc");
+                                        "MC4CAQAwBQYDK2VwBCIEIKGg1hrdEJkA9xeElFW+zBGqryxcLvpfKCIJxvVeU8VD\n"
+                                        "-----END PRIVATE KEY-----\n";
+const auto openssl_ed25519_public = from_hex<32>("8762128543de9e45db1be8f5e1942fd1376635e99616bc7a29cf5cd714f7cddc");
 // `openssl genpkey -algorithm x25519`: a valid PKCS#8 key, but for key exchange, not signatures.
 const std::string x25519_pem = "-----BEGIN PRIVATE KEY-----\n"
-                                 "MC4CAQAwBQYDK2VuBCIEIJB04+KODX2Hi4RT+uU+byTuXiNotMoMmU/gePZ7ZmdG\n"
-                                 "-----END PRIVATE KEY-----\n";
+                               "MC4CAQAwBQYDK2VuBCIEIJB04+KODX2Hi4RT+uU+byTuXiNotMoMmU/gePZ7ZmdG\n"
+                               "-----END PRIVATE KEY-----\n";
 // The Ed25519 key above, `openssl pkey -aes-256-cbc -passout pass:secret`.
 const std::string encrypted_pem = "-----BEGIN ENCRYPTED PRIVATE KEY-----\n"
-                                    "MIGbMFcGCSqGSIb3DQEFDTBKMCkGCSqGSIb3DQEFDDAcBAiMQkwf7WeStQICCAAw\n"
-                                    "DAYIKoZIhvcNAgkFADAdBglghkgBZQMEASoEEPxev0uqac60pmfhyw2S8NYEQBfN\n"
-                                    "cMyLRq9f2F9yLnuKoeDCh03B87aqj8QUUdhAwhf/OaFLqLl7h33E4EgpxBRGkCFi\n"
-                                    "Q47+V8hpkFxi3S9UwXw=\n"
-                                    "-----END ENCRYPTED PRIVATE KEY-----\n";
+                                  "MIGbMFcGCSqGSIb3DQEFDTBKMCkGCSqGSIb3DQEFDDAcBAiMQkwf7WeStQICCAAw\n"
+                                  "DAYIKoZIhvcNAgkFADAdBglghkgBZQMEASoEEPxev0uqac60pmfhyw2S8NYEQBfN\n"
+                                  "cMyLRq9f2F9yLnuKoeDCh03B87aqj8QUUdhAwhf/OaFLqLl7h33E4EgpxBRGkCFi\n"
+                                  "Q47+V8hpkFxi3S9UwXw=\n"
+                                  "-----END ENCRYPTED PRIVATE KEY-----\n";
 
 TEST(KeyPair, MatchesRfc8032Vectors)
 {

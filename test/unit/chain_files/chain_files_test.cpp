@@ -56,7 +56,7 @@ TEST_F(ChainFilesTest, KeyFileRoundTripsWithOwnerOnlyMode)
 {
     const auto key = chain::derive_robot_key(1, 4).value();
     write_key_file(path("k.pem"), key);
-    struct stat st{};
+    struct stat st {};
     ASSERT_EQ(::stat(path("k.pem").c_str(), &st), 0);
     EXPECT_EQ(st.st_mode & 0777, 0600u);
     EXPECT_EQ(read_key_file(path("k.pem")).public_key(), key.public_key());
@@ -68,7 +68,7 @@ TEST_F(ChainFilesTest, KeyFileReplacesAnExistingFileAndTightensItsMode)
     ::chmod(path("k.pem").c_str(), 0644);
     const auto key = chain::derive_robot_key(1, 0).value();
     write_key_file(path("k.pem"), key);
-    struct stat st{};
+    struct stat st {};
     ASSERT_EQ(::stat(path("k.pem").c_str(), &st), 0);
     EXPECT_EQ(st.st_mode & 0777, 0600u);
     EXPECT_EQ(read_key_file(path("k.pem")).public_key(), key.public_key());
@@ -136,8 +136,9 @@ TEST_F(ChainFilesTest, GenesisErrorsNameFileLineKeyAndReason)
     EXPECT_EQ(yaml_error(replaced(address0, "zz" + address0.substr(2))),
               "g.yaml:6: sealers[0].address: expected 40 hex digits, got \"zz" + address0.substr(2) + "\"");
     // Robot 1's address on robot 0's key.
-    EXPECT_NE(yaml_error(replaced(address0, address1)).find("g.yaml:6: sealers[0].address: is not the address of public_key"),
-              std::string::npos);
+    EXPECT_NE(
+        yaml_error(replaced(address0, address1)).find("g.yaml:6: sealers[0].address: is not the address of public_key"),
+        std::string::npos);
     EXPECT_EQ(yaml_error(replaced("sealers:", "sealers: []\nx:")).substr(0, 7), "g.yaml:");
     EXPECT_EQ(yaml_error("chain_id: [1\n"), "g.yaml:2: end of sequence flow not found");
     EXPECT_EQ(yaml_error(""), "g.yaml: (top level): expected a map, got nothing");

@@ -62,12 +62,10 @@ TEST(Loader, RobotsAreRoundedAreaTimesDensity)
 TEST(Loader, ExplicitRobotsWinOverDensity)
 {
     EXPECT_EQ(load_config_text("swarm:\n  density: 3\n  robots: 10\n", "x.yaml").swarm.robots, 10);
-    EXPECT_EQ(load_config_text("swarm:\n  robots: 10\n", "x.yaml", {parse_override("swarm.robots=12")})
-                  .swarm.robots,
+    EXPECT_EQ(load_config_text("swarm:\n  robots: 10\n", "x.yaml", {parse_override("swarm.robots=12")}).swarm.robots,
               12);
-    EXPECT_EQ(load_config(default_yaml, {parse_override("swarm.robots=9"), parse_override("arena.area=14")})
-                  .swarm.robots,
-              9);
+    EXPECT_EQ(
+        load_config(default_yaml, {parse_override("swarm.robots=9"), parse_override("arena.area=14")}).swarm.robots, 9);
 }
 
 TEST(Loader, MissingKeysKeepDefaults)
@@ -122,7 +120,8 @@ TEST(LoaderErrors, WrongTypeNamesLine)
     EXPECT_STARTS_WITH(error_of("arena:\n  area: [7]\n"), "x.yaml:2: arena.area: expected a number, got a sequence");
     EXPECT_STARTS_WITH(error_of("arena:\n  area:\nfire: {}\n"), "x.yaml:2: arena.area: expected a number, got nothing");
     EXPECT_STARTS_WITH(error_of("glbs:\n  r_est: 2.5\n"), "x.yaml:2: glbs.r_est: expected an integer, got '2.5'");
-    EXPECT_STARTS_WITH(error_of("comm:\n  line_of_sight: yes\n"), "x.yaml:2: comm.line_of_sight: expected true or false");
+    EXPECT_STARTS_WITH(error_of("comm:\n  line_of_sight: yes\n"),
+                       "x.yaml:2: comm.line_of_sight: expected true or false");
     EXPECT_STARTS_WITH(error_of("clock:\n  mode: fast\n"), "x.yaml:2: clock.mode: expected lockstep or realtime");
     EXPECT_STARTS_WITH(error_of("arena: 7\n"), "x.yaml:1: arena: expected a map");
     EXPECT_STARTS_WITH(error_of("seed: one\n"), "x.yaml:1: seed: expected a non-negative integer");
@@ -152,7 +151,8 @@ TEST(LoaderErrors, OutOfRange)
     EXPECT_STARTS_WITH(error_of("arena:\n  area: -1\n"), "x.yaml:2: arena.area: must be in (0, 10000]");
     EXPECT_STARTS_WITH(error_of("swarm:\n  density: -0.5\n"), "x.yaml:2: swarm.density: must be >= 0");
     EXPECT_STARTS_WITH(error_of("swarm:\n  robots: 0\n"), "x.yaml:2: swarm.robots: must be in [1, 1000]");
-    EXPECT_STARTS_WITH(error_of("swarm:\n  robots: 99999999999999999999\n"), "x.yaml:2: swarm.robots: must be in [1, 1000]");
+    EXPECT_STARTS_WITH(error_of("swarm:\n  robots: 99999999999999999999\n"),
+                       "x.yaml:2: swarm.robots: must be in [1, 1000]");
     EXPECT_STARTS_WITH(error_of("robot:\n  body_radius: 0\n"), "x.yaml:2: robot.body_radius: must be > 0");
     EXPECT_STARTS_WITH(error_of("dds:\n  domain: 233\n"), "x.yaml:2: dds.domain: must be in [0, 232]");
     EXPECT_STARTS_WITH(error_of("glbs:\n  r_est: 0\n"), "x.yaml:2: glbs.r_est: must be in [1, 1000]");
@@ -176,13 +176,15 @@ TEST(LoaderErrors, TooManyRobotsForTheArena)
     EXPECT_STARTS_WITH(msg, "x.yaml:4: swarm.robots: 500 robots do not fit the arena");
     // Derived N: reported at the density.
     EXPECT_STARTS_WITH(error_of("swarm:\n  density: 100\n"), "x.yaml:2: swarm.robots: 700 robots do not fit");
-    EXPECT_STARTS_WITH(error_of("swarm:\n  density: 0\n"), "x.yaml:2: swarm.density: round(arena.area x swarm.density)");
+    EXPECT_STARTS_WITH(error_of("swarm:\n  density: 0\n"),
+                       "x.yaml:2: swarm.density: round(arena.area x swarm.density)");
 }
 
 TEST(LoaderErrors, FireLargerThanArena)
 {
     // side of 7 m² ≈ 2.65 m
-    EXPECT_STARTS_WITH(error_of("fire:\n  diameter: 3\n"), "x.yaml:2: fire.diameter: must be smaller than the arena side");
+    EXPECT_STARTS_WITH(error_of("fire:\n  diameter: 3\n"),
+                       "x.yaml:2: fire.diameter: must be smaller than the arena side");
     EXPECT_STARTS_WITH(error_of("arena:\n  area: 0.25\nswarm:\n  robots: 1\nglbs: {r_est: 1, delta_r_sync: 0, "
                                 "delta_r_async: 0}\n"),
                        "x.yaml:2: fire.diameter: must be smaller than the arena side");
@@ -190,13 +192,16 @@ TEST(LoaderErrors, FireLargerThanArena)
 
 TEST(LoaderErrors, OtherInconsistencies)
 {
-    EXPECT_STARTS_WITH(error_of("robot:\n  wheel_base: 0.08\n"), "x.yaml:2: robot.wheel_base: must be <= 2 x robot.body_radius");
-    EXPECT_STARTS_WITH(error_of("robot:\n  cruise_speed: 0.2\n"), "x.yaml:2: robot.cruise_speed: must be <= robot.max_wheel_speed");
+    EXPECT_STARTS_WITH(error_of("robot:\n  wheel_base: 0.08\n"),
+                       "x.yaml:2: robot.wheel_base: must be <= 2 x robot.body_radius");
+    EXPECT_STARTS_WITH(error_of("robot:\n  cruise_speed: 0.2\n"),
+                       "x.yaml:2: robot.cruise_speed: must be <= robot.max_wheel_speed");
     EXPECT_STARTS_WITH(error_of("robot:\n  ground_sensors: [[0.03, 0], [0.05, 0], [0.03, 0]]\n"),
                        "x.yaml:2: robot.ground_sensors[1]: must lie under the body");
     EXPECT_STARTS_WITH(error_of("comm:\n  range: 0.05\n"), "x.yaml:2: comm.range: must be > 2 x robot.body_radius");
     EXPECT_STARTS_WITH(error_of("chain:\n  period: 0.05\n"), "x.yaml:2: chain.period: must be >= clock.tick");
-    EXPECT_STARTS_WITH(error_of("clock:\n  duration: 0.01\n"), "x.yaml:2: clock.duration: must be at least one clock.tick");
+    EXPECT_STARTS_WITH(error_of("clock:\n  duration: 0.01\n"),
+                       "x.yaml:2: clock.duration: must be at least one clock.tick");
     EXPECT_NO_THROW(load_config_text("swarm:\n  robots: 6\n", "x.yaml")); // too few for R_async: a result, not an error
 }
 
@@ -226,7 +231,8 @@ TEST(LoaderErrors, MissingFile)
 
 TEST(LoaderErrors, MessagesStayOnOneLine)
 {
-    EXPECT_STARTS_WITH(error_of("arena:\n  area: |\n    7\n    8\n"), "x.yaml:2: arena.area: expected a number, got the string '7\\n8");
+    EXPECT_STARTS_WITH(error_of("arena:\n  area: |\n    7\n    8\n"),
+                       "x.yaml:2: arena.area: expected a number, got the string '7\\n8");
 }
 
 // ---- overrides ----------------------------------------------------------------------------------
@@ -271,7 +277,8 @@ TEST(Overrides, WrongTypeOrRangeNamesTheOverride)
               "--set arena.area=abc: arena.area: expected a number, got 'abc'");
     EXPECT_STARTS_WITH(error_of_set("dds.domain=300"), "--set dds.domain=300: dds.domain: must be in [0, 232]");
     EXPECT_STARTS_WITH(error_of_set("arena.area="), "--set arena.area=: arena.area: expected a number, got nothing");
-    EXPECT_STARTS_WITH(error_of_set("arena.area=[1, 2"), "--set arena.area=[1, 2: arena.area: the value is not valid YAML");
+    EXPECT_STARTS_WITH(error_of_set("arena.area=[1, 2"),
+                       "--set arena.area=[1, 2: arena.area: the value is not valid YAML");
     // An inconsistency caused by an override is reported at the override.
     EXPECT_STARTS_WITH(error_of_set("fire.diameter=5"), "--set fire.diameter=5: fire.diameter: must be smaller");
 }

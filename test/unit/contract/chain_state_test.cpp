@@ -91,10 +91,10 @@ TEST_F(ChainStateTest, RevertedCallConsumesTheNonceAndLeavesTheContract)
 
 TEST_F(ChainStateTest, ApplyBlockAppliesInOrderWithConsecutiveNoncesFromOneSender)
 {
-    const auto receipts = state.apply_block(
-        {tx(robot(1), 0, ReportFire{fire_location}), tx(robot(2), 0, ConfirmFire{0}),
-         tx(robot(1), 1, ReportFire{far_location})},
-        2'000, 1);
+    const auto receipts =
+        state.apply_block({tx(robot(1), 0, ReportFire{fire_location}), tx(robot(2), 0, ConfirmFire{0}),
+                           tx(robot(1), 1, ReportFire{far_location})},
+                          2'000, 1);
     ASSERT_TRUE(receipts);
     ASSERT_EQ(receipts->size(), 3u);
     EXPECT_TRUE((*receipts)[1].ok()); // the confirmation sees the report of the same block
@@ -109,8 +109,7 @@ TEST_F(ChainStateTest, ApplyBlockIsAllOrNothingOnAValidationFailure)
     const ChainState before = state;
 
     const auto gap = state.apply_block(
-        {tx(robot(2), 0, ConfirmFire{0}), tx(robot(3), 0, ConfirmFire{0}), tx(robot(3), 2, ConfirmFire{0})},
-        4'000, 2);
+        {tx(robot(2), 0, ConfirmFire{0}), tx(robot(3), 0, ConfirmFire{0}), tx(robot(3), 2, ConfirmFire{0})}, 4'000, 2);
     ASSERT_FALSE(gap);
     EXPECT_EQ(gap.error(), (TxRejection{2, NonceError::nonce_gap}));
     EXPECT_EQ(state, before);

@@ -7,8 +7,7 @@ namespace {
 
 using ContractTest = ContractFixture;
 
-template <class E>
-const E* event_at(const std::vector<Event>& events, std::size_t i)
+template <class E> const E* event_at(const std::vector<Event>& events, std::size_t i)
 {
     return i < events.size() ? std::get_if<E>(&events[i]) : nullptr;
 }
@@ -334,12 +333,10 @@ TEST(ContractNames, EventsDescribeThemselves)
 {
     EXPECT_EQ(to_string(Event{FireReported{0, Location{1, -2}, robot(0xab)}}),
               "FireReported fire=0 at=(1,-2)mm reporter=ab000000");
-    EXPECT_EQ(to_string(Event{FireConfirmed{3, robot(1), 2}}),
-              "FireConfirmed fire=3 robot=01000000 confirmations=2");
+    EXPECT_EQ(to_string(Event{FireConfirmed{3, robot(1), 2}}), "FireConfirmed fire=3 robot=01000000 confirmations=2");
     EXPECT_EQ(to_string(Event{AsyncSwitched{0, robots(1, 2), BlockStamp{4, 8'000}}}),
               "AsyncSwitched fire=0 r_async=[01000000,02000000] block=4 t=8000ms");
-    EXPECT_EQ(to_string(Event{ArrivalConfirmed{0, robot(2), 1}}),
-              "ArrivalConfirmed fire=0 robot=02000000 arrivals=1");
+    EXPECT_EQ(to_string(Event{ArrivalConfirmed{0, robot(2), 1}}), "ArrivalConfirmed fire=0 robot=02000000 arrivals=1");
     EXPECT_EQ(to_string(Event{SyncReady{0, robots(1, 2), robots(1, 1), 18'000, BlockStamp{4, 8'000}}}),
               "SyncReady fire=0 r_sync=[01000000,02000000] extinguishers=[01000000] trigger=18000ms block=4 t=8000ms");
 }

@@ -174,7 +174,8 @@ Outcome run_among(const ScenarioConfig& config, const Vec2& reported, const Floo
             const double angle = p.theta + deg_to_rad(config.robot.proximity_angles_deg[i]);
             const Vec2 dir{std::cos(angle), std::sin(angle)};
             const double d = scene.ray(p.position() + config.robot.body_radius * dir, dir, config.robot.body_radius);
-            s.proximity[i] = d <= config.robot.proximity_range ? std::clamp(1.0 - d / config.robot.proximity_range, 0.0, 1.0) : 0.0;
+            s.proximity[i] =
+                d <= config.robot.proximity_range ? std::clamp(1.0 - d / config.robot.proximity_range, 0.0, 1.0) : 0.0;
         }
         const auto a = c.step(s, view).actuation;
         if (a.behaviour == Behaviour::at_fire)
@@ -246,7 +247,8 @@ TEST(KeepOffPatch, AnExplorerHeadingForTheKnownPatchStaysOffItButDrivesOverAnUnk
     for (int i = 0; i < 12; ++i) {
         // 0.2 m outside the rim, heading at the patch or across it.
         const double from = i * std::numbers::pi / 6.0;
-        const Pose start{0.5 * std::cos(from), 0.5 * std::sin(from), wrap_angle(from + std::numbers::pi + 0.05 * (i - 6))};
+        const Pose start{0.5 * std::cos(from), 0.5 * std::sin(from),
+                         wrap_angle(from + std::numbers::pi + 0.05 * (i - 6))};
         const auto seed = static_cast<std::uint64_t>(i);
         // The sensors, 3 cm ahead, see the rim first: the centre stays outside the patch.
         EXPECT_LT(deepest(explore(fire_known(), floor, start, 100, seed)), 0.0) << i;
@@ -277,8 +279,10 @@ TEST(KeepOffPatch, ANonMemberOnThePatchDrivesOffIt)
     // It lost its membership while waiting there: black all round, so no turn frees the way.
     const Floor floor{Vec2{0.0, 0.0}};
     for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-        const auto path = explore(switched(false), floor, Pose{0.05, -0.02, 0.3 * static_cast<double>(seed)}, 600, seed);
-        const auto off = std::ranges::find_if(path, [&](const Vec2& q) { return (q - floor.centre).norm() > patch_radius; });
+        const auto path =
+            explore(switched(false), floor, Pose{0.05, -0.02, 0.3 * static_cast<double>(seed)}, 600, seed);
+        const auto off =
+            std::ranges::find_if(path, [&](const Vec2& q) { return (q - floor.centre).norm() > patch_radius; });
         ASSERT_NE(off, path.end()) << seed;
         EXPECT_LT(off - path.begin(), 150) << seed; // 15 s: a full turn, then half a patch
         // And it keeps off it afterwards.

@@ -228,7 +228,8 @@ TEST(FireFsm, StopsEarlyOnThePatchWhenBlockedForAFullTurnOrWhereTheBlackEnds)
     blocked.step(switched(), edge);
     const auto full_turn = blocked.params().full_turn_ticks;
     for (Tick k = 0; k < full_turn; ++k)
-        ASSERT_EQ(blocked.step(switched(), black, Pose{}, robot_ahead).actuation.behaviour, Behaviour::navigate_to_fire) << k;
+        ASSERT_EQ(blocked.step(switched(), black, Pose{}, robot_ahead).actuation.behaviour, Behaviour::navigate_to_fire)
+            << k;
     const auto out = blocked.step(switched(), black, Pose{}, robot_ahead);
     EXPECT_EQ(out.actuation, (Actuation{0.0, 0.0, false, Behaviour::at_fire}));
     EXPECT_EQ(blocked.count(Kind::confirm_arrival), 1u);

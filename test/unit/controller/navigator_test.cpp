@@ -171,7 +171,7 @@ TEST(Navigator, TheSearchTurnsBackAtTheWalls)
 TEST(Navigator, TurnsAwayFromAnObstacleThenGetsPastItBeforeSteeringAgain)
 {
     auto nav = make_navigator();
-    const Vec2 target{1.0, 0.0}; // dead ahead, behind the obstacle
+    const Vec2 target{1.0, 0.0};                               // dead ahead, behind the obstacle
     const auto avoid = nav.step(Pose{}, target, only(0, 0.5)); // 17°: front left
     EXPECT_EQ(nav.state(), Navigator::State::avoid);
     EXPECT_GT(avoid.left, 0.0);

@@ -8,7 +8,10 @@ namespace {
 
 using Proximity = std::array<double, proximity_sensor_count>;
 
-RandomWalk make_walk(std::uint64_t seed = 1) { return RandomWalk(RandomWalk::params_from(ScenarioConfig{}), Rng(seed)); }
+RandomWalk make_walk(std::uint64_t seed = 1)
+{
+    return RandomWalk(RandomWalk::params_from(ScenarioConfig{}), Rng(seed));
+}
 
 Proximity only(std::size_t sensor, double value)
 {

@@ -12,7 +12,8 @@ namespace swarm {
 namespace {
 
 // The message of the error parsing `text` throws.
-std::string parse_error(std::string_view text) {
+std::string parse_error(std::string_view text)
+{
     try {
         (void)parse_json(text);
     } catch (const JsonError& e) {
@@ -21,7 +22,8 @@ std::string parse_error(std::string_view text) {
     return "no error";
 }
 
-TEST(Json, ANestedDocumentWithEveryKindOfValueReadsBackAsWritten) {
+TEST(Json, ANestedDocumentWithEveryKindOfValueReadsBackAsWritten)
+{
     JsonWriter w;
     w.begin_object();
     w.key("null").null();
@@ -68,7 +70,8 @@ TEST(Json, ANestedDocumentWithEveryKindOfValueReadsBackAsWritten) {
     EXPECT_EQ(v.find("absent"), nullptr);
 }
 
-TEST(Json, StringsWithQuotesBackslashesControlCharactersAndUtf8ReadBackAsWritten) {
+TEST(Json, StringsWithQuotesBackslashesControlCharactersAndUtf8ReadBackAsWritten)
+{
     const std::string nasty = std::string("say \"hi\" \\ back/slash\n\t\r\b\f") + '\x01' + '\x1f' +
                               "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x94\xa5";
     JsonWriter w;
@@ -80,7 +83,8 @@ TEST(Json, StringsWithQuotesBackslashesControlCharactersAndUtf8ReadBackAsWritten
     EXPECT_EQ(v.object[0].second.string, nasty);
 }
 
-TEST(Json, UnicodeEscapesBecomeUtf8IncludingSurrogatePairs) {
+TEST(Json, UnicodeEscapesBecomeUtf8IncludingSurrogatePairs)
+{
     EXPECT_EQ(parse_json(R"("\u0041\u00e9\u20AC\ud83d\udd25\/")").string, "A\xc3\xa9\xe2\x82\xac\xf0\x9f\x94\xa5/");
     EXPECT_NE(parse_error(R"("\ud83d")").find("unpaired surrogate"), std::string::npos);
     EXPECT_NE(parse_error(R"("\udd25")").find("unpaired surrogate"), std::string::npos);
@@ -88,7 +92,8 @@ TEST(Json, UnicodeEscapesBecomeUtf8IncludingSurrogatePairs) {
     EXPECT_NE(parse_error(R"("\u12g4")").find("bad \\u escape"), std::string::npos);
 }
 
-TEST(Json, IntegersAtTheInt64LimitsReadBackExactly) {
+TEST(Json, IntegersAtTheInt64LimitsReadBackExactly)
+{
     constexpr auto min = std::numeric_limits<std::int64_t>::min();
     constexpr auto max = std::numeric_limits<std::int64_t>::max();
     JsonWriter w;
@@ -101,7 +106,8 @@ TEST(Json, IntegersAtTheInt64LimitsReadBackExactly) {
     EXPECT_EQ(v.array[2].integer, 0);
 }
 
-TEST(Json, AnUnsignedBeyondInt64IsWrittenExactlyAndReadAsANumber) {
+TEST(Json, AnUnsignedBeyondInt64IsWrittenExactlyAndReadAsANumber)
+{
     constexpr auto max = std::numeric_limits<std::uint64_t>::max();
     JsonWriter w;
     w.value(max);
@@ -111,7 +117,8 @@ TEST(Json, AnUnsignedBeyondInt64IsWrittenExactlyAndReadAsANumber) {
     EXPECT_EQ(v.number, static_cast<double>(max));
 }
 
-TEST(Json, DoublesReadBackAsTheSameDouble) {
+TEST(Json, DoublesReadBackAsTheSameDouble)
+{
     for (const double d : {0.1, -2.5, 12.3, 1e300, -1e-300, 5e-324, 123456789.123456789, 1.0 / 3.0}) {
         JsonWriter w;
         w.value(d);
@@ -123,7 +130,8 @@ TEST(Json, DoublesReadBackAsTheSameDouble) {
     EXPECT_EQ(w.str(), "12.3") << "the shortest text";
 }
 
-TEST(Json, AWholeDoubleReadsBackAsAnIntegerWhoseNumberIsSetToo) {
+TEST(Json, AWholeDoubleReadsBackAsAnIntegerWhoseNumberIsSetToo)
+{
     JsonWriter w;
     w.value(3.0);
     EXPECT_EQ(w.str(), "3");
@@ -133,7 +141,8 @@ TEST(Json, AWholeDoubleReadsBackAsAnIntegerWhoseNumberIsSetToo) {
     EXPECT_EQ(v.number, 3.0);
 }
 
-TEST(Json, ADoubleThatIsNotFiniteIsWrittenAsNull) {
+TEST(Json, ADoubleThatIsNotFiniteIsWrittenAsNull)
+{
     JsonWriter w;
     w.begin_array()
         .value(std::numeric_limits<double>::infinity())
@@ -143,9 +152,10 @@ TEST(Json, ADoubleThatIsNotFiniteIsWrittenAsNull) {
     EXPECT_EQ(w.str(), "[null,null,null]");
 }
 
-TEST(Json, APrecisionWritesWhatAnOstreamWritesAtThatPrecision) {
-    for (const double d : {12.345678, 0.0, -0.0, 0.5, 100.0, 1234567.0, 1e-7, 0.000123456789, 59.99999999, 3e21,
-                           -7.25}) {
+TEST(Json, APrecisionWritesWhatAnOstreamWritesAtThatPrecision)
+{
+    for (const double d :
+         {12.345678, 0.0, -0.0, 0.5, 100.0, 1234567.0, 1e-7, 0.000123456789, 59.99999999, 3e21, -7.25}) {
         std::ostringstream reference;
         reference << d;
         JsonWriter w;
@@ -157,7 +167,8 @@ TEST(Json, APrecisionWritesWhatAnOstreamWritesAtThatPrecision) {
     EXPECT_EQ(w.str(), "12.3457");
 }
 
-TEST(Json, ParseErrorsNameTheColumn) {
+TEST(Json, ParseErrorsNameTheColumn)
+{
     EXPECT_EQ(parse_error("{\"a\":1,}"), "column 8: expected a string key");
     EXPECT_EQ(parse_error("{\"a\" 1}"), "column 6: expected ':'");
     EXPECT_EQ(parse_error("[1,2"), "column 5: unexpected end of line");
@@ -169,7 +180,8 @@ TEST(Json, ParseErrorsNameTheColumn) {
     EXPECT_EQ(parse_error(std::string(100, '[')), "column 66: nesting too deep");
 }
 
-TEST(Json, WritingOutOfOrderIsALogicError) {
+TEST(Json, WritingOutOfOrderIsALogicError)
+{
     EXPECT_THROW(JsonWriter().key("a"), std::logic_error) << "a key outside an object";
     EXPECT_THROW(JsonWriter().begin_array().key("a"), std::logic_error) << "a key in an array";
     EXPECT_THROW(JsonWriter().begin_object().value(1), std::logic_error) << "a value without its key";

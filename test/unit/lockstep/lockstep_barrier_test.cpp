@@ -16,10 +16,7 @@ sync::ChainMessage from(RobotId sender, Tick sent, std::uint32_t seq)
     return sync::ChainMessage{sender, self, sent, seq, sync::Status{}};
 }
 
-TickAnnouncement tick(Tick k, std::vector<ChainCount> counts)
-{
-    return TickAnnouncement{k, false, std::move(counts)};
-}
+TickAnnouncement tick(Tick k, std::vector<ChainCount> counts) { return TickAnnouncement{k, false, std::move(counts)}; }
 
 /// (sender, sending tick, seq) of each message, in order.
 using Ids = std::vector<std::tuple<RobotId, Tick, std::uint32_t>>;
@@ -147,8 +144,7 @@ TEST(LockstepBarrier, MessagesAreHandedOverBySendingTickThenSenderThenArrival)
     barrier.arrived(from(2, 3, 5));
     barrier.arrived(from(1, 4, 2));
     barrier.arrived(from(0, 4, 7));
-    EXPECT_EQ(ids(barrier.take_sent_before(5)),
-              (Ids{{2, 3, 5}, {0, 4, 7}, {1, 4, 9}, {1, 4, 2}, {3, 4, 1}}));
+    EXPECT_EQ(ids(barrier.take_sent_before(5)), (Ids{{2, 3, 5}, {0, 4, 7}, {1, 4, 9}, {1, 4, 2}, {3, 4, 1}}));
 }
 
 TEST(LockstepBarrier, MessagesOfTheSteppedTickOrLaterWaitForTheirOwnTick)

@@ -11,13 +11,15 @@
 namespace swarm::metrics {
 namespace {
 
-chain::Hash hash_of(std::uint8_t byte) {
+chain::Hash hash_of(std::uint8_t byte)
+{
     chain::Hash h{};
     h.fill(byte);
     return h;
 }
 
-TEST(EventLines, AnEventLineAndTheFinalLineReadBackAsTheFactsTheyReport) {
+TEST(EventLines, AnEventLineAndTheFinalLineReadBackAsTheFactsTheyReport)
+{
     const chain::KeyPair key = chain::derive_robot_key(42, 0).value();
     const chain::Genesis genesis = chain::make_genesis(1, 2000, {key.public_key()}, chain::ContractParams{});
     const sync::SyncNode node(genesis, 0, 1, key, Rng(1), {});
@@ -48,8 +50,8 @@ TEST(EventLines, AnEventLineAndTheFinalLineReadBackAsTheFactsTheyReport) {
     second_robot.ready_block = std::optional<chain::Hash>(); // the head has none now
 
     const std::string text = robot::event_line(950, 95000, first, first_robot) + "\n" +
-                             robot::event_line(960, 96000, {}, second_robot) + "\n" +
-                             robot::final_line(2000, node) + "\n";
+                             robot::event_line(960, 96000, {}, second_robot) + "\n" + robot::final_line(2000, node) +
+                             "\n";
     const RobotRecord r = parse_robot_events(text, 0, "node-0.jsonl");
 
     EXPECT_EQ(r.report, 950u);
@@ -57,8 +59,7 @@ TEST(EventLines, AnEventLineAndTheFinalLineReadBackAsTheFactsTheyReport) {
     EXPECT_EQ(r.arrival, 960u);
     EXPECT_EQ(r.switch_views, (std::vector<BlockView>{{950, chain::to_hex(hash_of(0xab))}}));
     EXPECT_EQ(r.ready_views, (std::vector<BlockView>{{950, chain::to_hex(hash_of(0xcd))}, {960, std::nullopt}}));
-    EXPECT_EQ(r.shot_views,
-              (std::vector<RobotRecord::ShotView>{{950, 94800, true}, {960, std::nullopt, false}}));
+    EXPECT_EQ(r.shot_views, (std::vector<RobotRecord::ShotView>{{950, 94800, true}, {960, std::nullopt, false}}));
     EXPECT_EQ(r.reverted, 2);
     ASSERT_TRUE(r.final.has_value());
     EXPECT_EQ(r.final->height, node.tree().height());
@@ -69,7 +70,8 @@ TEST(EventLines, AnEventLineAndTheFinalLineReadBackAsTheFactsTheyReport) {
 }
 
 // The text the ostream-built line had, byte for byte (the runs' logs cover the other fields).
-TEST(EventLines, ANodeWritesTheLineItAlwaysWrote) {
+TEST(EventLines, ANodeWritesTheLineItAlwaysWrote)
+{
     sync::StepReport report;
     report.messages_in = 1;
     report.sent = {chain::Transaction{{}, 0, chain::ReportFire{}, {}}};

@@ -15,21 +15,26 @@ const std::string switch_s = block('5');   // the final chain's switch block
 const std::string ready_b = block('b');    // the final chain's ready block
 const std::string final_head = block('f'); // every robot's final head
 
-FinalFire final_fire() {
+FinalFire final_fire()
+{
     FinalFire f;
     f.switch_block = switch_s;
     f.ready_block = ready_b;
     f.ready_ms = 59800;
     f.trigger_ms = 69800;
-    for (int k = 0; k < 7; ++k) f.r_async.push_back(address(k));
-    for (int k = 0; k < 6; ++k) f.r_sync.push_back(address(k));
-    for (int k = 0; k < 4; ++k) f.extinguishers.push_back(address(k));
+    for (int k = 0; k < 7; ++k)
+        f.r_async.push_back(address(k));
+    for (int k = 0; k < 6; ++k)
+        f.r_sync.push_back(address(k));
+    for (int k = 0; k < 4; ++k)
+        f.extinguishers.push_back(address(k));
     return f;
 }
 
 // A default successful run at tick 0.1 s, r_est 4, |R_sync| 6, |R_async| 7, 9 robots, every robot
 // ending on one head; each test changes only what it is about.
-RunInput successful_run() {
+RunInput successful_run()
+{
     RunInput in;
     in.seed = 7;
     in.robots = 9;
@@ -46,10 +51,12 @@ RunInput successful_run() {
             r.switch_views = {{390, switch_s}}; // not in R_async: never the last of it
         }
         if (id < 6) {
-            r.arrival = 500 + 5 * id;                            // robot 5 sends the 6th (t_s1 52.5)
-            r.ready_views = {{598 + (id == 0 ? 0 : 10 * id), ready_b}}; // robot 0 seals it (t_s2 59.8); 4th: robot 3 (t_s3 62.8)
+            r.arrival = 500 + 5 * id; // robot 5 sends the 6th (t_s1 52.5)
+            r.ready_views = {
+                {598 + (id == 0 ? 0 : 10 * id), ready_b}}; // robot 0 seals it (t_s2 59.8); 4th: robot 3 (t_s3 62.8)
         }
-        if (id < 4) r.shot_views = {{r.ready_views[0].from, 59800, true}};
+        if (id < 4)
+            r.shot_views = {{r.ready_views[0].from, 59800, true}};
         in.records.push_back(r);
     }
     in.records[4].report = 130;
@@ -60,11 +67,13 @@ RunInput successful_run() {
 
 // Robot `id` ends on another head (td, height, hash) whose fire is `fire`.
 void other_final(RunInput& in, int id, std::uint64_t td, std::uint64_t height, const std::string& head,
-                 std::optional<FinalFire> fire) {
+                 std::optional<FinalFire> fire)
+{
     in.records[static_cast<std::size_t>(id)].final = FinalHead{height, head, td, address(id), std::move(fire)};
 }
 
-std::string inconsistency(const RunInput& in) {
+std::string inconsistency(const RunInput& in)
+{
     try {
         (void)compute_metrics(in);
     } catch (const InconsistentRun& e) {
@@ -73,7 +82,8 @@ std::string inconsistency(const RunInput& in) {
     return "";
 }
 
-TEST(Metrics, EveryMilestoneByItsDefinitionAndInOrder) {
+TEST(Metrics, EveryMilestoneByItsDefinitionAndInOrder)
+{
     const RunMetrics m = compute_metrics(successful_run());
     const Milestones& ms = m.milestones;
     EXPECT_DOUBLE_EQ(*ms.t_a1.time, 12.3);
@@ -110,7 +120,8 @@ TEST(Metrics, EveryMilestoneByItsDefinitionAndInOrder) {
     EXPECT_DOUBLE_EQ(*m.final_chain.ready, 59.8);
 }
 
-TEST(Metrics, MembershipComesFromTheFinalChainsLists) {
+TEST(Metrics, MembershipComesFromTheFinalChainsLists)
+{
     const RunMetrics m = compute_metrics(successful_run());
     for (const RobotTimes& t : m.robot_times) {
         EXPECT_EQ(t.in_r_async, t.id < 7) << t.id;
@@ -119,9 +130,10 @@ TEST(Metrics, MembershipComesFromTheFinalChainsLists) {
     }
 }
 
-TEST(Metrics, SyncMilestonesCountOnlyRSyncMembers) {
+TEST(Metrics, SyncMilestonesCountOnlyRSyncMembers)
+{
     RunInput in = successful_run();
-    in.records[8].arrival = 900;                 // not in R_sync: not the |R_sync|-th arrival
+    in.records[8].arrival = 900;                  // not in R_sync: not the |R_sync|-th arrival
     in.records[7].ready_views = {{599, ready_b}}; // not in R_sync: does not make r_est holders sooner
     const RunMetrics m = compute_metrics(in);
     EXPECT_DOUBLE_EQ(*m.milestones.t_s1.time, 52.5);
@@ -129,7 +141,8 @@ TEST(Metrics, SyncMilestonesCountOnlyRSyncMembers) {
 }
 
 // Issue 8: the old metrics took the first sync_ready on any fork.
-TEST(Metrics, AnAbandonedForksReadyBlockCountsNeitherForTs2NorForTs3) {
+TEST(Metrics, AnAbandonedForksReadyBlockCountsNeitherForTs2NorForTs3)
+{
     RunInput in = successful_run();
     const std::string abandoned = block('2');
     // Robot 8 sealed a ready block of its own at 28.0 s (before t_s1), and members 0-3 held it
@@ -147,7 +160,8 @@ TEST(Metrics, AnAbandonedForksReadyBlockCountsNeitherForTs2NorForTs3) {
     EXPECT_FALSE(m.robot_times[8].sync_ready.has_value());
 }
 
-TEST(Metrics, SwitchMilestonesFollowTheFinalSwitchBlock) {
+TEST(Metrics, SwitchMilestonesFollowTheFinalSwitchBlock)
+{
     RunInput in = successful_run();
     const std::string abandoned = block('1');
     // Robot 8 (not in R_async) held an abandoned switch block from 20.0 s; member 6 held it from
@@ -162,7 +176,8 @@ TEST(Metrics, SwitchMilestonesFollowTheFinalSwitchBlock) {
     EXPECT_DOUBLE_EQ(*m.robot_times[6].async_switched, 42.0);
 }
 
-TEST(Metrics, AFinalChainWithoutTheSwitchFailsEvenIfAForkHadIt) {
+TEST(Metrics, AFinalChainWithoutTheSwitchFailsEvenIfAForkHadIt)
+{
     RunInput in = successful_run();
     for (RobotRecord& r : in.records) {
         r.final->fire = FinalFire{};
@@ -177,7 +192,8 @@ TEST(Metrics, AFinalChainWithoutTheSwitchFailsEvenIfAForkHadIt) {
     EXPECT_FALSE(m.robot_times[0].in_r_async);
 }
 
-TEST(Metrics, TheFinalChainIsTheBestFinalHeadByTotalDifficultyThenHeightThenHash) {
+TEST(Metrics, TheFinalChainIsTheBestFinalHeadByTotalDifficultyThenHeightThenHash)
+{
     FinalHead a{40, block('c'), 70, address(0), std::nullopt};
     FinalHead b = a;
     b.td = 71;
@@ -219,7 +235,8 @@ TEST(Metrics, TheFinalChainIsTheBestFinalHeadByTotalDifficultyThenHeightThenHash
     EXPECT_EQ(m.final_chain.robot, 8);
 }
 
-TEST(Metrics, HowManyRobotsEndOnTheFinalChainOrAgreeWithIt) {
+TEST(Metrics, HowManyRobotsEndOnTheFinalChainOrAgreeWithIt)
+{
     RunInput in = successful_run();
     FinalFire unready = final_fire();
     unready.ready_block.reset();
@@ -236,7 +253,8 @@ TEST(Metrics, HowManyRobotsEndOnTheFinalChainOrAgreeWithIt) {
 
 // The fire can go out on a fork's ready block, and the chain that wins can have another one: the
 // ground truth says yes, the criterion (on the final chain) may say no; the result says which.
-TEST(Metrics, WhetherTheShotCameFromTheFinalChain) {
+TEST(Metrics, WhetherTheShotCameFromTheFinalChain)
+{
     RunInput in = successful_run();
     in.fire = FireRecord{700, {0, 1, 2, 3}};
     EXPECT_TRUE(*compute_metrics(in).shot_on_final_chain);
@@ -249,7 +267,8 @@ TEST(Metrics, WhetherTheShotCameFromTheFinalChain) {
     EXPECT_FALSE(compute_metrics(in).shot_on_final_chain.has_value()) << "the fire did not go out";
 }
 
-TEST(Metrics, ImpossibleOrdersAreErrorsNamingBothMilestones) {
+TEST(Metrics, ImpossibleOrdersAreErrorsNamingBothMilestones)
+{
     EXPECT_EQ(inconsistency(successful_run()), "");
 
     RunInput in = successful_run();
@@ -264,7 +283,8 @@ TEST(Metrics, ImpossibleOrdersAreErrorsNamingBothMilestones) {
         << e;
 
     in = successful_run();
-    for (RobotRecord& r : in.records) r.switch_views = {{650, switch_s}}; // the switch after the ready block
+    for (RobotRecord& r : in.records)
+        r.switch_views = {{650, switch_s}}; // the switch after the ready block
     e = inconsistency(in);
     EXPECT_NE(e.find("t_s2 = 59.8 s (robot 0) is before t_a2 = 65.0 s"), std::string::npos) << e;
 
@@ -275,12 +295,14 @@ TEST(Metrics, ImpossibleOrdersAreErrorsNamingBothMilestones) {
     EXPECT_NE(e.find("t_a2 = 30.0 s (robot 0) is before t_a1 = 40.0 s (robot 2)"), std::string::npos) << e;
 
     in = successful_run();
-    for (RobotRecord& r : in.records) r.final->fire->ready_ms = 52000; // sealed before the last arrival it holds
+    for (RobotRecord& r : in.records)
+        r.final->fire->ready_ms = 52000; // sealed before the last arrival it holds
     e = inconsistency(in);
     EXPECT_NE(e.find("ready block's timestamp (52.000 s) is before t_s1 = 52.5 s"), std::string::npos) << e;
 }
 
-TEST(Metrics, PossibleOrdersAreResults) {
+TEST(Metrics, PossibleOrdersAreResults)
+{
     RunInput in = successful_run();
     // Arrivals sent on a fork's switch before every member held the final one (t_s1 < t_a3),
     // and the ready block held before the last member switched (t_s2 < t_a3).
@@ -291,13 +313,16 @@ TEST(Metrics, PossibleOrdersAreResults) {
     EXPECT_LT(*m.milestones.t_s2.time, *m.milestones.t_a3.time);
 }
 
-TEST(Metrics, AFinalChainThatDoesNotFitTheConfigOrTheLogsIsAnError) {
+TEST(Metrics, AFinalChainThatDoesNotFitTheConfigOrTheLogsIsAnError)
+{
     RunInput in = successful_run();
-    for (RobotRecord& r : in.records) r.final->fire->r_async.pop_back();
+    for (RobotRecord& r : in.records)
+        r.final->fire->r_async.pop_back();
     EXPECT_NE(inconsistency(in).find("R_async has 6 members, the config says 7"), std::string::npos);
 
     in = successful_run();
-    for (RobotRecord& r : in.records) r.final->fire->r_async[6] = std::string(40, '9');
+    for (RobotRecord& r : in.records)
+        r.final->fire->r_async[6] = std::string(40, '9');
     EXPECT_NE(inconsistency(in).find("no robot's final line gives"), std::string::npos) << inconsistency(in);
 
     in = successful_run();
@@ -310,11 +335,13 @@ TEST(Metrics, AFinalChainThatDoesNotFitTheConfigOrTheLogsIsAnError) {
     EXPECT_NE(inconsistency(in).find("robots 7 and 8 give the same address"), std::string::npos);
 
     in = successful_run();
-    for (RobotRecord& r : in.records) r.final.reset();
+    for (RobotRecord& r : in.records)
+        r.final.reset();
     EXPECT_NE(inconsistency(in).find("no robot's event log has a final line"), std::string::npos);
 }
 
-TEST(Metrics, ARobotThatDidNotFinishIsAnUnknownMember) {
+TEST(Metrics, ARobotThatDidNotFinishIsAnUnknownMember)
+{
     RunInput in = successful_run();
     in.records[6].final.reset(); // killed: its address is unknown, its events still count
     RunMetrics m = compute_metrics(in);
@@ -326,12 +353,14 @@ TEST(Metrics, ARobotThatDidNotFinishIsAnUnknownMember) {
 
     in.records[5].final.reset(); // two unknown addresses need two robots that did not finish
     for (RobotRecord& r : in.records)
-        if (r.final) r.final->fire->r_async[0] = std::string(40, '9');
+        if (r.final)
+            r.final->fire->r_async[0] = std::string(40, '9');
     EXPECT_NE(inconsistency(in).find("3 address(es) that no robot's final line gives, but only 2"), std::string::npos)
         << inconsistency(in);
 }
 
-TEST(Metrics, CriterionHoldsExactlyAtItsBoundary) {
+TEST(Metrics, CriterionHoldsExactlyAtItsBoundary)
+{
     RunInput in = successful_run();
     in.glbs.imposed_delay = 3.0; // t_s3 − t_s2 = 3.0 s
     EXPECT_TRUE(compute_metrics(in).criterion);
@@ -341,7 +370,8 @@ TEST(Metrics, CriterionHoldsExactlyAtItsBoundary) {
     EXPECT_EQ(m.failure, Failure::s_glbs_missed);
 }
 
-TEST(Metrics, DelaySweepShortFailsLongSucceeds) {
+TEST(Metrics, DelaySweepShortFailsLongSucceeds)
+{
     RunInput in = successful_run();
     in.delays = {2.0, 2.9, 3.0, 30.0};
     // ready 59.8 s; extinguishers hold it from 59.8, 60.8, 61.8, 62.8 s.
@@ -358,7 +388,8 @@ TEST(Metrics, DelaySweepShortFailsLongSucceeds) {
     EXPECT_TRUE(m.by_delay[2].ground_truth);
 }
 
-TEST(Metrics, GroundTruthBoundaryIsTheLastExtinguishersTick) {
+TEST(Metrics, GroundTruthBoundaryIsTheLastExtinguishersTick)
+{
     RunInput in = successful_run();
     in.records[3].shot_views = {{630, 59800, true}}; // robot 3 learns of it at 63.0 s
     in.delays = {3.1, 3.2, 3.3};
@@ -368,7 +399,8 @@ TEST(Metrics, GroundTruthBoundaryIsTheLastExtinguishersTick) {
     EXPECT_TRUE(m.by_delay[2].ground_truth);
 }
 
-TEST(Metrics, TheSweepFollowsEachRobotsViewThroughReorgs) {
+TEST(Metrics, TheSweepFollowsEachRobotsViewThroughReorgs)
+{
     RunInput in = successful_run();
     in.delays = {3.2};
     ASSERT_TRUE(compute_metrics(in).by_delay[0].ground_truth);
@@ -379,13 +411,15 @@ TEST(Metrics, TheSweepFollowsEachRobotsViewThroughReorgs) {
     EXPECT_FALSE(compute_metrics(in).by_delay[0].ground_truth);
 }
 
-TEST(Metrics, TriggerTickIsTheFirstTickReachingTheTriggerTime) {
+TEST(Metrics, TriggerTickIsTheFirstTickReachingTheTriggerTime)
+{
     EXPECT_EQ(trigger_tick(59800, 3.2, 0.1), 630);
     EXPECT_EQ(trigger_tick(59850, 3.2, 0.1), 631);
     EXPECT_EQ(trigger_tick(0, 2.1, 0.1), 21);
 }
 
-TEST(Metrics, DefaultDelaysAreTable1) {
+TEST(Metrics, DefaultDelaysAreTable1)
+{
     const std::vector<double> d = default_delays();
     ASSERT_EQ(d.size(), 281u);
     EXPECT_DOUBLE_EQ(d.front(), 2.0);
@@ -393,7 +427,8 @@ TEST(Metrics, DefaultDelaysAreTable1) {
     EXPECT_DOUBLE_EQ(d.back(), 30.0);
 }
 
-TEST(Metrics, FireNotFound) {
+TEST(Metrics, FireNotFound)
+{
     RunInput in = successful_run();
     for (int id = 0; id < 9; ++id) {
         RobotRecord& r = in.records[static_cast<std::size_t>(id)];
@@ -410,13 +445,15 @@ TEST(Metrics, FireNotFound) {
     EXPECT_FALSE(*m.ground_truth);
 }
 
-TEST(Metrics, TooFewRobots) {
+TEST(Metrics, TooFewRobots)
+{
     RunInput in = successful_run();
     in.robots = 6; // < |R_async| = 7
     EXPECT_EQ(compute_metrics(in).failure, Failure::too_few_robots);
 }
 
-TEST(Metrics, AsyncNotSwitchedWhenAMemberNeverSwitches) {
+TEST(Metrics, AsyncNotSwitchedWhenAMemberNeverSwitches)
+{
     RunInput in = successful_run();
     in.records[6].switch_views.clear();
     const RunMetrics m = compute_metrics(in);
@@ -425,7 +462,8 @@ TEST(Metrics, AsyncNotSwitchedWhenAMemberNeverSwitches) {
     EXPECT_DOUBLE_EQ(*m.milestones.t_a2.time, 30.0);
 }
 
-TEST(Metrics, SyncNotReadyWhenTheFinalChainHasNoReadyBlock) {
+TEST(Metrics, SyncNotReadyWhenTheFinalChainHasNoReadyBlock)
+{
     RunInput in = successful_run();
     for (RobotRecord& r : in.records) {
         FinalFire& f = *r.final->fire;
@@ -448,7 +486,8 @@ TEST(Metrics, SyncNotReadyWhenTheFinalChainHasNoReadyBlock) {
     EXPECT_DOUBLE_EQ(*m.milestones.t_a3.time, 36.0);
 }
 
-TEST(Metrics, FailureNames) {
+TEST(Metrics, FailureNames)
+{
     EXPECT_EQ(failure_name(Failure::s_glbs_missed), "s_glbs_missed");
     EXPECT_EQ(failure_name(Failure::too_few_robots), "too_few_robots");
 }

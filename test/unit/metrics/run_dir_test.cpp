@@ -34,9 +34,11 @@ const std::string switch_s = block('5');
 const std::string ready_b = block('b');
 const std::string final_head = block('f');
 
-std::string address_list(const std::vector<int>& ids) {
+std::string address_list(const std::vector<int>& ids)
+{
     std::string out = "[";
-    for (std::size_t i = 0; i < ids.size(); ++i) out += (i ? "," : "") + quoted(address(ids[i]));
+    for (std::size_t i = 0; i < ids.size(); ++i)
+        out += (i ? "," : "") + quoted(address(ids[i]));
     return out + "]";
 }
 
@@ -49,45 +51,52 @@ struct Final {
 
 // The final chain's fire: R_async 0-6 (robot 7 was in the abandoned fork's R_async only), R_sync
 // in arrival order 0 1 2 3 4 6 (robot 5 sealed the ready block but never arrived).
-std::string final_fire() {
+std::string final_fire()
+{
     return "{\"switch_block\":" + quoted(switch_s) + ",\"ready_block\":" + quoted(ready_b) +
            ",\"ready_ms\":60000,\"trigger_ms\":70000,\"r_async\":" + address_list({0, 1, 2, 3, 4, 5, 6}) +
-           ",\"r_sync\":" + address_list({0, 1, 2, 3, 4, 6}) + ",\"extinguishers\":" + address_list({0, 1, 2, 3}) +
-           "}";
+           ",\"r_sync\":" + address_list({0, 1, 2, 3, 4, 6}) + ",\"extinguishers\":" + address_list({0, 1, 2, 3}) + "}";
 }
 
 // The abandoned fork's fire, for a run in which it wins after all.
-std::string abandoned_fire() {
+std::string abandoned_fire()
+{
     return "{\"switch_block\":" + quoted(abandoned_switch) + ",\"ready_block\":" + quoted(abandoned_ready) +
            ",\"ready_ms\":28000,\"trigger_ms\":38000,\"r_async\":" + address_list({0, 1, 2, 3, 4, 5, 7}) +
-           ",\"r_sync\":" + address_list({7, 0, 1, 2, 3, 4}) + ",\"extinguishers\":" + address_list({7, 0, 1, 2}) +
-           "}";
+           ",\"r_sync\":" + address_list({7, 0, 1, 2, 3, 4}) + ",\"extinguishers\":" + address_list({7, 0, 1, 2}) + "}";
 }
 
 class ForkedRun {
 public:
-    ForkedRun() {
+    ForkedRun()
+    {
         char name[] = "/tmp/metrics-run-XXXXXX";
-        if (!mkdtemp(name)) throw std::runtime_error("mkdtemp failed");
+        if (!mkdtemp(name))
+            throw std::runtime_error("mkdtemp failed");
         m_dir = name;
         fs::create_directories(m_dir / "events");
 
         // t_a1: robot 0 reports at 10.0 s; the others confirm.
         add(0, 100, "\"request\":[\"report_fire\"]");
-        for (int k = 1; k < robots; ++k) add(k, 110 + k, "\"request\":[\"confirm_fire\"]");
+        for (int k = 1; k < robots; ++k)
+            add(k, 110 + k, "\"request\":[\"confirm_fire\"]");
         // The abandoned fork switches first (20.0 s), with robot 7 in its R_async ...
         for (int k : {0, 1, 2, 3, 4, 7})
-            add(k, 200 + k, "\"glbs\":[\"async_switched\",\"in_r_async\"],\"switch_block\":" + quoted(abandoned_switch));
+            add(k, 200 + k,
+                "\"glbs\":[\"async_switched\",\"in_r_async\"],\"switch_block\":" + quoted(abandoned_switch));
         // ... robots navigate on it and confirm their arrivals; robot 7 seals a ready block at 28.0 s.
         add(7, 250, "\"request\":[\"confirm_arrival\"]");
-        for (int k = 0; k < 5; ++k) add(k, 251 + k, "\"request\":[\"confirm_arrival\"]");
-        add(7, 280, "\"glbs\":[\"sync_ready\",\"in_r_sync\",\"extinguisher\"],\"ready_block\":" +
-                        quoted(abandoned_ready) + ",\"ready_ms\":28000,\"trigger_ms\":38000");
+        for (int k = 0; k < 5; ++k)
+            add(k, 251 + k, "\"request\":[\"confirm_arrival\"]");
+        add(7, 280,
+            "\"glbs\":[\"sync_ready\",\"in_r_sync\",\"extinguisher\"],\"ready_block\":" + quoted(abandoned_ready) +
+                ",\"ready_ms\":28000,\"trigger_ms\":38000");
         // A reorg onto the chain that wins: its switch block S, no ready block yet.
         for (int k = 0; k < robots; ++k) {
             std::string fields = "\"head\":[{\"hash\":" + quoted(block('3')) + ",\"height\":15,\"reorg\":true}]," +
                                  "\"switch_block\":" + quoted(switch_s);
-            if (k == 5 || k == 6) fields += ",\"glbs\":[\"async_switched\",\"in_r_async\"]";
+            if (k == 5 || k == 6)
+                fields += ",\"glbs\":[\"async_switched\",\"in_r_async\"]";
             if (k == 7)
                 fields += ",\"glbs_lost\":[\"in_r_async\",\"sync_ready\",\"in_r_sync\",\"extinguisher\"],"
                           "\"ready_block\":null";
@@ -96,14 +105,20 @@ public:
         // Robot 6, in the final R_async only, arrives last (t_s1 58.9 s); robot 5 seals the ready
         // block B at 60.0 s (t_s2) and the others get it, members 0-3 first (t_s3 60.4 s).
         add(6, 589, "\"request\":[\"confirm_arrival\"]");
-        add(5, 600, "\"glbs\":[\"sync_ready\"],\"ready_block\":" + quoted(ready_b) + ",\"ready_ms\":60000,\"trigger_ms\":70000");
+        add(5, 600,
+            "\"glbs\":[\"sync_ready\"],\"ready_block\":" + quoted(ready_b) +
+                ",\"ready_ms\":60000,\"trigger_ms\":70000");
         for (int k : {0, 1, 2, 3, 4, 6, 7}) {
-            std::string facts = k < 4 ? "\"sync_ready\",\"in_r_sync\",\"extinguisher\"" : (k == 7 ? "\"sync_ready\"" : "\"sync_ready\",\"in_r_sync\"");
+            std::string facts = k < 4 ? "\"sync_ready\",\"in_r_sync\",\"extinguisher\""
+                                      : (k == 7 ? "\"sync_ready\"" : "\"sync_ready\",\"in_r_sync\"");
             add(k, k == 7 ? 610 : 601 + (k == 6 ? 5 : k),
-                "\"glbs\":[" + facts + "],\"ready_block\":" + quoted(ready_b) + ",\"ready_ms\":60000,\"trigger_ms\":70000");
+                "\"glbs\":[" + facts + "],\"ready_block\":" + quoted(ready_b) +
+                    ",\"ready_ms\":60000,\"trigger_ms\":70000");
         }
-        for (int k = 0; k < 4; ++k) add(k, 700, "\"water\":\"on\",\"behaviour\":\"extinguish\"");
-        for (int k = 0; k < robots; ++k) m_final[k].fire = final_fire();
+        for (int k = 0; k < 4; ++k)
+            add(k, 700, "\"water\":\"on\",\"behaviour\":\"extinguish\"");
+        for (int k = 0; k < robots; ++k)
+            m_final[k].fire = final_fire();
 
         ScenarioConfig config;
         config.seed = 10;
@@ -113,13 +128,15 @@ public:
         write("fire.jsonl", "{\"tick\":700,\"water_on\":[0,1,2,3],\"at_patch\":[0,1,2,3,4,6]}\n"
                             "{\"tick\":700,\"fire_out\":true,\"shooters\":[0,1,2,3]}\n");
     }
-    ~ForkedRun() {
+    ~ForkedRun()
+    {
         std::error_code ignored;
         fs::remove_all(m_dir, ignored);
     }
 
     /// Appends fields to robot k's line of `tick`.
-    void add(int k, int tick, const std::string& fields) {
+    void add(int k, int tick, const std::string& fields)
+    {
         std::string& line = m_lines[k][tick];
         line += (line.empty() ? "" : ",") + fields;
     }
@@ -127,20 +144,23 @@ public:
     std::map<int, std::string>& lines_of(int k) { return m_lines[k]; }
 
     /// Writes the event logs (robot `without_final`: none) and reads the run as swarm-metrics does.
-    std::string dir(int without_final = -1) {
+    std::string dir(int without_final = -1)
+    {
         for (int k = 0; k < robots; ++k) {
             std::string text;
-            for (const auto& [tick, fields] : m_lines[k]) text += "{\"tick\":" + std::to_string(tick) + "," + fields + "}\n";
+            for (const auto& [tick, fields] : m_lines[k])
+                text += "{\"tick\":" + std::to_string(tick) + "," + fields + "}\n";
             const Final& f = m_final[k];
             if (k != without_final)
-                text += "{\"tick\":799,\"final\":{\"height\":" + std::to_string(f.height) + ",\"head\":" +
-                        quoted(f.head) + ",\"td\":" + std::to_string(f.td) + ",\"address\":" + quoted(address(k)) +
-                        ",\"fire\":" + f.fire + "}}\n";
+                text += "{\"tick\":799,\"final\":{\"height\":" + std::to_string(f.height) +
+                        ",\"head\":" + quoted(f.head) + ",\"td\":" + std::to_string(f.td) +
+                        ",\"address\":" + quoted(address(k)) + ",\"fire\":" + f.fire + "}}\n";
             write("events/node-" + std::to_string(k) + ".jsonl", text);
         }
         return m_dir.string();
     }
-    RunMetrics metrics(int without_final = -1) {
+    RunMetrics metrics(int without_final = -1)
+    {
         const std::string run = dir(without_final);
         const ScenarioConfig config = load_config((fs::path(run) / "config.yaml").string());
         std::vector<std::string> warnings;
@@ -148,9 +168,7 @@ public:
         in.delays = {0.3, 10.0};
         return compute_metrics(in);
     }
-    void write(const std::string& name, const std::string& text) {
-        std::ofstream(m_dir / name) << text;
-    }
+    void write(const std::string& name, const std::string& text) { std::ofstream(m_dir / name) << text; }
     const fs::path& path() const { return m_dir; }
 
 private:
@@ -159,7 +177,8 @@ private:
     std::map<int, Final> m_final;
 };
 
-TEST(RunDir, MilestonesFollowTheChainThatWon) {
+TEST(RunDir, MilestonesFollowTheChainThatWon)
+{
     ForkedRun run;
     const RunMetrics m = run.metrics();
     const Milestones& ms = m.milestones;
@@ -187,7 +206,8 @@ TEST(RunDir, MilestonesFollowTheChainThatWon) {
     EXPECT_TRUE(m.by_delay[1].ground_truth) << "the replay agrees with fire.jsonl at the run's Δt";
 }
 
-TEST(RunDir, AnAbandonedForksMembersAreNotMembers) {
+TEST(RunDir, AnAbandonedForksMembersAreNotMembers)
+{
     ForkedRun run;
     const RunMetrics m = run.metrics();
     int async_members = 0, sync_members = 0, extinguishers = 0;
@@ -210,7 +230,8 @@ TEST(RunDir, AnAbandonedForksMembersAreNotMembers) {
     EXPECT_EQ(*m.robot_times[7].address, address(7));
 }
 
-TEST(RunDir, TheFinalChainIsChosenByTotalDifficultyThenHeightThenHash) {
+TEST(RunDir, TheFinalChainIsChosenByTotalDifficultyThenHeightThenHash)
+{
     ForkedRun run;
     // Robot 7 ends on the abandoned fork, with less total difficulty: it does not count.
     run.final_of(7) = Final{block('e'), 35, 79, abandoned_fire()};
@@ -232,7 +253,8 @@ TEST(RunDir, TheFinalChainIsChosenByTotalDifficultyThenHeightThenHash) {
     EXPECT_EQ(run.metrics().final_chain.head, final_head);
 }
 
-TEST(RunDir, AFinalChainWithoutAReadyBlockIsSyncNotReadyWhateverAForkHad) {
+TEST(RunDir, AFinalChainWithoutAReadyBlockIsSyncNotReadyWhateverAForkHad)
+{
     ForkedRun run;
     for (int k = 0; k < robots; ++k)
         run.final_of(k).fire = "{\"switch_block\":" + quoted(switch_s) +
@@ -244,7 +266,8 @@ TEST(RunDir, AFinalChainWithoutAReadyBlockIsSyncNotReadyWhateverAForkHad) {
     EXPECT_DOUBLE_EQ(*m.milestones.t_a3.time, 30.6);
 }
 
-TEST(RunDir, ARobotDeclaredDeadMayLackItsFinalLine) {
+TEST(RunDir, ARobotDeclaredDeadMayLackItsFinalLine)
+{
     ForkedRun run;
     const std::string dir = run.dir(7);
     const ScenarioConfig config = load_config(dir + "/config.yaml");
@@ -255,8 +278,9 @@ TEST(RunDir, ARobotDeclaredDeadMayLackItsFinalLine) {
     } catch (const LogError& e) {
         EXPECT_NE(std::string(e.what()).find("node-7.jsonl: no final line"), std::string::npos) << e.what();
     }
-    run.write("world-summary.json", "{\"ticks\":800,\"acknowledged\":[800,800,800,800,800,800,800,650],\"dead\":[7],"
-                                    "\"died_at\":[650],\"invalid_actuations\":0,\"wall_seconds\":9.0,\"interrupted\":false}\n");
+    run.write("world-summary.json",
+              "{\"ticks\":800,\"acknowledged\":[800,800,800,800,800,800,800,650],\"dead\":[7],"
+              "\"died_at\":[650],\"invalid_actuations\":0,\"wall_seconds\":9.0,\"interrupted\":false}\n");
     const RunInput in = read_run(dir, config, warnings);
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_NE(warnings[0].find("node-7.jsonl: no final line (robot 7 was declared dead)"), std::string::npos);
@@ -266,7 +290,8 @@ TEST(RunDir, ARobotDeclaredDeadMayLackItsFinalLine) {
 }
 
 // The tool: an impossible order is an error naming the run and both milestones, and no result.
-TEST(RunDir, SwarmMetricsRefusesAnImpossibleOrder) {
+TEST(RunDir, SwarmMetricsRefusesAnImpossibleOrder)
+{
     ForkedRun run;
     const std::string good = run.dir();
     const std::string command = std::string(SWARM_METRICS_BIN) + " " + good + " --quiet 2>&1";
@@ -281,7 +306,8 @@ TEST(RunDir, SwarmMetricsRefusesAnImpossibleOrder) {
     ASSERT_NE(pipe, nullptr);
     std::string output;
     char buf[512];
-    while (std::fgets(buf, sizeof buf, pipe)) output += buf;
+    while (std::fgets(buf, sizeof buf, pipe))
+        output += buf;
     const int status = pclose(pipe);
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 1) << output;

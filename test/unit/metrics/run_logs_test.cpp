@@ -11,27 +11,33 @@ std::string address(char digit) { return std::string(40, digit); }
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 // A final line whose head knows no fire.
-std::string final_line(int tick, char address_digit = '1') {
+std::string final_line(int tick, char address_digit = '1')
+{
     return "{\"tick\":" + std::to_string(tick) + ",\"final\":{\"height\":40,\"head\":" + quoted(block('f')) +
            ",\"td\":70,\"address\":" + quoted(address(address_digit)) + ",\"fire\":null}}\n";
 }
 
-TEST(RunLogs, ReadsRequestsBlockChangesRevertsAndTheFinalHead) {
+TEST(RunLogs, ReadsRequestsBlockChangesRevertsAndTheFinalHead)
+{
     const std::string text =
         "{\"tick\":123,\"t_ms\":12300,\"request\":[\"report_fire\"]}\n"
         "{\"tick\":150,\"request\":[\"confirm_fire\"],\"behaviour\":\"detect_fire\"}\n"
         "\n"
         "{\"tick\":812,\"t_ms\":81200,\"in\":3,\"out\":2,\"glbs\":[\"async_switched\",\"in_r_async\"],"
-        "\"switch_block\":" + quoted(block('5')) + ",\"behaviour\":\"navigate_to_fire\"}\n"
+        "\"switch_block\":" +
+        quoted(block('5')) +
+        ",\"behaviour\":\"navigate_to_fire\"}\n"
         "{\"tick\":900,\"request\":[\"confirm_arrival\"],\"glbs\":[\"in_r_sync\",\"arrived\"]}\n"
-        "{\"tick\":950,\"glbs\":[\"sync_ready\",\"extinguisher\"],\"ready_block\":" + quoted(block('b')) +
+        "{\"tick\":950,\"glbs\":[\"sync_ready\",\"extinguisher\"],\"ready_block\":" +
+        quoted(block('b')) +
         ",\"ready_ms\":94800,\"trigger_ms\":104800,"
         "\"reverted\":[{\"nonce\":3,\"call\":\"confirm_arrival\",\"reason\":\"not_in_r_async\"}]}\n"
         "{\"tick\":1048,\"water\":\"on\",\"behaviour\":\"extinguish\"}\n"
-        "{\"tick\":2000,\"final\":{\"height\":40,\"head\":" + quoted(block('f')) + ",\"td\":70,\"address\":" +
-        quoted(address('a')) + ",\"fire\":{\"switch_block\":" + quoted(block('5')) + ",\"ready_block\":" +
-        quoted(block('b')) + ",\"ready_ms\":94800,\"trigger_ms\":104800,\"r_async\":[" + quoted(address('a')) + "," +
-        quoted(address('c')) + "],\"r_sync\":[" + quoted(address('c')) + "],\"extinguishers\":[]}}}\n";
+        "{\"tick\":2000,\"final\":{\"height\":40,\"head\":" +
+        quoted(block('f')) + ",\"td\":70,\"address\":" + quoted(address('a')) +
+        ",\"fire\":{\"switch_block\":" + quoted(block('5')) + ",\"ready_block\":" + quoted(block('b')) +
+        ",\"ready_ms\":94800,\"trigger_ms\":104800,\"r_async\":[" + quoted(address('a')) + "," + quoted(address('c')) +
+        "],\"r_sync\":[" + quoted(address('c')) + "],\"extinguishers\":[]}}}\n";
     const RobotRecord r = parse_robot_events(text, 3, "node-3.jsonl");
     EXPECT_EQ(r.id, 3);
     EXPECT_EQ(*r.report, 123);
@@ -55,31 +61,41 @@ TEST(RunLogs, ReadsRequestsBlockChangesRevertsAndTheFinalHead) {
     EXPECT_TRUE(r.final->fire->extinguishers.empty());
 }
 
-TEST(RunLogs, UnknownFieldsAreIgnored) {
+TEST(RunLogs, UnknownFieldsAreIgnored)
+{
     const RobotRecord r = parse_robot_events(
         "{\"tick\":5,\"whatever\":[{\"a\":null}],\"x\":-2.5,\"s\":\"q\\\"uote\",\"glbs\":[\"fire_known\",\"new_fact\"],"
-        "\"net\":{\"lost\":1}}\n" + final_line(9),
+        "\"net\":{\"lost\":1}}\n" +
+            final_line(9),
         0, "n");
     EXPECT_TRUE(r.switch_views.empty());
     EXPECT_FALSE(r.final->fire.has_value());
 }
 
-TEST(RunLogs, BlockViewsRecordEveryChangeThroughReorgs) {
+TEST(RunLogs, BlockViewsRecordEveryChangeThroughReorgs)
+{
     const RobotRecord r = parse_robot_events(
         "{\"tick\":8,\"switch_block\":null}\n" // no block yet: not a change
-        "{\"tick\":10,\"switch_block\":" + quoted(block('1')) + "}\n"
-        "{\"tick\":20,\"ready_block\":" + quoted(block('2')) + ",\"ready_ms\":1800,\"trigger_ms\":11800}\n"
-        "{\"tick\":30,\"switch_block\":" + quoted(block('5')) + ",\"ready_block\":null}\n"
-        "{\"tick\":31,\"request\":[\"report_fire\"]}\n{\"tick\":40,\"request\":[\"report_fire\"]}\n"
-        "{\"tick\":45,\"ready_block\":" + quoted(block('b')) + ",\"ready_ms\":4400,\"trigger_ms\":14400}\n" +
-            final_line(50),
+        "{\"tick\":10,\"switch_block\":" +
+            quoted(block('1')) +
+            "}\n"
+            "{\"tick\":20,\"ready_block\":" +
+            quoted(block('2')) +
+            ",\"ready_ms\":1800,\"trigger_ms\":11800}\n"
+            "{\"tick\":30,\"switch_block\":" +
+            quoted(block('5')) +
+            ",\"ready_block\":null}\n"
+            "{\"tick\":31,\"request\":[\"report_fire\"]}\n{\"tick\":40,\"request\":[\"report_fire\"]}\n"
+            "{\"tick\":45,\"ready_block\":" +
+            quoted(block('b')) + ",\"ready_ms\":4400,\"trigger_ms\":14400}\n" + final_line(50),
         0, "n");
     EXPECT_EQ(r.switch_views, (std::vector<BlockView>{{10, block('1')}, {30, block('5')}}));
     EXPECT_EQ(r.ready_views, (std::vector<BlockView>{{20, block('2')}, {30, std::nullopt}, {45, block('b')}}));
     EXPECT_EQ(*r.report, 31) << "the first request counts";
 }
 
-void expect_error(const std::string& text, const std::string& where, bool declared_dead = false) {
+void expect_error(const std::string& text, const std::string& where, bool declared_dead = false)
+{
     try {
         (void)parse_robot_events(text, 0, "run/events/node-0.jsonl", declared_dead);
         FAIL() << "no error for " << text;
@@ -88,7 +104,8 @@ void expect_error(const std::string& text, const std::string& where, bool declar
     }
 }
 
-TEST(RunLogs, ErrorsNameFileAndLine) {
+TEST(RunLogs, ErrorsNameFileAndLine)
+{
     expect_error("{\"tick\":1}\n{\"tick\":2,\"glbs\":[\"a\"\n", "run/events/node-0.jsonl:2:");
     expect_error("{\"tick\":1}\n\n{\"glbs\":[]}\n", "run/events/node-0.jsonl:3: missing or bad \"tick\"");
     expect_error("[1,2]\n", "node-0.jsonl:1: expected a JSON object");
@@ -101,7 +118,8 @@ TEST(RunLogs, ErrorsNameFileAndLine) {
     expect_error("{\"tick\":1,\"reverted\":{}}\n", ":1: \"reverted\" must be an array");
 }
 
-TEST(RunLogs, TheFinalLineIsRequiredAndChecked) {
+TEST(RunLogs, TheFinalLineIsRequiredAndChecked)
+{
     expect_error("{\"tick\":1}\n", "run/events/node-0.jsonl: no final line");
     expect_error("{\"tick\":1}\n{\"tick\":2,\"final\":{\"height\":4,\"head\":\"" + block('f') + "\"}}\n",
                  "node-0.jsonl:2: the final line has no \"td\"");
@@ -116,12 +134,14 @@ TEST(RunLogs, TheFinalLineIsRequiredAndChecked) {
                      ",\"ready_ms\":1,\"trigger_ms\":2,\"r_async\":[],\"r_sync\":[],\"extinguishers\":[]}}}\n",
                  ":1: a \"ready_block\" without a \"switch_block\"");
     expect_error("{\"tick\":2,\"final\":{\"height\":4,\"head\":\"" + block('f') + "\",\"td\":7,\"address\":\"" +
-                     address('1') + "\",\"fire\":{\"switch_block\":null,\"ready_block\":null,\"ready_ms\":null,"
+                     address('1') +
+                     "\",\"fire\":{\"switch_block\":null,\"ready_block\":null,\"ready_ms\":null,"
                      "\"trigger_ms\":null,\"r_async\":[\"robot-1\"],\"r_sync\":[],\"extinguishers\":[]}}}\n",
                  ":1: \"r_async\" must hold addresses");
 }
 
-TEST(RunLogs, ARobotDeclaredDeadMayEndWithoutAFinalLineAndMidLine) {
+TEST(RunLogs, ARobotDeclaredDeadMayEndWithoutAFinalLineAndMidLine)
+{
     const std::string cut = "{\"tick\":1,\"request\":[\"report_fire\"]}\n{\"tick\":2,\"glbs\":[\"fire_kn";
     expect_error(cut, "node-0.jsonl:2:"); // alive: a broken log
     const RobotRecord r = parse_robot_events(cut, 0, "node-0.jsonl", true);
@@ -130,7 +150,8 @@ TEST(RunLogs, ARobotDeclaredDeadMayEndWithoutAFinalLineAndMidLine) {
     EXPECT_TRUE(parse_robot_events("", 0, "node-0.jsonl", true).shot_views.empty());
 }
 
-TEST(RunLogs, FireLog) {
+TEST(RunLogs, FireLog)
+{
     const FireRecord none = parse_fire_log("{\"tick\":50,\"water_on\":[1],\"at_patch\":[]}\n", "fire.jsonl");
     EXPECT_FALSE(none.fire_out.has_value());
     const FireRecord out = parse_fire_log(
@@ -146,7 +167,8 @@ TEST(RunLogs, FireLog) {
     }
 }
 
-TEST(RunLogs, DeadRobotsFromTheWorldSummary) {
+TEST(RunLogs, DeadRobotsFromTheWorldSummary)
+{
     EXPECT_EQ(parse_dead_robots("{\"ticks\":200,\"acknowledged\":[200,200,57,200],\"dead\":[2],\"died_at\":[57],"
                                 "\"invalid_actuations\":0,\"wall_seconds\":3.5,\"interrupted\":false}\n",
                                 "world-summary.json"),
@@ -154,14 +176,16 @@ TEST(RunLogs, DeadRobotsFromTheWorldSummary) {
     EXPECT_THROW((void)parse_dead_robots("{\"dead\":[\"two\"]}", "world-summary.json"), LogError);
 }
 
-TEST(RunLogs, Delays) {
+TEST(RunLogs, Delays)
+{
     EXPECT_EQ(parse_delays("2:3:0.5"), (std::vector<double>{2.0, 2.5, 3.0}));
     EXPECT_THROW((void)parse_delays("2:3"), std::invalid_argument);
     EXPECT_THROW((void)parse_delays("2:x:1"), std::invalid_argument);
     EXPECT_THROW((void)parse_delays("3:2:1"), std::invalid_argument);
 }
 
-TEST(RunLogs, ResultJsonRoundTrips) {
+TEST(RunLogs, ResultJsonRoundTrips)
+{
     RunMetrics m;
     m.seed = 9;
     m.robots = 21;
@@ -204,15 +228,18 @@ TEST(RunLogs, ResultJsonRoundTrips) {
     EXPECT_TRUE(v.find("by_delay")->array.at(0).find("ground_truth")->boolean);
 }
 
-TEST(RunLogs, ReadsEveryChangeOfTheShotView) {
+TEST(RunLogs, ReadsEveryChangeOfTheShotView)
+{
     const std::string text =
         "{\"tick\":600,\"glbs\":[\"sync_ready\",\"in_r_sync\",\"extinguisher\"],\"ready_block\":" + quoted(block('2')) +
         ",\"ready_ms\":59800,\"trigger_ms\":69800}\n"
         "{\"tick\":605,\"glbs_lost\":[\"sync_ready\"],\"ready_block\":null}\n"
-        "{\"tick\":640,\"glbs\":[\"sync_ready\"],\"ready_block\":" + quoted(block('b')) +
+        "{\"tick\":640,\"glbs\":[\"sync_ready\"],\"ready_block\":" +
+        quoted(block('b')) +
         ",\"ready_ms\":64000,\"trigger_ms\":74000}\n"
         "{\"tick\":645,\"ready_block\":null}\n" // the ready block goes, the fact not yet: not ready
-        "{\"tick\":650,\"in\":2}\n" + final_line(700);
+        "{\"tick\":650,\"in\":2}\n" +
+        final_line(700);
     const RobotRecord r = parse_robot_events(text, 0, "node-0.jsonl");
     ASSERT_EQ(r.shot_views.size(), 4u);
     EXPECT_EQ(r.shot_views[0], (RobotRecord::ShotView{600, 59800, true}));

@@ -34,10 +34,7 @@ Block some_block()
     return b;
 }
 
-sync::ChainMessage message(sync::Payload p)
-{
-    return sync::ChainMessage{4, 9, 1234, 56, std::move(p)};
-}
+sync::ChainMessage message(sync::Payload p) { return sync::ChainMessage{4, 9, 1234, 56, std::move(p)}; }
 
 TEST(ChainConvert, EveryPayloadRoundTrips)
 {

@@ -58,8 +58,8 @@ TEST(EventLine, ABusyTickWritesEveryFieldInItsFixedOrder)
                   "\"dropped\":[{\"from\":5,\"reason\":\"flood\",\"detail\":\"over 64\"}],"
                   "\"reverted\":[{\"nonce\":4,\"call\":\"confirm_fire\",\"reason\":\"unknown_fire\"}],"
                   "\"net\":{\"lost\":1,\"cut\":0,\"overflow\":0},\"request\":[\"confirm_fire\"],"
-                  "\"glbs\":[\"async_switched\",\"in_r_async\"],\"switch_block\":\"" + hash_5 +
-                  "\",\"ready_block\":null,\"behaviour\":\"navigate_to_fire\",\"water\":\"off\"}");
+                  "\"glbs\":[\"async_switched\",\"in_r_async\"],\"switch_block\":\"" +
+                  hash_5 + "\",\"ready_block\":null,\"behaviour\":\"navigate_to_fire\",\"water\":\"off\"}");
 }
 
 TEST(EventLine, ANewReadyBlockComesWithItsTimestampAndTrigger)
@@ -71,8 +71,8 @@ TEST(EventLine, ANewReadyBlockComesWithItsTimestampAndTrigger)
     robot.trigger_ms = 70'000;
     robot.water = true;
     EXPECT_EQ(event_line(9, 900, sync::StepReport{}, robot),
-              "{\"tick\":9,\"t_ms\":900,\"in\":0,\"out\":0,\"glbs_lost\":[\"extinguisher\"],\"ready_block\":\"" + hash_b +
-                  "\",\"ready_ms\":60000,\"trigger_ms\":70000,\"water\":\"on\"}");
+              "{\"tick\":9,\"t_ms\":900,\"in\":0,\"out\":0,\"glbs_lost\":[\"extinguisher\"],\"ready_block\":\"" +
+                  hash_b + "\",\"ready_ms\":60000,\"trigger_ms\":70000,\"water\":\"on\"}");
 }
 
 TEST(EventLine, NetworkLossesAloneMakeALine)
@@ -90,9 +90,9 @@ TEST(FinalLine, ARobotWhoseChainKnowsNoFireNamesItsHeadAndAddress)
     auto identity = run_chain(config);
     const sync::SyncNode node(identity.genesis, 1, 3, identity.keys[1], Rng(1, 2));
     const auto& tree = node.tree();
-    EXPECT_EQ(final_line(2999, node), "{\"tick\":2999,\"final\":{\"height\":0,\"head\":\"" + chain::to_hex(tree.head_hash()) +
-                                          "\",\"td\":0,\"address\":\"" + chain::to_hex(identity.keys[1].address()) +
-                                          "\",\"fire\":null}}");
+    EXPECT_EQ(final_line(2999, node), "{\"tick\":2999,\"final\":{\"height\":0,\"head\":\"" +
+                                          chain::to_hex(tree.head_hash()) + "\",\"td\":0,\"address\":\"" +
+                                          chain::to_hex(identity.keys[1].address()) + "\",\"fire\":null}}");
 }
 
 // Seven sealers (|R_async| = 7, |R_sync| = 6 under the default contract), each block sealed in turn.

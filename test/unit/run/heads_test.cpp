@@ -37,11 +37,11 @@ TEST_F(Heads, EachRobotsLineNamesItsFinalHeadOrSaysItDidNotFinish)
     const auto dir = run_dir("run");
     const std::string event = "{\"tick\":3,\"t_ms\":300,\"in\":1,\"out\":0}";
     write_log(dir.event_log(0), event + "\n" + final_line(99, 12) + "\n");
-    write_log(dir.event_log(1), event + "\n");                                  // stopped without its final line
-    write_log(dir.event_log(2), final_line(99, 12).substr(0, 40));              // killed while writing it
-    write_log(dir.event_log(3), event + "\n{\"tick\":4,\"t_ms\":400,\"in\"");   // killed mid-line
+    write_log(dir.event_log(1), event + "\n");                                // stopped without its final line
+    write_log(dir.event_log(2), final_line(99, 12).substr(0, 40));            // killed while writing it
+    write_log(dir.event_log(3), event + "\n{\"tick\":4,\"t_ms\":400,\"in\""); // killed mid-line
     // robot 4 left no log at all
-    write_log(dir.event_log(5), final_line(7, 3));                              // complete, though unterminated
+    write_log(dir.event_log(5), final_line(7, 3)); // complete, though unterminated
     EXPECT_EQ(heads_text(dir, 6), "robot 0: height 12 head 0123456789abcdef\n"
                                   "robot 1: no final head (the node did not finish)\n"
                                   "robot 2: no final head (the node did not finish)\n"

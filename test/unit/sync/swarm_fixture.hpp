@@ -161,8 +161,8 @@ public:
     std::vector<SyncNode> nodes;
     /// Called on each inbox just before it is handed over: tests add forged messages here.
     std::function<void(Tick, RobotId, std::vector<ChainMessage>&)> tamper;
-    std::vector<ChainMessage> sent;               ///< every message, in sending order
-    std::vector<std::vector<StepReport>> reports; ///< [robot][tick]
+    std::vector<ChainMessage> sent;                                ///< every message, in sending order
+    std::vector<std::vector<StepReport>> reports;                  ///< [robot][tick]
     std::vector<std::vector<net::DeliveryReport>> network_reports; ///< [robot][tick]
     Tick tick = 0;
 

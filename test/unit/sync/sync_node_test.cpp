@@ -29,8 +29,7 @@ bool on_canonical_chain(const chain::BlockTree& tree, const chain::Transaction& 
     return false;
 }
 
-template <class P>
-std::size_t count_payloads(const std::vector<ChainMessage>& msgs, RobotId receiver)
+template <class P> std::size_t count_payloads(const std::vector<ChainMessage>& msgs, RobotId receiver)
 {
     std::size_t n = 0;
     for (const auto& m : msgs)
@@ -180,8 +179,8 @@ TEST(SyncNode, HostileInputsAreDroppedWithTheirReasonAndTheNodeKeepsWorking)
     const auto& g = swarm.genesis;
 
     const chain::BlockTree fresh(g);
-    const auto forged_block = chain::build_block(g, fresh.head().header, fresh.head_hash(), fresh.head_state(), {},
-                                                 2'000, outsider_key());
+    const auto forged_block =
+        chain::build_block(g, fresh.head().header, fresh.head_hash(), fresh.head_state(), {}, 2'000, outsider_key());
     chain::Transaction bad_signature;
     bad_signature.call = chain::ConfirmFire{0};
     chain::sign(bad_signature, g.chain_id, robot_key(3));
@@ -199,10 +198,10 @@ TEST(SyncNode, HostileInputsAreDroppedWithTheirReasonAndTheNodeKeepsWorking)
         inbox.push_back({3, victim, sent, seq++, NewTransaction{bad_signature}});
         inbox.push_back({3, victim, sent, seq++, NewTransaction{outsider_tx}});
         inbox.push_back({99, victim, sent, seq++, Status{}});
-        inbox.push_back({0, victim, sent, seq++, Status{}});       // 0 is two hops away
-        inbox.push_back({3, victim, 2, seq++, Status{}});          // older than the link history
-        inbox.push_back({3, 4, sent, seq++, Status{}});            // for someone else
-        inbox.push_back({victim, victim, sent, seq++, Status{}});  // from itself
+        inbox.push_back({0, victim, sent, seq++, Status{}});      // 0 is two hops away
+        inbox.push_back({3, victim, 2, seq++, Status{}});         // older than the link history
+        inbox.push_back({3, 4, sent, seq++, Status{}});           // for someone else
+        inbox.push_back({victim, victim, sent, seq++, Status{}}); // from itself
         inbox.push_back({3, victim, sent, seq++, Blocks{{forged_block}}});
         for (int f = 0; f < 80; ++f)
             inbox.push_back({1, victim, sent, seq++, Status{}});
@@ -277,8 +276,8 @@ TEST(SyncNode, AnOrphanMakesTheNodeAskItsSenderForTheMissingBlocks)
     const auto now = swarm.tick * tick_ms;
     const auto parent = chain::build_block(swarm.genesis, tree.head().header, tree.head_hash(), tree.head_state(), {},
                                            now, robot_key(2));
-    const auto child = chain::build_block(swarm.genesis, parent.header, chain::block_hash(parent),
-                                          tree.head_state(), {}, now + 100, robot_key(2));
+    const auto child = chain::build_block(swarm.genesis, parent.header, chain::block_hash(parent), tree.head_state(),
+                                          {}, now + 100, robot_key(2));
     const Tick at = swarm.tick;
     swarm.tamper = [&](Tick k, RobotId i, std::vector<ChainMessage>& inbox) {
         if (k == at && i == 0)

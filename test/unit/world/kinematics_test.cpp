@@ -65,9 +65,9 @@ void expect_on_arc(const Pose& start, double left, double right)
 
 TEST(Kinematics, UnequalWheelsFollowTheArcAroundTheIcc)
 {
-    expect_on_arc(Pose{0.1, 0.2, 0.5}, 0.05, 0.1);  // left turn
+    expect_on_arc(Pose{0.1, 0.2, 0.5}, 0.05, 0.1);    // left turn
     expect_on_arc(Pose{-0.3, 0.0, -2.0}, 0.12, 0.02); // right turn
-    expect_on_arc(Pose{0.0, 0.0, 0.0}, -0.1, -0.04); // reversing
+    expect_on_arc(Pose{0.0, 0.0, 0.0}, -0.1, -0.04);  // reversing
 }
 
 TEST(Kinematics, OneTickEqualsManySmallOnes)

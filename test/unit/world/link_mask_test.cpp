@@ -166,9 +166,9 @@ TEST(RangeAndBearing, ReportsLinkedNeighboursInTheReceiversFrame)
     const ScenarioConfig config = scene(4);
     World world(config);
     world.place(0, Pose{0.0, 0.0, std::numbers::pi / 2}); // facing +y
-    world.place(1, Pose{0.2, 0.0, 0.0});                   // on its right
-    world.place(2, Pose{-0.1, -0.1, 0.0});                 // behind, to the left
-    world.place(3, Pose{0.0, -0.25, 0.0});                 // straight behind: bearing −π
+    world.place(1, Pose{0.2, 0.0, 0.0});                  // on its right
+    world.place(2, Pose{-0.1, -0.1, 0.0});                // behind, to the left
+    world.place(3, Pose{0.0, -0.25, 0.0});                // straight behind: bearing −π
     const SensorReadings readings = world.sense(0);
     ASSERT_EQ(readings.neighbours.size(), 3u);
     EXPECT_EQ(readings.neighbours[0].id, 1u);

@@ -80,10 +80,7 @@ TEST(Placement, SameSeedSamePosesOtherSeedOther)
     EXPECT_NE(a.fire().centre, c.fire().centre);
 }
 
-TEST(Placement, TooManyRobotsThrows)
-{
-    EXPECT_THROW(World(scene(1000, 1.0)), std::invalid_argument);
-}
+TEST(Placement, TooManyRobotsThrows) { EXPECT_THROW(World(scene(1000, 1.0)), std::invalid_argument); }
 
 TEST(Placement, FireLargerThanTheArenaThrows)
 {

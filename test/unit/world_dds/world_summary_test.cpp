@@ -25,9 +25,12 @@ TEST(WorldSummary, IsTheTextTheOstreamWroteByteForByte)
 
 TEST(WorldSummary, WallSecondsKeepSixSignificantDigits)
 {
-    const std::pair<double, const char*> cases[] = {{0.5, "0.5"},         {100.0, "100"},
-                                                    {1234567.0, "1.23457e+06"}, {1e-7, "1e-07"},
-                                                    {0.000123456789, "0.000123457"}, {59.99999999, "60"},
+    const std::pair<double, const char*> cases[] = {{0.5, "0.5"},
+                                                    {100.0, "100"},
+                                                    {1234567.0, "1.23457e+06"},
+                                                    {1e-7, "1e-07"},
+                                                    {0.000123456789, "0.000123457"},
+                                                    {59.99999999, "60"},
                                                     {3e21, "3e+21"}};
     for (const auto& [seconds, text] : cases) {
         RunSummary s;
