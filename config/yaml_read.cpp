@@ -40,21 +40,21 @@ std::string read_text_file(const std::string& path, std::size_t max_size)
 {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
-        throw std::runtime_error(path + ": cannot open: is a directory");
+        throw FileError(path + ": cannot open: is a directory");
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         const int err = errno;
-        throw std::runtime_error(path + ": cannot open: " + std::generic_category().message(err));
+        throw FileError(path + ": cannot open: " + std::generic_category().message(err));
     }
     std::string text;
     std::array<char, 65536> buf{};
     while (in.read(buf.data(), static_cast<std::streamsize>(buf.size())) || in.gcount() > 0) {
         text.append(buf.data(), static_cast<std::size_t>(in.gcount()));
         if (text.size() > max_size)
-            throw std::runtime_error(path + ": larger than " + std::to_string(max_size) + " bytes");
+            throw FileError(path + ": larger than " + std::to_string(max_size) + " bytes");
     }
     if (in.bad())
-        throw std::runtime_error(path + ": cannot read");
+        throw FileError(path + ": cannot read");
     return text;
 }
 

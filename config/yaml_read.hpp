@@ -3,6 +3,8 @@
 // file (node/chain_files/genesis_file.cpp): the whole file, the line a node is on, and scalars
 // parsed from their exact text. yaml-cpp's own conversions are too lenient for a config (as<int>
 // reads "0x10", as<bool> reads "yes"); each caller words its own errors from these answers.
+#include "common/file_error.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
@@ -26,7 +28,7 @@ std::optional<int> line_of(const YAML::Node& node);
 /// Quoted and block scalars (yaml-cpp tags them "!") are strings, never numbers or booleans.
 inline bool is_quoted(const YAML::Node& node) { return node.Tag() == "!"; }
 
-/// The whole of the file at `path`. Throws std::runtime_error "PATH: cannot open: REASON",
+/// The whole of the file at `path`. Throws FileError "PATH: cannot open: REASON",
 /// "PATH: cannot read" or "PATH: larger than N bytes".
 std::string read_text_file(const std::string& path, std::size_t max_size = std::numeric_limits<std::size_t>::max());
 

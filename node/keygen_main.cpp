@@ -3,6 +3,8 @@
 // (DESIGN.md "Genesis"). The keys are derived from the scenario seed (chain::derive_robot_key), so
 // the same config gives the same keys and the same block hashes: simulation keys, not secrets.
 #include "config/command_line.hpp"
+
+#include "common/file_error.hpp"
 #include "node/chain/genesis.hpp"
 #include "node/chain/keys.hpp"
 #include "node/chain_files/genesis_file.hpp"
@@ -38,7 +40,7 @@ int main(int argc, char** argv)
         std::error_code ec;
         fs::create_directories(keys_dir, ec);
         if (ec)
-            throw std::runtime_error(keys_dir.string() + ": cannot create: " + ec.message());
+            throw swarm::FileError(keys_dir.string() + ": cannot create: " + ec.message());
 
         const auto run = swarm::robot::run_chain(config);
         for (std::size_t k = 0; k < run.keys.size(); ++k)

@@ -1,6 +1,8 @@
 // swarm-world [--config FILE] [--set key=value ...] [--run-dir DIR] [--write-config FILE]
 // The one world process: owns the clock, the arena, every body and the fire.
 #include "config/command_line.hpp"
+
+#include "common/file_error.hpp"
 #include "msgs/process.hpp"
 #include "run/layout.hpp"
 #include "world/core/world.hpp"
@@ -35,7 +37,7 @@ int main(int argc, char** argv)
         if (!write_config.empty()) {
             std::ofstream out(write_config);
             if (!(out << swarm::to_yaml(config)))
-                throw std::runtime_error("cannot write " + write_config);
+                throw swarm::FileError("cannot write " + write_config);
             return 0;
         }
 

@@ -50,7 +50,7 @@ public:
         if (const auto line = yaml::line_of(at))
             msg += ":" + std::to_string(*line);
         msg += ": " + path + ": " + reason;
-        throw std::runtime_error(one_line(msg));
+        throw GenesisFileError(one_line(msg));
     }
 
     // `node` is a map whose keys are exactly `keys` (each once); `path` is "" for the top level.
@@ -182,7 +182,7 @@ chain::Genesis genesis_from_yaml(const std::string& text, const std::string& nam
     try {
         root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
-        throw std::runtime_error(one_line(name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg));
+        throw GenesisFileError(one_line(name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg));
     }
     const Reader r(name);
     r.expect_keys(root, "", top_keys);
@@ -241,11 +241,11 @@ void write_genesis_file(const std::string& path, const chain::Genesis& genesis)
     const std::string text = genesis_to_yaml(genesis);
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     if (!out)
-        throw std::runtime_error(path + ": cannot create: " + errno_text(errno));
+        throw FileError(path + ": cannot create: " + errno_text(errno));
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
     out.close();
     if (!out)
-        throw std::runtime_error(path + ": cannot write");
+        throw FileError(path + ": cannot write");
 }
 
 chain::Genesis read_genesis_file(const std::string& path)

@@ -14,23 +14,32 @@
 //     delta_r_async: 1
 //     imposed_delay_ms: 10000
 //     same_fire_radius_mm: 600
+#include "common/file_error.hpp"
 #include "node/chain/genesis.hpp"
 
+#include <stdexcept>
 #include <string>
 
 namespace swarm::chain_files {
+
+/// Genesis YAML that is malformed or not a valid genesis; what() is "FILE:LINE: key.path: reason".
+class GenesisFileError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
 
 /// The YAML text of `genesis` (every key, in the order above).
 std::string genesis_to_yaml(const chain::Genesis& genesis);
 
 /// Parses genesis YAML; `name` stands for the file in messages. Every key is required, unknown
-/// keys are errors, and the result passes chain::check(). Throws std::runtime_error.
+/// keys are errors, and the result passes chain::check(). Throws GenesisFileError.
 chain::Genesis genesis_from_yaml(const std::string& text, const std::string& name);
 
-/// Writes genesis_to_yaml(genesis) to `path` (created or replaced). Throws std::runtime_error.
+/// Writes genesis_to_yaml(genesis) to `path` (created or replaced). Throws FileError.
 void write_genesis_file(const std::string& path, const chain::Genesis& genesis);
 
-/// Reads and parses `path`. Throws std::runtime_error naming the file (and line) and the reason.
+/// Reads and parses `path`. Throws FileError (cannot read) or GenesisFileError, naming the file
+/// (and line) and the reason.
 chain::Genesis read_genesis_file(const std::string& path);
 
 } // namespace swarm::chain_files

@@ -1,6 +1,7 @@
 #include "node/dds/node_adapter.hpp"
 
 #include "SwarmPubSubTypes.h"
+#include "common/file_error.hpp"
 #include "msgs/convert.hpp"
 #include "msgs/participant.hpp"
 #include "msgs/process.hpp"
@@ -107,7 +108,7 @@ struct NodeAdapter::Impl {
           actuation_writer(participant, topics::actuation, dds::TopicQos{})
     {
         if (log == nullptr)
-            throw std::runtime_error("cannot create event log " + log_path);
+            throw FileError("cannot create event log " + log_path);
     }
     ~Impl()
     {

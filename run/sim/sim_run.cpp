@@ -1,5 +1,6 @@
 #include "run/sim/sim_run.hpp"
 
+#include "common/file_error.hpp"
 #include "config/loader.hpp"
 #include "node/robot/event_log.hpp"
 #include "node/robot/run_chain.hpp"
@@ -23,7 +24,7 @@ struct File {
     explicit File(const std::string& path) : f(std::fopen(path.c_str(), "w"))
     {
         if (f == nullptr)
-            throw std::runtime_error("cannot create " + path);
+            throw FileError("cannot create " + path);
     }
     ~File() { std::fclose(f); }
     File(const File&) = delete;

@@ -1,5 +1,6 @@
 #include "world/dds/world_summary.hpp"
 
+#include "common/file_error.hpp"
 #include "common/json.hpp"
 #include "world/io/log_fields.hpp"
 
@@ -29,7 +30,7 @@ void write_summary(const std::string& path, const RunSummary& summary)
 {
     std::ofstream out(path);
     if (!out)
-        throw std::runtime_error("cannot create " + path);
+        throw FileError("cannot create " + path);
     out << summary_json(summary);
 }
 

@@ -2,8 +2,8 @@
 // RUN/fire.jsonl, the world's ground truth about the fire: a line for each tick in which some
 // robot turned its water on, and one when the fire went out. swarm-world and swarm-sim both
 // write it, byte for byte the same.
+#include "common/file_error.hpp"
 #include "world/core/fire_patch.hpp"
-#include "world/io/file_error.hpp"
 
 #include <cstdio>
 #include <string>

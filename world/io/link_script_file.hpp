@@ -5,8 +5,8 @@
 //   0-399: all
 //   400-899: 0 1 2 | 3 4 5 6 7
 //   900-: all
+#include "common/file_error.hpp"
 #include "world/core/link_script.hpp"
-#include "world/io/file_error.hpp"
 
 #include <string>
 

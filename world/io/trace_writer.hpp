@@ -1,6 +1,6 @@
 #pragma once
+#include "common/file_error.hpp"
 #include "common/robot_io.hpp"
-#include "world/io/file_error.hpp"
 
 #include <cstdio>
 #include <string>

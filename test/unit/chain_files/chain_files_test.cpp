@@ -159,19 +159,20 @@ TEST_F(ChainFilesTest, GenesisSealersMustBeSortedAndNonEmpty)
     EXPECT_EQ(yaml_error(empty), "g.yaml:5: sealers: empty: nobody could seal a block");
 }
 
-TEST_F(ChainFilesTest, GenesisFileErrorsNameTheFile)
+TEST_F(ChainFilesTest, GenesisFileErrorsNameTheFileAndTellAnUnreadableFileFromABadGenesis)
 {
-    EXPECT_THROW(read_genesis_file(path("missing.yaml")), std::runtime_error);
+    EXPECT_THROW(read_genesis_file(path("missing.yaml")), FileError);
     try {
         read_genesis_file(path("missing.yaml"));
-    } catch (const std::runtime_error& e) {
+    } catch (const FileError& e) {
         EXPECT_EQ(std::string(e.what()), path("missing.yaml") + ": cannot open: No such file or directory");
     }
     write("bad.yaml", "chain_id: x\n");
+    EXPECT_THROW(read_genesis_file(path("bad.yaml")), GenesisFileError);
     try {
         read_genesis_file(path("bad.yaml"));
         ADD_FAILURE() << "no error";
-    } catch (const std::runtime_error& e) {
+    } catch (const GenesisFileError& e) {
         EXPECT_EQ(std::string(e.what()).rfind(path("bad.yaml") + ":1: ", 0), 0u) << e.what();
     }
 }
