@@ -10,6 +10,7 @@
 // (test/unit/config/fields_test.cpp checks that the three agree).
 #include "config/loader.hpp"
 
+#include "common/file_error.hpp"
 #include "config/fields.hpp"
 #include "config/yaml_read.hpp"
 
@@ -18,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <numbers>
@@ -465,6 +467,13 @@ std::vector<ConfigKey> config_keys()
     for (const Field& f : fields())
         out.push_back(ConfigKey{std::string(f.path), std::string(f.example), f.from_profile});
     return out;
+}
+
+void write_config_file(const std::string& path, const ScenarioConfig& config)
+{
+    std::ofstream out(path);
+    if (!(out << to_yaml(config)) || !out.flush())
+        throw FileError("cannot write " + path);
 }
 
 } // namespace swarm

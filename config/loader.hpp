@@ -34,6 +34,9 @@ ScenarioConfig load_config_text(const std::string& text, const std::string& name
 /// back the same ScenarioConfig.
 std::string to_yaml(const ScenarioConfig& config);
 
+/// Writes to_yaml(config) to `path` (created or replaced); throws FileError "cannot write PATH".
+void write_config_file(const std::string& path, const ScenarioConfig& config);
+
 /// One key of the config, as the loader's field table has it.
 struct ConfigKey {
     std::string path;    ///< "section.key", or "key" for a top-level value

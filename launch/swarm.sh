@@ -15,9 +15,9 @@ set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${SWARM_BUILD_DIR:-$here/build}
-world_bin=$build/world/swarm-world
-node_bin=$build/node/swarm-node
-keygen_bin=$build/node/swarm-keygen
+world_bin=$build/run/swarm-world
+node_bin=$build/run/swarm-node
+keygen_bin=$build/run/swarm-keygen
 metrics_bin=$build/run/swarm-metrics
 
 config=$here/config/default.yaml
@@ -46,11 +46,12 @@ mkdir -p "$run/logs"
 rm -f "$run/pids"
 
 # Validate once, up front, and give every process the same snapshot.
-"$world_bin" --config "$config" ${sets[@]+"${sets[@]}"} --write-config "$run/config.yaml"
-robots=$(awk '/^swarm:/{s=1;next} /^[^ #]/{s=0} s && $1=="robots:"{print $2}' "$run/config.yaml")
-[ -n "$robots" ] || { echo "swarm.sh: no swarm.robots in $run/config.yaml" >&2; exit 1; }
+snapshot=$run/config.yaml # run/layout.hpp's RunDir::config()
+"$world_bin" --config "$config" ${sets[@]+"${sets[@]}"} --write-config "$snapshot"
+robots=$(awk '/^swarm:/{s=1;next} /^[^ #]/{s=0} s && $1=="robots:"{print $2}' "$snapshot")
+[ -n "$robots" ] || { echo "swarm.sh: no swarm.robots in $snapshot" >&2; exit 1; }
 # Every robot's key and the genesis exist before any process starts (DESIGN.md "Genesis").
-"$keygen_bin" --config "$run/config.yaml" --out "$run"
+"$keygen_bin" --config "$snapshot" --out "$run"
 
 pids=()
 world_pid=
@@ -88,11 +89,11 @@ trap 'cleanup; exit 130' INT TERM
 trap cleanup EXIT
 
 for ((id = 0; id < robots; id++)); do
-    "$node_bin" --id "$id" --config "$run/config.yaml" --run-dir "$run" >"$run/logs/node-$id.log" 2>&1 &
+    "$node_bin" --id "$id" --config "$snapshot" --run-dir "$run" >"$run/logs/node-$id.log" 2>&1 &
     pids+=($!)
     echo "node $id $!" >>"$run/pids"
 done
-"$world_bin" --config "$run/config.yaml" --run-dir "$run" ${links:+--links "$links"} >"$run/logs/world.log" 2>&1 &
+"$world_bin" --config "$snapshot" --run-dir "$run" ${links:+--links "$links"} >"$run/logs/world.log" 2>&1 &
 world_pid=$!
 pids+=("$world_pid")
 echo "world - $world_pid" >>"$run/pids"

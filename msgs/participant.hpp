@@ -13,10 +13,13 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <atomic>
+#include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace swarm::dds {
@@ -123,6 +126,15 @@ public:
     /// False when DDS refused the sample (e.g. a reliable history still full after its blocking
     /// time): the caller decides what a lost sample means for its protocol.
     [[nodiscard]] bool write(const Msg& msg) { return m_writer->write(const_cast<Msg*>(&msg)); }
+    /// Writes `msg` where the protocol above already handles a sample that never arrives (a
+    /// node's barrier gives up on it, the world declares a silent node dead): a refusal is only
+    /// said on stderr, "<who>: tick T: DDS refused a sample on <topic>", to name such a stall's cause.
+    void send(const Msg& msg, std::string_view who, std::uint64_t tick)
+    {
+        if (!write(msg))
+            std::fprintf(stderr, "%.*s: tick %llu: DDS refused a sample on %s\n", static_cast<int>(who.size()),
+                         who.data(), static_cast<unsigned long long>(tick), m_topic.c_str());
+    }
     int matched() const { return m_matched.load(); }
     /// Waits until every matched reader has every sample, or the timeout passes.
     bool flush(double timeout_s)
@@ -137,6 +149,7 @@ private:
         m_matched = status.current_count;
     }
     Participant& m_participant;
+    std::string m_topic;
     std::atomic<int> m_matched{0};
     fdds::DataWriter* m_writer = nullptr;
 };

@@ -78,10 +78,3 @@ add_library(swarm_chain_files STATIC
 add_library(swarm::chain_files ALIAS swarm_chain_files)
 target_link_libraries(swarm_chain_files PUBLIC swarm::chain PRIVATE swarm::config swarm::yaml_read yaml-cpp
                       swarm_warnings)
-
-# swarm-keygen --config FILE [--set key=value ...] --out DIR: the run's keys and genesis.
-add_executable(swarm-keygen keygen_main.cpp)
-target_link_libraries(swarm-keygen PRIVATE swarm::robot swarm::chain_files swarm::config swarm_warnings)
-
-add_executable(swarm-node main.cpp)
-target_link_libraries(swarm-node PRIVATE swarm::node_dds swarm::chain_files swarm::config swarm_warnings)

@@ -1,5 +1,17 @@
-# The run layer: composes world/ and node/ into whole runs, above both. Nothing below includes it
-# but the programs' mains, for the run-directory layout (layout.hpp, header-only).
+# The run layer, above world/ and node/: the programs, which compose their libraries with the
+# run directory's files (layout.hpp, header-only), the in-process runner and the metrics.
+# Nothing below includes it.
+
+# The processes of a DDS run: the world, one node per robot, and the keys and genesis before them.
+add_executable(swarm-world world_main.cpp)
+target_link_libraries(swarm-world PRIVATE swarm::world_dds swarm::config swarm_warnings)
+
+add_executable(swarm-node node_main.cpp)
+target_link_libraries(swarm-node PRIVATE swarm::node_dds swarm::chain_files swarm::config swarm_warnings)
+
+# swarm-keygen --config FILE [--set key=value ...] --out DIR: the run's keys and genesis.
+add_executable(swarm-keygen keygen_main.cpp)
+target_link_libraries(swarm-keygen PRIVATE swarm::robot swarm::chain_files swarm::config swarm_warnings)
 
 # The in-process runner: world core + robot cores + an in-memory bus (no DDS).
 add_library(swarm_sim STATIC sim/in_process_swarm.cpp)

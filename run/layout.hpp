@@ -14,8 +14,8 @@
 //   result.json               the GLBS milestones (swarm-metrics)
 //   logs/, pids               the processes' output and PIDs (launch/swarm.sh, which alone starts them)
 //
-// Header-only, above every layer but free of them: run/ and the programs' mains include it; no
-// library in world/ or node/ does, they take paths (test/layering.sh checks it).
+// Header-only. Only run/ (the programs, the in-process runner, the metrics) includes it; the
+// libraries in world/ and node/ take paths (test/layering.sh checks it).
 #include "common/robot_io.hpp"
 
 #include <filesystem>

@@ -1,7 +1,6 @@
 #!/usr/bin/env bash
 # The folders are the architecture (README "Layout"): each layer includes only layers below it.
 #   common/  <  config/  <  msgs/  <  world/, node/ (side by side)  <  run/
-# A program's main may also include run/layout.hpp, the run directory's one layout.
 # Prints every include that breaks the rule and fails if there is one.
 set -euo pipefail
 root=${1:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)}
@@ -11,9 +10,6 @@ check() { # check DIR FORBIDDEN-PREFIX... : no source in DIR includes "PREFIX/..
     local dir=$1; shift
     for prefix in "$@"; do
         while IFS= read -r hit; do
-            case $hit in
-                *main.cpp:*'"run/layout.hpp"'*) continue ;;
-            esac
             echo "layering: $hit" >&2
             bad=1
         done < <(grep -rnE "^#include \"$prefix/" "$dir" --include='*.cpp' --include='*.hpp' || true)

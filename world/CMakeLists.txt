@@ -17,7 +17,8 @@ add_library(swarm_world_core STATIC
 add_library(swarm::world_core ALIAS swarm_world_core)
 target_link_libraries(swarm_world_core PUBLIC swarm::scenario PRIVATE swarm_warnings)
 
-# Edge: the world trace file (shared by swarm-world and swarm-sim).
+# Edge: the world's files (trace, fire log, link scripts) and their field names, shared by
+# swarm-world and swarm-sim.
 add_library(swarm_world_io STATIC io/trace_writer.cpp io/link_script_file.cpp io/fire_log.cpp)
 add_library(swarm::world_io ALIAS swarm_world_io)
 target_link_libraries(swarm_world_io PUBLIC swarm::world_core PRIVATE swarm::json swarm_warnings)
@@ -30,6 +31,3 @@ add_library(swarm_world_dds STATIC
 add_library(swarm::world_dds ALIAS swarm_world_dds)
 target_link_libraries(swarm_world_dds PUBLIC swarm::world_core swarm::world_io swarm::dds
                       PRIVATE swarm::json swarm_warnings)
-
-add_executable(swarm-world main.cpp)
-target_link_libraries(swarm-world PRIVATE swarm::world_dds swarm::config swarm_warnings)

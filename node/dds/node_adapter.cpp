@@ -1,7 +1,7 @@
 #include "node/dds/node_adapter.hpp"
 
 #include "SwarmPubSubTypes.h"
-#include "common/file_error.hpp"
+#include "common/line_file.hpp"
 #include "msgs/convert.hpp"
 #include "msgs/participant.hpp"
 #include "msgs/process.hpp"
@@ -65,8 +65,8 @@ struct NodeAdapter::Impl {
     using ChainWriter = dds::Writer<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType>;
 
     Impl(const ScenarioConfig& cfg, robot::RobotNode& r, const std::string& log_path, std::string stats)
-        : config(cfg), robot(r), id(r.id()), lockstep(cfg.clock.mode == ClockMode::lockstep),
-          log(std::fopen(log_path.c_str(), "w")), stats_path(std::move(stats)),
+        : config(cfg), robot(r), id(r.id()), who("swarm-node " + std::to_string(id)),
+          lockstep(cfg.clock.mode == ClockMode::lockstep), log(log_path, "event log"), stats_path(std::move(stats)),
           // A node gives up on a killed peer's unsent messages after half the dead-robot timeout,
           // so that it still answers in time and only the killed robot is declared dead.
           inbox(r.id(), cfg.clock.dead_robot_timeout / 2.0),
@@ -107,13 +107,6 @@ struct NodeAdapter::Impl {
                        }),
           actuation_writer(participant, topics::actuation, dds::TopicQos{})
     {
-        if (log == nullptr)
-            throw FileError("cannot create event log " + log_path);
-    }
-    ~Impl()
-    {
-        if (log != nullptr)
-            std::fclose(log);
     }
 
     /// Announces readiness once the clock and the own sensors can reach us; the world starts
@@ -123,7 +116,7 @@ struct NodeAdapter::Impl {
         const auto& stop = dds::stop_requested();
         while (!stop && (tick_reader.matched() == 0 || sensors_reader.matched() == 0))
             mailbox.wait(0.05, [] { return false; });
-        send(actuation_writer, dds::to_msg(id, -1, Actuation{}, {}), topics::actuation);
+        actuation_writer.send(dds::to_msg(id, -1, Actuation{}, {}), who, 0);
     }
 
     /// Waits (a bounded while, so that the caller sees a stop) for the next tick to step, and
@@ -184,11 +177,11 @@ struct NodeAdapter::Impl {
         for (const auto& m : report.step.outbox) {
             auto msg = to_msg(m);
             bytes_out += chain_type.getSerializedSizeProvider(&msg)();
-            send(writer_to(m.receiver), msg, topics::chain);
+            writer_to(m.receiver).send(msg, who, report.tick);
             ++sent[m.receiver];
         }
         messages_out += report.step.outbox.size();
-        send(actuation_writer, dds::to_msg(id, last_done, report.step.actuation, sent), topics::actuation);
+        actuation_writer.send(dds::to_msg(id, last_done, report.step.actuation, sent), who, report.tick);
 
         if (!report.gave_up_on.empty())
             write_line(barrier_gave_up_line(report.tick, report.gave_up_on));
@@ -227,28 +220,19 @@ struct NodeAdapter::Impl {
         return *w;
     }
 
-    /// A sample DDS refused never arrives: the peers' barrier gives up on it, the world's
-    /// dead-robot timeout on a lost actuation. Said here, so that a stalled run names its cause.
-    template <class Writer, class Msg> void send(Writer& writer, const Msg& msg, std::string_view topic)
-    {
-        if (!writer.write(msg))
-            std::fprintf(stderr, "swarm-node %u: tick %llu: DDS refused a sample on %.*s\n", id,
-                         static_cast<unsigned long long>(last_tick), static_cast<int>(topic.size()), topic.data());
-    }
-
     void write_line(const std::string& line)
     {
         if (line.empty())
             return;
-        std::fputs(line.c_str(), log);
-        std::fputc('\n', log);
+        log.line(line);
     }
 
     ScenarioConfig config;
     robot::RobotNode& robot;
     RobotId id;
+    std::string who; ///< "swarm-node K", for stderr
     bool lockstep;
-    std::FILE* log;
+    LineFile log;
     std::string stats_path;
     dds::WallClock::time_point started = dds::WallClock::now(); ///< the barrier's wall clock
     std::int64_t last_done = -1;                                ///< the last tick stepped; -1 before tick 0

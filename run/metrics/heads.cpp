@@ -1,42 +1,42 @@
 #include "run/metrics/heads.hpp"
 
-#include "common/json.hpp"
+#include "common/file_error.hpp"
 #include "run/metrics/run_logs.hpp"
 
 #include <fstream>
 #include <optional>
-#include <string_view>
 
 namespace swarm::metrics {
 
 namespace {
 
-std::string last_line(const std::filesystem::path& path)
+/// The last line and its number (1-based; 0 when the file is missing or empty).
+std::pair<std::string, std::size_t> last_line(const std::filesystem::path& path)
 {
     std::ifstream in(path);
     std::string line;
     std::string last;
-    while (std::getline(in, line))
+    std::size_t number = 0;
+    while (std::getline(in, line)) {
         last = line;
-    return last;
+        ++number;
+    }
+    return {last, number};
 }
 
-/// "height H head X" from a final line, or nothing.
-std::optional<std::string> final_head(const std::string& line)
+/// "height H head X" from the log's final line, or nothing when the node did not write one.
+std::optional<std::string> final_head(const std::filesystem::path& log)
 {
-    JsonValue value;
+    const auto [line, number] = last_line(log);
+    std::optional<FinalHead> head;
     try {
-        value = parse_json(line);
-    } catch (const JsonError&) {
-        return std::nullopt; // a killed node's unterminated line
+        head = parse_final_line(line, log.string(), number);
+    } catch (const LogError&) {
+        return std::nullopt; // a final line cut short: the node did not finish writing it
     }
-    const JsonValue* final = value.find("final");
-    const JsonValue* height = final ? final->find("height") : nullptr;
-    const JsonValue* head = final ? final->find("head") : nullptr;
-    if (!height || height->kind != JsonValue::Kind::integer || !head || head->kind != JsonValue::Kind::string ||
-        head->string.size() < 16)
+    if (!head)
         return std::nullopt;
-    return "height " + std::to_string(height->integer) + " head " + head->string.substr(0, 16);
+    return "height " + std::to_string(head->height) + " head " + head->head.substr(0, 16);
 }
 
 } // namespace
@@ -45,7 +45,7 @@ std::string heads_text(const run::RunDir& dir, int robots)
 {
     std::string text;
     for (int id = 0; id < robots; ++id) {
-        const auto head = final_head(last_line(dir.event_log(static_cast<RobotId>(id))));
+        const auto head = final_head(dir.event_log(static_cast<RobotId>(id)));
         text += "robot " + std::to_string(id) + ": " + head.value_or("no final head (the node did not finish)") + "\n";
     }
     return text;
@@ -56,7 +56,7 @@ void write_heads(const run::RunDir& dir, const std::string& text)
     std::ofstream out(dir.heads());
     out << text;
     if (!out.flush())
-        throw LogError(dir.heads().string() + ": cannot write");
+        throw FileError(dir.heads().string() + ": cannot write");
 }
 
 } // namespace swarm::metrics

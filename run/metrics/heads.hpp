@@ -13,7 +13,7 @@ namespace swarm::metrics {
 /// not a final line (a killed node).
 [[nodiscard]] std::string heads_text(const run::RunDir& dir, int robots);
 
-/// Writes heads_text to dir.heads(); throws LogError if it cannot.
+/// Writes heads_text to dir.heads(); throws FileError if it cannot.
 void write_heads(const run::RunDir& dir, const std::string& text);
 
 } // namespace swarm::metrics

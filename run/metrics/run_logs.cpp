@@ -206,6 +206,20 @@ void change(std::vector<BlockView>& views, Tick tick, std::optional<std::string>
 
 } // namespace
 
+std::optional<FinalHead> parse_final_line(std::string_view line, const std::string& name, std::size_t line_no)
+{
+    JsonValue value;
+    try {
+        value = parse_json(line);
+    } catch (const JsonError&) {
+        return std::nullopt;
+    }
+    const JsonValue* final = value.kind == JsonValue::Kind::object ? value.find(ev::final_head) : nullptr;
+    if (final == nullptr)
+        return std::nullopt;
+    return parse_final(*final, name, line_no);
+}
+
 RobotRecord parse_robot_events(std::string_view text, int id, const std::string& name, bool declared_dead)
 {
     if (declared_dead && !text.empty() && text.back() != '\n') {

@@ -3,6 +3,7 @@
 // writes result.json. Errors name the file and line.
 #include "run/metrics/metrics.hpp"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -21,6 +22,12 @@ public:
 /// final line and an unterminated last line, which is ignored.
 [[nodiscard]] RobotRecord parse_robot_events(std::string_view text, int id, const std::string& name,
                                              bool declared_dead = false);
+
+/// The final head of one event line, or nothing when the line is not a final line (a killed
+/// node's last line may be cut short). Throws LogError "<name>:<line_no>: reason" when it is one
+/// but malformed.
+[[nodiscard]] std::optional<FinalHead> parse_final_line(std::string_view line, const std::string& name,
+                                                        std::size_t line_no);
 
 /// The world's fire.jsonl text.
 [[nodiscard]] FireRecord parse_fire_log(std::string_view text, const std::string& name);

@@ -1,6 +1,6 @@
 #include "run/sim/sim_run.hpp"
 
-#include "common/file_error.hpp"
+#include "common/line_file.hpp"
 #include "config/loader.hpp"
 #include "node/robot/event_log.hpp"
 #include "node/robot/run_chain.hpp"
@@ -19,23 +19,6 @@
 namespace swarm::sim {
 
 namespace {
-
-struct File {
-    explicit File(const std::string& path) : f(std::fopen(path.c_str(), "w"))
-    {
-        if (f == nullptr)
-            throw FileError("cannot create " + path);
-    }
-    ~File() { std::fclose(f); }
-    File(const File&) = delete;
-    File& operator=(const File&) = delete;
-    void line(const std::string& s)
-    {
-        std::fputs(s.c_str(), f);
-        std::fputc('\n', f);
-    }
-    std::FILE* f;
-};
 
 /// DESIGN.md "Fork choice": the highest total difficulty, then the lower height, then the lower hash.
 bool better(const chain::BlockTree& a, const chain::BlockTree& b)
@@ -98,15 +81,15 @@ bool Outcome::held(const chain::Address& robot, const chain::Hash& block) const
 SimResult run_sim(const ScenarioConfig& config, const run::RunDir& dir, const SimOptions& options)
 {
     std::filesystem::create_directories(dir.events());
-    std::ofstream(dir.config()) << to_yaml(config);
+    write_config_file(dir.config().string(), config);
 
     auto identity = robot::run_chain(config);
     InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys), options.links);
     world::TraceWriter trace(dir.trace().string());
     world::FireLog fire_log(dir.fire_log().string());
-    std::vector<std::unique_ptr<File>> logs;
+    std::vector<std::unique_ptr<LineFile>> logs;
     for (RobotId id = 0; id < swarm.robot_count(); ++id)
-        logs.push_back(std::make_unique<File>(dir.event_log(id).string()));
+        logs.push_back(std::make_unique<LineFile>(dir.event_log(id).string(), "event log"));
 
     const auto start = std::chrono::steady_clock::now();
     const auto total = config.total_ticks();

@@ -59,14 +59,6 @@ struct WorldAdapter::Impl {
     }
 
     void publish(const std::vector<swarm_msgs::ChainCount>& chain_counts, bool final_tick);
-    /// A sample DDS refused never arrives: a node that misses its tick or readings stalls and
-    /// is declared dead. Said here, so that such a run names its cause.
-    template <class Writer, class Msg> void send(Writer& writer, const Msg& msg, const char* topic)
-    {
-        if (!writer.write(msg))
-            std::fprintf(stderr, "swarm-world: tick %llu: DDS refused a sample on %s\n",
-                         static_cast<unsigned long long>(world.tick()), topic);
-    }
     void wait_for_nodes();
     std::vector<Actuation> collect_lockstep(Tick k, RunSummary& summary);
     std::vector<Actuation> collect_realtime(Tick k, RunSummary& summary);
@@ -105,11 +97,11 @@ void WorldAdapter::Impl::publish(const std::vector<swarm_msgs::ChainCount>& chai
     if (!final_tick) {
         for (RobotId id = 0; id < n; ++id)
             if (world.alive(id))
-                send(*sensors_writers[id], dds::to_msg(id, world.sense(id)), topics::sensors);
-        send(links_writer, links_msg(world.tick(), world.links()), topics::links);
+                sensors_writers[id]->send(dds::to_msg(id, world.sense(id)), "swarm-world", world.tick());
+        links_writer.send(links_msg(world.tick(), world.links()), "swarm-world", world.tick());
     }
-    send(world_writer, world_state_msg(world, behaviour), topics::world);
-    send(tick_writer, tick_msg(world, chain_counts, final_tick), topics::tick);
+    world_writer.send(world_state_msg(world, behaviour), "swarm-world", world.tick());
+    tick_writer.send(tick_msg(world, chain_counts, final_tick), "swarm-world", world.tick());
 }
 
 void WorldAdapter::Impl::wait_for_nodes()

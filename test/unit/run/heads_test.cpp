@@ -1,6 +1,7 @@
 // heads.txt (run/metrics/heads.hpp), each robot's final head from the last line of its event log:
 // a finished node's final line, a node that stopped without one, a node killed mid-line, a
 // missing log; and write_heads, which puts the text where RunDir says.
+#include "common/file_error.hpp"
 #include "run/metrics/heads.hpp"
 #include "run/metrics/run_logs.hpp"
 #include "run_fixture.hpp"
@@ -56,7 +57,7 @@ TEST_F(Heads, WriteHeadsPutsTheTextInHeadsTxtAndThrowsWhenItCannot)
     std::filesystem::create_directories(dir.root());
     write_heads(dir, "robot 0: height 1 head 0123456789abcdef\n");
     EXPECT_EQ(read_file(dir.heads()), "robot 0: height 1 head 0123456789abcdef\n");
-    EXPECT_THROW(write_heads(run_dir("missing"), "x\n"), LogError);
+    EXPECT_THROW(write_heads(run_dir("missing"), "x\n"), FileError);
 }
 
 } // namespace

@@ -1,8 +1,6 @@
 // swarm-world [--config FILE] [--set key=value ...] [--run-dir DIR] [--write-config FILE]
 // The one world process: owns the clock, the arena, every body and the fire.
 #include "config/command_line.hpp"
-
-#include "common/file_error.hpp"
 #include "msgs/process.hpp"
 #include "run/layout.hpp"
 #include "world/core/world.hpp"
@@ -13,7 +11,6 @@
 
 #include <cstdio>
 #include <exception>
-#include <fstream>
 #include <string>
 
 namespace {
@@ -35,9 +32,7 @@ int main(int argc, char** argv)
         const std::string links_file = args.option("--links");
         const auto config = args.load();
         if (!write_config.empty()) {
-            std::ofstream out(write_config);
-            if (!(out << swarm::to_yaml(config)))
-                throw swarm::FileError("cannot write " + write_config);
+            swarm::write_config_file(write_config, config);
             return 0;
         }
 
