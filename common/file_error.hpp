@@ -5,8 +5,8 @@
 
 namespace swarm {
 
-/// A file that cannot be created, opened, read or written (a run's logs and trace, a link script,
-/// a config or genesis file's text).
+/// A file that cannot be created, opened, read or written: a run's logs, trace and snapshots, a
+/// link script, a genesis file (the config loader words its own as a ConfigError).
 class FileError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;

@@ -395,4 +395,11 @@ JsonWriter& JsonWriter::null()
     return *this;
 }
 
+const std::string& JsonWriter::str() const
+{
+    if (!m_open.empty() || m_after_key)
+        throw std::logic_error("JsonWriter: the document is not complete");
+    return m_out;
+}
+
 } // namespace swarm

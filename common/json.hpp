@@ -1,6 +1,6 @@
 #pragma once
-// The one JSON codec of the run's files: the event lines, the fire log, the world summary and
-// result.json are all written by JsonWriter and read by parse_json. The project has no JSON
+// The one JSON codec of the run's files: the event lines, the fire log, the world summary, the
+// nodes' traffic stats and result.json are all written by JsonWriter and read by parse_json. The project has no JSON
 // dependency and the files are small and flat.
 #include <cstdint>
 #include <optional>
@@ -69,7 +69,9 @@ public:
             value(item);
         return end_array();
     }
-    const std::string& str() const { return m_out; }
+    /// The document; throws std::logic_error while an object or array is still open, so that
+    /// half-written JSON never reaches a file.
+    const std::string& str() const;
 
 private:
     struct Open {

@@ -48,13 +48,19 @@ target_link_libraries(swarm_controller PUBLIC swarm::scenario PRIVATE swarm_warn
 
 # Pure core: one robot's mind (controller + chain node), its event log lines, and a run's chain
 # identity (keys and genesis) from the config.
+# The event log's field names (header-only): the node writes them, the metrics read them.
+add_library(swarm_event_fields INTERFACE)
+add_library(swarm::event_fields ALIAS swarm_event_fields)
+target_include_directories(swarm_event_fields INTERFACE ${PROJECT_SOURCE_DIR})
+
 add_library(swarm_robot STATIC
     robot/robot_node.cpp
     robot/event_log.cpp
     robot/run_chain.cpp
 )
 add_library(swarm::robot ALIAS swarm_robot)
-target_link_libraries(swarm_robot PUBLIC swarm::controller swarm::sync swarm::net PRIVATE swarm::json swarm_warnings)
+target_link_libraries(swarm_robot PUBLIC swarm::controller swarm::sync swarm::net
+                      PRIVATE swarm::json swarm::event_fields swarm_warnings)
 
 # Pure core of the node's DDS edge: the lockstep barrier (transport completeness, before delivery).
 add_library(swarm_lockstep STATIC dds/lockstep_barrier.cpp)
@@ -67,7 +73,8 @@ add_library(swarm_node_dds STATIC
     dds/adapter_lines.cpp
 )
 add_library(swarm::node_dds ALIAS swarm_node_dds)
-target_link_libraries(swarm_node_dds PUBLIC swarm::robot swarm::lockstep swarm::dds PRIVATE swarm::json swarm_warnings)
+target_link_libraries(swarm_node_dds PUBLIC swarm::robot swarm::lockstep swarm::dds
+                      PRIVATE swarm::json swarm::event_fields swarm_warnings)
 
 # Edge: the chain's files (PEM key files, genesis.yaml). File I/O and yaml-cpp live here, not in
 # swarm::chain.
@@ -76,5 +83,5 @@ add_library(swarm_chain_files STATIC
     chain_files/genesis_file.cpp
 )
 add_library(swarm::chain_files ALIAS swarm_chain_files)
-target_link_libraries(swarm_chain_files PUBLIC swarm::chain PRIVATE swarm::config swarm::yaml_read yaml-cpp
+target_link_libraries(swarm_chain_files PUBLIC swarm::chain PRIVATE swarm::yaml_read yaml-cpp
                       swarm_warnings)

@@ -35,7 +35,8 @@ target_link_libraries(swarm_metrics PUBLIC swarm::scenario PRIVATE swarm_warning
 # ... the edge that reads a run directory's logs and writes result.json and heads.txt ...
 add_library(swarm_metrics_io STATIC metrics/run_logs.cpp metrics/heads.cpp)
 add_library(swarm::metrics_io ALIAS swarm_metrics_io)
-target_link_libraries(swarm_metrics_io PUBLIC swarm::metrics swarm::json PRIVATE swarm_warnings)
+target_link_libraries(swarm_metrics_io PUBLIC swarm::metrics swarm::json
+                      PRIVATE swarm::event_fields swarm::log_fields swarm_warnings)
 
 # ... and the tool.
 add_executable(swarm-metrics metrics_main.cpp)

@@ -19,9 +19,15 @@ target_link_libraries(swarm_world_core PUBLIC swarm::scenario PRIVATE swarm_warn
 
 # Edge: the world's files (trace, fire log, link scripts) and their field names, shared by
 # swarm-world and swarm-sim.
+# The fire log's and the world summary's field names (header-only): the world writes them, the
+# metrics read them.
+add_library(swarm_log_fields INTERFACE)
+add_library(swarm::log_fields ALIAS swarm_log_fields)
+target_include_directories(swarm_log_fields INTERFACE ${PROJECT_SOURCE_DIR})
+
 add_library(swarm_world_io STATIC io/trace_writer.cpp io/link_script_file.cpp io/fire_log.cpp)
 add_library(swarm::world_io ALIAS swarm_world_io)
-target_link_libraries(swarm_world_io PUBLIC swarm::world_core PRIVATE swarm::json swarm_warnings)
+target_link_libraries(swarm_world_io PUBLIC swarm::world_core PRIVATE swarm::json swarm::log_fields swarm_warnings)
 
 add_library(swarm_world_dds STATIC
     dds/world_adapter.cpp
@@ -30,4 +36,4 @@ add_library(swarm_world_dds STATIC
 )
 add_library(swarm::world_dds ALIAS swarm_world_dds)
 target_link_libraries(swarm_world_dds PUBLIC swarm::world_core swarm::world_io swarm::dds
-                      PRIVATE swarm::json swarm_warnings)
+                      PRIVATE swarm::json swarm::log_fields swarm_warnings)

@@ -152,7 +152,7 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     events.glbs_lost = new_facts(view, m_view);
     // The blocks that switched the A-GLBS and made the S-GLBS ready change in a reorg even while
     // the facts stay: the metrics follow the final chain's blocks, and replay every change of the
-    // ready block to answer every Δt (world/metrics).
+    // ready block to answer every Δt (run/metrics).
     const auto blocks = head_glbs_blocks(m_chain.tree());
     if (blocks.switch_block != m_blocks.switch_block)
         events.switch_block = blocks.switch_block;

@@ -10,7 +10,7 @@ namespace swarm::world {
 /// The file's text: one JSON object and a newline.
 [[nodiscard]] std::string summary_json(const RunSummary& summary);
 
-/// Throws std::runtime_error when the file cannot be created.
+/// Throws FileError when the file cannot be created.
 void write_summary(const std::string& path, const RunSummary& summary);
 
 } // namespace swarm::world

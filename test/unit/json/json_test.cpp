@@ -192,5 +192,15 @@ TEST(Json, WritingOutOfOrderIsALogicError)
     EXPECT_THROW(JsonWriter().value(1).value(2), std::logic_error) << "two documents";
 }
 
+TEST(Json, AHalfWrittenDocumentCannotBeTaken)
+{
+    EXPECT_THROW((void)JsonWriter().begin_object().str(), std::logic_error) << "an open object";
+    EXPECT_THROW((void)JsonWriter().begin_array().value(1).str(), std::logic_error) << "an open array";
+    JsonWriter w;
+    w.begin_object().key("a").value(1).end_object();
+    EXPECT_EQ(w.str(), "{\"a\":1}");
+    EXPECT_EQ(JsonWriter().str(), "") << "nothing written is no document, and no half of one";
+}
+
 } // namespace
 } // namespace swarm

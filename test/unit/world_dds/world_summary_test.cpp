@@ -5,7 +5,7 @@
 namespace swarm::world {
 namespace {
 
-// The expected texts are what world/main.cpp's ostream wrote before the codec.
+// The expected texts are what swarm-world's ostream wrote before the codec.
 TEST(WorldSummary, IsTheTextTheOstreamWroteByteForByte)
 {
     RunSummary s;
