@@ -16,11 +16,6 @@ constexpr std::uint64_t seed = 2; // R_sync needs 1.2 s to hold the ready block 
 
 JsonValue result_of(const std::string& run_dir) { return swarm::parse_json(read_file(run_dir + "/result.json")); }
 
-double number(const JsonValue& v)
-{
-    return v.kind == JsonValue::Kind::integer ? static_cast<double>(v.integer) : v.number;
-}
-
 bool flag(const JsonValue& result, const char* section, const char* key)
 {
     return result.find(section)->find(key)->boolean;
@@ -43,10 +38,10 @@ TEST(Fire, TheDefaultScenarioOverDdsPutsTheFireOutWithEveryMilestoneInOrder)
     for (const auto* key : {"t_a1", "t_a2", "t_a3", "t_s1", "t_s2", "t_s3"}) {
         const auto* v = m->find(key);
         ASSERT_TRUE(v && v->kind != JsonValue::Kind::null) << key << " not reached";
-        EXPECT_LE(last, number(*v)) << key << " out of order";
-        last = number(*v);
+        EXPECT_LE(last, v->number) << key << " out of order";
+        last = v->number;
     }
-    EXPECT_NEAR(number(*m->find("trigger")) - number(*m->find("t_s2")), 10.0, 0.11) << "trigger = ready block + Δt";
+    EXPECT_NEAR(m->find("trigger")->number - m->find("t_s2")->number, 10.0, 0.11) << "trigger = ready block + Δt";
     EXPECT_TRUE(read_file(run.dir + "/fire.jsonl").find("\"fire_out\":true") != std::string::npos);
 }
 

@@ -1,5 +1,7 @@
 #include "run_helpers.hpp"
 
+#include "common/json.hpp"
+
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -57,6 +59,17 @@ pid_t spawn(std::vector<std::string> args, const std::vector<std::pair<std::stri
     return pid;
 }
 
+/// Starts a command (argv[0] is a path) as a child of the test.
+pid_t start_command(const std::vector<std::string>& argv) { return spawn(argv, {}, false); }
+
+/// Waits for a started command; its exit status, or 128 + the signal that ended it.
+int wait_command(pid_t pid)
+{
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
 } // namespace
 
 pid_t start_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets,
@@ -92,15 +105,6 @@ SwarmRun run_swarm(const std::string& runs, const std::string& name, const std::
                    const std::vector<std::string>& extra)
 {
     return wait_swarm(start_swarm(runs, name, sets, extra), runs, name);
-}
-
-pid_t start_command(const std::vector<std::string>& argv) { return spawn(argv, {}, false); }
-
-int wait_command(pid_t pid)
-{
-    int status = 0;
-    waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 int run_sim(const std::string& runs, const std::string& name, const std::vector<std::string>& sets,
@@ -188,30 +192,27 @@ std::map<std::string, pid_t> read_pids(const std::string& run_dir)
     return pids;
 }
 
-std::vector<double> summary_values(const std::string& json, const std::string& key)
+std::vector<double> summary_values(const std::string& json, std::string_view key)
 {
-    const auto at = json.find("\"" + key + "\":");
-    if (at == std::string::npos)
-        throw std::runtime_error("no key " + key + " in " + json);
-    std::size_t p = at + key.size() + 3;
-    std::vector<double> out;
-    const bool list = json[p] == '[';
-    if (list)
-        ++p;
-    while (p < json.size() && json[p] != ']' && json[p] != '}') {
-        if (json[p] == ',') {
-            if (!list)
-                break;
-            ++p;
-            continue;
-        }
-        char* end = nullptr;
-        const double v = std::strtod(json.c_str() + p, &end);
-        if (end == json.c_str() + p)
-            break; // not a number
-        out.push_back(v);
-        p = static_cast<std::size_t>(end - json.c_str());
+    swarm::JsonValue summary;
+    try {
+        summary = swarm::parse_json(json);
+    } catch (const swarm::JsonError& e) {
+        throw std::runtime_error(std::string("world summary is not JSON: ") + e.what() + " in " + json);
     }
+    const swarm::JsonValue* value = summary.find(key);
+    if (value == nullptr)
+        throw std::runtime_error("no key " + std::string(key) + " in " + json);
+    const auto as_number = [&](const swarm::JsonValue& v) {
+        if (v.kind != swarm::JsonValue::Kind::integer && v.kind != swarm::JsonValue::Kind::number)
+            throw std::runtime_error(std::string(key) + " is not a number or a list of numbers in " + json);
+        return v.number;
+    };
+    if (value->kind != swarm::JsonValue::Kind::array)
+        return {as_number(*value)};
+    std::vector<double> out;
+    for (const auto& item : value->array)
+        out.push_back(as_number(item));
     return out;
 }
 

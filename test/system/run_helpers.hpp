@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <sys/types.h>
 #include <vector>
 
@@ -34,10 +35,6 @@ SwarmRun run_swarm(const std::string& runs, const std::string& name, const std::
 int run_sim(const std::string& runs, const std::string& name, const std::vector<std::string>& sets,
             const std::vector<std::string>& extra = {});
 
-/// Starts a command (argv[0] is a path) as a child of the test.
-pid_t start_command(const std::vector<std::string>& argv);
-int wait_command(pid_t pid);
-
 /// Runs a bash script in one private namespace (a swarm and its neighbours, e.g. a monitor);
 /// returns its exit status.
 int run_script_in_netns(const std::string& script);
@@ -63,7 +60,8 @@ std::vector<TraceRow> read_trace(const std::string& path);
 /// The pid of each process the launch script started, from RUN/pids ("node K PID" / "world - PID").
 std::map<std::string, pid_t> read_pids(const std::string& run_dir);
 
-/// A number or a list of numbers from world-summary.json by key (a flat JSON object).
-std::vector<double> summary_values(const std::string& json, const std::string& key);
+/// A number or a list of numbers from world-summary.json's text by key (world/io/log_fields.hpp's
+/// summary_fields); throws std::runtime_error when the text is not JSON or has no such number(s).
+std::vector<double> summary_values(const std::string& json, std::string_view key);
 
 } // namespace swarm::systest

@@ -1,5 +1,6 @@
 // The real processes over real DDS: swarm-world + swarm-node × N, started by launch/swarm.sh.
 #include "run_helpers.hpp"
+#include "world/io/log_fields.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,8 @@
 
 namespace swarm::systest {
 namespace {
+
+namespace summary_key = world::summary_fields;
 
 constexpr double body_radius = 0.035; // config/default.yaml robot.body_radius
 
@@ -34,9 +37,9 @@ TEST(Swarm, FiveRobotsMoveForThirtySecondsInsideTheArenaWithoutOverlapAndAcknowl
     ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
 
     const auto summary = read_file(run.dir + "/world-summary.json");
-    EXPECT_EQ(summary_values(summary, "ticks"), std::vector<double>{300});
-    EXPECT_EQ(summary_values(summary, "acknowledged"), std::vector<double>(5, 300)) << summary;
-    EXPECT_TRUE(summary_values(summary, "dead").empty()) << summary;
+    EXPECT_EQ(summary_values(summary, summary_key::ticks), std::vector<double>{300});
+    EXPECT_EQ(summary_values(summary, summary_key::acknowledged), std::vector<double>(5, 300)) << summary;
+    EXPECT_TRUE(summary_values(summary, summary_key::dead).empty()) << summary;
 
     const auto ticks = by_tick(read_trace(run.dir + "/trace.tsv"));
     ASSERT_EQ(ticks.size(), 300u);
@@ -89,16 +92,16 @@ TEST(Swarm, AKilledNodeIsDeclaredDeadAndTheWorldGoesOn)
     ASSERT_EQ(run.status, 0) << read_file(dir + "/logs/world.log");
 
     const auto summary = read_file(dir + "/world-summary.json");
-    EXPECT_EQ(summary_values(summary, "ticks"), std::vector<double>{200});
-    EXPECT_EQ(summary_values(summary, "dead"), std::vector<double>{2});
-    const auto acked = summary_values(summary, "acknowledged");
+    EXPECT_EQ(summary_values(summary, summary_key::ticks), std::vector<double>{200});
+    EXPECT_EQ(summary_values(summary, summary_key::dead), std::vector<double>{2});
+    const auto acked = summary_values(summary, summary_key::acknowledged);
     ASSERT_EQ(acked.size(), 4u);
     EXPECT_EQ(acked[0], 200);
     EXPECT_LT(acked[2], 200);
     EXPECT_EQ(acked[3], 200);
     // Its body stays where it died.
     const auto ticks = by_tick(read_trace(dir + "/trace.tsv"));
-    const auto died = static_cast<std::uint64_t>(summary_values(summary, "died_at").at(0));
+    const auto died = static_cast<std::uint64_t>(summary_values(summary, summary_key::died_at).at(0));
     EXPECT_DOUBLE_EQ(ticks.at(died + 1)[2].x, ticks.rbegin()->second[2].x);
     EXPECT_TRUE(run.shm_left.find("fastrtps_") == std::string::npos) << "left in /dev/shm:\n" << run.shm_left;
 }
@@ -128,8 +131,8 @@ TEST(Swarm, RealtimeModeTicksOnTheWallClockAndRobotsMove)
     const auto run = run_swarm(runs, "run", sets);
     ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
     const auto summary = read_file(run.dir + "/world-summary.json");
-    EXPECT_EQ(summary_values(summary, "ticks"), std::vector<double>{50});
-    EXPECT_TRUE(summary_values(summary, "dead").empty()) << summary;
+    EXPECT_EQ(summary_values(summary, summary_key::ticks), std::vector<double>{50});
+    EXPECT_TRUE(summary_values(summary, summary_key::dead).empty()) << summary;
     const auto ticks = by_tick(read_trace(run.dir + "/trace.tsv"));
     ASSERT_EQ(ticks.size(), 50u);
     const auto& first = ticks.begin()->second;

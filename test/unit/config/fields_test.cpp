@@ -45,19 +45,66 @@ std::string file_text(const std::string& path)
     return text.str();
 }
 
-TEST(ConfigKeys, EveryKeySetAloneChangesTheConfigAndRoundTripsThroughTheSnapshot)
+/// The value at "section.key" (or "key") of a config's YAML tree.
+YAML::Node at_path(const YAML::Node& root, const std::string& path)
+{
+    const auto dot = path.find('.');
+    if (dot == std::string::npos)
+        return root[path];
+    return root[path.substr(0, dot)][path.substr(dot + 1)];
+}
+
+/// Whether two YAML values say the same: scalars of equal text or of equal numbers (the snapshot
+/// writes 30 as 30.0), sequences item by item.
+bool same_value(const YAML::Node& a, const YAML::Node& b)
+{
+    if (a.Type() != b.Type())
+        return false;
+    if (a.IsSequence()) {
+        if (a.size() != b.size())
+            return false;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            if (!same_value(a[i], b[i]))
+                return false;
+        return true;
+    }
+    if (!a.IsScalar())
+        return false;
+    if (a.Scalar() == b.Scalar())
+        return true;
+    double x = 0.0;
+    double y = 0.0;
+    return YAML::convert<double>::decode(a, x) && YAML::convert<double>::decode(b, y) && x == y;
+}
+
+/// The keys whose values differ between two snapshots (both write every key of the table).
+std::vector<std::string> differing_keys(const YAML::Node& a, const YAML::Node& b)
+{
+    std::vector<std::string> out;
+    for (const ConfigKey& key : config_keys())
+        if (!same_value(at_path(a, key.path), at_path(b, key.path)))
+            out.push_back(key.path);
+    return out;
+}
+
+TEST(ConfigKeys, EveryKeySetAloneToItsExampleChangesThatKeyAloneInTheConfigAndTheSnapshot)
 {
     const ScenarioConfig defaults = load_config(config_dir + "/default.yaml");
     // The snapshot spells out every key (swarm.robots and the profile's too), so an override of
     // one key changes that field and nothing else.
     const std::string snapshot = to_yaml(defaults);
+    const YAML::Node default_tree = YAML::Load(snapshot);
     for (const ConfigKey& key : config_keys()) {
         SCOPED_TRACE(key.path + "=" + key.example);
         ScenarioConfig changed;
         ASSERT_NO_THROW(changed = load_config_text(snapshot, "snap", {parse_override(key.path + "=" + key.example)}));
         EXPECT_NE(changed, defaults) << "the example is the default, or == does not see the field";
         const std::string text = to_yaml(changed);
-        EXPECT_NE(text, snapshot) << "to_yaml does not write the field";
+        const YAML::Node tree = YAML::Load(text);
+        EXPECT_TRUE(same_value(at_path(tree, key.path), YAML::Load(key.example)))
+            << "the snapshot's " << key.path << " is not the example: the row reads or writes another member\n"
+            << text;
+        EXPECT_EQ(differing_keys(default_tree, tree), std::vector<std::string>{key.path});
         EXPECT_EQ(load_config_text(text, "snap"), changed);
     }
 }

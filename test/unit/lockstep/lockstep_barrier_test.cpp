@@ -119,9 +119,14 @@ TEST(LockstepBarrier, AKilledPeersMissingMessagesAreGivenUpOnAfterTheTimeoutAndT
 
 TEST(LockstepBarrier, TheGiveUpTimeCountsFromTheFirstCheckOfATick)
 {
+    // Long past give_up_s from time 0, but the tick's first check is at 100 s: the barrier waits
+    // until 100 s + give_up_s, then gives up on the missing sender.
     LockstepBarrier barrier(self, give_up_s);
     EXPECT_FALSE(barrier.check(tick(5, {{1, self, 1}}), 100.0).ready);
     EXPECT_FALSE(barrier.check(tick(5, {{1, self, 1}}), 100.4).ready);
+    const auto verdict = barrier.check(tick(5, {{1, self, 1}}), 100.0 + give_up_s);
+    EXPECT_TRUE(verdict.ready);
+    EXPECT_EQ(verdict.gave_up_on, std::vector<RobotId>{1});
 }
 
 TEST(LockstepBarrier, EachTickWaitsTheWholeGiveUpTimeAgain)

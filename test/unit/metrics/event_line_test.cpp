@@ -69,23 +69,5 @@ TEST(EventLines, AnEventLineAndTheFinalLineReadBackAsTheFactsTheyReport)
     EXPECT_FALSE(r.final->fire.has_value()) << "the genesis knows no fire";
 }
 
-// The text the ostream-built line had, byte for byte (the runs' logs cover the other fields).
-TEST(EventLines, ANodeWritesTheLineItAlwaysWrote)
-{
-    sync::StepReport report;
-    report.messages_in = 1;
-    report.sent = {chain::Transaction{{}, 0, chain::ReportFire{}, {}}};
-    report.dropped = {{2, sync::DropReason::flood, "over 64"}};
-    robot::RobotEvents events;
-    events.network = {0, 0, 1};
-    events.switch_block = std::optional<chain::Hash>();
-    events.water = false;
-    EXPECT_EQ(robot::event_line(12, 1200, report, events),
-              "{\"tick\":12,\"t_ms\":1200,\"in\":1,\"out\":0,\"tx\":[{\"nonce\":0,\"call\":\"report_fire\"}],"
-              "\"dropped\":[{\"from\":2,\"reason\":\"flood\",\"detail\":\"over 64\"}],"
-              "\"net\":{\"lost\":0,\"cut\":0,\"overflow\":1},\"switch_block\":null,\"water\":\"off\"}");
-    EXPECT_EQ(robot::event_line(12, 1200, {}, {}), "") << "nothing happened";
-}
-
 } // namespace
 } // namespace swarm::metrics

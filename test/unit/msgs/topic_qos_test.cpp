@@ -1,54 +1,85 @@
-// The named TopicQos factories: what each topic keeps and where it is delivered.
+// The named TopicQos factories: what is addressed to a robot reaches that robot's partition and no
+// other, an observer's pattern matches every robot's, and the chain topics keep what they must.
 #include "msgs/participant.hpp"
 
 #include <gtest/gtest.h>
 
+#include <fnmatch.h>
+
+#include <cstdint>
+#include <set>
+#include <string>
+
 namespace swarm::dds {
 namespace {
 
-TEST(TopicQos, TheDefaultIsAStateTopicKeepingTheLastSampleForLateJoiners)
+constexpr std::uint32_t some_robots[] = {0, 1, 2, 7, 10, 20, 99, 999};
+
+/// Whether a DDS partition pattern matches a partition name (DDS partitions match as fnmatch).
+bool partition_matches(const std::string& pattern, const std::string& name)
 {
-    const TopicQos q;
-    EXPECT_EQ(q.depth, 1);
-    EXPECT_EQ(q.max_instances, 1);
-    EXPECT_TRUE(q.transient_local);
-    EXPECT_EQ(q.partition, "");
+    return fnmatch(pattern.c_str(), name.c_str(), 0) == 0;
 }
 
-TEST(TopicQos, ARobotsStateIsTheDefaultInThatRobotsPartition)
+TEST(TopicQos, ARobotsChainMessagesAndItsStateAreInThatRobotsPartition)
 {
-    const auto q = TopicQos::robot_state(7);
-    EXPECT_EQ(q.depth, 1);
-    EXPECT_EQ(q.max_instances, 1);
-    EXPECT_TRUE(q.transient_local);
-    EXPECT_EQ(q.partition, "robot/7");
+    for (const std::uint32_t k : some_robots) {
+        SCOPED_TRACE(k);
+        EXPECT_FALSE(robot_partition(k).empty()) << "the empty partition is everyone's";
+        EXPECT_EQ(TopicQos::chain_to(k).partition, robot_partition(k));
+        EXPECT_EQ(TopicQos::robot_state(k).partition, robot_partition(k));
+    }
 }
 
-TEST(TopicQos, APerRobotStateKeepsOneInstancePerRobotInNoPartition)
+TEST(TopicQos, DistinctRobotsHaveDistinctPartitionsThatNoneOfTheOthersMatch)
+{
+    std::set<std::string> partitions;
+    for (const std::uint32_t k : some_robots)
+        partitions.insert(robot_partition(k));
+    EXPECT_EQ(partitions.size(), std::size(some_robots));
+    for (const std::uint32_t a : some_robots)
+        for (const std::uint32_t b : some_robots) {
+            if (a != b) {
+                EXPECT_FALSE(partition_matches(robot_partition(a), robot_partition(b))) << a << " sees " << b;
+            }
+        }
+}
+
+TEST(TopicQos, TheObserversPatternMatchesEveryRobotsPartitionAndOnlyThose)
+{
+    EXPECT_EQ(TopicQos::chain_observer().partition, every_robot_partition);
+    for (const std::uint32_t k : some_robots)
+        EXPECT_TRUE(partition_matches(every_robot_partition, robot_partition(k))) << k;
+    EXPECT_FALSE(partition_matches(every_robot_partition, "")) << "the default partition's topics";
+    EXPECT_FALSE(partition_matches(every_robot_partition, TopicQos{}.partition));
+    EXPECT_FALSE(partition_matches(every_robot_partition, TopicQos::per_robot_state(21).partition));
+}
+
+TEST(TopicQos, ChainMessagesToARobotAreKeptDeepForAReaderThatMatchesLate)
+{
+    // A writer to a neighbour is created on first contact and may write before the neighbour's
+    // reader has matched it (msgs/participant.hpp): transient-local with a history deep enough
+    // for those first samples, where a state topic keeps its last one.
+    for (const std::uint32_t k : some_robots) {
+        const auto q = TopicQos::chain_to(k);
+        EXPECT_TRUE(q.transient_local) << k;
+        EXPECT_GE(q.depth, 64) << k;
+        EXPECT_GT(q.depth, TopicQos::robot_state(k).depth) << k;
+        EXPECT_EQ(q.max_instances, 1) << k;
+    }
+}
+
+TEST(TopicQos, AChainObserverIsVolatileSoItCountsOnlyTheTrafficSinceItJoined)
+{
+    EXPECT_FALSE(TopicQos::chain_observer().transient_local);
+}
+
+TEST(TopicQos, APerRobotStateKeepsOneInstancePerRobotInTheDefaultPartition)
 {
     const auto q = TopicQos::per_robot_state(21);
-    EXPECT_EQ(q.depth, 1);
     EXPECT_EQ(q.max_instances, 21);
     EXPECT_TRUE(q.transient_local);
     EXPECT_EQ(q.partition, "");
-}
-
-TEST(TopicQos, ChainMessagesToARobotAreDeepAndTransientLocalInItsPartition)
-{
-    const auto q = TopicQos::chain_to(3);
-    EXPECT_EQ(q.depth, 256);
-    EXPECT_EQ(q.max_instances, 1);
-    EXPECT_TRUE(q.transient_local);
-    EXPECT_EQ(q.partition, robot_partition(3));
-}
-
-TEST(TopicQos, AChainObserverIsVolatileAndSeesEveryRobotsPartition)
-{
-    const auto q = TopicQos::chain_observer();
-    EXPECT_EQ(q.depth, 256);
-    EXPECT_EQ(q.max_instances, 1);
-    EXPECT_FALSE(q.transient_local);
-    EXPECT_EQ(q.partition, "robot/*");
 }
 
 } // namespace

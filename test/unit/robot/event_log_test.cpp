@@ -83,6 +83,24 @@ TEST(EventLine, NetworkLossesAloneMakeALine)
               "{\"tick\":3,\"t_ms\":300,\"in\":0,\"out\":0,\"net\":{\"lost\":0,\"cut\":2,\"overflow\":0}}");
 }
 
+TEST(EventLine, AReportAQueueOverflowAndASwitchBlockTheHeadNoLongerHasAreWrittenToo)
+{
+    // The line the ostream-built writer wrote, byte for byte, for the fields the busy tick above
+    // leaves out: a report_fire call, the overflow count, a switch block gone (null).
+    sync::StepReport report;
+    report.messages_in = 1;
+    report.sent = {chain::Transaction{{}, 0, chain::ReportFire{}, {}}};
+    report.dropped = {{2, sync::DropReason::flood, "over 64"}};
+    RobotEvents robot;
+    robot.network = {0, 0, 1};
+    robot.switch_block = std::optional<chain::Hash>();
+    robot.water = false;
+    EXPECT_EQ(event_line(12, 1200, report, robot),
+              "{\"tick\":12,\"t_ms\":1200,\"in\":1,\"out\":0,\"tx\":[{\"nonce\":0,\"call\":\"report_fire\"}],"
+              "\"dropped\":[{\"from\":2,\"reason\":\"flood\",\"detail\":\"over 64\"}],"
+              "\"net\":{\"lost\":0,\"cut\":0,\"overflow\":1},\"switch_block\":null,\"water\":\"off\"}");
+}
+
 TEST(FinalLine, ARobotWhoseChainKnowsNoFireNamesItsHeadAndAddress)
 {
     ScenarioConfig config;

@@ -17,7 +17,7 @@ constexpr std::uint64_t seed = 2; // R_sync needs 1.2 s to hold the ready block 
 
 bool flag(const JsonValue& result, const char* section, const char* key)
 {
-    return result.find(section)->find(key)->boolean;
+    return at(at(result, section), key).boolean;
 }
 
 ScenarioConfig sim_config(double delay)
@@ -39,7 +39,7 @@ TEST_F(Fire, ATooShortImposedDelayFailsAndALargeOneSucceedsByCriterionAndByGroun
     const auto long_run = result_of(long_dir, sim_config(20.0));
     EXPECT_FALSE(flag(short_run, "success", "criterion"));
     EXPECT_FALSE(flag(short_run, "success", "ground_truth"));
-    EXPECT_EQ(short_run.find("failure")->string, "s_glbs_missed");
+    EXPECT_EQ(at(short_run, "failure").string, "s_glbs_missed");
     EXPECT_TRUE(read_file(short_dir.fire_log()).find("fire_out") == std::string::npos) << "the fire still burns";
     EXPECT_TRUE(flag(long_run, "success", "criterion"));
     EXPECT_TRUE(flag(long_run, "success", "ground_truth"));
@@ -55,13 +55,13 @@ TEST_F(Fire, EveryDelayFromOneRunAgreesWithRealRunsAtThatDelay)
         sim::run_sim(sim_config(delay), dir);
         const auto real = result_of(dir, sim_config(delay));
         const JsonValue* predicted = nullptr;
-        for (const auto& row : sweep.find("by_delay")->array)
-            if (std::abs(number(*row.find("delay")) - delay) < 1e-9)
+        for (const auto& row : at(sweep, "by_delay").array)
+            if (std::abs(at(row, "delay").number - delay) < 1e-9)
                 predicted = &row;
         ASSERT_NE(predicted, nullptr) << delay;
-        EXPECT_EQ(predicted->find("criterion")->boolean, flag(real, "success", "criterion")) << "Δt " << delay;
-        EXPECT_EQ(predicted->find("ground_truth")->boolean, flag(real, "success", "ground_truth")) << "Δt " << delay;
-        EXPECT_NEAR(number(*predicted->find("s_glbs_time")), number(*real.find("s_glbs_time")), 1e-6) << delay;
+        EXPECT_EQ(at(*predicted, "criterion").boolean, flag(real, "success", "criterion")) << "Δt " << delay;
+        EXPECT_EQ(at(*predicted, "ground_truth").boolean, flag(real, "success", "ground_truth")) << "Δt " << delay;
+        EXPECT_NEAR(at(*predicted, "s_glbs_time").number, at(real, "s_glbs_time").number, 1e-6) << delay;
     }
 }
 
@@ -70,13 +70,13 @@ TEST_F(Fire, FailuresAreResultsNotCrashes)
     // Too few robots for R_async (7): the swarm runs, the result says why nothing switched.
     const auto few = scenario({"swarm.robots=5", "clock.duration=60"});
     sim::run_sim(few, run_dir("few"));
-    EXPECT_EQ(result_of(run_dir("few"), few).find("failure")->string, "too_few_robots");
+    EXPECT_EQ(at(result_of(run_dir("few"), few), "failure").string, "too_few_robots");
     // A run too short to find the fire.
     const auto brief = scenario({"seed=" + std::to_string(seed), "clock.duration=0.2"});
     sim::run_sim(brief, run_dir("short"));
     const auto shortened = result_of(run_dir("short"), brief);
-    EXPECT_EQ(shortened.find("failure")->string, "fire_not_found");
-    EXPECT_EQ(shortened.find("milestones")->find("t_a1")->kind, JsonValue::Kind::null);
+    EXPECT_EQ(at(shortened, "failure").string, "fire_not_found");
+    EXPECT_EQ(at(at(shortened, "milestones"), "t_a1").kind, JsonValue::Kind::null);
 }
 
 } // namespace

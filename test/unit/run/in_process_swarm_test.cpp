@@ -1,12 +1,15 @@
 // The in-process runner's core (run/sim/in_process_swarm.hpp): one step ticks the world and every
 // robot once, in the world's phase order; the bus takes each chain message to its receiver, so
 // linked robots end on one chain and unlinked ones do not; and a run is a function of its config.
+#include "common/json.hpp"
+#include "node/robot/event_fields.hpp"
 #include "node/robot/run_chain.hpp"
 #include "run/sim/in_process_swarm.hpp"
 #include "run_fixture.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <set>
 #include <string>
 #include <utility>
@@ -51,12 +54,13 @@ Lines run(InProcessSwarm& swarm, const ScenarioConfig& config)
     return lines;
 }
 
-TEST(InProcessSwarm, AStepTicksTheWorldAndTracesEveryRobotOnceInIdOrder)
+TEST(InProcessSwarm, AStepTicksTheWorldTracesEveryRobotOnceInIdOrderAndLogsThatTicksEvents)
 {
     const auto config = scenario({"swarm.robots=5"});
     auto swarm = make_swarm(config);
     ASSERT_EQ(swarm.robot_count(), 5u);
-    for (Tick k = 0; k < 3; ++k) {
+    std::size_t event_lines = 0;
+    for (Tick k = 0; k < 30; ++k) {
         std::vector<RobotId> traced;
         swarm.step(
             [&](Tick tick, RobotId id, const Pose& pose, Behaviour) {
@@ -64,10 +68,19 @@ TEST(InProcessSwarm, AStepTicksTheWorldAndTracesEveryRobotOnceInIdOrder)
                 EXPECT_EQ(pose, swarm.world().pose(id)) << "the pose the robot sensed, before it moves";
                 traced.push_back(id);
             },
-            [](RobotId, const std::string& line) { EXPECT_FALSE(line.empty()); });
+            [&](RobotId id, const std::string& line) {
+                ++event_lines;
+                JsonValue event;
+                ASSERT_NO_THROW(event = parse_json(line)) << id << ": " << line;
+                const JsonValue* event_tick = event.find(robot::fields::tick);
+                ASSERT_NE(event_tick, nullptr) << id << ": " << line;
+                EXPECT_EQ(event_tick->kind, JsonValue::Kind::integer) << line;
+                EXPECT_EQ(event_tick->integer, static_cast<std::int64_t>(k)) << id << ": the line of another tick";
+            });
         EXPECT_EQ(traced, (std::vector<RobotId>{0, 1, 2, 3, 4}));
         EXPECT_EQ(swarm.world().tick(), k + 1);
     }
+    EXPECT_GT(event_lines, 0u) << "no event line was checked";
 }
 
 TEST(InProcessSwarm, RoutesChainMessagesSoThatLinkedRobotsEndOnOneChain)

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <unistd.h>
@@ -46,10 +47,15 @@ inline std::vector<std::string> read_lines(const std::filesystem::path& path)
     return lines;
 }
 
-/// A JSON number, written as an integer or not.
-inline double number(const JsonValue& v)
+/// The member `key` of a JSON object; a test failure and a null value when there is none (a
+/// missing key fails the test that reads it instead of crashing the binary).
+inline const JsonValue& at(const JsonValue& object, std::string_view key)
 {
-    return v.kind == JsonValue::Kind::integer ? static_cast<double>(v.integer) : v.number;
+    static const JsonValue missing;
+    if (const JsonValue* v = object.find(key))
+        return *v;
+    ADD_FAILURE() << "no key \"" << key << "\" in the JSON object";
+    return missing;
 }
 
 /// swarm-metrics RUN [--delays ...] without the process: result.json's text, parsed.

@@ -83,10 +83,10 @@ TEST_F(RunSim, StoppingAfterReadinessEndsTheRunThatLongAfterTheReadyTickWithTheF
     const auto trace = read_file(run_dir("stopped").trace());
     EXPECT_EQ(read_file(run_dir("full").trace()).substr(0, trace.size()), trace) << "the same run, cut short";
     const auto result = run::test::result_of(run_dir("stopped"), config);
-    const auto* milestones = result.find("milestones");
-    EXPECT_NEAR(run::test::number(*milestones->find("t_s2")), static_cast<double>(*stopped.ready_tick) * 0.1, 1e-9);
+    const auto& milestones = run::test::at(result, "milestones");
+    EXPECT_NEAR(run::test::at(milestones, "t_s2").number, static_cast<double>(*stopped.ready_tick) * 0.1, 1e-9);
     for (const auto* key : {"t_a3", "t_s3"})
-        EXPECT_NE(milestones->find(key)->kind, JsonValue::Kind::null) << key << " reached before the stop";
+        EXPECT_NE(run::test::at(milestones, key).kind, JsonValue::Kind::null) << key << " reached before the stop";
 }
 
 TEST(Outcome, AFreshSwarmHasNoReadyTickAndASwarmTooSmallForRAsyncNeverSettles)
