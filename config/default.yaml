@@ -8,8 +8,8 @@ clock:
   mode: lockstep              # lockstep | realtime (DESIGN.md, "Time")
   tick: 0.1                   # s of sim time per tick, in (0, 1]; ARGoS experiments of the lab
   duration: 300.0             # s of sim time the run lasts, in (0, 1e6]; swarmswitch default (the fire is out by then in most runs)
-  dead_robot_timeout: 10.0    # wall s without an acknowledgement before a robot is dead; swarmswitch default
-  startup_timeout: 60.0       # wall s the world waits for every node to come up; swarmswitch default
+  dead_robot_timeout: 10.0    # wall s without an acknowledgement before a robot is dead, in (0, 3600]; swarmswitch default
+  startup_timeout: 60.0       # wall s the world waits for every node to come up (and a node for the world), in (0, 3600]; swarmswitch default
 
 arena:
   area: 7.0                   # m², square, in (0, 10000]; paper, Table 1 (7, 14 or 28)

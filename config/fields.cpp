@@ -149,6 +149,7 @@ struct Rule {
 
 constexpr Rule positive{[](double v) { return v > 0.0; }, "must be > 0"};
 constexpr Rule non_negative{[](double v) { return v >= 0.0; }, "must be >= 0"};
+constexpr Rule wall_wait{[](double v) { return v > 0.0 && v <= 3600.0; }, "must be in (0, 3600]"};
 
 /// A comm model key, which a profile gives when the config does not.
 Field from_profile(Field f)
@@ -404,8 +405,9 @@ const std::vector<Field>& fields()
                {[](double v) { return v > 0.0 && v <= 1.0; }, "must be in (0, 1]"}, "0.05"),
         number("clock.duration", Member{&C::clock, &ClockConfig::duration},
                {[](double v) { return v > 0.0 && v <= 1e6; }, "must be in (0, 1e6]"}, "120.5"),
-        number("clock.dead_robot_timeout", Member{&C::clock, &ClockConfig::dead_robot_timeout}, positive, "2.5"),
-        number("clock.startup_timeout", Member{&C::clock, &ClockConfig::startup_timeout}, positive, "30"),
+        // Wall-time waits: bounded, so that a typo cannot stall a run for good.
+        number("clock.dead_robot_timeout", Member{&C::clock, &ClockConfig::dead_robot_timeout}, wall_wait, "2.5"),
+        number("clock.startup_timeout", Member{&C::clock, &ClockConfig::startup_timeout}, wall_wait, "30"),
 
         number("arena.area", Member{&C::arena, &ArenaConfig::area},
                {[](double v) { return v > 0.0 && v <= 10000.0; }, "must be in (0, 10000]"}, "14"),

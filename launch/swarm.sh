@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Launch a swarm: one swarm-world and one swarm-node per robot, over Fast DDS on this machine.
 #
-#   launch/swarm.sh [CONFIG] [--set key=value ...] [--name NAME] [--runs DIR] [--links FILE]
+# usage: launch/swarm.sh [CONFIG] [--set key=value ...] [--name NAME] [--runs DIR] [--links FILE]
 #
 # --links FILE scripts the link mask (tests and experiments; format in world/io/link_script_file.hpp).
 #
@@ -10,7 +10,7 @@
 # trace and fire log, each robot's final head and result.json (the GLBS milestones, printed as a
 # timeline); logs/ (each process's output) and pids are this script's own. Stops when the world
 # has run clock.duration of sim time, or on Ctrl-C, and leaves no process and no /dev/shm segment
-# of its own behind. Exits with the world's exit status.
+# of its own behind. Exits with the world's exit status (0 done, 1 error), 2 for a usage error.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -25,14 +25,21 @@ sets=()
 name=
 runs=$here/runs
 links=
+# An option's value, or a usage error naming the option when there is none.
+need_value() {
+    [ $# -ge 2 ] || { echo "swarm.sh: $1 needs a value (--help for the usage)" >&2; exit 2; }
+}
 while [ $# -gt 0 ]; do
+    case $1 in
+        --set|--name|--runs|--links) need_value "$@" ;;
+    esac
     case $1 in
         --set) sets+=(--set "$2"); shift 2 ;;
         --set=*) sets+=(--set "${1#--set=}"); shift ;;
         --name) name=$2; shift 2 ;;
         --runs) runs=$2; shift 2 ;;
         --links) links=$(cd "$(dirname "$2")" && pwd)/$(basename "$2"); shift 2 ;;
-        -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+        -h|--help) awk 'NR == 1 { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$0"; exit 0 ;;
         -*) echo "swarm.sh: unknown option $1" >&2; exit 2 ;;
         *) config=$1; shift ;;
     esac

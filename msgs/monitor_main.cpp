@@ -32,7 +32,11 @@ const char* kind_name(int k)
     return k >= 0 && k < 5 ? names[k] : "?";
 }
 
-void usage() { std::fprintf(stderr, "usage: swarm-monitor --domain D --robots N [--seconds S]\n"); }
+constexpr const char* usage =
+    "usage: swarm-monitor --robots N [--domain D] [--seconds S]\n"
+    "  joins the swarm on DDS domain D (in [0, 232], default 0) of N robots (in [1, 1000]) and prints\n"
+    "  what it does once per sim second, for S wall s (in [0, 1000000]; 0, the default: until the\n"
+    "  world goes away or Ctrl-C). Exit: 0 done, 1 error, 2 usage error.\n";
 
 } // namespace
 
@@ -41,28 +45,18 @@ int main(int argc, char** argv)
     using namespace swarm;
     int domain = 0, robots = 0;
     double seconds = 0; // 0: until Ctrl-C
-    try {
-        const auto args = parse_command_line(argc, argv, {"--domain", "--robots", "--seconds"});
-        // The monitor loads no scenario (the swarm it joins has its own), so the shared --config
-        // and --set would be silently ignored: refuse them, as before.
-        if (!args.overrides.empty() || args.config_path != CommandLine{}.config_path)
-            throw UsageError("--config and --set are not options of swarm-monitor");
-        try {
-            domain = std::stoi(args.option("--domain", "0"));
-            robots = std::stoi(args.option("--robots", "0"));
-            seconds = std::stod(args.option("--seconds", "0"));
-        } catch (const std::logic_error&) { // std::stoi's invalid_argument and out_of_range
-            throw UsageError("--domain, --robots and --seconds take numbers");
-        }
-    } catch (const std::exception& e) { // UsageError, or ConfigError for a malformed --set
-        std::fprintf(stderr, "swarm-monitor: %s\n", e.what());
-        usage();
-        return 2;
-    }
-    if (robots <= 0) {
-        std::fprintf(stderr, "swarm-monitor: --robots N is required (it sizes unicast discovery)\n");
-        return 2;
-    }
+    // The monitor loads no scenario (the swarm it joins has its own): --config and --set are
+    // not among its options.
+    const int parsed = run_tool("swarm-monitor", usage, [&] {
+        const auto args = parse_command_line(
+            argc, argv, CommandLineSpec{.options = {"--domain", "--robots", "--seconds"}, .scenario = false});
+        domain = static_cast<int>(args.integer("--domain", 0, 232, 0));
+        robots = static_cast<int>(args.integer("--robots", 1, 1000)); // it sizes unicast discovery
+        seconds = args.number("--seconds", 0.0, 1e6, 0.0);
+        return -1;
+    });
+    if (parsed != -1)
+        return parsed;
     try {
         swarm::dds::install_stop_handlers();
         Seen seen;

@@ -23,7 +23,9 @@
 
 namespace {
 
-void usage() { std::fprintf(stderr, "usage: swarm-keygen --config FILE [--set key=value ...] --out DIR\n"); }
+constexpr const char* usage = "usage: swarm-keygen [--config FILE] [--set key=value ...] --out DIR\n"
+                              "  writes DIR/keys/robot-K.pem and DIR/genesis.yaml; --config defaults to the shipped\n"
+                              "  config/default.yaml. Exit: 0 done, 1 error, 2 usage error.\n";
 
 } // namespace
 
@@ -31,7 +33,7 @@ int main(int argc, char** argv)
 {
     namespace chain = swarm::chain;
     namespace fs = std::filesystem;
-    try {
+    return swarm::run_tool("swarm-keygen", usage, [&] {
         const auto args = swarm::parse_command_line(argc, argv, {"--out"});
         const swarm::run::RunDir dir(args.required("--out"));
         const auto config = args.load();
@@ -52,12 +54,5 @@ int main(int argc, char** argv)
         std::printf("swarm-keygen: %zu keys in %s, genesis %s (hash %s)\n", run.keys.size(), keys_dir.c_str(),
                     genesis_path.c_str(), chain::to_hex(chain::genesis_hash(genesis)).c_str());
         return 0;
-    } catch (const swarm::UsageError& e) {
-        std::fprintf(stderr, "swarm-keygen: %s\n", e.what());
-        usage();
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "swarm-keygen: %s\n", e.what());
-        return 1;
-    }
+    });
 }

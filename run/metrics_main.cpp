@@ -4,6 +4,7 @@
 // errors (exit 1, no result.json).
 // swarm-metrics --heads RUN: writes RUN/heads.txt (each robot's final head, from its event log)
 // and prints it; launch/swarm.sh calls it after every run, finished or not.
+#include "config/command_line.hpp"
 #include "config/loader.hpp"
 #include "run/layout.hpp"
 #include "run/metrics/heads.hpp"
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -71,12 +73,12 @@ void print_timeline(const RunMetrics& m)
                     failure_name(m.failure).data());
 }
 
-int usage()
-{
-    std::cerr << "usage: swarm-metrics RUN [--delays A:B:STEP] [--quiet]\n"
-                 "       swarm-metrics --heads RUN\n";
-    return 2;
-}
+constexpr const char* usage = "usage: swarm-metrics RUN [--delays A:B:STEP] [--quiet]\n"
+                              "       swarm-metrics --heads RUN\n"
+                              "  RUN/result.json and a timeline on stdout (--heads: RUN/heads.txt); --delays: the\n"
+                              "  imposed delays, 0 <= A <= B, STEP > 0, at most 10000 values (default 2:30:0.1).\n"
+                              "  Exit: 0 a result (a failed experiment too), 1 unreadable or contradictory logs,\n"
+                              "  2 usage error.\n";
 
 } // namespace
 
@@ -86,28 +88,27 @@ int main(int argc, char** argv)
     std::vector<double> delays = default_delays();
     bool quiet = false;
     bool heads = false;
-    try {
-        for (int i = 1; i < argc; ++i) {
-            const std::string arg = argv[i];
-            if (arg == "--quiet")
-                quiet = true;
-            else if (arg == "--heads")
-                heads = true;
-            else if (arg == "--delays" && i + 1 < argc)
-                delays = parse_delays(argv[++i]);
-            else if (!arg.empty() && arg[0] == '-')
-                return usage();
-            else if (run.empty())
-                run = arg;
-            else
-                return usage();
+    const int parsed = swarm::run_tool("swarm-metrics", usage, [&] {
+        const auto args = swarm::parse_command_line(
+            argc, argv,
+            swarm::CommandLineSpec{
+                .options = {"--delays"}, .flags = {"--quiet", "--heads"}, .max_positionals = 1, .scenario = false});
+        if (args.positionals.empty())
+            throw swarm::UsageError("RUN is required");
+        run = args.positionals.front();
+        quiet = args.flag("--quiet");
+        heads = args.flag("--heads");
+        if (args.options.contains("--delays")) {
+            try {
+                delays = parse_delays(args.option("--delays"));
+            } catch (const std::invalid_argument& e) {
+                throw swarm::UsageError(e.what());
+            }
         }
-    } catch (const std::exception& e) {
-        std::cerr << "swarm-metrics: " << e.what() << "\n";
-        return 2;
-    }
-    if (run.empty())
-        return usage();
+        return -1;
+    });
+    if (parsed != -1)
+        return parsed;
 
     try {
         const swarm::run::RunDir dir(run);

@@ -15,19 +15,22 @@
 
 namespace {
 
-void usage() { std::fprintf(stderr, "usage: swarm-node --id K --run-dir DIR [--config FILE] [--set key=value ...]\n"); }
+constexpr const char* usage =
+    "usage: swarm-node --id K --run-dir DIR [--config FILE] [--set key=value ...]\n"
+    "  robot K (in [0, swarm.robots)) of the run in DIR; --config defaults to the shipped config/default.yaml.\n"
+    "  Exit: 0 the run finished, 1 error, 2 usage error, 3 the world went away,\n"
+    "        4 no world appeared within clock.startup_timeout.\n";
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-    try {
+    return swarm::run_tool("swarm-node", usage, [&] {
         const auto args = swarm::parse_command_line(argc, argv, {"--id", "--run-dir"});
-        const long id = std::stol(args.required("--id"));
+        (void)args.required("--id");
         const swarm::run::RunDir dir(args.required("--run-dir"));
         const auto config = args.load();
-        if (id < 0 || id >= config.swarm.robots)
-            throw swarm::UsageError("--id must be in [0, " + std::to_string(config.swarm.robots) + ")");
+        const long long id = args.integer("--id", 0, config.swarm.robots - 1);
         const auto robot_id = static_cast<swarm::RobotId>(id);
         const auto genesis = swarm::chain_files::read_genesis_file(dir.genesis().string());
         auto key = swarm::chain_files::read_key_file(dir.key(robot_id).string());
@@ -39,12 +42,5 @@ int main(int argc, char** argv)
         swarm::robot::RobotNode robot(config, genesis, robot_id, std::move(key));
         swarm::node::NodeAdapter node(config, robot, dir.event_log(robot_id).string(), dir.stats(robot_id).string());
         return static_cast<int>(node.run());
-    } catch (const swarm::UsageError& e) {
-        std::fprintf(stderr, "swarm-node: %s\n", e.what());
-        usage();
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "swarm-node: %s\n", e.what());
-        return 1;
-    }
+    });
 }

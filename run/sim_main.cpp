@@ -27,20 +27,17 @@
 
 namespace {
 
+constexpr const char* usage =
+    "usage: swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE] [--stop-after-ready S]\n"
+    "  the whole swarm in one process into DIR; --config defaults to the shipped config/default.yaml;\n"
+    "  S in [0, 1000000] s of sim time. Exit: 0 done, 1 error, 2 usage error.\n";
+
 /// The --stop-after-ready value in ticks (rounded up), or nothing when the option is absent.
-std::optional<swarm::Tick> stop_after_ready_ticks(const std::string& text, double tick)
+std::optional<swarm::Tick> stop_after_ready_ticks(const swarm::CommandLine& args, double tick)
 {
-    if (text.empty())
+    if (!args.options.contains("--stop-after-ready"))
         return std::nullopt;
-    std::size_t used = 0;
-    double seconds = -1.0;
-    try {
-        seconds = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text.size() || !std::isfinite(seconds) || seconds < 0.0 || seconds > 1e6)
-        throw swarm::UsageError("--stop-after-ready: '" + text + "' is not a number of seconds in [0, 1e6]");
+    const double seconds = args.number("--stop-after-ready", 0.0, 1e6);
     // 1e-9: 40.0 s at 0.1 s/tick is 400 ticks, not 401.
     return static_cast<swarm::Tick>(std::ceil(seconds / tick - 1e-9));
 }
@@ -49,13 +46,13 @@ std::optional<swarm::Tick> stop_after_ready_ticks(const std::string& text, doubl
 
 int main(int argc, char** argv)
 {
-    try {
+    return swarm::run_tool("swarm-sim", usage, [&] {
         const auto args = swarm::parse_command_line(argc, argv, {"--run-dir", "--links", "--stop-after-ready"});
         const swarm::run::RunDir dir(args.required("--run-dir"));
         const std::string links_file = args.option("--links");
         const auto config = args.load();
         swarm::sim::SimOptions options;
-        options.stop_after_ready = stop_after_ready_ticks(args.option("--stop-after-ready"), config.clock.tick);
+        options.stop_after_ready = stop_after_ready_ticks(args, config.clock.tick);
         if (!links_file.empty())
             options.links = swarm::world::read_link_script(links_file, static_cast<std::size_t>(config.swarm.robots));
 
@@ -71,14 +68,5 @@ int main(int argc, char** argv)
                          args.option("--stop-after-ready").c_str(),
                          static_cast<unsigned long long>(*result.ready_tick));
         return 0;
-    } catch (const swarm::UsageError& e) {
-        std::fprintf(stderr,
-                     "swarm-sim: %s\nusage: swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR [--links "
-                     "FILE] [--stop-after-ready S]\n",
-                     e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "swarm-sim: %s\n", e.what());
-        return 1;
-    }
+    });
 }

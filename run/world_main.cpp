@@ -1,4 +1,4 @@
-// swarm-world [--config FILE] [--set key=value ...] [--run-dir DIR] [--write-config FILE]
+// swarm-world [--config FILE] [--set key=value ...] (--run-dir DIR [--links FILE] | --write-config FILE)
 // The one world process: owns the clock, the arena, every body and the fire.
 #include "config/command_line.hpp"
 #include "msgs/process.hpp"
@@ -15,24 +15,30 @@
 
 namespace {
 
-void usage()
-{
-    std::fprintf(stderr, "usage: swarm-world [--config FILE] [--set key=value ...] [--run-dir DIR] [--links FILE]\n"
-                         "                   [--write-config FILE]   (validate, write the effective config, exit)\n");
-}
+constexpr const char* usage =
+    "usage: swarm-world [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE]\n"
+    "       swarm-world [--config FILE] [--set key=value ...] --write-config FILE\n"
+    "  the world of the run in DIR (on domain dds.domain), or validate and write the effective config and exit;\n"
+    "  --config defaults to the shipped config/default.yaml. Exit: 0 done, 1 error (also: not every node\n"
+    "  came up within clock.startup_timeout), 2 usage error.\n";
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-    try {
+    return swarm::run_tool("swarm-world", usage, [&] {
         const auto args = swarm::parse_command_line(argc, argv, {"--run-dir", "--write-config", "--links"});
-        const swarm::run::RunDir dir(args.option("--run-dir", "."));
-        const std::string write_config = args.option("--write-config");
+        const bool write_only = args.options.contains("--write-config");
+        // A live world writes into its run directory only: never into the CWD by default.
+        if (!write_only)
+            (void)args.required("--run-dir");
+        else if (args.options.contains("--run-dir") || args.options.contains("--links"))
+            throw swarm::UsageError("--write-config takes neither --run-dir nor --links");
+        const swarm::run::RunDir dir(args.option("--run-dir"));
         const std::string links_file = args.option("--links");
         const auto config = args.load();
-        if (!write_config.empty()) {
-            swarm::write_config_file(write_config, config);
+        if (write_only) {
+            swarm::write_config_file(args.option("--write-config"), config);
             return 0;
         }
 
@@ -52,12 +58,5 @@ int main(int argc, char** argv)
                      static_cast<unsigned long long>(summary.ticks), summary.wall_seconds,
                      summary.interrupted ? " (interrupted)" : "");
         return 0;
-    } catch (const swarm::UsageError& e) {
-        std::fprintf(stderr, "swarm-world: %s\n", e.what());
-        usage();
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "swarm-world: %s\n", e.what());
-        return 1;
-    }
+    });
 }

@@ -110,13 +110,22 @@ struct NodeAdapter::Impl {
     }
 
     /// Announces readiness once the clock and the own sensors can reach us; the world starts
-    /// tick 0 only when every robot is ready.
-    void announce_ready()
+    /// tick 0 only when every robot is ready. False when they did not within
+    /// clock.startup_timeout (wall s): no world on our domain.
+    bool announce_ready()
     {
         const auto& stop = dds::stop_requested();
-        while (!stop && (tick_reader.matched() == 0 || sensors_reader.matched() == 0))
+        const auto since = dds::WallClock::now();
+        while (!stop && (tick_reader.matched() == 0 || sensors_reader.matched() == 0)) {
+            if (dds::seconds_since(since) >= config.clock.startup_timeout) {
+                std::fprintf(stderr, "swarm-node %u: no world on domain %d after %g s (clock.startup_timeout)\n", id,
+                             config.dds.domain, config.clock.startup_timeout);
+                return false;
+            }
             mailbox.wait(0.05, [] { return false; });
+        }
         actuation_writer.send(dds::to_msg(id, -1, Actuation{}, {}), who, 0);
+        return true;
     }
 
     /// Waits (a bounded while, so that the caller sees a stop) for the next tick to step, and
@@ -262,7 +271,8 @@ NodeExit NodeAdapter::run()
 {
     auto& s = *m_impl;
     const auto& stop = dds::stop_requested();
-    s.announce_ready();
+    if (!s.announce_ready())
+        return NodeExit::no_world;
     while (!stop) {
         auto wake = s.wait_for_tick();
         if (wake.final_tick)

@@ -8,7 +8,7 @@
 namespace swarm::node {
 
 /// How a node's run ended: main turns it into the exit code.
-enum class NodeExit { finished = 0, world_lost = 3 };
+enum class NodeExit { finished = 0, world_lost = 3, no_world = 4 };
 
 /// The node's DDS edge: reads its own sensors, the shared clock and the chain messages addressed
 /// to it; holds tick k+1 back until every chain message its linked peers sent in tick k is here

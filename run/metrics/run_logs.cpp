@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -396,8 +397,13 @@ std::vector<double> parse_delays(std::string_view spec)
             throw std::invalid_argument("--delays: bad number '" + std::string(part) + "'");
         start = end + 1;
     }
-    if (parts[0] < 0.0 || parts[1] < parts[0] || parts[2] <= 0.0)
-        throw std::invalid_argument("--delays wants 0 <= A <= B and STEP > 0");
+    if (!std::isfinite(parts[0]) || !std::isfinite(parts[1]) || !std::isfinite(parts[2]) || parts[0] < 0.0 ||
+        parts[1] < parts[0] || parts[2] <= 0.0)
+        throw std::invalid_argument("--delays wants finite 0 <= A <= B and STEP > 0");
+    // A bound on the work and the memory: every Δt is judged for every robot.
+    constexpr double max_values = 10'000;
+    if ((parts[1] - parts[0]) / parts[2] + 1.0 > max_values + 0.5)
+        throw std::invalid_argument("--delays: " + std::string(spec) + " gives more than 10000 values");
     return delay_range(parts[0], parts[1], parts[2]);
 }
 

@@ -10,10 +10,20 @@ gtest_discover_tests(system_swarm TEST_PREFIX "system." PROPERTIES LABELS system
 
 # A hostile participant for the chain system tests.
 add_executable(swarm-inject inject_main.cpp)
-target_link_libraries(swarm-inject PRIVATE swarm::node_dds swarm::chain_files swarm_warnings)
+target_link_libraries(swarm-inject PRIVATE swarm::node_dds swarm::chain_files swarm::config swarm_warnings)
 add_dependencies(system_swarm swarm-inject swarm-sim swarm-keygen swarm-metrics swarm-monitor)
 
 # launch/sweep.sh end to end on a tiny grid (swarm-sim in-process: no DDS, no root).
 add_test(NAME sweep.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(sweep.end_to_end PROPERTIES LABELS sweep TIMEOUT 300 PROCESSORS 2)
+
+# Every tool against misuse (test/system/cli_test.sh): --help, strict numbers, bounded options,
+# messages instead of aborts; no DDS, no root. Then a node without a world (a private namespace).
+add_test(NAME cli.EveryToolPrintsItsUsageAndRefusesMisuseWithAClearMessage
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(cli.EveryToolPrintsItsUsageAndRefusesMisuseWithAClearMessage PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME system.Tools.ANodeWithoutAWorldSaysSoAndExitsAfterTheStartupTimeout
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} no-world)
+set_tests_properties(system.Tools.ANodeWithoutAWorldSaysSoAndExitsAfterTheStartupTimeout
+                     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 120)

@@ -3,6 +3,7 @@
 // message from an unknown robot, one stamped at a tick when its sender was not linked, a block
 // sealed by a key outside the genesis, a transaction with a forged signature. Exits 0 when sent.
 #include "SwarmPubSubTypes.h"
+#include "config/command_line.hpp"
 #include "msgs/participant.hpp"
 #include "msgs/process.hpp"
 #include "msgs/topics.hpp"
@@ -17,25 +18,19 @@
 #include <string>
 #include <thread>
 
-int main(int argc, char** argv)
+namespace {
+
+int inject(int argc, char** argv)
 {
     using namespace swarm;
-    int domain = 0, robots = 0, target = 0;
-    Tick at = 50;
-    std::string genesis_path;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        const std::string a = argv[i];
-        if (a == "--domain")
-            domain = std::stoi(argv[i + 1]);
-        else if (a == "--robots")
-            robots = std::stoi(argv[i + 1]);
-        else if (a == "--target")
-            target = std::stoi(argv[i + 1]);
-        else if (a == "--at")
-            at = std::stoull(argv[i + 1]);
-        else if (a == "--genesis")
-            genesis_path = argv[i + 1];
-    }
+    const auto args = parse_command_line(
+        argc, argv,
+        CommandLineSpec{.options = {"--domain", "--robots", "--target", "--at", "--genesis"}, .scenario = false});
+    const std::string genesis_path = args.required("--genesis");
+    const int domain = static_cast<int>(args.integer("--domain", 0, 232, 0));
+    const int robots = static_cast<int>(args.integer("--robots", 2, 1000));
+    const int target = static_cast<int>(args.integer("--target", 0, robots - 1, 0));
+    Tick at = static_cast<Tick>(args.integer("--at", 0, 1'000'000'000, 50));
     const auto genesis = chain_files::read_genesis_file(genesis_path);
     const auto receiver = static_cast<RobotId>(target);
     const RobotId sender = receiver == 0 ? 1 : 0; // a real robot, linked to the target
@@ -92,4 +87,17 @@ int main(int argc, char** argv)
     std::printf("swarm-inject: sent 6 bad messages to robot %u at tick %llu\n", receiver,
                 static_cast<unsigned long long>(k));
     return 0;
+}
+
+constexpr const char* usage =
+    "usage: swarm-inject --robots N --genesis FILE [--domain D] [--target K] [--at TICK]\n"
+    "  joins the swarm of N robots (in [2, 1000]) on DDS domain D (in [0, 232], default 0), waits for\n"
+    "  tick TICK (in [0, 1000000000], default 50; at least 100) and sends robot K (in [0, N), default 0)\n"
+    "  six bad chain messages. Exit: 0 sent, 1 error, 2 usage error.\n";
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    return swarm::run_tool("swarm-inject", usage, [&] { return inject(argc, argv); });
 }

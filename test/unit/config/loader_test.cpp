@@ -148,6 +148,10 @@ TEST(LoaderErrors, OutOfRange)
     EXPECT_EQ(error_of("clock:\n  tick: 0\n"), "x.yaml:2: clock.tick: must be in (0, 1], got '0'");
     EXPECT_STARTS_WITH(error_of("clock:\n  tick: 1.5\n"), "x.yaml:2: clock.tick: must be in (0, 1]");
     EXPECT_STARTS_WITH(error_of("clock:\n  duration: 2e6\n"), "x.yaml:2: clock.duration: must be in (0, 1e6]");
+    EXPECT_STARTS_WITH(error_of("clock:\n  dead_robot_timeout: 1e300\n"),
+                       "x.yaml:2: clock.dead_robot_timeout: must be in (0, 3600]");
+    EXPECT_STARTS_WITH(error_of("clock:\n  startup_timeout: 3601\n"),
+                       "x.yaml:2: clock.startup_timeout: must be in (0, 3600]");
     EXPECT_STARTS_WITH(error_of("arena:\n  area: -1\n"), "x.yaml:2: arena.area: must be in (0, 10000]");
     EXPECT_STARTS_WITH(error_of("swarm:\n  density: -0.5\n"), "x.yaml:2: swarm.density: must be >= 0");
     EXPECT_STARTS_WITH(error_of("swarm:\n  robots: 0\n"), "x.yaml:2: swarm.robots: must be in [1, 1000]");

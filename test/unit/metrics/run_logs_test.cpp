@@ -184,6 +184,17 @@ TEST(RunLogs, Delays)
     EXPECT_THROW((void)parse_delays("3:2:1"), std::invalid_argument);
 }
 
+TEST(RunLogs, DelaysOfMoreThanTenThousandValuesOrNotFiniteAreRefused)
+{
+    EXPECT_EQ(parse_delays("0:9999:1").size(), 10000u);
+    EXPECT_EQ(parse_delays("2:30:0.1").size(), 281u);
+    EXPECT_THROW((void)parse_delays("0:10000:1"), std::invalid_argument);
+    EXPECT_THROW((void)parse_delays("0:1e9:1e-9"), std::invalid_argument);
+    EXPECT_THROW((void)parse_delays("0:inf:1"), std::invalid_argument);
+    EXPECT_THROW((void)parse_delays("0:1:nan"), std::invalid_argument);
+    EXPECT_THROW((void)parse_delays("0:1:1e-300"), std::invalid_argument);
+}
+
 TEST(RunLogs, ResultJsonRoundTrips)
 {
     RunMetrics m;

@@ -1,0 +1,146 @@
+#!/usr/bin/env bash
+# Every tool against misuse, as a new user would try it (issue 10, "Every tool"): --help and -h
+# print the usage on stdout and exit 0; bad numbers, unknown options, missing values and missing
+# required options exit 2 naming the option; out-of-bound config waits are refused; the default
+# config is found from any directory. Runs from a scratch directory, so nothing here depends on
+# the CWD being the source tree, and checks that no tool wrote into it.
+#
+#   cli_test.sh SOURCE_DIR BUILD_DIR          the checks that need no DDS (CTest label cli)
+#   cli_test.sh SOURCE_DIR BUILD_DIR no-world a node without a world says so and exits 4 (root:
+#                                             a private network namespace, test/system/in_netns.sh)
+set -euo pipefail
+src=$(cd "$1" && pwd)
+build=$(cd "$2" && pwd)
+mode=${3:-}
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/cli-test.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+mkdir "$tmp/cwd"
+cd "$tmp/cwd"
+failures=0
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+pass() { echo "ok: $*"; }
+
+world=$build/run/swarm-world
+node=$build/run/swarm-node
+keygen=$build/run/swarm-keygen
+sim=$build/run/swarm-sim
+metrics=$build/run/swarm-metrics
+monitor=$build/msgs/swarm-monitor
+inject=$build/test/system/swarm-inject
+
+# expect RC NEEDLE SENTENCE -- CMD...: CMD exits RC and its stderr contains NEEDLE.
+expect() {
+    local want=$1 needle=$2 sentence=$3
+    shift 4
+    local rc=0
+    timeout 60 "$@" >"$tmp/out" 2>"$tmp/err" </dev/null || rc=$?
+    if [ "$rc" -ne "$want" ]; then
+        fail "$sentence: exit $rc (want $want): $*"
+        cat "$tmp/err" >&2
+    elif [ -n "$needle" ] && ! grep -qF -- "$needle" "$tmp/err"; then
+        fail "$sentence: no '$needle' in the message of: $*"
+        cat "$tmp/err" >&2
+    else
+        pass "$sentence"
+    fi
+}
+
+if [ "$mode" = no-world ]; then
+    # A run directory whose keys and genesis exist, and no world on the domain.
+    "$keygen" --out "$tmp/run" >/dev/null
+    start=$SECONDS
+    expect 4 "swarm-node 0: no world on domain" \
+        "A node that sees no world within clock.startup_timeout says so and exits 4" -- \
+        bash "$src/test/system/in_netns.sh" "$node" --id 0 --run-dir "$tmp/run" --set clock.startup_timeout=2
+    grep -qF "after 2 s (clock.startup_timeout)" "$tmp/err" && pass "... naming the timeout" \
+        || fail "the message names no timeout: $(cat "$tmp/err")"
+    [ $((SECONDS - start)) -lt 30 ] && pass "It gives up in about clock.startup_timeout" \
+        || fail "the node took $((SECONDS - start)) s to give up"
+    [ "$failures" -eq 0 ] || { echo "$failures check(s) failed" >&2; exit 1; }
+    exit 0
+fi
+
+# 1. --help and -h: the usage on stdout, nothing on stderr, exit 0.
+for tool in "$world" "$node" "$keygen" "$sim" "$metrics" "$monitor" "$inject" \
+    "$src/launch/swarm.sh" "$src/launch/sweep.sh"; do
+    for flag in --help -h; do
+        rc=0
+        "$tool" "$flag" >"$tmp/out" 2>"$tmp/err" || rc=$?
+        if [ "$rc" -eq 0 ] && grep -q 'usage' "$tmp/out" && [ ! -s "$tmp/err" ]; then
+            pass "$(basename "$tool") $flag prints its usage on stdout and exits 0"
+        else
+            fail "$(basename "$tool") $flag: exit $rc, stdout '$(head -c 200 "$tmp/out")', stderr '$(head -c 200 "$tmp/err")'"
+        fi
+    done
+done
+expect 0 "" "Help wins over an unknown option before it" -- "$node" --bogus 1 --help
+
+# 2. Strict numbers, named in the message.
+expect 2 "--id: '1x' is not an integer in [0, 20]" "A node id with trailing garbage is refused" -- \
+    "$node" --id 1x --run-dir "$tmp/none"
+expect 2 "--id: 'abc' is not an integer in [0, 20]" "A node id that is no number is refused naming --id" -- \
+    "$node" --id abc --run-dir "$tmp/none"
+expect 2 "--id: '21' is not an integer in [0, 20]" "A node id beyond the swarm is refused" -- \
+    "$node" --id 21 --run-dir "$tmp/none"
+expect 2 "--robots: 'abc' is not an integer in [1, 1000]" "The monitor refuses a robot count that is no number" -- \
+    "$monitor" --robots abc
+expect 2 "--domain: '7.5' is not an integer in [0, 232]" "The monitor refuses a fractional domain" -- \
+    "$monitor" --robots 4 --domain 7.5
+expect 2 "--at: 'soon' is not an integer" "The injector refuses a tick that is no number" -- \
+    "$inject" --robots 4 --genesis g.yaml --at soon
+expect 2 "--target: '4' is not an integer in [0, 3]" "The injector refuses a target beyond the swarm" -- \
+    "$inject" --robots 4 --genesis g.yaml --target 4
+expect 2 "--stop-after-ready: '1e9' is not a number in [0, 1000000]" "swarm-sim bounds --stop-after-ready" -- \
+    "$sim" --run-dir "$tmp/sim" --stop-after-ready 1e9
+expect 2 "--delays: bad number 'x'" "swarm-metrics refuses a --delays that is no range" -- \
+    "$metrics" "$tmp/none" --delays 0:x:1
+
+# 3. No uncaught exception: a message and the usage, exit 2.
+expect 2 "swarm-inject: --genesis is required" "The injector without arguments says what it needs" -- "$inject"
+grep -q '^usage: swarm-inject' "$tmp/err" && pass "... and prints its usage" || fail "swarm-inject printed no usage"
+expect 2 "swarm-metrics: RUN is required" "swarm-metrics without a run says so" -- "$metrics"
+expect 2 "swarm-node: --id is required" "A node without --id says so" -- "$node" --run-dir "$tmp/none"
+expect 1 "genesis.yaml" "A node whose run directory has no genesis names the missing file, exit 1" -- \
+    "$node" --id 0 --run-dir "$tmp/none"
+
+# 4. Bounded ranges and unknown options.
+expect 2 "--seconds: '-1' is not a number in [0, 1000000]" "The monitor refuses negative seconds" -- \
+    "$monitor" --robots 4 --seconds -1
+expect 2 "unknown option '--bogus'" "The monitor refuses an unknown option" -- "$monitor" --robots 4 --bogus 1
+expect 2 "unknown option '--config'" "The monitor, which loads no scenario, refuses --config" -- \
+    "$monitor" --robots 4 --config x.yaml
+expect 2 "more than 10000 values" "swarm-metrics refuses a --delays range of a billion values" -- \
+    "$metrics" "$tmp/none" --delays 0:1e9:1e-9
+expect 2 "unknown option '--bogus'" "swarm-metrics refuses an unknown option" -- "$metrics" "$tmp/none" --bogus
+expect 2 "unexpected argument 'b'" "swarm-metrics refuses a second run" -- "$metrics" a b
+expect 1 "clock.dead_robot_timeout: must be in (0, 3600]" "A dead-robot timeout beyond an hour is refused" -- \
+    "$world" --set clock.dead_robot_timeout=1e300 --write-config "$tmp/c.yaml"
+expect 1 "clock.startup_timeout: must be in (0, 3600]" "A startup timeout beyond an hour is refused" -- \
+    "$world" --set clock.startup_timeout=1e9 --write-config "$tmp/c.yaml"
+
+# 5. A live world needs its run directory.
+expect 2 "swarm-world: --run-dir is required" "swarm-world without arguments starts nothing" -- "$world"
+expect 2 "--write-config takes neither --run-dir nor --links" "swarm-world refuses --write-config with a run" -- \
+    "$world" --write-config "$tmp/c.yaml" --run-dir "$tmp/w"
+
+# 6. The default config from any directory; a given relative one relative to the CWD.
+expect 0 "" "swarm-world --write-config finds the default config from another directory" -- \
+    "$world" --write-config "$tmp/c.yaml"
+[ -s "$tmp/c.yaml" ] && pass "... and writes the snapshot" || fail "no snapshot written"
+expect 1 "default.yaml" "A relative --config is relative to the CWD, not to the source tree" -- \
+    "$world" --config default.yaml --write-config "$tmp/c2.yaml"
+"$keygen" --out "$tmp/keys" >/dev/null 2>"$tmp/err" && [ -s "$tmp/keys/genesis.yaml" ] \
+    && pass "swarm-keygen without --config uses the shipped default" || { fail "swarm-keygen default"; cat "$tmp/err" >&2; }
+
+# 7. launch/swarm.sh: an option without its value.
+for opt in --set --name --runs --links; do
+    expect 2 "swarm.sh: $opt needs a value" "swarm.sh $opt without a value is a usage error" -- \
+        bash "$src/launch/swarm.sh" "$opt"
+done
+
+# Nothing above wrote into the CWD.
+if [ -z "$(ls -A "$tmp/cwd")" ]; then pass "No tool wrote into the current directory"
+else fail "the CWD holds $(ls -A "$tmp/cwd" | tr '\n' ' ')"; fi
+
+[ "$failures" -eq 0 ] || { echo "$failures check(s) failed" >&2; exit 1; }
+echo "cli: every check passed"
