@@ -17,6 +17,14 @@ option(SWARM_WERROR "Treat warnings as errors" ON)
 if(SWARM_WERROR)
     target_compile_options(swarm_warnings INTERFACE -Werror)
 endif()
+# Logs are flushed (whole lines, one write) at the end of every tick; OFF only to measure what
+# that costs (test/bench/flush_bench.sh), never for runs (issue 10).
+option(SWARM_LOG_FLUSH "Flush the event logs, fire log and trace every tick" ON)
+if(SWARM_LOG_FLUSH)
+    target_compile_definitions(swarm_warnings INTERFACE SWARM_LOG_FLUSH=1)
+else()
+    target_compile_definitions(swarm_warnings INTERFACE SWARM_LOG_FLUSH=0)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

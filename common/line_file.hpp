@@ -1,35 +1,101 @@
 #pragma once
-// A text file written a line at a time: the event logs and the fire log. Lines go through stdio's
-// buffer, so a run pays one write per buffer, not per line.
+// A text file written a line at a time: the event logs, the fire log and the trace. Lines collect
+// in a buffer of whole lines; flush() hands them to the kernel in one write, so a process killed
+// at any time (kill -9) leaves only whole lines behind, up to its last flush. The writers flush
+// at the end of each tick (issue 10). Every write is checked: a failed one (a full disk) throws
+// FileError naming the file.
+//
+// SWARM_LOG_FLUSH=0 (a build-time switch, for test/bench/flush_bench.sh only) makes flush() a
+// no-op until 4 KiB of lines are pending, as stdio's block buffering did before.
 #include "common/file_error.hpp"
 
-#include <cstdio>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <string>
 #include <string_view>
+#include <unistd.h>
+
+#ifndef SWARM_LOG_FLUSH
+#define SWARM_LOG_FLUSH 1
+#endif
 
 namespace swarm {
 
 class LineFile {
 public:
-    /// Creates or replaces `path`; throws FileError "cannot create <what> <path>".
-    LineFile(const std::string& path, std::string_view what) : m_file(std::fopen(path.c_str(), "w"))
+    /// Creates or replaces `path`; throws FileError "cannot create <what> <path>: <reason>".
+    LineFile(const std::string& path, std::string_view what)
+        : m_fd(::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644)),
+          m_name(std::string(what) + " " + path)
     {
-        if (m_file == nullptr)
-            throw FileError("cannot create " + std::string(what) + " " + path);
+        if (m_fd < 0)
+            throw FileError("cannot create " + m_name + ": " + std::strerror(errno));
     }
-    ~LineFile() { std::fclose(m_file); }
+    /// Writes what is pending, best effort: call close() to learn whether it reached the file.
+    ~LineFile()
+    {
+        if (m_fd < 0)
+            return;
+        try {
+            write_pending();
+        } catch (const FileError&) {
+            // A destructor cannot report it; close() does.
+        }
+        ::close(m_fd);
+    }
     LineFile(const LineFile&) = delete;
     LineFile& operator=(const LineFile&) = delete;
 
-    /// `text` and a newline.
+    /// `text` and a newline, pending until the next flush().
     void line(std::string_view text)
     {
-        std::fwrite(text.data(), 1, text.size(), m_file);
-        std::fputc('\n', m_file);
+        m_pending.append(text);
+        m_pending.push_back('\n');
     }
 
+    /// The pending lines, in one write; throws FileError "cannot write <what> <path>: <reason>".
+    void flush()
+    {
+        if (SWARM_LOG_FLUSH || m_pending.size() >= 4096)
+            write_pending();
+    }
+
+    /// Everything pending, then the file is closed; throws FileError when either fails.
+    void close()
+    {
+        if (m_fd < 0)
+            return;
+        write_pending();
+        const int fd = m_fd;
+        m_fd = -1;
+        if (::close(fd) != 0)
+            throw FileError("cannot write " + m_name + ": " + std::strerror(errno));
+    }
+
+    const std::string& name() const { return m_name; }
+
 private:
-    std::FILE* m_file;
+    void write_pending()
+    {
+        std::size_t done = 0;
+        while (done < m_pending.size()) {
+            const ssize_t n = ::write(m_fd, m_pending.data() + done, m_pending.size() - done);
+            if (n < 0 && errno == EINTR)
+                continue;
+            if (n <= 0) {
+                const int error = n < 0 ? errno : ENOSPC;
+                m_pending.clear(); // reported once; the caller ends the process
+                throw FileError("cannot write " + m_name + ": " + std::strerror(error));
+            }
+            done += static_cast<std::size_t>(n);
+        }
+        m_pending.clear();
+    }
+
+    int m_fd;
+    std::string m_name;    ///< "<what> <path>", for errors
+    std::string m_pending; ///< whole lines not yet written
 };
 
 } // namespace swarm

@@ -1,7 +1,9 @@
-// swarm-metrics RUN [--delays A:B:STEP] [--quiet]: the paper's metrics of one run directory into
-// RUN/result.json, and a readable timeline on stdout. A failed experiment is a result (exit 0);
-// unreadable input, or logs that contradict each other (an impossible order of milestones), are
-// errors (exit 1, no result.json).
+// swarm-metrics RUN [--delays A:B:STEP] [--quiet] [--partial]: the paper's metrics of one run
+// directory into RUN/result.json, and a readable timeline on stdout. A failed experiment is a
+// result (exit 0); unreadable input, logs that contradict each other (an impossible order of
+// milestones) and an incomplete run (a node's final line, the world's summary missing; an
+// interrupted run) are errors (exit 1, no result.json). --partial accepts an incomplete run and
+// lists what was missing in result.json's "incomplete".
 // swarm-metrics --heads RUN: writes RUN/heads.txt (each robot's final head, from its event log)
 // and prints it; launch/swarm.sh calls it after every run, finished or not.
 #include "config/loader.hpp"
@@ -73,7 +75,7 @@ void print_timeline(const RunMetrics& m)
 
 int usage()
 {
-    std::cerr << "usage: swarm-metrics RUN [--delays A:B:STEP] [--quiet]\n"
+    std::cerr << "usage: swarm-metrics RUN [--delays A:B:STEP] [--quiet] [--partial]\n"
                  "       swarm-metrics --heads RUN\n";
     return 2;
 }
@@ -86,6 +88,7 @@ int main(int argc, char** argv)
     std::vector<double> delays = default_delays();
     bool quiet = false;
     bool heads = false;
+    bool partial = false;
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string arg = argv[i];
@@ -93,6 +96,8 @@ int main(int argc, char** argv)
                 quiet = true;
             else if (arg == "--heads")
                 heads = true;
+            else if (arg == "--partial")
+                partial = true;
             else if (arg == "--delays" && i + 1 < argc)
                 delays = parse_delays(argv[++i]);
             else if (!arg.empty() && arg[0] == '-')
@@ -122,10 +127,18 @@ int main(int argc, char** argv)
         std::error_code ignored;
         std::filesystem::remove(dir.result(), ignored);
         std::vector<std::string> warnings;
-        RunInput in = read_run(run, config, warnings);
+        Completeness check;
+        RunInput in;
+        try {
+            in = read_run(run, config, warnings, check, partial);
+        } catch (const IncompleteRun& e) {
+            throw IncompleteRun(run + ": " + e.what());
+        }
         in.delays = delays;
         for (const std::string& w : warnings)
             std::cerr << "swarm-metrics: warning: " << w << "\n";
+        for (const std::string& m : check.missing)
+            std::cerr << "swarm-metrics: warning: incomplete (--partial): " << m << "\n";
 
         RunMetrics metrics;
         try {
@@ -136,11 +149,17 @@ int main(int argc, char** argv)
         }
         const std::filesystem::path out = dir.result();
         std::ofstream file(out);
-        file << to_json(metrics);
-        if (!file)
+        file << to_json(metrics, check, warnings, partial);
+        file.close(); // a full disk shows at the flush, not before
+        if (!file) {
+            std::filesystem::remove(out, ignored);
             throw LogError(out.string() + ": cannot write");
-        if (!quiet)
+        }
+        if (!quiet) {
             print_timeline(metrics);
+            for (const int k : check.dead)
+                std::printf("  robot %d was declared dead by the world\n", k);
+        }
     } catch (const std::exception& e) {
         std::cerr << "swarm-metrics: " << e.what() << "\n";
         return 1;

@@ -47,6 +47,8 @@ int main(int argc, char** argv)
                      config.clock.duration, config.clock.mode == swarm::ClockMode::lockstep ? "lockstep" : "realtime",
                      config.dds.domain);
         const auto summary = adapter.run();
+        trace.close();
+        fire_log.close();
         swarm::world::write_summary(dir.world_summary().string(), summary);
         std::fprintf(stderr, "swarm-world: %llu ticks in %.2f wall s%s\n",
                      static_cast<unsigned long long>(summary.ticks), summary.wall_seconds,

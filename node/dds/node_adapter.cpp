@@ -188,6 +188,7 @@ struct NodeAdapter::Impl {
         write_line(report.step.event_line);
         for (const auto& [reason, count] : report.wire_dropped)
             write_line(wire_dropped_line(report.tick, reason, count));
+        log.flush(); // the tick's lines, whole, in one write: a kill -9 leaves whole lines only
     }
 
     /// The world went away before the final tick.
@@ -195,6 +196,7 @@ struct NodeAdapter::Impl {
     {
         std::fprintf(stderr, "swarm-node %u: lost the world; exiting\n", id);
         write_line(robot::final_line(last_tick, robot.chain()));
+        log.close();
         return NodeExit::world_lost;
     }
 
@@ -203,13 +205,11 @@ struct NodeAdapter::Impl {
     void finish()
     {
         write_line(robot::final_line(last_tick, robot.chain()));
-        if (auto* stats = std::fopen(stats_path.c_str(), "w")) {
-            const auto text =
-                stats_json({.ticks = last_tick + 1, .chain_messages_out = messages_out, .chain_bytes_out = bytes_out});
-            std::fputs(text.c_str(), stats);
-            std::fputc('\n', stats);
-            std::fclose(stats);
-        }
+        log.close(); // throws FileError when the log did not reach the disk
+        LineFile stats(stats_path, "traffic figures");
+        stats.line(
+            stats_json({.ticks = last_tick + 1, .chain_messages_out = messages_out, .chain_bytes_out = bytes_out}));
+        stats.close();
     }
 
     ChainWriter& writer_to(RobotId receiver)

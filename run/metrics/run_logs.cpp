@@ -220,10 +220,27 @@ std::optional<FinalHead> parse_final_line(std::string_view line, const std::stri
     return parse_final(*final, name, line_no);
 }
 
-RobotRecord parse_robot_events(std::string_view text, int id, const std::string& name, bool declared_dead)
+std::size_t torn_line(std::string_view text)
 {
-    if (declared_dead && !text.empty() && text.back() != '\n') {
-        // A killed node's buffered output can stop mid-line: only whole lines are its events.
+    if (text.empty() || text.back() == '\n')
+        return 0;
+    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+}
+
+RobotRecord parse_robot_events(std::string_view text, int id, const std::string& name, bool declared_dead,
+                               std::vector<std::string>* warnings)
+{
+    if (const std::size_t torn = torn_line(text)) {
+        // A node killed while writing (or, before issue 10, with output still buffered) leaves its
+        // last line without a newline: only whole lines are its events.
+        if (!declared_dead)
+            fail(name, torn,
+                 "a torn last line (no newline at the end: the node was killed while writing it, and "
+                 "world-summary.json does not declare robot " +
+                     std::to_string(id) + " dead)");
+        if (warnings)
+            warnings->push_back(name + ":" + std::to_string(torn) + ": a torn last line, ignored (robot " +
+                                std::to_string(id) + " was declared dead)");
         const std::size_t last = text.rfind('\n');
         text = last == std::string_view::npos ? std::string_view() : text.substr(0, last + 1);
     }
@@ -316,7 +333,7 @@ FireRecord parse_fire_log(std::string_view text, const std::string& name)
     return f;
 }
 
-std::vector<int> parse_dead_robots(std::string_view text, const std::string& name)
+WorldSummary parse_world_summary(std::string_view text, const std::string& name)
 {
     JsonValue v;
     try {
@@ -326,7 +343,17 @@ std::vector<int> parse_dead_robots(std::string_view text, const std::string& nam
     }
     if (v.kind != JsonValue::Kind::object)
         throw LogError(name + ": expected a JSON object");
-    std::vector<int> out;
+    WorldSummary out;
+    if (const JsonValue* ticks = v.find(summary_f::ticks)) {
+        if (ticks->kind != JsonValue::Kind::integer || ticks->integer < 0)
+            throw LogError(name + ": " + quoted(summary_f::ticks) + " must be a non-negative integer");
+        out.ticks = static_cast<std::uint64_t>(ticks->integer);
+    }
+    if (const JsonValue* interrupted = v.find(summary_f::interrupted)) {
+        if (interrupted->kind != JsonValue::Kind::boolean)
+            throw LogError(name + ": " + quoted(summary_f::interrupted) + " must be a boolean");
+        out.interrupted = interrupted->boolean;
+    }
     const JsonValue* dead = v.find(summary_f::dead);
     if (!dead)
         return out;
@@ -336,12 +363,24 @@ std::vector<int> parse_dead_robots(std::string_view text, const std::string& nam
     for (const JsonValue& e : dead->array) {
         if (e.kind != JsonValue::Kind::integer)
             throw LogError(name + ": " + key + " must hold robot ids");
-        out.push_back(static_cast<int>(e.integer));
+        out.dead.push_back(static_cast<int>(e.integer));
     }
     return out;
 }
 
+std::vector<int> parse_dead_robots(std::string_view text, const std::string& name)
+{
+    return parse_world_summary(text, name).dead;
+}
+
 RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vector<std::string>& warnings)
+{
+    Completeness check;
+    return read_run(dir, config, warnings, check, false);
+}
+
+RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vector<std::string>& warnings,
+                  Completeness& check, bool partial)
 {
     const run::RunDir run(dir);
     RunInput in;
@@ -349,18 +388,57 @@ RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vec
     in.robots = config.swarm.robots;
     in.tick = config.clock.tick;
     in.glbs = config.glbs;
-    // swarm-sim writes no summary and no robot dies there; the DDS world says who it gave up on.
-    std::vector<int> dead;
+    check = {};
+    // A DDS run has the keys and genesis swarm-keygen wrote (swarm-sim makes its chain in memory
+    // and writes neither), and its world writes the summary: who it gave up on, how far it got.
     const std::filesystem::path summary = run.world_summary();
-    if (std::filesystem::exists(summary))
-        dead = parse_dead_robots(read_text_file(summary.string()), summary.string());
+    const bool dds_run = std::filesystem::exists(run.genesis());
+    if (std::filesystem::exists(summary)) {
+        const WorldSummary s = parse_world_summary(read_text_file(summary.string()), summary.string());
+        check.dead = s.dead;
+        if (s.ticks == 0)
+            check.missing.push_back(summary.string() + ": the world never started (ticks 0)");
+        if (s.interrupted)
+            check.missing.push_back(summary.string() + ": interrupted after " + std::to_string(s.ticks) +
+                                    " ticks (the run stopped before clock.duration)");
+    } else if (dds_run) {
+        check.missing.push_back(summary.string() +
+                                ": missing (a DDS run, it has genesis.yaml: the world did not finish)");
+    }
     for (int k = 0; k < config.swarm.robots; ++k) {
         const std::string path = run.event_log(static_cast<RobotId>(k)).string();
-        const bool declared_dead = std::find(dead.begin(), dead.end(), k) != dead.end();
-        in.records.push_back(parse_robot_events(read_text_file(path), k, path, declared_dead));
-        if (!in.records.back().final)
-            warnings.push_back(path + ": no final line (robot " + std::to_string(k) +
-                               " was declared dead): its events count, its address is unknown");
+        const bool declared_dead = std::find(check.dead.begin(), check.dead.end(), k) != check.dead.end();
+        std::string text;
+        if (std::filesystem::exists(path)) {
+            text = read_text_file(path);
+        } else if (declared_dead) {
+            warnings.push_back(path + ": missing (robot " + std::to_string(k) + " was declared dead)");
+        } else {
+            check.missing.push_back(path + ": missing");
+        }
+        if (const std::size_t torn = torn_line(text); torn && !declared_dead)
+            check.missing.push_back(path + ":" + std::to_string(torn) + ": a torn last line (no newline: robot " +
+                                    std::to_string(k) + " was not declared dead)");
+        // Read as a dead robot's log: what is missing was noted above, and --partial takes the rest.
+        std::vector<std::string> notes;
+        in.records.push_back(parse_robot_events(text, k, path, true, &notes));
+        if (declared_dead)
+            warnings.insert(warnings.end(), notes.begin(), notes.end());
+        if (!in.records.back().final) {
+            if (declared_dead)
+                warnings.push_back(path + ": no final line (robot " + std::to_string(k) +
+                                   " was declared dead): its events count, its address is unknown");
+            else if (std::filesystem::exists(path))
+                check.missing.push_back(path + ": no final line (robot " + std::to_string(k) +
+                                        " did not finish, and world-summary.json does not declare it dead; or the "
+                                        "log predates the final line's address and fire)");
+        }
+    }
+    if (!check.missing.empty() && !partial) {
+        std::string what = "incomplete run (swarm-metrics --partial accepts it):";
+        for (const std::string& m : check.missing)
+            what += "\n  " + m;
+        throw IncompleteRun(what);
     }
     const std::filesystem::path fire = run.fire_log();
     if (std::filesystem::exists(fire))
@@ -401,7 +479,8 @@ std::vector<double> parse_delays(std::string_view spec)
     return delay_range(parts[0], parts[1], parts[2]);
 }
 
-std::string to_json(const RunMetrics& m)
+std::string to_json(const RunMetrics& m, const Completeness& check, const std::vector<std::string>& warnings,
+                    bool partial)
 {
     JsonWriter w;
     w.begin_object();
@@ -472,6 +551,13 @@ std::string to_json(const RunMetrics& m)
         w.end_object();
     }
     w.end_array();
+    // Only when there is something to say, so that complete runs keep their bytes (issue 10).
+    if (!check.dead.empty())
+        w.key("dead").array(check.dead);
+    if (!warnings.empty())
+        w.key("warnings").array(warnings);
+    if (partial)
+        w.key("incomplete").array(check.missing);
     w.end_object();
     return w.str() + "\n";
 }

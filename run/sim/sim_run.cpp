@@ -100,6 +100,11 @@ SimResult run_sim(const ScenarioConfig& config, const run::RunDir& dir, const Si
                    [&](RobotId id, const std::string& line) { logs[id]->line(line); });
         if (const auto& water = swarm.world().last_water())
             fire_log.write(*water);
+        // Whole lines, one write per file and tick, as the DDS programs do (issue 10).
+        trace.flush();
+        fire_log.flush();
+        for (auto& log : logs)
+            log->flush();
         if (!options.stop_after_ready)
             continue;
         const Tick done = swarm.world().tick(); // ticks 0 .. done-1 have run
@@ -114,7 +119,11 @@ SimResult run_sim(const ScenarioConfig& config, const run::RunDir& dir, const Si
     const auto last = result.ticks == 0 ? 0 : result.ticks - 1;
     for (RobotId id = 0; id < swarm.robot_count(); ++id)
         logs[id]->line(robot::final_line(last, swarm.robot(id).chain()));
-    logs.clear(); // closed: heads.txt is read from them, as after a DDS run
+    for (auto& log : logs)
+        log->close(); // a failed write is a FileError; heads.txt is read from them, as after a DDS run
+    logs.clear();
+    trace.close();
+    fire_log.close();
     metrics::write_heads(dir, metrics::heads_text(dir, config.swarm.robots));
     return result;
 }

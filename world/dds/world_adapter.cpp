@@ -242,6 +242,9 @@ RunSummary WorldAdapter::run()
         s.world.step(actuation);
         if (const auto& water = s.world.last_water())
             s.fire_log.write(*water);
+        // The tick's lines, whole, in one write each; a full disk ends the run with a FileError.
+        s.trace.flush();
+        s.fire_log.flush();
         summary.ticks = s.world.tick();
     }
     summary.wall_seconds = seconds_since(start);

@@ -32,6 +32,9 @@ void write_summary(const std::string& path, const RunSummary& summary)
     if (!out)
         throw FileError("cannot create " + path);
     out << summary_json(summary);
+    out.flush();
+    if (!out)
+        throw FileError("cannot write " + path);
 }
 
 } // namespace swarm::world

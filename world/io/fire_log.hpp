@@ -15,6 +15,9 @@ public:
     explicit FireLog(const std::string& path) : m_file(path, "fire log") {}
 
     void write(const WaterEvent& event);
+    /// The lines of this tick reach the file (one write); throws FileError when it fails.
+    void flush() { m_file.flush(); }
+    void close() { m_file.close(); }
 
 private:
     LineFile m_file;

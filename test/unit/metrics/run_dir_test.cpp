@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
@@ -315,6 +316,156 @@ TEST(RunDir, SwarmMetricsRefusesAnImpossibleOrder)
               std::string::npos)
         << output;
     EXPECT_FALSE(fs::exists(run.path() / "result.json")) << "no result for a run that contradicts itself";
+}
+
+// ---- Complete or refused (issue 10) ----
+
+std::string summary_json(int ticks, const std::string& dead, bool interrupted)
+{
+    return "{\"ticks\":" + std::to_string(ticks) + ",\"acknowledged\":[],\"dead\":" + dead +
+           ",\"died_at\":[],\"invalid_actuations\":0,\"wall_seconds\":9.0,\"interrupted\":" +
+           (interrupted ? "true" : "false") + "}\n";
+}
+
+std::string incomplete_error(const std::string& dir, bool partial = false)
+{
+    const ScenarioConfig config = load_config(dir + "/config.yaml");
+    std::vector<std::string> warnings;
+    Completeness check;
+    try {
+        (void)read_run(dir, config, warnings, check, partial);
+    } catch (const IncompleteRun& e) {
+        return e.what();
+    }
+    return "";
+}
+
+struct Tool {
+    int status = -1;
+    std::string output;
+};
+
+Tool swarm_metrics(const std::string& args)
+{
+    const std::string command = std::string(SWARM_METRICS_BIN) + " " + args + " 2>&1";
+    Tool t;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe)
+        return t;
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, pipe))
+        t.output += buf;
+    const int status = pclose(pipe);
+    t.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return t;
+}
+
+std::string text_of(const fs::path& path)
+{
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(RunDir, ADdsRunWithoutItsWorldSummaryOrANodesFinalLineIsRefusedNamingEach)
+{
+    ForkedRun run;
+    const std::string dir = run.dir(7);
+    run.write("genesis.yaml", "# swarm-keygen's: a DDS run\n");
+    run.write("events/node-6.jsonl", ""); // killed before its first line
+    const std::string e = incomplete_error(dir);
+    EXPECT_TRUE(has(e, "incomplete run (swarm-metrics --partial accepts it)")) << e;
+    EXPECT_TRUE(has(e, dir + "/world-summary.json: missing (a DDS run")) << e;
+    EXPECT_TRUE(has(e, dir + "/events/node-6.jsonl: no final line (robot 6 did not finish")) << e;
+    EXPECT_TRUE(has(e, dir + "/events/node-7.jsonl: no final line (robot 7 did not finish")) << e;
+}
+
+TEST(RunDir, AnInterruptedRunAndARunWhoseWorldNeverStartedAreIncomplete)
+{
+    ForkedRun run;
+    const std::string dir = run.dir();
+    run.write("world-summary.json", summary_json(412, "[]", true));
+    EXPECT_TRUE(has(incomplete_error(dir), "world-summary.json: interrupted after 412 ticks"));
+    run.write("world-summary.json", summary_json(0, "[]", false));
+    EXPECT_TRUE(has(incomplete_error(dir), "world-summary.json: the world never started (ticks 0)"));
+    run.write("world-summary.json", summary_json(800, "[]", false));
+    EXPECT_EQ(incomplete_error(dir), "") << "complete";
+}
+
+TEST(RunDir, AMissingEventLogOrATornLineOfALiveRobotIsIncomplete)
+{
+    ForkedRun run;
+    const std::string dir = run.dir();
+    fs::remove(run.path() / "events/node-2.jsonl");
+    std::ofstream(run.path() / "events/node-4.jsonl", std::ios::app) << "{\"tick\":800,\"gl";
+    const std::string e = incomplete_error(dir);
+    EXPECT_TRUE(has(e, dir + "/events/node-2.jsonl: missing")) << e;
+    EXPECT_TRUE(has(e, dir + "/events/node-4.jsonl:") && has(e, ": a torn last line (no newline: robot 4 was not "
+                                                                "declared dead)"))
+        << e;
+}
+
+TEST(RunDir, PartialAcceptsAnIncompleteRunAndListsWhatWasMissing)
+{
+    ForkedRun run;
+    const std::string dir = run.dir(7);
+    run.write("world-summary.json", summary_json(412, "[]", true));
+    const ScenarioConfig config = load_config(dir + "/config.yaml");
+    std::vector<std::string> warnings;
+    Completeness check;
+    RunInput in = read_run(dir, config, warnings, check, true);
+    ASSERT_EQ(check.missing.size(), 2u);
+    in.delays = {10.0};
+    const RunMetrics m = compute_metrics(in);
+    EXPECT_FALSE(m.robot_times[7].address.has_value()) << "counted as a robot that did not finish";
+    const std::string json = to_json(m, check, warnings, true);
+    EXPECT_TRUE(has(json, "\"incomplete\":[\"" + dir + "/world-summary.json: interrupted after 412 ticks")) << json;
+}
+
+TEST(RunDir, SwarmMetricsRefusesAnIncompleteRunSayingWhatIsMissingAndPartialAcceptsIt)
+{
+    ForkedRun run;
+    const std::string dir = run.dir(7);
+    const Tool refused = swarm_metrics(dir + " --quiet");
+    EXPECT_EQ(refused.status, 1) << refused.output;
+    EXPECT_TRUE(has(refused.output, "swarm-metrics: " + dir + ": incomplete run")) << refused.output;
+    EXPECT_TRUE(has(refused.output, "node-7.jsonl: no final line")) << refused.output;
+    EXPECT_FALSE(fs::exists(run.path() / "result.json"));
+
+    const Tool partial = swarm_metrics(dir + " --quiet --partial");
+    EXPECT_EQ(partial.status, 0) << partial.output;
+    const std::string json = text_of(run.path() / "result.json");
+    EXPECT_TRUE(has(json, "\"incomplete\":[\"" + dir + "/events/node-7.jsonl: no final line")) << json;
+}
+
+TEST(RunDir, ADeadRobotsTornLogIsAResultThatNamesTheRobot)
+{
+    ForkedRun run;
+    const std::string dir = run.dir(7);
+    run.write("genesis.yaml", "# a DDS run\n");
+    run.write("world-summary.json", summary_json(800, "[7]", false));
+    std::ofstream(run.path() / "events/node-7.jsonl", std::ios::app) << "{\"tick\":650,\"glbs\":[\"fire_kn";
+    const Tool t = swarm_metrics(dir);
+    EXPECT_EQ(t.status, 0) << t.output;
+    EXPECT_TRUE(has(t.output, "robot 7 was declared dead by the world")) << t.output;
+    EXPECT_TRUE(has(t.output, "node-7.jsonl:7: a torn last line, ignored (robot 7 was declared dead)")) << t.output;
+    const std::string json = text_of(run.path() / "result.json");
+    EXPECT_TRUE(has(json, "\"dead\":[7]")) << json;
+    EXPECT_TRUE(has(json, "a torn last line, ignored (robot 7 was declared dead)")) << json;
+    EXPECT_FALSE(has(json, "\"incomplete\"")) << "nothing is missing: a dead robot is a result";
+}
+
+TEST(RunDir, ACompleteRunsResultHasNoDeadWarningsOrIncompleteKeys)
+{
+    ForkedRun run;
+    const std::string dir = run.dir();
+    run.write("genesis.yaml", "# a DDS run\n");
+    run.write("world-summary.json", summary_json(800, "[]", false));
+    ASSERT_EQ(swarm_metrics(dir + " --quiet").status, 0);
+    const std::string json = text_of(run.path() / "result.json");
+    EXPECT_FALSE(has(json, "\"dead\"") || has(json, "\"warnings\"") || has(json, "\"incomplete\"")) << json;
+    EXPECT_TRUE(json.ends_with("}]}\n")) << "by_delay stays the last key";
 }
 
 } // namespace

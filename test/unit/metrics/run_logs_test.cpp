@@ -150,6 +150,39 @@ TEST(RunLogs, ARobotDeclaredDeadMayEndWithoutAFinalLineAndMidLine)
     EXPECT_TRUE(parse_robot_events("", 0, "node-0.jsonl", true).shot_views.empty());
 }
 
+TEST(RunLogs, ATornLastLineOfALiveRobotIsAnErrorNamingFileAndLine)
+{
+    // Cut at a line boundary's last byte: the JSON is whole, the newline is not.
+    expect_error("{\"tick\":1}\n{\"tick\":2}", "run/events/node-0.jsonl:2: a torn last line");
+    expect_error("{\"tick\":1}\n{\"tick\":2,\"glbs\":[\"fire_kn",
+                 "run/events/node-0.jsonl:2: a torn last line (no newline at the end: the node was killed while "
+                 "writing it, and world-summary.json does not declare robot 0 dead)");
+}
+
+TEST(RunLogs, ATornLastLineOfARobotDeclaredDeadIsIgnoredWithAWarningNamingFileAndLine)
+{
+    std::vector<std::string> warnings;
+    const RobotRecord r = parse_robot_events("{\"tick\":1,\"request\":[\"report_fire\"]}\n{\"tick\":2,\"req", 3,
+                                             "run/events/node-3.jsonl", true, &warnings);
+    EXPECT_EQ(*r.report, 1);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0], "run/events/node-3.jsonl:2: a torn last line, ignored (robot 3 was declared dead)");
+    warnings.clear();
+    (void)parse_robot_events("{\"tick\":1}\n", 3, "run/events/node-3.jsonl", true, &warnings);
+    EXPECT_TRUE(warnings.empty()) << "whole lines only: nothing torn";
+}
+
+TEST(RunLogs, TheWorldSummarySaysHowFarTheWorldGotAndWhetherItWasInterrupted)
+{
+    const WorldSummary s = parse_world_summary("{\"ticks\":57,\"acknowledged\":[57],\"dead\":[],\"died_at\":[],"
+                                               "\"invalid_actuations\":0,\"wall_seconds\":3.5,\"interrupted\":true}\n",
+                                               "world-summary.json");
+    EXPECT_EQ(s.ticks, 57u);
+    EXPECT_TRUE(s.interrupted);
+    EXPECT_TRUE(s.dead.empty());
+    EXPECT_THROW((void)parse_world_summary("{\"interrupted\":1}", "world-summary.json"), LogError);
+}
+
 TEST(RunLogs, FireLog)
 {
     const FireRecord none = parse_fire_log("{\"tick\":50,\"water_on\":[1],\"at_patch\":[]}\n", "fire.jsonl");

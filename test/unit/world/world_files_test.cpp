@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace swarm::world {
@@ -18,7 +21,8 @@ TEST(WorldFiles, ATraceFileThatCannotBeCreatedIsAFileErrorNamingIt)
         TraceWriter trace(missing_dir + "/trace.tsv");
         FAIL();
     } catch (const FileError& e) {
-        EXPECT_EQ(std::string(e.what()), "cannot create trace file " + missing_dir + "/trace.tsv");
+        EXPECT_EQ(std::string(e.what()),
+                  "cannot create trace file " + missing_dir + "/trace.tsv: No such file or directory");
     }
 }
 
@@ -28,7 +32,8 @@ TEST(WorldFiles, AFireLogThatCannotBeCreatedIsAFileErrorNamingIt)
         FireLog log(missing_dir + "/fire.jsonl");
         FAIL();
     } catch (const FileError& e) {
-        EXPECT_EQ(std::string(e.what()), "cannot create fire log " + missing_dir + "/fire.jsonl");
+        EXPECT_EQ(std::string(e.what()),
+                  "cannot create fire log " + missing_dir + "/fire.jsonl: No such file or directory");
     }
 }
 
@@ -40,6 +45,62 @@ TEST(WorldFiles, ALinkScriptThatCannotBeOpenedIsAFileErrorNamingIt)
     } catch (const FileError& e) {
         EXPECT_EQ(std::string(e.what()), missing_dir + "/links.txt: cannot open");
     }
+}
+
+// /dev/full fails every write with ENOSPC: a disk that is full.
+const std::string full_disk = "/dev/full";
+
+TEST(WorldFiles, ALineFileOnAFullDiskThrowsAFileErrorNamingItWhenItFlushes)
+{
+    LineFile log(full_disk, "event log");
+    log.line("{\"tick\":0}");
+    try {
+        log.flush();
+        FAIL() << "a write to a full disk went unnoticed";
+    } catch (const FileError& e) {
+        EXPECT_EQ(std::string(e.what()), "cannot write event log /dev/full: No space left on device");
+    }
+}
+
+TEST(WorldFiles, ALineFileOnAFullDiskThrowsAFileErrorWhenItCloses)
+{
+    LineFile log(full_disk, "event log");
+    log.line("{\"tick\":0,\"final\":{}}");
+    EXPECT_THROW(log.close(), FileError);
+}
+
+TEST(WorldFiles, TheTraceAndTheFireLogOnAFullDiskThrowAFileErrorWhenTheyFlush)
+{
+    TraceWriter trace(full_disk);
+    trace.write(0, 1, Pose{}, Behaviour::detect_fire);
+    EXPECT_THROW(trace.flush(), FileError);
+    FireLog fire(full_disk);
+    fire.write(WaterEvent{});
+    EXPECT_THROW(fire.flush(), FileError);
+}
+
+std::string contents(const std::filesystem::path& path)
+{
+    std::ifstream in(path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+TEST(WorldFiles, AFlushedLineFileHoldsEveryWholeLineWhileItIsStillOpen)
+{
+    const auto path = std::filesystem::temp_directory_path() / ("line-file-test-" + std::to_string(::getpid()));
+    {
+        LineFile log(path.string(), "event log");
+        log.line("{\"tick\":0}");
+        log.line("{\"tick\":1}");
+        EXPECT_EQ(contents(path), "") << "lines wait for the end of the tick";
+        log.flush();
+        EXPECT_EQ(contents(path), "{\"tick\":0}\n{\"tick\":1}\n") << "a kill -9 now loses nothing";
+        log.line("{\"tick\":2}");
+    }
+    EXPECT_EQ(contents(path), "{\"tick\":0}\n{\"tick\":1}\n{\"tick\":2}\n");
+    std::filesystem::remove(path);
 }
 
 } // namespace
