@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <signal.h>
@@ -24,12 +25,13 @@ bool has(const std::string& text, const std::string& part) { return text.find(pa
 
 TEST(Durable, AKillNineAtARandomTickLeavesAWholeLineLogAndAResultNamingTheDeadRobot)
 {
-    const unsigned seed = std::random_device{}();
-    std::printf("kill -9 seed %u\n", seed); // rerun a failure with this seed in the code
+    const char* given = std::getenv("SWARM_KILL_SEED");
+    const unsigned seed = given ? static_cast<unsigned>(std::stoul(given)) : std::random_device{}();
+    std::printf("kill -9 seed %u (SWARM_KILL_SEED=%u reruns it)\n", seed, seed);
     std::mt19937 rng(seed);
     const int robots = 4;
     const int victim = std::uniform_int_distribution<int>(0, robots - 1)(rng);
-    const int at_tick = std::uniform_int_distribution<int>(2, 120)(rng);
+    const int at_tick = std::uniform_int_distribution<int>(5, 130)(rng);
     std::printf("killing robot %d at tick %d\n", victim, at_tick);
 
     const auto runs = runs_root("kill_nine");
@@ -43,21 +45,35 @@ TEST(Durable, AKillNineAtARandomTickLeavesAWholeLineLogAndAResultNamingTheDeadRo
     const auto run = wait_swarm(pid, runs, "run");
     EXPECT_EQ(run.status, 0) << read_file(dir + "/logs/world.log");
 
-    // Every line the node wrote is whole, up to about the tick it died in.
+    // Every line the node wrote is whole, and nothing it wrote before its last tick is lost:
+    // its log is a prefix of the same robot's log in the same run without the kill (swarm-sim's
+    // event logs are byte-identical to a DDS run's), holding every line of the ticks before the
+    // last one it acknowledged (the kill may fall between its acknowledgement and its flush).
     const std::string log = dir + "/events/" + node + ".jsonl";
     const std::string text = read_file(log);
     EXPECT_EQ(metrics::torn_line(text), 0u) << "lines are written whole, one write per tick";
     const auto record = metrics::parse_robot_events(text, victim, log, true);
     EXPECT_FALSE(record.final.has_value());
-    EXPECT_FALSE(text.empty()) << "flushed every tick: not lost in a buffer";
-    const auto lines = read_lines(log);
-    ASSERT_FALSE(lines.empty());
-    const std::string last_tick = lines.back().substr(8, lines.back().find(',') - 8); // {"tick":T,...
-    EXPECT_GE(std::stoi(last_tick) + 20, at_tick) << "the log reaches (nearly) the tick of the kill: " << lines.back();
+    ASSERT_EQ(run_sim(runs, "sim", small_swarm(robots, 15.0, 3)), 0);
+    const std::string whole = read_file(runs + "/sim/events/" + node + ".jsonl");
+    EXPECT_EQ(whole.substr(0, text.size()), text) << "not a prefix of the unkilled robot's log";
+    const auto acked = summary_values(read_file(dir + "/world-summary.json"), "acknowledged");
+    ASSERT_EQ(acked.size(), static_cast<std::size_t>(robots));
+    const auto kept = static_cast<long>(acked[static_cast<std::size_t>(victim)]) - 1; // ticks 0 .. kept-1 flushed
+    std::size_t must = 0;
+    for (const auto& line : read_lines(runs + "/sim/events/" + node + ".jsonl")) {
+        if (std::stol(line.substr(8, line.find(',') - 8)) >= kept) // {"tick":T,...
+            break;
+        must += line.size() + 1;
+    }
+    std::printf("robot %d acknowledged %ld ticks; its log keeps %zu bytes, %zu required\n", victim, kept + 1,
+                text.size(), must);
+    EXPECT_GE(text.size(), must) << "lines of flushed ticks were lost";
 
     // launch/swarm.sh ran swarm-metrics: a result, naming the dead robot.
     const std::string result = read_file(dir + "/result.json");
-    EXPECT_TRUE(has(result, "\"dead\":[" + std::to_string(victim) + "]")) << result;
+    EXPECT_TRUE(has(result, "\"dead\":[" + std::to_string(victim) + "]"))
+        << result << read_file(dir + "/world-summary.json") << read_file(dir + "/logs/world.log");
     EXPECT_FALSE(has(result, "\"incomplete\"")) << result;
 }
 
@@ -89,12 +105,18 @@ TEST(Durable, NodesWhoseEventLogsAreOnAFullDiskExitWithAnErrorNamingTheirLog)
         script += " --set " + s;
     script += "; true";
     (void)run_script_in_netns(script);
+    // The first node to fill the page fails on its event log; one whose log fit may fail on
+    // its traffic figures instead. Either way: an error naming the file, no silent end.
+    int event_log_errors = 0;
     for (int k = 0; k < 2; ++k) {
         const std::string node = read_file(dir + "/logs/node-" + std::to_string(k) + ".log");
-        EXPECT_TRUE(has(node, "swarm-node: cannot write event log " + dir + "/events/node-" + std::to_string(k) +
-                                  ".jsonl: No space left on device"))
+        EXPECT_TRUE(has(node, "swarm-node: cannot write ") && has(node, dir + "/events/node-" + std::to_string(k)) &&
+                    has(node, ": No space left on device"))
             << node;
+        event_log_errors += has(node, "swarm-node: cannot write event log " + dir + "/events/node-" +
+                                          std::to_string(k) + ".jsonl: No space left on device");
     }
+    EXPECT_GE(event_log_errors, 1);
     const std::string world = read_file(dir + "/logs/world.log");
     EXPECT_TRUE(has(world, "declared dead")) << world;
 }
