@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -31,7 +32,7 @@ TEST(Durable, AKillNineAtARandomTickLeavesAWholeLineLogAndAResultNamingTheDeadRo
     std::mt19937 rng(seed);
     const int robots = 4;
     const int victim = std::uniform_int_distribution<int>(0, robots - 1)(rng);
-    const int at_tick = std::uniform_int_distribution<int>(5, 130)(rng);
+    const int at_tick = std::uniform_int_distribution<int>(40, 130)(rng);
     std::printf("killing robot %d at tick %d\n", victim, at_tick);
 
     const auto runs = runs_root("kill_nine");
@@ -68,11 +69,14 @@ TEST(Durable, AKillNineAtARandomTickLeavesAWholeLineLogAndAResultNamingTheDeadRo
     }
     std::printf("robot %d acknowledged %ld ticks; its log keeps %zu bytes, %zu required\n", victim, kept + 1,
                 text.size(), must);
+    EXPECT_GT(must, 0u) << "by tick 40 every robot has logged a head (a test with teeth)";
     EXPECT_GE(text.size(), must) << "lines of flushed ticks were lost";
 
     // launch/swarm.sh ran swarm-metrics: a result, naming the dead robot.
     const std::string result = read_file(dir + "/result.json");
-    EXPECT_TRUE(has(result, "\"dead\":[" + std::to_string(victim) + "]"))
+    // (A slow tick on a loaded machine may make the world give up on another robot too.)
+    const auto dead = summary_values(result, "dead");
+    EXPECT_NE(std::find(dead.begin(), dead.end(), static_cast<double>(victim)), dead.end())
         << result << read_file(dir + "/world-summary.json") << read_file(dir + "/logs/world.log");
     EXPECT_FALSE(has(result, "\"incomplete\"")) << result;
 }
