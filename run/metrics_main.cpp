@@ -1,7 +1,9 @@
-// swarm-metrics RUN [--delays A:B:STEP] [--quiet]: the paper's metrics of one run directory into
-// RUN/result.json, and a readable timeline on stdout. A failed experiment is a result (exit 0);
-// unreadable input, or logs that contradict each other (an impossible order of milestones), are
-// errors (exit 1, no result.json).
+// swarm-metrics RUN [--delays A:B:STEP] [--quiet] [--partial]: the paper's metrics of one run
+// directory into RUN/result.json, and a readable timeline on stdout. A failed experiment is a
+// result (exit 0); unreadable input, logs that contradict each other (an impossible order of
+// milestones) and an incomplete run (a node's final line, the world's summary missing; an
+// interrupted run) are errors (exit 1, no result.json). --partial accepts an incomplete run and
+// lists what was missing in result.json's "incomplete".
 // swarm-metrics --heads RUN: writes RUN/heads.txt (each robot's final head, from its event log)
 // and prints it; launch/swarm.sh calls it after every run, finished or not.
 #include "config/command_line.hpp"
@@ -73,12 +75,14 @@ void print_timeline(const RunMetrics& m)
                     failure_name(m.failure).data());
 }
 
-constexpr const char* usage = "usage: swarm-metrics RUN [--delays A:B:STEP] [--quiet]\n"
-                              "       swarm-metrics --heads RUN\n"
-                              "  RUN/result.json and a timeline on stdout (--heads: RUN/heads.txt); --delays: the\n"
-                              "  imposed delays, 0 <= A <= B, STEP > 0, at most 10000 values (default 2:30:0.1).\n"
-                              "  Exit: 0 a result (a failed experiment too), 1 unreadable or contradictory logs,\n"
-                              "  2 usage error.\n";
+constexpr const char* usage =
+    "usage: swarm-metrics RUN [--delays A:B:STEP] [--quiet] [--partial]\n"
+    "       swarm-metrics --heads RUN\n"
+    "  RUN/result.json and a timeline on stdout (--heads: RUN/heads.txt); --partial: accept an\n"
+    "  incomplete run, listing what is missing; --delays: the\n"
+    "  imposed delays, 0 <= A <= B, STEP > 0, at most 10000 values (default 2:30:0.1).\n"
+    "  Exit: 0 a result (a failed experiment too), 1 unreadable or contradictory logs,\n"
+    "  2 usage error.\n";
 
 } // namespace
 
@@ -88,16 +92,19 @@ int main(int argc, char** argv)
     std::vector<double> delays = default_delays();
     bool quiet = false;
     bool heads = false;
+    bool partial = false;
     const int parsed = swarm::run_tool("swarm-metrics", usage, [&] {
-        const auto args = swarm::parse_command_line(
-            argc, argv,
-            swarm::CommandLineSpec{
-                .options = {"--delays"}, .flags = {"--quiet", "--heads"}, .max_positionals = 1, .scenario = false});
+        const auto args = swarm::parse_command_line(argc, argv,
+                                                    swarm::CommandLineSpec{.options = {"--delays"},
+                                                                           .flags = {"--quiet", "--heads", "--partial"},
+                                                                           .max_positionals = 1,
+                                                                           .scenario = false});
         if (args.positionals.empty())
             throw swarm::UsageError("RUN is required");
         run = args.positionals.front();
         quiet = args.flag("--quiet");
         heads = args.flag("--heads");
+        partial = args.flag("--partial");
         if (args.options.contains("--delays")) {
             try {
                 delays = parse_delays(args.option("--delays"));
@@ -123,10 +130,18 @@ int main(int argc, char** argv)
         std::error_code ignored;
         std::filesystem::remove(dir.result(), ignored);
         std::vector<std::string> warnings;
-        RunInput in = read_run(run, config, warnings);
+        Completeness check;
+        RunInput in;
+        try {
+            in = read_run(run, config, warnings, check, partial);
+        } catch (const IncompleteRun& e) {
+            throw IncompleteRun(run + ": " + e.what());
+        }
         in.delays = delays;
         for (const std::string& w : warnings)
             std::cerr << "swarm-metrics: warning: " << w << "\n";
+        for (const std::string& m : check.missing)
+            std::cerr << "swarm-metrics: warning: incomplete (--partial): " << m << "\n";
 
         RunMetrics metrics;
         try {
@@ -137,11 +152,17 @@ int main(int argc, char** argv)
         }
         const std::filesystem::path out = dir.result();
         std::ofstream file(out);
-        file << to_json(metrics);
-        if (!file)
+        file << to_json(metrics, check, warnings, partial);
+        file.close(); // a full disk shows at the flush, not before
+        if (!file) {
+            std::filesystem::remove(out, ignored);
             throw LogError(out.string() + ": cannot write");
-        if (!quiet)
+        }
+        if (!quiet) {
             print_timeline(metrics);
+            for (const int k : check.dead)
+                std::printf("  robot %d was declared dead by the world\n", k);
+        }
     } catch (const std::exception& e) {
         std::cerr << "swarm-metrics: " << e.what() << "\n";
         return 1;
