@@ -36,7 +36,10 @@ TEST(Durable, AKillNineAtARandomTickLeavesAWholeLineLogAndAResultNamingTheDeadRo
     std::printf("killing robot %d at tick %d\n", victim, at_tick);
 
     const auto runs = runs_root("kill_nine");
-    const auto pid = start_swarm(runs, "run", small_swarm(robots, 15.0, 3));
+    // 60 s of sim time: an unloaded machine runs 4 robots at ~2 ms a tick, so the run must outlast
+    // the kill (a tick from 40 to 130, noticed by polling the trace) by hundreds of ticks.
+    const double duration = 60.0;
+    const auto pid = start_swarm(runs, "run", small_swarm(robots, duration, 3));
     const auto dir = runs + "/run";
     ASSERT_TRUE(wait_for_file_lines(dir + "/trace.tsv", 1 + static_cast<std::size_t>(robots * at_tick), 60.0));
     const auto pids = read_pids(dir);
@@ -55,7 +58,7 @@ TEST(Durable, AKillNineAtARandomTickLeavesAWholeLineLogAndAResultNamingTheDeadRo
     EXPECT_EQ(metrics::torn_line(text), 0u) << "lines are written whole, one write per tick";
     const auto record = metrics::parse_robot_events(text, victim, log, true);
     EXPECT_FALSE(record.final.has_value());
-    ASSERT_EQ(run_sim(runs, "sim", small_swarm(robots, 15.0, 3)), 0);
+    ASSERT_EQ(run_sim(runs, "sim", small_swarm(robots, duration, 3)), 0);
     const std::string whole = read_file(runs + "/sim/events/" + node + ".jsonl");
     EXPECT_EQ(whole.substr(0, text.size()), text) << "not a prefix of the unkilled robot's log";
     const auto acked = summary_values(read_file(dir + "/world-summary.json"), "acknowledged");
