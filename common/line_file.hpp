@@ -22,6 +22,22 @@
 
 namespace swarm {
 
+/// Writes all of `text` to `fd` (again after a signal interrupts it); 0, or the errno of the
+/// failure (ENOSPC when the kernel takes nothing).
+inline int write_all(int fd, std::string_view text)
+{
+    std::size_t done = 0;
+    while (done < text.size()) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            return n < 0 ? errno : ENOSPC;
+        done += static_cast<std::size_t>(n);
+    }
+    return 0;
+}
+
 class LineFile {
 public:
     /// Creates or replaces `path`; throws FileError "cannot create <what> <path>: <reason>".
@@ -78,19 +94,10 @@ public:
 private:
     void write_pending()
     {
-        std::size_t done = 0;
-        while (done < m_pending.size()) {
-            const ssize_t n = ::write(m_fd, m_pending.data() + done, m_pending.size() - done);
-            if (n < 0 && errno == EINTR)
-                continue;
-            if (n <= 0) {
-                const int error = n < 0 ? errno : ENOSPC;
-                m_pending.clear(); // reported once; the caller ends the process
-                throw FileError("cannot write " + m_name + ": " + std::strerror(error));
-            }
-            done += static_cast<std::size_t>(n);
-        }
-        m_pending.clear();
+        const int error = write_all(m_fd, m_pending);
+        m_pending.clear(); // a failure is reported once; the caller ends the process
+        if (error != 0)
+            throw FileError("cannot write " + m_name + ": " + std::strerror(error));
     }
 
     int m_fd;

@@ -1,5 +1,7 @@
 #include "node/chain_files/key_file.hpp"
 
+#include "common/line_file.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -37,18 +39,9 @@ void write_key_file(const std::string& path, const chain::KeyPair& key)
         ::close(fd);
         fail(path, "cannot set mode 0600: " + errno_text(err));
     }
-    const std::string& text = *pem;
-    std::size_t done = 0;
-    while (done < text.size()) {
-        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0) {
-            const int err = errno;
-            ::close(fd);
-            fail(path, "cannot write: " + errno_text(err));
-        }
-        done += static_cast<std::size_t>(n);
+    if (const int err = write_all(fd, *pem); err != 0) {
+        ::close(fd);
+        fail(path, "cannot write: " + errno_text(err));
     }
     if (::close(fd) != 0)
         fail(path, "cannot write: " + errno_text(errno));
