@@ -56,4 +56,4 @@ glbs:
   imposed_delay: 10.0         # Δt, s, >= 0; paper, Table 1 (2.0-30.0 in steps of 0.1)
 
 dds:
-  domain: 0                   # DDS domain id in [0, 232] (Fast DDS default ports)
+  domain: auto                # DDS domain id in [0, 232] (Fast DDS default ports), or auto: one per run

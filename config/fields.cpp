@@ -192,6 +192,34 @@ Field integer(std::string_view path, At at, int lo, int hi, std::string_view exa
                  .example = example};
 }
 
+/// An int in [lo, hi], or `auto` (stored as `automatic`).
+template <class At>
+Field integer_or_auto(std::string_view path, At at, int lo, int hi, int automatic, std::string_view example,
+                      std::string_view note)
+{
+    return Field{.path = path,
+                 .read =
+                     [=](const Value& v, ScenarioConfig& c) {
+                         const std::string p(path);
+                         const YAML::Node& node = v.node();
+                         if (node.IsScalar() && !is_quoted(node) && node.Scalar() == "auto") {
+                             at(c) = automatic;
+                             return;
+                         }
+                         const std::string rule = "must be auto or an integer in [" + std::to_string(lo) + ", " +
+                                                  std::to_string(hi) + "]" + std::string(note) + ", got " +
+                                                  describe(node);
+                         if (!node.IsScalar() || is_quoted(node))
+                             fail(v.where(), p, rule);
+                         long long x = 0;
+                         if (yaml::parse_integer(node.Scalar(), x) != Parse::ok || x < lo || x > hi)
+                             fail(v.where(), p, rule);
+                         at(c) = static_cast<int>(x);
+                     },
+                 .write = [=](const ScenarioConfig& c) { return at(c) == automatic ? "auto" : std::to_string(at(c)); },
+                 .example = example};
+}
+
 /// Any std::uint64_t.
 template <class At> Field unsigned64(std::string_view path, At at, std::string_view example)
 {
@@ -467,7 +495,8 @@ const std::vector<Field>& fields()
         integer("glbs.delta_r_async", Member{&C::glbs, &GlbsConfig::delta_r_async}, 0, max_robots, "2"),
         number("glbs.imposed_delay", Member{&C::glbs, &GlbsConfig::imposed_delay}, non_negative, "2.5"),
 
-        integer("dds.domain", Member{&C::dds, &DdsConfig::domain}, 0, max_dds_domain, "7", " (Fast DDS default ports)"),
+        integer_or_auto("dds.domain", Member{&C::dds, &DdsConfig::domain}, 0, max_dds_domain, DdsConfig::auto_domain,
+                        "7", " (Fast DDS default ports)"),
     };
     return table;
 }

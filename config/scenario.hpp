@@ -93,7 +93,10 @@ struct GlbsConfig {
 };
 
 struct DdsConfig {
-    int domain = 0;
+    /// `auto` in a config: each run takes the domain its run id names (run/identity.hpp), so
+    /// that two runs on one host do not even discover each other.
+    static constexpr int auto_domain = -1;
+    int domain = auto_domain;
     friend bool operator==(const DdsConfig&, const DdsConfig&) = default;
 };
 

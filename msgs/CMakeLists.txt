@@ -26,6 +26,3 @@ add_library(swarm_dds STATIC
 add_library(swarm::dds ALIAS swarm_dds)
 target_link_libraries(swarm_dds PUBLIC swarm::msgs swarm::common PRIVATE swarm_warnings)
 
-# swarm-monitor: a passive participant that prints what a running swarm does.
-add_executable(swarm-monitor monitor_main.cpp)
-target_link_libraries(swarm-monitor PRIVATE swarm::dds swarm::config swarm_warnings)

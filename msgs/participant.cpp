@@ -53,14 +53,21 @@ fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
 
 } // namespace
 
-Participant::Participant(const ParticipantOptions& options)
+Participant::Participant(const ParticipantOptions& options) : m_run_partition("swarm/" + options.run.id)
 {
+    if (options.run.id.empty())
+        throw DdsError("a DDS participant needs its run's id");
     registerSwarmTypes(); // TypeObjects: content filters and generic tools need them
     auto qos = loopback_qos(options);
     m_participant = fdds::DomainParticipantFactory::get_instance()->create_participant(
-        static_cast<fdds::DomainId_t>(options.domain), qos);
+        static_cast<fdds::DomainId_t>(options.run.domain), qos);
     if (m_participant == nullptr)
-        throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain));
+        throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.run.domain));
+}
+
+std::string Participant::scoped(const std::string& partition) const
+{
+    return partition.empty() ? m_run_partition : m_run_partition + "/" + partition;
 }
 
 std::string robot_partition(std::uint32_t id) { return "robot/" + std::to_string(id); }
@@ -90,8 +97,7 @@ fdds::Publisher* Participant::publisher(const std::string& partition)
     auto& pub = m_publishers[partition];
     if (pub == nullptr) {
         fdds::PublisherQos qos = fdds::PUBLISHER_QOS_DEFAULT;
-        if (!partition.empty())
-            qos.partition().push_back(partition.c_str());
+        qos.partition().push_back(scoped(partition).c_str());
         pub = m_participant->create_publisher(qos);
         if (pub == nullptr)
             throw DdsError("cannot create a DDS publisher for partition '" + partition + "'");
@@ -104,8 +110,7 @@ fdds::Subscriber* Participant::subscriber(const std::string& partition)
     auto& sub = m_subscribers[partition];
     if (sub == nullptr) {
         fdds::SubscriberQos qos = fdds::SUBSCRIBER_QOS_DEFAULT;
-        if (!partition.empty())
-            qos.partition().push_back(partition.c_str());
+        qos.partition().push_back(scoped(partition).c_str());
         sub = m_participant->create_subscriber(qos);
         if (sub == nullptr)
             throw DdsError("cannot create a DDS subscriber for partition '" + partition + "'");

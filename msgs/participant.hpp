@@ -1,6 +1,8 @@
 #pragma once
 // The DDS edge every process shares: a loopback-only participant, the project's QoS, and small
 // typed reader/writer wrappers whose listeners only convert-free enqueue (the main loop does work).
+#include "msgs/run_scope.hpp"
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -33,10 +35,11 @@ public:
 };
 
 struct ParticipantOptions {
-    int domain = 0;
+    RunScope run;
     std::string name = "swarm";
     /// Fixed participant ids give fixed ports, so unicast discovery can find every peer
-    /// (world = 0, robot k = k + 1); -1 lets Fast DDS choose (monitors).
+    /// (world = 0, robot k = k + 1); -1 lets Fast DDS choose (monitors). A port that another
+    /// run holds (a shared domain) moves to the next free participant id's, still probed.
     int participant_id = -1;
     /// Unicast discovery probes 127.0.0.1 for participant ids 0..max_participant_id.
     int max_participant_id = 16;
@@ -69,7 +72,7 @@ struct TopicQos {
     static TopicQos chain_observer();
 };
 
-/// The partition that holds what is addressed to robot `id` alone.
+/// The partition, within a run, that holds what is addressed to robot `id` alone.
 std::string robot_partition(std::uint32_t id);
 /// A partition pattern that matches every robot_partition().
 inline constexpr const char* every_robot_partition = "robot/*";
@@ -105,9 +108,12 @@ public:
 
 private:
     fdds::Topic* find_or_create_topic(const std::string& name, const std::string& type_name);
+    /// `partition` ("" or "robot/K") within this participant's run.
+    std::string scoped(const std::string& partition) const;
     fdds::Publisher* publisher(const std::string& partition);
     fdds::Subscriber* subscriber(const std::string& partition);
 
+    std::string m_run_partition;
     fdds::DomainParticipant* m_participant = nullptr;
     std::map<std::string, fdds::Publisher*> m_publishers;   ///< by partition
     std::map<std::string, fdds::Subscriber*> m_subscribers; ///< by partition

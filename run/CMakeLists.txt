@@ -2,16 +2,28 @@
 # run directory's files (layout.hpp, header-only), the in-process runner and the metrics.
 # Nothing below includes it.
 
-# The processes of a DDS run: the world, one node per robot, and the keys and genesis before them.
+# A run's identity: its id (per launch) and the DDS scope it gives the run's processes.
+add_library(swarm_identity STATIC identity.cpp)
+add_library(swarm::identity ALIAS swarm_identity)
+target_link_libraries(swarm_identity PUBLIC swarm::scenario swarm::common PRIVATE swarm_warnings)
+
+# The processes of a DDS run: the world, one node per robot, and the keys, genesis and run id
+# before them; and a monitor, which watches a run.
 add_executable(swarm-world world_main.cpp)
-target_link_libraries(swarm-world PRIVATE swarm::world_dds swarm::config swarm_warnings)
+target_link_libraries(swarm-world PRIVATE swarm::world_dds swarm::identity swarm::config swarm_warnings)
 
 add_executable(swarm-node node_main.cpp)
-target_link_libraries(swarm-node PRIVATE swarm::node_dds swarm::chain_files swarm::config swarm_warnings)
+target_link_libraries(swarm-node PRIVATE swarm::node_dds swarm::chain_files swarm::identity swarm::config
+                      swarm_warnings)
 
-# swarm-keygen --config FILE [--set key=value ...] --out DIR: the run's keys and genesis.
+# swarm-keygen --config FILE [--set key=value ...] --out DIR: the run's keys, genesis and id.
 add_executable(swarm-keygen keygen_main.cpp)
-target_link_libraries(swarm-keygen PRIVATE swarm::robot swarm::chain_files swarm::config swarm_warnings)
+target_link_libraries(swarm-keygen PRIVATE swarm::robot swarm::chain_files swarm::identity swarm::config
+                      swarm_warnings)
+
+# swarm-monitor: a passive participant that prints what a running swarm does.
+add_executable(swarm-monitor monitor_main.cpp)
+target_link_libraries(swarm-monitor PRIVATE swarm::dds swarm::identity swarm::config swarm_warnings)
 
 # The in-process runner: world core + robot cores + an in-memory bus (no DDS).
 add_library(swarm_sim STATIC sim/in_process_swarm.cpp)

@@ -1,7 +1,8 @@
 // swarm-keygen --config FILE [--set key=value ...] --out DIR: writes every robot's key
-// (DIR/keys/robot-K.pem) and the run's genesis (DIR/genesis.yaml) before any process starts
-// (DESIGN.md "Genesis"). The keys are derived from the scenario seed (chain::derive_robot_key), so
-// the same config gives the same keys and the same block hashes: simulation keys, not secrets.
+// (DIR/keys/robot-K.pem), the run's genesis (DIR/genesis.yaml) and a new run id (DIR/run-id)
+// before any process starts (DESIGN.md "Genesis"). The keys are derived from the scenario seed
+// (chain::derive_robot_key), so the same config gives the same keys and the same block hashes: simulation keys, not
+// secrets.
 #include "config/command_line.hpp"
 
 #include "common/file_error.hpp"
@@ -10,6 +11,7 @@
 #include "node/chain_files/genesis_file.hpp"
 #include "node/chain_files/key_file.hpp"
 #include "node/robot/run_chain.hpp"
+#include "run/identity.hpp"
 #include "run/layout.hpp"
 
 #include <cmath>
@@ -23,9 +25,10 @@
 
 namespace {
 
-constexpr const char* usage = "usage: swarm-keygen [--config FILE] [--set key=value ...] --out DIR\n"
-                              "  writes DIR/keys/robot-K.pem and DIR/genesis.yaml; --config defaults to the shipped\n"
-                              "  config/default.yaml. Exit: 0 done, 1 error, 2 usage error.\n";
+constexpr const char* usage =
+    "usage: swarm-keygen [--config FILE] [--set key=value ...] --out DIR\n"
+    "  writes DIR/keys/robot-K.pem, DIR/genesis.yaml and a new DIR/run-id; --config defaults to the shipped\n"
+    "  config/default.yaml. Exit: 0 done, 1 error, 2 usage error.\n";
 
 } // namespace
 
@@ -51,8 +54,12 @@ int main(int argc, char** argv)
         const fs::path genesis_path = dir.genesis();
         swarm::chain_files::write_genesis_file(genesis_path.string(), genesis);
 
-        std::printf("swarm-keygen: %zu keys in %s, genesis %s (hash %s)\n", run.keys.size(), keys_dir.c_str(),
-                    genesis_path.c_str(), chain::to_hex(chain::genesis_hash(genesis)).c_str());
+        const std::string id = swarm::run::new_run_id();
+        swarm::run::write_run_id(dir, id);
+
+        std::printf("swarm-keygen: %zu keys in %s, genesis %s (hash %s), run id %s\n", run.keys.size(),
+                    keys_dir.c_str(), genesis_path.c_str(), chain::to_hex(chain::genesis_hash(genesis)).c_str(),
+                    id.c_str());
         return 0;
     });
 }

@@ -3,6 +3,7 @@
 // names them; programs get a RunDir from --run-dir (or --out, or RUN) and ask it for paths.
 //
 //   config.yaml               the effective config (swarm.sh via swarm-world --write-config, swarm-sim)
+//   run-id                    this launch's id, which keeps its DDS traffic apart (swarm-keygen)
 //   keys/robot-K.pem          robot K's key (swarm-keygen; swarm-node reads it)
 //   genesis.yaml              the genesis (swarm-keygen; swarm-node reads it)
 //   events/node-K.jsonl       robot K's event log (swarm-node, swarm-sim; swarm-metrics reads it)
@@ -31,6 +32,7 @@ public:
     const std::filesystem::path& root() const { return m_root; }
 
     std::filesystem::path config() const { return m_root / "config.yaml"; }
+    std::filesystem::path run_id() const { return m_root / "run-id"; }
     std::filesystem::path keys() const { return m_root / "keys"; }
     std::filesystem::path key(RobotId id) const { return keys() / ("robot-" + std::to_string(id) + ".pem"); }
     std::filesystem::path genesis() const { return m_root / "genesis.yaml"; }

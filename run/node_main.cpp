@@ -6,6 +6,7 @@
 #include "node/chain_files/genesis_file.hpp"
 #include "node/chain_files/key_file.hpp"
 #include "node/dds/node_adapter.hpp"
+#include "run/identity.hpp"
 #include "run/layout.hpp"
 
 #include <cstdio>
@@ -36,11 +37,13 @@ int main(int argc, char** argv)
         auto key = swarm::chain_files::read_key_file(dir.key(robot_id).string());
         if (!genesis.sealer_index(key.address()))
             throw std::runtime_error("robot " + std::to_string(id) + "'s key is not a sealer of the genesis");
+        const auto scope = swarm::run::run_scope(config, dir);
         std::filesystem::create_directories(dir.events());
 
         swarm::dds::install_stop_handlers();
         swarm::robot::RobotNode robot(config, genesis, robot_id, std::move(key));
-        swarm::node::NodeAdapter node(config, robot, dir.event_log(robot_id).string(), dir.stats(robot_id).string());
+        swarm::node::NodeAdapter node(config, scope, robot, dir.event_log(robot_id).string(),
+                                      dir.stats(robot_id).string());
         return static_cast<int>(node.run());
     });
 }

@@ -2,6 +2,7 @@
 // The one world process: owns the clock, the arena, every body and the fire.
 #include "config/command_line.hpp"
 #include "msgs/process.hpp"
+#include "run/identity.hpp"
 #include "run/layout.hpp"
 #include "world/core/world.hpp"
 #include "world/dds/world_adapter.hpp"
@@ -18,7 +19,8 @@ namespace {
 constexpr const char* usage =
     "usage: swarm-world [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE]\n"
     "       swarm-world [--config FILE] [--set key=value ...] --write-config FILE\n"
-    "  the world of the run in DIR (on domain dds.domain), or validate and write the effective config and exit;\n"
+    "  the world of the run in DIR (on domain dds.domain; auto: the one its run-id names), or validate and write the "
+    "effective config and exit;\n"
     "  --config defaults to the shipped config/default.yaml. Exit: 0 done, 1 error (also: not every node\n"
     "  came up within clock.startup_timeout), 2 usage error.\n";
 
@@ -42,16 +44,18 @@ int main(int argc, char** argv)
             return 0;
         }
 
+        const auto scope = swarm::run::run_scope(config, dir);
         swarm::dds::install_stop_handlers();
         swarm::world::World world(config);
         if (!links_file.empty())
             world.script_links(swarm::world::read_link_script(links_file, world.robot_count()));
         swarm::world::TraceWriter trace(dir.trace().string());
         swarm::world::FireLog fire_log(dir.fire_log().string());
-        swarm::world::WorldAdapter adapter(config, world, trace, fire_log);
-        std::fprintf(stderr, "swarm-world: %d robots, %.1f s of sim time, %s clock, domain %d\n", config.swarm.robots,
-                     config.clock.duration, config.clock.mode == swarm::ClockMode::lockstep ? "lockstep" : "realtime",
-                     config.dds.domain);
+        swarm::world::WorldAdapter adapter(config, scope, world, trace, fire_log);
+        std::fprintf(stderr, "swarm-world: %d robots, %.1f s of sim time, %s clock, run %s on domain %d\n",
+                     config.swarm.robots, config.clock.duration,
+                     config.clock.mode == swarm::ClockMode::lockstep ? "lockstep" : "realtime", scope.id.c_str(),
+                     scope.domain);
         const auto summary = adapter.run();
         trace.close();
         fire_log.close();

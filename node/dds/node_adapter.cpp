@@ -64,14 +64,15 @@ struct TickReport {
 struct NodeAdapter::Impl {
     using ChainWriter = dds::Writer<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType>;
 
-    Impl(const ScenarioConfig& cfg, robot::RobotNode& r, const std::string& log_path, std::string stats)
-        : config(cfg), robot(r), id(r.id()), who("swarm-node " + std::to_string(id)),
+    Impl(const ScenarioConfig& cfg, const dds::RunScope& run_scope, robot::RobotNode& r, const std::string& log_path,
+         std::string stats)
+        : config(cfg), domain(run_scope.domain), robot(r), id(r.id()), who("swarm-node " + std::to_string(id)),
           lockstep(cfg.clock.mode == ClockMode::lockstep), log(log_path, "event log"), stats_path(std::move(stats)),
           // A node gives up on a killed peer's unsent messages after half the dead-robot timeout,
           // so that it still answers in time and only the killed robot is declared dead.
           inbox(r.id(), cfg.clock.dead_robot_timeout / 2.0),
-          participant(dds::ParticipantOptions{cfg.dds.domain, "swarm-node-" + std::to_string(id),
-                                              static_cast<int>(id) + 1, cfg.swarm.robots + 8}),
+          participant(dds::ParticipantOptions{run_scope, "swarm-node-" + std::to_string(id), static_cast<int>(id) + 1,
+                                              cfg.swarm.robots + 8}),
           tick_reader(
               participant, topics::tick, dds::TopicQos{},
               [this](swarm_msgs::Tick&& t) {
@@ -119,7 +120,7 @@ struct NodeAdapter::Impl {
         while (!stop && (tick_reader.matched() == 0 || sensors_reader.matched() == 0)) {
             if (dds::seconds_since(since) >= config.clock.startup_timeout) {
                 std::fprintf(stderr, "swarm-node %u: no world on domain %d after %g s (clock.startup_timeout)\n", id,
-                             config.dds.domain, config.clock.startup_timeout);
+                             domain, config.clock.startup_timeout);
                 return false;
             }
             mailbox.wait(0.05, [] { return false; });
@@ -237,6 +238,7 @@ struct NodeAdapter::Impl {
     }
 
     ScenarioConfig config;
+    int domain; ///< the run's DDS domain, for messages
     robot::RobotNode& robot;
     RobotId id;
     std::string who; ///< "swarm-node K", for stderr
@@ -259,9 +261,9 @@ struct NodeAdapter::Impl {
     std::uint64_t bytes_out = 0; ///< CDR payload bytes of chain messages (for the benchmark)
 };
 
-NodeAdapter::NodeAdapter(const ScenarioConfig& config, robot::RobotNode& robot, const std::string& event_log,
-                         const std::string& stats)
-    : m_impl(std::make_unique<Impl>(config, robot, event_log, stats))
+NodeAdapter::NodeAdapter(const ScenarioConfig& config, const dds::RunScope& run, robot::RobotNode& robot,
+                         const std::string& event_log, const std::string& stats)
+    : m_impl(std::make_unique<Impl>(config, run, robot, event_log, stats))
 {
 }
 

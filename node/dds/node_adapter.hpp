@@ -1,5 +1,6 @@
 #pragma once
 #include "config/scenario.hpp"
+#include "msgs/run_scope.hpp"
 #include "node/robot/robot_node.hpp"
 
 #include <memory>
@@ -16,9 +17,10 @@ enum class NodeExit { finished = 0, world_lost = 3, no_world = 4 };
 /// acknowledges the tick.
 class NodeAdapter {
 public:
-    /// `event_log`: the path of the node's JSON-lines event log; `stats`: of its traffic figures.
-    NodeAdapter(const ScenarioConfig& config, robot::RobotNode& robot, const std::string& event_log,
-                const std::string& stats);
+    /// `run`: the DDS scope of the run (its domain and id); `event_log`: the path of the node's
+    /// JSON-lines event log; `stats`: of its traffic figures.
+    NodeAdapter(const ScenarioConfig& config, const dds::RunScope& run, robot::RobotNode& robot,
+                const std::string& event_log, const std::string& stats);
     ~NodeAdapter();
     NodeAdapter(const NodeAdapter&) = delete;
     NodeAdapter& operator=(const NodeAdapter&) = delete;

@@ -1,6 +1,7 @@
 # System tests: the real swarm-world and swarm-node processes over Fast DDS, started by
 # launch/swarm.sh inside a private network namespace with a private /dev/shm (needs root).
-add_executable(system_swarm swarm_test.cpp chain_test.cpp fire_test.cpp durable_test.cpp run_helpers.cpp)
+add_executable(system_swarm swarm_test.cpp chain_test.cpp fire_test.cpp durable_test.cpp isolation_test.cpp
+                            run_helpers.cpp)
 target_link_libraries(system_swarm PRIVATE swarm::metrics_io GTest::gtest_main swarm_warnings)
 target_compile_definitions(system_swarm PRIVATE
     SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -10,7 +11,8 @@ gtest_discover_tests(system_swarm TEST_PREFIX "system." PROPERTIES LABELS system
 
 # A hostile participant for the chain system tests.
 add_executable(swarm-inject inject_main.cpp)
-target_link_libraries(swarm-inject PRIVATE swarm::node_dds swarm::chain_files swarm::config swarm_warnings)
+target_link_libraries(swarm-inject PRIVATE swarm::node_dds swarm::chain_files swarm::identity swarm::config
+                      swarm_warnings)
 add_dependencies(system_swarm swarm-inject swarm-sim swarm-keygen swarm-metrics swarm-monitor)
 
 # launch/sweep.sh end to end on a tiny grid (swarm-sim in-process: no DDS, no root).

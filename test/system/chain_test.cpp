@@ -104,9 +104,9 @@ TEST(Chain, BadMessagesFromAHostileParticipantAreRejectedAndCountedAndNodesKeepR
     // Inside one private namespace: the swarm, and the injector once the genesis exists.
     script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '" << runs << "' --name run --links '" << links
            << "' --set swarm.robots=4 --set arena.area=1 --set clock.duration=40 --set dds.domain=" << domain
-           << " & swarm=$!; while [ ! -f '" << runs << "/run/genesis.yaml' ]; do sleep 0.1; done; '" << SWARM_BUILD_DIR
-           << "/test/system/swarm-inject' --domain " << domain << " --robots 4 --target 2 --at 150 --genesis '" << runs
-           << "/run/genesis.yaml' > '" << runs << "/inject.log' 2>&1; wait $swarm";
+           << " & swarm=$!; while [ ! -f '" << runs << "/run/run-id' ]; do sleep 0.1; done; '" << SWARM_BUILD_DIR
+           << "/test/system/swarm-inject' --run-dir '" << runs << "/run' --target 2 --at 150 > '" << runs
+           << "/inject.log' 2>&1; wait $swarm";
     const auto status = run_script_in_netns(script.str());
     ASSERT_EQ(status, 0) << read_file(runs + "/run/logs/world.log");
     ASSERT_TRUE(read_file(runs + "/inject.log").find("sent 6 bad messages") != std::string::npos)
@@ -171,8 +171,9 @@ TEST(Chain, AMonitorAttachedToARunningSwarmSeesTheWorldAndTheChainTraffic)
     std::ostringstream script;
     script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '" << runs
            << "' --name run --set swarm.robots=6 --set arena.area=1 --set clock.duration=30 --set dds.domain=" << domain
-           << " >/dev/null 2>&1 & swarm=$!; '" << SWARM_BUILD_DIR << "/msgs/swarm-monitor' --domain " << domain
-           << " --robots 6 --seconds 60 > '" << runs << "/monitor.txt'; wait $swarm";
+           << " >/dev/null 2>&1 & swarm=$!; while [ ! -f '" << runs << "/run/run-id' ]; do sleep 0.1; done; '"
+           << SWARM_BUILD_DIR << "/run/swarm-monitor' --run-dir '" << runs << "/run' --seconds 60 > '" << runs
+           << "/monitor.txt'; wait $swarm";
     const auto status = run_script_in_netns(script.str());
     ASSERT_EQ(status, 0);
     const auto lines = read_lines(runs + "/monitor.txt");

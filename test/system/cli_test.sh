@@ -25,7 +25,7 @@ node=$build/run/swarm-node
 keygen=$build/run/swarm-keygen
 sim=$build/run/swarm-sim
 metrics=$build/run/swarm-metrics
-monitor=$build/msgs/swarm-monitor
+monitor=$build/run/swarm-monitor
 inject=$build/test/system/swarm-inject
 
 # expect RC NEEDLE SENTENCE -- CMD...: CMD exits RC and its stderr contains NEEDLE.
@@ -82,21 +82,25 @@ expect 2 "--id: 'abc' is not an integer in [0, 20]" "A node id that is no number
     "$node" --id abc --run-dir "$tmp/none"
 expect 2 "--id: '21' is not an integer in [0, 20]" "A node id beyond the swarm is refused" -- \
     "$node" --id 21 --run-dir "$tmp/none"
-expect 2 "--robots: 'abc' is not an integer in [1, 1000]" "The monitor refuses a robot count that is no number" -- \
-    "$monitor" --robots abc
-expect 2 "--domain: '7.5' is not an integer in [0, 232]" "The monitor refuses a fractional domain" -- \
-    "$monitor" --robots 4 --domain 7.5
 expect 2 "--at: 'soon' is not an integer" "The injector refuses a tick that is no number" -- \
-    "$inject" --robots 4 --genesis g.yaml --at soon
+    "$inject" --run-dir "$tmp/none" --at soon
+# A prepared run of 4 robots (config, keys, genesis, run id), with no process started.
+mkdir "$tmp/four"
+"$world" --set swarm.robots=4 --write-config "$tmp/four/config.yaml"
+"$keygen" --config "$tmp/four/config.yaml" --out "$tmp/four" >/dev/null
+mkdir "$tmp/noid" "$tmp/badid"
+cp "$tmp/four/config.yaml" "$tmp/noid/"
+cp "$tmp/four/config.yaml" "$tmp/badid/"
+echo "../../etc" >"$tmp/badid/run-id"
 expect 2 "--target: '4' is not an integer in [0, 3]" "The injector refuses a target beyond the swarm" -- \
-    "$inject" --robots 4 --genesis g.yaml --target 4
+    "$inject" --run-dir "$tmp/four" --target 4
 expect 2 "--stop-after-ready: '1e9' is not a number in [0, 1000000]" "swarm-sim bounds --stop-after-ready" -- \
     "$sim" --run-dir "$tmp/sim" --stop-after-ready 1e9
 expect 2 "--delays: bad number 'x'" "swarm-metrics refuses a --delays that is no range" -- \
     "$metrics" "$tmp/none" --delays 0:x:1
 
 # 3. No uncaught exception: a message and the usage, exit 2.
-expect 2 "swarm-inject: --genesis is required" "The injector without arguments says what it needs" -- "$inject"
+expect 2 "swarm-inject: --run-dir is required" "The injector without arguments says what it needs" -- "$inject"
 grep -q '^usage: swarm-inject' "$tmp/err" && pass "... and prints its usage" || fail "swarm-inject printed no usage"
 expect 2 "swarm-metrics: RUN is required" "swarm-metrics without a run says so" -- "$metrics"
 expect 2 "swarm-node: --id is required" "A node without --id says so" -- "$node" --run-dir "$tmp/none"
@@ -105,10 +109,14 @@ expect 1 "genesis.yaml" "A node whose run directory has no genesis names the mis
 
 # 4. Bounded ranges and unknown options.
 expect 2 "--seconds: '-1' is not a number in [0, 1000000]" "The monitor refuses negative seconds" -- \
-    "$monitor" --robots 4 --seconds -1
-expect 2 "unknown option '--bogus'" "The monitor refuses an unknown option" -- "$monitor" --robots 4 --bogus 1
-expect 2 "unknown option '--config'" "The monitor, which loads no scenario, refuses --config" -- \
-    "$monitor" --robots 4 --config x.yaml
+    "$monitor" --run-dir "$tmp/four" --seconds -1
+expect 2 "unknown option '--bogus'" "The monitor refuses an unknown option" -- "$monitor" --run-dir "$tmp/four" --bogus 1
+expect 2 "unknown option '--config'" "The monitor, which takes its run's scenario, refuses --config" -- \
+    "$monitor" --run-dir "$tmp/four" --config x.yaml
+expect 2 "swarm-monitor: --run-dir is required" "The monitor without a run says what it needs" -- "$monitor"
+expect 1 "run-id: missing" "A run directory without a run id is refused, naming the file" -- \
+    "$monitor" --run-dir "$tmp/noid"
+expect 1 "run-id: not a run id" "A run id that is no id is refused" -- "$monitor" --run-dir "$tmp/badid"
 expect 2 "more than 10000 values" "swarm-metrics refuses a --delays range of a billion values" -- \
     "$metrics" "$tmp/none" --delays 0:1e9:1e-9
 expect 2 "unknown option '--bogus'" "swarm-metrics refuses an unknown option" -- "$metrics" "$tmp/none" --bogus

@@ -1,9 +1,10 @@
-// swarm-inject: a hostile test participant. Joins a running swarm's DDS domain, waits for tick
+// swarm-inject: a hostile test participant. Joins a running swarm (it knows the run's id), waits for tick
 // --at, then sends robot --target one chain message of each bad kind: malformed samples, a
 // message from an unknown robot, one stamped at a tick when its sender was not linked, a block
 // sealed by a key outside the genesis, a transaction with a forged signature. Exits 0 when sent.
 #include "SwarmPubSubTypes.h"
 #include "config/command_line.hpp"
+#include "config/loader.hpp"
 #include "msgs/participant.hpp"
 #include "msgs/process.hpp"
 #include "msgs/topics.hpp"
@@ -11,6 +12,7 @@
 #include "node/chain/keys.hpp"
 #include "node/chain_files/genesis_file.hpp"
 #include "node/dds/chain_convert.hpp"
+#include "run/identity.hpp"
 
 #include <atomic>
 #include <cstdio>
@@ -24,18 +26,21 @@ int inject(int argc, char** argv)
 {
     using namespace swarm;
     const auto args = parse_command_line(
-        argc, argv,
-        CommandLineSpec{.options = {"--domain", "--robots", "--target", "--at", "--genesis"}, .scenario = false});
-    const std::string genesis_path = args.required("--genesis");
-    const int domain = static_cast<int>(args.integer("--domain", 0, 232, 0));
-    const int robots = static_cast<int>(args.integer("--robots", 2, 1000));
-    const int target = static_cast<int>(args.integer("--target", 0, robots - 1, 0));
+        argc, argv, CommandLineSpec{.options = {"--run-dir", "--target", "--at"}, .scenario = false});
+    const run::RunDir dir(args.required("--run-dir"));
     Tick at = static_cast<Tick>(args.integer("--at", 0, 1'000'000'000, 50));
-    const auto genesis = chain_files::read_genesis_file(genesis_path);
+    const auto config = load_config(dir.config().string());
+    const int robots = config.swarm.robots;
+    if (robots < 2)
+        throw std::runtime_error("the run has " + std::to_string(robots) +
+                                 " robot: a message from a linked robot needs 2");
+    const int target = static_cast<int>(args.integer("--target", 0, robots - 1, 0));
+    const auto genesis = chain_files::read_genesis_file(dir.genesis().string());
     const auto receiver = static_cast<RobotId>(target);
     const RobotId sender = receiver == 0 ? 1 : 0; // a real robot, linked to the target
 
-    swarm::dds::Participant participant(swarm::dds::ParticipantOptions{domain, "swarm-inject", robots + 2, robots + 8});
+    swarm::dds::Participant participant(
+        swarm::dds::ParticipantOptions{run::run_scope(config, dir), "swarm-inject", robots + 2, robots + 8});
     std::atomic<Tick> now{0};
     swarm::dds::Reader<swarm_msgs::Tick, swarm_msgs::TickPubSubType> ticks(
         participant, topics::tick, swarm::dds::TopicQos{}, [&](swarm_msgs::Tick&& t) { now = t.tick(); });
@@ -90,8 +95,8 @@ int inject(int argc, char** argv)
 }
 
 constexpr const char* usage =
-    "usage: swarm-inject --robots N --genesis FILE [--domain D] [--target K] [--at TICK]\n"
-    "  joins the swarm of N robots (in [2, 1000]) on DDS domain D (in [0, 232], default 0), waits for\n"
+    "usage: swarm-inject --run-dir DIR [--target K] [--at TICK]\n"
+    "  joins the running swarm of the run in DIR (of N >= 2 robots), waits for\n"
     "  tick TICK (in [0, 1000000000], default 50; at least 100) and sends robot K (in [0, N), default 0)\n"
     "  six bad chain messages. Exit: 0 sent, 1 error, 2 usage error.\n";
 

@@ -31,9 +31,9 @@ struct Latest {
 } // namespace
 
 struct WorldAdapter::Impl {
-    Impl(const ScenarioConfig& cfg, World& w, TraceWriter& t, FireLog& f)
+    Impl(const ScenarioConfig& cfg, const dds::RunScope& run, World& w, TraceWriter& t, FireLog& f)
         : config(cfg), world(w), trace(t), fire_log(f), latest(static_cast<std::size_t>(cfg.swarm.robots)),
-          participant(dds::ParticipantOptions{cfg.dds.domain, "swarm-world", 0, cfg.swarm.robots + 8}),
+          participant(dds::ParticipantOptions{run, "swarm-world", 0, cfg.swarm.robots + 8}),
           keyed(dds::TopicQos::per_robot_state(cfg.swarm.robots)),
           tick_writer(participant, topics::tick, dds::TopicQos{}),
           links_writer(participant, topics::links, dds::TopicQos{}),
@@ -81,8 +81,9 @@ struct WorldAdapter::Impl {
     std::vector<Behaviour> behaviour; ///< last reported per robot, for the trace and monitors
 };
 
-WorldAdapter::WorldAdapter(const ScenarioConfig& config, World& world, TraceWriter& trace, FireLog& fire_log)
-    : m_impl(std::make_unique<Impl>(config, world, trace, fire_log))
+WorldAdapter::WorldAdapter(const ScenarioConfig& config, const dds::RunScope& run, World& world, TraceWriter& trace,
+                           FireLog& fire_log)
+    : m_impl(std::make_unique<Impl>(config, run, world, trace, fire_log))
 {
     m_impl->behaviour.assign(world.robot_count(), Behaviour::detect_fire);
 }

@@ -1,5 +1,6 @@
 #pragma once
 #include "config/scenario.hpp"
+#include "msgs/run_scope.hpp"
 #include "world/core/world.hpp"
 #include "world/io/fire_log.hpp"
 #include "world/io/trace_writer.hpp"
@@ -32,7 +33,9 @@ public:
 /// state; collects actuations; runs the clock in lockstep or realtime mode (DESIGN.md "Time").
 class WorldAdapter {
 public:
-    WorldAdapter(const ScenarioConfig& config, World& world, TraceWriter& trace, FireLog& fire_log);
+    /// `run`: the DDS scope of the run (its domain and id), which only its own nodes share.
+    WorldAdapter(const ScenarioConfig& config, const dds::RunScope& run, World& world, TraceWriter& trace,
+                 FireLog& fire_log);
     ~WorldAdapter();
     WorldAdapter(const WorldAdapter&) = delete;
     WorldAdapter& operator=(const WorldAdapter&) = delete;

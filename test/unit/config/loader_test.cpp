@@ -158,7 +158,12 @@ TEST(LoaderErrors, OutOfRange)
     EXPECT_STARTS_WITH(error_of("swarm:\n  robots: 99999999999999999999\n"),
                        "x.yaml:2: swarm.robots: must be in [1, 1000]");
     EXPECT_STARTS_WITH(error_of("robot:\n  body_radius: 0\n"), "x.yaml:2: robot.body_radius: must be > 0");
-    EXPECT_STARTS_WITH(error_of("dds:\n  domain: 233\n"), "x.yaml:2: dds.domain: must be in [0, 232]");
+    EXPECT_STARTS_WITH(error_of("dds:\n  domain: 233\n"),
+                       "x.yaml:2: dds.domain: must be auto or an integer in [0, 232]");
+    EXPECT_STARTS_WITH(error_of("dds:\n  domain: 'auto'\n"),
+                       "x.yaml:2: dds.domain: must be auto or an integer in [0, 232]");
+    EXPECT_STARTS_WITH(error_of("dds:\n  domain: 7.5\n"),
+                       "x.yaml:2: dds.domain: must be auto or an integer in [0, 232]");
     EXPECT_STARTS_WITH(error_of("glbs:\n  r_est: 0\n"), "x.yaml:2: glbs.r_est: must be in [1, 1000]");
     EXPECT_STARTS_WITH(error_of("glbs:\n  delta_r_sync: -1\n"), "x.yaml:2: glbs.delta_r_sync: must be in [0, 1000]");
     EXPECT_STARTS_WITH(error_of("glbs:\n  imposed_delay: -0.1\n"), "x.yaml:2: glbs.imposed_delay: must be >= 0");
@@ -279,7 +284,8 @@ TEST(Overrides, WrongTypeOrRangeNamesTheOverride)
 {
     EXPECT_EQ(error_of_set("arena.area=abc", "arena:\n  area: 14\n"),
               "--set arena.area=abc: arena.area: expected a number, got 'abc'");
-    EXPECT_STARTS_WITH(error_of_set("dds.domain=300"), "--set dds.domain=300: dds.domain: must be in [0, 232]");
+    EXPECT_STARTS_WITH(error_of_set("dds.domain=300"),
+                       "--set dds.domain=300: dds.domain: must be auto or an integer in [0, 232]");
     EXPECT_STARTS_WITH(error_of_set("arena.area="), "--set arena.area=: arena.area: expected a number, got nothing");
     EXPECT_STARTS_WITH(error_of_set("arena.area=[1, 2"),
                        "--set arena.area=[1, 2: arena.area: the value is not valid YAML");
@@ -351,6 +357,15 @@ TEST(ToYaml, RoundTripsEveryField)
     const std::string text = to_yaml(c);
     EXPECT_CONTAINS(text, "  robots: 17\n");
     EXPECT_EQ(load_config_text(text, "snap"), c);
+}
+
+TEST(ToYaml, AnAutomaticDomainIsTheDefaultAndRoundTripsAsAuto)
+{
+    const auto c = load_config(default_yaml);
+    EXPECT_EQ(c.dds.domain, DdsConfig::auto_domain);
+    EXPECT_CONTAINS(to_yaml(c), "  domain: auto\n");
+    EXPECT_EQ(load_config_text(to_yaml(c), "snap"), c);
+    EXPECT_EQ(load_config_text("dds:\n  domain: 0\n", "x.yaml").dds.domain, 0);
 }
 
 TEST(ToYaml, DefaultSnapshotWritesRobotsExplicitly)

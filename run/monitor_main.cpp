@@ -1,13 +1,15 @@
-// swarm-monitor --domain D --robots N [--seconds S]
-// A passive participant: joins a running swarm's DDS domain (loopback only) and prints, once per
+// swarm-monitor --run-dir DIR [--seconds S]
+// A passive participant: joins the running swarm of a run directory (loopback only) and prints, once per
 // second of sim time, the tick, what the robots are doing, the fire, and the chain traffic it
 // saw (every robot's partition). Reads only; sends nothing.
 #include "SwarmPubSubTypes.h"
 #include "common/robot_io.hpp"
 #include "config/command_line.hpp"
+#include "config/loader.hpp"
 #include "msgs/participant.hpp"
 #include "msgs/process.hpp"
 #include "msgs/topics.hpp"
+#include "run/identity.hpp"
 
 #include <cstdio>
 #include <map>
@@ -33,8 +35,8 @@ const char* kind_name(int k)
 }
 
 constexpr const char* usage =
-    "usage: swarm-monitor --robots N [--domain D] [--seconds S]\n"
-    "  joins the swarm on DDS domain D (in [0, 232], default 0) of N robots (in [1, 1000]) and prints\n"
+    "usage: swarm-monitor --run-dir DIR [--seconds S]\n"
+    "  joins the running swarm of the run in DIR (its config.yaml and run-id say where) and prints\n"
     "  what it does once per sim second, for S wall s (in [0, 1000000]; 0, the default: until the\n"
     "  world goes away or Ctrl-C). Exit: 0 done, 1 error, 2 usage error.\n";
 
@@ -43,26 +45,27 @@ constexpr const char* usage =
 int main(int argc, char** argv)
 {
     using namespace swarm;
-    int domain = 0, robots = 0;
+    std::string run_dir;
     double seconds = 0; // 0: until Ctrl-C
-    // The monitor loads no scenario (the swarm it joins has its own): --config and --set are
-    // not among its options.
+    // The monitor takes the run's own scenario: --config and --set are not among its options.
     const int parsed = run_tool("swarm-monitor", usage, [&] {
-        const auto args = parse_command_line(
-            argc, argv, CommandLineSpec{.options = {"--domain", "--robots", "--seconds"}, .scenario = false});
-        domain = static_cast<int>(args.integer("--domain", 0, 232, 0));
-        robots = static_cast<int>(args.integer("--robots", 1, 1000)); // it sizes unicast discovery
+        const auto args =
+            parse_command_line(argc, argv, CommandLineSpec{.options = {"--run-dir", "--seconds"}, .scenario = false});
+        run_dir = args.required("--run-dir");
         seconds = args.number("--seconds", 0.0, 1e6, 0.0);
         return -1;
     });
     if (parsed != -1)
         return parsed;
     try {
+        const swarm::run::RunDir dir(run_dir);
+        const auto config = load_config(dir.config().string());
+        const int robots = config.swarm.robots; // it sizes unicast discovery
         swarm::dds::install_stop_handlers();
         Seen seen;
         // A participant id above every robot's (robot k is k + 1), so the swarm's probes find it.
-        swarm::dds::Participant participant(
-            swarm::dds::ParticipantOptions{domain, "swarm-monitor", robots + 3, robots + 8});
+        swarm::dds::Participant participant(swarm::dds::ParticipantOptions{swarm::run::run_scope(config, dir),
+                                                                           "swarm-monitor", robots + 3, robots + 8});
         swarm::dds::Reader<swarm_msgs::WorldState, swarm_msgs::WorldStatePubSubType> world(
             participant, topics::world, swarm::dds::TopicQos{}, [&](swarm_msgs::WorldState&& w) {
                 std::lock_guard lock(seen.mutex);

@@ -1,0 +1,70 @@
+#include "run/identity.hpp"
+
+#include "common/file_error.hpp"
+#include "common/line_file.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <fstream>
+#include <random>
+
+namespace swarm::run {
+
+namespace {
+
+constexpr std::size_t id_digits = 16;
+
+bool is_run_id(const std::string& text)
+{
+    return text.size() == id_digits && std::all_of(text.begin(), text.end(), [](char c) {
+               return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+           });
+}
+
+} // namespace
+
+std::string new_run_id()
+{
+    std::random_device source; // /dev/urandom: an identity, never part of a run's behaviour
+    const std::uint64_t bits = (static_cast<std::uint64_t>(source()) << 32) | source();
+    static constexpr char hex[] = "0123456789abcdef";
+    std::string id(id_digits, '0');
+    for (std::size_t i = 0; i < id_digits; ++i)
+        id[i] = hex[(bits >> (4 * (id_digits - 1 - i))) & 0xf];
+    return id;
+}
+
+void write_run_id(const RunDir& dir, const std::string& id)
+{
+    LineFile file(dir.run_id().string(), "run id");
+    file.line(id);
+    file.close();
+}
+
+std::string read_run_id(const RunDir& dir)
+{
+    const std::string path = dir.run_id().string();
+    std::ifstream in(path);
+    if (!in)
+        throw FileError(path + ": missing: swarm-keygen gives every run an id (launch/swarm.sh runs it)");
+    std::string id;
+    std::getline(in, id);
+    if (!is_run_id(id))
+        throw FileError(path + ": not a run id (" + std::to_string(id_digits) + " hex digits)");
+    return id;
+}
+
+int domain_of(const std::string& id)
+{
+    constexpr std::uint64_t domains = 232; // [1, 232]: Fast DDS's highest domain with default ports
+    return 1 + static_cast<int>(std::stoull(id, nullptr, 16) % domains);
+}
+
+dds::RunScope run_scope(const ScenarioConfig& config, const RunDir& dir)
+{
+    const std::string id = read_run_id(dir);
+    const int domain = config.dds.domain == DdsConfig::auto_domain ? domain_of(id) : config.dds.domain;
+    return dds::RunScope{domain, id};
+}
+
+} // namespace swarm::run

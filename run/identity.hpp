@@ -1,0 +1,27 @@
+#pragma once
+// A run's identity: a random id per launch, kept in the run directory (RunDir::run_id()) and
+// outside the config, the chain and every log, so that a rerun of the same config and seed is
+// byte-identical while its DDS traffic stays apart from any other run's (docs/decisions.md
+// "Run identity").
+#include "config/scenario.hpp"
+#include "msgs/run_scope.hpp"
+#include "run/layout.hpp"
+
+#include <string>
+
+namespace swarm::run {
+
+/// 16 lowercase hex digits from the operating system's random source: distinct per launch,
+/// even for two launches of one config and seed.
+std::string new_run_id();
+/// Writes `id` to dir.run_id(); a failed write throws swarm::FileError.
+void write_run_id(const RunDir& dir, const std::string& id);
+/// The run's id, or a swarm::FileError naming the file when it is missing or not an id.
+std::string read_run_id(const RunDir& dir);
+/// The DDS domain an `auto` domain stands for: one of [1, 232] named by the id (0 stays free
+/// for tools that assume the default domain).
+int domain_of(const std::string& id);
+/// The DDS scope of the run in `dir`: its id, and dds.domain or, for `auto`, domain_of(id).
+dds::RunScope run_scope(const ScenarioConfig& config, const RunDir& dir);
+
+} // namespace swarm::run
