@@ -461,6 +461,15 @@ std::string to_yaml(const ScenarioConfig& c)
     return out.str();
 }
 
+std::vector<std::string> config_differences(const ScenarioConfig& a, const ScenarioConfig& b)
+{
+    std::vector<std::string> out;
+    for (const Field& f : fields())
+        if (const auto va = f.write(a), vb = f.write(b); va != vb)
+            out.push_back(std::string(f.path) + ": " + va + ", not " + vb);
+    return out;
+}
+
 std::vector<ConfigKey> config_keys()
 {
     std::vector<ConfigKey> out;

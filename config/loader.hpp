@@ -34,6 +34,9 @@ ScenarioConfig load_config_text(const std::string& text, const std::string& name
 /// back the same ScenarioConfig.
 std::string to_yaml(const ScenarioConfig& config);
 
+/// Each key whose value differs between `a` and `b`, as "key.path: A, not B" (snapshot values).
+std::vector<std::string> config_differences(const ScenarioConfig& a, const ScenarioConfig& b);
+
 /// Writes to_yaml(config) to `path` (created or replaced); throws FileError "cannot write PATH".
 void write_config_file(const std::string& path, const ScenarioConfig& config);
 

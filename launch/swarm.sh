@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Launch a swarm: one swarm-world and one swarm-node per robot, over Fast DDS on this machine.
 #
-# usage: launch/swarm.sh [CONFIG] [--set key=value ...] [--name NAME] [--runs DIR] [--links FILE]
+# usage: launch/swarm.sh [CONFIG] [--set key=value ...] [--name NAME [--force]] [--runs DIR] [--links FILE]
 #
+# --name NAME names the run directory; an existing one is refused (exit 2, untouched) unless
+# --force is given, which replaces it (only a run directory: one with a config.yaml).
 # --links FILE scripts the link mask (tests and experiments; format in world/io/link_script_file.hpp).
 #
 # Creates the run directory RUNS/NAME/ (default runs/<config>-<time>/; its files are listed in
@@ -25,6 +27,7 @@ sets=()
 name=
 runs=$here/runs
 links=
+force=
 # An option's value, or a usage error naming the option when there is none.
 need_value() {
     [ $# -ge 2 ] || { echo "swarm.sh: $1 needs a value (--help for the usage)" >&2; exit 2; }
@@ -39,22 +42,45 @@ while [ $# -gt 0 ]; do
         --name) name=$2; shift 2 ;;
         --runs) runs=$2; shift 2 ;;
         --links) links=$(cd "$(dirname "$2")" && pwd)/$(basename "$2"); shift 2 ;;
+        --force) force=1; shift ;;
         -h|--help) awk 'NR == 1 { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$0"; exit 0 ;;
         -*) echo "swarm.sh: unknown option $1" >&2; exit 2 ;;
         *) config=$1; shift ;;
     esac
 done
+[ -z "$force" ] || [ -n "$name" ] || { echo "swarm.sh: --force replaces a named run: it needs --name" >&2; exit 2; }
 for bin in "$world_bin" "$node_bin" "$keygen_bin" "$metrics_bin"; do
     [ -x "$bin" ] || { echo "swarm.sh: $bin is missing: build first (see README)" >&2; exit 2; }
 done
-[ -n "$name" ] || name=$(basename "$config" .yaml)-$(date +%Y%m%d-%H%M%S)
-run=$runs/$name
-mkdir -p "$run/logs"
-rm -f "$run/pids"
+# Validate once, up front, before any directory is touched; every process gets this snapshot.
+mkdir -p "$runs"
+validated=$(mktemp "$runs/.config.XXXXXX")
+trap 'rm -f "$validated"' EXIT
+"$world_bin" --config "$config" ${sets[@]+"${sets[@]}"} --write-config "$validated"
 
-# Validate once, up front, and give every process the same snapshot.
+# Claim the run directory: mkdir fails when it exists, even when two launches race for it.
+if [ -n "$name" ]; then
+    run=$runs/$name
+    if [ -e "$run" ] && [ -n "$force" ]; then
+        [ -f "$run/config.yaml" ] || { echo "swarm.sh: $run is not a run directory (no config.yaml): not replaced" >&2; exit 2; }
+        rm -rf "$run"
+    fi
+    mkdir "$run" 2>/dev/null || { echo "swarm.sh: run directory $run exists: --force replaces it" >&2; exit 2; }
+else
+    # The default name, made unique when two launches start within one second.
+    base=$runs/$(basename "$config" .yaml)-$(date +%Y%m%d-%H%M%S)
+    run=$base
+    for ((n = 2; ; n++)); do
+        mkdir "$run" 2>/dev/null && break
+        [ "$n" -le 100 ] || { echo "swarm.sh: cannot create a run directory $base-N in $runs" >&2; exit 1; }
+        run=$base-$n
+    done
+fi
+mkdir "$run/logs"
 snapshot=$run/config.yaml # run/layout.hpp's RunDir::config()
-"$world_bin" --config "$config" ${sets[@]+"${sets[@]}"} --write-config "$snapshot"
+chmod 644 "$validated"
+mv "$validated" "$snapshot"
+trap - EXIT
 robots=$(awk '/^swarm:/{s=1;next} /^[^ #]/{s=0} s && $1=="robots:"{print $2}' "$snapshot")
 [ -n "$robots" ] || { echo "swarm.sh: no swarm.robots in $snapshot" >&2; exit 1; }
 # Every robot's key and the genesis exist before any process starts (DESIGN.md "Genesis").

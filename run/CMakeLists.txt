@@ -2,10 +2,11 @@
 # run directory's files (layout.hpp, header-only), the in-process runner and the metrics.
 # Nothing below includes it.
 
-# A run's identity: its id (per launch) and the DDS scope it gives the run's processes.
-add_library(swarm_identity STATIC identity.cpp)
+# What makes a process one of a run's: the run's id (per launch), the DDS scope it gives, and
+# the config snapshot every process of the run shares.
+add_library(swarm_identity STATIC identity.cpp run_config.cpp)
 add_library(swarm::identity ALIAS swarm_identity)
-target_link_libraries(swarm_identity PUBLIC swarm::scenario swarm::common PRIVATE swarm_warnings)
+target_link_libraries(swarm_identity PUBLIC swarm::config swarm::common PRIVATE swarm_warnings)
 
 # The processes of a DDS run: the world, one node per robot, and the keys, genesis and run id
 # before them; and a monitor, which watches a run.

@@ -1,6 +1,6 @@
 // swarm-node --id K --run-dir DIR [--config FILE] [--set key=value ...]
-// One robot, one process. Reads DIR/keys/robot-K.pem and DIR/genesis.yaml (swarm-keygen), writes
-// DIR/events/node-K.jsonl.
+// One robot, one process. Reads DIR/config.yaml, DIR/keys/robot-K.pem, DIR/genesis.yaml and
+// DIR/run-id (swarm-keygen), writes DIR/events/node-K.jsonl.
 #include "config/command_line.hpp"
 #include "msgs/process.hpp"
 #include "node/chain_files/genesis_file.hpp"
@@ -8,6 +8,7 @@
 #include "node/dds/node_adapter.hpp"
 #include "run/identity.hpp"
 #include "run/layout.hpp"
+#include "run/run_config.hpp"
 
 #include <cstdio>
 #include <exception>
@@ -18,7 +19,8 @@ namespace {
 
 constexpr const char* usage =
     "usage: swarm-node --id K --run-dir DIR [--config FILE] [--set key=value ...]\n"
-    "  robot K (in [0, swarm.robots)) of the run in DIR; --config defaults to the shipped config/default.yaml.\n"
+    "  robot K (in [0, swarm.robots)) of the run in DIR, with the run's DIR/config.yaml (a --config or\n"
+    "  --set that contradicts it is refused).\n"
     "  Exit: 0 the run finished, 1 error, 2 usage error, 3 the world went away,\n"
     "        4 no world appeared within clock.startup_timeout.\n";
 
@@ -30,7 +32,7 @@ int main(int argc, char** argv)
         const auto args = swarm::parse_command_line(argc, argv, {"--id", "--run-dir"});
         (void)args.required("--id");
         const swarm::run::RunDir dir(args.required("--run-dir"));
-        const auto config = args.load();
+        const auto config = swarm::run::join_run_config(args, dir);
         const long long id = args.integer("--id", 0, config.swarm.robots - 1);
         const auto robot_id = static_cast<swarm::RobotId>(id);
         const auto genesis = swarm::chain_files::read_genesis_file(dir.genesis().string());

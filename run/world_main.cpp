@@ -4,6 +4,7 @@
 #include "msgs/process.hpp"
 #include "run/identity.hpp"
 #include "run/layout.hpp"
+#include "run/run_config.hpp"
 #include "world/core/world.hpp"
 #include "world/dds/world_adapter.hpp"
 #include "world/dds/world_summary.hpp"
@@ -19,10 +20,11 @@ namespace {
 constexpr const char* usage =
     "usage: swarm-world [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE]\n"
     "       swarm-world [--config FILE] [--set key=value ...] --write-config FILE\n"
-    "  the world of the run in DIR (on domain dds.domain; auto: the one its run-id names), or validate and write the "
-    "effective config and exit;\n"
-    "  --config defaults to the shipped config/default.yaml. Exit: 0 done, 1 error (also: not every node\n"
-    "  came up within clock.startup_timeout), 2 usage error.\n";
+    "  the world of the run in DIR, with the run's DIR/config.yaml (a --config or --set that contradicts\n"
+    "  it is refused), on domain dds.domain (auto: the one DIR/run-id names);\n"
+    "  or validate --config (default: the shipped config/default.yaml) and --set, write the effective\n"
+    "  config and exit. Exit: 0 done, 1 error (also: not every node came up within\n"
+    "  clock.startup_timeout), 2 usage error.\n";
 
 } // namespace
 
@@ -38,11 +40,11 @@ int main(int argc, char** argv)
             throw swarm::UsageError("--write-config takes neither --run-dir nor --links");
         const swarm::run::RunDir dir(args.option("--run-dir"));
         const std::string links_file = args.option("--links");
-        const auto config = args.load();
         if (write_only) {
-            swarm::write_config_file(args.option("--write-config"), config);
+            swarm::write_config_file(args.option("--write-config"), args.load());
             return 0;
         }
+        const auto config = swarm::run::join_run_config(args, dir);
 
         const auto scope = swarm::run::run_scope(config, dir);
         swarm::dds::install_stop_handlers();

@@ -46,16 +46,32 @@ expect() {
 }
 
 if [ "$mode" = no-world ]; then
-    # A run directory whose keys and genesis exist, and no world on the domain.
-    "$keygen" --out "$tmp/run" >/dev/null
+    # A run directory whose config, keys and genesis exist, and no world on the domain.
+    mkdir "$tmp/run"
+    "$world" --set clock.startup_timeout=2 --write-config "$tmp/run/config.yaml"
+    "$keygen" --config "$tmp/run/config.yaml" --out "$tmp/run" >/dev/null
     start=$SECONDS
     expect 4 "swarm-node 0: no world on domain" \
         "A node that sees no world within clock.startup_timeout says so and exits 4" -- \
-        bash "$src/test/system/in_netns.sh" "$node" --id 0 --run-dir "$tmp/run" --set clock.startup_timeout=2
+        bash "$src/test/system/in_netns.sh" "$node" --id 0 --run-dir "$tmp/run"
     grep -qF "after 2 s (clock.startup_timeout)" "$tmp/err" && pass "... naming the timeout" \
         || fail "the message names no timeout: $(cat "$tmp/err")"
     [ $((SECONDS - start)) -lt 30 ] && pass "It gives up in about clock.startup_timeout" \
         || fail "the node took $((SECONDS - start)) s to give up"
+
+    # --force replaces a finished run: nothing of the old one is left beside the new one.
+    mkdir -p "$tmp/runs/old/events"
+    cp "$tmp/run/config.yaml" "$tmp/runs/old/"
+    echo stale >"$tmp/runs/old/events/node-7.jsonl"
+    rc=0
+    bash "$src/test/system/in_netns.sh" "$src/launch/swarm.sh" --runs "$tmp/runs" --name old --force \
+        --set swarm.robots=2 --set clock.duration=1 >"$tmp/out" 2>"$tmp/err" || rc=$?
+    if [ "$rc" -eq 0 ] && [ -s "$tmp/runs/old/result.json" ] && [ ! -e "$tmp/runs/old/events/node-7.jsonl" ]; then
+        pass "swarm.sh --force replaces a run directory, old files and all"
+    else
+        fail "swarm.sh --force: exit $rc, $(ls "$tmp/runs/old/events" 2>&1 | tr '\n' ' ')"
+        cat "$tmp/err" >&2
+    fi
     [ "$failures" -eq 0 ] || { echo "$failures check(s) failed" >&2; exit 1; }
     exit 0
 fi
@@ -75,15 +91,6 @@ for tool in "$world" "$node" "$keygen" "$sim" "$metrics" "$monitor" "$inject" \
 done
 expect 0 "" "Help wins over an unknown option before it" -- "$node" --bogus 1 --help
 
-# 2. Strict numbers, named in the message.
-expect 2 "--id: '1x' is not an integer in [0, 20]" "A node id with trailing garbage is refused" -- \
-    "$node" --id 1x --run-dir "$tmp/none"
-expect 2 "--id: 'abc' is not an integer in [0, 20]" "A node id that is no number is refused naming --id" -- \
-    "$node" --id abc --run-dir "$tmp/none"
-expect 2 "--id: '21' is not an integer in [0, 20]" "A node id beyond the swarm is refused" -- \
-    "$node" --id 21 --run-dir "$tmp/none"
-expect 2 "--at: 'soon' is not an integer" "The injector refuses a tick that is no number" -- \
-    "$inject" --run-dir "$tmp/none" --at soon
 # A prepared run of 4 robots (config, keys, genesis, run id), with no process started.
 mkdir "$tmp/four"
 "$world" --set swarm.robots=4 --write-config "$tmp/four/config.yaml"
@@ -92,6 +99,16 @@ mkdir "$tmp/noid" "$tmp/badid"
 cp "$tmp/four/config.yaml" "$tmp/noid/"
 cp "$tmp/four/config.yaml" "$tmp/badid/"
 echo "../../etc" >"$tmp/badid/run-id"
+
+# 2. Strict numbers, named in the message.
+expect 2 "--id: '1x' is not an integer in [0, 3]" "A node id with trailing garbage is refused" -- \
+    "$node" --id 1x --run-dir "$tmp/four"
+expect 2 "--id: 'abc' is not an integer in [0, 3]" "A node id that is no number is refused naming --id" -- \
+    "$node" --id abc --run-dir "$tmp/four"
+expect 2 "--id: '4' is not an integer in [0, 3]" "A node id beyond the swarm is refused" -- \
+    "$node" --id 4 --run-dir "$tmp/four"
+expect 2 "--at: 'soon' is not an integer" "The injector refuses a tick that is no number" -- \
+    "$inject" --run-dir "$tmp/none" --at soon
 expect 2 "--target: '4' is not an integer in [0, 3]" "The injector refuses a target beyond the swarm" -- \
     "$inject" --run-dir "$tmp/four" --target 4
 expect 2 "--stop-after-ready: '1e9' is not a number in [0, 1000000]" "swarm-sim bounds --stop-after-ready" -- \
@@ -104,8 +121,16 @@ expect 2 "swarm-inject: --run-dir is required" "The injector without arguments s
 grep -q '^usage: swarm-inject' "$tmp/err" && pass "... and prints its usage" || fail "swarm-inject printed no usage"
 expect 2 "swarm-metrics: RUN is required" "swarm-metrics without a run says so" -- "$metrics"
 expect 2 "swarm-node: --id is required" "A node without --id says so" -- "$node" --run-dir "$tmp/none"
-expect 1 "genesis.yaml" "A node whose run directory has no genesis names the missing file, exit 1" -- \
+expect 1 "none/config.yaml: missing" "A node whose run directory has no config names the missing file, exit 1" -- \
     "$node" --id 0 --run-dir "$tmp/none"
+expect 1 "genesis.yaml" "A node whose run directory has no genesis names the missing file, exit 1" -- \
+    "$node" --id 0 --run-dir "$tmp/noid"
+expect 1 "contradict the run's $tmp/four/config.yaml: chain.period: 2.0, not 1.0" \
+    "A node refuses a --set that contradicts the run's snapshot, naming the key and both values" -- \
+    "$node" --id 0 --run-dir "$tmp/four" --set chain.period=1
+expect 1 "seed: 1, not 9; swarm.robots: 4, not 21" \
+    "A world refuses a --config and --set that contradict the run's snapshot, naming every key" -- \
+    "$world" --run-dir "$tmp/four" --config "$src/config/default.yaml" --set seed=9
 
 # 4. Bounded ranges and unknown options.
 expect 2 "--seconds: '-1' is not a number in [0, 1000000]" "The monitor refuses negative seconds" -- \
@@ -145,6 +170,22 @@ for opt in --set --name --runs --links; do
     expect 2 "swarm.sh: $opt needs a value" "swarm.sh $opt without a value is a usage error" -- \
         bash "$src/launch/swarm.sh" "$opt"
 done
+
+# 8. launch/swarm.sh never mixes two runs' files: a reused --name is refused unless --force.
+mkdir -p "$tmp/runs/old/events" "$tmp/runs/other"
+cp "$tmp/four/config.yaml" "$tmp/runs/old/"
+echo stale >"$tmp/runs/old/events/node-7.jsonl"
+expect 2 "swarm.sh: run directory $tmp/runs/old exists: --force replaces it" \
+    "swarm.sh refuses to reuse a run directory" -- bash "$src/launch/swarm.sh" --runs "$tmp/runs" --name old
+[ -s "$tmp/runs/old/events/node-7.jsonl" ] && [ -z "$(ls -A "$tmp/runs" | grep -v '^old$\|^other$')" ] \
+    && pass "... and leaves it, and the runs directory, as they were" || fail "the refused launch touched $tmp/runs"
+expect 2 "not a run directory (no config.yaml): not replaced" "--force replaces only a run directory" -- \
+    bash "$src/launch/swarm.sh" --runs "$tmp/runs" --name other --force
+expect 2 "--force replaces a named run: it needs --name" "--force without --name is a usage error" -- \
+    bash "$src/launch/swarm.sh" --force
+expect 1 "chain.period" "A bad config is refused before a run directory is claimed" -- \
+    bash "$src/launch/swarm.sh" --runs "$tmp/runs" --name new --set chain.period=-1
+[ ! -e "$tmp/runs/new" ] && pass "... and none is" || fail "a refused config left $tmp/runs/new"
 
 # Nothing above wrote into the CWD.
 if [ -z "$(ls -A "$tmp/cwd")" ]; then pass "No tool wrote into the current directory"

@@ -359,6 +359,14 @@ TEST(ToYaml, RoundTripsEveryField)
     EXPECT_EQ(load_config_text(text, "snap"), c);
 }
 
+TEST(ConfigDifferences, NameEveryKeyThatDiffersWithBothValuesAndNothingForEqualConfigs)
+{
+    const auto a = load_config(default_yaml);
+    EXPECT_TRUE(config_differences(a, a).empty());
+    const auto b = load_config(default_yaml, {parse_override("chain.period=1.5"), parse_override("seed=9")});
+    EXPECT_EQ(config_differences(a, b), (std::vector<std::string>{"seed: 1, not 9", "chain.period: 2.0, not 1.5"}));
+}
+
 TEST(ToYaml, AnAutomaticDomainIsTheDefaultAndRoundTripsAsAuto)
 {
     const auto c = load_config(default_yaml);
