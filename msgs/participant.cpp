@@ -6,7 +6,10 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <memory>
+#include <sys/statvfs.h>
 
 namespace swarm::dds {
 
@@ -14,6 +17,37 @@ namespace {
 
 using eprosima::fastrtps::rtps::IPLocator;
 using eprosima::fastrtps::rtps::Locator_t;
+
+/// What one participant's shared-memory transport takes of /dev/shm: its segment and its two
+/// ports measured 654 KB (549,408 + 2 × 52,416 bytes); with a margin, 1 MiB.
+constexpr std::uint64_t shm_per_participant = std::uint64_t{1} << 20;
+
+/// Free bytes in /dev/shm; 0 when it cannot be read (then shared memory is not used either).
+std::uint64_t shm_free()
+{
+    struct statvfs fs {};
+    if (::statvfs("/dev/shm", &fs) != 0)
+        return 0;
+    return static_cast<std::uint64_t>(fs.f_bavail) * fs.f_frsize;
+}
+
+/// Whether this participant may use shared memory. Fast DDS maps its segment and writes into it
+/// as it goes: on a full /dev/shm the write is a SIGBUS. The room asked for is the whole run's,
+/// so that processes that start together and check before any of them has written cannot
+/// overcommit it; one that starts later sees what the others took.
+bool shm_has_room(const ParticipantOptions& options)
+{
+    const std::uint64_t need = shm_per_participant * static_cast<std::uint64_t>(std::max(options.run_participants, 1));
+    const std::uint64_t free = shm_free();
+    if (free >= need)
+        return true;
+    std::fprintf(stderr,
+                 "%s: /dev/shm has %llu KiB free, less than the %llu KiB the run's %d participants need for "
+                 "shared memory: this one uses UDP on 127.0.0.1 only\n",
+                 options.name.c_str(), static_cast<unsigned long long>(free >> 10),
+                 static_cast<unsigned long long>(need >> 10), options.run_participants);
+    return false;
+}
 
 fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
 {
@@ -26,8 +60,9 @@ fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
     qos.wire_protocol().participant_id = options.participant_id;
 
     qos.transport().use_builtin_transports = false;
-    qos.transport().user_transports.push_back(
-        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+    if (shm_has_room(options))
+        qos.transport().user_transports.push_back(
+            std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
     udp->interfaceWhiteList.emplace_back("127.0.0.1");
     udp->maxInitialPeersRange = static_cast<std::uint32_t>(options.max_participant_id + 1);

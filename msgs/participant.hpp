@@ -43,6 +43,9 @@ struct ParticipantOptions {
     int participant_id = -1;
     /// Unicast discovery probes 127.0.0.1 for participant ids 0..max_participant_id.
     int max_participant_id = 16;
+    /// How many participants the run has (world and nodes): shared memory is used only when
+    /// /dev/shm has room for all of theirs, else this participant goes UDP-only (and says so).
+    int run_participants = 1;
 };
 
 /// How a topic keeps and delivers samples. Every topic here is reliable; state topics keep the
@@ -77,8 +80,9 @@ std::string robot_partition(std::uint32_t id);
 /// A partition pattern that matches every robot_partition().
 inline constexpr const char* every_robot_partition = "robot/*";
 
-/// A domain participant that never leaves this machine: shared memory plus UDPv4 bound to
-/// 127.0.0.1, and unicast discovery on loopback (multicast on `lo` is off on most hosts).
+/// A domain participant that never leaves this machine: shared memory (when /dev/shm has room)
+/// plus UDPv4 bound to 127.0.0.1, and unicast discovery on loopback (multicast on `lo` is off
+/// on most hosts).
 class Participant {
 public:
     explicit Participant(const ParticipantOptions& options);

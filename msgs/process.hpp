@@ -9,6 +9,9 @@ namespace swarm::dds {
 
 /// Set by SIGINT or SIGTERM after install_stop_handlers().
 const std::atomic<bool>& stop_requested();
+/// SIGINT and SIGTERM ask the process to stop; SIGBUS, which Fast DDS's shared-memory transport
+/// raises when /dev/shm fills up under it, ends it with exit 1 and a message that names /dev/shm
+/// instead of a silent death.
 void install_stop_handlers();
 
 /// Wall-clock helpers for the adapters (cores never see a clock).

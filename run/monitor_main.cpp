@@ -64,8 +64,8 @@ int main(int argc, char** argv)
         swarm::dds::install_stop_handlers();
         Seen seen;
         // A participant id above every robot's (robot k is k + 1), so the swarm's probes find it.
-        swarm::dds::Participant participant(swarm::dds::ParticipantOptions{swarm::run::run_scope(config, dir),
-                                                                           "swarm-monitor", robots + 3, robots + 8});
+        swarm::dds::Participant participant(swarm::dds::ParticipantOptions{
+            swarm::run::run_scope(config, dir), "swarm-monitor", robots + 3, robots + 8, robots + 2});
         swarm::dds::Reader<swarm_msgs::WorldState, swarm_msgs::WorldStatePubSubType> world(
             participant, topics::world, swarm::dds::TopicQos{}, [&](swarm_msgs::WorldState&& w) {
                 std::lock_guard lock(seen.mutex);

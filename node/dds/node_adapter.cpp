@@ -72,7 +72,7 @@ struct NodeAdapter::Impl {
           // so that it still answers in time and only the killed robot is declared dead.
           inbox(r.id(), cfg.clock.dead_robot_timeout / 2.0),
           participant(dds::ParticipantOptions{run_scope, "swarm-node-" + std::to_string(id), static_cast<int>(id) + 1,
-                                              cfg.swarm.robots + 8}),
+                                              cfg.swarm.robots + 8, cfg.swarm.robots + 1}),
           tick_reader(
               participant, topics::tick, dds::TopicQos{},
               [this](swarm_msgs::Tick&& t) {

@@ -24,6 +24,24 @@ std::vector<std::string> small_swarm(int robots, double duration, std::uint64_t 
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
+/// A bash script that does what launch/swarm.sh does for a run in `dir` (which must not exist),
+/// with `prepare` run between the preparation and the start, to plant a fault in the directory
+/// (swarm.sh itself claims only a new directory).
+std::string launch_by_hand(const std::string& dir, int robots, const std::vector<std::string>& sets,
+                           const std::string& prepare)
+{
+    const std::string bin = std::string(SWARM_BUILD_DIR) + "/run/";
+    std::string script = "mkdir -p '" + dir + "/logs' && '" + bin + "swarm-world'";
+    for (const auto& s : sets)
+        script += " --set " + s;
+    script += " --write-config '" + dir + "/config.yaml' && '" + bin + "swarm-keygen' --config '" + dir +
+              "/config.yaml' --out '" + dir + "' >/dev/null && " + prepare + " && { pids=; for k in $(seq 0 " +
+              std::to_string(robots - 1) + "); do '" + bin + "swarm-node' --id $k --run-dir '" + dir + "' >'" + dir +
+              "/logs/node-'$k'.log' 2>&1 & pids=\"$pids $!\"; done; '" + bin + "swarm-world' --run-dir '" + dir +
+              "' >'" + dir + "/logs/world.log' 2>&1; status=$?; sleep 2; kill $pids 2>/dev/null; wait; exit $status; }";
+    return script;
+}
+
 TEST(Durable, AKillNineAtARandomTickLeavesAWholeLineLogAndAResultNamingTheDeadRobot)
 {
     const char* given = std::getenv("SWARM_KILL_SEED");
@@ -88,11 +106,10 @@ TEST(Durable, ASwarmWorldWhoseTraceIsOnAFullDiskEndsTheRunWithAnErrorNamingTheFi
 {
     const auto runs = runs_root("full_disk_world");
     const auto dir = runs + "/run";
-    std::filesystem::create_directories(dir);
     // /dev/full: every write fails with ENOSPC.
-    std::filesystem::create_symlink("/dev/full", dir + "/trace.tsv");
-    const auto run = run_swarm(runs, "run", small_swarm(2, 5.0, 1));
-    EXPECT_NE(run.status, 0);
+    const int status =
+        run_script_in_netns(launch_by_hand(dir, 2, small_swarm(2, 5.0, 1), "ln -s /dev/full '" + dir + "/trace.tsv'"));
+    EXPECT_NE(status, 0);
     const std::string world = read_file(dir + "/logs/world.log");
     EXPECT_TRUE(has(world, "swarm-world: cannot write trace file " + dir + "/trace.tsv: No space left on device"))
         << world;
@@ -100,18 +117,34 @@ TEST(Durable, ASwarmWorldWhoseTraceIsOnAFullDiskEndsTheRunWithAnErrorNamingTheFi
     EXPECT_FALSE(std::filesystem::exists(dir + "/result.json"));
 }
 
+TEST(Durable, ASwarmWhoseDevShmIsFullRunsOverUdpSaysSoAndWritesTheBytesOfAnyRun)
+{
+    // Before: every process died of SIGBUS, silently. A 1 MiB /dev/shm holds one participant's
+    // segment, not the run's three.
+    const auto runs = runs_root("full_shm");
+    const auto sets = small_swarm(2, 20.0, 4);
+    ::setenv("SWARM_SHM_SIZE", "1M", 1);
+    const auto run = run_swarm(runs, "run", sets);
+    ::unsetenv("SWARM_SHM_SIZE");
+    ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
+    EXPECT_TRUE(has(read_file(run.dir + "/logs/world.log"), "swarm-world: /dev/shm has 1024 KiB free"))
+        << read_file(run.dir + "/logs/world.log");
+    for (int k = 0; k < 2; ++k)
+        EXPECT_TRUE(has(read_file(run.dir + "/logs/node-" + std::to_string(k) + ".log"), "uses UDP on 127.0.0.1 only"));
+    ASSERT_EQ(run_sim(runs, "sim", sets), 0);
+    for (const char* file : {"/events/node-0.jsonl", "/events/node-1.jsonl", "/trace.tsv", "/heads.txt"})
+        EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << file << " differs";
+    EXPECT_FALSE(read_file(run.dir + "/events/node-0.jsonl").empty());
+}
+
 TEST(Durable, NodesWhoseEventLogsAreOnAFullDiskExitWithAnErrorNamingTheirLog)
 {
     const auto runs = runs_root("full_disk_nodes");
     const auto dir = runs + "/run";
-    std::filesystem::create_directories(dir + "/events");
     // A one-page tmpfs in the test's private mount namespace: full after the first 4 KiB.
-    std::string script = "mount -t tmpfs -o size=4k tmpfs " + dir + "/events && " + SWARM_SOURCE_DIR +
-                         "/launch/swarm.sh --runs " + runs + " --name run";
-    for (const auto& s : small_swarm(2, 20.0, 1))
-        script += " --set " + s;
-    script += "; true";
-    (void)run_script_in_netns(script);
+    (void)run_script_in_netns(
+        launch_by_hand(dir, 2, small_swarm(2, 20.0, 1),
+                       "mkdir '" + dir + "/events' && mount -t tmpfs -o size=4k tmpfs '" + dir + "/events'"));
     // The first node to fill the page fails on its event log; one whose log fit may fail on
     // its traffic figures instead. Either way: an error naming the file, no silent end.
     int event_log_errors = 0;

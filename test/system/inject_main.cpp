@@ -39,8 +39,8 @@ int inject(int argc, char** argv)
     const auto receiver = static_cast<RobotId>(target);
     const RobotId sender = receiver == 0 ? 1 : 0; // a real robot, linked to the target
 
-    swarm::dds::Participant participant(
-        swarm::dds::ParticipantOptions{run::run_scope(config, dir), "swarm-inject", robots + 2, robots + 8});
+    swarm::dds::Participant participant(swarm::dds::ParticipantOptions{run::run_scope(config, dir), "swarm-inject",
+                                                                       robots + 2, robots + 8, robots + 2});
     std::atomic<Tick> now{0};
     swarm::dds::Reader<swarm_msgs::Tick, swarm_msgs::TickPubSubType> ticks(
         participant, topics::tick, swarm::dds::TopicQos{}, [&](swarm_msgs::Tick&& t) { now = t.tick(); });

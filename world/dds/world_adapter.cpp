@@ -33,7 +33,7 @@ struct Latest {
 struct WorldAdapter::Impl {
     Impl(const ScenarioConfig& cfg, const dds::RunScope& run, World& w, TraceWriter& t, FireLog& f)
         : config(cfg), world(w), trace(t), fire_log(f), latest(static_cast<std::size_t>(cfg.swarm.robots)),
-          participant(dds::ParticipantOptions{run, "swarm-world", 0, cfg.swarm.robots + 8}),
+          participant(dds::ParticipantOptions{run, "swarm-world", 0, cfg.swarm.robots + 8, cfg.swarm.robots + 1}),
           keyed(dds::TopicQos::per_robot_state(cfg.swarm.robots)),
           tick_writer(participant, topics::tick, dds::TopicQos{}),
           links_writer(participant, topics::links, dds::TopicQos{}),
