@@ -1,0 +1,111 @@
+#!/usr/bin/env bash
+# Prints one table of how a lockstep DDS swarm scales with its size (issue 11): for each N and
+# each packing (robots per swarm-node process; 1 = one process per robot), the time until every
+# robot is ready, wall s per sim s, node CPU per robot tick, RSS per robot, and the DDS samples
+# and chain bytes per sim s. Figures only: nothing is asserted. Each run is in a private network
+# namespace like the system tests (needs root); runs that fail are reported as such.
+#   test/bench/scale_bench.sh [--sizes 7,21,42,84,168] [--packs 1] [--sim SECONDS] [--startup S]
+# Defaults: all five sizes, one process per robot, 20 s of sim time, 600 s startup timeout.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build=${SWARM_BUILD_DIR:-$here/build}
+sizes=7,21,42,84,168
+packs=1
+sim=20
+startup=600
+while [ $# -gt 0 ]; do
+    case $1 in
+        --sizes) sizes=$2; shift 2 ;;
+        --packs) packs=$2; shift 2 ;;
+        --sim) sim=$2; shift 2 ;;
+        --startup) startup=$2; shift 2 ;;
+        -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        *) echo "scale_bench.sh: unknown argument $1" >&2; exit 2 ;;
+    esac
+done
+runs=$(mktemp -d)
+trap 'rm -rf "$runs"' EXIT
+hz=$(getconf CLK_TCK)
+
+# CPU seconds (user + system) of the node processes in RUN/pids, from /proc.
+node_cpu() {
+    awk '$1 == "node" { print $3 }' "$1/pids" | while read -r pid; do
+        cut -d' ' -f14,15 "/proc/$pid/stat" 2>/dev/null || true
+    done | awk -v hz="$hz" '{ s += $1 + $2 } END { printf "%.3f", s / hz }'
+}
+# KiB of resident memory of the node processes in RUN/pids.
+node_rss() {
+    awk '$1 == "node" { print $3 }' "$1/pids" | while read -r pid; do
+        awk '/VmRSS/ { print $2 }' "/proc/$pid/status" 2>/dev/null || true
+    done | awk '{ s += $1 } END { print s + 0 }'
+}
+# Ticks in RUN's trace so far (a header, then one line per robot and tick).
+ticks_traced() { echo $(( ( $( (wc -l <"$1/trace.tsv") 2>/dev/null || echo 1) - 1) / $2 )); }
+
+bench_one() { # N PACK
+    local n=$1 pack=$2 name=n$1-p$2 area
+    area=$(awk -v n="$n" 'BEGIN { printf "%.3f", n / 3 }') # the default density, 3 robots/m²
+    local dir=$runs/$name
+    local pack_arg=()
+    [ "$pack" = 1 ] || pack_arg=(--pack "$pack")
+    export -f node_cpu node_rss ticks_traced
+    SWARM_BUILD_DIR=$build hz=$hz "$here/test/system/in_netns.sh" bash -c '
+        dir=$1 n=$2 sim=$3; shift 3
+        start=$(date +%s.%N)
+        "$@" >"$dir.out" 2>&1 &
+        launch=$!
+        # Ready: the world traced tick 0.
+        until [ "$(ticks_traced "$dir" "$n")" -ge 1 ] || ! kill -0 $launch 2>/dev/null; do sleep 0.1; done
+        echo "ready $(awk -v a="$start" -v b="$(date +%s.%N)" "BEGIN { print b - a }")" >"$dir.bench"
+        # Steady state: CPU between a third and two thirds of the run; RSS at a third.
+        third=$(( sim * 10 / 3 ))
+        until [ "$(ticks_traced "$dir" "$n")" -ge $third ] || ! kill -0 $launch 2>/dev/null; do sleep 0.1; done
+        echo "t1 $(ticks_traced "$dir" "$n") $(node_cpu "$dir")" >>"$dir.bench"
+        echo "rss $(node_rss "$dir")" >>"$dir.bench"
+        until [ "$(ticks_traced "$dir" "$n")" -ge $((2 * third)) ] || ! kill -0 $launch 2>/dev/null; do sleep 0.1; done
+        echo "t2 $(ticks_traced "$dir" "$n") $(node_cpu "$dir")" >>"$dir.bench"
+        wait $launch
+        echo "status $?" >>"$dir.bench"
+    ' bench "$dir" "$n" "$sim" "$here/launch/swarm.sh" --runs "$runs" --name "$name" ${pack_arg[@]+"${pack_arg[@]}"} \
+        --set swarm.robots="$n" --set arena.area="$area" --set clock.duration="$sim" \
+        --set clock.startup_timeout="$startup" --set dds.domain=$((RANDOM % 200 + 10)) || true
+    local status wall
+    status=$(awk '$1 == "status" { print $2 }' "$dir.bench" 2>/dev/null)
+    if [ "${status:-1}" != 0 ] || [ ! -s "$dir/world-summary.json" ]; then
+        printf "%5d %5s  failed (exit %s): %s\n" "$n" "$pack" "${status:-?}" \
+            "$(grep -m1 -h 'not ready\|error\|cannot' "$dir/logs/world.log" "$dir.out" 2>/dev/null | head -c 120)"
+        return
+    fi
+    wall=$(grep -o '"wall_seconds":[0-9.e+-]*' "$dir/world-summary.json" | cut -d: -f2)
+    cat "$dir"/events/node-*.stats.json | tr ',{}' '\n\n\n' | awk -F: -v n="$n" -v pack="$pack" -v wall="$wall" \
+        -v sim="$sim" -v bench="$dir.bench" '
+        $1 == "\"chain_messages_out\"" { msgs += $2 }
+        $1 == "\"chain_bytes_out\"" { bytes += $2 }
+        END {
+            while ((getline line < bench) > 0) {
+                split(line, f, " ")
+                if (f[1] == "ready") ready = f[2]
+                if (f[1] == "t1") { k1 = f[2]; c1 = f[3] }
+                if (f[1] == "t2") { k2 = f[2]; c2 = f[3] }
+                if (f[1] == "rss") rss = f[2]
+            }
+            cpu = (k2 > k1) ? (c2 - c1) / ((k2 - k1) * n) * 1e6 : 0
+            # Per tick the world writes a tick, the links, the world state and N sensors, and
+            # reads N actuations; chain messages are counted by the nodes that sent them.
+            samples = (msgs + (3 + 2 * n) * sim * 10) / sim
+            printf "%5d %5d %8.1f %9.3f %10.0f %8.1f %12.0f %12.0f\n", n, pack, ready, wall / sim, cpu,
+                   rss / n / 1024, samples, bytes / sim
+        }'
+}
+
+echo "lockstep over Fast DDS, $sim s of sim time, $(nproc) cores, $(date -u +%F)"
+printf "%5s %5s %8s %9s %10s %8s %12s %12s\n" N pack "ready s" "wall/sim" "µs CPU/rt" "MiB/rob" "samples/s" "chain B/s"
+IFS=, read -r -a size_list <<<"$sizes"
+IFS=, read -r -a pack_list <<<"$packs"
+for n in "${size_list[@]}"; do
+    for pack in "${pack_list[@]}"; do
+        bench_one "$n" "$pack"
+    done
+done
+echo "µs CPU/rt: node CPU per robot tick between a third and two thirds of the run; MiB/rob: node RSS per"
+echo "robot at a third; samples/s: every DDS sample of the run per sim s; chain B/s: CDR bytes of chain messages."
