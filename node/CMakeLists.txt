@@ -74,13 +74,14 @@ add_library(swarm_node_dds STATIC
 )
 add_library(swarm::node_dds ALIAS swarm_node_dds)
 target_link_libraries(swarm_node_dds PUBLIC swarm::robot swarm::lockstep swarm::dds
-                      PRIVATE swarm::json swarm::event_fields swarm_warnings)
+                      PRIVATE swarm::chain_files swarm::json swarm::event_fields swarm_warnings)
 
-# Edge: the chain's files (PEM key files, genesis.yaml). File I/O and yaml-cpp live here, not in
-# swarm::chain.
+# Edge: the chain's files (PEM key files, genesis.yaml, the block store). File I/O and yaml-cpp
+# live here, not in swarm::chain.
 add_library(swarm_chain_files STATIC
     chain_files/key_file.cpp
     chain_files/genesis_file.cpp
+    chain_files/block_store.cpp
 )
 add_library(swarm::chain_files ALIAS swarm_chain_files)
 target_link_libraries(swarm_chain_files PUBLIC swarm::chain PRIVATE swarm::yaml_read yaml-cpp

@@ -59,7 +59,7 @@ swarm_unit_test(unit_consensus
     LIBS swarm::chain)
 
 swarm_unit_test(unit_chain_files
-    SOURCES chain_files/chain_files_test.cpp
+    SOURCES chain_files/chain_files_test.cpp chain_files/block_store_test.cpp
     LIBS swarm::chain_files)
 
 swarm_unit_test(unit_sync
