@@ -145,6 +145,7 @@ std::optional<Rejection> BlockTree::connect(const Hash& hash, const Block& block
         return Rejection{TreeError::bad_state_root};
     m_entries.emplace(hash, Entry{block, parent.number + 1, parent.total_difficulty + block.header.difficulty,
                                   std::move(state), std::move(receipts).value()});
+    m_accepted.push_back(hash);
     if (better_than_head(hash))
         set_head(hash);
     return std::nullopt;

@@ -91,6 +91,10 @@ public:
     /// Sealers of `hash` and its ancestors, newest first, at most signer_limit − 1, genesis excluded.
     std::vector<Address> recent_sealers(const Hash& hash) const;
 
+    /// Every block connected to the tree, in the order it was (so each after its parent), genesis
+    /// excluded: what a node's block store appends (node/chain_files/block_store.hpp).
+    const std::vector<Hash>& accepted() const { return m_accepted; }
+
     std::size_t size() const { return m_entries.size(); }
     std::size_t orphan_count() const { return m_orphans.size(); }
     std::size_t future_count() const { return m_future.size(); }
@@ -120,6 +124,7 @@ private:
     BlockTreeLimits m_limits;
     std::map<Hash, Entry> m_entries;
     std::vector<Hash> m_canonical; ///< by number; back() is the head
+    std::vector<Hash> m_accepted;  ///< connected blocks, in connection order
     std::map<Hash, Held> m_orphans;
     std::map<Hash, Held> m_future;
     std::uint64_t m_arrivals = 0;

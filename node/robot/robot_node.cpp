@@ -35,6 +35,15 @@ RobotNode::RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis
 {
 }
 
+std::optional<sync::RestoreFailure> RobotNode::restore(const std::vector<chain::Block>& blocks)
+{
+    if (auto failure = m_chain.restore(blocks))
+        return failure;
+    m_view = glbs_view(m_chain.tree().head_state(), m_chain.address());
+    m_blocks = head_glbs_blocks(m_chain.tree());
+    return std::nullopt;
+}
+
 controller::GlbsView glbs_view(const chain::ChainState& head, const chain::Address& self)
 {
     controller::GlbsView view;

@@ -36,6 +36,13 @@ public:
     /// transactions, relayed from the next tick.
     RobotStep step(const SensorReadings& sensors, std::vector<sync::ChainMessage> inbox);
 
+    /// A restarted robot (issue 10): its chain from its block store, before its first step
+    /// (SyncNode::restore: every block validated again, or the first refused one is returned).
+    /// The controller starts afresh, as a rebooted robot's does, and takes its role from that
+    /// chain; the event log goes on from that chain's head (its GLBS facts and blocks count as
+    /// already logged).
+    [[nodiscard]] std::optional<sync::RestoreFailure> restore(const std::vector<chain::Block>& blocks);
+
     const sync::SyncNode& chain() const { return m_chain; }
     RobotId id() const { return m_id; }
 

@@ -22,6 +22,14 @@ std::string_view to_string(DropReason r)
     return "unknown";
 }
 
+std::string to_string(const RestoreFailure& f)
+{
+    std::string out = "stored block " + std::to_string(f.index + 1) + " was " + std::string(chain::to_string(f.status));
+    if (f.rejection)
+        out += " (" + chain::to_string(*f.rejection) + ")";
+    return out;
+}
+
 SyncNode::SyncNode(const chain::Genesis& genesis, RobotId self, std::size_t robots, chain::KeyPair key, Rng rng,
                    SyncParams params)
     : m_genesis(genesis), m_self(self), m_robots(robots), m_key(std::move(key)), m_params(params), m_tree(genesis),
@@ -149,6 +157,20 @@ chain::Transaction SyncNode::submit(const chain::Call& call)
     return tx;
 }
 
+std::optional<RestoreFailure> SyncNode::restore(const std::vector<Block>& blocks)
+{
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+        // At its own timestamp: the tree took it when its clock had reached that, so it is not
+        // held as a future block now. Parents come first, so none is an orphan either.
+        const auto result = m_tree.add(blocks[i], blocks[i].header.timestamp);
+        if (result.status != chain::AddStatus::accepted)
+            return RestoreFailure{i, result.status, result.rejection};
+    }
+    m_schedule.on_head(m_tree.head().header, m_tree.recent_sealers(m_tree.head_hash()));
+    m_resyncing = true;
+    return std::nullopt;
+}
+
 std::optional<DropReason> SyncNode::admit(const ChainMessage& msg, std::map<RobotId, std::size_t>& per_sender) const
 {
     if (msg.receiver != m_self || msg.sender == m_self)
@@ -190,6 +212,8 @@ void SyncNode::on_status(RobotId from, const Status& status)
     peer.known.insert(status.head);
     if (ahead_of_us(status) && !m_tree.contains(status.head))
         request_blocks(from, std::nullopt);
+    else
+        m_resyncing = false; // a restarted node is not behind this neighbour: it may seal again
 }
 
 void SyncNode::on_new_block(RobotId from, const Block& block, StepReport& report)
@@ -339,7 +363,7 @@ void SyncNode::advance_time(StepReport& report)
 void SyncNode::seal_if_due(StepReport& report)
 {
     const auto at = m_schedule.seal_time();
-    if (!at || *at > m_now || m_now >= m_params.seal_until)
+    if (!at || *at > m_now || m_now >= m_params.seal_until || m_resyncing)
         return;
     const Block& head = m_tree.head();
     const Block block =

@@ -73,6 +73,14 @@ struct StepReport {
     std::vector<Rejected> dropped;
 };
 
+/// A stored block that a restarted node could not take back (SyncNode::restore).
+struct RestoreFailure {
+    std::size_t index = 0; ///< in the stored order, from 0
+    chain::AddStatus status = chain::AddStatus::invalid;
+    std::optional<chain::Rejection> rejection; ///< when invalid
+};
+std::string to_string(const RestoreFailure& f);
+
 class SyncNode {
 public:
     /// `robots`: the swarm size (valid sender ids are [0, robots)). `rng`: the sealer's stream.
@@ -90,6 +98,14 @@ public:
     /// StepReport::sent and relayed in the next step. Returns the signed transaction (a copy:
     /// the pool may drop or replace its own after a block includes it).
     chain::Transaction submit(const chain::Call& call);
+
+    /// A restarted node's chain: the blocks its block store kept, in the order its tree accepted
+    /// them, added again with every rule of a received block (seal, Clique, state root), each at
+    /// its own timestamp. Every one must be accepted: nullopt, or the first that was not (the
+    /// store is then not this node's chain, and the caller refuses it). Call before the first
+    /// step. The node then seals only once a neighbour's status shows it is not behind (as geth's
+    /// miner waits for its downloader), so that it does not fork off a stale head.
+    [[nodiscard]] std::optional<RestoreFailure> restore(const std::vector<Block>& blocks);
 
     const chain::BlockTree& tree() const { return m_tree; }
     const chain::TxPool& pool() const { return m_pool; }
@@ -155,6 +171,7 @@ private:
     Tick m_tick = 0;
     chain::TimestampMs m_now = 0;
     std::uint32_t m_seq = 0;
+    bool m_resyncing = false; // restored, and no neighbour has shown it is not ahead of us yet
 };
 
 } // namespace swarm::sync

@@ -50,6 +50,23 @@ TEST_F(Tree, BlocksInAnyOrderGiveTheSameHead)
     }
 }
 
+TEST_F(Tree, AcceptedListsEveryConnectedBlockInConnectionOrderEachAfterItsParent)
+{
+    BlockTree builder(genesis);
+    const auto b1 = child(builder, g, 1, 2000);
+    ASSERT_EQ(builder.add(b1, 2000).status, AddStatus::accepted);
+    const auto b2 = child(builder, block_hash(b1), 2, 4000);
+    const auto side = child(builder, g, 3, 2500); // a side branch: stored too, it may win later
+    EXPECT_TRUE(tree.accepted().empty()) << "genesis is built, not accepted";
+    ASSERT_EQ(tree.add(b2, 4000).status, AddStatus::orphan);
+    EXPECT_TRUE(tree.accepted().empty()) << "an orphan is not in the tree yet";
+    ASSERT_EQ(tree.add(b1, 4000).status, AddStatus::accepted);
+    ASSERT_EQ(tree.add(side, 4000).status, AddStatus::accepted);
+    EXPECT_EQ(tree.accepted(), (std::vector<Hash>{block_hash(b1), block_hash(b2), block_hash(side)}));
+    EXPECT_EQ(tree.add(side, 4000).status, AddStatus::duplicate);
+    EXPECT_EQ(tree.accepted().size(), 3u);
+}
+
 TEST_F(Tree, OrphansAreBoundedOldestFirst)
 {
     BlockTree builder(genesis);

@@ -479,5 +479,92 @@ TEST(SyncNode, SubmittedTransactionsTakeConsecutiveNoncesAndAreReportedAndRelaye
     EXPECT_EQ(swarm.nodes[0].submit(chain::ConfirmArrival{0}).nonce, 2u) << "after inclusion, from the head state";
 }
 
+TEST(SyncNode, ARestartedNodeRestoresItsStoredChainAndSealsOnlyOnceANeighbourShowsItIsNotBehind)
+{
+    Swarm swarm(4, 3);
+    swarm.run_until(300);
+    // A robot that EIP-225's signer limit lets seal on its head: then only the restore can stop it.
+    RobotId r = 0;
+    while (r < 4) {
+        const auto& t = swarm.nodes[r].tree();
+        const auto recent = t.recent_sealers(t.head_hash());
+        if (std::find(recent.begin(), recent.end(), swarm.nodes[r].address()) == recent.end())
+            break;
+        ++r;
+    }
+    ASSERT_LT(r, 4u);
+    const auto& tree = swarm.nodes[r].tree();
+    ASSERT_GE(tree.height(), 10u);
+    std::vector<Block> stored;
+    for (const auto& h : tree.accepted())
+        stored.push_back(*tree.find(h));
+    const auto fresh = [&] { return SyncNode(swarm.genesis, r, 4, robot_key(r), Rng(3, rng_stream::sealer_base + r)); };
+
+    SyncNode restored = fresh();
+    ASSERT_FALSE(restored.restore(stored));
+    EXPECT_EQ(restored.tree().head_hash(), tree.head_hash());
+    EXPECT_EQ(restored.tree().accepted(), tree.accepted());
+    EXPECT_EQ(restored.tree().size(), tree.size());
+
+    // Alone for 10 s: the node that never stopped seals on that head; the restarted one waits to
+    // learn whether it is behind.
+    SyncNode original = swarm.nodes[r];
+    bool original_sealed = false;
+    bool restored_sealed = false;
+    for (Tick k = 300; k < 400; ++k) {
+        StepReport a, b;
+        (void)original.step(k, k * tick_ms, {}, {}, a);
+        (void)restored.step(k, k * tick_ms, {}, {}, b);
+        original_sealed = original_sealed || !a.sealed.empty();
+        restored_sealed = restored_sealed || !b.sealed.empty();
+    }
+    EXPECT_TRUE(original_sealed) << "precondition: the head lets this robot seal";
+    EXPECT_FALSE(restored_sealed);
+
+    // A neighbour's beacon naming the same head: not behind it, so the node seals again.
+    const RobotId peer = (r + 1) % 4;
+    const Status same{tree.head_hash(), tree.height(), tree.total_difficulty()};
+    for (Tick k = 400; k < 500 && !restored_sealed; ++k) {
+        std::vector<ChainMessage> inbox;
+        if (k == 400)
+            inbox.push_back(ChainMessage{peer, r, k, 0, same});
+        StepReport b;
+        (void)restored.step(k, k * tick_ms, {peer}, std::move(inbox), b);
+        restored_sealed = !b.sealed.empty();
+    }
+    EXPECT_TRUE(restored_sealed);
+}
+
+TEST(SyncNode, AStoredChainWithAMissingParentOrAForgedSealIsRefusedNamingTheBlock)
+{
+    Swarm swarm(4, 3);
+    swarm.run_until(100);
+    const auto& tree = swarm.nodes[1].tree();
+    std::vector<Block> stored;
+    for (const auto& h : tree.accepted())
+        stored.push_back(*tree.find(h));
+    ASSERT_GE(stored.size(), 3u);
+    const auto fresh = [&] { return SyncNode(swarm.genesis, 1, 4, robot_key(1), Rng(3, rng_stream::sealer_base + 1)); };
+
+    auto missing = stored;
+    missing.erase(missing.begin());
+    const auto orphan = fresh().restore(missing);
+    ASSERT_TRUE(orphan);
+    EXPECT_EQ(to_string(*orphan), "stored block 1 was orphan");
+
+    auto forged = stored;
+    forged[1].seal[0] ^= 0x01;
+    const auto invalid = fresh().restore(forged);
+    ASSERT_TRUE(invalid);
+    EXPECT_EQ(to_string(*invalid), "stored block 2 was invalid (bad_seal)");
+
+    auto twice = stored;
+    twice.push_back(stored.front());
+    const auto duplicate = fresh().restore(twice);
+    ASSERT_TRUE(duplicate);
+    EXPECT_EQ(duplicate->index, stored.size());
+    EXPECT_EQ(duplicate->status, chain::AddStatus::duplicate);
+}
+
 } // namespace
 } // namespace swarm::sync::test
