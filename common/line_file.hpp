@@ -48,6 +48,38 @@ public:
         if (m_fd < 0)
             throw FileError("cannot create " + m_name + ": " + std::strerror(errno));
     }
+    /// Opens `path` (created if missing) to go on after the lines it has: a restarted node's
+    /// event log (issue 10), never truncated. Only a last line without its newline, which no
+    /// whole-line write leaves (a disk that filled up may), is cut: it is no line, and the next
+    /// one would run into it. torn_bytes() says how many bytes that was. Throws FileError
+    /// "cannot open <what> <path>: <reason>".
+    struct Append {};
+    LineFile(const std::string& path, std::string_view what, Append)
+        : m_fd(::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644)),
+          m_name(std::string(what) + " " + path)
+    {
+        if (m_fd < 0)
+            throw FileError("cannot open " + m_name + ": " + std::strerror(errno));
+        const off_t size = ::lseek(m_fd, 0, SEEK_END);
+        off_t keep = size;
+        char block[4096];
+        while (keep > 0) { // back to just after the last newline
+            const off_t from = keep > static_cast<off_t>(sizeof block) ? keep - static_cast<off_t>(sizeof block) : 0;
+            const ssize_t n = ::pread(m_fd, block, static_cast<std::size_t>(keep - from), from);
+            if (n != keep - from)
+                fail_open(n < 0 ? errno : EIO);
+            const std::string_view read(block, static_cast<std::size_t>(n));
+            const std::size_t newline = read.rfind('\n');
+            if (newline != std::string_view::npos) {
+                keep = from + static_cast<off_t>(newline) + 1;
+                break;
+            }
+            keep = from;
+        }
+        if (size < 0 || (keep != size && ::ftruncate(m_fd, keep) != 0))
+            fail_open(errno);
+        m_torn = static_cast<std::size_t>(size - keep);
+    }
     /// Writes what is pending, best effort: call close() to learn whether it reached the file.
     ~LineFile()
     {
@@ -90,8 +122,16 @@ public:
     }
 
     const std::string& name() const { return m_name; }
+    /// Bytes of a torn last line the Append constructor cut.
+    std::size_t torn_bytes() const { return m_torn; }
 
 private:
+    [[noreturn]] void fail_open(int error)
+    {
+        ::close(m_fd);
+        throw FileError("cannot open " + m_name + ": " + std::strerror(error));
+    }
+
     void write_pending()
     {
         const int error = write_all(m_fd, m_pending);
@@ -103,6 +143,7 @@ private:
     int m_fd;
     std::string m_name;    ///< "<what> <path>", for errors
     std::string m_pending; ///< whole lines not yet written
+    std::size_t m_torn = 0;
 };
 
 } // namespace swarm

@@ -103,5 +103,39 @@ TEST(WorldFiles, AFlushedLineFileHoldsEveryWholeLineWhileItIsStillOpen)
     std::filesystem::remove(path);
 }
 
+TEST(WorldFiles, ALineFileOpenedToAppendKeepsItsLinesAndCutsOnlyATornLastOne)
+{
+    const auto path = std::filesystem::temp_directory_path() / ("line-file-append-" + std::to_string(::getpid()));
+    std::ofstream(path) << "{\"tick\":0}\n{\"tick\":1}\n";
+    {
+        LineFile log(path.string(), "event log", LineFile::Append{});
+        EXPECT_EQ(log.torn_bytes(), 0u);
+        log.line("{\"tick\":2}");
+    }
+    EXPECT_EQ(contents(path), "{\"tick\":0}\n{\"tick\":1}\n{\"tick\":2}\n") << "appended, nothing truncated";
+    // A last line without its newline is no line: cut, so that the next one does not run into it.
+    std::ofstream(path, std::ios::app) << "{\"tick\":3,\"in";
+    {
+        LineFile log(path.string(), "event log", LineFile::Append{});
+        EXPECT_EQ(log.torn_bytes(), 13u);
+        log.line("{\"tick\":4}");
+    }
+    EXPECT_EQ(contents(path), "{\"tick\":0}\n{\"tick\":1}\n{\"tick\":2}\n{\"tick\":4}\n");
+    // Longer than one read block, and a file that is all torn line.
+    std::ofstream(path, std::ios::trunc) << std::string(10000, 'x');
+    {
+        LineFile log(path.string(), "event log", LineFile::Append{});
+        EXPECT_EQ(log.torn_bytes(), 10000u);
+    }
+    EXPECT_EQ(contents(path), "");
+    std::ofstream(path, std::ios::trunc) << "{}\n" + std::string(5000, 'y');
+    {
+        LineFile log(path.string(), "event log", LineFile::Append{});
+        EXPECT_EQ(log.torn_bytes(), 5000u);
+    }
+    EXPECT_EQ(contents(path), "{}\n");
+    std::filesystem::remove(path);
+}
+
 } // namespace
 } // namespace swarm::world
