@@ -7,6 +7,8 @@
 //   genesis.yaml              the genesis (swarm-keygen; swarm-node reads it)
 //   events/node-K.jsonl       robot K's event log (swarm-node, swarm-sim; swarm-metrics reads it)
 //   events/node-K.stats.json  robot K's traffic figures (swarm-node)
+//   chain/node-K.blocks       every block robot K's tree accepted, checksummed (swarm-node; read
+//                             back by a restarted swarm-node, node/chain_files/block_store.hpp)
 //   trace.tsv                 every robot's pose and behaviour per tick (swarm-world, swarm-sim)
 //   fire.jsonl                the fire's ground truth (swarm-world, swarm-sim)
 //   world-summary.json        ticks, acknowledgements, the dead (swarm-world)
@@ -37,6 +39,8 @@ public:
     std::filesystem::path events() const { return m_root / "events"; }
     std::filesystem::path event_log(RobotId id) const { return events() / (node(id) + ".jsonl"); }
     std::filesystem::path stats(RobotId id) const { return events() / (node(id) + ".stats.json"); }
+    std::filesystem::path chain() const { return m_root / "chain"; }
+    std::filesystem::path block_store(RobotId id) const { return chain() / (node(id) + ".blocks"); }
     std::filesystem::path trace() const { return m_root / "trace.tsv"; }
     std::filesystem::path fire_log() const { return m_root / "fire.jsonl"; }
     std::filesystem::path world_summary() const { return m_root / "world-summary.json"; }

@@ -22,12 +22,26 @@ std::string wire_dropped_line(Tick tick, std::string_view reason, std::uint64_t 
     return w.str();
 }
 
+std::string restart_line(Tick tick, std::size_t reloaded_blocks, const chain::Hash& head, std::uint64_t height)
+{
+    JsonWriter w;
+    w.begin_object().key(f::tick).value(tick).key(f::restart).begin_object();
+    w.key(f::reloaded_blocks).value(static_cast<std::uint64_t>(reloaded_blocks));
+    w.key(f::height).value(height).key(f::head).value(chain::to_hex(head)).end_object().end_object();
+    return w.str();
+}
+
 std::string stats_json(const TrafficStats& stats)
 {
     JsonWriter w;
     w.begin_object().key("ticks").value(stats.ticks);
     w.key("chain_messages_out").value(stats.chain_messages_out);
-    w.key("chain_bytes_out").value(stats.chain_bytes_out).end_object();
+    w.key("chain_bytes_out").value(stats.chain_bytes_out);
+    if (stats.restart) {
+        w.key(f::restart).begin_object().key(f::tick).value(stats.restart->tick);
+        w.key(f::reloaded_blocks).value(stats.restart->reloaded_blocks).end_object();
+    }
+    w.end_object();
     return w.str();
 }
 

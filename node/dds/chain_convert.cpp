@@ -210,6 +210,7 @@ TickAnnouncement from_msg(const swarm_msgs::Tick& msg)
     a.chain_counts.reserve(msg.chain_counts().size());
     for (const auto& c : msg.chain_counts())
         a.chain_counts.push_back(ChainCount{c.sender(), c.receiver(), c.count()});
+    a.alive.assign(msg.alive().begin(), msg.alive().end());
     return a;
 }
 

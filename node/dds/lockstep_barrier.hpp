@@ -33,6 +33,8 @@ struct TickAnnouncement {
     /// What every robot that answered tick − 1 (and is alive) sent in it, for every receiver. A
     /// robot that was declared dead or did not answer has no counts, so nobody waits for it.
     std::vector<ChainCount> chain_counts;
+    /// Per robot id: not declared dead. A restarted node reads its own (issue 10).
+    std::vector<bool> alive;
     friend bool operator==(const TickAnnouncement&, const TickAnnouncement&) = default;
 };
 

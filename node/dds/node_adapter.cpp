@@ -6,6 +6,8 @@
 #include "msgs/participant.hpp"
 #include "msgs/process.hpp"
 #include "msgs/topics.hpp"
+#include "node/chain/genesis.hpp"
+#include "node/chain_files/block_store.hpp"
 #include "node/dds/adapter_lines.hpp"
 #include "node/dds/chain_convert.hpp"
 #include "node/dds/lockstep_barrier.hpp"
@@ -48,7 +50,8 @@ struct DueTick {
 struct Wake {
     bool final_tick = false;
     bool world_lost = false;
-    std::optional<DueTick> due; ///< nullopt: nothing to step yet (or a stop is due)
+    std::optional<Tick> declared_dead; ///< a restarted node's robot is dead as of this tick
+    std::optional<DueTick> due;        ///< nullopt: nothing to step yet (or a stop is due)
 };
 
 /// A stepped tick: what goes out on the wire and into the event log.
@@ -64,9 +67,9 @@ struct TickReport {
 struct NodeAdapter::Impl {
     using ChainWriter = dds::Writer<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType>;
 
-    Impl(const ScenarioConfig& cfg, robot::RobotNode& r, const std::string& log_path, std::string stats)
+    Impl(const ScenarioConfig& cfg, robot::RobotNode& r, NodeFiles node_files, std::optional<Restart> restarted)
         : config(cfg), robot(r), id(r.id()), who("swarm-node " + std::to_string(id)),
-          lockstep(cfg.clock.mode == ClockMode::lockstep), log(log_path, "event log"), stats_path(std::move(stats)),
+          lockstep(cfg.clock.mode == ClockMode::lockstep), files(std::move(node_files)), restart(restarted),
           // A node gives up on a killed peer's unsent messages after half the dead-robot timeout,
           // so that it still answers in time and only the killed robot is declared dead.
           inbox(r.id(), cfg.clock.dead_robot_timeout / 2.0),
@@ -107,6 +110,48 @@ struct NodeAdapter::Impl {
                        }),
           actuation_writer(participant, topics::actuation, dds::TopicQos{})
     {
+        if (!restart)
+            open_files();
+    }
+
+    /// A new node's files are created (or replaced); a restarted node's are opened to go on after
+    /// what they hold: the log's whole lines, the store's whole records (a torn tail is cut).
+    void open_files()
+    {
+        const auto genesis = chain::genesis_hash(robot.chain().tree().genesis());
+        if (!restart) {
+            log.emplace(files.event_log, "event log");
+            store.emplace(files.block_store, genesis);
+            return;
+        }
+        log.emplace(files.event_log, "event log", LineFile::Append{});
+        if (log->torn_bytes() != 0)
+            std::fprintf(stderr, "%s: cut a torn last line (%zu bytes, no newline) off %s\n", who.c_str(),
+                         log->torn_bytes(), log->name().c_str());
+        store.emplace(files.block_store, genesis, restart->store_bytes);
+        stored = robot.chain().tree().accepted().size(); // the restored blocks are the store's records
+    }
+
+    /// A restarted node's first tick: the world still counts its robot alive, so it rejoins.
+    void rejoin(Tick tick)
+    {
+        open_files();
+        joined_at = tick;
+        const auto& tree = robot.chain().tree();
+        write_line(restart_line(tick, restart->reloaded_blocks, tree.head_hash(), tree.height()));
+        std::fprintf(stderr, "%s: rejoined at tick %llu with %zu blocks from its store (height %llu)\n", who.c_str(),
+                     static_cast<unsigned long long>(tick), restart->reloaded_blocks,
+                     static_cast<unsigned long long>(tree.height()));
+    }
+
+    /// The world declared the robot dead before its restarted node came up: nothing to rejoin.
+    NodeExit refuse(Tick tick)
+    {
+        std::fprintf(stderr,
+                     "%s: the world has declared robot %u dead (tick %llu's alive flags); a restarted node cannot "
+                     "rejoin, exiting with its event log and block store untouched\n",
+                     who.c_str(), id, static_cast<unsigned long long>(tick));
+        return NodeExit::declared_dead;
     }
 
     /// Announces readiness once the clock and the own sensors can reach us; the world starts
@@ -136,6 +181,10 @@ struct NodeAdapter::Impl {
         Wake wake;
         mailbox.wait(0.1, [&] {
             auto& in = inbox;
+            if (restart && !log && in.tick && (id >= in.tick->alive.size() || !in.tick->alive[id])) {
+                wake.declared_dead = in.tick->tick;
+                return true;
+            }
             wake.world_lost = in.world_lost;
             wake.final_tick = in.tick && in.tick->final_tick;
             if (wake.world_lost || wake.final_tick)
@@ -179,9 +228,24 @@ struct NodeAdapter::Impl {
         return report;
     }
 
-    /// Sends the tick's chain messages and the actuation that acknowledges it, then logs it.
+    /// Logs the tick, stores the blocks accepted in it, then sends its chain messages and the
+    /// actuation that acknowledges it.
     void publish(const TickReport& report)
     {
+        if (!report.gave_up_on.empty())
+            write_line(barrier_gave_up_line(report.tick, report.gave_up_on));
+        write_line(report.step.event_line);
+        for (const auto& [reason, count] : report.wire_dropped)
+            write_line(wire_dropped_line(report.tick, reason, count));
+        log->flush(); // the tick's lines, whole, in one write: a kill -9 leaves whole lines only
+        // Write-ahead: a block reaches the store before it can leave the node, so that a sealer
+        // restarted after a crash knows every block it ever sent; and after the log lines that
+        // name it, so that its log never misses what its restored chain holds.
+        const auto& accepted = robot.chain().tree().accepted();
+        for (; stored < accepted.size(); ++stored)
+            store->append(*robot.chain().tree().find(accepted[stored]));
+        store->flush();
+
         std::map<RobotId, std::uint32_t> sent;
         for (const auto& m : report.step.outbox) {
             auto msg = to_msg(m);
@@ -190,22 +254,20 @@ struct NodeAdapter::Impl {
             ++sent[m.receiver];
         }
         messages_out += report.step.outbox.size();
-        actuation_writer.send(dds::to_msg(id, last_done, report.step.actuation, sent), who, report.tick);
-
-        if (!report.gave_up_on.empty())
-            write_line(barrier_gave_up_line(report.tick, report.gave_up_on));
-        write_line(report.step.event_line);
-        for (const auto& [reason, count] : report.wire_dropped)
-            write_line(wire_dropped_line(report.tick, reason, count));
-        log.flush(); // the tick's lines, whole, in one write: a kill -9 leaves whole lines only
+        auto actuation = dds::to_msg(id, last_done, report.step.actuation, sent);
+        actuation.rejoin(restart && report.tick == joined_at); // the world records the restart
+        actuation_writer.send(actuation, who, report.tick);
     }
 
     /// The world went away before the final tick.
     NodeExit lose_world()
     {
         std::fprintf(stderr, "swarm-node %u: lost the world; exiting\n", id);
+        if (!log)
+            return NodeExit::world_lost; // a restarted node that never rejoined leaves its files as they were
         write_line(robot::final_line(last_tick, robot.chain()));
-        log.close();
+        log->close();
+        store->close();
         return NodeExit::world_lost;
     }
 
@@ -213,11 +275,21 @@ struct NodeAdapter::Impl {
     /// (swarm-sim has no wire to measure, and its log must be the same bytes).
     void finish()
     {
+        if (!log) {
+            std::fprintf(stderr, "%s: the run ended before the restarted node rejoined\n", who.c_str());
+            return;
+        }
         write_line(robot::final_line(last_tick, robot.chain()));
-        log.close(); // throws FileError when the log did not reach the disk
-        LineFile stats(stats_path, "traffic figures");
-        stats.line(
-            stats_json({.ticks = last_tick + 1, .chain_messages_out = messages_out, .chain_bytes_out = bytes_out}));
+        log->close(); // throws FileError when the log did not reach the disk
+        store->close();
+        LineFile stats(files.stats, "traffic figures");
+        TrafficStats figures;
+        figures.ticks = last_tick + 1;
+        figures.chain_messages_out = messages_out;
+        figures.chain_bytes_out = bytes_out;
+        if (restart)
+            figures.restart = TrafficStats::Restart{joined_at, restart->reloaded_blocks};
+        stats.line(stats_json(figures));
         stats.close();
     }
 
@@ -233,7 +305,7 @@ struct NodeAdapter::Impl {
     {
         if (line.empty())
             return;
-        log.line(line);
+        log->line(line);
     }
 
     ScenarioConfig config;
@@ -241,8 +313,12 @@ struct NodeAdapter::Impl {
     RobotId id;
     std::string who; ///< "swarm-node K", for stderr
     bool lockstep;
-    LineFile log;
-    std::string stats_path;
+    NodeFiles files;
+    std::optional<Restart> restart;
+    std::optional<LineFile> log;                  ///< open from the start, or once a restarted node rejoins
+    std::optional<chain_files::BlockStore> store; ///< likewise
+    std::size_t stored = 0;                       ///< blocks of the tree's accepted() in the store
+    Tick joined_at = 0;                           ///< a restarted node's first tick
     dds::WallClock::time_point started = dds::WallClock::now(); ///< the barrier's wall clock
     std::int64_t last_done = -1;                                ///< the last tick stepped; -1 before tick 0
     Tick last_tick = 0;
@@ -259,9 +335,9 @@ struct NodeAdapter::Impl {
     std::uint64_t bytes_out = 0; ///< CDR payload bytes of chain messages (for the benchmark)
 };
 
-NodeAdapter::NodeAdapter(const ScenarioConfig& config, robot::RobotNode& robot, const std::string& event_log,
-                         const std::string& stats)
-    : m_impl(std::make_unique<Impl>(config, robot, event_log, stats))
+NodeAdapter::NodeAdapter(const ScenarioConfig& config, robot::RobotNode& robot, NodeFiles files,
+                         std::optional<Restart> restart)
+    : m_impl(std::make_unique<Impl>(config, robot, std::move(files), restart))
 {
 }
 
@@ -275,12 +351,17 @@ NodeExit NodeAdapter::run()
         return NodeExit::no_world;
     while (!stop) {
         auto wake = s.wait_for_tick();
+        if (wake.declared_dead)
+            return s.refuse(*wake.declared_dead);
         if (wake.final_tick)
             break;
         if (wake.world_lost)
             return s.lose_world();
-        if (wake.due)
-            s.publish(s.step(std::move(*wake.due)));
+        if (!wake.due)
+            continue;
+        if (!s.log)
+            s.rejoin(wake.due->readings.tick);
+        s.publish(s.step(std::move(*wake.due)));
     }
     s.finish();
     return NodeExit::finished;

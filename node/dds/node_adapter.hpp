@@ -2,13 +2,30 @@
 #include "config/scenario.hpp"
 #include "node/robot/robot_node.hpp"
 
+#include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace swarm::node {
 
 /// How a node's run ended: main turns it into the exit code.
-enum class NodeExit { finished = 0, world_lost = 3, no_world = 4 };
+enum class NodeExit { finished = 0, world_lost = 3, no_world = 4, declared_dead = 5 };
+
+/// The node's files (main names them, from run/layout.hpp).
+struct NodeFiles {
+    std::string event_log;   ///< JSON lines (node/robot/event_log.hpp)
+    std::string stats;       ///< its traffic figures
+    std::string block_store; ///< every block its tree accepted (node/chain_files/block_store.hpp)
+};
+
+/// A node that finds its robot's files from an earlier process of the run (issue 10), whose
+/// chain main has restored from the store. The files are left as they are until the world's
+/// first tick says the robot is alive; then the node goes on appending to them.
+struct Restart {
+    std::size_t reloaded_blocks = 0; ///< blocks restored from the store
+    std::size_t store_bytes = 0;     ///< the store's whole records (read_block_store's valid_bytes), kept
+};
 
 /// The node's DDS edge: reads its own sensors, the shared clock and the chain messages addressed
 /// to it; holds tick k+1 back until every chain message its linked peers sent in tick k is here
@@ -16,9 +33,10 @@ enum class NodeExit { finished = 0, world_lost = 3, no_world = 4 };
 /// acknowledges the tick.
 class NodeAdapter {
 public:
-    /// `event_log`: the path of the node's JSON-lines event log; `stats`: of its traffic figures.
-    NodeAdapter(const ScenarioConfig& config, robot::RobotNode& robot, const std::string& event_log,
-                const std::string& stats);
+    /// A new node creates (or replaces) its files at once; a restarted one opens them when it
+    /// rejoins, or never, when the world has declared its robot dead (NodeExit::declared_dead).
+    NodeAdapter(const ScenarioConfig& config, robot::RobotNode& robot, NodeFiles files,
+                std::optional<Restart> restart = std::nullopt);
     ~NodeAdapter();
     NodeAdapter(const NodeAdapter&) = delete;
     NodeAdapter& operator=(const NodeAdapter&) = delete;

@@ -44,6 +44,9 @@ inline constexpr std::string_view water = "water";
 inline constexpr std::string_view barrier_gave_up_on = "barrier_gave_up_on"; ///< [sender, ...]
 inline constexpr std::string_view wire_dropped = "wire_dropped";             ///< {reason, count}
 inline constexpr std::string_view count = "count";
+/// A restarted node's first line (issue 10): {tick, restart: {reloaded_blocks, height, head}}.
+inline constexpr std::string_view restart = "restart";
+inline constexpr std::string_view reloaded_blocks = "reloaded_blocks";
 
 // The final line: {tick, final: {height, head, td, address, fire}}; fire is null or holds
 // switch_block, ready_block, ready_ms, trigger_ms and the three address lists.

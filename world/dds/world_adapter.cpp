@@ -26,6 +26,7 @@ struct Latest {
     std::int64_t tick = -2; ///< -2: nothing yet; -1: ready
     swarm_msgs::Actuation msg;
     WallClock::time_point received{};
+    bool restarted = false; ///< a restarted node's first acknowledgement came, not yet noted
 };
 
 } // namespace
@@ -46,6 +47,11 @@ struct WorldAdapter::Impl {
                   auto& slot = latest[id];
                   if (a.tick() < slot.tick)
                       return; // late duplicate
+                  // Latched: later acknowledgements replace the message. No later one can replace
+                  // it in the reader's history before it is read (depth 1): the node sends its
+                  // next only after the next tick, which waits for this one.
+                  if (a.rejoin())
+                      slot.restarted = true;
                   slot.tick = a.tick();
                   slot.msg = std::move(a);
                   slot.received = WallClock::now();
@@ -63,6 +69,7 @@ struct WorldAdapter::Impl {
     std::vector<Actuation> collect_lockstep(Tick k, RunSummary& summary);
     std::vector<Actuation> collect_realtime(Tick k, RunSummary& summary);
     void declare_dead(RobotId id, Tick k, RunSummary& summary);
+    void note_restarts(Tick k, RunSummary& summary);
 
     ScenarioConfig config;
     World& world;
@@ -131,6 +138,24 @@ void WorldAdapter::Impl::declare_dead(RobotId id, Tick k, RunSummary& summary)
     summary.died_at.push_back(k);
     std::fprintf(stderr, "swarm-world: robot %u declared dead at tick %llu (no acknowledgement for %.1f s)\n", id,
                  static_cast<unsigned long long>(k), config.clock.dead_robot_timeout);
+}
+
+void WorldAdapter::Impl::note_restarts(Tick k, RunSummary& summary)
+{
+    // Under the mailbox lock. A robot not yet declared dead takes its restarted node back: it
+    // acknowledges the tick it finds, as its old process would have. A dead one stays dead (the
+    // node reads that in the tick's alive flags and refuses to run).
+    for (RobotId id = 0; id < latest.size(); ++id) {
+        if (!latest[id].restarted)
+            continue;
+        latest[id].restarted = false;
+        if (!world.alive(id)) {
+            std::fprintf(stderr, "swarm-world: robot %u restarted after it was declared dead; it stays dead\n", id);
+            continue;
+        }
+        summary.restarts.push_back({id, k});
+        std::fprintf(stderr, "swarm-world: robot %u restarted at tick %llu\n", id, static_cast<unsigned long long>(k));
+    }
 }
 
 std::vector<Actuation> WorldAdapter::Impl::collect_lockstep(Tick k, RunSummary& summary)
@@ -230,6 +255,7 @@ RunSummary WorldAdapter::run()
         {
             // The lockstep barrier of tick k+1: what every robot that answered tick k sent in it.
             std::lock_guard lock(s.mailbox.mutex());
+            s.note_restarts(k, summary);
             chain_counts.clear();
             for (RobotId id = 0; id < n; ++id)
                 if (s.world.alive(id) && s.latest[id].tick == static_cast<std::int64_t>(k))

@@ -17,9 +17,16 @@ struct RunSummary {
     std::vector<std::uint64_t> acknowledged; ///< per robot: ticks it acknowledged in time
     std::vector<RobotId> dead;               ///< robots declared dead, in order
     std::vector<Tick> died_at;               ///< the tick each of them was declared dead
-    std::uint64_t invalid_actuations = 0;    ///< commands that could not be applied
-    double wall_seconds = 0.0;               ///< from tick 0 to the end
-    bool interrupted = false;                ///< stopped by a signal before the duration
+    /// A node that came up again while its robot was alive (issue 10): the robot, and the tick
+    /// the world was at when it did; it rejoins at that tick.
+    struct Restart {
+        RobotId robot = 0;
+        Tick tick = 0;
+    };
+    std::vector<Restart> restarts;
+    std::uint64_t invalid_actuations = 0; ///< commands that could not be applied
+    double wall_seconds = 0.0;            ///< from tick 0 to the end
+    bool interrupted = false;             ///< stopped by a signal before the duration
 };
 
 /// Not every robot came up before clock.startup_timeout.

@@ -18,6 +18,12 @@ std::string summary_json(const RunSummary& s)
     w.key(f::acknowledged).array(s.acknowledged);
     w.key(f::dead).array(s.dead);
     w.key(f::died_at).array(s.died_at);
+    if (!s.restarts.empty()) { // only then, so that a run without one keeps its bytes
+        w.key(f::restarts).begin_array();
+        for (const auto& r : s.restarts)
+            w.begin_object().key(f::robot).value(r.robot).key(f::tick).value(r.tick).end_object();
+        w.end_array();
+    }
     w.key(f::invalid_actuations).value(s.invalid_actuations);
     // Six significant digits, as the file had when an ostream wrote it.
     w.key(f::wall_seconds).value(s.wall_seconds, 6);

@@ -16,7 +16,10 @@ sync::ChainMessage from(RobotId sender, Tick sent, std::uint32_t seq)
     return sync::ChainMessage{sender, self, sent, seq, sync::Status{}};
 }
 
-TickAnnouncement tick(Tick k, std::vector<ChainCount> counts) { return TickAnnouncement{k, false, std::move(counts)}; }
+TickAnnouncement tick(Tick k, std::vector<ChainCount> counts)
+{
+    return TickAnnouncement{k, false, std::move(counts), {}};
+}
 
 /// (sender, sending tick, seq) of each message, in order.
 using Ids = std::vector<std::tuple<RobotId, Tick, std::uint32_t>>;

@@ -20,8 +20,26 @@ TEST(AdapterLines, AWireDropNamesItsReasonAndCount)
 
 TEST(AdapterLines, TheStatsAreOneObjectOfThreeCounts)
 {
-    EXPECT_EQ(stats_json({.ticks = 6001, .chain_messages_out = 123456, .chain_bytes_out = 18446744073709551615u}),
+    EXPECT_EQ(stats_json({.ticks = 6001,
+                          .chain_messages_out = 123456,
+                          .chain_bytes_out = 18446744073709551615u,
+                          .restart = std::nullopt}),
               R"({"ticks":6001,"chain_messages_out":123456,"chain_bytes_out":18446744073709551615})");
+}
+
+TEST(AdapterLines, ARestartedNodeSaysSoInItsLogAndItsStats)
+{
+    chain::Hash head{};
+    head[0] = 0xab;
+    head[31] = 0x01;
+    EXPECT_EQ(restart_line(478, 10, head, 9), R"({"tick":478,"restart":{"reloaded_blocks":10,"height":9,"head":"ab)" +
+                                                  std::string(60, '0') + R"(01"}})");
+    EXPECT_EQ(
+        stats_json({.ticks = 900,
+                    .chain_messages_out = 44,
+                    .chain_bytes_out = 5056,
+                    .restart = TrafficStats::Restart{478, 10}}),
+        R"({"ticks":900,"chain_messages_out":44,"chain_bytes_out":5056,"restart":{"tick":478,"reloaded_blocks":10}})");
 }
 
 } // namespace

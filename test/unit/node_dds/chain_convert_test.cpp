@@ -79,7 +79,7 @@ TEST(ChainConvert, MalformedSamplesAreRefusedWithAReason)
     EXPECT_EQ(from_msg(long_locator).error(), WireError::oversized);
 }
 
-TEST(ChainConvert, TheTickKeepsItsNumberFinalFlagAndChainCountsInOrder)
+TEST(ChainConvert, TheTickKeepsItsNumberFinalFlagChainCountsInOrderAndWhoIsAlive)
 {
     swarm_msgs::Tick msg;
     msg.tick(41);
@@ -93,7 +93,8 @@ TEST(ChainConvert, TheTickKeepsItsNumberFinalFlagAndChainCountsInOrder)
     b.receiver(4);
     b.count(5);
     msg.chain_counts({a, b});
-    EXPECT_EQ(from_msg(msg), (TickAnnouncement{41, true, {{3, 1, 2}, {0, 4, 5}}}));
+    msg.alive({true, false, true});
+    EXPECT_EQ(from_msg(msg), (TickAnnouncement{41, true, {{3, 1, 2}, {0, 4, 5}}, {true, false, true}}));
 }
 
 } // namespace

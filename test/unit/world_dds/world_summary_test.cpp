@@ -41,5 +41,18 @@ TEST(WorldSummary, WallSecondsKeepSixSignificantDigits)
     }
 }
 
+TEST(WorldSummary, RestartsAreListedOnlyWhenANodeRestarted)
+{
+    RunSummary s;
+    s.ticks = 900;
+    s.acknowledged = {900, 900};
+    s.restarts = {{1, 478}, {0, 600}};
+    EXPECT_EQ(summary_json(s), "{\"ticks\":900,\"acknowledged\":[900,900],\"dead\":[],\"died_at\":[],"
+                               "\"restarts\":[{\"robot\":1,\"tick\":478},{\"robot\":0,\"tick\":600}],"
+                               "\"invalid_actuations\":0,\"wall_seconds\":0,\"interrupted\":false}\n");
+    s.restarts.clear();
+    EXPECT_EQ(summary_json(s).find("restarts"), std::string::npos) << "a run without one keeps its bytes";
+}
+
 } // namespace
 } // namespace swarm::world
