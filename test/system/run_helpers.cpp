@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -37,7 +38,8 @@ namespace {
 
 /// fork + exec of argv (argv[0] a path) with extra environment; `own_group` puts the child in a
 /// process group of its own, as a terminal does with a job (so Ctrl-C can be sent to it all).
-pid_t spawn(std::vector<std::string> args, const std::vector<std::pair<std::string, std::string>>& env, bool own_group)
+pid_t spawn(std::vector<std::string> args, const std::vector<std::pair<std::string, std::string>>& env, bool own_group,
+            const std::string& output = {})
 {
     const pid_t pid = fork();
     if (pid < 0)
@@ -45,6 +47,14 @@ pid_t spawn(std::vector<std::string> args, const std::vector<std::pair<std::stri
     if (pid == 0) {
         if (own_group)
             setpgid(0, 0);
+        if (!output.empty()) {
+            const int fd = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            if (fd < 0)
+                _exit(126);
+            dup2(fd, 1);
+            dup2(fd, 2);
+            close(fd);
+        }
         for (const auto& [k, v] : env)
             setenv(k.c_str(), v.c_str(), 1);
         std::vector<char*> argv;
@@ -71,6 +81,38 @@ int wait_command(pid_t pid)
 }
 
 } // namespace
+
+pid_t start_in_namespaces_of(pid_t target, const std::vector<std::string>& argv, const std::string& output)
+{
+    std::vector<std::string> args = {"/usr/bin/nsenter", "--target", std::to_string(target), "--net", "--mount", "--"};
+    args.insert(args.end(), argv.begin(), argv.end());
+    return spawn(args, {}, false, output);
+}
+
+int wait_for_exit(pid_t pid, double timeout_s)
+{
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (true) {
+        int status = 0;
+        const pid_t done = waitpid(pid, &status, WNOHANG);
+        if (done == pid)
+            return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        if (done < 0 || std::chrono::steady_clock::now() >= deadline)
+            return -1;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+}
+
+bool wait_for_text(const std::string& path, const std::string& text, double timeout_s)
+{
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (read_file(path).find(text) != std::string::npos)
+            return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return false;
+}
 
 pid_t start_swarm(const std::string& runs, const std::string& name, const std::vector<std::string>& sets,
                   const std::vector<std::string>& extra)

@@ -15,6 +15,18 @@ struct SwarmRun {
     int status = -1;      ///< the launch script's exit status
 };
 
+/// Starts `argv` (argv[0] a path) in the network and mount namespaces of process `target` (a swarm
+/// start_swarm started: its private loopback and /dev/shm), as root can with nsenter; its stdout
+/// and stderr go to the file `output`. Returns its pid.
+pid_t start_in_namespaces_of(pid_t target, const std::vector<std::string>& argv, const std::string& output);
+
+/// Waits at most `timeout_s` for a process this test started: its exit status (128 + the signal
+/// that ended it), or -1 when it is still running (the caller then kills it by its pid).
+int wait_for_exit(pid_t pid, double timeout_s);
+
+/// Polls `path` until it contains `text`, at most `timeout_s`; true if it does.
+bool wait_for_text(const std::string& path, const std::string& text, double timeout_s);
+
 /// A fresh directory under the build tree for this test's runs.
 std::string runs_root(const std::string& test_name);
 
