@@ -62,6 +62,18 @@ struct TickReport {
     std::map<std::string, std::uint64_t> wire_dropped;
 };
 
+/// A restarted node's DDS participant id: one its killed process did not hold. Fast DDS 2.9's
+/// shared-memory transport names a participant's ports after its id, and a participant that takes
+/// over the ports of a killed one recreates them while its peers may go on writing into the old
+/// ones (eProsima/Fast-DDS#4728, fixed after 2.9): on its old id, a restarted node got no sample
+/// from the world in 5 of 32 starts (docs/decisions.md). This id lies above the ids every
+/// participant probes (0 .. robots + 8): the restarted node probes them, and they learn of it
+/// from its announcements.
+int restarted_participant_id(const ScenarioConfig& config, RobotId id)
+{
+    return config.swarm.robots + 9 + static_cast<int>(id);
+}
+
 } // namespace
 
 struct NodeAdapter::Impl {
@@ -74,7 +86,8 @@ struct NodeAdapter::Impl {
           // so that it still answers in time and only the killed robot is declared dead.
           inbox(r.id(), cfg.clock.dead_robot_timeout / 2.0),
           participant(dds::ParticipantOptions{cfg.dds.domain, "swarm-node-" + std::to_string(id),
-                                              static_cast<int>(id) + 1, cfg.swarm.robots + 8}),
+                                              restarted ? restarted_participant_id(cfg, id) : static_cast<int>(id) + 1,
+                                              cfg.swarm.robots + 8}),
           tick_reader(
               participant, topics::tick, dds::TopicQos{},
               [this](swarm_msgs::Tick&& t) {
