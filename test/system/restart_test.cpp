@@ -124,7 +124,7 @@ TEST(Restart, ANodeKilledMidRunReloadsItsChainFromItsStoreRejoinsAndEndsOnTheSwa
     const JsonValue* restarts = summary.find("restarts");
     ASSERT_TRUE(restarts && restarts->array.size() == 1) << read_file(dir + "/world-summary.json");
     EXPECT_EQ(restarts->array[0].find("robot")->integer, victim);
-    EXPECT_GT(restarts->array[0].find("tick")->integer, 300);
+    EXPECT_GE(restarts->array[0].find("tick")->integer, 300) << "killed once the trace held tick 299";
     EXPECT_TRUE(summary.find("dead")->array.empty()) << read_file(dir + "/world-summary.json");
     EXPECT_FALSE(summary.find("interrupted")->boolean);
     EXPECT_EQ(summary.find("ticks")->integer, 1200);
