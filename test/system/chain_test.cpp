@@ -101,9 +101,11 @@ TEST(Chain, BadMessagesFromAHostileParticipantAreRejectedAndCountedAndNodesKeepR
     const auto links = write_file(runs + "/links.txt", "0-: all\n");
     const int domain = random_domain();
     std::ostringstream script;
-    // Inside one private namespace: the swarm, and the injector once the genesis exists.
+    // Inside one private namespace: the swarm, and the injector once the run has its id. 300 s of
+    // sim time (about 8 wall s) outlast the injector's discovery (up to one 3 s announcement
+    // period when it starts before the world), so that its messages land mid-run.
     script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '" << runs << "' --name run --links '" << links
-           << "' --set swarm.robots=4 --set arena.area=1 --set clock.duration=40 --set dds.domain=" << domain
+           << "' --set swarm.robots=4 --set arena.area=1 --set clock.duration=300 --set dds.domain=" << domain
            << " & swarm=$!; while [ ! -f '" << runs << "/run/run-id' ]; do sleep 0.1; done; '" << SWARM_BUILD_DIR
            << "/test/system/swarm-inject' --run-dir '" << runs << "/run' --target 2 --at 150 > '" << runs
            << "/inject.log' 2>&1; wait $swarm";
