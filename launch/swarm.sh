@@ -2,7 +2,10 @@
 # Launch a swarm: one swarm-world and one swarm-node per robot, over Fast DDS on this machine.
 #
 # usage: launch/swarm.sh [CONFIG] [--set key=value ...] [--name NAME [--force]] [--runs DIR] [--links FILE]
+#                        [--pack P]
 #
+# --pack P puts P robots in each swarm-node process (swarm-node --ids A-B; default 1: a process
+# per robot); logs/node-A-B.log is such a process's output.
 # --name NAME names the run directory; an existing one is refused (exit 2, untouched) unless
 # --force is given, which replaces it (only a run directory: one with a config.yaml).
 # --links FILE scripts the link mask (tests and experiments; format in world/io/link_script_file.hpp).
@@ -28,13 +31,14 @@ name=
 runs=$here/runs
 links=
 force=
+pack=
 # An option's value, or a usage error naming the option when there is none.
 need_value() {
     [ $# -ge 2 ] || { echo "swarm.sh: $1 needs a value (--help for the usage)" >&2; exit 2; }
 }
 while [ $# -gt 0 ]; do
     case $1 in
-        --set|--name|--runs|--links) need_value "$@" ;;
+        --set|--name|--runs|--links|--pack) need_value "$@" ;;
     esac
     case $1 in
         --set) sets+=(--set "$2"); shift 2 ;;
@@ -43,11 +47,13 @@ while [ $# -gt 0 ]; do
         --runs) runs=$2; shift 2 ;;
         --links) links=$(cd "$(dirname "$2")" && pwd)/$(basename "$2"); shift 2 ;;
         --force) force=1; shift ;;
+        --pack) pack=$2; shift 2 ;;
         -h|--help) awk 'NR == 1 { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$0"; exit 0 ;;
         -*) echo "swarm.sh: unknown option $1" >&2; exit 2 ;;
         *) config=$1; shift ;;
     esac
 done
+[ -z "$pack" ] || [[ "$pack" =~ ^[1-9][0-9]{0,3}$ ]] || { echo "swarm.sh: --pack: '$pack' is not a number of robots per process in [1, 9999]" >&2; exit 2; }
 [ -z "$force" ] || [ -n "$name" ] || { echo "swarm.sh: --force replaces a named run: it needs --name" >&2; exit 2; }
 for bin in "$world_bin" "$node_bin" "$keygen_bin" "$metrics_bin"; do
     [ -x "$bin" ] || { echo "swarm.sh: $bin is missing: build first (see README)" >&2; exit 2; }
@@ -121,10 +127,14 @@ clean_shm() {
 trap 'cleanup; exit 130' INT TERM
 trap cleanup EXIT
 
-for ((id = 0; id < robots; id++)); do
-    "$node_bin" --id "$id" --config "$snapshot" --run-dir "$run" >"$run/logs/node-$id.log" 2>&1 &
+# Robots per swarm-node process: --pack, or one each.
+per=${pack:-1}
+for ((first = 0; first < robots; first += per)); do
+    last=$((first + per - 1 < robots - 1 ? first + per - 1 : robots - 1))
+    if [ "$first" -eq "$last" ]; then ids=(--id "$first") log=node-$first; else ids=(--ids "$first-$last") log=node-$first-$last; fi
+    "$node_bin" "${ids[@]}" --config "$snapshot" --run-dir "$run" >"$run/logs/$log.log" 2>&1 &
     pids+=($!)
-    echo "node $id $!" >>"$run/pids"
+    for ((id = first; id <= last; id++)); do echo "node $id $!" >>"$run/pids"; done
 done
 "$world_bin" --config "$snapshot" --run-dir "$run" ${links:+--links "$links"} >"$run/logs/world.log" 2>&1 &
 world_pid=$!

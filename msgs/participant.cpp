@@ -88,7 +88,8 @@ fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
 
 } // namespace
 
-Participant::Participant(const ParticipantOptions& options) : m_run_partition("swarm/" + options.run.id)
+Participant::Participant(const ParticipantOptions& options)
+    : m_run_partition("swarm/" + options.run.id), m_domain(options.run.domain)
 {
     if (options.run.id.empty())
         throw DdsError("a DDS participant needs its run's id");
@@ -193,6 +194,7 @@ template <class Qos> void apply(Qos& q, const TopicQos& t)
 fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const TopicQos& qos,
                                              fdds::DataWriterListener* listener)
 {
+    std::lock_guard lock(m_mutex);
     auto* pub = publisher(qos.partition);
     fdds::DataWriterQos wq = pub->get_default_datawriter_qos();
     apply(wq, qos);
@@ -206,6 +208,7 @@ fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const TopicQos&
 fdds::DataReader* Participant::create_reader(fdds::TopicDescription* topic, const TopicQos& qos,
                                              fdds::DataReaderListener* listener)
 {
+    std::lock_guard lock(m_mutex);
     auto* sub = subscriber(qos.partition);
     fdds::DataReaderQos rq = sub->get_default_datareader_qos();
     apply(rq, qos);
@@ -217,6 +220,7 @@ fdds::DataReader* Participant::create_reader(fdds::TopicDescription* topic, cons
 
 void Participant::delete_writer(fdds::DataWriter* writer)
 {
+    std::lock_guard lock(m_mutex);
     if (writer == nullptr)
         return;
     for (auto& [partition, pub] : m_publishers)
@@ -226,6 +230,7 @@ void Participant::delete_writer(fdds::DataWriter* writer)
 
 void Participant::delete_reader(fdds::DataReader* reader)
 {
+    std::lock_guard lock(m_mutex);
     if (reader == nullptr)
         return;
     for (auto& [partition, sub] : m_subscribers)

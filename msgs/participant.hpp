@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -87,12 +88,14 @@ class Participant {
 public:
     explicit Participant(const ParticipantOptions& options);
     ~Participant();
+    int domain() const { return m_domain; }
     Participant(const Participant&) = delete;
     Participant& operator=(const Participant&) = delete;
 
     /// The topic `name` of type PubSub (registered on first use).
     template <class PubSub> fdds::Topic* topic(const std::string& name)
     {
+        std::lock_guard lock(m_mutex);
         PubSub probe;
         const std::string type_name = probe.getName();
         if (m_participant->find_type(type_name).empty()) {
@@ -118,6 +121,10 @@ private:
     fdds::Subscriber* subscriber(const std::string& partition);
 
     std::string m_run_partition;
+    int m_domain;
+    /// Several robots' nodes share one participant (one thread each) and create writers as
+    /// they meet neighbours: entity creation and deletion, and the maps below, are serialised.
+    mutable std::recursive_mutex m_mutex;
     fdds::DomainParticipant* m_participant = nullptr;
     std::map<std::string, fdds::Publisher*> m_publishers;   ///< by partition
     std::map<std::string, fdds::Subscriber*> m_subscribers; ///< by partition

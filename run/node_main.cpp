@@ -1,11 +1,14 @@
-// swarm-node --id K --run-dir DIR [--config FILE] [--set key=value ...]
-// One robot, one process. Reads DIR/config.yaml, DIR/keys/robot-K.pem, DIR/genesis.yaml and
+// swarm-node (--id K | --ids A-B) --run-dir DIR [--config FILE] [--set key=value ...]
+// One robot, one process; or robots A to B in one process (issue 11), each with its own keys,
+// chain, controller, files and DDS endpoints on the process's one participant, in a thread of its
+// own. Reads DIR/config.yaml, DIR/keys/robot-K.pem, DIR/genesis.yaml and
 // DIR/run-id (swarm-keygen), writes DIR/events/node-K.jsonl and DIR/chain/node-K.blocks. Started
 // again with the same command line after its process died (issue 10), it finds its event log: it
 // restores its chain from the block store and rejoins the run, unless the world has declared its
 // robot dead (exit 5).
 #include "common/file_error.hpp"
 #include "config/command_line.hpp"
+#include "msgs/participant.hpp"
 #include "msgs/process.hpp"
 #include "node/chain/genesis.hpp"
 #include "node/chain_files/block_store.hpp"
@@ -16,21 +19,26 @@
 #include "run/layout.hpp"
 #include "run/run_config.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace {
 
 constexpr const char* usage =
-    "usage: swarm-node --id K --run-dir DIR [--config FILE] [--set key=value ...]\n"
-    "  robot K (in [0, swarm.robots)) of the run in DIR, with the run's DIR/config.yaml (a --config or\n"
-    "  --set that contradicts it is refused).\n"
+    "usage: swarm-node (--id K | --ids A-B) --run-dir DIR [--config FILE] [--set key=value ...]\n"
+    "  robot K (in [0, swarm.robots)), or robots A to B in one process, of the run in DIR, with the\n"
+    "  run's DIR/config.yaml (a --config or --set that contradicts it is refused).\n"
     "  Started again in a run where it ran before (its event log exists), it restores its chain from\n"
     "  its block store and rejoins, appending to its files.\n"
-    "  Exit: 0 the run finished, 1 error, 2 usage error, 3 the world went away,\n"
+    "  Exit (the first robot's that did not finish): 0 the run finished, 1 error, 2 usage error,\n"
+    "        3 the world went away,\n"
     "        4 no world appeared within clock.startup_timeout,\n"
     "        5 restarted after the world declared the robot dead (its files are left untouched).\n";
 
@@ -55,33 +63,96 @@ swarm::node::Restart restore(swarm::robot::RobotNode& robot, const std::string& 
     return {stored.blocks.size(), stored.valid_bytes};
 }
 
+/// The robots this process holds: `--id K`, or `--ids A-B` (A <= B), within the swarm.
+std::vector<swarm::RobotId> robots_of(const swarm::CommandLine& args, const swarm::ScenarioConfig& config)
+{
+    const long long last = config.swarm.robots - 1;
+    if (args.options.contains("--id") == args.options.contains("--ids"))
+        throw swarm::UsageError("give --id K or --ids A-B (robots A to B in one process)");
+    long long first = 0, final = 0;
+    if (args.options.contains("--id")) {
+        first = final = args.integer("--id", 0, last);
+    } else {
+        const std::string range = args.option("--ids");
+        const auto dash = range.find('-');
+        if (dash == std::string::npos)
+            throw swarm::UsageError("--ids: '" + range + "' is not a range A-B");
+        first = swarm::parse_integer("--ids", range.substr(0, dash), 0, last);
+        final = swarm::parse_integer("--ids", range.substr(dash + 1), first, last);
+    }
+    std::vector<swarm::RobotId> ids;
+    for (long long k = first; k <= final; ++k)
+        ids.push_back(static_cast<swarm::RobotId>(k));
+    return ids;
+}
+
+/// One robot of the process: its controller and chain node, and the DDS edge that runs it.
+struct Robot {
+    std::unique_ptr<swarm::robot::RobotNode> node;
+    std::unique_ptr<swarm::node::NodeAdapter> adapter;
+};
+
 } // namespace
 
 int main(int argc, char** argv)
 {
     return swarm::run_tool("swarm-node", usage, [&] {
-        const auto args = swarm::parse_command_line(argc, argv, {"--id", "--run-dir"});
-        (void)args.required("--id");
+        const auto args = swarm::parse_command_line(argc, argv, {"--id", "--ids", "--run-dir"});
         const swarm::run::RunDir dir(args.required("--run-dir"));
         const auto config = swarm::run::join_run_config(args, dir);
-        const long long id = args.integer("--id", 0, config.swarm.robots - 1);
-        const auto robot_id = static_cast<swarm::RobotId>(id);
+        const auto ids = robots_of(args, config);
         const auto genesis = swarm::chain_files::read_genesis_file(dir.genesis().string());
-        auto key = swarm::chain_files::read_key_file(dir.key(robot_id).string());
-        if (!genesis.sealer_index(key.address()))
-            throw std::runtime_error("robot " + std::to_string(id) + "'s key is not a sealer of the genesis");
+        std::vector<swarm::chain::KeyPair> keys;
+        for (const auto id : ids) {
+            keys.push_back(swarm::chain_files::read_key_file(dir.key(id).string()));
+            if (!genesis.sealer_index(keys.back().address()))
+                throw std::runtime_error("robot " + std::to_string(id) + "'s key is not a sealer of the genesis");
+        }
         const auto scope = swarm::run::run_scope(config, dir);
         std::filesystem::create_directories(dir.events());
         std::filesystem::create_directories(dir.chain());
 
         swarm::dds::install_stop_handlers();
-        swarm::robot::RobotNode robot(config, genesis, robot_id, std::move(key));
-        const swarm::node::NodeFiles files{dir.event_log(robot_id).string(), dir.stats(robot_id).string(),
-                                           dir.block_store(robot_id).string()};
-        std::optional<swarm::node::Restart> restart;
-        if (std::filesystem::exists(files.event_log))
-            restart = restore(robot, files.block_store, genesis);
-        swarm::node::NodeAdapter node(config, scope, robot, files, restart);
-        return static_cast<int>(node.run());
+        std::vector<Robot> robots;
+        std::vector<swarm::node::NodeFiles> files;
+        std::vector<std::optional<swarm::node::Restart>> restarts;
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            const auto id = ids[i];
+            robots.push_back({std::make_unique<swarm::robot::RobotNode>(config, genesis, id, std::move(keys[i])), {}});
+            files.push_back({dir.event_log(id).string(), dir.stats(id).string(), dir.block_store(id).string()});
+            restarts.emplace_back();
+            if (std::filesystem::exists(files.back().event_log))
+                restarts.back() = restore(*robots.back().node, files.back().block_store, genesis);
+        }
+        const bool restarted =
+            std::any_of(restarts.begin(), restarts.end(), [](const auto& r) { return r.has_value(); });
+        const auto participant = swarm::node::container_participant(config, scope, ids.front(), ids.back(), restarted);
+        for (std::size_t i = 0; i < ids.size(); ++i)
+            robots[i].adapter = std::make_unique<swarm::node::NodeAdapter>(config, *participant, *robots[i].node,
+                                                                           files[i], restarts[i]);
+
+        // One thread per robot: each node waits, steps and publishes on its own, as its own
+        // process would. The process exits with the first robot's (in id order) exit that is not
+        // "finished", or the first error.
+        std::vector<swarm::node::NodeExit> exits(ids.size(), swarm::node::NodeExit::finished);
+        std::vector<std::exception_ptr> errors(ids.size());
+        std::vector<std::thread> threads;
+        for (std::size_t i = 0; i < ids.size(); ++i)
+            threads.emplace_back([&, i] {
+                try {
+                    exits[i] = robots[i].adapter->run();
+                } catch (...) {
+                    errors[i] = std::current_exception();
+                }
+            });
+        for (auto& t : threads)
+            t.join();
+        for (const auto& e : errors)
+            if (e)
+                std::rethrow_exception(e);
+        for (const auto e : exits)
+            if (e != swarm::node::NodeExit::finished)
+                return static_cast<int>(e);
+        return 0;
     });
 }

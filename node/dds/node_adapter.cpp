@@ -62,33 +62,18 @@ struct TickReport {
     std::map<std::string, std::uint64_t> wire_dropped;
 };
 
-/// A restarted node's DDS participant id: one its killed process did not hold. Fast DDS 2.9's
-/// shared-memory transport names a participant's ports after its id, and a participant that takes
-/// over the ports of a killed one recreates them while its peers may go on writing into the old
-/// ones (eProsima/Fast-DDS#4728, fixed after 2.9): on its old id, a restarted node got no sample
-/// from the world in 5 of 32 starts (docs/decisions.md). This id lies above the ids every
-/// participant probes (0 .. robots + 8): the restarted node probes them, and they learn of it
-/// from its announcements.
-int restarted_participant_id(const ScenarioConfig& config, RobotId id)
-{
-    return config.swarm.robots + 9 + static_cast<int>(id);
-}
-
 } // namespace
 
 struct NodeAdapter::Impl {
     using ChainWriter = dds::Writer<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType>;
 
-    Impl(const ScenarioConfig& cfg, const dds::RunScope& run_scope, robot::RobotNode& r, NodeFiles node_files,
+    Impl(const ScenarioConfig& cfg, dds::Participant& container, robot::RobotNode& r, NodeFiles node_files,
          std::optional<Restart> restarted)
-        : config(cfg), domain(run_scope.domain), robot(r), id(r.id()), who("swarm-node " + std::to_string(id)),
+        : config(cfg), robot(r), id(r.id()), who("swarm-node " + std::to_string(id)),
           lockstep(cfg.clock.mode == ClockMode::lockstep), files(std::move(node_files)), restart(restarted),
           // A node gives up on a killed peer's unsent messages after half the dead-robot timeout,
           // so that it still answers in time and only the killed robot is declared dead.
-          inbox(r.id(), cfg.clock.dead_robot_timeout / 2.0),
-          participant(dds::ParticipantOptions{run_scope, "swarm-node-" + std::to_string(id),
-                                              restarted ? restarted_participant_id(cfg, id) : static_cast<int>(id) + 1,
-                                              cfg.swarm.robots + 8, cfg.swarm.robots + 1}),
+          inbox(r.id(), cfg.clock.dead_robot_timeout / 2.0), participant(container),
           tick_reader(
               participant, topics::tick, dds::TopicQos{},
               [this](swarm_msgs::Tick&& t) {
@@ -178,7 +163,7 @@ struct NodeAdapter::Impl {
         while (!stop && (tick_reader.matched() == 0 || sensors_reader.matched() == 0)) {
             if (dds::seconds_since(since) >= config.clock.startup_timeout) {
                 std::fprintf(stderr, "swarm-node %u: no world on domain %d after %g s (clock.startup_timeout)\n", id,
-                             domain, config.clock.startup_timeout);
+                             participant.domain(), config.clock.startup_timeout);
                 return false;
             }
             mailbox.wait(0.05, [] { return false; });
@@ -323,7 +308,6 @@ struct NodeAdapter::Impl {
     }
 
     ScenarioConfig config;
-    int domain; ///< the run's DDS domain, for messages
     robot::RobotNode& robot;
     RobotId id;
     std::string who; ///< "swarm-node K", for stderr
@@ -339,7 +323,7 @@ struct NodeAdapter::Impl {
     Tick last_tick = 0;
     Mailbox mailbox;
     Inbox inbox;
-    dds::Participant participant;
+    dds::Participant& participant; ///< the process's, shared by the robots it holds
     dds::Reader<swarm_msgs::Tick, swarm_msgs::TickPubSubType> tick_reader;
     dds::Reader<swarm_msgs::Sensors, swarm_msgs::SensorsPubSubType> sensors_reader;
     dds::Reader<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> chain_reader;
@@ -350,13 +334,40 @@ struct NodeAdapter::Impl {
     std::uint64_t bytes_out = 0; ///< CDR payload bytes of chain messages (for the benchmark)
 };
 
-NodeAdapter::NodeAdapter(const ScenarioConfig& config, const dds::RunScope& run, robot::RobotNode& robot,
+NodeAdapter::NodeAdapter(const ScenarioConfig& config, dds::Participant& participant, robot::RobotNode& robot,
                          NodeFiles files, std::optional<Restart> restart)
-    : m_impl(std::make_unique<Impl>(config, run, robot, std::move(files), restart))
+    : m_impl(std::make_unique<Impl>(config, participant, robot, std::move(files), restart))
 {
 }
 
 NodeAdapter::~NodeAdapter() = default;
+
+namespace {
+
+/// A restarted node's DDS participant id: one its killed process did not hold. Fast DDS 2.9's
+/// shared-memory transport names a participant's ports after its id, and a participant that takes
+/// over the ports of a killed one recreates them while its peers may go on writing into the old
+/// ones (eProsima/Fast-DDS#4728, fixed after 2.9): on its old id, a restarted node got no sample
+/// from the world in 5 of 32 starts (docs/decisions.md). This id lies above the ids every
+/// participant probes (0 .. robots + 8): the restarted node probes them, and they learn of it
+/// from its announcements.
+int restarted_participant_id(const ScenarioConfig& config, RobotId first)
+{
+    return config.swarm.robots + 9 + static_cast<int>(first);
+}
+
+} // namespace
+
+std::unique_ptr<dds::Participant> container_participant(const ScenarioConfig& config, const dds::RunScope& run,
+                                                        RobotId first, RobotId last, bool restarted)
+{
+    std::string name = "swarm-node-" + std::to_string(first);
+    if (last != first)
+        name += "-" + std::to_string(last);
+    return std::make_unique<dds::Participant>(dds::ParticipantOptions{
+        run, name, restarted ? restarted_participant_id(config, first) : static_cast<int>(first) + 1,
+        config.swarm.robots + 8, config.swarm.robots + 1});
+}
 
 NodeExit NodeAdapter::run()
 {

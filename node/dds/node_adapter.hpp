@@ -8,6 +8,10 @@
 #include <optional>
 #include <string>
 
+namespace swarm::dds {
+class Participant;
+}
+
 namespace swarm::node {
 
 /// How a node's run ended: main turns it into the exit code.
@@ -34,10 +38,11 @@ struct Restart {
 /// acknowledges the tick.
 class NodeAdapter {
 public:
-    /// `run`: the DDS scope of the run (its domain and id). A new node creates (or replaces) its
-    /// files at once; a restarted one opens them when it rejoins, or never, when the world has
-    /// declared its robot dead (NodeExit::declared_dead).
-    NodeAdapter(const ScenarioConfig& config, const dds::RunScope& run, robot::RobotNode& robot, NodeFiles files,
+    /// `participant`: the process's (container_participant), which may hold other robots' nodes
+    /// too; each node has its own endpoints on it. A new node creates (or replaces) its files at
+    /// once; a restarted one opens them when it rejoins, or never, when the world has declared
+    /// its robot dead (NodeExit::declared_dead).
+    NodeAdapter(const ScenarioConfig& config, dds::Participant& participant, robot::RobotNode& robot, NodeFiles files,
                 std::optional<Restart> restart = std::nullopt);
     ~NodeAdapter();
     NodeAdapter(const NodeAdapter&) = delete;
@@ -50,5 +55,11 @@ private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;
 };
+
+/// The one DDS participant of a swarm-node process that holds robots `first`..`last` (issue 11:
+/// several robots to a process, or one): participant id first + 1, or, for a restarted process,
+/// an id no killed process held.
+std::unique_ptr<dds::Participant> container_participant(const ScenarioConfig& config, const dds::RunScope& run,
+                                                        RobotId first, RobotId last, bool restarted);
 
 } // namespace swarm::node

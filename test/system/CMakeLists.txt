@@ -1,7 +1,7 @@
 # System tests: the real swarm-world and swarm-node processes over Fast DDS, started by
 # launch/swarm.sh inside a private network namespace with a private /dev/shm (needs root).
 add_executable(system_swarm swarm_test.cpp chain_test.cpp fire_test.cpp durable_test.cpp isolation_test.cpp
-                            restart_test.cpp run_helpers.cpp)
+                            restart_test.cpp scale_test.cpp run_helpers.cpp)
 target_link_libraries(system_swarm PRIVATE swarm::metrics_io swarm::chain_files GTest::gtest_main swarm_warnings)
 target_compile_definitions(system_swarm PRIVATE
     SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

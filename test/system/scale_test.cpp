@@ -1,0 +1,37 @@
+// Paper-size swarms (issue 11): robots packed several to a swarm-node process keep their own
+// keys, chain, controller and endpoints, and their traffic still crosses the DDS topics, so a
+// packed run writes the bytes of a run with one process per robot (which swarm-sim's equal).
+#include "run_helpers.hpp"
+
+#include <gtest/gtest.h>
+
+namespace swarm::systest {
+namespace {
+
+TEST(Scale, RobotsPackedSeveralToAProcessWriteTheBytesOfOneProcessPerRobot)
+{
+    const auto runs = runs_root("scale_packed");
+    const std::vector<std::string> sets{"swarm.robots=8", "arena.area=2", "clock.duration=30", "seed=3",
+                                        "dds.domain=" + std::to_string(random_domain())};
+    // 3 + 3 + 2: containers of unequal size.
+    const auto packed = run_swarm(runs, "packed", sets, {"--pack", "3"});
+    ASSERT_EQ(packed.status, 0) << read_file(packed.dir + "/logs/world.log");
+    const auto pids = read_pids(packed.dir);
+    EXPECT_EQ(pids.at("node-0"), pids.at("node-2"));
+    EXPECT_NE(pids.at("node-2"), pids.at("node-3"));
+    EXPECT_EQ(pids.at("node-6"), pids.at("node-7"));
+    ASSERT_EQ(run_sim(runs, "sim", {sets.begin(), sets.end() - 1}), 0);
+    std::size_t lines = 0;
+    for (int r = 0; r < 8; ++r) {
+        const auto file = "/events/node-" + std::to_string(r) + ".jsonl";
+        EXPECT_TRUE(read_file(packed.dir + file) == read_file(runs + "/sim" + file))
+            << "robot " << r << "'s log differs";
+        lines += read_lines(packed.dir + file).size();
+    }
+    EXPECT_GT(lines, 100u) << "the logs hold real traffic";
+    for (const char* file : {"/trace.tsv", "/fire.jsonl", "/heads.txt"})
+        EXPECT_TRUE(read_file(packed.dir + file) == read_file(runs + "/sim" + file)) << file << " differs";
+}
+
+} // namespace
+} // namespace swarm::systest
