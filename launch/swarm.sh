@@ -4,8 +4,9 @@
 # usage: launch/swarm.sh [CONFIG] [--set key=value ...] [--name NAME [--force]] [--runs DIR] [--links FILE]
 #                        [--pack P]
 #
-# --pack P puts P robots in each swarm-node process (swarm-node --ids A-B; default 1: a process
-# per robot); logs/node-A-B.log is such a process's output.
+# --pack P puts P robots in each swarm-node process (swarm-node --ids A-B); logs/node-A-B.log is
+# such a process's output. Default: a process per robot up to 16 robots per core, else two
+# processes per core.
 # --name NAME names the run directory; an existing one is refused (exit 2, untouched) unless
 # --force is given, which replaces it (only a run directory: one with a config.yaml).
 # --links FILE scripts the link mask (tests and experiments; format in world/io/link_script_file.hpp).
@@ -127,8 +128,11 @@ clean_shm() {
 trap 'cleanup; exit 130' INT TERM
 trap cleanup EXIT
 
-# Robots per swarm-node process: --pack, or one each.
-per=${pack:-1}
+# Robots per swarm-node process: --pack, or one each while the machine has at most 16 robots per
+# core; beyond, two processes per core (scale_bench.sh measured fewer, bigger processes faster
+# there: 84 robots on 2 cores ran at 2.99 wall s per sim s one process each, 0.78 in two).
+cores=$(nproc)
+per=${pack:-$(( robots <= 16 * cores ? 1 : (robots + 2 * cores - 1) / (2 * cores) ))}
 for ((first = 0; first < robots; first += per)); do
     last=$((first + per - 1 < robots - 1 ? first + per - 1 : robots - 1))
     if [ "$first" -eq "$last" ]; then ids=(--id "$first") log=node-$first; else ids=(--ids "$first-$last") log=node-$first-$last; fi
@@ -140,7 +144,7 @@ done
 world_pid=$!
 pids+=("$world_pid")
 echo "world - $world_pid" >>"$run/pids"
-echo "swarm.sh: $robots robots, run directory $run" >&2
+echo "swarm.sh: $robots robots, $per per node process, run directory $run" >&2
 
 status=0
 wait "$world_pid" || status=$?

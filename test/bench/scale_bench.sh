@@ -27,15 +27,17 @@ runs=$(mktemp -d)
 trap 'rm -rf "$runs"' EXIT
 hz=$(getconf CLK_TCK)
 
-# CPU seconds (user + system) of the node processes in RUN/pids, from /proc.
+# The node processes in RUN/pids (a packed process holds several robots: once each).
+node_pids() { awk '$1 == "node" { print $3 }' "$1/pids" | sort -u; }
+# CPU seconds (user + system) of the node processes, from /proc.
 node_cpu() {
-    awk '$1 == "node" { print $3 }' "$1/pids" | while read -r pid; do
+    node_pids "$1" | while read -r pid; do
         cut -d' ' -f14,15 "/proc/$pid/stat" 2>/dev/null || true
     done | awk -v hz="$hz" '{ s += $1 + $2 } END { printf "%.3f", s / hz }'
 }
 # KiB of resident memory of the node processes in RUN/pids.
 node_rss() {
-    awk '$1 == "node" { print $3 }' "$1/pids" | while read -r pid; do
+    node_pids "$1" | while read -r pid; do
         awk '/VmRSS/ { print $2 }' "/proc/$pid/status" 2>/dev/null || true
     done | awk '{ s += $1 } END { print s + 0 }'
 }
@@ -48,7 +50,7 @@ bench_one() { # N PACK
     local dir=$runs/$name
     local pack_arg=()
     [ "$pack" = 1 ] || pack_arg=(--pack "$pack")
-    export -f node_cpu node_rss ticks_traced
+    export -f node_pids node_cpu node_rss ticks_traced
     SWARM_BUILD_DIR=$build hz=$hz "$here/test/system/in_netns.sh" bash -c '
         dir=$1 n=$2 sim=$3; shift 3
         start=$(date +%s.%N)

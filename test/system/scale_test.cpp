@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <thread>
+
 namespace swarm::systest {
 namespace {
 
@@ -31,6 +34,37 @@ TEST(Scale, RobotsPackedSeveralToAProcessWriteTheBytesOfOneProcessPerRobot)
     EXPECT_GT(lines, 100u) << "the logs hold real traffic";
     for (const char* file : {"/trace.tsv", "/fire.jsonl", "/heads.txt"})
         EXPECT_TRUE(read_file(packed.dir + file) == read_file(runs + "/sim" + file)) << file << " differs";
+}
+
+TEST(Scale, TheLauncherPacksRobotsIntoTwoProcessesPerCoreBeyondSixteenRobotsPerCore)
+{
+    const int cores = static_cast<int>(std::thread::hardware_concurrency());
+    const int robots = 16 * cores + 1;
+    const auto runs = runs_root("scale_auto_pack");
+    const auto run =
+        run_swarm(runs, "run",
+                  {"swarm.robots=" + std::to_string(robots), "arena.area=" + std::to_string(robots / 3 + 1),
+                   "clock.duration=3", "dds.domain=" + std::to_string(random_domain())});
+    ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
+    std::set<pid_t> processes;
+    for (const auto& [name, pid] : read_pids(run.dir))
+        if (name != "world")
+            processes.insert(pid);
+    EXPECT_EQ(processes.size(), static_cast<std::size_t>(2 * cores));
+    EXPECT_EQ(read_lines(run.dir + "/heads.txt").size(), static_cast<std::size_t>(robots)) << "every robot finished";
+}
+
+TEST(Scale, UpToSixteenRobotsPerCoreEachRobotIsAProcessOfItsOwn)
+{
+    const auto runs = runs_root("scale_no_pack");
+    const auto run = run_swarm(
+        runs, "run",
+        {"swarm.robots=4", "arena.area=2", "clock.duration=2", "dds.domain=" + std::to_string(random_domain())});
+    ASSERT_EQ(run.status, 0);
+    std::set<pid_t> processes;
+    for (const auto& [name, pid] : read_pids(run.dir))
+        processes.insert(pid);
+    EXPECT_EQ(processes.size(), 5u) << "the world and four nodes";
 }
 
 } // namespace
