@@ -160,15 +160,31 @@ struct NodeAdapter::Impl {
     {
         const auto& stop = dds::stop_requested();
         const auto since = dds::WallClock::now();
-        while (!stop && (tick_reader.matched() == 0 || sensors_reader.matched() == 0)) {
+        // Each start-up stage is said as it is reached, so that a start stuck at scale says where.
+        bool clock = false, sensors = false;
+        const auto stage = [&](bool& reached, bool now, const char* what) {
+            if (reached || !now)
+                return;
+            reached = true;
+            std::fprintf(stderr, "%s: start-up: %s after %.2f s\n", who.c_str(), what, dds::seconds_since(since));
+        };
+        while (!stop && !(clock && sensors)) {
+            stage(clock, tick_reader.matched() > 0, "matched the world's clock");
+            stage(sensors, sensors_reader.matched() > 0, "matched its sensors");
+            if (clock && sensors)
+                break;
             if (dds::seconds_since(since) >= config.clock.startup_timeout) {
-                std::fprintf(stderr, "swarm-node %u: no world on domain %d after %g s (clock.startup_timeout)\n", id,
-                             participant.domain(), config.clock.startup_timeout);
+                std::fprintf(stderr,
+                             "swarm-node %u: no world on domain %d after %g s (clock.startup_timeout): clock %s, "
+                             "sensors %s\n",
+                             id, participant.domain(), config.clock.startup_timeout, clock ? "matched" : "unmatched",
+                             sensors ? "matched" : "unmatched");
                 return false;
             }
             mailbox.wait(0.05, [] { return false; });
         }
         actuation_writer.send(dds::to_msg(id, -1, Actuation{}, {}), who, 0);
+        std::fprintf(stderr, "%s: start-up: announced ready after %.2f s\n", who.c_str(), dds::seconds_since(since));
         return true;
     }
 
@@ -364,9 +380,12 @@ std::unique_ptr<dds::Participant> container_participant(const ScenarioConfig& co
     std::string name = "swarm-node-" + std::to_string(first);
     if (last != first)
         name += "-" + std::to_string(last);
-    return std::make_unique<dds::Participant>(dds::ParticipantOptions{
-        run, name, restarted ? restarted_participant_id(config, first) : static_cast<int>(first) + 1,
-        config.swarm.robots + 8, config.swarm.robots + 1});
+    const int participant_id = restarted ? restarted_participant_id(config, first) : static_cast<int>(first) + 1;
+    auto participant = std::make_unique<dds::Participant>(
+        dds::ParticipantOptions{run, name, participant_id, config.swarm.robots + 8, config.swarm.robots + 1});
+    std::fprintf(stderr, "%s: start-up: participant %d on domain %d, run %s\n", name.c_str(), participant_id,
+                 run.domain, run.id.c_str());
+    return participant;
 }
 
 NodeExit NodeAdapter::run()

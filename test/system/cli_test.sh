@@ -54,8 +54,9 @@ if [ "$mode" = no-world ]; then
     expect 4 "swarm-node 0: no world on domain" \
         "A node that sees no world within clock.startup_timeout says so and exits 4" -- \
         bash "$src/test/system/in_netns.sh" "$node" --id 0 --run-dir "$tmp/run"
-    grep -qF "after 2 s (clock.startup_timeout)" "$tmp/err" && pass "... naming the timeout" \
-        || fail "the message names no timeout: $(cat "$tmp/err")"
+    grep -qF "after 2 s (clock.startup_timeout): clock unmatched, sensors unmatched" "$tmp/err" \
+        && pass "... naming the timeout and the start-up stages it did not reach" \
+        || fail "the message names no timeout or stage: $(cat "$tmp/err")"
     [ $((SECONDS - start)) -lt 30 ] && pass "It gives up in about clock.startup_timeout" \
         || fail "the node took $((SECONDS - start)) s to give up"
 
