@@ -60,21 +60,25 @@ fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
     qos.wire_protocol().participant_id = options.participant_id;
 
     qos.transport().use_builtin_transports = false;
-    if (shm_has_room(options))
+    if (!options.run.spread() && shm_has_room(options))
         qos.transport().user_transports.push_back(
             std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-    udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    udp->interfaceWhiteList.emplace_back(options.run.interface);
     udp->maxInitialPeersRange = static_cast<std::uint32_t>(options.max_participant_id + 1);
     qos.transport().user_transports.push_back(udp);
 
-    // Unicast discovery on loopback: probe the metatraffic ports of every expected participant id.
-    Locator_t peer;
-    peer.kind = LOCATOR_KIND_UDPv4;
-    IPLocator::setIPv4(peer, 127, 0, 0, 1);
+    // Unicast discovery: probe, on every host, the metatraffic ports of every expected participant id.
     auto& builtin = qos.wire_protocol().builtin;
     builtin.initialPeersList.clear();
-    builtin.initialPeersList.push_back(peer);
+    const auto& hosts = options.run.peers.empty() ? std::vector<std::string>{options.run.interface} : options.run.peers;
+    for (const auto& host : hosts) {
+        Locator_t peer;
+        peer.kind = LOCATOR_KIND_UDPv4;
+        if (!IPLocator::setIPv4(peer, host))
+            throw DdsError("'" + host + "' is not an IPv4 address");
+        builtin.initialPeersList.push_back(peer);
+    }
     builtin.metatrafficMulticastLocatorList.clear();
     builtin.avoid_builtin_multicast = true;
     builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(10, 0);

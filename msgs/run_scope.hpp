@@ -2,6 +2,7 @@
 // Which run a DDS participant belongs to (no Fast DDS types: the run layer names a run's scope
 // without seeing DDS).
 #include <string>
+#include <vector>
 
 namespace swarm::dds {
 
@@ -11,6 +12,14 @@ namespace swarm::dds {
 struct RunScope {
     int domain = 0;
     std::string id;
+    /// This host's address for DDS traffic, and every host's, where unicast discovery looks for
+    /// the run's participants. One host (the default): loopback, with shared memory beside UDP.
+    /// A swarm spread over hosts (issue 11): the host's address, UDP only (shared memory
+    /// reaches no other host).
+    std::string interface = loopback;
+    std::vector<std::string> peers; ///< empty: {interface}
+    static constexpr const char* loopback = "127.0.0.1";
+    bool spread() const { return interface != loopback; }
 };
 
 } // namespace swarm::dds

@@ -4,6 +4,7 @@
 #include "common/line_file.hpp"
 
 #include <algorithm>
+#include <arpa/inet.h>
 #include <cstdint>
 #include <fstream>
 #include <random>
@@ -64,7 +65,40 @@ dds::RunScope run_scope(const ScenarioConfig& config, const RunDir& dir)
 {
     const std::string id = read_run_id(dir);
     const int domain = config.dds.domain == DdsConfig::auto_domain ? domain_of(id) : config.dds.domain;
-    return dds::RunScope{domain, id};
+    dds::RunScope scope;
+    scope.domain = domain;
+    scope.id = id;
+    return scope;
+}
+
+namespace {
+
+std::string ipv4(std::string_view option, const std::string& text)
+{
+    in_addr address{};
+    if (::inet_pton(AF_INET, text.c_str(), &address) != 1)
+        throw UsageError(std::string(option) + ": '" + text + "' is not an IPv4 address");
+    return text;
+}
+
+} // namespace
+
+dds::RunScope run_scope(const ScenarioConfig& config, const RunDir& dir, const CommandLine& args)
+{
+    auto scope = run_scope(config, dir);
+    const bool interface = args.options.contains("--interface"), peers = args.options.contains("--peers");
+    if (interface != peers)
+        throw UsageError("--interface and --peers go together (a swarm spread over hosts)");
+    if (!interface)
+        return scope;
+    scope.interface = ipv4("--interface", args.option("--interface"));
+    const std::string list = args.option("--peers");
+    for (std::size_t start = 0; start <= list.size();) {
+        const auto comma = std::min(list.find(',', start), list.size());
+        scope.peers.push_back(ipv4("--peers", list.substr(start, comma - start)));
+        start = comma + 1;
+    }
+    return scope;
 }
 
 } // namespace swarm::run

@@ -3,6 +3,7 @@
 // outside the config, the chain and every log, so that a rerun of the same config and seed is
 // byte-identical while its DDS traffic stays apart from any other run's (docs/decisions.md
 // "Run identity").
+#include "config/command_line.hpp"
 #include "config/scenario.hpp"
 #include "msgs/run_scope.hpp"
 #include "run/layout.hpp"
@@ -23,5 +24,9 @@ std::string read_run_id(const RunDir& dir);
 int domain_of(const std::string& id);
 /// The DDS scope of the run in `dir`: its id, and dds.domain or, for `auto`, domain_of(id).
 dds::RunScope run_scope(const ScenarioConfig& config, const RunDir& dir);
+/// The same, placed on this host by `--interface ADDR` and `--peers A,B,...` (a swarm spread
+/// over hosts; both IPv4 addresses, the peers every host of the run) when they are given;
+/// throws UsageError for one without the other or an address that is not IPv4.
+dds::RunScope run_scope(const ScenarioConfig& config, const RunDir& dir, const CommandLine& args);
 
 } // namespace swarm::run

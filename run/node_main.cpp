@@ -32,9 +32,11 @@
 namespace {
 
 constexpr const char* usage =
-    "usage: swarm-node (--id K | --ids A-B) --run-dir DIR [--config FILE] [--set key=value ...]\n"
+    "usage: swarm-node (--id K | --ids A-B) --run-dir DIR [--interface ADDR --peers A,B,...]\n"
+    "                  [--config FILE] [--set key=value ...]\n"
     "  robot K (in [0, swarm.robots)), or robots A to B in one process, of the run in DIR, with the\n"
-    "  run's DIR/config.yaml (a --config or --set that contradicts it is refused).\n"
+    "  run's DIR/config.yaml (a --config or --set that contradicts it is refused). --interface and\n"
+    "  --peers spread a swarm over hosts: this host's IPv4 address and every host's (UDP only).\n"
     "  Started again in a run where it ran before (its event log exists), it restores its chain from\n"
     "  its block store and rejoins, appending to its files.\n"
     "  Exit (the first robot's that did not finish): 0 the run finished, 1 error, 2 usage error,\n"
@@ -97,7 +99,8 @@ struct Robot {
 int main(int argc, char** argv)
 {
     return swarm::run_tool("swarm-node", usage, [&] {
-        const auto args = swarm::parse_command_line(argc, argv, {"--id", "--ids", "--run-dir"});
+        const auto args =
+            swarm::parse_command_line(argc, argv, {"--id", "--ids", "--run-dir", "--interface", "--peers"});
         const swarm::run::RunDir dir(args.required("--run-dir"));
         const auto config = swarm::run::join_run_config(args, dir);
         const auto ids = robots_of(args, config);
@@ -108,7 +111,7 @@ int main(int argc, char** argv)
             if (!genesis.sealer_index(keys.back().address()))
                 throw std::runtime_error("robot " + std::to_string(id) + "'s key is not a sealer of the genesis");
         }
-        const auto scope = swarm::run::run_scope(config, dir);
+        const auto scope = swarm::run::run_scope(config, dir, args);
         std::filesystem::create_directories(dir.events());
         std::filesystem::create_directories(dir.chain());
 

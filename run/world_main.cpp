@@ -19,9 +19,11 @@ namespace {
 
 constexpr const char* usage =
     "usage: swarm-world [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE]\n"
+    "                   [--interface ADDR --peers A,B,...]\n"
     "       swarm-world [--config FILE] [--set key=value ...] --write-config FILE\n"
     "  the world of the run in DIR, with the run's DIR/config.yaml (a --config or --set that contradicts\n"
-    "  it is refused), on domain dds.domain (auto: the one DIR/run-id names);\n"
+    "  it is refused), on domain dds.domain (auto: the one DIR/run-id names); --interface and --peers\n"
+    "  spread a swarm over hosts: this host's IPv4 address and every host's (UDP only);\n"
     "  or validate --config (default: the shipped config/default.yaml) and --set, write the effective\n"
     "  config and exit. Exit: 0 done, 1 error (also: not every node came up within\n"
     "  clock.startup_timeout), 2 usage error.\n";
@@ -31,13 +33,15 @@ constexpr const char* usage =
 int main(int argc, char** argv)
 {
     return swarm::run_tool("swarm-world", usage, [&] {
-        const auto args = swarm::parse_command_line(argc, argv, {"--run-dir", "--write-config", "--links"});
+        const auto args =
+            swarm::parse_command_line(argc, argv, {"--run-dir", "--write-config", "--links", "--interface", "--peers"});
         const bool write_only = args.options.contains("--write-config");
         // A live world writes into its run directory only: never into the CWD by default.
         if (!write_only)
             (void)args.required("--run-dir");
-        else if (args.options.contains("--run-dir") || args.options.contains("--links"))
-            throw swarm::UsageError("--write-config takes neither --run-dir nor --links");
+        else if (args.options.contains("--run-dir") || args.options.contains("--links") ||
+                 args.options.contains("--interface") || args.options.contains("--peers"))
+            throw swarm::UsageError("--write-config takes no --run-dir, --links, --interface or --peers");
         const swarm::run::RunDir dir(args.option("--run-dir"));
         const std::string links_file = args.option("--links");
         if (write_only) {
@@ -46,7 +50,7 @@ int main(int argc, char** argv)
         }
         const auto config = swarm::run::join_run_config(args, dir);
 
-        const auto scope = swarm::run::run_scope(config, dir);
+        const auto scope = swarm::run::run_scope(config, dir, args);
         swarm::dds::install_stop_handlers();
         swarm::world::World world(config);
         if (!links_file.empty())

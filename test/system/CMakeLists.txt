@@ -29,3 +29,10 @@ add_test(NAME system.Tools.ANodeWithoutAWorldSaysSoAndExitsAfterTheStartupTimeou
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} no-world)
 set_tests_properties(system.Tools.ANodeWithoutAWorldSaysSoAndExitsAfterTheStartupTimeout
                      PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 120)
+
+# A swarm spread over three hosts (network namespaces, veth pairs and a bridge), UDP between them.
+add_test(NAME system.Hosts.ASwarmSpreadOverThreeHostsWritesTheBytesOfAOneHostRun
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/hosts_test.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(system.Hosts.ASwarmSpreadOverThreeHostsWritesTheBytesOfAOneHostRun
+                     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 180)

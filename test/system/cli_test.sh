@@ -126,6 +126,10 @@ expect 2 "give --id K or --ids A-B" "A node refuses both --id and --ids" -- "$no
 expect 2 "--ids: '3' is not a range A-B" "A node refuses --ids that is no range" -- "$node" --run-dir "$tmp/four" --ids 3
 expect 2 "--ids: '9' is not an integer in [2, 3]" "A node refuses --ids beyond the swarm" -- \
     "$node" --run-dir "$tmp/four" --ids 2-9
+expect 2 "--interface and --peers go together" "A node on a host of a spread swarm needs both addresses" -- \
+    "$node" --run-dir "$tmp/four" --id 0 --interface 10.0.0.1
+expect 2 "--peers: 'host2' is not an IPv4 address" "A peer that is no IPv4 address is refused" -- \
+    "$node" --run-dir "$tmp/four" --id 0 --interface 10.0.0.1 --peers 10.0.0.1,host2
 expect 2 "--ids: '1' is not an integer in [3, 3]" "A node refuses a backwards --ids" -- "$node" --run-dir "$tmp/four" --ids 3-1
 expect 1 "none/config.yaml: missing" "A node whose run directory has no config names the missing file, exit 1" -- \
     "$node" --id 0 --run-dir "$tmp/none"
@@ -159,7 +163,7 @@ expect 1 "clock.startup_timeout: must be in (0, 3600]" "A startup timeout beyond
 
 # 5. A live world needs its run directory.
 expect 2 "swarm-world: --run-dir is required" "swarm-world without arguments starts nothing" -- "$world"
-expect 2 "--write-config takes neither --run-dir nor --links" "swarm-world refuses --write-config with a run" -- \
+expect 2 "--write-config takes no --run-dir, --links, --interface or --peers" "swarm-world refuses --write-config with a run" -- \
     "$world" --write-config "$tmp/c.yaml" --run-dir "$tmp/w"
 
 # 6. The default config from any directory; a given relative one relative to the CWD.
