@@ -9,6 +9,26 @@ if(NOT CMAKE_BUILD_TYPE)
     set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# ASan + UBSan over everything this tree compiles (launch/test-sanitized.sh, issue 10): any
+# finding aborts the test that made it. Third-party libraries (Fast DDS, yaml-cpp, OpenSSL) stay
+# uninstrumented; ASan still sees their heap through its malloc.
+option(SWARM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets (test/fuzz/, test/fuzz/run.sh): clang only. Everything is compiled with
+# coverage instrumentation and ASan + UBSan; only the fuzz targets link libFuzzer's main.
+option(SWARM_FUZZ "Build the libFuzzer targets of test/fuzz (clang only)" OFF)
+if(SWARM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SWARM_FUZZ=ON needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: configure a "
+                        "separate build directory with -DCMAKE_CXX_COMPILER=clang++-14 (test/fuzz/run.sh does)")
+endif()
+if(SWARM_SANITIZE OR SWARM_FUZZ)
+    set(SWARM_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+    add_compile_options(${SWARM_SANITIZER_FLAGS})
+    add_link_options(${SWARM_SANITIZER_FLAGS})
+endif()
+if(SWARM_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Strict warnings for our own code only (generated DDS types are compiled without them).
 add_library(swarm_warnings INTERFACE)
 target_compile_options(swarm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -16,6 +36,17 @@ target_compile_options(swarm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 option(SWARM_WERROR "Treat warnings as errors" ON)
 if(SWARM_WERROR)
     target_compile_options(swarm_warnings INTERFACE -Werror)
+endif()
+if(SWARM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 with -fsanitize=address reports -Wmaybe-uninitialized inside std::variant's move
+    # constructor (the contract's events), a false positive of the instrumented code; the
+    # uninstrumented build keeps the warning.
+    target_compile_options(swarm_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()
+if(SWARM_FUZZ)
+    # clang's -Wshadow, -Wconversion and -Wpedantic differ from GCC's; GCC's -Werror build is
+    # the one that holds the code to them, the fuzz build only reports them.
+    target_compile_options(swarm_warnings INTERFACE -Wno-error)
 endif()
 # Logs are flushed (whole lines, one write) at the end of every tick; OFF only to measure what
 # that costs (test/bench/flush_bench.sh), never for runs (issue 10).

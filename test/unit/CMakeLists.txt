@@ -1,9 +1,12 @@
-# One gtest binary per library, discovered with a per-library prefix.
+# One gtest binary per library, discovered with a per-library prefix. `unit_tests` builds them
+# all and nothing else (launch/test-sanitized.sh builds only that).
+add_custom_target(unit_tests)
 function(swarm_unit_test name)
     cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main swarm_warnings)
     gtest_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+    add_dependencies(unit_tests ${name})
 endfunction()
 
 swarm_unit_test(unit_json
