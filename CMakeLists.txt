@@ -43,11 +43,6 @@ if(SWARM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # uninstrumented build keeps the warning.
     target_compile_options(swarm_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
-if(SWARM_FUZZ)
-    # clang's -Wshadow, -Wconversion and -Wpedantic differ from GCC's; GCC's -Werror build is
-    # the one that holds the code to them, the fuzz build only reports them.
-    target_compile_options(swarm_warnings INTERFACE -Wno-error)
-endif()
 # Logs are flushed (whole lines, one write) at the end of every tick; OFF only to measure what
 # that costs (test/bench/flush_bench.sh), never for runs (issue 10).
 option(SWARM_LOG_FLUSH "Flush the event logs, fire log and trace every tick" ON)

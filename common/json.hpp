@@ -24,6 +24,10 @@ struct JsonValue {
     std::vector<JsonValue> array;
     std::vector<std::pair<std::string, JsonValue>> object;
 
+    /// User-provided, not defaulted: with libstdc++, clang cannot decide whether a defaulted one
+    /// exists while std::pair<std::string, JsonValue> is still incomplete (the fuzz build).
+    JsonValue() noexcept {}
+
     /// The member `key` of an object, or nullptr.
     const JsonValue* find(std::string_view key) const;
 };

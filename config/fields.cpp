@@ -141,6 +141,10 @@ template <class T> struct Top {
     const T& operator()(const ScenarioConfig& c) const { return c.*member; }
 };
 
+// Deduction guides for the two aggregates: clang 14 (the fuzz build) has no aggregate CTAD yet.
+template <class Section, class T> Member(Section ScenarioConfig::*, T Section::*) -> Member<Section, T>;
+template <class T> Top(T ScenarioConfig::*) -> Top<T>;
+
 /// A range check and how the message states it.
 struct Rule {
     bool (*ok)(double);
