@@ -1,6 +1,9 @@
 add_subdirectory(unit)
 add_subdirectory(system)
 add_subdirectory(bench)
+if(SWARM_FUZZ)
+    add_subdirectory(fuzz)
+endif()
 
 # The folder tree is the architecture: includes only go down a layer.
 add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering.sh ${PROJECT_SOURCE_DIR})
