@@ -4,6 +4,7 @@
 #include "node/chain/keys.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace swarm::chain {
 
@@ -39,10 +40,13 @@ bool signed_recently(std::size_t sealers, const Address& sealer, std::span<const
 std::optional<CliqueError> validate_clique(const Genesis& genesis, const BlockHeader& header, const BlockHeader& parent,
                                            std::span<const Address> recent_sealers)
 {
-    if (header.number != parent.number + 1)
+    // Both comparisons without wrapping around (found by test/fuzz/chain_rules): a parent at the
+    // last block number has no child, and a parent stamped near the top of the range does not
+    // make an early stamp late.
+    if (parent.number == std::numeric_limits<BlockNumber>::max() || header.number != parent.number + 1)
         return CliqueError::wrong_number;
     // geth verifyCascadingFields: parent.Time + period > header.Time → errInvalidTimestamp.
-    if (header.timestamp < parent.timestamp + genesis.period_ms)
+    if (header.timestamp < parent.timestamp || header.timestamp - parent.timestamp < genesis.period_ms)
         return CliqueError::timestamp_too_early;
     if (!genesis.sealer_index(header.sealer))
         return CliqueError::unauthorized_sealer;

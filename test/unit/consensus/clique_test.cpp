@@ -1,5 +1,8 @@
 #include "chain_fixture.hpp"
 
+#include <cstdint>
+#include <limits>
+
 namespace swarm::chain::test {
 namespace {
 
@@ -32,6 +35,21 @@ TEST_F(Clique, TimestampMustBeAtLeastOnePeriodAfterTheParent)
 {
     EXPECT_EQ(validate_clique(genesis, header_by(1, 1, 1999), tree.head().header, {}),
               CliqueError::timestamp_too_early);
+}
+
+// test/fuzz/corpus/chain_rules/regression-*: parent.number + 1 and parent.timestamp + period
+// wrapped around at the top of their range.
+TEST_F(Clique, NumberAndTimestampRulesDoNotWrapAroundAtTheTopOfTheRange)
+{
+    constexpr auto top = std::numeric_limits<std::uint64_t>::max();
+    BlockHeader parent = header_by(1, top, 1000);
+    EXPECT_EQ(validate_clique(genesis, header_by(1, 0, 4000), parent, {}), CliqueError::wrong_number);
+    parent = header_by(1, 1, top - 1000);
+    // top - 1000 + 2000 wraps to 999: a stamp of 5000 is before its parent, not a period after it.
+    EXPECT_EQ(validate_clique(genesis, header_by(2, 2, 5000), parent, {}), CliqueError::timestamp_too_early);
+    EXPECT_EQ(validate_clique(genesis, header_by(2, 2, top), parent, {}), CliqueError::timestamp_too_early);
+    parent = header_by(1, 1, top - 2000);
+    EXPECT_EQ(validate_clique(genesis, header_by(2, 2, top), parent, {}), std::nullopt);
 }
 
 TEST_F(Clique, OnlyGenesisSealersMaySeal)
