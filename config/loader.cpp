@@ -14,6 +14,7 @@
 #include "config/fields.hpp"
 #include "config/yaml_read.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -23,6 +24,7 @@
 #include <functional>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <stdexcept>
@@ -121,6 +123,37 @@ std::string allowed_top_level()
     return out;
 }
 
+/// Where a second YAML document of `text` starts, if there is one. Not YAML::LoadAll: yaml-cpp
+/// 0.7's LoadAll never returns on a ',' outside a flow collection (",", "[a],": it adds empty
+/// documents until memory runs out; found by test/fuzz/config_loader), so the parser is asked
+/// for two documents at most, building nothing.
+std::optional<YAML::Mark> second_document(const std::string& text)
+{
+    struct Starts : YAML::EventHandler {
+        std::vector<YAML::Mark> documents;
+        void OnDocumentStart(const YAML::Mark& mark) override { documents.push_back(mark); }
+        void OnDocumentEnd() override {}
+        void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+        void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+        void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+        void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override
+        {
+        }
+        void OnSequenceEnd() override {}
+        void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+        void OnMapEnd() override {}
+    };
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    Starts starts;
+    int handled = 0;
+    while (handled < 2 && parser.HandleNextDocument(starts))
+        ++handled;
+    if (starts.documents.size() < 2)
+        return std::nullopt;
+    return starts.documents[1];
+}
+
 // ---- the collected document ---------------------------------------------------------------------
 
 class Loader {
@@ -172,7 +205,8 @@ void Loader::add_section(const Section& section, const YAML::Node& map, const st
     for (const auto& kv : map) {
         const YAML::Node& key = kv.first;
         const std::string where_key = override_label.empty() ? where_line(key) : override_label;
-        if (!key.IsScalar())
+        // An empty name (`'': 1`, `!: 1`) is no plain name either, and would leave the path empty.
+        if (!key.IsScalar() || key.Scalar().empty())
             fail(where_key, section.name, "keys must be plain names, got " + describe(key));
         const std::string path = std::string(section.name) + "." + key.Scalar();
         if (!has_key(section, key.Scalar()))
@@ -186,9 +220,11 @@ void Loader::add_section(const Section& section, const YAML::Node& map, const st
 
 YAML::Node Loader::load_root(const std::string& text) const
 {
-    std::vector<YAML::Node> docs;
+    YAML::Node root;
+    std::optional<YAML::Mark> second;
     try {
-        docs = YAML::LoadAll(text);
+        root = YAML::Load(text); // the first document; Null for an empty file
+        second = second_document(text);
     } catch (const YAML::Exception& e) {
         const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
         std::string msg = e.msg;
@@ -196,11 +232,10 @@ YAML::Node Loader::load_root(const std::string& text) const
             msg += " (column " + std::to_string(e.mark.column + 1) + ")";
         fail(m_name + ":" + std::to_string(line), "YAML syntax", msg);
     }
-    if (docs.empty())
-        return YAML::Node(); // an empty file: every key keeps its default
-    if (docs.size() > 1)
-        fail(where_line(docs[1]), top_level, "expected one YAML document, got " + std::to_string(docs.size()));
-    return docs.front();
+    if (second)
+        fail(m_name + ":" + std::to_string(std::max(second->line, 0) + 1), top_level,
+             "expected one YAML document, a second one starts here");
+    return root; // an empty file: Null, every key keeps its default
 }
 
 void Loader::add_file(const std::string& text) { add_root(load_root(text), schema().sections, true); }
@@ -225,7 +260,7 @@ void Loader::add_root(const YAML::Node& root, std::span<const Section> sections,
     for (const auto& kv : root) {
         const YAML::Node& key = kv.first;
         const YAML::Node& value = kv.second;
-        if (!key.IsScalar())
+        if (!key.IsScalar() || key.Scalar().empty())
             fail(where_line(key), top_level, "keys must be plain names, got " + describe(key));
         const std::string& name = key.Scalar();
         const int line = key.Mark().line + 1;
@@ -278,8 +313,9 @@ void Loader::add_override(const ConfigOverride& o)
         return;
     }
     const Section* section = find_section(top);
+    // An empty first name (".area=14") names the whole key: the message must name something.
     if (section == nullptr)
-        fail(label, top, "unknown key; allowed at the top level: " + allowed_top_level());
+        fail(label, top.empty() ? o.key : top, "unknown key; allowed at the top level: " + allowed_top_level());
     if (parts.size() == 1) {
         // A whole section, e.g. --set 'arena={area: 14}': merged key by key.
         if (!value.IsMap())

@@ -108,6 +108,30 @@ TEST(LoaderErrors, UnknownKeyNamesFileLineAndPath)
     EXPECT_CONTAINS(top, "fire");
 }
 
+TEST(LoaderErrors, ASecondDocumentIsRefusedAtItsLine)
+{
+    EXPECT_EQ(error_of("seed: 1\n---\nseed: 2\n"),
+              "x.yaml:2: (top level): expected one YAML document, a second one starts here");
+}
+
+// test/fuzz/corpus/config_loader/regression-stray-comma: yaml-cpp 0.7's LoadAll never returned
+// on a ',' outside a flow collection (it made empty documents until memory ran out).
+TEST(LoaderErrors, AStrayCommaIsRefusedAtItsLineInsteadOfExhaustingMemory)
+{
+    EXPECT_EQ(error_of(",z"), "x.yaml:1: (top level): expected one YAML document, a second one starts here");
+    EXPECT_EQ(error_of("[a],"), "x.yaml:1: (top level): expected one YAML document, a second one starts here");
+    EXPECT_EQ(error_of("{seed: 1}\n\n,\n"),
+              "x.yaml:3: (top level): expected one YAML document, a second one starts here");
+}
+
+// test/fuzz/corpus/config_loader/regression-empty-key: the message named an empty path.
+TEST(LoaderErrors, AnEmptyKeyIsNoPlainName)
+{
+    EXPECT_EQ(error_of("'': 1\n"), "x.yaml:1: (top level): keys must be plain names, got the string ''");
+    EXPECT_EQ(error_of("arena:\n  '': 1\n"), "x.yaml:2: arena: keys must be plain names, got the string ''");
+    EXPECT_STARTS_WITH(error_of("!:: :"), "x.yaml:1: (top level): keys must be plain names, got ");
+}
+
 TEST(LoaderErrors, DuplicateKey)
 {
     EXPECT_STARTS_WITH(error_of("arena:\n  area: 7\n  area: 14\n"), "x.yaml:3: arena.area: duplicate key");
@@ -271,6 +295,8 @@ TEST(Overrides, UnknownKeyNamesTheOverride)
     EXPECT_STARTS_WITH(msg, "--set arena.aera=14: arena.aera: unknown key");
     EXPECT_CONTAINS(msg, "area");
     EXPECT_STARTS_WITH(error_of_set("arnea.area=14"), "--set arnea.area=14: arnea: unknown key");
+    // test/fuzz/corpus/config_loader/regression-empty-first-name: the path was empty.
+    EXPECT_STARTS_WITH(error_of_set(".area=14"), "--set .area=14: .area: unknown key");
     EXPECT_STARTS_WITH(error_of_set("arena.area.x=14"), "--set arena.area.x=14: arena.area.x: arena.area is a value");
     EXPECT_STARTS_WITH(error_of_set("arena={aera: 14}"), "--set arena={aera: 14}: arena.aera: unknown key");
 }
