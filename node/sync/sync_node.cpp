@@ -22,6 +22,41 @@ std::string_view to_string(DropReason r)
     return "unknown";
 }
 
+namespace {
+
+// A payload's canonical bytes, to order messages that agree on everything else. Two payloads
+// have the same bytes only when they are equal.
+chain::Bytes content(const Payload& payload)
+{
+    chain::Encoder out;
+    std::visit(
+        [&](const auto& p) {
+            using P = std::decay_t<decltype(p)>;
+            if constexpr (std::is_same_v<P, Status>) {
+                out.fixed(p.head);
+                out.u64(p.height);
+                out.u64(p.total_difficulty);
+            } else if constexpr (std::is_same_v<P, NewBlock>) {
+                out.bytes(chain::encode(p.block));
+            } else if constexpr (std::is_same_v<P, NewTransaction>) {
+                out.bytes(chain::encode(p.tx));
+            } else if constexpr (std::is_same_v<P, GetBlocks>) {
+                out.count(p.locator.size());
+                for (const Hash& h : p.locator)
+                    out.fixed(h);
+                out.u32(p.max_blocks);
+            } else {
+                out.count(p.blocks.size());
+                for (const Block& b : p.blocks)
+                    out.bytes(chain::encode(b));
+            }
+        },
+        payload);
+    return out.take();
+}
+
+} // namespace
+
 SyncNode::SyncNode(const chain::Genesis& genesis, RobotId self, std::size_t robots, chain::KeyPair key, Rng rng,
                    SyncParams params)
     : m_genesis(genesis), m_self(self), m_robots(robots), m_key(std::move(key)), m_params(params), m_tree(genesis),
@@ -87,14 +122,19 @@ void SyncNode::receive(const std::vector<ChainMessage>& inbox, StepReport& repor
 {
     // DESIGN.md "Time": messages are processed in (sender id, sender sequence) order. The rest of
     // the key only orders duplicated (sender, seq) pairs, which an honest sender never produces,
-    // independently of the delivery order. Pointers are sorted, not the messages.
+    // independently of the delivery order: down to the payload's content, since two such
+    // messages may differ in nothing else (found by test/fuzz/sync_node). Pointers are sorted,
+    // not the messages.
     std::vector<const ChainMessage*> order;
     order.reserve(inbox.size());
     for (const ChainMessage& msg : inbox)
         order.push_back(&msg);
     std::sort(order.begin(), order.end(), [](const ChainMessage* a, const ChainMessage* b) {
-        return std::tuple(a->sender, a->seq, a->receiver, a->tick, a->payload.index()) <
-               std::tuple(b->sender, b->seq, b->receiver, b->tick, b->payload.index());
+        const auto ka = std::tuple(a->sender, a->seq, a->receiver, a->tick, a->payload.index());
+        const auto kb = std::tuple(b->sender, b->seq, b->receiver, b->tick, b->payload.index());
+        if (ka != kb)
+            return ka < kb;
+        return content(a->payload) < content(b->payload);
     });
     std::map<RobotId, std::size_t> per_sender;
     for (const ChainMessage* msg : order) {

@@ -30,6 +30,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace swarm::fuzz {
@@ -346,7 +347,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto ticks = program(in);
     const Outcome forward = run(ticks, false);
     const Outcome backward = run(ticks, true);
-    require(forward.sent == backward.sent && forward.head == backward.head,
-            "the messages do not depend on the order of the inbox");
+    if (forward.sent != backward.sent || forward.head != backward.head) {
+        std::size_t k = 0;
+        while (k < forward.sent.size() && forward.sent[k] == backward.sent[k])
+            ++k;
+        std::string inbox;
+        for (const ChainMessage& m : k < ticks.size() ? ticks[k].inbox : std::vector<ChainMessage>{})
+            inbox += " (" + std::to_string(m.sender) + "," + std::to_string(m.seq) + "," + std::to_string(m.receiver) +
+                     "," + std::to_string(m.tick) + "," + std::to_string(m.payload.index()) + ")";
+        require(false, "the messages do not depend on the order of the inbox: they differ from tick " +
+                           std::to_string(k) + ", whose inbox (sender,seq,receiver,tick,kind) is" + inbox);
+    }
     return 0;
 }

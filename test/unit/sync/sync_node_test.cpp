@@ -415,6 +415,33 @@ TEST(SyncNode, TheMessagesArePureFunctionOfTheInputsNotOfTheDeliveryOrder)
     EXPECT_FALSE(a == run(7, 1)) << "another seed, other wiggles, other messages";
 }
 
+// test/fuzz/corpus/sync_node/regression-repeated-seq: two messages that agree on sender,
+// sequence, receiver, tick and kind (a dishonest sender) were processed in delivery order.
+TEST(SyncNode, MessagesThatRepeatASequenceNumberAreProcessedInAnOrderOfTheirOwn)
+{
+    const chain::Genesis g = swarm_genesis(4);
+    // Robot 2's nonce 0, twice: the pool keeps one of them, and the node passes it on.
+    chain::Transaction confirm;
+    confirm.call = chain::ConfirmFire{0};
+    chain::sign(confirm, g.chain_id, robot_key(2));
+    chain::Transaction report;
+    report.call = chain::ReportFire{chain::Location{5, 5}};
+    chain::sign(report, g.chain_id, robot_key(2));
+    const auto outbox = [&](bool confirm_first) {
+        SyncNode node(g, 0, 4, robot_key(0), Rng(1, rng_stream::sealer_base));
+        std::vector<ChainMessage> inbox = {{2, 0, 0, 7, NewTransaction{confirm}}, {2, 0, 0, 7, NewTransaction{report}}};
+        if (!confirm_first)
+            std::swap(inbox[0], inbox[1]);
+        StepReport r;
+        return node.step(0, 0, {1, 2, 3}, std::move(inbox), r);
+    };
+    const auto a = outbox(true);
+    EXPECT_TRUE(a == outbox(false));
+    EXPECT_TRUE(std::any_of(a.begin(), a.end(), [](const ChainMessage& m) {
+        return std::holds_alternative<NewTransaction>(m.payload);
+    })) << "one of the two is relayed";
+}
+
 TEST(SyncNode, AnswersGetBlocksFromTheFirstCanonicalLocatorHashCappedByTheBatch)
 {
     SyncParams params;
