@@ -27,12 +27,15 @@ namespace summary_f = world::summary_fields;
 
 std::string quoted(std::string_view key) { return "\"" + std::string(key) + "\""; }
 
-// Calls `each(object, line)` for every non-blank line, which must be a JSON object with "tick".
+// Calls `each(object, line)` for every non-blank line, which must be a JSON object with "tick",
+// the ticks never going back: the records' views are in tick order (a log whose lines are out of
+// order was accepted and read as if they were not; found by test/fuzz/event_log).
 void for_each_line(std::string_view text, const std::string& name,
                    const std::function<void(const JsonValue&, Tick, std::size_t)>& each)
 {
     std::size_t line_no = 0;
     std::size_t start = 0;
+    std::optional<Tick> last;
     while (start < text.size()) {
         std::size_t end = text.find('\n', start);
         if (end == std::string_view::npos)
@@ -53,6 +56,11 @@ void for_each_line(std::string_view text, const std::string& name,
         const JsonValue* tick = v.find(ev::tick);
         if (!tick || tick->kind != JsonValue::Kind::integer || tick->integer < 0)
             fail(name, line_no, "missing or bad " + quoted(ev::tick) + " (a non-negative integer)");
+        if (last && tick->integer < *last)
+            fail(name, line_no,
+                 quoted(ev::tick) + " " + std::to_string(tick->integer) + " after " + std::to_string(*last) +
+                     ": the lines of a log go forward in time");
+        last = tick->integer;
         each(v, tick->integer, line_no);
     }
 }

@@ -118,6 +118,17 @@ TEST(RunLogs, ErrorsNameFileAndLine)
     expect_error("{\"tick\":1,\"reverted\":{}}\n", ":1: \"reverted\" must be an array");
 }
 
+// test/fuzz/corpus/event_log/regression-ticks-back: lines out of order were read as if in order.
+TEST(RunLogs, TicksThatGoBackAreAnErrorNamingFileAndLine)
+{
+    expect_error("{\"tick\":750}\n{\"tick\":527,\"switch_block\":" + quoted(block('5')) + "}\n" + final_line(900),
+                 "run/events/node-0.jsonl:2: \"tick\" 527 after 750: the lines of a log go forward in time");
+    // One tick may have several lines (the fire log's water and fire-out lines, an event line and
+    // the final line).
+    EXPECT_NO_THROW((void)parse_robot_events("{\"tick\":9}\n" + final_line(9), 0, "node-0.jsonl"));
+    EXPECT_THROW((void)parse_fire_log("{\"tick\":9,\"fire_out\":true}\n{\"tick\":8}\n", "fire.jsonl"), LogError);
+}
+
 TEST(RunLogs, TheFinalLineIsRequiredAndChecked)
 {
     expect_error("{\"tick\":1}\n", "run/events/node-0.jsonl: no final line");
