@@ -105,24 +105,41 @@ TEST_F(BlockTest, UnknownCallTagInATransactionIsRefused)
     EXPECT_EQ(decode_block(b).error(), DecodeError::unknown_tag);
 }
 
-TEST_F(BlockTest, RandomBytesAndMutatedBlocksNeverCrash)
+// The decoder on random and mutated bytes; test/fuzz/chain_codec (every decoder, any bytes) and
+// test/fuzz/chain_rules (changed and re-sealed blocks) go much further.
+TEST_F(BlockTest, RandomBytesDecodeToTheirOwnEncodingOrFailWithANamedReason)
 {
-    for (const auto& b : random_inputs(2000, 400))
-        (void)decode_block(b);
-    // Valid blocks with a few random bytes changed reach deep into the decoder.
+    for (const auto& b : random_inputs(2000, 400)) {
+        const auto r = decode_block(b);
+        if (r) {
+            EXPECT_EQ(encode(*r), b);
+        } else {
+            EXPECT_NE(to_string(r.error()), "unknown");
+        }
+    }
+}
+
+TEST_F(BlockTest, AMutatedBlockThatDecodesFailsTheCheckUnlessItIsTheOriginal)
+{
+    // Valid blocks with a few random bytes changed reach deep into the decoder; every byte is
+    // covered by the seal, the tx root or a transaction's signature.
     const Bytes valid = encode(block);
     std::mt19937 rng(3);
     std::uniform_int_distribution<std::size_t> pos(0, valid.size() - 1);
     std::uniform_int_distribution<int> byte(0, 255);
+    int decoded = 0;
     for (int i = 0; i < 3000; ++i) {
         Bytes b = valid;
         for (int k = 0; k < 3; ++k)
             b[pos(rng)] = static_cast<std::uint8_t>(byte(rng));
         const auto r = decode_block(b);
-        if (r)
-            (void)check(*r, genesis);
+        if (!r)
+            continue;
+        ++decoded;
+        EXPECT_EQ(encode(*r), b);
+        EXPECT_EQ(check(*r, genesis).has_value(), b != valid) << "mutation " << i;
     }
-    SUCCEED();
+    EXPECT_GT(decoded, 1000) << "most mutations keep the structure";
 }
 
 // ---- hashes -------------------------------------------------------------------------------------

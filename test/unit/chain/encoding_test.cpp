@@ -172,18 +172,43 @@ TEST(Decoder, EmptyInputIsTruncatedAndFixedReadsGiveZeros)
     EXPECT_EQ(d.finish(), DecodeError::truncated);
 }
 
-TEST(Decoder, RandomInputsNeverReadOutOfBounds)
+// Reads on random inputs (test/fuzz/chain_codec checks every read against a reference reader):
+// each read consumes exactly its size or fails, a failed read gives zeros, and after the first
+// failure nothing moves.
+TEST(Decoder, RandomInputsAreReadExactlyAsFarAsTheyGo)
 {
-    // Run under -fsanitize=address,undefined to see an out-of-bounds read; here it must not crash.
     for (const auto& b : random_inputs(2000, 64)) {
         Decoder d(b);
         while (d.ok() && d.remaining() > 0) {
-            d.bytes(16);
-            d.u64();
-            d.boolean();
-            d.count(3);
+            const std::size_t before = d.remaining();
+            const Bytes got = d.bytes(16);
+            if (d.ok()) {
+                EXPECT_EQ(before - d.remaining(), 4 + got.size());
+            } else {
+                EXPECT_TRUE(got.empty());
+            }
+            const bool was_ok = d.ok();
+            const std::size_t mid = d.remaining();
+            const std::uint64_t v = d.u64();
+            if (d.ok()) {
+                EXPECT_EQ(mid - d.remaining(), 8u);
+            } else {
+                EXPECT_EQ(v, 0u);
+            }
+            if (was_ok && !d.ok()) {
+                EXPECT_EQ(d.remaining(), mid) << "a failed read consumes nothing";
+            }
         }
-        SUCCEED();
+        if (d.ok()) {
+            EXPECT_EQ(d.finish(), std::nullopt);
+            continue;
+        }
+        const auto first = d.error();
+        const std::size_t at = d.remaining();
+        EXPECT_EQ(d.u8(), 0u);
+        EXPECT_EQ(d.count(3), 0u);
+        EXPECT_EQ(d.remaining(), at);
+        EXPECT_EQ(d.finish(), first) << "the first error wins";
     }
 }
 

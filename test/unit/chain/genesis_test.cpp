@@ -101,18 +101,34 @@ TEST_F(GenesisTest, DecodedGenesisMustBeUsable)
     EXPECT_EQ(decode_genesis(m).error(), DecodeError::invalid_value);
 }
 
-TEST_F(GenesisTest, RandomBytesNeverCrash)
+// The decoder on random bytes (test/fuzz/chain_codec and chain_rules go much further): with a
+// valid version and a small sealer count only the length can be wrong, and random sealers never
+// have their key's address.
+TEST_F(GenesisTest, RandomBytesDecodeToAUsableGenesisOrFailWithANamedReason)
 {
+    constexpr std::size_t contract_size = 4 + 4 + 4 + 8 + 4;
     for (auto b : random_inputs(2000, 300)) {
-        (void)decode_genesis(b);
-        if (!b.empty()) {
-            b[0] = genesis_format_version;
-            if (b.size() >= sealers_offset)
-                put_u32(b, count_offset, static_cast<std::uint32_t>(b[5] % 8));
-            (void)decode_genesis(b);
+        const auto r = decode_genesis(b);
+        if (r) {
+            EXPECT_EQ(check(*r), std::nullopt);
+            EXPECT_EQ(encode(*r), b);
+        } else {
+            EXPECT_NE(to_string(r.error()), "unknown");
+        }
+        if (b.size() < sealers_offset)
+            continue;
+        b[0] = genesis_format_version;
+        const std::uint32_t n = b[5] % 8;
+        put_u32(b, count_offset, n);
+        const std::size_t size = sealers_offset + n * sealer_size + contract_size;
+        const auto walked = decode_genesis(b);
+        ASSERT_FALSE(walked);
+        if (b.size() == size) {
+            EXPECT_EQ(walked.error(), DecodeError::invalid_value) << "no sealers, or an address not its key's";
+        } else {
+            EXPECT_EQ(walked.error(), b.size() < size ? DecodeError::truncated : DecodeError::trailing_bytes);
         }
     }
-    SUCCEED();
 }
 
 // ---- check: one accepted case and one violating case per reason ---------------------------------

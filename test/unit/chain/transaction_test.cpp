@@ -77,19 +77,35 @@ TEST_F(TransactionTest, UnknownCallTagIsRefused)
     }
 }
 
-TEST_F(TransactionTest, RandomBytesNeverCrash)
+// The decoder on random bytes (test/fuzz/chain_codec goes much further): with a valid version
+// and call tag every field is fixed-size, so only the length can be wrong.
+TEST_F(TransactionTest, RandomBytesDecodeToTheirOwnEncodingOrFailWithANamedReason)
 {
-    // Most random strings fail on the version byte; starting them with a valid version and a
-    // valid tag makes the decoder walk every field. ASan/UBSan builds catch out-of-bounds reads.
+    const std::size_t call_size[] = {8, 4, 4}; // report_fire: two i32; the confirmations: a u32
     for (auto b : random_inputs(3000, 120)) {
-        (void)decode_transaction(b);
-        if (b.size() > tag_offset) {
-            b[0] = transaction_format_version;
-            b[tag_offset] = static_cast<std::uint8_t>(b[tag_offset] % 4);
-            (void)decode_transaction(b);
+        const auto r = decode_transaction(b);
+        if (r) {
+            EXPECT_EQ(encode(*r), b);
+        } else {
+            EXPECT_NE(to_string(r.error()), "unknown");
+        }
+        if (b.size() <= tag_offset)
+            continue;
+        b[0] = transaction_format_version;
+        b[tag_offset] = static_cast<std::uint8_t>(b[tag_offset] % 4);
+        const auto walked = decode_transaction(b);
+        if (b[tag_offset] == 3) {
+            EXPECT_EQ(walked.error(), DecodeError::unknown_tag);
+            continue;
+        }
+        const std::size_t size = tag_offset + 1 + call_size[b[tag_offset]] + 64;
+        if (b.size() == size) {
+            ASSERT_TRUE(walked) << to_string(walked.error());
+            EXPECT_EQ(encode(*walked), b);
+        } else {
+            EXPECT_EQ(walked.error(), b.size() < size ? DecodeError::truncated : DecodeError::trailing_bytes);
         }
     }
-    SUCCEED();
 }
 
 TEST_F(TransactionTest, SigningPayloadExcludesTheSignature)
