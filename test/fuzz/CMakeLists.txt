@@ -17,3 +17,8 @@ swarm_fuzz_target(sync_node LIBS swarm::sync)
 swarm_fuzz_target(config_loader LIBS swarm::config swarm::robot)
 swarm_fuzz_target(event_log LIBS swarm::metrics_io)
 swarm_fuzz_target(json LIBS swarm::json)
+
+# Writes chain_codec's seeds from the unit fixture and the default scenario (run by hand).
+add_executable(chain_seeds chain_seeds.cpp)
+target_link_libraries(chain_seeds PRIVATE swarm::chain swarm::robot swarm::config swarm_warnings)
+target_compile_definitions(chain_seeds PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
