@@ -406,6 +406,16 @@ void Loader::check_consistency(ScenarioConfig& c) const
              "must be <= 2 x robot.body_radius = " + short_number(2.0 * c.robot.body_radius) + " m, got " +
                  short_number(c.robot.wheel_base));
 
+    // The field checks given ground sensors against the body; the default ones are checked here,
+    // since a smaller robot.body_radius alone can leave them sticking out (its snapshot, which
+    // spells them out, was then refused; found by test/fuzz/config_loader).
+    for (std::size_t i = 0; i < c.robot.ground_sensors.size(); ++i)
+        if (c.robot.ground_sensors[i].norm() > c.robot.body_radius)
+            fail(where_any({"robot.ground_sensors", "robot.body_radius"}),
+                 "robot.ground_sensors[" + std::to_string(i) + "]",
+                 "must lie under the body: distance " + short_number(c.robot.ground_sensors[i].norm()) +
+                     " m from the centre exceeds robot.body_radius " + short_number(c.robot.body_radius) + " m");
+
     if (c.robot.cruise_speed > c.robot.max_wheel_speed)
         fail(where_any({"robot.cruise_speed", "robot.max_wheel_speed"}), "robot.cruise_speed",
              "must be <= robot.max_wheel_speed = " + short_number(c.robot.max_wheel_speed) + " m/s, got " +

@@ -12,6 +12,7 @@
 #include "fuzz_check.hpp"
 
 #include "config/loader.hpp"
+#include "config/yaml_read.hpp"
 #include "node/robot/run_chain.hpp"
 
 #include <cstdint>
@@ -57,14 +58,12 @@ void check_message(const std::string& message, std::string_view text, const std:
         }
         rest = at;
     } else if (message.rfind("--set ", 0) == 0) {
+        // The override it came from, as the message spells it (on one line).
         for (const auto& o : overrides) {
-            const std::string label = "--set " + o.key + "=" + o.value;
+            const std::string label = yaml::one_line("--set " + o.key + "=" + o.value);
             if (message.rfind(label, 0) == 0 && message.compare(label.size(), 2, ": ") == 0)
                 rest = label.size();
         }
-        // parse_override's own refusals name the whole argument.
-        if (rest == std::string::npos)
-            rest = message.find(": ");
     } else if (message.find("/comm/") != std::string::npos) {
         rest = message.find(": "); // the profile file (its name has no ": ")
     }

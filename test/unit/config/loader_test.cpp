@@ -132,6 +132,16 @@ TEST(LoaderErrors, AnEmptyKeyIsNoPlainName)
     EXPECT_STARTS_WITH(error_of("!:: :"), "x.yaml:1: (top level): keys must be plain names, got ");
 }
 
+// test/fuzz/corpus/config_loader/regression-default-ground-sensors: a smaller body with the default
+// ground sensors was accepted, and its own snapshot refused.
+TEST(LoaderErrors, TheDefaultGroundSensorsMustLieUnderASmallerBody)
+{
+    EXPECT_EQ(error_of("seed: 1\nrobot:\n  body_radius: 0.03\n  wheel_base: 0.05\n"),
+              "x.yaml:3: robot.ground_sensors[0]: must lie under the body: distance 0.0313209 m from the centre "
+              "exceeds robot.body_radius 0.03 m");
+    EXPECT_NO_THROW(load_config_text("robot:\n  body_radius: 0.0314\n  wheel_base: 0.05\n", "x.yaml"));
+}
+
 TEST(LoaderErrors, DuplicateKey)
 {
     EXPECT_STARTS_WITH(error_of("arena:\n  area: 7\n  area: 14\n"), "x.yaml:3: arena.area: duplicate key");
