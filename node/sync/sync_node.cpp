@@ -8,20 +8,6 @@
 
 namespace swarm::sync {
 
-std::string_view to_string(DropReason r)
-{
-    switch (r) {
-    case DropReason::not_linked: return "not_linked";
-    case DropReason::misaddressed: return "misaddressed";
-    case DropReason::unknown_sender: return "unknown_sender";
-    case DropReason::flood: return "flood";
-    case DropReason::invalid_block: return "invalid_block";
-    case DropReason::invalid_transaction: return "invalid_transaction";
-    case DropReason::unsolicited: return "unsolicited";
-    }
-    return "unknown";
-}
-
 namespace {
 
 // A payload's canonical bytes, to order messages that agree on everything else. Two payloads
@@ -56,6 +42,20 @@ chain::Bytes content(const Payload& payload)
 }
 
 } // namespace
+
+std::string_view to_string(DropReason r)
+{
+    switch (r) {
+    case DropReason::not_linked: return "not_linked";
+    case DropReason::misaddressed: return "misaddressed";
+    case DropReason::unknown_sender: return "unknown_sender";
+    case DropReason::flood: return "flood";
+    case DropReason::invalid_block: return "invalid_block";
+    case DropReason::invalid_transaction: return "invalid_transaction";
+    case DropReason::unsolicited: return "unsolicited";
+    }
+    return "unknown";
+}
 
 SyncNode::SyncNode(const chain::Genesis& genesis, RobotId self, std::size_t robots, chain::KeyPair key, Rng rng,
                    SyncParams params)
