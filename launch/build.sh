@@ -11,17 +11,9 @@ packages=(build-essential cmake ninja-build pkg-config
           iproute2 util-linux procps
           clang-format
           python3-matplotlib python3-yaml)
-missing=()
-for p in "${packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-    echo "build.sh: installing ${missing[*]}" >&2
-    sudo=
-    [ "$(id -u)" -eq 0 ] || sudo=sudo
-    $sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+# shellcheck source=launch/packages.sh
+source "$here/launch/packages.sh"
+ensure_packages build.sh "${packages[@]}"
 
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE:-RelWithDebInfo}
 cmake --build "$build" -j "${SWARM_JOBS:-2}"

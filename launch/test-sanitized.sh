@@ -14,17 +14,9 @@ packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev
           clang-format
           libasan8 libubsan1)
-missing=()
-for p in "${packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-    echo "test-sanitized.sh: installing ${missing[*]}" >&2
-    sudo=
-    [ "$(id -u)" -eq 0 ] || sudo=sudo
-    $sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+# shellcheck source=launch/packages.sh
+source "$here/launch/packages.sh"
+ensure_packages test-sanitized.sh "${packages[@]}"
 
 # halt_on_error: the first finding ends the process (UBSan is built with
 # -fno-sanitize-recover=undefined, so it aborts too). detect_leaks: the unit tests start no DDS
