@@ -116,6 +116,9 @@ int main(int argc, char** argv)
         std::filesystem::create_directories(dir.chain());
 
         swarm::dds::install_stop_handlers();
+        // Declared before the robots, so that it outlives their endpoints: an adapter's readers
+        // and writers are deleted through it (a participant gone first was a segfault at exit).
+        std::unique_ptr<swarm::dds::Participant> participant;
         std::vector<Robot> robots;
         std::vector<swarm::node::NodeFiles> files;
         std::vector<std::optional<swarm::node::Restart>> restarts;
@@ -129,7 +132,7 @@ int main(int argc, char** argv)
         }
         const bool restarted =
             std::any_of(restarts.begin(), restarts.end(), [](const auto& r) { return r.has_value(); });
-        const auto participant = swarm::node::container_participant(config, scope, ids.front(), ids.back(), restarted);
+        participant = swarm::node::container_participant(config, scope, ids.front(), ids.back(), restarted);
         for (std::size_t i = 0; i < ids.size(); ++i)
             robots[i].adapter = std::make_unique<swarm::node::NodeAdapter>(config, *participant, *robots[i].node,
                                                                            files[i], restarts[i]);
