@@ -8,7 +8,8 @@ add_custom_command(
     OUTPUT ${SWARM_MSGS_SOURCES}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${SWARM_MSGS_GEN}
     COMMAND ${FASTDDSGEN} -typeobject -cs -replace -d ${SWARM_MSGS_GEN} ${CMAKE_CURRENT_SOURCE_DIR}/Swarm.idl
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Swarm.idl
+    COMMAND ${CMAKE_COMMAND} -DFILE=${SWARM_MSGS_GEN}/Swarm.cxx -P ${CMAKE_CURRENT_SOURCE_DIR}/register_types_once.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Swarm.idl ${CMAKE_CURRENT_SOURCE_DIR}/register_types_once.cmake
     COMMENT "fastddsgen Swarm.idl"
     VERBATIM)
 

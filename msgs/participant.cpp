@@ -97,7 +97,9 @@ Participant::Participant(const ParticipantOptions& options)
 {
     if (options.run.id.empty())
         throw DdsError("a DDS participant needs its run's id");
-    registerSwarmTypes(); // TypeObjects: content filters and generic tools need them
+    // TypeObjects: content filters and generic tools need them. Registered here, once per process,
+    // not by every message constructor (msgs/register_types_once.cmake).
+    registerSwarmTypes();
     auto qos = loopback_qos(options);
     m_participant = fdds::DomainParticipantFactory::get_instance()->create_participant(
         static_cast<fdds::DomainId_t>(options.run.domain), qos);

@@ -4,8 +4,10 @@
 # robot is ready, wall s per sim s, node CPU per robot tick, RSS per robot, and the DDS samples
 # and chain bytes per sim s. Figures only: nothing is asserted. Each run is in a private network
 # namespace like the system tests (needs root); runs that fail are reported as such.
-#   test/bench/scale_bench.sh [--sizes 7,21,42,84,168] [--packs 1] [--sim SECONDS] [--startup S]
-# Defaults: all five sizes, one process per robot, 20 s of sim time, 600 s startup timeout.
+#   test/bench/scale_bench.sh [--sizes 7,21,42,84,168] [--packs 1,auto,21] [--sim SECONDS] [--startup S]
+# A pack is robots per process, or auto for the launcher's choice; the table's pack column is the
+# most robots any process held. Defaults: all five sizes, one process per robot, 20 s of sim time,
+# 600 s startup timeout.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=${SWARM_BUILD_DIR:-$here/build}
@@ -19,7 +21,7 @@ while [ $# -gt 0 ]; do
         --packs) packs=$2; shift 2 ;;
         --sim) sim=$2; shift 2 ;;
         --startup) startup=$2; shift 2 ;;
-        -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) echo "scale_bench.sh: unknown argument $1" >&2; exit 2 ;;
     esac
 done
@@ -48,8 +50,8 @@ bench_one() { # N PACK
     local n=$1 pack=$2 name=n$1-p$2 area
     area=$(awk -v n="$n" 'BEGIN { printf "%.3f", n / 3 }') # the default density, 3 robots/m²
     local dir=$runs/$name
-    local pack_arg=()
-    [ "$pack" = 1 ] || pack_arg=(--pack "$pack")
+    local pack_arg=(--pack "$pack")
+    [ "$pack" != auto ] || pack_arg=()
     export -f node_pids node_cpu node_rss ticks_traced
     SWARM_BUILD_DIR=$build hz=$hz "$here/test/system/in_netns.sh" bash -c '
         dir=$1 n=$2 sim=$3; shift 3
@@ -71,15 +73,16 @@ bench_one() { # N PACK
     ' bench "$dir" "$n" "$sim" "$here/launch/swarm.sh" --runs "$runs" --name "$name" ${pack_arg[@]+"${pack_arg[@]}"} \
         --set swarm.robots="$n" --set arena.area="$area" --set clock.duration="$sim" \
         --set clock.startup_timeout="$startup" --set dds.domain=$((RANDOM % 200 + 10)) || true
-    local status wall
+    local status wall per
     status=$(awk '$1 == "status" { print $2 }' "$dir.bench" 2>/dev/null)
     if [ "${status:-1}" != 0 ] || [ ! -s "$dir/world-summary.json" ]; then
         printf "%5d %5s  failed (exit %s): %s\n" "$n" "$pack" "${status:-?}" \
             "$(grep -m1 -h 'not ready\|error\|cannot' "$dir/logs/world.log" "$dir.out" 2>/dev/null | head -c 120)"
         return
     fi
+    per=$(awk '$1 == "node" { n[$3]++ } END { for (p in n) if (n[p] > m) m = n[p]; print m }' "$dir/pids")
     wall=$(grep -o '"wall_seconds":[0-9.e+-]*' "$dir/world-summary.json" | cut -d: -f2)
-    cat "$dir"/events/node-*.stats.json | tr ',{}' '\n\n\n' | awk -F: -v n="$n" -v pack="$pack" -v wall="$wall" \
+    cat "$dir"/events/node-*.stats.json | tr ',{}' '\n\n\n' | awk -F: -v n="$n" -v pack="$per" -v wall="$wall" \
         -v sim="$sim" -v bench="$dir.bench" '
         $1 == "\"chain_messages_out\"" { msgs += $2 }
         $1 == "\"chain_bytes_out\"" { bytes += $2 }
