@@ -100,6 +100,12 @@ public:
         const std::string type_name = probe.getName();
         if (m_participant->find_type(type_name).empty()) {
             fdds::TypeSupport type(new PubSub());
+            // Discovery carries no TypeObject or TypeInformation: with them, every participant
+            // built a DynamicType for every endpoint it discovered, the largest share of a node's
+            // CPU at 84 processes (perf, docs/decisions.md); and other vendors refuse the
+            // type-information parameter (DESIGN.md). Types match by name, as in DDS before XTypes.
+            type->auto_fill_type_object(false);
+            type->auto_fill_type_information(false);
             if (type.register_type(m_participant) != ReturnCode_t::RETCODE_OK)
                 throw DdsError("cannot register type " + type_name);
         }
