@@ -133,17 +133,35 @@ trap cleanup EXIT
 # there: 84 robots on 2 cores ran at 2.99 wall s per sim s one process each, 0.78 in two).
 cores=$(nproc)
 per=${pack:-$(( robots <= 16 * cores ? 1 : (robots + 2 * cores - 1) / (2 * cores) ))}
+"$world_bin" --config "$snapshot" --run-dir "$run" ${links:+--links "$links"} >"$run/logs/world.log" 2>&1 &
+world_pid=$!
+pids+=("$world_pid")
+echo "world - $world_pid" >>"$run/pids"
+
+# Node processes start in waves of 16 per core, each once the one before has matched its sensors,
+# that is, discovered the world (or once a process of it, or the world, has exited). A node
+# announces ready only once every robot's chain endpoints have matched its own. Every participant discovers every other: started
+# all at once, 168 processes starved each other of the acknowledgements discovery waits for, and
+# the world had not heard from 130 of them after 300 s (docs/decisions.md).
+wave=$((16 * cores))
+wave_pids=() wave_logs=() wave_robots=0
+await_wave() {
+    while kill -0 "$world_pid" 2>/dev/null; do
+        [ "$(cat "${wave_logs[@]}" 2>/dev/null | grep -c 'start-up: matched its sensors')" -ge "$wave_robots" ] && break
+        for pid in "${wave_pids[@]}"; do kill -0 "$pid" 2>/dev/null || break 2; done
+        sleep 0.1
+    done
+    wave_pids=() wave_logs=() wave_robots=0
+}
 for ((first = 0; first < robots; first += per)); do
     last=$((first + per - 1 < robots - 1 ? first + per - 1 : robots - 1))
     if [ "$first" -eq "$last" ]; then ids=(--id "$first") log=node-$first; else ids=(--ids "$first-$last") log=node-$first-$last; fi
     "$node_bin" "${ids[@]}" --config "$snapshot" --run-dir "$run" >"$run/logs/$log.log" 2>&1 &
     pids+=($!)
     for ((id = first; id <= last; id++)); do echo "node $id $!" >>"$run/pids"; done
+    wave_pids+=($!) wave_logs+=("$run/logs/$log.log") wave_robots=$((wave_robots + last - first + 1))
+    [ "${#wave_pids[@]}" -lt "$wave" ] || await_wave
 done
-"$world_bin" --config "$snapshot" --run-dir "$run" ${links:+--links "$links"} >"$run/logs/world.log" 2>&1 &
-world_pid=$!
-pids+=("$world_pid")
-echo "world - $world_pid" >>"$run/pids"
 echo "swarm.sh: $robots robots, $per per node process, run directory $run" >&2
 
 status=0

@@ -21,6 +21,7 @@ target_link_libraries(swarm_msgs PUBLIC fastrtps fastcdr)
 # The DDS edge shared by every process: loopback participants, topic names and QoS, msg ↔ domain
 # conversions, and the typed reader/writer helpers.
 add_library(swarm_dds STATIC
+    addressee_filter.cpp
     participant.cpp
     process.cpp
     convert.cpp)

@@ -1,5 +1,7 @@
 #include "msgs/participant.hpp"
 
+#include "msgs/addressee_filter.hpp"
+
 #include "SwarmTypeObject.h"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -105,6 +107,10 @@ Participant::Participant(const ParticipantOptions& options)
         static_cast<fdds::DomainId_t>(options.run.domain), qos);
     if (m_participant == nullptr)
         throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.run.domain));
+    // Writers filter for the readers that announce this class only if their participant knows it.
+    if (m_participant->register_content_filter_factory(addressee_filter_class, &addressee_filter_factory()) !=
+        ReturnCode_t::RETCODE_OK)
+        throw DdsError("cannot register the addressee filter");
 }
 
 std::string Participant::scoped(const std::string& partition) const
@@ -124,14 +130,30 @@ TopicQos TopicQos::per_robot_state(int robots)
     return TopicQos{.depth = 1, .max_instances = robots, .transient_local = true, .partition = {}};
 }
 
-TopicQos TopicQos::chain_to(std::uint32_t receiver)
+TopicQos TopicQos::chain_from(std::uint32_t sender)
 {
-    return TopicQos{.depth = 256, .max_instances = 1, .transient_local = true, .partition = robot_partition(receiver)};
+    // One writer holds what its robot sends to every neighbour: a few ticks of a busy node's
+    // messages, which a KEEP_LAST history must not overwrite before they are acknowledged. Its
+    // heartbeat goes to every robot's inbox: at 10 Hz, 84 robot processes spent most of their
+    // time on heartbeats and acknowledgements (docs/decisions.md).
+    return TopicQos{.depth = 1024,
+                    .max_instances = 1,
+                    .transient_local = true,
+                    .partition = robot_partition(sender),
+                    .heartbeat_s = 1.0};
+}
+
+TopicQos TopicQos::chain_inbox()
+{
+    auto qos = chain_from(0);
+    qos.partition = every_robot_partition;
+    return qos;
 }
 
 TopicQos TopicQos::chain_observer()
 {
-    return TopicQos{.depth = 256, .max_instances = 1, .transient_local = false, .partition = every_robot_partition};
+    return TopicQos{
+        .depth = chain_inbox().depth, .max_instances = 1, .transient_local = false, .partition = every_robot_partition};
 }
 
 fdds::Publisher* Participant::publisher(const std::string& partition)
@@ -176,11 +198,32 @@ fdds::Topic* Participant::find_or_create_topic(const std::string& name, const st
     return topic;
 }
 
+fdds::TopicDescription* Participant::addressed_to(fdds::Topic* related, std::uint32_t robot)
+{
+    std::lock_guard lock(m_mutex);
+    const std::string name = related->get_name() + "/to/" + std::to_string(robot);
+    if (auto* existing = m_participant->lookup_topicdescription(name))
+        return existing;
+    const AddresseeMember* member = addressee_member(related->get_type_name());
+    if (member == nullptr)
+        throw DdsError("samples of " + related->get_type_name() + " are not addressed to a robot");
+    auto* filtered = m_participant->create_contentfilteredtopic(name, related, std::string(member->member),
+                                                                {std::to_string(robot)}, addressee_filter_class);
+    if (filtered == nullptr)
+        throw DdsError("cannot filter " + related->get_name() + " for robot " + std::to_string(robot));
+    return filtered;
+}
+
 namespace {
 
 template <class Qos> void apply(Qos& q, const TopicQos& t)
 {
     q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+    // A write first takes its writer's lock, which Fast DDS's own threads hold while they send
+    // heartbeats and answer acknowledgements. On a loaded machine that took longer than the
+    // default 100 ms, the write was refused, and its robot declared dead (84 robots in 4
+    // processes): in lockstep, waiting is right. KEEP_LAST never waits for a reader.
+    q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 500'000'000);
     q.durability().kind = t.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
     q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
     q.history().depth = t.depth;
@@ -204,7 +247,11 @@ fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const TopicQos&
     auto* pub = publisher(qos.partition);
     fdds::DataWriterQos wq = pub->get_default_datawriter_qos();
     apply(wq, qos);
-    wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
+    wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(qos.heartbeat_s);
+    // A chain writer has every other robot's inbox as a filtered reader; beyond the default 32,
+    // Fast DDS would send the rest every sample and leave them to filter it.
+    wq.writer_resource_limits().reader_filters_allocation =
+        eprosima::fastrtps::ResourceLimitedContainerConfig::dynamic_allocation_configuration();
     auto* writer = pub->create_datawriter(topic, wq, listener);
     if (writer == nullptr)
         throw DdsError("cannot create a writer on " + topic->get_name());

@@ -56,9 +56,13 @@ struct TopicQos {
     int max_instances = 1; ///< keyed topics: one instance per robot
     bool transient_local = true;
     /// A DDS partition: entities match only within one. Addressing a sample to one robot by
-    /// partition costs nothing per sample, where a content filter is evaluated per sample and
-    /// reader (measured: it made the world CPU-bound at 21 robots).
+    /// partition costs nothing per sample, but each addressee needs an endpoint of its own; a
+    /// chain reader's addressee filter (msgs/addressee_filter.hpp) costs a 4-byte read per
+    /// sample and reader, on a fixed set of endpoints.
     std::string partition;
+    /// How often a writer with unacknowledged samples heartbeats: to every matched reader, and
+    /// readers acknowledge only then. A lost sample is repaired within it.
+    double heartbeat_s = 0.1;
 
     // The project's non-default QoS, by what they carry (TopicQos{} is a state topic: the clock,
     // the link mask, the world state, a robot's actuation).
@@ -67,16 +71,18 @@ struct TopicQos {
     static TopicQos robot_state(std::uint32_t robot);
     /// A keyed state topic read by one participant from every robot: one instance per robot.
     static TopicQos per_robot_state(int robots);
-    /// The chain messages to one robot, in its partition: transient-local with a deep history,
-    /// because a writer to a neighbour is created on first contact and its first samples may be
-    /// written before the neighbour's reader has matched it.
-    static TopicQos chain_to(std::uint32_t receiver);
+    /// A robot's chain messages to any robot, in the sender's partition. Transient-local with a
+    /// deep history: a neighbour's reader may match this writer after its first samples to it.
+    static TopicQos chain_from(std::uint32_t sender);
+    /// A robot's chain inbox: every sender's partition, read through the addressee filter.
+    static TopicQos chain_inbox();
     /// Every robot's chain messages, for a passive observer: volatile, so that it counts the
     /// traffic from when it joined rather than each writer's retained history.
     static TopicQos chain_observer();
 };
 
-/// The partition, within a run, that holds what is addressed to robot `id` alone.
+/// The partition, within a run, that holds what robot `id` alone receives (its sensors) or
+/// sends (its chain messages).
 std::string robot_partition(std::uint32_t id);
 /// A partition pattern that matches every robot_partition().
 inline constexpr const char* every_robot_partition = "robot/*";
@@ -111,6 +117,11 @@ public:
         }
         return find_or_create_topic(name, type_name);
     }
+    /// The topic `name`, filtered to the samples addressed to `robot` (msgs/addressee_filter.hpp).
+    template <class PubSub> fdds::TopicDescription* addressed_to(const std::string& name, std::uint32_t robot)
+    {
+        return addressed_to(topic<PubSub>(name), robot);
+    }
 
     fdds::DataWriter* create_writer(fdds::Topic* topic, const TopicQos& qos, fdds::DataWriterListener* listener);
     fdds::DataReader* create_reader(fdds::TopicDescription* topic, const TopicQos& qos,
@@ -121,6 +132,7 @@ public:
 
 private:
     fdds::Topic* find_or_create_topic(const std::string& name, const std::string& type_name);
+    fdds::TopicDescription* addressed_to(fdds::Topic* related, std::uint32_t robot);
     /// `partition` ("" or "robot/K") within this participant's run.
     std::string scoped(const std::string& partition) const;
     fdds::Publisher* publisher(const std::string& partition);
@@ -139,7 +151,8 @@ private:
 /// A typed writer that counts its matched readers.
 template <class Msg, class PubSub> class Writer : private fdds::DataWriterListener {
 public:
-    Writer(Participant& participant, const std::string& topic_name, const TopicQos& qos) : m_participant(participant)
+    Writer(Participant& participant, const std::string& topic_name, const TopicQos& qos)
+        : m_participant(participant), m_topic(topic_name)
     {
         m_writer = participant.create_writer(participant.topic<PubSub>(topic_name), qos, this);
     }
@@ -154,9 +167,16 @@ public:
     /// said on stderr, "<who>: tick T: DDS refused a sample on <topic>", to name such a stall's cause.
     void send(const Msg& msg, std::string_view who, std::uint64_t tick)
     {
-        if (!write(msg))
-            std::fprintf(stderr, "%.*s: tick %llu: DDS refused a sample on %s\n", static_cast<int>(who.size()),
-                         who.data(), static_cast<unsigned long long>(tick), m_topic.c_str());
+        for (int attempt = 1;; ++attempt) {
+            const ReturnCode_t code = m_writer->write(const_cast<Msg*>(&msg), fdds::HANDLE_NIL);
+            if (code == ReturnCode_t::RETCODE_OK)
+                return;
+            std::fprintf(stderr, "%.*s: tick %llu: DDS refused a sample on %s (return code %d, attempt %d)\n",
+                         static_cast<int>(who.size()), who.data(), static_cast<unsigned long long>(tick),
+                         m_topic.c_str(), static_cast<int>(code()), attempt);
+            if (code != ReturnCode_t::RETCODE_TIMEOUT || attempt == 10)
+                return;
+        }
     }
     int matched() const { return m_matched.load(); }
     /// Waits until every matched reader has every sample, or the timeout passes.

@@ -97,7 +97,10 @@ struct NodeAdapter::Impl {
                              auto readings = dds::from_msg(s);
                              mailbox.post([&] { inbox.sensors = std::move(readings); });
                          }),
-          chain_reader(participant, topics::chain, dds::TopicQos::chain_to(id),
+          // One reader and one writer for the whole run, whoever the neighbours are: the reader's
+          // filter has the writers send it what is addressed to this robot alone.
+          chain_reader(participant, participant.addressed_to<swarm_msgs::ChainMessagePubSubType>(topics::chain, id),
+                       dds::TopicQos::chain_inbox(),
                        [this](swarm_msgs::ChainMessage&& m) {
                            auto converted = from_msg(m);
                            mailbox.post([&] {
@@ -107,6 +110,7 @@ struct NodeAdapter::Impl {
                                    inbox.chain.arrived(std::move(converted).value());
                            });
                        }),
+          chain_writer(participant, topics::chain, dds::TopicQos::chain_from(id)),
           actuation_writer(participant, topics::actuation, dds::TopicQos{})
     {
         if (!restart)
@@ -161,24 +165,33 @@ struct NodeAdapter::Impl {
         const auto& stop = dds::stop_requested();
         const auto since = dds::WallClock::now();
         // Each start-up stage is said as it is reached, so that a start stuck at scale says where.
-        bool clock = false, sensors = false;
+        bool clock = false, sensors = false, chain = false;
         const auto stage = [&](bool& reached, bool now, const char* what) {
             if (reached || !now)
                 return;
             reached = true;
             std::fprintf(stderr, "%s: start-up: %s after %.2f s\n", who.c_str(), what, dds::seconds_since(since));
         };
-        while (!stop && !(clock && sensors)) {
+        // Every robot's chain writer and inbox (this one's own among them) match before tick 0,
+        // so that the first ticks do not share the cores with discovery. A restarted node joins
+        // a swarm in which some may be dead; its inbox's history covers a late match.
+        const int robots = config.swarm.robots;
+        const auto chain_matched = [&] {
+            return restart || (chain_writer.matched() >= robots && chain_reader.matched() >= robots);
+        };
+        while (!stop && !(clock && sensors && chain)) {
             stage(clock, tick_reader.matched() > 0, "matched the world's clock");
             stage(sensors, sensors_reader.matched() > 0, "matched its sensors");
-            if (clock && sensors)
+            stage(chain, chain_matched(), "matched every robot's chain endpoints");
+            if (clock && sensors && chain)
                 break;
             if (dds::seconds_since(since) >= config.clock.startup_timeout) {
                 std::fprintf(stderr,
-                             "swarm-node %u: no world on domain %d after %g s (clock.startup_timeout): clock %s, "
-                             "sensors %s\n",
-                             id, participant.domain(), config.clock.startup_timeout, clock ? "matched" : "unmatched",
-                             sensors ? "matched" : "unmatched");
+                             "swarm-node %u: %s on domain %d after %g s (clock.startup_timeout): clock %s, "
+                             "sensors %s, chain endpoints %s (writer %d, inbox %d of %d)\n",
+                             id, clock ? "not ready" : "no world", participant.domain(), config.clock.startup_timeout,
+                             clock ? "matched" : "unmatched", sensors ? "matched" : "unmatched",
+                             chain ? "matched" : "unmatched", chain_writer.matched(), chain_reader.matched(), robots);
                 return false;
             }
             mailbox.wait(0.05, [] { return false; });
@@ -265,7 +278,7 @@ struct NodeAdapter::Impl {
         for (const auto& m : report.step.outbox) {
             auto msg = to_msg(m);
             bytes_out += chain_type.getSerializedSizeProvider(&msg)();
-            writer_to(m.receiver).send(msg, who, report.tick);
+            chain_writer.send(msg, who, report.tick);
             ++sent[m.receiver];
         }
         messages_out += report.step.outbox.size();
@@ -308,14 +321,6 @@ struct NodeAdapter::Impl {
         stats.close();
     }
 
-    ChainWriter& writer_to(RobotId receiver)
-    {
-        auto& w = chain_writers[receiver];
-        if (!w)
-            w = std::make_unique<ChainWriter>(participant, topics::chain, dds::TopicQos::chain_to(receiver));
-        return *w;
-    }
-
     void write_line(const std::string& line)
     {
         if (line.empty())
@@ -343,8 +348,8 @@ struct NodeAdapter::Impl {
     dds::Reader<swarm_msgs::Tick, swarm_msgs::TickPubSubType> tick_reader;
     dds::Reader<swarm_msgs::Sensors, swarm_msgs::SensorsPubSubType> sensors_reader;
     dds::Reader<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> chain_reader;
+    ChainWriter chain_writer;
     dds::Writer<swarm_msgs::Actuation, swarm_msgs::ActuationPubSubType> actuation_writer;
-    std::map<RobotId, std::unique_ptr<ChainWriter>> chain_writers;
     swarm_msgs::ChainMessagePubSubType chain_type; ///< for the serialized size of what is sent
     std::uint64_t messages_out = 0;
     std::uint64_t bytes_out = 0; ///< CDR payload bytes of chain messages (for the benchmark)

@@ -171,16 +171,19 @@ TEST(Chain, AMonitorAttachedToARunningSwarmSeesTheWorldAndTheChainTraffic)
     const auto runs = runs_root("monitor");
     const int domain = random_domain();
     std::ostringstream script;
-    script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '" << runs
-           << "' --name run --set swarm.robots=6 --set arena.area=1 --set clock.duration=30 --set dds.domain=" << domain
-           << " >/dev/null 2>&1 & swarm=$!; while [ ! -f '" << runs << "/run/run-id' ]; do sleep 0.1; done; '"
+    script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '"
+           << runs
+           // Long enough in sim time that the monitor, which may take a discovery period to
+           // find the run, still sees most of it: 6 robots step hundreds of ticks a wall second.
+           << "' --name run --set swarm.robots=6 --set arena.area=1 --set clock.duration=300 --set dds.domain="
+           << domain << " >/dev/null 2>&1 & swarm=$!; while [ ! -f '" << runs << "/run/run-id' ]; do sleep 0.1; done; '"
            << SWARM_BUILD_DIR << "/run/swarm-monitor' --run-dir '" << runs << "/run' --seconds 60 > '" << runs
            << "/monitor.txt'; wait $swarm";
     const auto status = run_script_in_netns(script.str());
     ASSERT_EQ(status, 0);
     const auto lines = read_lines(runs + "/monitor.txt");
     ASSERT_GE(lines.size(), 10u) << read_file(runs + "/monitor.txt");
-    EXPECT_EQ(lines.back().rfind("tick 300 ", 0), 0u) << "it follows the run to its end: " << lines.back();
+    EXPECT_EQ(lines.back().rfind("tick 3000 ", 0), 0u) << "it follows the run to its end: " << lines.back();
     EXPECT_TRUE(lines.back().find("status=") != std::string::npos) << lines.back();
     EXPECT_TRUE(lines.back().find("block=") != std::string::npos) << lines.back();
     EXPECT_EQ(read_lines(runs + "/run/heads.txt").size(), 6u) << "the swarm ran undisturbed";

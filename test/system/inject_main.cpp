@@ -45,7 +45,7 @@ int inject(int argc, char** argv)
     swarm::dds::Reader<swarm_msgs::Tick, swarm_msgs::TickPubSubType> ticks(
         participant, topics::tick, swarm::dds::TopicQos{}, [&](swarm_msgs::Tick&& t) { now = t.tick(); });
     swarm::dds::Writer<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> out(
-        participant, topics::chain, swarm::dds::TopicQos::chain_to(receiver));
+        participant, topics::chain, swarm::dds::TopicQos::chain_from(sender));
     // The test counts the nodes' rejections; a sample DDS refused would make it fail unexplained.
     auto send = [&](const swarm_msgs::ChainMessage& m) {
         if (!out.write(m))
@@ -54,7 +54,7 @@ int inject(int argc, char** argv)
     at = std::max<Tick>(at, 100);
     // Matching a new writer can take longer than a small lockstep swarm needs for the nodes'
     // link history (64 ticks): a message stamped before the match would arrive as "not linked".
-    while (out.matched() == 0)
+    while (out.matched() < robots) // every node's inbox, the target's among them
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     while (now < at)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));

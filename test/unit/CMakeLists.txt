@@ -38,7 +38,7 @@ swarm_unit_test(unit_controller
     LIBS swarm::controller)
 
 swarm_unit_test(unit_msgs
-    SOURCES msgs/convert_test.cpp msgs/topic_qos_test.cpp msgs/process_test.cpp
+    SOURCES msgs/convert_test.cpp msgs/topic_qos_test.cpp msgs/process_test.cpp msgs/addressee_filter_test.cpp
     LIBS swarm::dds)
 
 swarm_unit_test(unit_chain

@@ -1,5 +1,6 @@
-// The named TopicQos factories: what is addressed to a robot reaches that robot's partition and no
-// other, an observer's pattern matches every robot's, and the chain topics keep what they must.
+// The named TopicQos factories: a robot's sensors reach that robot's partition and no other, its
+// chain messages leave from its own, an inbox or observer pattern matches every robot's, and the
+// chain topics keep what they must.
 #include "msgs/participant.hpp"
 
 #include <gtest/gtest.h>
@@ -26,7 +27,7 @@ TEST(TopicQos, ARobotsChainMessagesAndItsStateAreInThatRobotsPartition)
     for (const std::uint32_t k : some_robots) {
         SCOPED_TRACE(k);
         EXPECT_FALSE(robot_partition(k).empty()) << "the empty partition is everyone's";
-        EXPECT_EQ(TopicQos::chain_to(k).partition, robot_partition(k));
+        EXPECT_EQ(TopicQos::chain_from(k).partition, robot_partition(k));
         EXPECT_EQ(TopicQos::robot_state(k).partition, robot_partition(k));
     }
 }
@@ -48,6 +49,7 @@ TEST(TopicQos, DistinctRobotsHaveDistinctPartitionsThatNoneOfTheOthersMatch)
 TEST(TopicQos, TheObserversPatternMatchesEveryRobotsPartitionAndOnlyThose)
 {
     EXPECT_EQ(TopicQos::chain_observer().partition, every_robot_partition);
+    EXPECT_EQ(TopicQos::chain_inbox().partition, every_robot_partition);
     for (const std::uint32_t k : some_robots)
         EXPECT_TRUE(partition_matches(every_robot_partition, robot_partition(k))) << k;
     EXPECT_FALSE(partition_matches(every_robot_partition, "")) << "the default partition's topics";
@@ -55,18 +57,20 @@ TEST(TopicQos, TheObserversPatternMatchesEveryRobotsPartitionAndOnlyThose)
     EXPECT_FALSE(partition_matches(every_robot_partition, TopicQos::per_robot_state(21).partition));
 }
 
-TEST(TopicQos, ChainMessagesToARobotAreKeptDeepForAReaderThatMatchesLate)
+TEST(TopicQos, ChainMessagesAreKeptDeepForAReaderThatMatchesLate)
 {
-    // A writer to a neighbour is created on first contact and may write before the neighbour's
-    // reader has matched it (msgs/participant.hpp): transient-local with a history deep enough
-    // for those first samples, where a state topic keeps its last one.
+    // A neighbour's inbox may match a robot's writer after its first samples to it
+    // (msgs/participant.hpp): transient-local, on both sides, with a history deep enough for
+    // several ticks of messages to every neighbour, where a state topic keeps its last one.
     for (const std::uint32_t k : some_robots) {
-        const auto q = TopicQos::chain_to(k);
+        const auto q = TopicQos::chain_from(k);
         EXPECT_TRUE(q.transient_local) << k;
-        EXPECT_GE(q.depth, 64) << k;
+        EXPECT_GE(q.depth, 256) << k;
         EXPECT_GT(q.depth, TopicQos::robot_state(k).depth) << k;
         EXPECT_EQ(q.max_instances, 1) << k;
     }
+    EXPECT_TRUE(TopicQos::chain_inbox().transient_local);
+    EXPECT_EQ(TopicQos::chain_inbox().depth, TopicQos::chain_from(0).depth);
 }
 
 TEST(TopicQos, AChainObserverIsVolatileSoItCountsOnlyTheTrafficSinceItJoined)
