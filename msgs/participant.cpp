@@ -219,11 +219,11 @@ namespace {
 template <class Qos> void apply(Qos& q, const TopicQos& t)
 {
     q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-    // A write first takes its writer's lock, which Fast DDS's own threads hold while they send
-    // heartbeats and answer acknowledgements. On a loaded machine that took longer than the
-    // default 100 ms, the write was refused, and its robot declared dead (84 robots in 4
-    // processes): in lockstep, waiting is right. KEEP_LAST never waits for a reader.
-    q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 500'000'000);
+    // A write that cannot go into its writer's history within this time is refused. On a loaded
+    // machine, in processes holding many robots, that happened now and then for no lasting
+    // reason (Fast DDS's default 100 ms): Writer::send retries, and a short time-out keeps the
+    // stall short. KEEP_LAST never waits for a reader.
+    q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 50'000'000);
     q.durability().kind = t.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
     q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
     q.history().depth = t.depth;

@@ -167,16 +167,24 @@ public:
     /// said on stderr, "<who>: tick T: DDS refused a sample on <topic>", to name such a stall's cause.
     void send(const Msg& msg, std::string_view who, std::uint64_t tick)
     {
-        for (int attempt = 1;; ++attempt) {
-            const ReturnCode_t code = m_writer->write(const_cast<Msg*>(&msg), fdds::HANDLE_NIL);
-            if (code == ReturnCode_t::RETCODE_OK)
-                return;
-            std::fprintf(stderr, "%.*s: tick %llu: DDS refused a sample on %s (return code %d, attempt %d)\n",
+        // A write can time out on its writer's history while Fast DDS's own threads work on it
+        // (seen in processes that hold 21 robots: retrying went through at once). Its time-out
+        // is short (participant.cpp), so such a stall is too; every attempt is a new sample.
+        int attempt = 1;
+        ReturnCode_t code = ReturnCode_t::RETCODE_OK;
+        for (;; ++attempt) {
+            code = m_writer->write(const_cast<Msg*>(&msg), fdds::HANDLE_NIL);
+            if (code != ReturnCode_t::RETCODE_TIMEOUT || attempt == max_attempts)
+                break;
+        }
+        if (code != ReturnCode_t::RETCODE_OK)
+            std::fprintf(stderr, "%.*s: tick %llu: DDS refused a sample on %s (return code %d, %d attempts)\n",
                          static_cast<int>(who.size()), who.data(), static_cast<unsigned long long>(tick),
                          m_topic.c_str(), static_cast<int>(code()), attempt);
-            if (code != ReturnCode_t::RETCODE_TIMEOUT || attempt == 10)
-                return;
-        }
+        else if (attempt > 1)
+            std::fprintf(stderr, "%.*s: tick %llu: a sample on %s went through at attempt %d\n",
+                         static_cast<int>(who.size()), who.data(), static_cast<unsigned long long>(tick),
+                         m_topic.c_str(), attempt);
     }
     int matched() const { return m_matched.load(); }
     /// Waits until every matched reader has every sample, or the timeout passes.
@@ -187,6 +195,7 @@ public:
     }
 
 private:
+    static constexpr int max_attempts = 100; ///< × the writers' 50 ms time-out: 5 s
     void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& status) override
     {
         m_matched = status.current_count;

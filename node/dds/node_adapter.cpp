@@ -176,6 +176,7 @@ struct NodeAdapter::Impl {
         // so that the first ticks do not share the cores with discovery. A restarted node joins
         // a swarm in which some may be dead; its inbox's history covers a late match.
         const int robots = config.swarm.robots;
+        double next_progress = 30.0; // a start that takes long says how far it got
         const auto chain_matched = [&] {
             return restart || (chain_writer.matched() >= robots && chain_reader.matched() >= robots);
         };
@@ -183,8 +184,27 @@ struct NodeAdapter::Impl {
             stage(clock, tick_reader.matched() > 0, "matched the world's clock");
             stage(sensors, sensors_reader.matched() > 0, "matched its sensors");
             stage(chain, chain_matched(), "matched every robot's chain endpoints");
+            if (clock && sensors && !chain && dds::seconds_since(since) >= config.clock.startup_timeout / 2) {
+                // Seen once in 168 robots packed 42 a process: one inbox short for minutes. The
+                // run goes on; a late match still brings the writer's history.
+                std::fprintf(
+                    stderr,
+                    "%s: start-up: gave up waiting for every robot's chain endpoints after %.0f s "
+                    "(half of clock.startup_timeout): writer matched %d of %d inboxes, inbox %d of %d writers\n",
+                    who.c_str(), dds::seconds_since(since), chain_writer.matched(), robots, chain_reader.matched(),
+                    robots);
+                chain = true;
+            }
             if (clock && sensors && chain)
                 break;
+            if (dds::seconds_since(since) >= next_progress) {
+                next_progress += 30.0;
+                std::fprintf(stderr,
+                             "%s: start-up: after %.0f s, chain writer matched %d of %d inboxes, inbox %d of %d "
+                             "writers\n",
+                             who.c_str(), dds::seconds_since(since), chain_writer.matched(), robots,
+                             chain_reader.matched(), robots);
+            }
             if (dds::seconds_since(since) >= config.clock.startup_timeout) {
                 std::fprintf(stderr,
                              "swarm-node %u: %s on domain %d after %g s (clock.startup_timeout): clock %s, "
