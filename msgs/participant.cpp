@@ -83,8 +83,13 @@ fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
     }
     builtin.metatrafficMulticastLocatorList.clear();
     builtin.avoid_builtin_multicast = true;
-    builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(10, 0);
-    builtin.discovery_config.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(3, 0);
+    // Every participant announces itself to every other, so the run's announcements grow with
+    // the square of its participants: at 169 processes on 2 cores, parsing them kept the load
+    // above 50 with nothing else running. Beyond 30 participants each announces less often, so
+    // that it hears about 10 announcements a second; the lease stays three periods and more.
+    const double period = std::max(3.0, options.run_participants / 10.0);
+    builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(std::max(10.0, 3.3 * period));
+    builtin.discovery_config.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(period);
     // Discovery goes unicast to every probed port: announce often at start so that a swarm of
     // processes started together finds itself in a second or two.
     builtin.discovery_config.initial_announcements.count = 5;

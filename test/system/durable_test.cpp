@@ -54,9 +54,9 @@ TEST(Durable, AKillNineAtARandomTickLeavesAWholeLineLogAndAResultNamingTheDeadRo
     std::printf("killing robot %d at tick %d\n", victim, at_tick);
 
     const auto runs = runs_root("kill_nine");
-    // 60 s of sim time: an unloaded machine runs 4 robots at ~2 ms a tick, so the run must outlast
-    // the kill (a tick from 40 to 130, noticed by polling the trace) by hundreds of ticks.
-    const double duration = 60.0;
+    // 300 s of sim time: an unloaded machine runs 4 robots at well under 1 ms a tick, so the run
+    // must outlast the kill (a tick from 40 to 130, noticed by polling the trace) by thousands.
+    const double duration = 300.0;
     const auto pid = start_swarm(runs, "run", small_swarm(robots, duration, 3));
     const auto dir = runs + "/run";
     ASSERT_TRUE(wait_for_file_lines(dir + "/trace.tsv", 1 + static_cast<std::size_t>(robots * at_tick), 60.0));

@@ -150,9 +150,10 @@ TEST(Restart, ANodeStartedAgainAfterItsRobotWasDeclaredDeadRefusesAndLeavesItsFi
     const int victim = 2;
     const auto runs = runs_root("restart_dead");
     const auto dir = runs + "/run";
-    // 2000 s of sim time: the run goes on long after the death (tens of wall seconds), for the
-    // restarted node to find the world; it is stopped with Ctrl-C once the node has given up.
-    const pid_t swarm = start_swarm(runs, "run", four_robots(2000.0, 1.5));
+    // 10000 s of sim time: the run goes on long after the death (tens of wall seconds at a few
+    // thousand ticks a wall second), for the restarted node to find the world; it is stopped
+    // with Ctrl-C once the node has given up.
+    const pid_t swarm = start_swarm(runs, "run", four_robots(10000.0, 1.5));
     ASSERT_TRUE(wait_for_file_lines(dir + "/trace.tsv", 1 + 4 * 100, 120.0));
     const auto pids = read_pids(dir);
     const std::string node = "node-" + std::to_string(victim);

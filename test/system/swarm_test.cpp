@@ -79,7 +79,8 @@ TEST(Swarm, LockstepRunsAreAFunctionOfConfigAndSeed)
 TEST(Swarm, AKilledNodeIsDeclaredDeadAndTheWorldGoesOn)
 {
     const auto runs = runs_root("dead_robot");
-    auto sets = small_swarm(4, 20.0, 5);
+    // 4 robots step thousands of ticks a wall second: a long run, so the kill lands inside it.
+    auto sets = small_swarm(4, 300.0, 5);
     sets.push_back("clock.dead_robot_timeout=1.5");
     const auto pid = start_swarm(runs, "run", sets);
     const auto dir = runs + "/run";
@@ -92,13 +93,13 @@ TEST(Swarm, AKilledNodeIsDeclaredDeadAndTheWorldGoesOn)
     ASSERT_EQ(run.status, 0) << read_file(dir + "/logs/world.log");
 
     const auto summary = read_file(dir + "/world-summary.json");
-    EXPECT_EQ(summary_values(summary, summary_key::ticks), std::vector<double>{200});
+    EXPECT_EQ(summary_values(summary, summary_key::ticks), std::vector<double>{3000});
     EXPECT_EQ(summary_values(summary, summary_key::dead), std::vector<double>{2});
     const auto acked = summary_values(summary, summary_key::acknowledged);
     ASSERT_EQ(acked.size(), 4u);
-    EXPECT_EQ(acked[0], 200);
-    EXPECT_LT(acked[2], 200);
-    EXPECT_EQ(acked[3], 200);
+    EXPECT_EQ(acked[0], 3000);
+    EXPECT_LT(acked[2], 3000);
+    EXPECT_EQ(acked[3], 3000);
     // Its body stays where it died.
     const auto ticks = by_tick(read_trace(dir + "/trace.tsv"));
     const auto died = static_cast<std::uint64_t>(summary_values(summary, summary_key::died_at).at(0));
