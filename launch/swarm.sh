@@ -130,7 +130,7 @@ trap cleanup EXIT
 
 # Robots per swarm-node process: --pack, or one each while the machine has at most 16 robots per
 # core; beyond, two processes per core (scale_bench.sh measured fewer, bigger processes faster
-# there: 84 robots on 2 cores ran at 2.99 wall s per sim s one process each, 0.78 in two).
+# there: 84 robots on 2 cores ran at 0.27 wall s per sim s one process each, 0.08 in four).
 cores=$(nproc)
 per=${pack:-$(( robots <= 16 * cores ? 1 : (robots + 2 * cores - 1) / (2 * cores) ))}
 "$world_bin" --config "$snapshot" --run-dir "$run" ${links:+--links "$links"} >"$run/logs/world.log" 2>&1 &
@@ -139,10 +139,10 @@ pids+=("$world_pid")
 echo "world - $world_pid" >>"$run/pids"
 
 # Node processes start in waves of 16 per core, each once the one before has matched its sensors,
-# that is, discovered the world (or once a process of it, or the world, has exited). A node
-# announces ready only once every robot's chain endpoints have matched its own. Every participant discovers every other: started
-# all at once, 168 processes starved each other of the acknowledgements discovery waits for, and
-# the world had not heard from 130 of them after 300 s (docs/decisions.md).
+# that is, found the world (or once a process of it, or the world, has exited). Every participant
+# discovers every other: started all at once, 168 processes starved each other of the
+# acknowledgements discovery waits for, and the world had not heard from 130 of them after 300 s
+# (docs/decisions.md). A node announces ready only once every robot's chain endpoints matched.
 wave=$((16 * cores))
 wave_pids=() wave_logs=() wave_robots=0
 await_wave() {

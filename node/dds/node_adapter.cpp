@@ -157,9 +157,9 @@ struct NodeAdapter::Impl {
         return NodeExit::declared_dead;
     }
 
-    /// Announces readiness once the clock and the own sensors can reach us; the world starts
-    /// tick 0 only when every robot is ready. False when they did not within
-    /// clock.startup_timeout (wall s): no world on our domain.
+    /// Announces readiness once the clock, the own sensors and every robot's chain endpoints
+    /// have matched; the world starts tick 0 only when every robot is ready. False when the
+    /// clock or the sensors did not within clock.startup_timeout (wall s).
     bool announce_ready()
     {
         const auto& stop = dds::stop_requested();
@@ -180,6 +180,11 @@ struct NodeAdapter::Impl {
         const auto chain_matched = [&] {
             return restart || (chain_writer.matched() >= robots && chain_reader.matched() >= robots);
         };
+        const auto chain_counts = [&] {
+            return "writer matched " + std::to_string(chain_writer.matched()) + " of " + std::to_string(robots) +
+                   " inboxes, inbox " + std::to_string(chain_reader.matched()) + " of " + std::to_string(robots) +
+                   " writers";
+        };
         while (!stop && !(clock && sensors && chain)) {
             stage(clock, tick_reader.matched() > 0, "matched the world's clock");
             stage(sensors, sensors_reader.matched() > 0, "matched its sensors");
@@ -187,31 +192,26 @@ struct NodeAdapter::Impl {
             if (clock && sensors && !chain && dds::seconds_since(since) >= config.clock.startup_timeout / 2) {
                 // Seen once in 168 robots packed 42 a process: one inbox short for minutes. The
                 // run goes on; a late match still brings the writer's history.
-                std::fprintf(
-                    stderr,
-                    "%s: start-up: gave up waiting for every robot's chain endpoints after %.0f s "
-                    "(half of clock.startup_timeout): writer matched %d of %d inboxes, inbox %d of %d writers\n",
-                    who.c_str(), dds::seconds_since(since), chain_writer.matched(), robots, chain_reader.matched(),
-                    robots);
+                std::fprintf(stderr,
+                             "%s: start-up: gave up waiting for every robot's chain endpoints after %.0f s (half of "
+                             "clock.startup_timeout): %s\n",
+                             who.c_str(), dds::seconds_since(since), chain_counts().c_str());
                 chain = true;
             }
             if (clock && sensors && chain)
                 break;
             if (dds::seconds_since(since) >= next_progress) {
                 next_progress += 30.0;
-                std::fprintf(stderr,
-                             "%s: start-up: after %.0f s, chain writer matched %d of %d inboxes, inbox %d of %d "
-                             "writers\n",
-                             who.c_str(), dds::seconds_since(since), chain_writer.matched(), robots,
-                             chain_reader.matched(), robots);
+                std::fprintf(stderr, "%s: start-up: after %.0f s, chain %s\n", who.c_str(), dds::seconds_since(since),
+                             chain_counts().c_str());
             }
             if (dds::seconds_since(since) >= config.clock.startup_timeout) {
                 std::fprintf(stderr,
                              "swarm-node %u: %s on domain %d after %g s (clock.startup_timeout): clock %s, "
-                             "sensors %s, chain endpoints %s (writer %d, inbox %d of %d)\n",
+                             "sensors %s, chain endpoints %s (%s)\n",
                              id, clock ? "not ready" : "no world", participant.domain(), config.clock.startup_timeout,
                              clock ? "matched" : "unmatched", sensors ? "matched" : "unmatched",
-                             chain ? "matched" : "unmatched", chain_writer.matched(), chain_reader.matched(), robots);
+                             chain ? "matched" : "unmatched", chain_counts().c_str());
                 return false;
             }
             mailbox.wait(0.05, [] { return false; });
