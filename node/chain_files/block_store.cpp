@@ -185,16 +185,13 @@ StoredChain read_block_store(const std::string& path, const chain::Hash& genesis
 }
 
 BlockStore::BlockStore(const std::string& path, const chain::Hash& genesis, std::size_t keep)
-    : m_name("block store " + path)
+    : m_file(path, O_WRONLY | O_CREAT | O_APPEND, "cannot create", "block store " + path)
 {
-    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd < 0)
-        throw FileError("cannot create " + m_name + ": " + std::strerror(errno));
+    const int fd = m_file.fd();
     // One writer per store: a second node of the same robot must not interleave its records.
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
         const int err = errno;
-        ::close(fd);
-        throw FileError("cannot open " + m_name + ": " +
+        throw FileError("cannot open " + m_file.name() + ": " +
                         (err == EWOULDBLOCK ? std::string("another process holds it (a node of this robot still runs)")
                                             : std::string(std::strerror(err))));
     }
@@ -202,59 +199,22 @@ BlockStore::BlockStore(const std::string& path, const chain::Hash& genesis, std:
     // /dev/full, say).
     struct stat st {};
     const bool regular = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
-    if (regular && ::ftruncate(fd, static_cast<off_t>(keep)) != 0) {
-        const int err = errno;
-        ::close(fd);
-        throw FileError("cannot create " + m_name + ": " + std::strerror(err));
-    }
-    m_fd = fd;
+    if (regular && ::ftruncate(fd, static_cast<off_t>(keep)) != 0)
+        throw FileError("cannot create " + m_file.name() + ": " + std::strerror(errno));
     if (keep == 0) {
-        m_pending = block_store_header(genesis);
-        write_pending();
+        m_file.add(block_store_header(genesis));
+        m_file.write_pending();
     }
-}
-
-BlockStore::~BlockStore()
-{
-    if (m_fd < 0)
-        return;
-    try {
-        write_pending();
-    } catch (const FileError&) {
-        // A destructor cannot report it; close() does.
-    }
-    ::close(m_fd);
 }
 
 void BlockStore::append(const chain::Block& block)
 {
-    m_pending += block_store_record(block);
+    m_file.add(block_store_record(block));
     ++m_appended;
 }
 
-void BlockStore::flush()
-{
-    if (!m_pending.empty())
-        write_pending();
-}
+void BlockStore::flush() { m_file.write_pending(); }
 
-void BlockStore::close()
-{
-    if (m_fd < 0)
-        return;
-    write_pending();
-    const int fd = m_fd;
-    m_fd = -1;
-    if (::close(fd) != 0)
-        throw FileError("cannot write " + m_name + ": " + std::strerror(errno));
-}
-
-void BlockStore::write_pending()
-{
-    const int error = write_all(m_fd, m_pending);
-    m_pending.clear(); // a failure is reported once; the caller ends the process
-    if (error != 0)
-        throw FileError("cannot write " + m_name + ": " + std::strerror(error));
-}
+void BlockStore::close() { m_file.close(); }
 
 } // namespace swarm::chain_files

@@ -18,6 +18,7 @@
 // again. A record that passes its checksum but does not decode, a damaged record followed by
 // whole ones (not a tail: a damaged file), a wrong magic or version and another chain's genesis
 // are errors: the store is not silently replaced.
+#include "common/line_file.hpp"
 #include "node/chain/block.hpp"
 
 #include <cstddef>
@@ -59,17 +60,13 @@ StoredChain read_block_store(const std::string& path, const chain::Hash& genesis
 
 /// A block store open for appending. Blocks are pending until flush(), which hands them to the
 /// kernel in one write; every write is checked (FileError "cannot write block store PATH: reason").
+/// What is pending when the store goes is written, best effort: close() says whether it was.
 class BlockStore {
 public:
     /// Opens `path` (created if missing) keeping its first `keep` bytes, what read_block_store()
     /// found valid, and cutting the rest (a torn tail); `keep` 0 starts a new store: header only.
     /// Throws FileError "cannot create block store PATH: reason".
     BlockStore(const std::string& path, const chain::Hash& genesis, std::size_t keep = 0);
-    /// Writes what is pending, best effort: call close() to learn whether it reached the file.
-    ~BlockStore();
-    BlockStore(const BlockStore&) = delete;
-    BlockStore& operator=(const BlockStore&) = delete;
-
     /// `block`'s record, pending until the next flush().
     void append(const chain::Block& block);
     /// The pending records, in one write.
@@ -80,11 +77,7 @@ public:
     std::size_t appended() const { return m_appended; }
 
 private:
-    void write_pending();
-
-    int m_fd = -1;
-    std::string m_name; ///< "block store <path>", for errors
-    std::string m_pending;
+    PendingFile m_file;
     std::size_t m_appended = 0; ///< records appended since the store was opened
 };
 
