@@ -57,3 +57,5 @@ glbs:
 
 dds:
   domain: auto                # DDS domain id in [0, 232] (Fast DDS default ports), or auto: one per run
+  profile: default            # transports: config/dds/NAME.xml; default (shared memory + UDP) or udp (captures)
+  statistics: false           # Fast DDS statistics topics, for Fast DDS Monitor

@@ -501,6 +501,9 @@ const std::vector<Field>& fields()
 
         integer_or_auto("dds.domain", Member{&C::dds, &DdsConfig::domain}, 0, max_dds_domain, DdsConfig::auto_domain,
                         "7", " (Fast DDS default ports)"),
+        name("dds.profile", Member{&C::dds, &DdsConfig::profile}, is_profile_name,
+             "the name of a file in config/dds/ (lower-case letters, digits, _ and -)", "udp"),
+        boolean("dds.statistics", Member{&C::dds, &DdsConfig::statistics}, "true"),
     };
     return table;
 }

@@ -448,6 +448,12 @@ void Loader::check_consistency(ScenarioConfig& c) const
              "must be >= clock.tick (" + short_number(c.clock.tick) + " s), got " + short_number(c.chain.period));
     // Fewer robots than |R_async| is a valid experiment whose result is a failure (issue 5), not a
     // config error.
+
+    // A profile that is not there fails here, with its line, rather than in every DDS process.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(dds_profile_path(c.dds.profile), ec))
+        fail(where_any({"dds.profile"}), "dds.profile",
+             "no profile '" + c.dds.profile + "': " + dds_profile_path(c.dds.profile).string() + " does not exist");
 }
 
 } // namespace
@@ -514,6 +520,11 @@ std::vector<std::string> config_differences(const ScenarioConfig& a, const Scena
         if (const auto va = f.write(a), vb = f.write(b); va != vb)
             out.push_back(std::string(f.path) + ": " + va + ", not " + vb);
     return out;
+}
+
+std::filesystem::path dds_profile_path(const std::string& name)
+{
+    return std::filesystem::path(SWARM_CONFIG_DIR) / "dds" / (name + ".xml");
 }
 
 std::vector<ConfigKey> config_keys()

@@ -1,6 +1,7 @@
 #pragma once
 #include "config/scenario.hpp"
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,6 +40,9 @@ std::vector<std::string> config_differences(const ScenarioConfig& a, const Scena
 
 /// Writes to_yaml(config) to `path` (created or replaced); throws FileError "cannot write PATH".
 void write_config_file(const std::string& path, const ScenarioConfig& config);
+
+/// The Fast DDS XML profile that dds.profile names: config/dds/NAME.xml of this project.
+std::filesystem::path dds_profile_path(const std::string& name);
 
 /// One key of the config, as the loader's field table has it.
 struct ConfigKey {

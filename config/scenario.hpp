@@ -97,6 +97,11 @@ struct DdsConfig {
     /// that two runs on one host do not even discover each other.
     static constexpr int auto_domain = -1;
     int domain = auto_domain;
+    /// The transports and discovery QoS: config/dds/NAME.xml (dds_profile_path()). `default` is
+    /// loopback, shared memory plus UDP; `udp` puts every byte on UDP, where a capture sees it.
+    std::string profile = "default";
+    /// Fast DDS's statistics topics (_fastdds_statistics_*), which Fast DDS Monitor reads.
+    bool statistics = false;
     friend bool operator==(const DdsConfig&, const DdsConfig&) = default;
 };
 

@@ -10,7 +10,8 @@ packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev
           iproute2 util-linux procps
           clang-format
-          python3-matplotlib python3-yaml)
+          python3-matplotlib python3-yaml
+          cyclonedds-dev cyclonedds-tools tshark)
 # shellcheck source=launch/packages.sh
 source "$here/launch/packages.sh"
 ensure_packages build.sh "${packages[@]}"

@@ -24,7 +24,8 @@ add_library(swarm_dds STATIC
     addressee_filter.cpp
     participant.cpp
     process.cpp
-    convert.cpp)
+    convert.cpp
+    sample_json.cpp)
 add_library(swarm::dds ALIAS swarm_dds)
 target_link_libraries(swarm_dds PUBLIC swarm::msgs swarm::common PRIVATE swarm_warnings)
 

@@ -10,7 +10,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <mutex>
+#include <set>
 #include <sys/statvfs.h>
 
 namespace swarm::dds {
@@ -23,6 +26,13 @@ using eprosima::fastrtps::rtps::Locator_t;
 /// What one participant's shared-memory transport takes of /dev/shm: its segment and its two
 /// ports measured 654 KB (549,408 + 2 × 52,416 bytes); with a margin, 1 MiB.
 constexpr std::uint64_t shm_per_participant = std::uint64_t{1} << 20;
+
+/// Every statistics topic of Fast DDS 2.9 (fastdds/statistics/topic_names.hpp), for dds.statistics.
+constexpr const char* statistics_topics =
+    "HISTORY_LATENCY_TOPIC;NETWORK_LATENCY_TOPIC;PUBLICATION_THROUGHPUT_TOPIC;SUBSCRIPTION_THROUGHPUT_TOPIC;"
+    "RTPS_SENT_TOPIC;RTPS_LOST_TOPIC;HEARTBEAT_COUNT_TOPIC;ACKNACK_COUNT_TOPIC;NACKFRAG_COUNT_TOPIC;"
+    "GAP_COUNT_TOPIC;DATA_COUNT_TOPIC;RESENT_DATAS_TOPIC;SAMPLE_DATAS_TOPIC;PDP_PACKETS_TOPIC;EDP_PACKETS_TOPIC;"
+    "DISCOVERY_TOPIC;PHYSICAL_DATA_TOPIC";
 
 /// Free bytes in /dev/shm; 0 when it cannot be read (then shared memory is not used either).
 std::uint64_t shm_free()
@@ -51,24 +61,61 @@ bool shm_has_room(const ParticipantOptions& options)
     return false;
 }
 
-fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
+/// The participant QoS of the run's XML profile, or of the built-in default without one.
+fdds::DomainParticipantQos profile_qos(const RunScope& run)
 {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     // Without load_profiles() first, an XML default profile (FASTRTPS_DEFAULT_PROFILES_FILE)
     // would be ignored by get_default_participant_qos() (measured, DESIGN.md).
     factory->load_profiles();
     fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
+    if (run.profile_file.empty()) {
+        qos.transport().use_builtin_transports = false;
+        qos.transport().user_transports.push_back(
+            std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+        qos.transport().user_transports.push_back(
+            std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+        return qos;
+    }
+    // Fast DDS keeps one profile table per process: a file is loaded once, by its first participant.
+    static std::mutex mutex;
+    static std::set<std::string> loaded;
+    std::lock_guard lock(mutex);
+    if (!loaded.contains(run.profile_file)) {
+        if (factory->load_XML_profiles_file(run.profile_file) != ReturnCode_t::RETCODE_OK)
+            throw DdsError(run.profile_file + ": not a Fast DDS XML profile file that loads (Fast DDS says why above)");
+        loaded.insert(run.profile_file);
+    }
+    const std::string name = std::filesystem::path(run.profile_file).stem().string();
+    if (factory->get_participant_qos_from_profile(name, qos) != ReturnCode_t::RETCODE_OK)
+        throw DdsError(run.profile_file + ": no participant profile named '" + name + "' (the file's name)");
+    return qos;
+}
+
+fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
+{
+    fdds::DomainParticipantQos qos = profile_qos(options.run);
     qos.name(options.name);
     qos.wire_protocol().participant_id = options.participant_id;
 
-    qos.transport().use_builtin_transports = false;
-    if (!options.run.spread() && shm_has_room(options))
-        qos.transport().user_transports.push_back(
-            std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
-    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-    udp->interfaceWhiteList.emplace_back(options.run.interface);
-    udp->maxInitialPeersRange = static_cast<std::uint32_t>(options.max_participant_id + 1);
-    qos.transport().user_transports.push_back(udp);
+    // The profile chose the transports; the run decides where they reach. Shared memory reaches
+    // no other host, and fills a /dev/shm that has no room; UDP goes on the run's interface and
+    // probes every participant id of the run.
+    auto& transports = qos.transport().user_transports;
+    const bool shm_ok = !options.run.spread() && shm_has_room(options);
+    std::erase_if(transports, [&](const auto& t) {
+        return !shm_ok && std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t);
+    });
+    for (auto& transport : transports)
+        if (auto given = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(transport)) {
+            // A copy: the profile's descriptor is shared by every participant of the process.
+            auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(*given);
+            udp->interfaceWhiteList.assign(1, options.run.interface);
+            udp->maxInitialPeersRange = static_cast<std::uint32_t>(options.max_participant_id + 1);
+            transport = udp;
+        }
+    if (options.run.statistics)
+        qos.properties().properties().emplace_back("fastdds.statistics", statistics_topics);
 
     // Unicast discovery: probe, on every host, the metatraffic ports of every expected participant id.
     auto& builtin = qos.wire_protocol().builtin;
@@ -109,7 +156,10 @@ Participant::Participant(const ParticipantOptions& options)
     registerSwarmTypes();
     auto qos = loopback_qos(options);
     m_participant = fdds::DomainParticipantFactory::get_instance()->create_participant(
-        static_cast<fdds::DomainId_t>(options.run.domain), qos);
+        static_cast<fdds::DomainId_t>(options.run.domain), qos, options.listener,
+        // Discovery callbacks ignore the mask; with data-on-readers in it, the participant's
+        // listener would take the readers' samples from their own listeners.
+        fdds::StatusMask::none());
     if (m_participant == nullptr)
         throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.run.domain));
     // Writers filter for the readers that announce this class only if their participant knows it.

@@ -4,6 +4,7 @@
 #include "msgs/run_scope.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -47,6 +48,8 @@ struct ParticipantOptions {
     /// How many participants the run has (world and nodes): shared memory is used only when
     /// /dev/shm has room for all of theirs, else this participant goes UDP-only (and says so).
     int run_participants = 1;
+    /// Told of every endpoint discovered on the domain (swarm-monitor list); may be null.
+    fdds::DomainParticipantListener* listener = nullptr;
 };
 
 /// How a topic keeps and delivers samples. Every topic here is reliable; state topics keep the

@@ -18,6 +18,10 @@ struct RunScope {
     /// reaches no other host).
     std::string interface = loopback;
     std::vector<std::string> peers; ///< empty: {interface}
+    /// The Fast DDS XML file of the transports (config/dds/, dds.profile), whose participant
+    /// profile is named as the file is; empty: shared memory plus UDP, built in code (tests).
+    std::string profile_file;
+    bool statistics = false; ///< Fast DDS statistics topics (dds.statistics)
     static constexpr const char* loopback = "127.0.0.1";
     bool spread() const { return interface != loopback; }
 };

@@ -22,9 +22,13 @@ add_executable(swarm-keygen keygen_main.cpp)
 target_link_libraries(swarm-keygen PRIVATE swarm::robot swarm::chain_files swarm::identity swarm::config
                       swarm_warnings)
 
-# swarm-monitor: a passive participant that prints what a running swarm does.
+# swarm-monitor: a passive participant that lists, echoes, measures, tabulates, records and
+# replays what a running swarm sends.
+add_library(swarm_monitor STATIC monitor/topic_codec.cpp monitor/chain_table.cpp monitor/recording.cpp)
+add_library(swarm::monitor ALIAS swarm_monitor)
+target_link_libraries(swarm_monitor PUBLIC swarm::dds swarm::node_dds PRIVATE swarm_warnings)
 add_executable(swarm-monitor monitor_main.cpp)
-target_link_libraries(swarm-monitor PRIVATE swarm::dds swarm::identity swarm::config swarm_warnings)
+target_link_libraries(swarm-monitor PRIVATE swarm::monitor swarm::identity swarm::config swarm_warnings)
 
 # The in-process runner: world core + robot cores + an in-memory bus (no DDS).
 add_library(swarm_sim STATIC sim/in_process_swarm.cpp)

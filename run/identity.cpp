@@ -2,6 +2,7 @@
 
 #include "common/file_error.hpp"
 #include "common/line_file.hpp"
+#include "config/loader.hpp"
 
 #include <algorithm>
 #include <arpa/inet.h>
@@ -68,6 +69,8 @@ dds::RunScope run_scope(const ScenarioConfig& config, const RunDir& dir)
     dds::RunScope scope;
     scope.domain = domain;
     scope.id = id;
+    scope.profile_file = dds_profile_path(config.dds.profile).string();
+    scope.statistics = config.dds.statistics;
     return scope;
 }
 

@@ -1,32 +1,139 @@
-// swarm-monitor --run-dir DIR [--seconds S]
-// A passive participant: joins the running swarm of a run directory (loopback only) and prints, once per
-// second of sim time, the tick, what the robots are doing, the fire, and the chain traffic it
-// saw (every robot's partition). Reads only; sends nothing.
-#include "SwarmPubSubTypes.h"
+// swarm-monitor VERB (--run-dir DIR | --domain D [--run-id ID] [--robots N]) [options]
+// A passive participant, modelled on `ros2 topic` and `ros2 bag`: it joins a running swarm
+// (loopback only) and reads; only `replay` writes, and only into the run it is pointed at.
+// The lockstep barrier counts only the robots' acknowledgements, so attaching one never changes
+// a run (system test Monitor.*). The verbs are in usage below.
 #include "common/robot_io.hpp"
 #include "config/command_line.hpp"
+#include "config/fields.hpp"
 #include "config/loader.hpp"
-#include "msgs/participant.hpp"
 #include "msgs/process.hpp"
-#include "msgs/topics.hpp"
 #include "run/identity.hpp"
+#include "run/monitor/chain_table.hpp"
+#include "run/monitor/recording.hpp"
+#include "run/monitor/topic_codec.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <deque>
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <unistd.h>
 
 namespace {
 
-struct Seen {
-    std::mutex mutex;
-    std::optional<swarm_msgs::WorldState> world;
-    std::uint64_t chain_messages = 0;
-    std::map<int, std::uint64_t> chain_by_kind;
+using namespace swarm;
+using monitor::Sample;
+
+constexpr const char* usage =
+    "usage: swarm-monitor [VERB] (--run-dir DIR | --domain D [--run-id ID] [--robots N]) [options]\n"
+    "  finds a run by its directory (its config.yaml and run-id), or by DDS domain: every run of\n"
+    "  domain D, or the one whose id is ID, of up to N robots (default 16). Verbs:\n"
+    "    summary               one line per sim second: tick, behaviours, fire, chain traffic (the default)\n"
+    "    list                  every topic seen on the domain: type, writers, readers\n"
+    "    echo TOPIC [--robot K] [--count C]\n"
+    "                          one JSON object per sample, every field decoded; --robot K: only\n"
+    "                          samples from, to or about robot K (swarm/sensors, swarm/actuation,\n"
+    "                          swarm/chain)\n"
+    "    hz                    rate and bandwidth per topic, every wall second\n"
+    "    chain                 a live table: robot, behaviour, head height and hash, forks, neighbours\n"
+    "    record FILE [--count C]\n"
+    "                          every sample of every topic into FILE (JSON lines; never overwritten)\n"
+    "    replay FILE [--rate R] [--wait W]\n"
+    "                          publishes FILE's samples again into the run pointed at, at R times\n"
+    "                          the recorded pace (0: at once; default 1), after waiting up to W s\n"
+    "                          (default 10) for a reader of every topic\n"
+    "  --seconds S: stop after S wall s (0, the default: at Ctrl-C; list: 5). Numbers: S, W, R in\n"
+    "  [0, 1000000], C in [1, 1e12], K and N in [0, 1000]. Exit: 0 done, 1 error, 2 usage error.\n";
+
+const std::set<std::string, std::less<>> verbs = {"summary", "list", "echo", "hz", "chain", "record", "replay"};
+
+/// Which run the monitor joins, and how it sizes its discovery.
+struct Target {
+    swarm::dds::RunScope scope;
+    int robots = 16;
 };
+
+Target target_of(const CommandLine& args)
+{
+    const bool by_dir = args.options.contains("--run-dir"), by_domain = args.options.contains("--domain");
+    if (by_dir == by_domain)
+        throw UsageError("--run-dir or --domain is required, not both");
+    Target t;
+    if (by_dir) {
+        if (args.options.contains("--run-id") || args.options.contains("--robots"))
+            throw UsageError("--run-id and --robots go with --domain: a run directory names both");
+        const run::RunDir dir(args.required("--run-dir"));
+        const auto config = load_config(dir.config().string());
+        t.scope = run::run_scope(config, dir);
+        t.robots = config.swarm.robots;
+        return t;
+    }
+    t.scope.domain = static_cast<int>(args.integer("--domain", 0, 232));
+    t.scope.id = args.option("--run-id", "*"); // a partition pattern: every run of the domain
+    t.scope.profile_file = dds_profile_path(ScenarioConfig{}.dds.profile).string();
+    t.robots = static_cast<int>(args.integer("--robots", 1, config_fields::max_robots, 16));
+    return t;
+}
+
+swarm::dds::ParticipantOptions monitor_options(const Target& t,
+                                               eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr)
+{
+    // A participant id above every robot's (robot k is k + 1), so that the swarm's probes find it.
+    swarm::dds::ParticipantOptions o{t.scope, "swarm-monitor", t.robots + 3, t.robots + 8, t.robots + 2};
+    o.listener = listener;
+    return o;
+}
+
+/// Samples from the listener threads, taken by the main loop.
+class SampleQueue {
+public:
+    std::function<void(Sample&&)> sink()
+    {
+        return [this](Sample&& s) {
+            std::lock_guard lock(m_mutex);
+            m_samples.push_back(std::move(s));
+        };
+    }
+    std::deque<Sample> take()
+    {
+        std::lock_guard lock(m_mutex);
+        return std::exchange(m_samples, {});
+    }
+
+private:
+    std::mutex m_mutex;
+    std::deque<Sample> m_samples;
+};
+
+std::vector<std::unique_ptr<monitor::Subscription>> subscribe_all(swarm::dds::Participant& participant, int robots,
+                                                                  SampleQueue& queue)
+{
+    std::vector<std::unique_ptr<monitor::Subscription>> subs;
+    for (const auto& codec : monitor::codecs())
+        subs.push_back(codec.subscribe(participant, robots, queue.sink()));
+    return subs;
+}
+
+/// Runs `step` every 20 ms until Ctrl-C, `seconds` of wall time (0: no limit) or step() says done.
+template <class Step> void loop(double seconds, Step step)
+{
+    const auto start = swarm::dds::WallClock::now();
+    while (!swarm::dds::stop_requested() && (seconds <= 0 || swarm::dds::seconds_since(start) < seconds)) {
+        if (step(swarm::dds::seconds_since(start)))
+            return;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    step(swarm::dds::seconds_since(start));
+}
+
+// ---- summary -------------------------------------------------------------------------------------
 
 const char* kind_name(int k)
 {
@@ -34,83 +141,357 @@ const char* kind_name(int k)
     return k >= 0 && k < 5 ? names[k] : "?";
 }
 
-constexpr const char* usage =
-    "usage: swarm-monitor --run-dir DIR [--seconds S]\n"
-    "  joins the running swarm of the run in DIR (its config.yaml and run-id say where) and prints\n"
-    "  what it does once per sim second, for S wall s (in [0, 1000000]; 0, the default: until the\n"
-    "  world goes away or Ctrl-C). Exit: 0 done, 1 error, 2 usage error.\n";
+int summary(const Target& t, double seconds)
+{
+    struct Seen {
+        std::mutex mutex;
+        std::optional<swarm_msgs::WorldState> world;
+        std::uint64_t chain_messages = 0;
+        std::map<int, std::uint64_t> chain_by_kind;
+    } seen;
+    swarm::dds::Participant participant(monitor_options(t));
+    swarm::dds::Reader<swarm_msgs::WorldState, swarm_msgs::WorldStatePubSubType> world(
+        participant, topics::world, swarm::dds::TopicQos{}, [&](swarm_msgs::WorldState&& w) {
+            std::lock_guard lock(seen.mutex);
+            seen.world = std::move(w);
+        });
+    swarm::dds::Reader<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> chain(
+        participant, topics::chain, swarm::dds::TopicQos::chain_observer(), [&](swarm_msgs::ChainMessage&& m) {
+            std::lock_guard lock(seen.mutex);
+            ++seen.chain_messages;
+            ++seen.chain_by_kind[m.kind()];
+        });
+    std::uint64_t last_second = ~0ULL;
+    loop(seconds, [&](double) {
+        std::lock_guard lock(seen.mutex);
+        if (!seen.world)
+            return false;
+        // The world's last sample is printed before leaving when the world goes away.
+        const bool world_gone = world.matched() == 0;
+        const auto second = static_cast<std::uint64_t>(seen.world->sim_time());
+        if (second == last_second)
+            return world_gone;
+        last_second = second;
+        std::map<std::string_view, int> behaviours;
+        for (const auto& r : seen.world->robots())
+            ++behaviours[r.alive() ? to_string(static_cast<Behaviour>(r.behaviour())) : "dead"];
+        std::printf("tick %llu  t %.1f s  fire %s ", static_cast<unsigned long long>(seen.world->tick()),
+                    seen.world->sim_time(), seen.world->fire().burning() ? "burning" : "out");
+        for (const auto& [name, count] : behaviours)
+            std::printf(" %.*s=%d", static_cast<int>(name.size()), name.data(), count);
+        std::printf("  chain msgs %llu (", static_cast<unsigned long long>(seen.chain_messages));
+        for (const auto& [kind, count] : seen.chain_by_kind)
+            std::printf(" %s=%llu", kind_name(kind), static_cast<unsigned long long>(count));
+        std::printf(" )\n");
+        std::fflush(stdout);
+        return world_gone;
+    });
+    return 0;
+}
+
+// ---- list ----------------------------------------------------------------------------------------
+
+/// Every endpoint discovered on the domain, by topic.
+class EndpointBook : public eprosima::fastdds::dds::DomainParticipantListener {
+public:
+    explicit EndpointBook(std::string run_partition) : m_run(std::move(run_partition)) {}
+    void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override
+    {
+        using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
+        note(info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid(),
+             info.info.m_qos.m_partition.names(), true,
+             info.status == S::DISCOVERED_WRITER || info.status == S::CHANGED_QOS_WRITER);
+    }
+    void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                 eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override
+    {
+        using S = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
+        note(info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid(),
+             info.info.m_qos.m_partition.names(), false,
+             info.status == S::DISCOVERED_READER || info.status == S::CHANGED_QOS_READER);
+    }
+    void print() const
+    {
+        std::lock_guard lock(m_mutex);
+        std::printf("%-40s %-28s %7s %7s  %s\n", "topic", "type", "writers", "readers", "partitions");
+        for (const auto& [topic, e] : m_topics) {
+            std::string partitions;
+            for (const auto& p : e.partitions)
+                partitions += (partitions.empty() ? "" : " ") + p;
+            std::printf("%-40s %-28s %7zu %7zu  %s\n", topic.c_str(), e.type.c_str(), e.writers.size(),
+                        e.readers.size(), partitions.empty() ? "-" : partitions.c_str());
+        }
+        std::fflush(stdout);
+    }
+
+private:
+    struct Topic {
+        std::string type;
+        std::set<std::string> writers, readers, partitions;
+    };
+    void note(const std::string& topic, const std::string& type, const eprosima::fastrtps::rtps::GUID_t& guid,
+              const std::vector<std::string>& partitions, bool writer, bool present)
+    {
+        // The run's endpoints, and those without a partition (Fast DDS's statistics topics).
+        const bool ours = partitions.empty() || std::any_of(partitions.begin(), partitions.end(), [&](const auto& p) {
+                              return m_run == "swarm/*" || p == m_run || p.rfind(m_run + "/", 0) == 0;
+                          });
+        if (!ours)
+            return;
+        std::ostringstream id;
+        id << guid;
+        std::lock_guard lock(m_mutex);
+        Topic& t = m_topics[topic];
+        t.type = type;
+        auto& set = writer ? t.writers : t.readers;
+        if (present) {
+            set.insert(id.str());
+            t.partitions.insert(partitions.begin(), partitions.end());
+        } else {
+            set.erase(id.str());
+        }
+    }
+    std::string m_run;
+    mutable std::mutex m_mutex;
+    std::map<std::string, Topic> m_topics;
+};
+
+int list(const Target& t, double seconds)
+{
+    EndpointBook book("swarm/" + t.scope.id);
+    swarm::dds::Participant participant(monitor_options(t, &book));
+    loop(seconds > 0 ? seconds : 5.0, [](double) { return false; });
+    book.print();
+    return 0;
+}
+
+// ---- echo ----------------------------------------------------------------------------------------
+
+int echo(const Target& t, const CommandLine& args, double seconds)
+{
+    if (args.positionals.size() != 2)
+        throw UsageError("echo needs one TOPIC (swarm-monitor list shows them)");
+    const auto* codec = monitor::find_codec(args.positionals[1]);
+    if (codec == nullptr) {
+        std::string names;
+        for (const auto& c : monitor::codecs())
+            names += (names.empty() ? "" : ", ") + c.topic;
+        throw UsageError("echo: no topic '" + args.positionals[1] + "' in a run (" + names + ")");
+    }
+    std::optional<std::uint32_t> robot;
+    if (args.options.contains("--robot")) {
+        if (!codec->involves)
+            throw UsageError(
+                "echo --robot: " + codec->topic +
+                " carries the whole swarm; --robot applies to swarm/sensors, swarm/actuation and swarm/chain");
+        robot = static_cast<std::uint32_t>(args.integer("--robot", 0, config_fields::max_robots - 1));
+    }
+    const auto count = static_cast<std::uint64_t>(args.integer("--count", 1, 1'000'000'000'000LL, 1'000'000'000'000LL));
+    swarm::dds::Participant participant(monitor_options(t));
+    SampleQueue queue;
+    const auto sub = codec->subscribe(participant, t.robots, queue.sink());
+    std::uint64_t printed = 0;
+    loop(seconds, [&](double) {
+        for (const auto& s : queue.take()) {
+            if (printed == count)
+                break;
+            if (robot && !codec->involves(s.cdr, *robot))
+                continue;
+            if (const auto json = codec->json(s.cdr)) {
+                std::printf("%s\n", json->c_str());
+                ++printed;
+            }
+        }
+        std::fflush(stdout);
+        return printed == count;
+    });
+    return 0;
+}
+
+// ---- hz ------------------------------------------------------------------------------------------
+
+int hz(const Target& t, double seconds)
+{
+    swarm::dds::Participant participant(monitor_options(t));
+    SampleQueue queue;
+    const auto subs = subscribe_all(participant, t.robots, queue);
+    struct Count {
+        std::uint64_t samples = 0, bytes = 0;
+    };
+    std::map<std::string, Count> window, total;
+    double window_start = 0;
+    const auto print = [&](const std::map<std::string, Count>& counts, double span, const char* label) {
+        for (const auto& codec : monitor::codecs()) {
+            const auto it = counts.find(codec.topic);
+            const Count c = it == counts.end() ? Count{} : it->second;
+            std::printf("%s%-18s %8.2f Hz %10.1f B/s  %llu samples in %.1f s\n", label, codec.topic.c_str(),
+                        static_cast<double>(c.samples) / span, static_cast<double>(c.bytes) / span,
+                        static_cast<unsigned long long>(c.samples), span);
+        }
+        std::fflush(stdout);
+    };
+    loop(seconds, [&](double now) {
+        for (const auto& s : queue.take()) {
+            for (auto* counts : {&window, &total}) {
+                auto& c = (*counts)[s.codec->topic];
+                ++c.samples;
+                c.bytes += s.cdr.size();
+            }
+        }
+        if (now - window_start >= 1.0) {
+            print(window, now - window_start, "");
+            window.clear();
+            window_start = now;
+        }
+        return false;
+    });
+    if (seconds > 0)
+        print(total, seconds, "total ");
+    return 0;
+}
+
+// ---- chain ---------------------------------------------------------------------------------------
+
+int chain(const Target& t, double seconds)
+{
+    std::mutex mutex;
+    monitor::ChainTable table;
+    swarm::dds::Participant participant(monitor_options(t));
+    swarm::dds::Reader<swarm_msgs::WorldState, swarm_msgs::WorldStatePubSubType> world(
+        participant, topics::world, swarm::dds::TopicQos{}, [&](swarm_msgs::WorldState&& w) {
+            std::lock_guard lock(mutex);
+            table.on_world(w);
+        });
+    swarm::dds::Reader<swarm_msgs::Links, swarm_msgs::LinksPubSubType> links(
+        participant, topics::links, swarm::dds::TopicQos{}, [&](swarm_msgs::Links&& l) {
+            std::lock_guard lock(mutex);
+            table.on_links(l);
+        });
+    swarm::dds::Reader<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> messages(
+        participant, topics::chain, swarm::dds::TopicQos::chain_observer(), [&](swarm_msgs::ChainMessage&& m) {
+            std::lock_guard lock(mutex);
+            table.on_chain(m);
+        });
+    // On a terminal the table is redrawn in place; on a pipe each second's table follows the last.
+    const bool terminal = ::isatty(STDOUT_FILENO) == 1;
+    double shown = -1;
+    loop(seconds, [&](double now) {
+        const bool last = seconds > 0 && now >= seconds; // loop()'s call at the end: the final table
+        if (now - shown < 1.0 && !last)
+            return false;
+        shown = now;
+        std::lock_guard lock(mutex);
+        std::printf("%s%s%s", terminal ? "\033[H\033[2J" : "", table.render().c_str(), terminal ? "" : "\n");
+        std::fflush(stdout);
+        return false;
+    });
+    return 0;
+}
+
+// ---- record and replay ---------------------------------------------------------------------------
+
+int record(const Target& t, const CommandLine& args, double seconds)
+{
+    if (args.positionals.size() != 2)
+        throw UsageError("record needs one FILE");
+    const auto count = static_cast<std::uint64_t>(args.integer("--count", 1, 1'000'000'000'000LL, 1'000'000'000'000LL));
+    monitor::RecordingWriter file(args.positionals[1], t.scope.id, t.scope.domain);
+    swarm::dds::Participant participant(monitor_options(t));
+    SampleQueue queue;
+    const auto subs = subscribe_all(participant, t.robots, queue);
+    loop(seconds, [&](double now) {
+        for (const auto& s : queue.take()) {
+            if (file.samples() == count)
+                break;
+            file.add(now, s);
+        }
+        return file.samples() == count;
+    });
+    std::fprintf(stderr, "swarm-monitor: recorded %llu samples into %s\n",
+                 static_cast<unsigned long long>(file.samples()), args.positionals[1].c_str());
+    return 0;
+}
+
+int replay(const Target& t, const CommandLine& args, double seconds)
+{
+    if (args.positionals.size() != 2)
+        throw UsageError("replay needs one FILE");
+    const double rate = args.number("--rate", 0.0, 1e6, 1.0);
+    const double wait = args.number("--wait", 0.0, 1e6, 10.0);
+    if (t.scope.id == "*")
+        throw UsageError("replay writes into one run: --run-id ID (or --run-dir DIR)");
+    const auto recording = monitor::read_recording(args.positionals[1]);
+    swarm::dds::Participant participant(monitor_options(t));
+    std::map<std::string, std::unique_ptr<monitor::Republisher>> out; // by topic
+    for (const auto& s : recording.samples) {
+        auto& r = out[s.codec->topic];
+        if (!r)
+            r = s.codec->republisher(participant, t.robots);
+        (void)r->prepare(s.cdr);
+    }
+    // Readers that match a writer after its samples went out get only its last one per instance.
+    const auto unmatched = [&] {
+        std::string names;
+        for (const auto& [topic, r] : out)
+            if (r->matched() == 0)
+                names += (names.empty() ? "" : ", ") + topic;
+        return names;
+    };
+    loop(wait, [&](double) { return unmatched().empty(); });
+    if (const auto missing = unmatched(); !missing.empty())
+        std::fprintf(stderr, "swarm-monitor: after %.0f s no reader of %s: replaying anyway\n", wait, missing.c_str());
+    std::uint64_t sent = 0, refused = 0;
+    std::size_t next = 0;
+    loop(seconds, [&](double now) {
+        for (; next < recording.samples.size(); ++next) {
+            const auto& s = recording.samples[next];
+            if (rate > 0 && s.t / rate > now)
+                return false;
+            (out[s.codec->topic]->publish(s.cdr) ? sent : refused) += 1;
+        }
+        return true;
+    });
+    for (auto& [topic, r] : out)
+        r->flush(5.0);
+    std::fprintf(stderr, "swarm-monitor: replayed %llu of %zu samples into run %s on domain %d (%llu refused)\n",
+                 static_cast<unsigned long long>(sent), recording.samples.size(), t.scope.id.c_str(), t.scope.domain,
+                 static_cast<unsigned long long>(refused));
+    return refused == 0 && sent == recording.samples.size() ? 0 : 1;
+}
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-    using namespace swarm;
-    std::string run_dir;
-    double seconds = 0; // 0: until Ctrl-C
     // The monitor takes the run's own scenario: --config and --set are not among its options.
-    const int parsed = run_tool("swarm-monitor", usage, [&] {
+    return run_tool("swarm-monitor", usage, [&] {
         const auto args =
-            parse_command_line(argc, argv, CommandLineSpec{.options = {"--run-dir", "--seconds"}, .scenario = false});
-        run_dir = args.required("--run-dir");
-        seconds = args.number("--seconds", 0.0, 1e6, 0.0);
-        return -1;
-    });
-    if (parsed != -1)
-        return parsed;
-    try {
-        const swarm::run::RunDir dir(run_dir);
-        const auto config = load_config(dir.config().string());
-        const int robots = config.swarm.robots; // it sizes unicast discovery
+            parse_command_line(argc, argv,
+                               CommandLineSpec{.options = {"--run-dir", "--domain", "--run-id", "--robots", "--seconds",
+                                                           "--robot", "--count", "--rate", "--wait"},
+                                               .max_positionals = 2,
+                                               .scenario = false});
+        const std::string verb = args.positionals.empty() ? "summary" : args.positionals[0];
+        if (!verbs.contains(verb))
+            throw UsageError("no verb '" + verb + "': summary, list, echo, hz, chain, record or replay");
+        if (verb != "echo" && verb != "record" && verb != "replay" && args.positionals.size() > 1)
+            throw UsageError(verb + " takes no argument ('" + args.positionals[1] + "')");
+        const double seconds = args.number("--seconds", 0.0, 1e6, 0.0);
+        const Target t = target_of(args);
         swarm::dds::install_stop_handlers();
-        Seen seen;
-        // A participant id above every robot's (robot k is k + 1), so the swarm's probes find it.
-        swarm::dds::Participant participant(swarm::dds::ParticipantOptions{
-            swarm::run::run_scope(config, dir), "swarm-monitor", robots + 3, robots + 8, robots + 2});
-        swarm::dds::Reader<swarm_msgs::WorldState, swarm_msgs::WorldStatePubSubType> world(
-            participant, topics::world, swarm::dds::TopicQos{}, [&](swarm_msgs::WorldState&& w) {
-                std::lock_guard lock(seen.mutex);
-                seen.world = std::move(w);
-            });
-        swarm::dds::Reader<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> chain(
-            participant, topics::chain, swarm::dds::TopicQos::chain_observer(), [&](swarm_msgs::ChainMessage&& m) {
-                std::lock_guard lock(seen.mutex);
-                ++seen.chain_messages;
-                ++seen.chain_by_kind[m.kind()];
-            });
-        const auto start = swarm::dds::WallClock::now();
-        std::uint64_t last_second = ~0ULL;
-        while (!swarm::dds::stop_requested() && (seconds <= 0 || swarm::dds::seconds_since(start) < seconds)) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
-            std::lock_guard lock(seen.mutex);
-            if (!seen.world)
-                continue;
-            // The world's last sample is printed before leaving when the world goes away.
-            const bool world_gone = world.matched() == 0;
-            const auto second = static_cast<std::uint64_t>(seen.world->sim_time());
-            if (second == last_second) {
-                if (world_gone)
-                    break;
-                continue;
-            }
-            last_second = second;
-            std::map<std::string_view, int> behaviours;
-            for (const auto& r : seen.world->robots())
-                ++behaviours[r.alive() ? to_string(static_cast<Behaviour>(r.behaviour())) : "dead"];
-            std::printf("tick %llu  t %.1f s  fire %s ", static_cast<unsigned long long>(seen.world->tick()),
-                        seen.world->sim_time(), seen.world->fire().burning() ? "burning" : "out");
-            for (const auto& [name, count] : behaviours)
-                std::printf(" %.*s=%d", static_cast<int>(name.size()), name.data(), count);
-            std::printf("  chain msgs %llu (", static_cast<unsigned long long>(seen.chain_messages));
-            for (const auto& [kind, count] : seen.chain_by_kind)
-                std::printf(" %s=%llu", kind_name(kind), static_cast<unsigned long long>(count));
-            std::printf(" )\n");
-            std::fflush(stdout);
-            if (world_gone)
-                break;
-        }
-        return 0;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "swarm-monitor: %s\n", e.what());
-        return 1;
-    }
+        if (verb == "list")
+            return list(t, seconds);
+        if (verb == "echo")
+            return echo(t, args, seconds);
+        if (verb == "hz")
+            return hz(t, seconds);
+        if (verb == "chain")
+            return chain(t, seconds);
+        if (verb == "record")
+            return record(t, args, seconds);
+        if (verb == "replay")
+            return replay(t, args, seconds);
+        return summary(t, seconds);
+    });
 }

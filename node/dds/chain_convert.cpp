@@ -202,7 +202,7 @@ Result<sync::ChainMessage, WireError> from_msg(const swarm_msgs::ChainMessage& m
     return m;
 }
 
-TickAnnouncement from_msg(const swarm_msgs::Tick& msg)
+TickAnnouncement from_msg(const swarm_msgs::ClockTick& msg)
 {
     TickAnnouncement a;
     a.tick = msg.tick();

@@ -22,6 +22,6 @@ swarm_msgs::ChainMessage to_msg(const sync::ChainMessage& m);
 chain::Result<sync::ChainMessage, WireError> from_msg(const swarm_msgs::ChainMessage& msg);
 
 /// The clock's tick and the chain-message counts it relays for the lockstep barrier.
-TickAnnouncement from_msg(const swarm_msgs::Tick& msg);
+TickAnnouncement from_msg(const swarm_msgs::ClockTick& msg);
 
 } // namespace swarm::node

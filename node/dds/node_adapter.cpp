@@ -76,7 +76,7 @@ struct NodeAdapter::Impl {
           inbox(r.id(), cfg.clock.dead_robot_timeout / 2.0), participant(container),
           tick_reader(
               participant, topics::tick, dds::TopicQos{},
-              [this](swarm_msgs::Tick&& t) {
+              [this](swarm_msgs::ClockTick&& t) {
                   auto announced = from_msg(t);
                   mailbox.post([&] { inbox.tick = std::move(announced); });
               },
@@ -365,7 +365,7 @@ struct NodeAdapter::Impl {
     Mailbox mailbox;
     Inbox inbox;
     dds::Participant& participant; ///< the process's, shared by the robots it holds
-    dds::Reader<swarm_msgs::Tick, swarm_msgs::TickPubSubType> tick_reader;
+    dds::Reader<swarm_msgs::ClockTick, swarm_msgs::ClockTickPubSubType> tick_reader;
     dds::Reader<swarm_msgs::Sensors, swarm_msgs::SensorsPubSubType> sensors_reader;
     dds::Reader<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> chain_reader;
     ChainWriter chain_writer;

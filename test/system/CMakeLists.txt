@@ -36,3 +36,16 @@ add_test(NAME system.Hosts.ASwarmSpreadOverThreeHostsWritesTheBytesOfAOneHostRun
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(system.Hosts.ASwarmSpreadOverThreeHostsWritesTheBytesOfAOneHostRun
                      PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 180)
+
+# swarm-monitor against a live 3-robot swarm: its verbs, its passivity, and a udp capture that
+# tshark decodes (test/system/monitor_test.sh).
+foreach(mode_name IN ITEMS "verbs;ListEchoHzChainAndRecordThenReplayWorkOnALiveSwarm"
+                           "passive;ARunIsByteIdenticalWithAndWithoutAMonitorAttached"
+                           "capture;UnderTheUdpProfileACaptureOnLoHoldsUserDataOfEveryTopic")
+    list(GET mode_name 0 mode)
+    list(GET mode_name 1 name)
+    add_test(NAME system.Monitor.${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/monitor_test.sh
+                     ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${mode})
+    set_tests_properties(system.Monitor.${name} PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 240)
+endforeach()

@@ -148,7 +148,19 @@ expect 2 "--seconds: '-1' is not a number in [0, 1000000]" "The monitor refuses 
 expect 2 "unknown option '--bogus'" "The monitor refuses an unknown option" -- "$monitor" --run-dir "$tmp/four" --bogus 1
 expect 2 "unknown option '--config'" "The monitor, which takes its run's scenario, refuses --config" -- \
     "$monitor" --run-dir "$tmp/four" --config x.yaml
-expect 2 "swarm-monitor: --run-dir is required" "The monitor without a run says what it needs" -- "$monitor"
+expect 2 "swarm-monitor: --run-dir or --domain is required" "The monitor without a run says what it needs" -- "$monitor"
+expect 2 "no verb 'bogus'" "The monitor names its verbs" -- "$monitor" bogus --run-dir "$tmp/four"
+expect 2 "echo: no topic 'swarm/nope'" "The monitor's echo names the topics" -- \
+    "$monitor" echo swarm/nope --run-dir "$tmp/four"
+expect 2 "--robot applies to swarm/sensors" "echo --robot on a topic of the whole swarm is refused" -- \
+    "$monitor" echo swarm/tick --robot 1 --run-dir "$tmp/four"
+expect 2 "replay writes into one run" "replay into every run of a domain is refused" -- \
+    "$monitor" replay "$tmp/none.rec" --domain 5
+printf '{"swarm_recording":1,"run":"*","domain":5}\n{"t":0,"topic":"swarm/tick","cdr":"0001"}\n' >"$tmp/short.rec"
+expect 1 "short.rec:2: \"cdr\" is not a sample of swarm/tick" "A recording with a sample that is no sample is refused, naming its line" -- \
+    "$monitor" replay "$tmp/short.rec" --domain 5 --run-id 00000000000000ff
+expect 1 "dds.profile: no profile 'nope'" "A DDS profile that does not exist is refused, naming the key" -- \
+    "$world" --set dds.profile=nope --write-config "$tmp/c.yaml"
 expect 1 "run-id: missing" "A run directory without a run id is refused, naming the file" -- \
     "$monitor" --run-dir "$tmp/noid"
 expect 1 "run-id: not a run id" "A run id that is no id is refused" -- "$monitor" --run-dir "$tmp/badid"

@@ -42,8 +42,8 @@ int inject(int argc, char** argv)
     swarm::dds::Participant participant(swarm::dds::ParticipantOptions{run::run_scope(config, dir), "swarm-inject",
                                                                        robots + 2, robots + 8, robots + 2});
     std::atomic<Tick> now{0};
-    swarm::dds::Reader<swarm_msgs::Tick, swarm_msgs::TickPubSubType> ticks(
-        participant, topics::tick, swarm::dds::TopicQos{}, [&](swarm_msgs::Tick&& t) { now = t.tick(); });
+    swarm::dds::Reader<swarm_msgs::ClockTick, swarm_msgs::ClockTickPubSubType> ticks(
+        participant, topics::tick, swarm::dds::TopicQos{}, [&](swarm_msgs::ClockTick&& t) { now = t.tick(); });
     swarm::dds::Writer<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> out(
         participant, topics::chain, swarm::dds::TopicQos::chain_from(sender));
     // The test counts the nodes' rejections; a sample DDS refused would make it fail unexplained.

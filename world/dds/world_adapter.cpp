@@ -79,7 +79,7 @@ struct WorldAdapter::Impl {
     std::vector<Latest> latest; ///< guarded by mailbox
     dds::Participant participant;
     dds::TopicQos keyed;
-    dds::Writer<swarm_msgs::Tick, swarm_msgs::TickPubSubType> tick_writer;
+    dds::Writer<swarm_msgs::ClockTick, swarm_msgs::ClockTickPubSubType> tick_writer;
     using SensorsWriter = dds::Writer<swarm_msgs::Sensors, swarm_msgs::SensorsPubSubType>;
     std::vector<std::unique_ptr<SensorsWriter>> sensors_writers; ///< by robot id
     dds::Writer<swarm_msgs::Links, swarm_msgs::LinksPubSubType> links_writer;

@@ -38,9 +38,10 @@ swarm_msgs::WorldState world_state_msg(const World& world, const std::vector<Beh
     return msg;
 }
 
-swarm_msgs::Tick tick_msg(const World& world, const std::vector<swarm_msgs::ChainCount>& chain_counts, bool final_tick)
+swarm_msgs::ClockTick tick_msg(const World& world, const std::vector<swarm_msgs::ChainCount>& chain_counts,
+                               bool final_tick)
 {
-    swarm_msgs::Tick msg;
+    swarm_msgs::ClockTick msg;
     msg.tick(world.tick());
     msg.sim_time(world.sim_time());
     msg.final_tick(final_tick);

@@ -10,6 +10,7 @@ namespace swarm::world {
 
 swarm_msgs::Links links_msg(Tick tick, const LinkMask& links);
 swarm_msgs::WorldState world_state_msg(const World& world, const std::vector<Behaviour>& behaviour);
-swarm_msgs::Tick tick_msg(const World& world, const std::vector<swarm_msgs::ChainCount>& chain_counts, bool final_tick);
+swarm_msgs::ClockTick tick_msg(const World& world, const std::vector<swarm_msgs::ChainCount>& chain_counts,
+                               bool final_tick);
 
 } // namespace swarm::world

@@ -22,10 +22,10 @@ TEST(TypeRegistration, BuildingMessagesRegistersNoType)
     chain.blocks().resize(3);
     chain.blocks()[0].transactions().resize(2);
     const swarm_msgs::Sensors sensors;
-    const swarm_msgs::Tick tick;
+    const swarm_msgs::ClockTick tick;
     EXPECT_EQ(registered("swarm_msgs::ChainMessage"), nullptr);
     EXPECT_EQ(registered("swarm_msgs::Sensors"), nullptr);
-    EXPECT_EQ(registered("swarm_msgs::Tick"), nullptr);
+    EXPECT_EQ(registered("swarm_msgs::ClockTick"), nullptr);
     registerSwarmTypes(); // what a participant does, once: the check above can see a registration
     EXPECT_NE(registered("swarm_msgs::ChainMessage"), nullptr);
     EXPECT_NE(registered("swarm_msgs::Sensors"), nullptr);

@@ -81,7 +81,7 @@ TEST(ChainConvert, MalformedSamplesAreRefusedWithAReason)
 
 TEST(ChainConvert, TheTickKeepsItsNumberFinalFlagChainCountsInOrderAndWhoIsAlive)
 {
-    swarm_msgs::Tick msg;
+    swarm_msgs::ClockTick msg;
     msg.tick(41);
     msg.final_tick(true);
     swarm_msgs::ChainCount a;

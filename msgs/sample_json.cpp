@@ -1,0 +1,187 @@
+#include "msgs/sample_json.hpp"
+
+#include "common/json.hpp"
+
+#include <array>
+#include <cstdint>
+
+namespace swarm::dds {
+
+namespace {
+
+template <std::size_t N> std::string hex(const std::array<std::uint8_t, N>& bytes)
+{
+    static constexpr char digits[] = "0123456789abcdef";
+    std::string out;
+    out.reserve(2 * N);
+    for (const std::uint8_t b : bytes) {
+        out += digits[b >> 4];
+        out += digits[b & 0xf];
+    }
+    return out;
+}
+
+void write(JsonWriter& w, const swarm_msgs::Pose2D& p)
+{
+    w.begin_object().key("x").value(p.x()).key("y").value(p.y()).key("theta").value(p.theta()).end_object();
+}
+
+void write(JsonWriter& w, const std::vector<swarm_msgs::ChainCount>& counts)
+{
+    w.begin_array();
+    for (const auto& c : counts)
+        w.begin_object()
+            .key("sender")
+            .value(c.sender())
+            .key("receiver")
+            .value(c.receiver())
+            .key("count")
+            .value(c.count())
+            .end_object();
+    w.end_array();
+}
+
+void write(JsonWriter& w, const swarm_msgs::TransactionMsg& t)
+{
+    w.begin_object()
+        .key("from")
+        .value(hex(t.from()))
+        .key("nonce")
+        .value(static_cast<std::uint64_t>(t.nonce()))
+        .key("call")
+        .value(static_cast<int>(t.call()))
+        .key("x_mm")
+        .value(t.x_mm())
+        .key("y_mm")
+        .value(t.y_mm())
+        .key("fire")
+        .value(t.fire())
+        .key("signature")
+        .value(hex(t.signature()))
+        .end_object();
+}
+
+void write(JsonWriter& w, const std::vector<swarm_msgs::TransactionMsg>& transactions)
+{
+    w.begin_array();
+    for (const auto& t : transactions)
+        write(w, t);
+    w.end_array();
+}
+
+void write(JsonWriter& w, const swarm_msgs::BlockMsg& b)
+{
+    const auto& h = b.header();
+    w.begin_object().key("header").begin_object();
+    w.key("parent").value(hex(h.parent()));
+    w.key("number").value(static_cast<std::uint64_t>(h.number()));
+    w.key("timestamp_ms").value(static_cast<std::uint64_t>(h.timestamp_ms()));
+    w.key("sealer").value(hex(h.sealer()));
+    w.key("difficulty").value(h.difficulty());
+    w.key("tx_root").value(hex(h.tx_root()));
+    w.key("state_root").value(hex(h.state_root()));
+    w.end_object();
+    w.key("transactions");
+    write(w, b.transactions());
+    w.key("seal").value(hex(b.seal())).end_object();
+}
+
+} // namespace
+
+std::string to_json(const swarm_msgs::ClockTick& msg)
+{
+    JsonWriter w;
+    w.begin_object().key("tick").value(static_cast<std::uint64_t>(msg.tick()));
+    w.key("sim_time").value(msg.sim_time()).key("final_tick").value(msg.final_tick());
+    w.key("chain_counts");
+    write(w, msg.chain_counts());
+    w.key("alive").begin_array();
+    for (const bool a : msg.alive())
+        w.value(a);
+    w.end_array().end_object();
+    return w.str();
+}
+
+std::string to_json(const swarm_msgs::Sensors& msg)
+{
+    JsonWriter w;
+    w.begin_object().key("robot_id").value(msg.robot_id()).key("tick").value(static_cast<std::uint64_t>(msg.tick()));
+    w.key("pose");
+    write(w, msg.pose());
+    w.key("proximity").array(msg.proximity()).key("ground").array(msg.ground());
+    w.key("neighbours").begin_array();
+    for (const auto& n : msg.neighbours())
+        w.begin_object()
+            .key("id")
+            .value(n.id())
+            .key("range")
+            .value(n.range())
+            .key("bearing")
+            .value(n.bearing())
+            .end_object();
+    w.end_array().end_object();
+    return w.str();
+}
+
+std::string to_json(const swarm_msgs::Links& msg)
+{
+    JsonWriter w;
+    w.begin_object().key("tick").value(static_cast<std::uint64_t>(msg.tick())).key("adjacency").begin_array();
+    for (const auto& a : msg.adjacency())
+        w.begin_object().key("robot_id").value(a.robot_id()).key("neighbours").array(a.neighbours()).end_object();
+    w.end_array().end_object();
+    return w.str();
+}
+
+std::string to_json(const swarm_msgs::Actuation& msg)
+{
+    JsonWriter w;
+    w.begin_object().key("robot_id").value(msg.robot_id()).key("tick").value(static_cast<std::int64_t>(msg.tick()));
+    w.key("left_speed").value(msg.left_speed()).key("right_speed").value(msg.right_speed());
+    w.key("water").value(msg.water()).key("behaviour").value(static_cast<int>(msg.behaviour()));
+    w.key("chain_sent");
+    write(w, msg.chain_sent());
+    w.key("rejoin").value(msg.rejoin()).end_object();
+    return w.str();
+}
+
+std::string to_json(const swarm_msgs::WorldState& msg)
+{
+    JsonWriter w;
+    w.begin_object().key("tick").value(static_cast<std::uint64_t>(msg.tick())).key("sim_time").value(msg.sim_time());
+    w.key("robots").begin_array();
+    for (const auto& r : msg.robots()) {
+        w.begin_object().key("id").value(r.id()).key("pose");
+        write(w, r.pose());
+        w.key("behaviour").value(static_cast<int>(r.behaviour())).key("alive").value(r.alive()).end_object();
+    }
+    const auto& f = msg.fire();
+    w.end_array().key("fire").begin_object();
+    w.key("x").value(f.x()).key("y").value(f.y()).key("radius").value(f.radius()).key("burning").value(f.burning());
+    w.end_object().end_object();
+    return w.str();
+}
+
+std::string to_json(const swarm_msgs::ChainMessage& msg)
+{
+    JsonWriter w;
+    w.begin_object().key("sender").value(msg.sender()).key("receiver").value(msg.receiver());
+    w.key("tick").value(static_cast<std::uint64_t>(msg.tick())).key("seq").value(msg.seq());
+    w.key("kind").value(static_cast<int>(msg.kind()));
+    const auto& s = msg.status();
+    w.key("status").begin_object().key("head").value(hex(s.head()));
+    w.key("height").value(static_cast<std::uint64_t>(s.height()));
+    w.key("total_difficulty").value(static_cast<std::uint64_t>(s.total_difficulty())).end_object();
+    w.key("blocks").begin_array();
+    for (const auto& b : msg.blocks())
+        write(w, b);
+    w.end_array().key("transactions");
+    write(w, msg.transactions());
+    w.key("locator").begin_array();
+    for (const auto& h : msg.locator())
+        w.value(hex(h.value()));
+    w.end_array().key("max_blocks").value(msg.max_blocks()).end_object();
+    return w.str();
+}
+
+} // namespace swarm::dds

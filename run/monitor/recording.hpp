@@ -1,0 +1,52 @@
+#pragma once
+// swarm-monitor's recordings: JSON lines. The first names the format and where the samples came
+// from; then one line per sample, in the order they arrived:
+//   {"swarm_recording":1,"run":"<run id, or * for every run of the domain>","domain":D}
+//   {"t":<wall s since the recording began>,"topic":"swarm/tick","cdr":"<the sample's CDR, hex>"}
+// The CDR is the sample as Fast DDS serializes it (with its encapsulation header), so a
+// recording replays to any subscriber and decodes with the IDL alone.
+#include "run/monitor/topic_codec.hpp"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace swarm::monitor {
+
+inline constexpr int recording_version = 1;
+
+struct RecordedSample {
+    double t = 0;
+    const TopicCodec* codec = nullptr;
+    Bytes cdr;
+};
+
+struct Recording {
+    std::string run;
+    int domain = 0;
+    std::vector<RecordedSample> samples;
+};
+
+/// Writes lines to a file it creates; every line is flushed, so a killed recorder loses none.
+class RecordingWriter {
+public:
+    RecordingWriter(const std::string& path, const std::string& run, int domain);
+    ~RecordingWriter();
+    RecordingWriter(const RecordingWriter&) = delete;
+    RecordingWriter& operator=(const RecordingWriter&) = delete;
+    void add(double t, const Sample& sample);
+    std::uint64_t samples() const { return m_samples; }
+
+private:
+    void line(const std::string& text);
+    std::string m_path;
+    std::FILE* m_file = nullptr;
+    std::uint64_t m_samples = 0;
+};
+
+/// Reads a recording; throws swarm::FileError "FILE:LINE: reason" on a line that is not one.
+Recording read_recording(const std::string& path);
+
+std::string to_hex(const Bytes& bytes);
+
+} // namespace swarm::monitor

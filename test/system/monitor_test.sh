@@ -1,0 +1,160 @@
+#!/usr/bin/env bash
+# swarm-monitor against a live 3-robot swarm started by launch/swarm.sh, every robot linked to
+# every other (so that swarm/chain carries messages). Run inside test/system/in_netns.sh (root).
+#   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR verbs
+#     list shows every topic; echo decodes a sample of every topic (and --robot filters);
+#     hz reports a rate for each; chain tabulates every robot; record then replay round-trips.
+#   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR passive
+#     a lockstep run's files are byte-identical with and without a monitor recording it.
+#   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR capture
+#     under dds.profile udp, a capture on lo holds user DATA of every topic (tshark decodes it).
+set -euo pipefail
+src=$1 build=$2 mode=$3
+monitor=$build/run/swarm-monitor
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/monitor-test.XXXXXX")
+pids=()
+cleanup() {
+    for pid in "${pids[@]}"; do kill -INT "$pid" 2>/dev/null || true; done
+    wait 2>/dev/null || true
+    rm -rf "$tmp"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+topics=(swarm/tick swarm/sensors swarm/links swarm/actuation swarm/world swarm/chain)
+echo "0-: all" >"$tmp/all.links"
+
+# Starts a 3-robot swarm named $1 (more --set in the rest); $run is its directory once it has an id.
+start_swarm() {
+    local name=$1
+    shift
+    SWARM_BUILD_DIR=$build "$src/launch/swarm.sh" --runs "$tmp" --name "$name" --links "$tmp/all.links" \
+        --set swarm.robots=3 "$@" >"$tmp/$name.out" 2>&1 &
+    swarm_pid=$!
+    pids+=("$swarm_pid")
+    run=$tmp/$name
+    for _ in $(seq 300); do [ -s "$run/run-id" ] && return 0; sleep 0.1; done
+    fail "the swarm wrote no run id: $(cat "$tmp/$name.out")"
+}
+
+case $mode in
+verbs)
+    # In real time the swarm runs long enough for every verb.
+    start_swarm live --set clock.mode=realtime --set clock.duration=60
+    "$monitor" list --run-dir "$run" --seconds 5 >"$tmp/list.txt"
+    for t in "${topics[@]}"; do
+        grep -q "^$t " "$tmp/list.txt" || fail "list shows no $t: $(cat "$tmp/list.txt")"
+    done
+    grep -q "^swarm/chain  *swarm_msgs::ChainMessage  *3  *3 " "$tmp/list.txt" ||
+        fail "list does not show 3 chain writers and 3 inboxes: $(cat "$tmp/list.txt")"
+
+    for t in "${topics[@]}"; do
+        "$monitor" echo "$t" --run-dir "$run" --count 1 --seconds 20 >"$tmp/echo.txt"
+        python3 - "$t" "$tmp/echo.txt" <<'EOF' || fail "echo $t: $(cat "$tmp/echo.txt")"
+import json, sys
+topic, path = sys.argv[1], sys.argv[2]
+lines = open(path).read().splitlines()
+assert len(lines) == 1, f"{len(lines)} lines"
+sample = json.loads(lines[0])
+# One field each topic must have decoded, by its IDL name.
+expect = {"swarm/tick": "alive", "swarm/sensors": "proximity", "swarm/links": "adjacency",
+          "swarm/actuation": "left_speed", "swarm/world": "fire", "swarm/chain": "status"}[topic]
+assert expect in sample, f"no {expect} in {sample}"
+if topic == "swarm/world":
+    assert len(sample["robots"]) == 3 and "burning" in sample["fire"], sample
+EOF
+    done
+    "$monitor" echo swarm/chain --robot 2 --run-dir "$run" --count 5 --seconds 20 >"$tmp/echo2.txt"
+    python3 - "$tmp/echo2.txt" <<'EOF' || fail "echo --robot 2: $(cat "$tmp/echo2.txt")"
+import json, sys
+samples = [json.loads(l) for l in open(sys.argv[1])]
+assert len(samples) == 5 and all(2 in (s["sender"], s["receiver"]) for s in samples), samples
+EOF
+
+    "$monitor" hz --run-dir "$run" --seconds 5 >"$tmp/hz.txt"
+    for t in "${topics[@]}"; do
+        grep -Eq "^total $t +[0-9.]+ Hz" "$tmp/hz.txt" || fail "hz has no total for $t: $(cat "$tmp/hz.txt")"
+        grep -Eq "^total $t +0\.00 Hz" "$tmp/hz.txt" && fail "hz saw no sample of $t: $(cat "$tmp/hz.txt")"
+    done
+
+    "$monitor" chain --run-dir "$run" --seconds 5 >"$tmp/chain.txt"
+    table=$(awk '/^tick /{t=""} {t=t $0 "\n"} END{printf "%s", t}' "$tmp/chain.txt")
+    for r in 0 1 2; do
+        grep -Eq "^ +$r +[a-z_]+ +[0-9]+ +[0-9a-f]{8} +[0-9]+ +[0-9,]+$" <<<"$table" ||
+            fail "chain shows no head for robot $r: $table"
+    done
+
+    "$monitor" record "$tmp/live.rec" --run-dir "$run" --seconds 5
+    replay_id=00000000000000ff replay_domain=77
+    "$monitor" record "$tmp/replayed.rec" --domain $replay_domain --run-id $replay_id --seconds 20 &
+    recorder=$!
+    pids+=("$recorder")
+    "$monitor" replay "$tmp/live.rec" --domain $replay_domain --run-id $replay_id --rate 0
+    wait "$recorder"
+    python3 - "$tmp/live.rec" "$tmp/replayed.rec" <<'EOF' || fail "record then replay does not round-trip"
+import json, sys
+def samples(path):
+    lines = [json.loads(l) for l in open(path)]
+    return sorted((s["topic"], s["cdr"]) for s in lines[1:])
+live, replayed = samples(sys.argv[1]), samples(sys.argv[2])
+topics = {t for t, _ in live}
+assert len(topics) == 6, f"the live recording has only {sorted(topics)}"
+assert live == replayed, f"{len(live)} samples recorded, {len(replayed)} replayed back"
+print(f"record/replay: {len(live)} samples of {len(topics)} topics round-trip")
+EOF
+    ;;
+passive)
+    # Lockstep: the same config and seed twice, once with a monitor recording all it sees.
+    sets=(--set clock.duration=200 --set seed=5)
+    start_swarm alone "${sets[@]}"
+    wait "$swarm_pid" || fail "the run without a monitor failed: $(cat "$tmp/alone.out")"
+    start_swarm watched "${sets[@]}"
+    "$monitor" record "$tmp/watched.rec" --run-dir "$run" &
+    recorder=$!
+    pids+=("$recorder")
+    wait "$swarm_pid" || fail "the run with a monitor failed: $(cat "$tmp/watched.out")"
+    kill -INT "$recorder"
+    wait "$recorder"
+    [ "$(wc -l <"$tmp/watched.rec")" -gt 100 ] || fail "the monitor recorded almost nothing"
+    for f in trace.tsv fire.jsonl heads.txt result.json events/node-0.jsonl events/node-1.jsonl events/node-2.jsonl; do
+        cmp "$tmp/alone/$f" "$tmp/watched/$f" || fail "$f differs with a monitor attached"
+    done
+    echo "passive: $(($(wc -l <"$tmp/watched.rec") - 1)) samples recorded; the run's files are identical"
+    ;;
+capture)
+    tshark -i lo -w "$tmp/lo.pcapng" -q 2>"$tmp/tshark.err" &
+    tshark=$!
+    pids+=("$tshark")
+    for _ in $(seq 100); do grep -q "Capturing on" "$tmp/tshark.err" && break; sleep 0.1; done
+    start_swarm captured --set dds.profile=udp --set clock.mode=realtime --set clock.duration=8
+    # A reader of every topic: the world state and the link mask have no other.
+    "$monitor" hz --run-dir "$run" --seconds 6 >/dev/null
+    wait "$swarm_pid" || fail "the udp run failed: $(cat "$tmp/captured.out")"
+    kill -INT "$tshark"
+    wait "$tshark" || true
+    # DATA submessages (0x15) of application writers (entity kinds 0x02, 0x03), by the topic
+    # tshark's RTPS dissector names from the discovery it captured too.
+    tshark -r "$tmp/lo.pcapng" -Y rtps -T json --no-duplicate-keys 2>/dev/null >"$tmp/lo.json"
+    python3 - "$tmp/lo.json" "${topics[@]}" <<'EOF' || fail "the capture lacks user DATA"
+import json, sys
+packets = json.load(open(sys.argv[1]))
+def listify(v):
+    return v if isinstance(v, list) else [v]
+seen = {}
+for p in packets:
+    for rtps in listify(p["_source"]["layers"].get("rtps", [])):
+        for sm_id, tree in zip(listify(rtps.get("rtps.sm.id", [])), listify(rtps.get("rtps.sm.id_tree", []))):
+            if sm_id != "0x15" or "rtps.sm.wrEntityId_tree" not in tree:
+                continue
+            kind = listify(tree["rtps.sm.wrEntityId_tree"]["rtps.sm.wrEntityId.entityKind"])[0]
+            info = tree.get("[Topic Information (from Discovery)]")
+            if kind in ("0x02", "0x03") and info:
+                topic = listify(info["rtps.param.topicName"])[0]
+                seen[topic] = seen.get(topic, 0) + 1
+missing = [t for t in sys.argv[2:] if t not in seen]
+assert not missing, f"no user DATA of {missing}; seen {seen}"
+print("capture: user DATA per topic", seen)
+EOF
+    ;;
+*) fail "no mode $mode" ;;
+esac
+echo "monitor_test $mode: ok"
