@@ -27,5 +27,5 @@ add_library(swarm_dds STATIC
     convert.cpp
     sample_json.cpp)
 add_library(swarm::dds ALIAS swarm_dds)
-target_link_libraries(swarm_dds PUBLIC swarm::msgs swarm::common PRIVATE swarm_warnings)
+target_link_libraries(swarm_dds PUBLIC swarm::msgs swarm::common PRIVATE swarm::json swarm_warnings)
 

@@ -1,6 +1,7 @@
 add_subdirectory(unit)
 add_subdirectory(system)
 add_subdirectory(bench)
+add_subdirectory(interop)
 if(SWARM_FUZZ)
     add_subdirectory(fuzz)
 endif()

@@ -49,3 +49,10 @@ foreach(mode_name IN ITEMS "verbs;ListEchoHzChainAndRecordThenReplayWorkOnALiveS
                      ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${mode})
     set_tests_properties(system.Monitor.${name} PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 240)
 endforeach()
+
+# A subscriber of another DDS implementation (Cyclone DDS) reads a live swarm (test/interop/).
+add_test(NAME system.Interop.ACycloneDdsSubscriberBuiltFromTheIdlReadsEveryTopicOfALiveSwarm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/interop_test.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(system.Interop.ACycloneDdsSubscriberBuiltFromTheIdlReadsEveryTopicOfALiveSwarm
+                     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 120)

@@ -14,7 +14,8 @@ monitor=$build/run/swarm-monitor
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/monitor-test.XXXXXX")
 pids=()
 cleanup() {
-    for pid in "${pids[@]}"; do kill -INT "$pid" 2>/dev/null || true; done
+    # TERM: a background bash ignores INT.
+    for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
     wait 2>/dev/null || true
     rm -rf "$tmp"
 }

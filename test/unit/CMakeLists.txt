@@ -39,7 +39,7 @@ swarm_unit_test(unit_controller
 
 swarm_unit_test(unit_msgs
     SOURCES msgs/convert_test.cpp msgs/topic_qos_test.cpp msgs/process_test.cpp msgs/addressee_filter_test.cpp
-        msgs/type_registration_test.cpp
+        msgs/type_registration_test.cpp msgs/sample_json_test.cpp
     LIBS swarm::dds)
 
 swarm_unit_test(unit_chain
@@ -103,3 +103,8 @@ swarm_unit_test(unit_run
     SOURCES run/in_process_swarm_test.cpp run/sim_run_test.cpp run/heads_test.cpp run/fire_scenario_test.cpp
     LIBS swarm::sim_run swarm::metrics_io swarm::config)
 target_compile_definitions(unit_run PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# swarm-monitor's pure parts: the recording format and the chain table.
+swarm_unit_test(unit_monitor
+    SOURCES run/monitor_test.cpp
+    LIBS swarm::monitor)
