@@ -14,7 +14,8 @@
 # Creates the run directory RUNS/NAME/ (default runs/<config>-<time>/; its files are listed in
 # run/layout.hpp): the effective config, keys and genesis, one event log per node, the world's
 # trace and fire log, each robot's final head and result.json (the GLBS milestones, printed as a
-# timeline); logs/ (each process's output) and pids are this script's own. Stops when the world
+# timeline); logs/ (each process's output) and pids are this script's own. While it runs, stderr
+# shows sim time, wall rate, ETA and the GLBS milestones (swarm-progress). Stops when the world
 # has run clock.duration of sim time, or on Ctrl-C, and leaves no process and no /dev/shm segment
 # of its own behind. Exits with the world's exit status (0 done, 1 error), 2 for a usage error.
 set -euo pipefail
@@ -25,6 +26,7 @@ world_bin=$build/run/swarm-world
 node_bin=$build/run/swarm-node
 keygen_bin=$build/run/swarm-keygen
 metrics_bin=$build/run/swarm-metrics
+progress_bin=$build/run/swarm-progress
 
 config=$here/config/default.yaml
 sets=()
@@ -56,7 +58,7 @@ while [ $# -gt 0 ]; do
 done
 [ -z "$pack" ] || [[ "$pack" =~ ^[1-9][0-9]{0,3}$ ]] || { echo "swarm.sh: --pack: '$pack' is not a number of robots per process in [1, 9999]" >&2; exit 2; }
 [ -z "$force" ] || [ -n "$name" ] || { echo "swarm.sh: --force replaces a named run: it needs --name" >&2; exit 2; }
-for bin in "$world_bin" "$node_bin" "$keygen_bin" "$metrics_bin"; do
+for bin in "$world_bin" "$node_bin" "$keygen_bin" "$metrics_bin" "$progress_bin"; do
     [ -x "$bin" ] || { echo "swarm.sh: $bin is missing: build first (see README)" >&2; exit 2; }
 done
 # Validate once, up front, before any directory is touched; every process gets this snapshot.
@@ -95,8 +97,10 @@ robots=$(awk '/^swarm:/{s=1;next} /^[^ #]/{s=0} s && $1=="robots:"{print $2}' "$
 
 pids=()
 world_pid=
+progress_pid=
 cleanup() {
     trap - INT TERM EXIT
+    [ -z "$progress_pid" ] || kill -TERM "$progress_pid" 2>/dev/null || true
     # The world, asked to stop, publishes a final tick so that nodes exit on their own.
     [ -n "$world_pid" ] && kill -TERM "$world_pid" 2>/dev/null || true
     local deadline=$((SECONDS + 10))
@@ -137,6 +141,9 @@ per=${pack:-$(( robots <= 16 * cores ? 1 : (robots + 2 * cores - 1) / (2 * cores
 world_pid=$!
 pids+=("$world_pid")
 echo "world - $world_pid" >>"$run/pids"
+# Sim time, wall rate, ETA and the GLBS milestones as they happen, from the run's files (stderr).
+"$progress_bin" --run-dir "$run" &
+progress_pid=$!
 
 # Node processes start in waves of 16 per core, each once the one before has matched its sensors,
 # that is, found the world (or once a process of it, or the world, has exited). Every participant
@@ -167,6 +174,10 @@ echo "swarm.sh: $robots robots, $per per node process, run directory $run" >&2
 status=0
 wait "$world_pid" || status=$?
 world_pid=
+# It ends by itself once the world's summary is written; a world that failed wrote none.
+kill -TERM "$progress_pid" 2>/dev/null || true
+wait "$progress_pid" 2>/dev/null || true
+progress_pid=
 cat "$run/logs/world.log" >&2
 cleanup
 # Each robot's final head (heads.txt), from the last line of its event log.

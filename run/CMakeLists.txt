@@ -42,7 +42,15 @@ target_link_libraries(swarm_sim_run PUBLIC swarm::sim PRIVATE swarm::world_io sw
 
 # ... and the tool.
 add_executable(swarm-sim sim_main.cpp)
-target_link_libraries(swarm-sim PRIVATE swarm::sim_run swarm::world_io swarm::config swarm_warnings)
+target_link_libraries(swarm-sim PRIVATE swarm::sim_run swarm::progress swarm::world_io swarm::config swarm_warnings)
+
+# Progress while a run runs, from its directory's files: swarm-sim's, and swarm-progress for
+# launch/swarm.sh.
+add_library(swarm_progress STATIC progress/progress.cpp)
+add_library(swarm::progress ALIAS swarm_progress)
+target_link_libraries(swarm_progress PUBLIC swarm::common PRIVATE swarm::json swarm_warnings)
+add_executable(swarm-progress progress_main.cpp)
+target_link_libraries(swarm-progress PRIVATE swarm::progress swarm::config swarm_warnings)
 
 # The paper's metrics (Section 5): a pure library over per-robot records ...
 add_library(swarm_metrics STATIC metrics/metrics.cpp)

@@ -16,14 +16,17 @@
 // The run is swarm::sim::run_sim (run/sim/sim_run.hpp); this main parses and prints.
 #include "config/command_line.hpp"
 #include "run/layout.hpp"
+#include "run/progress/progress.hpp"
 #include "run/sim/sim_run.hpp"
 #include "world/io/link_script_file.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <optional>
 #include <string>
+#include <unistd.h>
 
 namespace {
 
@@ -56,7 +59,23 @@ int main(int argc, char** argv)
         if (!links_file.empty())
             options.links = swarm::world::read_link_script(links_file, static_cast<std::size_t>(config.swarm.robots));
 
+        // Progress from the files the run writes, at most five times a wall second (and once at the end).
+        swarm::progress::RunFollower follower(dir, config.swarm.robots, config.clock.tick);
+        swarm::progress::ProgressPrinter printer(stderr, ::isatty(STDERR_FILENO) == 1,
+                                                 "swarm-sim: ", config.clock.duration);
+        const auto start = std::chrono::steady_clock::now();
+        auto shown = start;
+        const auto show = [&] {
+            shown = std::chrono::steady_clock::now();
+            printer.update(follower.sim_time(), std::chrono::duration<double>(shown - start).count(), follower.poll());
+        };
+        options.after_tick = [&](swarm::Tick) {
+            if (std::chrono::steady_clock::now() - shown >= std::chrono::milliseconds(200))
+                show();
+        };
         const auto result = swarm::sim::run_sim(config, dir, options);
+        show();
+        printer.finish();
         const auto total = config.total_ticks();
         std::fprintf(stderr, "swarm-sim: %d robots, %llu ticks in %.2f wall s\n", config.swarm.robots,
                      static_cast<unsigned long long>(result.ticks), result.wall_s);

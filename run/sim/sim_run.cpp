@@ -105,6 +105,8 @@ SimResult run_sim(const ScenarioConfig& config, const run::RunDir& dir, const Si
         fire_log.flush();
         for (auto& log : logs)
             log->flush();
+        if (options.after_tick)
+            options.after_tick(swarm.world().tick());
         if (!options.stop_after_ready)
             continue;
         const Tick done = swarm.world().tick(); // ticks 0 .. done-1 have run

@@ -8,6 +8,7 @@
 #include "run/sim/in_process_swarm.hpp"
 #include "world/core/link_script.hpp"
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -22,6 +23,8 @@ struct SimOptions {
     /// once t_a3 and t_s3 are reached (see Outcome); at clock.duration if that comes first.
     /// Without it the run and its files are exactly those of the full duration.
     std::optional<Tick> stop_after_ready;
+    /// Called after each tick's files are flushed, with the ticks run so far (swarm-sim's progress).
+    std::function<void(Tick)> after_tick;
 };
 
 struct SimResult {

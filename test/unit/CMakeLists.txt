@@ -108,3 +108,7 @@ target_compile_definitions(unit_run PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_D
 swarm_unit_test(unit_monitor
     SOURCES run/monitor_test.cpp
     LIBS swarm::monitor)
+
+swarm_unit_test(unit_progress
+    SOURCES run/progress_test.cpp
+    LIBS swarm::progress)

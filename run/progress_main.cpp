@@ -1,0 +1,56 @@
+// swarm-progress --run-dir DIR [--seconds S]
+// Follows a run directory while its run runs and shows, on stderr, sim time over duration, wall
+// rate, ETA and the GLBS milestones as they happen (run/progress/progress.hpp): redrawn in place
+// on a terminal, plain lines on a pipe. Ends when the world has written its summary, after S
+// wall s (0, the default: no limit), or on SIGINT/SIGTERM. launch/swarm.sh runs it.
+#include "config/command_line.hpp"
+#include "run/progress/progress.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <thread>
+#include <unistd.h>
+
+namespace {
+
+constexpr const char* usage = "usage: swarm-progress --run-dir DIR [--seconds S]\n"
+                              "  shows a running run's progress on stderr; S in [0, 1000000] wall s (0: until the\n"
+                              "  world has written its summary). Exit: 0 done, 1 error, 2 usage error.\n";
+
+std::atomic<bool> stop{false};
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    return swarm::run_tool("swarm-progress", usage, [&] {
+        const auto args = swarm::parse_command_line(
+            argc, argv, swarm::CommandLineSpec{.options = {"--run-dir", "--seconds"}, .scenario = false});
+        const swarm::run::RunDir dir(args.required("--run-dir"));
+        const double seconds = args.number("--seconds", 0.0, 1e6, 0.0);
+        const auto config = swarm::load_config(dir.config().string());
+        std::signal(SIGINT, [](int) { stop = true; });
+        std::signal(SIGTERM, [](int) { stop = true; });
+
+        swarm::progress::RunFollower follower(dir, config.swarm.robots, config.clock.tick);
+        swarm::progress::ProgressPrinter printer(stderr, ::isatty(STDERR_FILENO) == 1,
+                                                 "swarm.sh: ", config.clock.duration);
+        using Clock = std::chrono::steady_clock;
+        const auto begun = Clock::now();
+        std::optional<Clock::time_point> first_tick; // the rate counts from the run's first tick
+        const auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+        for (;;) {
+            const bool ended = std::filesystem::exists(dir.world_summary());
+            const auto milestones = follower.poll();
+            if (!first_tick && follower.sim_time() > 0)
+                first_tick = Clock::now();
+            printer.update(follower.sim_time(), first_tick ? since(*first_tick) : 0.0, milestones);
+            if (ended || stop || (seconds > 0 && since(begun) >= seconds))
+                break;
+            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        }
+        printer.finish();
+        return 0;
+    });
+}
