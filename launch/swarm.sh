@@ -14,8 +14,9 @@
 # Creates the run directory RUNS/NAME/ (default runs/<config>-<time>/; its files are listed in
 # run/layout.hpp): the effective config, keys and genesis, one event log per node, the world's
 # trace and fire log, each robot's final head and result.json (the GLBS milestones, printed as a
-# timeline); logs/ (each process's output) and pids are this script's own. While it runs, stderr
-# shows sim time, wall rate, ETA and the GLBS milestones (swarm-progress). Stops when the world
+# timeline), and the run's picture (launch/picture.py: picture.html, frames/, timeline.png);
+# logs/ (each process's output) and pids are this script's own. While it runs, stderr shows sim
+# time, wall rate, ETA and the GLBS milestones (swarm-progress). Stops when the world
 # has run clock.duration of sim time, or on Ctrl-C, and leaves no process and no /dev/shm segment
 # of its own behind. Exits with the world's exit status (0 done, 1 error), 2 for a usage error.
 set -euo pipefail
@@ -185,5 +186,11 @@ cleanup
 # The run's GLBS milestones (result.json) and its timeline, from the logs.
 if [ "$status" -eq 0 ]; then
     "$metrics_bin" "$run" || status=$?
+fi
+# The run drawn (picture.html, frames/, timeline.png): a run whose picture fails is still a run.
+if /usr/bin/python3 "$here/launch/picture.py" "$run"; then
+    echo "swarm.sh: picture of the run: $run/picture.html" >&2
+else
+    echo "swarm.sh: no picture of the run: launch/picture.py $run failed (see above)" >&2
 fi
 exit "$status"

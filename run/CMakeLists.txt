@@ -43,6 +43,7 @@ target_link_libraries(swarm_sim_run PUBLIC swarm::sim PRIVATE swarm::world_io sw
 # ... and the tool.
 add_executable(swarm-sim sim_main.cpp)
 target_link_libraries(swarm-sim PRIVATE swarm::sim_run swarm::progress swarm::world_io swarm::config swarm_warnings)
+target_compile_definitions(swarm-sim PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Progress while a run runs, from its directory's files: swarm-sim's, and swarm-progress for
 # launch/swarm.sh.

@@ -12,6 +12,11 @@
 //                             back by a restarted swarm-node, node/chain_files/block_store.hpp)
 //   trace.tsv                 every robot's pose and behaviour per tick (swarm-world, swarm-sim)
 //   fire.jsonl                the fire's ground truth (swarm-world, swarm-sim)
+//   arena.json                the walls and the fire patch, for pictures (swarm-world, swarm-sim)
+//   picture.html, frames/, timeline.png
+//                             the run drawn: a page with a time slider, PNGs at the milestones,
+//                             the milestones and every head height over time (launch/picture.py,
+//                             run by launch/swarm.sh and swarm-sim)
 //   world-summary.json        ticks, acknowledgements, the dead (swarm-world)
 //   heads.txt                 each robot's final head (swarm-sim, swarm-metrics --heads)
 //   result.json               the GLBS milestones (swarm-metrics)
@@ -45,6 +50,7 @@ public:
     std::filesystem::path block_store(RobotId id) const { return chain() / (node(id) + ".blocks"); }
     std::filesystem::path trace() const { return m_root / "trace.tsv"; }
     std::filesystem::path fire_log() const { return m_root / "fire.jsonl"; }
+    std::filesystem::path arena() const { return m_root / "arena.json"; }
     std::filesystem::path world_summary() const { return m_root / "world-summary.json"; }
     std::filesystem::path heads() const { return m_root / "heads.txt"; }
     std::filesystem::path result() const { return m_root / "result.json"; }

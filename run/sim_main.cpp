@@ -1,7 +1,7 @@
-// swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE] [--stop-after-ready S]
+// swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE] [--stop-after-ready S] [--no-picture]
 // The whole swarm in one process, no DDS: the world core, every robot core, an in-memory bus.
-// Writes the same files as a launch/swarm.sh run: config.yaml, trace.tsv, fire.jsonl,
-// events/node-K.jsonl, heads.txt.
+// Writes the same files as a launch/swarm.sh run: config.yaml, trace.tsv, fire.jsonl, arena.json,
+// events/node-K.jsonl, heads.txt; then the run's picture. Progress goes to stderr as it runs.
 //
 // --stop-after-ready S ends the run S s of sim time after t_s2 (the first tick some robot's head
 // holds the ready block B of the best chain), or, when later, at the tick by which every member
@@ -25,14 +25,18 @@
 #include <cstdio>
 #include <exception>
 #include <optional>
+#include <spawn.h>
 #include <string>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace {
 
 constexpr const char* usage =
     "usage: swarm-sim [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE] [--stop-after-ready S]\n"
-    "  the whole swarm in one process into DIR; --config defaults to the shipped config/default.yaml;\n"
+    "                 [--no-picture]\n"
+    "  the whole swarm in one process into DIR, then its picture (launch/picture.py: picture.html,\n"
+    "  frames/, timeline.png; not with --no-picture); --config defaults to the shipped config/default.yaml;\n"
     "  S in [0, 1000000] s of sim time. Exit: 0 done, 1 error, 2 usage error.\n";
 
 /// The --stop-after-ready value in ticks (rounded up), or nothing when the option is absent.
@@ -45,12 +49,30 @@ std::optional<swarm::Tick> stop_after_ready_ticks(const swarm::CommandLine& args
     return static_cast<swarm::Tick>(std::ceil(seconds / tick - 1e-9));
 }
 
+/// launch/picture.py into the run directory. A run whose picture fails is still a run: said, not fatal.
+void draw_picture(const swarm::run::RunDir& dir)
+{
+    const std::string script = std::string(SWARM_SOURCE_DIR) + "/launch/picture.py";
+    const std::string root = dir.root().string();
+    // Debian's python3, which has python3-matplotlib (launch/build.sh), as launch/sweep.sh uses.
+    const char* argv[] = {"/usr/bin/python3", script.c_str(), root.c_str(), nullptr};
+    pid_t pid = 0;
+    int status = 0;
+    if (::posix_spawn(&pid, argv[0], nullptr, nullptr, const_cast<char* const*>(argv), environ) != 0 ||
+        ::waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        std::fprintf(stderr, "swarm-sim: no picture of the run: %s %s failed (see above)\n", script.c_str(),
+                     root.c_str());
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
     return swarm::run_tool("swarm-sim", usage, [&] {
-        const auto args = swarm::parse_command_line(argc, argv, {"--run-dir", "--links", "--stop-after-ready"});
+        const auto args =
+            swarm::parse_command_line(argc, argv,
+                                      swarm::CommandLineSpec{.options = {"--run-dir", "--links", "--stop-after-ready"},
+                                                             .flags = {"--no-picture"}});
         const swarm::run::RunDir dir(args.required("--run-dir"));
         const std::string links_file = args.option("--links");
         const auto config = args.load();
@@ -86,6 +108,8 @@ int main(int argc, char** argv)
                          static_cast<unsigned long long>(result.ticks), static_cast<unsigned long long>(total),
                          args.option("--stop-after-ready").c_str(),
                          static_cast<unsigned long long>(*result.ready_tick));
+        if (!args.flag("--no-picture"))
+            draw_picture(dir);
         return 0;
     });
 }

@@ -8,6 +8,7 @@
 #include "world/core/world.hpp"
 #include "world/dds/world_adapter.hpp"
 #include "world/dds/world_summary.hpp"
+#include "world/io/arena_file.hpp"
 #include "world/io/link_script_file.hpp"
 #include "world/io/trace_writer.hpp"
 
@@ -55,6 +56,7 @@ int main(int argc, char** argv)
         swarm::world::World world(config);
         if (!links_file.empty())
             world.script_links(swarm::world::read_link_script(links_file, world.robot_count()));
+        swarm::world::write_arena(dir.arena().string(), world);
         swarm::world::TraceWriter trace(dir.trace().string());
         swarm::world::FireLog fire_log(dir.fire_log().string());
         swarm::world::WorldAdapter adapter(config, scope, world, trace, fire_log);

@@ -25,7 +25,7 @@ add_library(swarm_log_fields INTERFACE)
 add_library(swarm::log_fields ALIAS swarm_log_fields)
 target_include_directories(swarm_log_fields INTERFACE ${PROJECT_SOURCE_DIR})
 
-add_library(swarm_world_io STATIC io/trace_writer.cpp io/link_script_file.cpp io/fire_log.cpp)
+add_library(swarm_world_io STATIC io/trace_writer.cpp io/link_script_file.cpp io/fire_log.cpp io/arena_file.cpp)
 add_library(swarm::world_io ALIAS swarm_world_io)
 target_link_libraries(swarm_world_io PUBLIC swarm::world_core PRIVATE swarm::json swarm::log_fields swarm_warnings)
 

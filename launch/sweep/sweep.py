@@ -169,7 +169,8 @@ class Runner:
         self.stopping = False
 
     def sim_command(self, run: Run, run_dir: str) -> list[str]:
-        cmd = [self.sim, "--run-dir", run_dir, "--config", self.spec.base]
+        # A sweep's runs are figures' rows, not pictures: --no-picture keeps ~2 s per run off.
+        cmd = [self.sim, "--run-dir", run_dir, "--config", self.spec.base, "--no-picture"]
         for k, v in run.overrides(self.spec):
             cmd += ["--set", f"{k}={v}"]
         if self.spec.stop_after_ready is not None:

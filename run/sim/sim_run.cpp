@@ -5,6 +5,7 @@
 #include "node/robot/event_log.hpp"
 #include "node/robot/run_chain.hpp"
 #include "run/metrics/heads.hpp"
+#include "world/io/arena_file.hpp"
 #include "world/io/fire_log.hpp"
 #include "world/io/trace_writer.hpp"
 
@@ -85,6 +86,7 @@ SimResult run_sim(const ScenarioConfig& config, const run::RunDir& dir, const Si
 
     auto identity = robot::run_chain(config);
     InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys), options.links);
+    world::write_arena(dir.arena().string(), swarm.world());
     world::TraceWriter trace(dir.trace().string());
     world::FireLog fire_log(dir.fire_log().string());
     std::vector<std::unique_ptr<LineFile>> logs;

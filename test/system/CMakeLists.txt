@@ -56,3 +56,9 @@ add_test(NAME system.Interop.ACycloneDdsSubscriberBuiltFromTheIdlReadsEveryTopic
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(system.Interop.ACycloneDdsSubscriberBuiltFromTheIdlReadsEveryTopicOfALiveSwarm
                      PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 120)
+
+# The picture of a run (launch/picture.py, run by swarm-sim): no DDS, no root.
+add_test(NAME picture.ThePageHasOneRobotElementPerRobotAndTheFireAndEveryMilestoneHasAFrame
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/picture_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(picture.ThePageHasOneRobotElementPerRobotAndTheFireAndEveryMilestoneHasAFrame
+                     PROPERTIES LABELS sweep TIMEOUT 120)

@@ -120,6 +120,10 @@ passive)
         cmp "$tmp/alone/$f" "$tmp/watched/$f" || fail "$f differs with a monitor attached"
     done
     echo "passive: $(($(wc -l <"$tmp/watched.rec") - 1)) samples recorded; the run's files are identical"
+    # launch/swarm.sh drew the run: one robot element per robot.
+    robots=$(grep -o '<circle class="robot" data-robot="[0-9]*"' "$tmp/watched/picture.html" | sort -u | wc -l)
+    [ "$robots" -eq 3 ] || fail "launch/swarm.sh's picture.html has $robots robot elements, not 3"
+    grep -q "swarm.sh: t .* / 200.0 s " "$tmp/watched.out" || fail "launch/swarm.sh showed no progress line"
     ;;
 capture)
     tshark -i lo -w "$tmp/lo.pcapng" -q 2>"$tmp/tshark.err" &

@@ -1,0 +1,303 @@
+"""A picture of one run, from its directory's files (run/layout.hpp), into the same directory:
+
+  picture.html   a self-contained page: the arena's walls, the fire patch (burning, then out),
+                 every robot coloured by behaviour, the links (comm.range), a time slider and a
+                 play button. The SVG holds the first frame, so it shows without JavaScript too.
+  frames/        a PNG of the arena at each GLBS milestone (the first time any robot reported
+                 the fire, held the switch block, arrived, held the ready block, shot; fire out).
+  timeline.png   each robot's head height over time, with the milestones (and, once
+                 swarm-metrics has written result.json, its t_a1 ... t_s3).
+
+launch/swarm.sh and swarm-sim run it at the end of a run; by hand:
+  /usr/bin/python3 launch/picture.py RUN_DIR
+Exit 0 done, 1 a run directory it cannot read.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+
+import yaml
+
+# common/robot_io.hpp's names, as the trace writes them.
+BEHAVIOURS = ["detect_fire", "navigate_to_fire", "at_fire", "extinguish", "done", "dead"]
+COLOURS = {"detect_fire": "#1f77b4", "navigate_to_fire": "#ff7f0e", "at_fire": "#9467bd", "extinguish": "#d62728",
+           "done": "#2ca02c", "dead": "#7f7f7f"}
+MAX_FRAMES = 600  # the page's frames: every k-th tick, so that 168 robots stay a few MB
+# The event log's names (node/robot/event_fields.hpp) of the milestones, in GLBS order.
+MILESTONES = [("report_fire", "fire reported"), ("async_switched", "switch block held"),
+              ("arrived", "arrived"), ("sync_ready", "ready block held"), ("extinguisher", "extinguishing")]
+
+
+class RunFiles:
+    def __init__(self, run: str):
+        self.run = run
+        with open(os.path.join(run, "config.yaml")) as f:
+            config = yaml.safe_load(f)
+        self.tick_s = float(config["clock"]["tick"])
+        self.range = float(config["comm"]["range"])
+        with open(os.path.join(run, "arena.json")) as f:
+            arena = json.load(f)
+        self.half = float(arena["half_side"])
+        self.fire = arena["fire"]
+        self.body = float(config["robot"]["body_radius"])
+        self.frames = self._trace()
+        self.robots = max((len(f["robots"]) for f in self.frames), default=0)
+        self.fire_out_tick = self._fire_out()
+        self.milestones, self.heights = self._events()
+        self.result = self._result()
+
+    def _trace(self) -> list[dict]:
+        by_tick: dict[int, list] = {}
+        with open(os.path.join(self.run, "trace.tsv")) as f:
+            next(f)  # header
+            for line in f:
+                tick, robot, x, y, theta, behaviour = line.rstrip("\n").split("\t")
+                robots = by_tick.setdefault(int(tick), [])
+                robots.append((int(robot), float(x), float(y), float(theta), behaviour))
+        ticks = sorted(by_tick)
+        step = max(1, math.ceil(len(ticks) / MAX_FRAMES))
+        frames = []
+        for i, tick in enumerate(ticks):
+            if i % step and i != len(ticks) - 1:
+                continue
+            robots = sorted(by_tick[tick])
+            frames.append({"tick": tick, "robots": robots})
+        return frames
+
+    def _fire_out(self):
+        path = os.path.join(self.run, "fire.jsonl")
+        if not os.path.exists(path):
+            return None
+        with open(path) as f:
+            for line in f:
+                event = json.loads(line)
+                if event.get("fire_out"):
+                    return int(event["tick"])
+        return None
+
+    def _events(self):
+        first: dict[str, tuple[int, int]] = {}  # name -> (tick, robot)
+        heights: dict[int, list[tuple[float, int]]] = {}
+        events = os.path.join(self.run, "events")
+        for name in sorted(os.listdir(events)) if os.path.isdir(events) else []:
+            if not (name.startswith("node-") and name.endswith(".jsonl")):
+                continue
+            robot = int(name[len("node-"):-len(".jsonl")])
+            series = heights.setdefault(robot, [])
+            with open(os.path.join(events, name)) as f:
+                for line in f:
+                    event = json.loads(line)
+                    tick = event.get("tick")
+                    if tick is None:
+                        continue
+                    for head in event.get("head", []):
+                        series.append((tick * self.tick_s, int(head["height"])))
+                    for key, _ in MILESTONES:
+                        if key in event.get("glbs", []) or key in event.get("request", []):
+                            if key not in first or tick < first[key][0]:
+                                first[key] = (tick, robot)
+        milestones = [(first[key][0], label, first[key][1]) for key, label in MILESTONES if key in first]
+        if self.fire_out_tick is not None:
+            milestones.append((self.fire_out_tick, "fire out", None))
+        return sorted(milestones), heights
+
+    def _result(self):
+        path = os.path.join(self.run, "result.json")
+        if not os.path.exists(path):
+            return {}
+        with open(path) as f:
+            result = json.load(f)
+        times = result.get("times", result)
+        return {k: v for k, v in times.items() if k.startswith("t_") and isinstance(v, (int, float))}
+
+    def burning(self, tick: int) -> bool:
+        return self.fire_out_tick is None or tick < self.fire_out_tick
+
+
+def links(robots, reach):
+    out = []
+    for i in range(len(robots)):
+        for j in range(i + 1, len(robots)):
+            a, b = robots[i], robots[j]
+            if a[4] != "dead" and b[4] != "dead" and math.hypot(a[1] - b[1], a[2] - b[2]) <= reach:
+                out.append((a[0], b[0]))
+    return out
+
+
+def svg_first_frame(run: RunFiles) -> str:
+    """The arena at the first frame, as SVG elements (y up: the group flips the axis)."""
+    h = run.half
+    parts = [f'<rect id="walls" x="{-h}" y="{-h}" width="{2 * h}" height="{2 * h}" fill="#fafafa" '
+             f'stroke="#333" stroke-width="{h / 100:.4f}"/>']
+    fire_class = "burning" if run.burning(run.frames[0]["tick"] if run.frames else 0) else "out"
+    parts.append(f'<circle id="fire" class="{fire_class}" cx="{run.fire["x"]}" cy="{run.fire["y"]}" '
+                 f'r="{run.fire["radius"]}"/>')
+    parts.append('<g id="links">')
+    robots = run.frames[0]["robots"] if run.frames else []
+    by_id = {r[0]: r for r in robots}
+    for a, b in links(robots, run.range):
+        parts.append(f'<line x1="{by_id[a][1]}" y1="{by_id[a][2]}" x2="{by_id[b][1]}" y2="{by_id[b][2]}"/>')
+    parts.append("</g>")
+    for robot, x, y, _, behaviour in robots:
+        parts.append(f'<circle class="robot" data-robot="{robot}" cx="{x}" cy="{y}" r="{run.body}" '
+                     f'fill="{COLOURS.get(behaviour, "#000")}"><title>robot {robot}</title></circle>')
+    return "\n".join(parts)
+
+
+PAGE = """<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>swarmswitch run %(name)s</title>
+<style>
+body { font-family: sans-serif; margin: 1em; }
+svg { width: min(90vw, 80vh); height: min(90vw, 80vh); border: 1px solid #ccc; }
+#fire.burning { fill: #222; } #fire.out { fill: #bbb; }
+#links line { stroke: #17becf; stroke-width: %(link_width)s; stroke-opacity: 0.6; }
+.legend span { display: inline-block; width: 1em; height: 1em; margin: 0 0.3em 0 1em; vertical-align: middle; }
+#slider { width: min(90vw, 80vh); }
+</style></head><body>
+<h3>swarmswitch run %(name)s: %(robots)d robots</h3>
+<div class="legend">%(legend)s <span style="background:#222"></span>fire burning
+<span style="background:#bbb"></span>fire out <span style="background:#17becf"></span>link</div>
+<svg viewBox="%(view)s"><g transform="scale(1,-1)">
+%(svg)s
+</g></svg>
+<div><button id="play">play</button> <input id="slider" type="range" min="0" max="%(last)d" value="0">
+<span id="time"></span></div>
+<div id="milestones">%(milestones)s</div>
+<script>
+const data = %(data)s;
+const svg = document.querySelector("svg g");
+const robots = new Map([...document.querySelectorAll(".robot")].map(e => [Number(e.dataset.robot), e]));
+const linkGroup = document.getElementById("links"), fire = document.getElementById("fire");
+const slider = document.getElementById("slider"), label = document.getElementById("time");
+function draw(i) {
+  const f = data.frames[i];
+  let lines = "";
+  for (const [id, x, y, b] of f.r) {
+    const e = robots.get(id);
+    e.setAttribute("cx", x); e.setAttribute("cy", y); e.setAttribute("fill", data.colours[b]);
+  }
+  for (let a = 0; a < f.r.length; ++a) for (let b = a + 1; b < f.r.length; ++b) {
+    const p = f.r[a], q = f.r[b];
+    if (data.behaviours[p[3]] != "dead" && data.behaviours[q[3]] != "dead" && Math.hypot(p[1] - q[1], p[2] - q[2]) <= data.range)
+      lines += `<line x1="${p[1]}" y1="${p[2]}" x2="${q[1]}" y2="${q[2]}"/>`;
+  }
+  linkGroup.innerHTML = lines;
+  fire.setAttribute("class", data.fireOut === null || f.t < data.fireOut ? "burning" : "out");
+  label.textContent = `t ${(f.t * data.tick).toFixed(1)} s (tick ${f.t})`;
+}
+slider.oninput = () => draw(Number(slider.value));
+let timer = null;
+document.getElementById("play").onclick = () => {
+  if (timer) { clearInterval(timer); timer = null; return; }
+  timer = setInterval(() => {
+    slider.value = (Number(slider.value) + 1) %% data.frames.length; draw(Number(slider.value));
+  }, 50);
+};
+draw(0);
+</script></body></html>
+"""
+
+
+def write_page(run: RunFiles, path: str):
+    index = {b: i for i, b in enumerate(BEHAVIOURS)}
+    data = {
+        "tick": run.tick_s, "range": run.range, "fireOut": run.fire_out_tick,
+        "behaviours": BEHAVIOURS, "colours": [COLOURS[b] for b in BEHAVIOURS],
+        "frames": [{"t": f["tick"], "r": [[r[0], round(r[1], 4), round(r[2], 4), index.get(r[4], 0)]
+                                          for r in f["robots"]]} for f in run.frames],
+    }
+    h = run.half * 1.05
+    legend = " ".join(f'<span style="background:{COLOURS[b]}"></span>{b}' for b in BEHAVIOURS)
+    milestones = "<br>".join(f"t {t * run.tick_s:.1f} s: {what}" + (f" (robot {robot})" if robot is not None else "")
+                             for t, what, robot in run.milestones)
+    with open(path, "w") as f:
+        f.write(PAGE % {
+            "name": os.path.basename(os.path.abspath(run.run)), "robots": run.robots, "legend": legend,
+            "view": f"{-h} {-h} {2 * h} {2 * h}", "svg": svg_first_frame(run), "last": max(0, len(run.frames) - 1),
+            "milestones": milestones, "data": json.dumps(data, separators=(",", ":")),
+            "link_width": f"{run.half / 200:.4f}",
+        })
+
+
+def draw_arena(ax, run: RunFiles, frame: dict):
+    from matplotlib.patches import Circle, Rectangle
+    h = run.half
+    ax.add_patch(Rectangle((-h, -h), 2 * h, 2 * h, fill=False, edgecolor="#333"))
+    ax.add_patch(Circle((run.fire["x"], run.fire["y"]), run.fire["radius"],
+                        color="#222" if run.burning(frame["tick"]) else "#bbb"))
+    robots = frame["robots"]
+    by_id = {r[0]: r for r in robots}
+    for a, b in links(robots, run.range):
+        ax.plot([by_id[a][1], by_id[b][1]], [by_id[a][2], by_id[b][2]], color="#17becf", alpha=0.6, lw=0.8)
+    for robot, x, y, _, behaviour in robots:
+        ax.add_patch(Circle((x, y), run.body, color=COLOURS.get(behaviour, "#000")))
+    ax.set_xlim(-h * 1.05, h * 1.05)
+    ax.set_ylim(-h * 1.05, h * 1.05)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+def write_frames(run: RunFiles, folder: str, plt):
+    os.makedirs(folder, exist_ok=True)
+    for name in os.listdir(folder):
+        if name.endswith(".png"):
+            os.remove(os.path.join(folder, name))
+    ticks = [f["tick"] for f in run.frames]
+    shots = [(0, "start", None)] + run.milestones + [(ticks[-1], "end", None)]
+    for n, (tick, what, robot) in enumerate(shots):
+        frame = min(run.frames, key=lambda f: abs(f["tick"] - tick))
+        fig, ax = plt.subplots(figsize=(5, 5))
+        draw_arena(ax, run, frame)
+        who = f", robot {robot}" if robot is not None else ""
+        ax.set_title(f"t {tick * run.tick_s:.1f} s: {what}{who}", fontsize=10)
+        fig.savefig(os.path.join(folder, f"{n:02d}-{what.replace(' ', '-')}.png"), dpi=100, bbox_inches="tight")
+        plt.close(fig)
+
+
+def write_timeline(run: RunFiles, path: str, plt):
+    fig, ax = plt.subplots(figsize=(9, 4.5))
+    for robot in sorted(run.heights):
+        series = run.heights[robot]
+        if series:
+            ax.step([t for t, _ in series], [h for _, h in series], where="post", lw=0.8, alpha=0.7)
+    for tick, what, _ in run.milestones:
+        ax.axvline(tick * run.tick_s, color="#999", ls=":", lw=0.8)
+        ax.text(tick * run.tick_s, 1.0, " " + what, rotation=90, va="top", fontsize=7, transform=ax.get_xaxis_transform())
+    for name, t in sorted(run.result.items(), key=lambda kv: kv[1]):
+        ax.axvline(t, color="#d62728", lw=0.8, alpha=0.6)
+        ax.text(t, 0.02, " " + name, rotation=90, va="bottom", fontsize=7, color="#d62728",
+                transform=ax.get_xaxis_transform())
+    ax.set_xlabel("sim time (s)")
+    ax.set_ylabel("head height (blocks), one line per robot")
+    ax.set_title("GLBS milestones and head heights")
+    fig.savefig(path, dpi=100, bbox_inches="tight")
+    plt.close(fig)
+
+
+def main(argv):
+    if len(argv) != 2 or argv[1] in ("-h", "--help"):
+        print(__doc__)
+        return 0 if len(argv) == 2 else 2
+    try:
+        run = RunFiles(argv[1])
+    except (OSError, KeyError, ValueError) as e:
+        sys.stderr.write(f"picture.py: {argv[1]}: cannot read the run: {e}\n")
+        return 1
+    if not run.frames:
+        sys.stderr.write(f"picture.py: {argv[1]}: the trace has no tick\n")
+        return 1
+    write_page(run, os.path.join(run.run, "picture.html"))
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    write_frames(run, os.path.join(run.run, "frames"), plt)
+    write_timeline(run, os.path.join(run.run, "timeline.png"), plt)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

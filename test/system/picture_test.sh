@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The picture of a run (launch/picture.py, which swarm-sim runs at its end): a page with one
+# robot element per robot and the fire, a PNG at each milestone, and the timeline plot. No DDS.
+#   test/system/picture_test.sh SOURCE_DIR BUILD_DIR
+set -euo pipefail
+src=$1 build=$2
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/picture-test.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# The default scenario (21 robots), long enough for the fire to go out (at 83.9 s with seed 1).
+"$build/run/swarm-sim" --set clock.duration=100 --run-dir "$tmp/run" 2>"$tmp/sim.err" ||
+    fail "swarm-sim failed: $(cat "$tmp/sim.err")"
+page=$tmp/run/picture.html
+[ -s "$page" ] || fail "no picture.html: $(cat "$tmp/sim.err")"
+robots=$(grep -o '<circle class="robot" data-robot="[0-9]*"' "$page" | sort -u | wc -l)
+[ "$robots" -eq 21 ] || fail "picture.html has $robots robot elements, not 21"
+grep -q '<circle id="fire" class="burning"' "$page" || fail "picture.html has no burning fire at the start"
+grep -q '<rect id="walls"' "$page" || fail "picture.html has no walls"
+grep -q '"fireOut":839' "$page" || fail "picture.html does not know the fire went out at tick 839"
+for f in 00-start 01-fire-reported 02-switch-block-held 04-ready-block-held fire-out end; do
+    ls "$tmp/run/frames/"*"$f.png" >/dev/null 2>&1 || fail "no frame $f: $(ls "$tmp/run/frames")"
+done
+file_type=$(head -c 8 "$tmp/run/timeline.png" | od -An -c | tr -d ' ')
+[ "$file_type" = '211PNG\r\n032\n' ] || fail "timeline.png is not a PNG ($file_type)"
+# --no-picture leaves it out (launch/sweep.sh's runs).
+"$build/run/swarm-sim" --set clock.duration=1 --run-dir "$tmp/bare" --no-picture 2>/dev/null
+[ ! -e "$tmp/bare/picture.html" ] || fail "--no-picture drew a picture"
+echo "picture_test: ok"
