@@ -7,7 +7,8 @@
 #   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR passive
 #     a lockstep run's files are byte-identical with and without a monitor recording it.
 #   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR capture
-#     under dds.profile udp, a capture on lo holds user DATA of every topic (tshark decodes it).
+#     under dds.profile udp, a capture on lo holds user DATA of every topic (tshark decodes it);
+#     with dds.statistics, every participant writes Fast DDS's statistics topics.
 set -euo pipefail
 src=$1 build=$2 mode=$3
 monitor=$build/run/swarm-monitor
@@ -130,9 +131,14 @@ capture)
     tshark=$!
     pids+=("$tshark")
     for _ in $(seq 100); do grep -q "Capturing on" "$tmp/tshark.err" && break; sleep 0.1; done
-    start_swarm captured --set dds.profile=udp --set clock.mode=realtime --set clock.duration=8
+    start_swarm captured --set dds.profile=udp --set dds.statistics=true --set clock.mode=realtime \
+        --set clock.duration=12
     # A reader of every topic: the world state and the link mask have no other.
     "$monitor" hz --run-dir "$run" --seconds 6 >/dev/null
+    # dds.statistics: every participant has Fast DDS's statistics writers, for Fast DDS Monitor.
+    "$monitor" list --run-dir "$run" --seconds 3 >"$tmp/list.txt"
+    grep -Eq "^_fastdds_statistics_data_count +eprosima::fastdds::statistics::EntityCount +[4-9] " "$tmp/list.txt" ||
+        fail "dds.statistics: no statistics writer of every participant: $(cat "$tmp/list.txt")"
     wait "$swarm_pid" || fail "the udp run failed: $(cat "$tmp/captured.out")"
     kill -INT "$tshark"
     wait "$tshark" || true

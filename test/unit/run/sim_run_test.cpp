@@ -6,6 +6,8 @@
 #include "run/sim/sim_run.hpp"
 #include "run_fixture.hpp"
 
+#include "common/json.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -51,12 +53,15 @@ TEST_F(RunSim, WritesTheFilesItsRunDirNamesAndNothingElse)
     for (const auto& entry : fs::recursive_directory_iterator(dir.root()))
         if (entry.is_regular_file())
             files.insert(entry.path());
-    std::set<fs::path> expected{dir.config(), dir.trace(), dir.fire_log(), dir.heads()};
+    std::set<fs::path> expected{dir.config(), dir.trace(), dir.fire_log(), dir.arena(), dir.heads()};
     for (RobotId id = 0; id < 4; ++id)
         expected.insert(dir.event_log(id));
     EXPECT_EQ(files, expected) << "no keys, genesis or world summary: the chain identity stays in memory";
 
     EXPECT_EQ(to_yaml(load_config(dir.config().string())), to_yaml(config)) << "the effective config";
+    const auto arena = parse_json(read_lines(dir.arena()).at(0));
+    EXPECT_DOUBLE_EQ(arena.find("half_side")->number, config.arena.side() / 2) << "the walls, for pictures";
+    EXPECT_DOUBLE_EQ(arena.find("fire")->find("radius")->number, config.fire.diameter / 2);
     EXPECT_EQ(read_lines(dir.trace()).size(), 1u + 4u * 50u) << "a header, then a row per robot per tick";
     const auto identity = robot::run_chain(config);
     for (RobotId id = 0; id < 4; ++id) {
