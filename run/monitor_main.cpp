@@ -34,7 +34,8 @@ using monitor::Sample;
 constexpr const char* usage =
     "usage: swarm-monitor [VERB] (--run-dir DIR | --domain D [--run-id ID] [--robots N]) [options]\n"
     "  finds a run by its directory (its config.yaml and run-id), or by DDS domain: every run of\n"
-    "  domain D, or the one whose id is ID, of up to N robots (default 16). Verbs:\n"
+    "  domain D, or the one whose id is ID, of up to N robots (default 16; it sizes discovery and\n"
+    "  the readers of keyed topics, so it must cover the run). Verbs:\n"
     "    summary               one line per sim second: tick, behaviours, fire, chain traffic (the default)\n"
     "    list                  every topic seen on the domain: type, writers, readers\n"
     "    echo TOPIC [--robot K] [--count C]\n"
@@ -50,7 +51,8 @@ constexpr const char* usage =
     "                          the recorded pace (0: at once; default 1), after waiting up to W s\n"
     "                          (default 10) for a reader of every topic\n"
     "  --seconds S: stop after S wall s (0, the default: at Ctrl-C; list: 5). Numbers: S, W, R in\n"
-    "  [0, 1000000], C in [1, 1e12], K and N in [0, 1000]. Exit: 0 done, 1 error, 2 usage error.\n";
+    "  [0, 1000000], C in [1, 1e12], K in [0, 999], N in [1, 1000]. Exit: 0 done, 1 error, 2 usage\n"
+    "  error.\n";
 
 const std::set<std::string, std::less<>> verbs = {"summary", "list", "echo", "hz", "chain", "record", "replay"};
 
