@@ -2,24 +2,13 @@
 
 #include "common/file_error.hpp"
 #include "common/json.hpp"
+#include "node/chain/types.hpp"
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 
 namespace swarm::monitor {
-
-std::string to_hex(const Bytes& bytes)
-{
-    static constexpr char digits[] = "0123456789abcdef";
-    std::string out;
-    out.reserve(2 * bytes.size());
-    for (const std::uint8_t b : bytes) {
-        out += digits[b >> 4];
-        out += digits[b & 0xf];
-    }
-    return out;
-}
 
 namespace {
 
@@ -74,7 +63,7 @@ void RecordingWriter::add(double t, const Sample& sample)
 {
     JsonWriter w;
     w.begin_object().key("t").value(t, 9).key("topic").value(sample.codec->topic);
-    w.key("cdr").value(to_hex(sample.cdr)).end_object();
+    w.key("cdr").value(chain::to_hex(sample.cdr.data(), sample.cdr.size())).end_object();
     line(w.str());
     ++m_samples;
 }

@@ -47,6 +47,5 @@ private:
 /// Reads a recording; throws swarm::FileError "FILE:LINE: reason" on a line that is not one.
 Recording read_recording(const std::string& path);
 
-std::string to_hex(const Bytes& bytes);
 
 } // namespace swarm::monitor
