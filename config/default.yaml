@@ -59,3 +59,6 @@ dds:
   domain: auto                # DDS domain id in [0, 232] (Fast DDS default ports), or auto: one per run
   profile: default            # transports: config/dds/NAME.xml; default (shared memory + UDP) or udp (captures)
   statistics: false           # Fast DDS statistics topics, for Fast DDS Monitor
+
+byzantine: []                 # robots with a faulty mind: [{robot: K, kind: NAME}, ...]; NAME is forged_seal,
+                              # out_of_turn, spam, withhold, equivocate, false_fire or false_arrival (issue 13)

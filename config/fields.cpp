@@ -408,6 +408,62 @@ Field points(std::string_view path, At at, PointCheck check, std::string_view un
                  .example = example};
 }
 
+/// `byzantine`: a list of {robot: K, kind: NAME} maps, or one such map. The robot's range is
+/// checked with the swarm's size, once the loader knows it.
+Field byzantine(std::string_view example)
+{
+    return Field{
+        .path = "byzantine",
+        .read =
+            [](const Value& v, ScenarioConfig& c) {
+                const YAML::Node& node = v.node();
+                const std::string p = "byzantine";
+                if (!node.IsSequence() && !node.IsMap())
+                    fail(v.where(), p, "expected a list of {robot: K, kind: NAME} maps, got " + describe(node));
+                std::vector<YAML::Node> items;
+                if (node.IsMap())
+                    items.push_back(node);
+                else
+                    for (const auto& item : node)
+                        items.push_back(item);
+                std::vector<std::string_view> names;
+                for (const auto kind : byzantine_kinds)
+                    names.push_back(to_string(kind));
+                c.byzantine.clear();
+                for (std::size_t i = 0; i < items.size(); ++i) {
+                    const YAML::Node& item = items[i];
+                    const std::string item_path = node.IsMap() ? p : p + "[" + std::to_string(i) + "]";
+                    if (!item.IsMap() || item.size() != 2 || !item["robot"] || !item["kind"])
+                        fail(v.where(item), item_path, "expected {robot: K, kind: NAME}, got " + describe(item));
+                    ByzantineRobot b;
+                    const double robot = v.number(item["robot"], item_path + ".robot");
+                    if (robot != std::floor(robot) || robot < 0 || robot >= max_robots)
+                        fail(v.where(item["robot"]), item_path + ".robot",
+                             "expected a robot id in [0, " + std::to_string(max_robots) + "), got " +
+                                 describe(item["robot"]));
+                    b.robot = static_cast<int>(robot);
+                    const YAML::Node kind = item["kind"];
+                    const auto it =
+                        std::find_if(std::begin(byzantine_kinds), std::end(byzantine_kinds),
+                                     [&](ByzantineKind k) { return kind.IsScalar() && kind.Scalar() == to_string(k); });
+                    if (it == std::end(byzantine_kinds))
+                        fail(v.where(kind), item_path + ".kind",
+                             "expected one of " + join(names) + ", got " + describe(kind));
+                    b.kind = *it;
+                    c.byzantine.push_back(b);
+                }
+            },
+        .write =
+            [](const ScenarioConfig& c) {
+                std::vector<std::string> items;
+                for (const auto& b : c.byzantine)
+                    items.push_back("{robot: " + std::to_string(b.robot) + ", kind: " + std::string(to_string(b.kind)) +
+                                    "}");
+                return "[" + join(items) + "]";
+            },
+        .example = example};
+}
+
 // ---- the field table ----------------------------------------------------------------------------
 
 bool is_profile_name(const std::string& name)
@@ -504,6 +560,8 @@ const std::vector<Field>& fields()
         name("dds.profile", Member{&C::dds, &DdsConfig::profile}, is_profile_name,
              "the name of a file in config/dds/ (lower-case letters, digits, _ and -)", "udp"),
         boolean("dds.statistics", Member{&C::dds, &DdsConfig::statistics}, "true"),
+
+        byzantine("[{robot: 0, kind: equivocate}, {robot: 1, kind: spam}]"),
     };
     return table;
 }

@@ -449,6 +449,13 @@ void Loader::check_consistency(ScenarioConfig& c) const
     // Fewer robots than |R_async| is a valid experiment whose result is a failure (issue 5), not a
     // config error.
 
+    for (std::size_t i = 0; i < c.byzantine.size(); ++i)
+        if (c.byzantine[i].robot >= c.swarm.robots)
+            fail(where_any({"byzantine", "swarm.robots", "swarm.density"}),
+                 "byzantine[" + std::to_string(i) + "].robot",
+                 "robot " + std::to_string(c.byzantine[i].robot) + " is not one of the swarm's " +
+                     std::to_string(c.swarm.robots) + " robots");
+
     // A profile that is not there fails here, with its line, rather than in every DDS process.
     std::error_code ec;
     if (!std::filesystem::is_regular_file(dds_profile_path(c.dds.profile), ec))

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace swarm {
 
@@ -105,6 +107,43 @@ struct DdsConfig {
     friend bool operator==(const DdsConfig&, const DdsConfig&) = default;
 };
 
+/// What a Byzantine robot does wrong (issue 13): the same process, a faulty mind
+/// (node/byzantine/adversary.hpp says how each one lies).
+enum class ByzantineKind : std::uint8_t {
+    forged_seal,   ///< blocks sealed in another robot's name, the seal its own signature
+    out_of_turn,   ///< seals a block every tick, whatever Clique's schedule and its recent-signer rule say
+    spam,          ///< a flood of valid transactions every tick
+    withhold,      ///< never sends a block, neither its own nor anyone's
+    equivocate,    ///< two blocks at each height it seals, each sent to half of its neighbours
+    false_fire,    ///< reports a fire where there is none
+    false_arrival, ///< claims arrival at the fire from far away
+};
+
+inline constexpr ByzantineKind byzantine_kinds[] = {
+    ByzantineKind::forged_seal, ByzantineKind::out_of_turn, ByzantineKind::spam,         ByzantineKind::withhold,
+    ByzantineKind::equivocate,  ByzantineKind::false_fire,  ByzantineKind::false_arrival};
+
+/// The kind's name in a config and in the event log.
+inline std::string_view to_string(ByzantineKind k)
+{
+    switch (k) {
+    case ByzantineKind::forged_seal: return "forged_seal";
+    case ByzantineKind::out_of_turn: return "out_of_turn";
+    case ByzantineKind::spam: return "spam";
+    case ByzantineKind::withhold: return "withhold";
+    case ByzantineKind::equivocate: return "equivocate";
+    case ByzantineKind::false_fire: return "false_fire";
+    case ByzantineKind::false_arrival: return "false_arrival";
+    }
+    return "?";
+}
+
+struct ByzantineRobot {
+    int robot = 0;
+    ByzantineKind kind = ByzantineKind::forged_seal;
+    friend bool operator==(const ByzantineRobot&, const ByzantineRobot&) = default;
+};
+
 struct ScenarioConfig {
     std::uint64_t seed = 1;
     ClockConfig clock;
@@ -117,6 +156,8 @@ struct ScenarioConfig {
     ChainConfig chain;
     GlbsConfig glbs;
     DdsConfig dds;
+    /// Robots with a faulty mind, each with one kind (a robot may be listed more than once).
+    std::vector<ByzantineRobot> byzantine;
 
     std::uint64_t total_ticks() const { return static_cast<std::uint64_t>(std::llround(clock.duration / clock.tick)); }
 

@@ -54,6 +54,7 @@ add_library(swarm::event_fields ALIAS swarm_event_fields)
 target_include_directories(swarm_event_fields INTERFACE ${PROJECT_SOURCE_DIR})
 
 add_library(swarm_robot STATIC
+    byzantine/adversary.cpp
     robot/robot_node.cpp
     robot/event_log.cpp
     robot/run_chain.cpp

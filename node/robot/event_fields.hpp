@@ -57,6 +57,10 @@ inline constexpr std::string_view fire = "fire";
 inline constexpr std::string_view r_async = "r_async";
 inline constexpr std::string_view r_sync = "r_sync";
 inline constexpr std::string_view extinguishers = "extinguishers";
+inline constexpr std::string_view byzantine = "byzantine";       ///< a Byzantine robot's deeds
+inline constexpr std::string_view equivocation = "equivocation"; ///< two blocks of one sealer at one height
+inline constexpr std::string_view sealer = "sealer";
+inline constexpr std::string_view pool_refused = "pool_refused"; ///< transactions the pool refused, by reason
 
 } // namespace swarm::robot::fields
 

@@ -45,7 +45,7 @@ void string_list(JsonWriter& w, std::string_view key, const std::vector<std::str
 std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepReport& r, const RobotEvents& robot)
 {
     if (r.messages_in == 0 && r.messages_out == 0 && r.head_changes.empty() && r.sealed.empty() && r.sent.empty() &&
-        r.dropped.empty() && r.reverted.empty() && robot.empty())
+        r.dropped.empty() && r.reverted.empty() && r.equivocations.empty() && r.pool_refused.empty() && robot.empty())
         return {};
     JsonWriter w;
     w.begin_object();
@@ -118,6 +118,24 @@ std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepRep
         w.key(f::behaviour).value(to_string(*robot.behaviour));
     if (robot.water)
         w.key(f::water).value(*robot.water ? "on" : "off");
+    if (!robot.byzantine.empty()) {
+        w.key(f::byzantine).begin_object();
+        for (const auto& [deed, count] : robot.byzantine)
+            w.key(deed).value(count);
+        w.end_object();
+    }
+    if (!r.equivocations.empty()) {
+        w.key(f::equivocation).begin_array();
+        for (const auto& e : r.equivocations)
+            w.begin_object().key(f::sealer).value(chain::to_hex(e.sealer)).key(f::height).value(e.height).end_object();
+        w.end_array();
+    }
+    if (!r.pool_refused.empty()) {
+        w.key(f::pool_refused).begin_object();
+        for (const auto& [error, count] : r.pool_refused)
+            w.key(chain::to_string(error)).value(count);
+        w.end_object();
+    }
     w.end_object();
     return w.str();
 }

@@ -24,10 +24,12 @@ struct RobotEvents {
     std::optional<Behaviour> behaviour;           ///< the behaviour, when it changed
     std::optional<bool> water;                    ///< the water, when it changed
     net::DeliveryReport network;                  ///< incoming messages the network lost
+    /// A Byzantine robot's deeds of the tick, by name (node/byzantine/adversary.hpp).
+    std::vector<std::pair<std::string, std::uint64_t>> byzantine;
     bool empty() const
     {
         return network.empty() && requests.empty() && glbs.empty() && glbs_lost.empty() && !switch_block &&
-               !ready_block && !behaviour && !water;
+               !ready_block && !behaviour && !water && byzantine.empty();
     }
 };
 

@@ -30,9 +30,12 @@ RobotNode::RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis
                     ? std::optional<net::Delivery>(std::in_place, config.comm, config.clock.tick, config.seed, id,
                                                    static_cast<std::size_t>(config.swarm.robots))
                     : std::nullopt),
-      m_chain(genesis, id, static_cast<std::size_t>(config.swarm.robots), std::move(key),
+      m_chain(genesis, id, static_cast<std::size_t>(config.swarm.robots), key,
               Rng(config.seed, rng_stream::sealer_base + id), sync_params(config))
 {
+    for (const auto& b : config.byzantine)
+        if (b.robot == static_cast<int>(id))
+            m_adversaries.emplace_back(b.kind, genesis, key);
 }
 
 std::optional<sync::RestoreFailure> RobotNode::restore(const std::vector<chain::Block>& blocks)
@@ -148,7 +151,12 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     const chain::TimestampMs now = sensors.tick * m_tick_ms;
     sync::StepReport report;
     RobotStep out;
+    for (auto& adversary : m_adversaries)
+        adversary.before_step(m_chain, events.byzantine);
     out.outbox = m_chain.step(sensors.tick, now, neighbours, std::move(inbox), report);
+    for (auto& adversary : m_adversaries)
+        adversary.after_step(m_chain, sensors.tick, now, neighbours, report, out.outbox, events.byzantine);
+    report.messages_out = out.outbox.size();
 
     auto view = glbs_view(m_chain.tree().head_state(), m_chain.address());
     mark_pending(view, m_chain.pool().pending(m_chain.address()));

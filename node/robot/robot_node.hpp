@@ -4,6 +4,7 @@
 // why their event logs can be byte-identical.
 #include "common/robot_io.hpp"
 #include "config/scenario.hpp"
+#include "node/byzantine/adversary.hpp"
 #include "node/controller/controller.hpp"
 #include "node/net/delivery.hpp"
 #include "node/robot/event_log.hpp"
@@ -54,6 +55,8 @@ private:
     /// delivers, as a physical swarm would.
     std::optional<net::Delivery> m_network;
     sync::SyncNode m_chain;
+    /// The faulty mind of a Byzantine robot (config `byzantine`), one per kind; empty: honest.
+    std::vector<byzantine::Adversary> m_adversaries;
     controller::GlbsView m_view; ///< as of the previous tick
     GlbsBlocks m_blocks;         ///< the head's switch and ready blocks, previous tick
     Actuation m_last_actuation;

@@ -273,8 +273,11 @@ void SyncNode::on_new_transaction(RobotId from, const Transaction& tx, StepRepor
     m_peers[from].known.insert(hash);
     // Duplicate and stale are normal in a relaying mesh, a full pool is our limit: none of them
     // is the peer's fault, and none is relayed (geth's txpool drops them the same way).
-    if (m_pool.add(tx, m_tree.head_state()))
+    if (const auto refused = m_pool.add(tx, m_tree.head_state())) {
+        if (*refused == chain::PoolError::sender_full || *refused == chain::PoolError::pool_full)
+            ++report.pool_refused[*refused]; // a sender or the swarm over the pool's limits: spam shows here
         return;
+    }
     relay_transaction(hash, tx);
 }
 
@@ -330,7 +333,10 @@ void SyncNode::on_add(const chain::AddResult& result, const Hash& hash, const Bl
                       Origin origin, StepReport& report)
 {
     switch (result.status) {
-    case chain::AddStatus::accepted:
+    case chain::AddStatus::accepted: {
+        const auto [first, fresh] = m_sealed_at.try_emplace(std::pair(block.header.parent, block.header.sealer), hash);
+        if (!fresh && first->second != hash)
+            report.equivocations.push_back({block.header.sealer, block.header.number});
         if (result.head_change)
             on_head_change(*result.head_change, report);
         // Catch-up batches are not relayed block by block: the neighbours learn the new head
@@ -338,6 +344,7 @@ void SyncNode::on_add(const chain::AddResult& result, const Hash& hash, const Bl
         if (origin != Origin::catch_up)
             relay_block(hash, block);
         break;
+    }
     case chain::AddStatus::orphan:
         if (origin != Origin::catch_up)
             request_blocks(sender, std::nullopt);

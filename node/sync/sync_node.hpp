@@ -71,6 +71,15 @@ struct StepReport {
     std::size_t messages_in = 0;          ///< delivered to this node (before checks)
     std::size_t messages_out = 0;
     std::vector<Rejected> dropped;
+    /// A sealer seen to sign two blocks on one parent (both valid: Clique cannot refuse either).
+    struct Equivocation {
+        chain::Address sealer{};
+        chain::BlockNumber height = 0;
+    };
+    std::vector<Equivocation> equivocations;
+    /// Received transactions the pool refused for its limits (sender_full, pool_full), by reason:
+    /// not the peer's fault, so counted rather than dropped as invalid.
+    std::map<chain::PoolError, std::uint64_t> pool_refused;
 };
 
 /// A stored block that a restarted node could not take back (SyncNode::restore).
@@ -166,8 +175,11 @@ private:
     std::vector<RobotId> m_neighbours;                           // this tick's, sorted
     std::vector<RobotId> m_previous_neighbours;                  // the last step's, sorted
     std::map<Hash, HeldFuture> m_future;                         // blocks the tree holds until their time
-    std::vector<Transaction> m_submitted;                        // since the last step
-    std::map<RobotId, std::vector<Payload>> m_outbox;            // this step's, by receiver
+    // The first block accepted per parent and sealer. An honest sealer seals once on a head; at
+    // one height on two parents it may (after a reorg), so equivocation is two children of one parent.
+    std::map<std::pair<Hash, chain::Address>, Hash> m_sealed_at;
+    std::vector<Transaction> m_submitted;             // since the last step
+    std::map<RobotId, std::vector<Payload>> m_outbox; // this step's, by receiver
     Tick m_tick = 0;
     chain::TimestampMs m_now = 0;
     std::uint32_t m_seq = 0;

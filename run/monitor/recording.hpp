@@ -47,5 +47,4 @@ private:
 /// Reads a recording; throws swarm::FileError "FILE:LINE: reason" on a line that is not one.
 Recording read_recording(const std::string& path);
 
-
 } // namespace swarm::monitor

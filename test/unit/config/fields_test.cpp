@@ -68,6 +68,14 @@ bool same_value(const YAML::Node& a, const YAML::Node& b)
                 return false;
         return true;
     }
+    if (a.IsMap()) { // byzantine's {robot: K, kind: NAME}
+        if (a.size() != b.size())
+            return false;
+        for (const auto& kv : a)
+            if (!b[kv.first.Scalar()] || !same_value(kv.second, b[kv.first.Scalar()]))
+                return false;
+        return true;
+    }
     if (!a.IsScalar())
         return false;
     if (a.Scalar() == b.Scalar())

@@ -428,5 +428,31 @@ TEST(Loader, IsReentrant)
     EXPECT_EQ(load_config_text("", "c.yaml").swarm.robots, 21);
 }
 
+TEST(Loader, ByzantineRobotsAreAListOfRobotAndKindCheckedAgainstTheSwarm)
+{
+    const auto c = load_config_text("swarm:\n  robots: 5\nbyzantine:\n  - {robot: 4, kind: equivocate}\n"
+                                    "  - {robot: 1, kind: spam}\n",
+                                    "b.yaml");
+    ASSERT_EQ(c.byzantine.size(), 2u);
+    EXPECT_EQ(c.byzantine[0], (ByzantineRobot{4, ByzantineKind::equivocate}));
+    EXPECT_EQ(c.byzantine[1], (ByzantineRobot{1, ByzantineKind::spam}));
+    EXPECT_EQ(load_config_text("byzantine: {robot: 2, kind: withhold}\n", "one.yaml").byzantine.size(), 1u)
+        << "one map is one robot";
+    EXPECT_TRUE(load_config_text("", "none.yaml").byzantine.empty()) << "honest by default";
+
+    EXPECT_EQ(error_of("swarm:\n  robots: 5\nbyzantine: [{robot: 5, kind: spam}]\n"),
+              "x.yaml:3: byzantine[0].robot: robot 5 is not one of the swarm's 5 robots");
+    EXPECT_NE(error_of("byzantine:\n  - {robot: 1, kind: lies}\n")
+                  .find("x.yaml:2: byzantine[0].kind: expected one of "
+                        "forged_seal, out_of_turn"),
+              std::string::npos);
+    EXPECT_NE(error_of("byzantine: [{robot: 1.5, kind: spam}]\n").find("byzantine[0].robot: expected a robot id"),
+              std::string::npos);
+    EXPECT_NE(error_of("byzantine: [{robot: 1}]\n").find("byzantine[0]: expected {robot: K, kind: NAME}"),
+              std::string::npos);
+    EXPECT_NE(error_of("byzantine: spam\n").find("byzantine: expected a list of {robot: K, kind: NAME} maps"),
+              std::string::npos);
+}
+
 } // namespace
 } // namespace swarm

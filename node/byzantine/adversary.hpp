@@ -1,0 +1,54 @@
+#pragma once
+// A Byzantine robot's faulty mind (issue 13), pure: the robot runs its honest chain node and
+// controller, and the adversary then rewrites what the node sends and adds lies of its own.
+// Chain-level kinds, by what an honest neighbour sees:
+//   forged_seal  every block it sealed goes out claiming the in-turn sealer, heavier (difficulty
+//                2), but signed with its own key: a seal that does not verify.
+//   out_of_turn  a block on its head every tick, whatever the period and the recent-signer rule
+//                allow: valid when Clique allows one, refused otherwise.
+//   spam         valid transactions every tick, as many as its own pool takes.
+//   withhold     no block ever leaves it: neither its own nor a relay nor a catch-up answer.
+//   equivocate   two blocks at each height it seals, valid both, each to half of its neighbours.
+// The controller-level lies (false_fire, false_arrival) are valid transactions; they come with
+// the defence that makes them harmless.
+#include "config/scenario.hpp"
+#include "node/chain/genesis.hpp"
+#include "node/chain/keys.hpp"
+#include "node/sync/sync_node.hpp"
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace swarm::byzantine {
+
+/// What the adversary did in one tick, by name, for the event log ("forged": 2, ...).
+using Deeds = std::vector<std::pair<std::string, std::uint64_t>>;
+
+class Adversary {
+public:
+    Adversary(ByzantineKind kind, chain::Genesis genesis, chain::KeyPair key);
+
+    ByzantineKind kind() const { return m_kind; }
+
+    /// Before the node's step: what the adversary submits through it (spam).
+    void before_step(sync::SyncNode& node, Deeds& deeds);
+    /// After the node's step: rewrites its outbox. `neighbours` are the peers of this tick,
+    /// sorted; `report` says which blocks the node sealed. Added messages take sequence numbers
+    /// from a range of their own, above any an honest node reaches.
+    void after_step(const sync::SyncNode& node, Tick tick, chain::TimestampMs now,
+                    const std::vector<RobotId>& neighbours, const sync::StepReport& report,
+                    std::vector<sync::ChainMessage>& outbox, Deeds& deeds);
+
+private:
+    sync::ChainMessage extra(const sync::SyncNode& node, RobotId to, Tick tick, sync::Payload payload);
+    chain::Block forged(const chain::Block& own) const;
+
+    ByzantineKind m_kind;
+    chain::Genesis m_genesis;
+    chain::KeyPair m_key;
+    std::uint32_t m_seq = 0x8000'0000u;
+};
+
+} // namespace swarm::byzantine

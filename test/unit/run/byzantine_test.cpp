@@ -1,0 +1,102 @@
+// Byzantine robots at the chain level (issue 13), a whole swarm in-process: with robot 0's mind
+// faulty in one way, the fire still goes out, every honest robot's chain is valid when checked
+// block by block from genesis, and the honest event logs show the attack being refused (or, for
+// lies Clique cannot refuse, seen).
+#include "node/chain/block_tree.hpp"
+#include "node/robot/run_chain.hpp"
+#include "run/sim/in_process_swarm.hpp"
+#include "run_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <ostream>
+#include <string>
+
+namespace {
+
+using namespace swarm;
+using swarm::run::test::scenario;
+
+struct Attack {
+    std::string kind;
+    /// What an honest event log must show: a fragment of its lines; empty for withholding, whose
+    /// mark is an absence (ByzantineWithhold below).
+    std::string honest_sees;
+    /// What the Byzantine robot's own log says it did.
+    std::string liar_says;
+};
+void PrintTo(const Attack& a, std::ostream* os) { *os << a.kind; }
+
+class Byzantine : public ::testing::TestWithParam<Attack> {};
+
+/// Every block of `tree`'s canonical chain, added to a fresh tree in order, with every rule of a
+/// received block: true when each is accepted.
+bool valid_from_genesis(const chain::Genesis& genesis, const chain::BlockTree& tree)
+{
+    chain::BlockTree fresh(genesis);
+    for (chain::BlockNumber n = 1; n <= tree.height(); ++n) {
+        const chain::Block* block = tree.find(*tree.canonical(n));
+        const auto result = fresh.add(*block, block->header.timestamp);
+        if (result.status != chain::AddStatus::accepted)
+            return false;
+    }
+    return fresh.head_hash() == tree.head_hash();
+}
+
+TEST_P(Byzantine, TheFireGoesOutEveryHonestChainIsValidAndTheAttackShows)
+{
+    const Attack& attack = GetParam();
+    const auto config = scenario({"clock.duration=150", "byzantine=[{robot: 0, kind: " + attack.kind + "}]"});
+    auto identity = robot::run_chain(config);
+    sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
+    std::map<RobotId, std::string> logs;
+    bool fire_out = false;
+    while (swarm.world().tick() < config.total_ticks()) {
+        swarm.step([](Tick, RobotId, const Pose&, Behaviour) {},
+                   [&](RobotId id, const std::string& line) { logs[id] += line + "\n"; });
+        fire_out = fire_out || (swarm.world().last_water() && swarm.world().last_water()->put_out);
+    }
+    EXPECT_TRUE(fire_out) << attack.kind << ": the switch did not complete";
+    std::string honest;
+    for (RobotId id = 1; id < swarm.robot_count(); ++id) {
+        EXPECT_TRUE(valid_from_genesis(identity.genesis, swarm.robot(id).chain().tree())) << "robot " << id;
+        honest += logs[id];
+    }
+    if (!attack.honest_sees.empty()) {
+        EXPECT_NE(honest.find(attack.honest_sees), std::string::npos) << attack.kind << ": no honest log shows it";
+    }
+    EXPECT_NE(logs[0].find(attack.liar_says), std::string::npos) << attack.kind << ": the liar did nothing";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ChainLevel, Byzantine,
+    ::testing::Values(Attack{"forged_seal", R"("reason":"invalid_block","detail":"bad_seal")", R"("forged":)"},
+                      Attack{"out_of_turn", R"("reason":"invalid_block","detail":"recently_signed")",
+                             R"("sealed_out_of_turn":1)"},
+                      Attack{"spam", R"("pool_refused":{"sender_full":)", R"("spammed":16)"},
+                      Attack{"withhold", "", R"("withheld":)"},
+                      Attack{"equivocate", R"("equivocation":[{"sealer":")", R"("equivocated":1)"}),
+    [](const auto& param_info) { return param_info.param.kind; });
+
+TEST(ByzantineWithhold, NoBlockTheWithholderSealedReachesAnHonestChain)
+{
+    const auto config = scenario({"clock.duration=60", "byzantine=[{robot: 0, kind: withhold}]"});
+    auto identity = robot::run_chain(config);
+    const chain::Address liar = identity.keys[0].address();
+    sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
+    while (swarm.world().tick() < config.total_ticks())
+        swarm.step([](Tick, RobotId, const Pose&, Behaviour) {}, [](RobotId, const std::string&) {});
+    std::size_t own = 0;
+    const auto& its_tree = swarm.robot(0).chain().tree();
+    for (chain::BlockNumber n = 1; n <= its_tree.height(); ++n)
+        own += its_tree.find(*its_tree.canonical(n))->header.sealer == liar ? 1 : 0;
+    ASSERT_GT(own, 0u) << "the withholder sealed nothing: the test would prove nothing";
+    for (RobotId id = 1; id < swarm.robot_count(); ++id) {
+        const auto& tree = swarm.robot(id).chain().tree();
+        for (chain::BlockNumber n = 1; n <= tree.height(); ++n)
+            EXPECT_NE(tree.find(*tree.canonical(n))->header.sealer, liar) << "robot " << id << ", block " << n;
+    }
+}
+
+} // namespace
