@@ -554,6 +554,7 @@ const std::vector<Field>& fields()
         integer("glbs.delta_r_sync", Member{&C::glbs, &GlbsConfig::delta_r_sync}, 0, max_robots, "3"),
         integer("glbs.delta_r_async", Member{&C::glbs, &GlbsConfig::delta_r_async}, 0, max_robots, "2"),
         number("glbs.imposed_delay", Member{&C::glbs, &GlbsConfig::imposed_delay}, non_negative, "2.5"),
+        integer("glbs.witnesses", Member{&C::glbs, &GlbsConfig::witnesses}, 1, max_robots, "2"),
 
         integer_or_auto("dds.domain", Member{&C::dds, &DdsConfig::domain}, 0, max_dds_domain, DdsConfig::auto_domain,
                         "7", " (Fast DDS default ports)"),

@@ -4,6 +4,7 @@
 #include "node/chain/clique.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <variant>
 
 namespace swarm::byzantine {
@@ -23,8 +24,19 @@ Adversary::Adversary(ByzantineKind kind, chain::Genesis genesis, chain::KeyPair 
 {
 }
 
-void Adversary::before_step(sync::SyncNode& node, Deeds& deeds)
+void Adversary::before_step(sync::SyncNode& node, const SensorReadings& sensors, Deeds& deeds,
+                            std::vector<std::string>& requests)
 {
+    if (m_kind == ByzantineKind::false_fire && !m_lied) {
+        const Vec2 here = sensors.pose.position();
+        (void)node.submit(
+            chain::ReportFire{chain::Location{static_cast<std::int32_t>(std::llround(here.x() * 1000.0)),
+                                              static_cast<std::int32_t>(std::llround(here.y() * 1000.0))}});
+        m_lied = true;
+        deeds.emplace_back("false_fire", 1);
+        requests.emplace_back("report_fire");
+        return;
+    }
     if (m_kind != ByzantineKind::spam)
         return;
     // Valid, signed, each with the next nonce: only the pools' limits stop them. A fire that does
@@ -127,8 +139,7 @@ void Adversary::after_step(const sync::SyncNode& node, Tick tick, chain::Timesta
         break;
     }
     case ByzantineKind::spam:
-    case ByzantineKind::false_fire:
-    case ByzantineKind::false_arrival: break;
+    case ByzantineKind::false_fire: break;
     }
 }
 

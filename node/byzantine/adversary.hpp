@@ -9,8 +9,12 @@
 //   spam         valid transactions every tick, as many as its own pool takes.
 //   withhold     no block ever leaves it: neither its own nor a relay nor a catch-up answer.
 //   equivocate   two blocks at each height it seals, valid both, each to half of its neighbours.
-// The controller-level lies (false_fire, false_arrival) are valid transactions; they come with
-// the defence that makes them harmless.
+// A lie in a valid transaction:
+//   false_fire   at its first tick it reports a fire where it stands, where it sees none. The
+//                defence: glbs.witnesses = 2, a fire counts only once a second robot reports it
+//                from its own sighting.
+// (A false arrival comes next, with its defence: a neighbour's signed range-and-bearing attestation.)
+#include "common/robot_io.hpp"
 #include "config/scenario.hpp"
 #include "node/chain/genesis.hpp"
 #include "node/chain/keys.hpp"
@@ -32,8 +36,11 @@ public:
 
     ByzantineKind kind() const { return m_kind; }
 
-    /// Before the node's step: what the adversary submits through it (spam).
-    void before_step(sync::SyncNode& node, Deeds& deeds);
+    /// Before the node's step: what the adversary submits through it (spam, a false report). A
+    /// lie the controller could have told goes into `requests` too, as the controller's would
+    /// (the metrics read the requests: a false report is the run's first report, t_a1).
+    void before_step(sync::SyncNode& node, const SensorReadings& sensors, Deeds& deeds,
+                     std::vector<std::string>& requests);
     /// After the node's step: rewrites its outbox. `neighbours` are the peers of this tick,
     /// sorted; `report` says which blocks the node sealed. Added messages take sequence numbers
     /// from a range of their own, above any an honest node reaches.
@@ -49,6 +56,7 @@ private:
     chain::Genesis m_genesis;
     chain::KeyPair m_key;
     std::uint32_t m_seq = 0x8000'0000u;
+    bool m_lied = false; ///< false_fire: the report went out
 };
 
 } // namespace swarm::byzantine

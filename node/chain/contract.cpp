@@ -86,6 +86,7 @@ std::string_view to_string(CallError e)
     case CallError::not_in_r_async: return "not_in_r_async";
     case CallError::duplicate_arrival: return "duplicate_arrival";
     case CallError::already_ready: return "already_ready";
+    case CallError::not_corroborated: return "not_corroborated";
     }
     return "unknown";
 }
@@ -138,14 +139,24 @@ Result<std::vector<Event>, CallError> GlbsContract::report(const Address& from, 
     // Two robots that find the same fire before either has heard of the other's report both
     // report it: the later report (in block order) is a confirmation of the earlier fire, with
     // that call's rules (so it may revert as a duplicate or after the switch).
-    if (const auto near = fire_near(location))
+    if (const auto near = fire_near(location)) {
+        Fire& fire = m_fires[*near];
+        // A second robot's own sighting corroborates the fire; its report is also its confirmation.
+        if (!corroborated(fire) && !contains(fire.reporters, from)) {
+            fire.reporters.push_back(from);
+            std::vector<Event> events;
+            confirm_unchecked(fire, *near, from, block, events);
+            return events;
+        }
         return confirm(from, *near, block);
+    }
 
     const auto id = static_cast<FireId>(m_fires.size());
     Fire& fire = m_fires.emplace_back();
     fire.location = location;
     fire.reporter = from;
     fire.reported = block;
+    fire.reporters.push_back(from);
     std::vector<Event> events{FireReported{id, location, from}};
     // DESIGN.md: the reporter's report counts as its confirmation.
     confirm_unchecked(fire, id, from, block, events);
@@ -161,6 +172,9 @@ Result<std::vector<Event>, CallError> GlbsContract::confirm(const Address& from,
     // it already counts, not merely that the switch is on.
     if (contains(fire.confirmations, from))
         return CallError::duplicate_confirmation;
+    // Hearsay of a fire only one robot saw does not count: a lie of one robot stays its own.
+    if (!corroborated(fire))
+        return CallError::not_corroborated;
     // Once R_async is fixed, extra confirmations would not change it; refusing them keeps
     // R_async exactly the first r_async confirmers.
     if (fire.switched)
@@ -225,6 +239,16 @@ TimestampMs GlbsContract::trigger_of(const BlockStamp& ready) const
 
 const GlbsContract::Fire* GlbsContract::find(FireId id) const { return id < m_fires.size() ? &m_fires[id] : nullptr; }
 
+bool GlbsContract::corroborated(const Fire& fire) const { return fire.reporters.size() >= m_params.witnesses; }
+
+std::optional<FireView> GlbsContract::counted_fire() const
+{
+    for (FireId id = 0; id < m_fires.size(); ++id)
+        if (corroborated(m_fires[id]))
+            return fire(id);
+    return std::nullopt;
+}
+
 std::optional<FireView> GlbsContract::fire(FireId id) const
 {
     const Fire* f = find(id);
@@ -235,6 +259,8 @@ std::optional<FireView> GlbsContract::fire(FireId id) const
     v.location = f->location;
     v.reporter = f->reporter;
     v.reported = f->reported;
+    v.reporters = f->reporters;
+    v.corroborated = corroborated(*f);
     v.confirmations = f->confirmations;
     v.switched = f->switched;
     if (f->switched)
@@ -334,12 +360,17 @@ void GlbsContract::encode(Encoder& out) const
     // state transition, so swarms that differ only in Δt build identical chains up to the
     // trigger, and one run answers every Δt (issue 5).
     out.u32(m_params.same_fire_radius_mm);
+    const bool witnessed = m_params.witnesses != 1; // at 1, the paper's encoding, byte for byte
+    if (witnessed)
+        out.u32(m_params.witnesses);
     // Only the primary state: R_async, R_sync, extinguishers and the trigger time follow from it.
     out.count(m_fires.size());
     for (const Fire& f : m_fires) {
         out.i32(f.location.x_mm);
         out.i32(f.location.y_mm);
         out.fixed(f.reporter);
+        if (witnessed)
+            encode_addresses(out, f.reporters);
         encode_stamp(out, f.reported);
         encode_addresses(out, f.confirmations);
         encode_optional_stamp(out, f.switched);

@@ -29,6 +29,7 @@ enum class CallError {
     not_in_r_async,         ///< an arrival from a robot outside R_async
     duplicate_arrival,      ///< the caller already confirmed its arrival at this fire
     already_ready,          ///< the S-GLBS is ready: an arrival would not change R_sync
+    not_corroborated,       ///< a confirmation of a fire fewer than `witnesses` robots reported
 };
 std::string_view to_string(CallError e);
 
@@ -87,6 +88,8 @@ struct FireView {
     Location location;
     Address reporter{};
     BlockStamp reported;
+    std::vector<Address> reporters;             ///< robots that reported it from their own sighting, in order
+    bool corroborated = false;                  ///< reported by params().witnesses robots: it counts
     std::vector<Address> confirmations;         ///< in order, the reporter first; equals r_async once switched
     std::optional<BlockStamp> switched;         ///< the block that turned the A-GLBS switch on
     std::vector<Address> r_async;               ///< empty until switched
@@ -120,6 +123,9 @@ public:
     /// The fire a report at `location` would join: the nearest known fire within
     /// params().same_fire_radius_mm (inclusive), the lower id on a tie; nullopt if none.
     std::optional<FireId> fire_near(const Location& location) const;
+    /// The fire the swarm acts on: the first that counts (params().witnesses reporters); with one
+    /// witness, the first reported.
+    std::optional<FireView> counted_fire() const;
     std::optional<Location> location(FireId id) const;
 
     // Per-fire queries; all false / nullopt for an unknown fire.
@@ -143,6 +149,7 @@ private:
         Location location;
         Address reporter{};
         BlockStamp reported;
+        std::vector<Address> reporters;     // distinct, in order; the primary state only with witnesses > 1
         std::vector<Address> confirmations; // stops growing at r_async: then it is R_async
         std::optional<BlockStamp> switched;
         std::vector<Address> arrivals; // stops growing at r_sync: then it is R_sync
@@ -158,6 +165,7 @@ private:
     void confirm_unchecked(Fire& fire, FireId id, const Address& from, const BlockStamp& block,
                            std::vector<Event>& events);
     std::vector<Address> extinguishers_of(const Fire& fire) const;
+    bool corroborated(const Fire& fire) const;
     TimestampMs trigger_of(const BlockStamp& ready) const;
 
     ContractParams m_params;

@@ -91,6 +91,8 @@ Bytes encode(const Genesis& genesis)
     out.u32(c.delta_r_async);
     out.u64(c.imposed_delay_ms);
     out.u32(c.same_fire_radius_mm);
+    if (c.witnesses != 1) // the paper's protocol keeps the genesis bytes (and hash) it always had
+        out.u32(c.witnesses);
     return out.take();
 }
 
@@ -118,8 +120,13 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
     c.delta_r_async = in.u32();
     c.imposed_delay_ms = in.u64();
     c.same_fire_radius_mm = in.u32();
+    // Present only when not 1 (encode()): a 1 or a 0 written out is not a genesis encode() makes.
+    const bool witnessed = in.remaining() >= 4;
+    c.witnesses = witnessed ? in.u32() : 1;
     if (const auto e = in.finish())
         return *e;
+    if (witnessed && c.witnesses <= 1)
+        return DecodeError::invalid_value;
     // Well-formed bytes of an unusable genesis (unsorted sealers, a wrong address, ...).
     if (check(g))
         return DecodeError::invalid_value;

@@ -50,6 +50,11 @@ struct ContractParams {
     /// A report within this distance of a known fire is that fire again (two robots that find
     /// the same fire before either hears of the other's report), and counts as a confirmation.
     std::uint32_t same_fire_radius_mm = 600;
+    /// Issue 13's defence against a false fire: a fire counts (can be confirmed, is the one the
+    /// swarm acts on) only once this many robots reported it, each from its own sighting. 1 is
+    /// the paper's protocol. At 1 it adds nothing to the genesis or state encodings, so chains
+    /// of the paper's protocol keep their hashes.
+    std::uint32_t witnesses = 1;
     std::uint32_t r_sync() const { return r_est + delta_r_sync; }
     std::uint32_t r_async() const { return r_sync() + delta_r_async; }
     friend bool operator==(const ContractParams&, const ContractParams&) = default;

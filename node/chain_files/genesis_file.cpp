@@ -3,6 +3,7 @@
 #include "config/yaml_read.hpp"
 #include "node/chain/hash.hpp"
 
+#include <algorithm>
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -23,8 +24,10 @@ constexpr std::size_t max_genesis_file_size = 4 * 1024 * 1024;
 
 constexpr std::string_view top_keys[] = {"chain_id", "period_ms", "sealers", "contract"};
 constexpr std::string_view sealer_keys[] = {"address", "public_key"};
-constexpr std::string_view contract_keys[] = {"r_est", "delta_r_sync", "delta_r_async", "imposed_delay_ms",
-                                              "same_fire_radius_mm"};
+constexpr std::string_view contract_keys[] = {
+    "r_est", "delta_r_sync", "delta_r_async", "imposed_delay_ms", "same_fire_radius_mm", "witnesses"};
+/// Keys a genesis may leave out: a parameter at the paper's value is not written.
+constexpr std::string_view optional_keys[] = {"witnesses"};
 
 // Keeps a message on one line, whatever the YAML text held. Unlike the config loader's
 // yaml::one_line, a line break becomes a space (and a tab stays): genesis messages have always
@@ -71,7 +74,8 @@ public:
                 fail(kv.first, join(path, key), "duplicate key");
         }
         for (const auto k : keys)
-            if (!seen.count(std::string(k)))
+            if (!seen.count(std::string(k)) &&
+                std::find(std::begin(optional_keys), std::end(optional_keys), k) == std::end(optional_keys))
                 fail(node, join(path, std::string(k)), "missing (every genesis key is required)");
     }
 
@@ -173,6 +177,8 @@ std::string genesis_to_yaml(const chain::Genesis& g)
     out << "  delta_r_async: " << c.delta_r_async << "\n";
     out << "  imposed_delay_ms: " << c.imposed_delay_ms << "\n";
     out << "  same_fire_radius_mm: " << c.same_fire_radius_mm << "\n";
+    if (c.witnesses != 1) // written only where it is not the paper's protocol
+        out << "  witnesses: " << c.witnesses << "\n";
     return out.str();
 }
 
@@ -228,6 +234,11 @@ chain::Genesis genesis_from_yaml(const std::string& text, const std::string& nam
     c.imposed_delay_ms = r.unsigned_value(contract["imposed_delay_ms"], "contract.imposed_delay_ms",
                                           std::numeric_limits<std::uint64_t>::max());
     c.same_fire_radius_mm = r.u32_value(contract["same_fire_radius_mm"], "contract.same_fire_radius_mm");
+    if (contract["witnesses"]) {
+        c.witnesses = r.u32_value(contract["witnesses"], "contract.witnesses");
+        if (c.witnesses == 0)
+            r.fail(contract["witnesses"], "contract.witnesses", "must be >= 1");
+    }
 
     // Every rule of chain::check() has been reported above with its key and line; this is the
     // guard that the two never drift apart.

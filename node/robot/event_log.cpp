@@ -152,7 +152,7 @@ std::string final_line(Tick tick, const sync::SyncNode& chain)
     w.key(f::td).value(tree.total_difficulty());
     w.key(f::address).value(chain::to_hex(chain.address()));
     w.key(f::fire);
-    const auto fire = tree.head_state().contract().fire(0);
+    const auto fire = tree.head_state().contract().counted_fire();
     if (!fire) {
         w.null();
     } else {
@@ -182,9 +182,9 @@ std::string final_line(Tick tick, const sync::SyncNode& chain)
 GlbsBlocks head_glbs_blocks(const chain::BlockTree& tree)
 {
     GlbsBlocks out;
-    // The scenario acts on the first fire (docs/decisions.md); its blocks are on the head's
+    // The scenario acts on the first fire that counts (docs/decisions.md); its blocks are on the head's
     // canonical chain at the numbers the contract stamped.
-    const auto fire = tree.head_state().contract().fire(0);
+    const auto fire = tree.head_state().contract().counted_fire();
     if (fire && fire->switched)
         out.switch_block = tree.canonical(fire->switched->number);
     if (fire && fire->ready)

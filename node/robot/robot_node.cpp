@@ -51,8 +51,8 @@ controller::GlbsView glbs_view(const chain::ChainState& head, const chain::Addre
 {
     controller::GlbsView view;
     const auto& contract = head.contract();
-    // The scenario has one fire: the first one reported is the one the swarm acts on.
-    const auto fire = contract.fire(0);
+    // The scenario has one fire: the first one that counts is the one the swarm acts on.
+    const auto fire = contract.counted_fire();
     if (!fire)
         return view;
     view.fire_known = true;
@@ -152,7 +152,7 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     sync::StepReport report;
     RobotStep out;
     for (auto& adversary : m_adversaries)
-        adversary.before_step(m_chain, events.byzantine);
+        adversary.before_step(m_chain, sensors, events.byzantine, events.requests);
     out.outbox = m_chain.step(sensors.tick, now, neighbours, std::move(inbox), report);
     for (auto& adversary : m_adversaries)
         adversary.after_step(m_chain, sensors.tick, now, neighbours, report, out.outbox, events.byzantine);

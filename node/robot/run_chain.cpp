@@ -22,6 +22,7 @@ chain::ContractParams contract_params(const ScenarioConfig& config)
     p.imposed_delay_ms = to_ms(config.glbs.imposed_delay);
     // A second report within the fire patch is the same fire (paper, Table 1: the patch's diameter).
     p.same_fire_radius_mm = static_cast<std::uint32_t>(std::llround(config.fire.diameter * 1000.0));
+    p.witnesses = static_cast<std::uint32_t>(config.glbs.witnesses);
     return p;
 }
 

@@ -60,7 +60,7 @@ bool Outcome::update(const InProcessSwarm& swarm, Tick tick)
         return false;
     const auto& tree = swarm.robot(*best).chain().tree();
     const auto blocks = robot::head_glbs_blocks(tree);
-    const auto fire = tree.head_state().contract().fire(0);
+    const auto fire = tree.head_state().contract().counted_fire();
     if (!fire || !blocks.switch_block || !blocks.ready_block)
         return false;
     m_ready_tick = m_first_held.at(*blocks.ready_block);

@@ -57,6 +57,20 @@ TEST_F(GenesisTest, RoundTrips)
     EXPECT_EQ(encode(genesis)[0], genesis_format_version);
 }
 
+TEST_F(GenesisTest, WitnessesRoundTripAndOneKeepsTheGenesisBytes)
+{
+    const Bytes paper = encode(genesis);
+    genesis.contract.witnesses = 2;
+    const Bytes defended = encode(genesis);
+    EXPECT_EQ(defended.size(), paper.size() + 4);
+    const auto back = decode_genesis(defended);
+    ASSERT_TRUE(back) << to_string(back.error());
+    EXPECT_EQ(back->contract.witnesses, 2u);
+    Bytes explicit_one = paper;
+    explicit_one.insert(explicit_one.end(), {0, 0, 0, 1});
+    EXPECT_EQ(decode_genesis(explicit_one).error(), DecodeError::invalid_value) << "not canonical";
+}
+
 TEST_F(GenesisTest, EveryPrefixIsTruncated)
 {
     const Bytes b = encode(genesis);
@@ -123,7 +137,8 @@ TEST_F(GenesisTest, RandomBytesDecodeToAUsableGenesisOrFailWithANamedReason)
         const std::size_t size = sealers_offset + n * sealer_size + contract_size;
         const auto walked = decode_genesis(b);
         ASSERT_FALSE(walked);
-        if (b.size() == size) {
+        // Four bytes more are the optional witnesses count, as valid a length as none.
+        if (b.size() == size || b.size() == size + 4) {
             EXPECT_EQ(walked.error(), DecodeError::invalid_value) << "no sealers, or an address not its key's";
         } else {
             EXPECT_EQ(walked.error(), b.size() < size ? DecodeError::truncated : DecodeError::trailing_bytes);

@@ -101,6 +101,10 @@ TEST_F(ChainFilesTest, GenesisYamlRoundTrips)
     EXPECT_EQ(genesis_from_yaml(genesis_to_yaml(g), "g.yaml"), g);
     write_genesis_file(path("genesis.yaml"), g);
     EXPECT_EQ(read_genesis_file(path("genesis.yaml")), g);
+    EXPECT_EQ(genesis_to_yaml(g).find("witnesses"), std::string::npos) << "the paper's protocol: no new key";
+    g.contract.witnesses = 2;
+    EXPECT_NE(genesis_to_yaml(g).find("  witnesses: 2\n"), std::string::npos);
+    EXPECT_EQ(genesis_from_yaml(genesis_to_yaml(g), "g.yaml"), g);
 }
 
 TEST_F(ChainFilesTest, GenesisErrorsNameFileLineKeyAndReason)

@@ -341,5 +341,63 @@ TEST(ContractNames, EventsDescribeThemselves)
               "SyncReady fire=0 r_sync=[01000000,02000000] extinguishers=[01000000] trigger=18000ms block=4 t=8000ms");
 }
 
+// --- witnesses: issue 13's defence against a false report -----------------------------------
+
+TEST(WitnessesTest, AFireCountsOnlyOnceASecondRobotReportsItFromItsOwnSighting)
+{
+    ContractParams p;
+    p.witnesses = 2;
+    GlbsContract c(p);
+    const BlockStamp b = block_at(1);
+    ASSERT_TRUE(c.apply(robot(1), ReportFire{fire_location}, b));
+    EXPECT_FALSE(c.fire(0)->corroborated);
+    EXPECT_FALSE(c.counted_fire()) << "one robot's word is not a fire";
+    const auto hearsay = c.apply(robot(2), ConfirmFire{0}, b);
+    ASSERT_FALSE(hearsay);
+    EXPECT_EQ(hearsay.error(), CallError::not_corroborated);
+    EXPECT_FALSE(c.apply(robot(1), ReportFire{fire_location}, b)) << "the same robot twice is one witness";
+
+    ASSERT_TRUE(c.apply(robot(3), ReportFire{Location{fire_location.x_mm + 200, fire_location.y_mm}}, b));
+    const auto f = c.fire(0);
+    EXPECT_TRUE(f->corroborated);
+    EXPECT_EQ(f->reporters, (std::vector{robot(1), robot(3)}));
+    EXPECT_EQ(f->confirmations, (std::vector{robot(1), robot(3)})) << "a witness's report is its confirmation";
+    EXPECT_EQ(c.counted_fire()->id, 0u);
+    EXPECT_TRUE(c.apply(robot(2), ConfirmFire{0}, b)) << "hearsay of a witnessed fire counts";
+}
+
+TEST(WitnessesTest, TheSwarmActsOnTheFirstWitnessedFireNotTheFirstReported)
+{
+    ContractParams p;
+    p.witnesses = 2;
+    GlbsContract c(p);
+    const BlockStamp b = block_at(1);
+    ASSERT_TRUE(c.apply(robot(9), ReportFire{far_location}, b)); // a lie: fire 0
+    ASSERT_TRUE(c.apply(robot(1), ReportFire{fire_location}, b));
+    ASSERT_TRUE(c.apply(robot(2), ReportFire{fire_location}, b));
+    EXPECT_EQ(c.counted_fire()->id, 1u);
+    GlbsContract paper; // one witness: the first report counts, as in the paper
+    ASSERT_TRUE(paper.apply(robot(9), ReportFire{far_location}, b));
+    EXPECT_EQ(paper.counted_fire()->id, 0u);
+    EXPECT_TRUE(paper.fire(0)->corroborated);
+}
+
+TEST(WitnessesTest, OneWitnessKeepsThePapersEncodingByteForByte)
+{
+    const BlockStamp b = block_at(1);
+    ContractParams one, two;
+    two.witnesses = 2;
+    GlbsContract a(one), c(two);
+    ASSERT_TRUE(a.apply(robot(1), ReportFire{fire_location}, b));
+    ASSERT_TRUE(c.apply(robot(1), ReportFire{fire_location}, b));
+    Encoder ea, ec;
+    a.encode(ea);
+    c.encode(ec);
+    // The witnesses param (4 bytes) and the fire's reporters (a count and one address) are all
+    // that the defence adds; a paper run's state roots are those it always had.
+    const Bytes one_bytes = ea.take(), two_bytes = ec.take();
+    EXPECT_EQ(two_bytes.size(), one_bytes.size() + 4 + 4 + 20);
+}
+
 } // namespace
 } // namespace swarm::chain::test

@@ -99,4 +99,34 @@ TEST(ByzantineWithhold, NoBlockTheWithholderSealedReachesAnHonestChain)
     }
 }
 
+/// Runs the default scenario (150 s) with robot 0 reporting a fire where it stands at tick 0;
+/// true when the real fire went out.
+bool fire_out_despite_a_false_report(int witnesses)
+{
+    const auto config = scenario({"clock.duration=150", "glbs.witnesses=" + std::to_string(witnesses),
+                                  "byzantine=[{robot: 0, kind: false_fire}]"});
+    auto identity = robot::run_chain(config);
+    sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
+    const Vec2 lie = swarm.world().pose(0).position();
+    EXPECT_GT((lie - swarm.world().fire().centre).norm(), 1.0) << "the lie must be far from the fire";
+    bool out = false;
+    while (swarm.world().tick() < config.total_ticks()) {
+        swarm.step([](Tick, RobotId, const Pose&, Behaviour) {}, [](RobotId, const std::string&) {});
+        out = out || (swarm.world().last_water() && swarm.world().last_water()->put_out);
+    }
+    if (witnesses > 1) {
+        for (RobotId id = 1; id < swarm.robot_count(); ++id) {
+            const auto fire = swarm.robot(id).chain().tree().head_state().contract().counted_fire();
+            EXPECT_TRUE(fire && fire->id != 0) << "robot " << id << " acts on the lie";
+        }
+    }
+    return out;
+}
+
+TEST(ByzantineFalseFire, OneLiarBreaksThePapersSwitchAndTwoWitnessesDefendIt)
+{
+    EXPECT_FALSE(fire_out_despite_a_false_report(1)) << "without the defence the swarm goes to the lie";
+    EXPECT_TRUE(fire_out_despite_a_false_report(2)) << "a fire counts only once a second robot saw it";
+}
+
 } // namespace
