@@ -189,5 +189,21 @@ TEST(Chain, AMonitorAttachedToARunningSwarmSeesTheWorldAndTheChainTraffic)
     EXPECT_EQ(read_lines(runs + "/run/heads.txt").size(), 6u) << "the swarm ran undisturbed";
 }
 
+TEST(Chain, ByzantineRobotsOverDdsAreRefusedOrSeenAsInSwarmSimByteForByte)
+{
+    // Two faulty minds in real processes (issue 13): a forger and an equivocator. The honest
+    // nodes refuse the forged seals and see the equivocation, exactly as swarm-sim's do.
+    auto sets = eight_robots(60.0, 9);
+    sets.emplace_back("byzantine=[{robot: 0, kind: forged_seal}, {robot: 3, kind: equivocate}]");
+    std::string dds;
+    expect_sim_equals_dds("chain_byzantine", sets, dds);
+    std::string honest;
+    for (int r : {1, 2, 4, 5, 6, 7})
+        honest += read_file(dds + "/events/node-" + std::to_string(r) + ".jsonl");
+    EXPECT_NE(honest.find(R"("reason":"invalid_block","detail":"bad_seal")"), std::string::npos);
+    EXPECT_NE(honest.find(R"("equivocation":[{"sealer":")"), std::string::npos);
+    EXPECT_NE(read_file(dds + "/events/node-0.jsonl").find(R"("byzantine":{"forged":)"), std::string::npos);
+}
+
 } // namespace
 } // namespace swarm::systest
