@@ -77,7 +77,8 @@ std::optional<GenesisError> check(const Genesis& genesis)
 Bytes encode(const Genesis& genesis)
 {
     Encoder out;
-    out.u8(genesis_format_version);
+    const bool witnessed = genesis.contract.witnesses != 1;
+    out.u8(witnessed ? genesis_witnesses_version : genesis_format_version);
     out.u32(genesis.chain_id);
     out.u64(genesis.period_ms);
     out.count(genesis.sealers.size());
@@ -91,7 +92,7 @@ Bytes encode(const Genesis& genesis)
     out.u32(c.delta_r_async);
     out.u64(c.imposed_delay_ms);
     out.u32(c.same_fire_radius_mm);
-    if (c.witnesses != 1) // the paper's protocol keeps the genesis bytes (and hash) it always had
+    if (witnessed)
         out.u32(c.witnesses);
     return out.take();
 }
@@ -100,7 +101,8 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
 {
     Decoder in(data);
     Genesis g;
-    if (in.u8() != genesis_format_version) {
+    const std::uint8_t version = in.u8();
+    if (version != genesis_format_version && version != genesis_witnesses_version) {
         in.fail(DecodeError::unknown_version);
         return *in.error();
     }
@@ -120,11 +122,11 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
     c.delta_r_async = in.u32();
     c.imposed_delay_ms = in.u64();
     c.same_fire_radius_mm = in.u32();
-    // Present only when not 1 (encode()): a 1 or a 0 written out is not a genesis encode() makes.
-    const bool witnessed = in.remaining() >= 4;
+    const bool witnessed = version == genesis_witnesses_version;
     c.witnesses = witnessed ? in.u32() : 1;
     if (const auto e = in.finish())
         return *e;
+    // Version 2 with 0 or 1 witnesses is not a genesis encode() makes.
     if (witnessed && c.witnesses <= 1)
         return DecodeError::invalid_value;
     // Well-formed bytes of an unusable genesis (unsorted sealers, a wrong address, ...).

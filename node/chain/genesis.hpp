@@ -14,8 +14,13 @@
 
 namespace swarm::chain {
 
-/// The format version that encode(const Genesis&) writes first.
+/// The format version that encode(const Genesis&) writes first, for the paper's protocol.
 inline constexpr std::uint8_t genesis_format_version = 1;
+/// The format of a genesis whose contract has witnesses above 1 (issue 13's defence): version 1's
+/// fields, then the witnesses. A paper genesis keeps version 1, its bytes and its hash; a version
+/// byte rather than an optional last field keeps every encoding prefix-free (test/fuzz/chain_codec
+/// found a version-2 genesis cut before its witnesses decoding as a paper genesis).
+inline constexpr std::uint8_t genesis_witnesses_version = 2;
 /// At most this many sealers (the config allows at most 1000 robots, every one a sealer).
 inline constexpr std::size_t max_sealers = 1024;
 

@@ -63,12 +63,19 @@ TEST_F(GenesisTest, WitnessesRoundTripAndOneKeepsTheGenesisBytes)
     genesis.contract.witnesses = 2;
     const Bytes defended = encode(genesis);
     EXPECT_EQ(defended.size(), paper.size() + 4);
+    EXPECT_EQ(paper[0], genesis_format_version);
+    EXPECT_EQ(defended[0], genesis_witnesses_version);
+    for (std::size_t n = 0; n < defended.size(); ++n)
+        EXPECT_EQ(decode_genesis(prefix(defended, n)).error(), DecodeError::truncated) << n << " bytes";
     const auto back = decode_genesis(defended);
     ASSERT_TRUE(back) << to_string(back.error());
     EXPECT_EQ(back->contract.witnesses, 2u);
-    Bytes explicit_one = paper;
-    explicit_one.insert(explicit_one.end(), {0, 0, 0, 1});
+    Bytes explicit_one = defended;
+    explicit_one.back() = 1;
     EXPECT_EQ(decode_genesis(explicit_one).error(), DecodeError::invalid_value) << "not canonical";
+    Bytes paper_with_witnesses = paper;
+    paper_with_witnesses.insert(paper_with_witnesses.end(), {0, 0, 0, 2});
+    EXPECT_EQ(decode_genesis(paper_with_witnesses).error(), DecodeError::trailing_bytes);
 }
 
 TEST_F(GenesisTest, EveryPrefixIsTruncated)
@@ -91,7 +98,7 @@ TEST_F(GenesisTest, TrailingBytesAreRefused)
 TEST_F(GenesisTest, UnknownVersionIsRefused)
 {
     Bytes b = encode(genesis);
-    b[0] = 2;
+    b[0] = 3; // 1 and 2 (witnesses) are known
     EXPECT_EQ(decode_genesis(b).error(), DecodeError::unknown_version);
 }
 
@@ -137,8 +144,7 @@ TEST_F(GenesisTest, RandomBytesDecodeToAUsableGenesisOrFailWithANamedReason)
         const std::size_t size = sealers_offset + n * sealer_size + contract_size;
         const auto walked = decode_genesis(b);
         ASSERT_FALSE(walked);
-        // Four bytes more are the optional witnesses count, as valid a length as none.
-        if (b.size() == size || b.size() == size + 4) {
+        if (b.size() == size) {
             EXPECT_EQ(walked.error(), DecodeError::invalid_value) << "no sealers, or an address not its key's";
         } else {
             EXPECT_EQ(walked.error(), b.size() < size ? DecodeError::truncated : DecodeError::trailing_bytes);
