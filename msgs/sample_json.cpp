@@ -1,25 +1,13 @@
 #include "msgs/sample_json.hpp"
 
+#include "common/hex.hpp"
 #include "common/json.hpp"
 
-#include <array>
 #include <cstdint>
 
 namespace swarm::dds {
 
 namespace {
-
-template <std::size_t N> std::string hex(const std::array<std::uint8_t, N>& bytes)
-{
-    static constexpr char digits[] = "0123456789abcdef";
-    std::string out;
-    out.reserve(2 * N);
-    for (const std::uint8_t b : bytes) {
-        out += digits[b >> 4];
-        out += digits[b & 0xf];
-    }
-    return out;
-}
 
 void write(JsonWriter& w, const swarm_msgs::Pose2D& p)
 {
@@ -45,7 +33,7 @@ void write(JsonWriter& w, const swarm_msgs::TransactionMsg& t)
 {
     w.begin_object()
         .key("from")
-        .value(hex(t.from()))
+        .value(to_hex(t.from()))
         .key("nonce")
         .value(static_cast<std::uint64_t>(t.nonce()))
         .key("call")
@@ -57,7 +45,7 @@ void write(JsonWriter& w, const swarm_msgs::TransactionMsg& t)
         .key("fire")
         .value(t.fire())
         .key("signature")
-        .value(hex(t.signature()))
+        .value(to_hex(t.signature()))
         .end_object();
 }
 
@@ -73,17 +61,17 @@ void write(JsonWriter& w, const swarm_msgs::BlockMsg& b)
 {
     const auto& h = b.header();
     w.begin_object().key("header").begin_object();
-    w.key("parent").value(hex(h.parent()));
+    w.key("parent").value(to_hex(h.parent()));
     w.key("number").value(static_cast<std::uint64_t>(h.number()));
     w.key("timestamp_ms").value(static_cast<std::uint64_t>(h.timestamp_ms()));
-    w.key("sealer").value(hex(h.sealer()));
+    w.key("sealer").value(to_hex(h.sealer()));
     w.key("difficulty").value(h.difficulty());
-    w.key("tx_root").value(hex(h.tx_root()));
-    w.key("state_root").value(hex(h.state_root()));
+    w.key("tx_root").value(to_hex(h.tx_root()));
+    w.key("state_root").value(to_hex(h.state_root()));
     w.end_object();
     w.key("transactions");
     write(w, b.transactions());
-    w.key("seal").value(hex(b.seal())).end_object();
+    w.key("seal").value(to_hex(b.seal())).end_object();
 }
 
 } // namespace
@@ -169,7 +157,7 @@ std::string to_json(const swarm_msgs::ChainMessage& msg)
     w.key("tick").value(static_cast<std::uint64_t>(msg.tick())).key("seq").value(msg.seq());
     w.key("kind").value(static_cast<int>(msg.kind()));
     const auto& s = msg.status();
-    w.key("status").begin_object().key("head").value(hex(s.head()));
+    w.key("status").begin_object().key("head").value(to_hex(s.head()));
     w.key("height").value(static_cast<std::uint64_t>(s.height()));
     w.key("total_difficulty").value(static_cast<std::uint64_t>(s.total_difficulty())).end_object();
     w.key("blocks").begin_array();
@@ -179,7 +167,7 @@ std::string to_json(const swarm_msgs::ChainMessage& msg)
     write(w, msg.transactions());
     w.key("locator").begin_array();
     for (const auto& h : msg.locator())
-        w.value(hex(h.value()));
+        w.value(to_hex(h.value()));
     w.end_array().key("max_blocks").value(msg.max_blocks()).end_object();
     return w.str();
 }

@@ -15,18 +15,6 @@ std::string_view to_string(DecodeError e)
     return "unknown";
 }
 
-std::string to_hex(const std::uint8_t* data, std::size_t size)
-{
-    static constexpr char digits[] = "0123456789abcdef";
-    std::string s;
-    s.reserve(2 * size);
-    for (std::size_t i = 0; i < size; ++i) {
-        s.push_back(digits[data[i] >> 4]);
-        s.push_back(digits[data[i] & 0xF]);
-    }
-    return s;
-}
-
 void Encoder::u32(std::uint32_t v)
 {
     for (int shift = 24; shift >= 0; shift -= 8)

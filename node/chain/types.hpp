@@ -1,6 +1,8 @@
 #pragma once
 // The chain's plain value types. Everything that is hashed or signed is encoded canonically
 // (encoding.hpp); nothing here is a float, so equal values always give equal bytes.
+#include "common/hex.hpp"
+
 #include <array>
 #include <cstdint>
 #include <string>
@@ -60,8 +62,7 @@ struct ContractParams {
     friend bool operator==(const ContractParams&, const ContractParams&) = default;
 };
 
-std::string to_hex(const std::uint8_t* data, std::size_t size);
-template <std::size_t N> std::string to_hex(const std::array<std::uint8_t, N>& a) { return to_hex(a.data(), N); }
+using swarm::to_hex;
 /// A short prefix for logs: the first 4 bytes in hex.
 template <std::size_t N> std::string short_hex(const std::array<std::uint8_t, N>& a) { return to_hex(a.data(), 4); }
 

@@ -1,8 +1,8 @@
 #include "run/monitor/recording.hpp"
 
 #include "common/file_error.hpp"
+#include "common/hex.hpp"
 #include "common/json.hpp"
-#include "node/chain/types.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -63,7 +63,7 @@ void RecordingWriter::add(double t, const Sample& sample)
 {
     JsonWriter w;
     w.begin_object().key("t").value(t, 9).key("topic").value(sample.codec->topic);
-    w.key("cdr").value(chain::to_hex(sample.cdr.data(), sample.cdr.size())).end_object();
+    w.key("cdr").value(to_hex(sample.cdr.data(), sample.cdr.size())).end_object();
     line(w.str());
     ++m_samples;
 }
