@@ -61,6 +61,8 @@ dds:
   domain: auto                # DDS domain id in [0, 232] (Fast DDS default ports), or auto: one per run
   profile: default            # transports: config/dds/NAME.xml; default (shared memory + UDP) or udp (captures)
   statistics: false           # Fast DDS statistics topics, for Fast DDS Monitor
+  security: off               # on: DDS Security, every participant authenticated, access-controlled and
+                              # encrypting with the run's certificates (launch/security.sh, docs/security.md)
 
 byzantine: []                 # robots with a faulty mind: [{robot: K, kind: NAME}, ...]; NAME is forged_seal,
                               # out_of_turn, spam, withhold, equivocate or false_fire (issue 13)

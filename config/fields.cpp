@@ -561,6 +561,8 @@ const std::vector<Field>& fields()
         name("dds.profile", Member{&C::dds, &DdsConfig::profile}, is_profile_name,
              "the name of a file in config/dds/ (lower-case letters, digits, _ and -)", "udp"),
         boolean("dds.statistics", Member{&C::dds, &DdsConfig::statistics}, "true"),
+        choice("dds.security", Member{&C::dds, &DdsConfig::security},
+               std::vector<std::pair<std::string_view, bool>>{{"off", false}, {"on", true}}, "on"),
 
         byzantine("[{robot: 0, kind: equivocate}, {robot: 1, kind: spam}]"),
     };

@@ -107,6 +107,9 @@ struct DdsConfig {
     std::string profile = "default";
     /// Fast DDS's statistics topics (_fastdds_statistics_*), which Fast DDS Monitor reads.
     bool statistics = false;
+    /// DDS Security (`on`): every participant authenticates with the run's certificates, is held
+    /// to its signed permissions and encrypts (launch/security.sh makes them; docs/security.md).
+    bool security = false;
     friend bool operator==(const DdsConfig&, const DdsConfig&) = default;
 };
 

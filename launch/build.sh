@@ -8,7 +8,7 @@ build=${SWARM_BUILD_DIR:-$here/build}
 packages=(build-essential cmake ninja-build pkg-config
           libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
           libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev
-          iproute2 util-linux procps
+          iproute2 util-linux procps openssl
           clang-format
           python3-matplotlib python3-yaml
           cyclonedds-dev cyclonedds-tools tshark)

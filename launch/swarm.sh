@@ -6,7 +6,8 @@
 #
 # --pack P puts P robots in each swarm-node process (swarm-node --ids A-B); logs/node-A-B.log is
 # such a process's output. Default: a process per robot up to 16 robots per core, else two
-# processes per core.
+# processes per core; under dds.security, always one (launch/security.sh makes the run's
+# certificates and permissions in security/).
 # --name NAME names the run directory; an existing one is refused (exit 2, untouched) unless
 # --force is given, which replaces it (only a run directory: one with a config.yaml).
 # --links FILE scripts the link mask (tests and experiments; format in world/io/link_script_file.hpp).
@@ -67,6 +68,12 @@ mkdir -p "$runs"
 validated=$(mktemp "$runs/.config.XXXXXX")
 trap 'rm -f "$validated"' EXIT
 "$world_bin" --config "$config" ${sets[@]+"${sets[@]}"} --write-config "$validated"
+security=$(awk '/^dds:/{s=1;next} /^[^ #]/{s=0} s && $1=="security:"{print $2}' "$validated")
+if [ "$security" = on ]; then
+    # A participant presents one robot's permissions: one robot per node process.
+    [ -z "$pack" ] || [ "$pack" -eq 1 ] || { echo "swarm.sh: dds.security is on: --pack must be 1 (one robot's permissions per process)" >&2; exit 2; }
+    pack=1
+fi
 
 # Claim the run directory: mkdir fails when it exists, even when two launches race for it.
 if [ -n "$name" ]; then
@@ -95,6 +102,8 @@ robots=$(awk '/^swarm:/{s=1;next} /^[^ #]/{s=0} s && $1=="robots:"{print $2}' "$
 [ -n "$robots" ] || { echo "swarm.sh: no swarm.robots in $snapshot" >&2; exit 1; }
 # Every robot's key and the genesis exist before any process starts (DESIGN.md "Genesis").
 "$keygen_bin" --config "$snapshot" --out "$run"
+# dds.security: on: the run's CA, certificates and signed permissions, before any participant.
+[ "$security" != on ] || "$here/launch/security.sh" "$run"
 
 pids=()
 world_pid=

@@ -61,6 +61,36 @@ bool shm_has_room(const ParticipantOptions& options)
     return false;
 }
 
+/// DDS Security's three builtin plugins, given this participant's identity in the run's folder
+/// (launch/security.sh names its files). A file that is missing would only make Fast DDS refuse
+/// the participant without saying which: it is named here.
+void add_security(fdds::DomainParticipantQos& qos, const ParticipantOptions& options)
+{
+    if (options.identity.empty())
+        throw DdsError(options.name + ": DDS Security is on, but this participant has no identity");
+    const std::filesystem::path dir = options.run.security_dir;
+    const auto file = [&](const std::string& name) {
+        const auto path = dir / name;
+        if (!std::filesystem::is_regular_file(path))
+            throw DdsError(path.string() + ": missing: launch/security.sh makes a run's certificates and permissions");
+        return "file://" + std::filesystem::absolute(path).string();
+    };
+    auto& p = qos.properties().properties();
+    const std::string auth = "dds.sec.auth.builtin.PKI-DH.", access = "dds.sec.access.builtin.Access-Permissions.";
+    p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+    p.emplace_back(auth + "identity_ca", file("ca.pem"));
+    p.emplace_back(auth + "identity_certificate", file(options.identity + ".pem"));
+    p.emplace_back(auth + "private_key", file(options.identity + ".key"));
+    p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+    // One CA may issue the identities and sign the documents (launch/security.sh), or a second
+    // one, permissions_ca.pem, the documents.
+    p.emplace_back(access + "permissions_ca",
+                   file(std::filesystem::exists(dir / "permissions_ca.pem") ? "permissions_ca.pem" : "ca.pem"));
+    p.emplace_back(access + "governance", file("governance.p7s"));
+    p.emplace_back(access + "permissions", file(options.identity + ".permissions.p7s"));
+    p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 /// The participant QoS of the run's XML profile, or of the built-in default without one.
 fdds::DomainParticipantQos profile_qos(const RunScope& run)
 {
@@ -100,9 +130,12 @@ fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
 
     // The profile chose the transports; the run decides where they reach. Shared memory reaches
     // no other host, and fills a /dev/shm that has no room; UDP goes on the run's interface and
-    // probes every participant id of the run.
+    // probes every participant id of the run. Under DDS Security, shared memory lost
+    // authentication handshakes: in each of 3 runs of 8 robots, 2 or 3 nodes never authenticated
+    // a peer (Fast DDS 2.9 gives up after 5 requests in 4 s and never retries); over UDP alone,
+    // none did in runs of 8 and 21 (docs/security.md).
     auto& transports = qos.transport().user_transports;
-    const bool shm_ok = !options.run.spread() && shm_has_room(options);
+    const bool shm_ok = !options.run.spread() && options.run.security_dir.empty() && shm_has_room(options);
     std::erase_if(transports, [&](const auto& t) {
         return !shm_ok && std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t);
     });
@@ -116,6 +149,8 @@ fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
         }
     if (options.run.statistics)
         qos.properties().properties().emplace_back("fastdds.statistics", statistics_topics);
+    if (!options.run.security_dir.empty())
+        add_security(qos, options);
 
     // Unicast discovery: probe, on every host, the metatraffic ports of every expected participant id.
     auto& builtin = qos.wire_protocol().builtin;
@@ -175,6 +210,8 @@ std::string Participant::scoped(const std::string& partition) const
 
 std::string robot_partition(std::uint32_t id) { return "robot/" + std::to_string(id); }
 
+std::string robot_identity(std::uint32_t robot) { return "robot-" + std::to_string(robot); }
+
 TopicQos TopicQos::robot_state(std::uint32_t robot)
 {
     return TopicQos{.depth = 1, .max_instances = 1, .transient_local = true, .partition = robot_partition(robot)};
@@ -182,7 +219,7 @@ TopicQos TopicQos::robot_state(std::uint32_t robot)
 
 TopicQos TopicQos::per_robot_state(int robots)
 {
-    return TopicQos{.depth = 1, .max_instances = robots, .transient_local = true, .partition = {}};
+    return TopicQos{.depth = 1, .max_instances = robots, .transient_local = true, .partition = every_robot_partition};
 }
 
 TopicQos TopicQos::chain_from(std::uint32_t sender)

@@ -50,7 +50,15 @@ struct ParticipantOptions {
     int run_participants = 1;
     /// Told of every endpoint discovered on the domain (swarm-monitor list); may be null.
     fdds::DomainParticipantListener* listener = nullptr;
+    /// Under DDS Security, whose certificate, key and permissions this participant presents:
+    /// security_identity(), e.g. "robot-3" (files NAME.pem, NAME.key, NAME.permissions.p7s).
+    std::string identity{};
 };
+
+/// The identities launch/security.sh makes: one per robot, the world's and a read-only monitor's.
+std::string robot_identity(std::uint32_t robot);
+inline constexpr const char* world_identity = "world";
+inline constexpr const char* monitor_identity = "monitor";
 
 /// How a topic keeps and delivers samples. Every topic here is reliable; state topics keep the
 /// last sample per instance for late joiners.
@@ -70,9 +78,11 @@ struct TopicQos {
     // The project's non-default QoS, by what they carry (TopicQos{} is a state topic: the clock,
     // the link mask, the world state, a robot's actuation).
 
-    /// State addressed to one robot (its sensor readings), in that robot's partition.
+    /// State that concerns one robot alone, in that robot's partition: the readings addressed to
+    /// it, and its own actuation (which DDS Security lets it alone write).
     static TopicQos robot_state(std::uint32_t robot);
-    /// A keyed state topic read by one participant from every robot: one instance per robot.
+    /// Every robot's state of one keyed topic, for an observer: one instance per robot, in
+    /// every robot's partition.
     static TopicQos per_robot_state(int robots);
     /// A robot's chain messages to any robot, in the sender's partition. Transient-local with a
     /// deep history: a neighbour's reader may match this writer after its first samples to it.

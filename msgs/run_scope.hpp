@@ -22,6 +22,9 @@ struct RunScope {
     /// profile is named as the file is; empty: shared memory plus UDP, built in code (tests).
     std::string profile_file;
     bool statistics = false; ///< Fast DDS statistics topics (dds.statistics)
+    /// DDS Security (dds.security): the folder of the run's CA, governance, certificates and
+    /// permissions (launch/security.sh); empty: no security.
+    std::string security_dir;
     static constexpr const char* loopback = "127.0.0.1";
     bool spread() const { return interface != loopback; }
 };

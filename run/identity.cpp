@@ -71,6 +71,8 @@ dds::RunScope run_scope(const ScenarioConfig& config, const RunDir& dir)
     scope.id = id;
     scope.profile_file = dds_profile_path(config.dds.profile).string();
     scope.statistics = config.dds.statistics;
+    if (config.dds.security)
+        scope.security_dir = dir.security().string();
     return scope;
 }
 

@@ -17,6 +17,10 @@
 //                             the run drawn: a page with a time slider, PNGs at the milestones,
 //                             the milestones and every head height over time (launch/picture.py,
 //                             run by launch/swarm.sh and swarm-sim)
+//   security/                 under dds.security: the run's CA (ca.pem), signed governance
+//                             (governance.p7s), and per identity (robot-K, world, monitor) its
+//                             certificate NAME.pem, key NAME.key and signed permissions
+//                             NAME.permissions.p7s (launch/security.sh, run by launch/swarm.sh)
 //   world-summary.json        ticks, acknowledgements, the dead (swarm-world)
 //   heads.txt                 each robot's final head (swarm-sim, swarm-metrics --heads)
 //   result.json               the GLBS milestones (swarm-metrics)
@@ -51,6 +55,7 @@ public:
     std::filesystem::path trace() const { return m_root / "trace.tsv"; }
     std::filesystem::path fire_log() const { return m_root / "fire.jsonl"; }
     std::filesystem::path arena() const { return m_root / "arena.json"; }
+    std::filesystem::path security() const { return m_root / "security"; }
     std::filesystem::path world_summary() const { return m_root / "world-summary.json"; }
     std::filesystem::path heads() const { return m_root / "heads.txt"; }
     std::filesystem::path result() const { return m_root / "result.json"; }

@@ -90,6 +90,7 @@ swarm::dds::ParticipantOptions monitor_options(const Target& t,
     // A participant id above every robot's (robot k is k + 1), so that the swarm's probes find it.
     swarm::dds::ParticipantOptions o{t.scope, "swarm-monitor", t.robots + 3, t.robots + 8, t.robots + 2};
     o.listener = listener;
+    o.identity = swarm::dds::monitor_identity;
     return o;
 }
 

@@ -111,7 +111,7 @@ struct NodeAdapter::Impl {
                            });
                        }),
           chain_writer(participant, topics::chain, dds::TopicQos::chain_from(id)),
-          actuation_writer(participant, topics::actuation, dds::TopicQos{})
+          actuation_writer(participant, topics::actuation, dds::TopicQos::robot_state(id))
     {
         if (!restart)
             open_files();
@@ -406,8 +406,14 @@ std::unique_ptr<dds::Participant> container_participant(const ScenarioConfig& co
     if (last != first)
         name += "-" + std::to_string(last);
     const int participant_id = restarted ? restarted_participant_id(config, first) : static_cast<int>(first) + 1;
-    auto participant = std::make_unique<dds::Participant>(
-        dds::ParticipantOptions{run, name, participant_id, config.swarm.robots + 8, config.swarm.robots + 1});
+    dds::ParticipantOptions options{run, name, participant_id, config.swarm.robots + 8, config.swarm.robots + 1};
+    // A participant presents one certificate, and the permissions of one robot: under DDS
+    // Security a process holds one robot, or its permissions would let it write for several.
+    if (!run.security_dir.empty() && last != first)
+        throw dds::DdsError(name + ": dds.security is on: one robot per swarm-node process (--id), not --ids " +
+                            std::to_string(first) + "-" + std::to_string(last));
+    options.identity = dds::robot_identity(first);
+    auto participant = std::make_unique<dds::Participant>(options);
     std::fprintf(stderr, "%s: start-up: participant %d on domain %d, run %s\n", name.c_str(), participant_id,
                  run.domain, run.id.c_str());
     return participant;

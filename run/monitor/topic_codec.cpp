@@ -118,29 +118,22 @@ const std::vector<TopicCodec>& codecs()
         qos.depth = monitor_depth;
         return qos;
     };
+    const auto every_robot = [](int robots) {
+        auto qos = TopicQos::per_robot_state(robots);
+        qos.depth = monitor_depth;
+        return qos;
+    };
     const auto same_state = [](const auto&, int) { return TopicQos{}; };
     static const std::vector<TopicCodec> table = {
         codec<swarm_msgs::ClockTick, swarm_msgs::ClockTickPubSubType>(topics::tick, run_state, same_state),
         codec<swarm_msgs::Sensors, swarm_msgs::SensorsPubSubType>(
-            topics::sensors,
-            [](int robots) {
-                TopicQos qos;
-                qos.depth = monitor_depth;
-                qos.max_instances = robots;
-                qos.partition = dds::every_robot_partition;
-                return qos;
-            },
+            topics::sensors, every_robot,
             [](const swarm_msgs::Sensors& m, int) { return TopicQos::robot_state(m.robot_id()); },
             [](const swarm_msgs::Sensors& m, std::uint32_t robot) { return m.robot_id() == robot; }),
         codec<swarm_msgs::Links, swarm_msgs::LinksPubSubType>(topics::links, run_state, same_state),
         codec<swarm_msgs::Actuation, swarm_msgs::ActuationPubSubType>(
-            topics::actuation,
-            [](int robots) {
-                auto qos = TopicQos::per_robot_state(robots);
-                qos.depth = monitor_depth;
-                return qos;
-            },
-            [](const swarm_msgs::Actuation&, int robots) { return TopicQos::per_robot_state(robots); },
+            topics::actuation, every_robot,
+            [](const swarm_msgs::Actuation& m, int) { return TopicQos::robot_state(m.robot_id()); },
             [](const swarm_msgs::Actuation& m, std::uint32_t robot) { return m.robot_id() == robot; }),
         codec<swarm_msgs::WorldState, swarm_msgs::WorldStatePubSubType>(topics::world, run_state, same_state),
         codec<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType>(

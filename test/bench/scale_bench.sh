@@ -5,9 +5,10 @@
 # and chain bytes per sim s. Figures only: nothing is asserted. Each run is in a private network
 # namespace like the system tests (needs root); runs that fail are reported as such.
 #   test/bench/scale_bench.sh [--sizes 7,21,42,84,168] [--packs 1,auto,21] [--sim SECONDS] [--startup S]
+#                             [--set key=value ...]
 # A pack is robots per process, or auto for the launcher's choice; the table's pack column is the
-# most robots any process held. Defaults: all five sizes, one process per robot, 20 s of sim time,
-# 600 s startup timeout.
+# most robots any process held. --set goes to every run (e.g. dds.security=on; security_bench.sh).
+# Defaults: all five sizes, one process per robot, 20 s of sim time, 600 s startup timeout.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=${SWARM_BUILD_DIR:-$here/build}
@@ -15,13 +16,15 @@ sizes=7,21,42,84,168
 packs=1
 sim=20
 startup=600
+sets=()
 while [ $# -gt 0 ]; do
     case $1 in
         --sizes) sizes=$2; shift 2 ;;
         --packs) packs=$2; shift 2 ;;
         --sim) sim=$2; shift 2 ;;
         --startup) startup=$2; shift 2 ;;
-        -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        --set) sets+=(--set "$2"); shift 2 ;;
+        -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) echo "scale_bench.sh: unknown argument $1" >&2; exit 2 ;;
     esac
 done
@@ -72,7 +75,7 @@ bench_one() { # N PACK
         echo "status $?" >>"$dir.bench"
     ' bench "$dir" "$n" "$sim" "$here/launch/swarm.sh" --runs "$runs" --name "$name" ${pack_arg[@]+"${pack_arg[@]}"} \
         --set swarm.robots="$n" --set arena.area="$area" --set clock.duration="$sim" \
-        --set clock.startup_timeout="$startup" --set dds.domain=$((RANDOM % 200 + 10)) || true
+        --set clock.startup_timeout="$startup" --set dds.domain=$((RANDOM % 200 + 10)) ${sets[@]+"${sets[@]}"} || true
     local status wall per
     status=$(awk '$1 == "status" { print $2 }' "$dir.bench" 2>/dev/null)
     if [ "${status:-1}" != 0 ] || [ ! -s "$dir/world-summary.json" ]; then
@@ -103,7 +106,7 @@ bench_one() { # N PACK
         }'
 }
 
-echo "lockstep over Fast DDS, $sim s of sim time, $(nproc) cores, $(date -u +%F)"
+echo "lockstep over Fast DDS, $sim s of sim time, $(nproc) cores, $(date -u +%F)${sets[*]:+, ${sets[*]}}"
 printf "%5s %5s %8s %9s %10s %8s %12s %12s\n" N pack "ready s" "wall/sim" "µs CPU/rt" "MiB/rob" "samples/s" "chain B/s"
 IFS=, read -r -a size_list <<<"$sizes"
 IFS=, read -r -a pack_list <<<"$packs"

@@ -89,7 +89,7 @@ int main(int argc, char** argv)
         {"swarm/tick", &swarm_msgs_ClockTick_desc, 0, 0, 0, ""},
         {"swarm/sensors", &swarm_msgs_Sensors_desc, 1, 0, 0, ""},
         {"swarm/links", &swarm_msgs_Links_desc, 0, 0, 0, ""},
-        {"swarm/actuation", &swarm_msgs_Actuation_desc, 0, 0, 0, ""},
+        {"swarm/actuation", &swarm_msgs_Actuation_desc, 1, 0, 0, ""},
         {"swarm/world", &swarm_msgs_WorldState_desc, 0, 0, 0, ""},
         {"swarm/chain", &swarm_msgs_ChainMessage_desc, 1, 0, 0, ""},
     };

@@ -13,7 +13,11 @@ gtest_discover_tests(system_swarm TEST_PREFIX "system." PROPERTIES LABELS system
 add_executable(swarm-inject inject_main.cpp)
 target_link_libraries(swarm-inject PRIVATE swarm::node_dds swarm::chain_files swarm::identity swarm::config
                       swarm_warnings)
-add_dependencies(system_swarm swarm-inject swarm-sim swarm-keygen swarm-metrics swarm-monitor)
+add_dependencies(system_swarm swarm-inject swarm-intruder swarm-sim swarm-keygen swarm-metrics swarm-monitor)
+
+# A participant that tries to read and write every topic of a secured swarm (security_test.sh).
+add_executable(swarm-intruder intruder_main.cpp)
+target_link_libraries(swarm-intruder PRIVATE swarm::dds swarm::identity swarm::config swarm_warnings)
 
 # launch/sweep.sh end to end on a tiny grid (swarm-sim in-process: no DDS, no root).
 add_test(NAME sweep.end_to_end
@@ -56,6 +60,14 @@ add_test(NAME system.Interop.ACycloneDdsSubscriberBuiltFromTheIdlReadsEveryTopic
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(system.Interop.ACycloneDdsSubscriberBuiltFromTheIdlReadsEveryTopicOfALiveSwarm
                      PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 120)
+
+# DDS Security: a secured swarm puts the fire out as swarm-sim does while intruders try every
+# topic (test/system/security_test.sh, with swarm-intruder).
+add_test(NAME system.Security.ASecuredSwarmPutsTheFireOutAsInSwarmSimAndNoIntruderReadsOrWritesAnyTopic
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(system.Security.ASecuredSwarmPutsTheFireOutAsInSwarmSimAndNoIntruderReadsOrWritesAnyTopic
+                     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 180)
 
 # The picture of a run (launch/picture.py, run by swarm-sim): no DDS, no root.
 add_test(NAME picture.ThePageHasOneRobotElementPerRobotAndTheFireAndEveryMilestoneHasAFrame

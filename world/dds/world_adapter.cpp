@@ -29,39 +29,54 @@ struct Latest {
     bool restarted = false; ///< a restarted node's first acknowledgement came, not yet noted
 };
 
+dds::ParticipantOptions options(const ScenarioConfig& config, const dds::RunScope& run)
+{
+    dds::ParticipantOptions o{run, "swarm-world", 0, config.swarm.robots + 8, config.swarm.robots + 1};
+    o.identity = dds::world_identity;
+    return o;
+}
+
 } // namespace
 
 struct WorldAdapter::Impl {
     Impl(const ScenarioConfig& cfg, const dds::RunScope& run, World& w, TraceWriter& t, FireLog& f)
         : config(cfg), world(w), trace(t), fire_log(f), latest(static_cast<std::size_t>(cfg.swarm.robots)),
-          participant(dds::ParticipantOptions{run, "swarm-world", 0, cfg.swarm.robots + 8, cfg.swarm.robots + 1}),
-          keyed(dds::TopicQos::per_robot_state(cfg.swarm.robots)),
-          tick_writer(participant, topics::tick, dds::TopicQos{}),
+          participant(options(cfg, run)), tick_writer(participant, topics::tick, dds::TopicQos{}),
           links_writer(participant, topics::links, dds::TopicQos{}),
-          world_writer(participant, topics::world, dds::TopicQos{}),
-          actuation_reader(participant, topics::actuation, keyed, [this](swarm_msgs::Actuation&& a) {
-              const auto id = a.robot_id();
-              if (id >= latest.size())
-                  return; // not a robot of this run
-              mailbox.post([&] {
-                  auto& slot = latest[id];
-                  if (a.tick() < slot.tick)
-                      return; // late duplicate
-                  // Latched: later acknowledgements replace the message. No later one can replace
-                  // it in the reader's history before it is read (depth 1): the node sends its
-                  // next only after the next tick, which waits for this one.
-                  if (a.rejoin())
-                      slot.restarted = true;
-                  slot.tick = a.tick();
-                  slot.msg = std::move(a);
-                  slot.received = WallClock::now();
-              });
-          })
+          world_writer(participant, topics::world, dds::TopicQos{})
     {
-        // One writer per robot, each in that robot's partition: a sample reaches its robot only.
-        for (RobotId id = 0; id < latest.size(); ++id)
+        // One sensors writer and one actuation reader per robot, each in that robot's partition:
+        // a reading reaches its robot only, and a command is read only from the partition that
+        // DDS Security lets robot K alone write (docs/security.md).
+        for (RobotId id = 0; id < latest.size(); ++id) {
             sensors_writers.push_back(
                 std::make_unique<SensorsWriter>(participant, topics::sensors, dds::TopicQos::robot_state(id)));
+            actuation_readers.push_back(
+                std::make_unique<ActuationReader>(participant, topics::actuation, dds::TopicQos::robot_state(id),
+                                                  [this, id](swarm_msgs::Actuation&& a) { take(id, std::move(a)); }));
+        }
+    }
+
+    /// Robot `id`'s command, read from its partition: one that names another robot is refused.
+    void take(RobotId id, swarm_msgs::Actuation&& a)
+    {
+        mailbox.post([&] {
+            if (a.robot_id() != id) {
+                ++foreign_actuations;
+                return;
+            }
+            auto& slot = latest[id];
+            if (a.tick() < slot.tick)
+                return; // late duplicate
+            // Latched: later acknowledgements replace the message. No later one can replace
+            // it in the reader's history before it is read (depth 1): the node sends its
+            // next only after the next tick, which waits for this one.
+            if (a.rejoin())
+                slot.restarted = true;
+            slot.tick = a.tick();
+            slot.msg = std::move(a);
+            slot.received = WallClock::now();
+        });
     }
 
     void publish(const std::vector<swarm_msgs::ChainCount>& chain_counts, bool final_tick);
@@ -78,14 +93,15 @@ struct WorldAdapter::Impl {
     Mailbox mailbox;
     std::vector<Latest> latest; ///< guarded by mailbox
     dds::Participant participant;
-    dds::TopicQos keyed;
     dds::Writer<swarm_msgs::ClockTick, swarm_msgs::ClockTickPubSubType> tick_writer;
     using SensorsWriter = dds::Writer<swarm_msgs::Sensors, swarm_msgs::SensorsPubSubType>;
     std::vector<std::unique_ptr<SensorsWriter>> sensors_writers; ///< by robot id
     dds::Writer<swarm_msgs::Links, swarm_msgs::LinksPubSubType> links_writer;
     dds::Writer<swarm_msgs::WorldState, swarm_msgs::WorldStatePubSubType> world_writer;
-    dds::Reader<swarm_msgs::Actuation, swarm_msgs::ActuationPubSubType> actuation_reader;
-    std::vector<Behaviour> behaviour; ///< last reported per robot, for the trace and monitors
+    using ActuationReader = dds::Reader<swarm_msgs::Actuation, swarm_msgs::ActuationPubSubType>;
+    std::vector<std::unique_ptr<ActuationReader>> actuation_readers; ///< by robot id
+    std::uint64_t foreign_actuations = 0; ///< commands in one robot's partition naming another; guarded by mailbox
+    std::vector<Behaviour> behaviour;     ///< last reported per robot, for the trace and monitors
 };
 
 WorldAdapter::WorldAdapter(const ScenarioConfig& config, const dds::RunScope& run, World& world, TraceWriter& trace,
@@ -275,6 +291,10 @@ RunSummary WorldAdapter::run()
         summary.ticks = s.world.tick();
     }
     summary.wall_seconds = seconds_since(start);
+    {
+        std::lock_guard lock(s.mailbox.mutex());
+        summary.invalid_actuations += s.foreign_actuations;
+    }
     s.publish(chain_counts, true);
     // Reliable delivery of the final tick (nodes exit on it) and the final state (monitors print
     // it) before the participant goes away.

@@ -1,5 +1,5 @@
 // The named TopicQos factories: a robot's sensors reach that robot's partition and no other, its
-// chain messages leave from its own, an inbox or observer pattern matches every robot's, and the
+// chain messages and its actuation leave from its own, an inbox or observer pattern matches every robot's, and the
 // chain topics keep what they must.
 #include "msgs/participant.hpp"
 
@@ -54,7 +54,7 @@ TEST(TopicQos, TheObserversPatternMatchesEveryRobotsPartitionAndOnlyThose)
         EXPECT_TRUE(partition_matches(every_robot_partition, robot_partition(k))) << k;
     EXPECT_FALSE(partition_matches(every_robot_partition, "")) << "the default partition's topics";
     EXPECT_FALSE(partition_matches(every_robot_partition, TopicQos{}.partition));
-    EXPECT_FALSE(partition_matches(every_robot_partition, TopicQos::per_robot_state(21).partition));
+    EXPECT_EQ(TopicQos::per_robot_state(21).partition, every_robot_partition);
 }
 
 TEST(TopicQos, ChainMessagesAreKeptDeepForAReaderThatMatchesLate)
@@ -78,12 +78,15 @@ TEST(TopicQos, AChainObserverIsVolatileSoItCountsOnlyTheTrafficSinceItJoined)
     EXPECT_FALSE(TopicQos::chain_observer().transient_local);
 }
 
-TEST(TopicQos, APerRobotStateKeepsOneInstancePerRobotInTheDefaultPartition)
+TEST(TopicQos, AnObserverOfEveryRobotsStateKeepsOneInstancePerRobotInEveryRobotsPartition)
 {
+    // A robot's actuation is in its own partition, which DDS Security lets it alone write
+    // (docs/security.md): an observer of every robot's state reads them all.
     const auto q = TopicQos::per_robot_state(21);
     EXPECT_EQ(q.max_instances, 21);
     EXPECT_TRUE(q.transient_local);
-    EXPECT_EQ(q.partition, "");
+    for (const std::uint32_t k : some_robots)
+        EXPECT_TRUE(partition_matches(q.partition, robot_partition(k))) << k;
 }
 
 } // namespace
