@@ -29,6 +29,22 @@ void write(JsonWriter& w, const std::vector<swarm_msgs::ChainCount>& counts)
     w.end_array();
 }
 
+void write(JsonWriter& w, const swarm_msgs::AttestationMsg& a)
+{
+    w.begin_object().key("fire").value(a.fire()).key("subject").value(to_hex(a.subject()));
+    w.key("attester").value(to_hex(a.attester())).key("time_ms").value(static_cast<std::uint64_t>(a.time_ms()));
+    w.key("x_mm").value(a.x_mm()).key("y_mm").value(a.y_mm()).key("signature").value(to_hex(a.signature()));
+    w.end_object();
+}
+
+void write(JsonWriter& w, const std::vector<swarm_msgs::AttestationMsg>& attestations)
+{
+    w.begin_array();
+    for (const auto& a : attestations)
+        write(w, a);
+    w.end_array();
+}
+
 void write(JsonWriter& w, const swarm_msgs::TransactionMsg& t)
 {
     w.begin_object()
@@ -46,7 +62,9 @@ void write(JsonWriter& w, const swarm_msgs::TransactionMsg& t)
         .value(t.fire())
         .key("signature")
         .value(to_hex(t.signature()))
-        .end_object();
+        .key("attestations");
+    write(w, t.attestations());
+    w.end_object();
 }
 
 void write(JsonWriter& w, const std::vector<swarm_msgs::TransactionMsg>& transactions)
@@ -168,7 +186,13 @@ std::string to_json(const swarm_msgs::ChainMessage& msg)
     w.key("locator").begin_array();
     for (const auto& h : msg.locator())
         w.value(to_hex(h.value()));
-    w.end_array().key("max_blocks").value(msg.max_blocks()).end_object();
+    w.end_array().key("max_blocks").value(msg.max_blocks());
+    w.key("attestation_requests").begin_array();
+    for (const auto& r : msg.attestation_requests())
+        w.begin_object().key("fire").value(r.fire()).key("subject").value(to_hex(r.subject())).end_object();
+    w.end_array().key("attestations");
+    write(w, msg.attestations());
+    w.end_object();
     return w.str();
 }
 

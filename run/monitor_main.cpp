@@ -140,8 +140,8 @@ template <class Step> void loop(double seconds, Step step)
 
 const char* kind_name(int k)
 {
-    static const char* names[] = {"status", "block", "tx", "get_blocks", "blocks"};
-    return k >= 0 && k < 5 ? names[k] : "?";
+    static const char* names[] = {"status", "block", "tx", "get_blocks", "blocks", "attest?", "attested"};
+    return k >= 0 && k < static_cast<int>(std::size(names)) ? names[k] : "?";
 }
 
 int summary(const Target& t, double seconds)

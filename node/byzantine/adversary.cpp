@@ -14,6 +14,10 @@ namespace {
 /// Transactions the spammer adds per tick, while its own pool has room (TxPoolLimits).
 constexpr std::size_t spam_per_tick = 16;
 constexpr std::size_t own_pool_room = 64;
+/// How often a false arrival is claimed again while it does not count (its ticks, and its
+/// attestations' age: those of the last round of asking).
+constexpr Tick claim_every = 20;
+constexpr chain::TimestampMs claim_every_ms = 2'000;
 
 bool sealed_by(const chain::Block& block, const chain::Address& who) { return block.header.sealer == who; }
 
@@ -24,7 +28,7 @@ Adversary::Adversary(ByzantineKind kind, chain::Genesis genesis, chain::KeyPair 
 {
 }
 
-void Adversary::before_step(sync::SyncNode& node, const SensorReadings& sensors, Deeds& deeds,
+void Adversary::before_step(sync::SyncNode& node, const SensorReadings& sensors, chain::TimestampMs now, Deeds& deeds,
                             std::vector<std::string>& requests)
 {
     if (m_kind == ByzantineKind::false_fire && !m_lied) {
@@ -35,6 +39,10 @@ void Adversary::before_step(sync::SyncNode& node, const SensorReadings& sensors,
         m_lied = true;
         deeds.emplace_back("false_fire", 1);
         requests.emplace_back("report_fire");
+        return;
+    }
+    if (m_kind == ByzantineKind::false_arrival) {
+        claim_arrival(node, sensors.tick, now, deeds, requests);
         return;
     }
     if (m_kind != ByzantineKind::spam)
@@ -48,6 +56,22 @@ void Adversary::before_step(sync::SyncNode& node, const SensorReadings& sensors,
     }
     if (sent > 0)
         deeds.emplace_back("spammed", sent);
+}
+
+void Adversary::claim_arrival(sync::SyncNode& node, Tick tick, chain::TimestampMs now, Deeds& deeds,
+                              std::vector<std::string>& requests)
+{
+    const auto& contract = node.tree().head_state().contract();
+    const auto fire = contract.counted_fire();
+    if (!fire || !fire->async_switched() || fire->sync_ready() || !contract.in_r_async(fire->id, m_key.address()) ||
+        contract.has_arrived(fire->id, m_key.address()) || (m_claimed && tick < *m_claimed + claim_every))
+        return;
+    (void)node.submit(
+        chain::ConfirmArrival{fire->id, node.attestations(fire->id, now > claim_every_ms ? now - claim_every_ms : 0)});
+    node.request_attestations(fire->id);
+    m_claimed = tick;
+    deeds.emplace_back("false_arrival", 1);
+    requests.emplace_back("confirm_arrival");
 }
 
 sync::ChainMessage Adversary::extra(const sync::SyncNode& node, RobotId to, Tick tick, sync::Payload payload)
@@ -139,7 +163,8 @@ void Adversary::after_step(const sync::SyncNode& node, Tick tick, chain::Timesta
         break;
     }
     case ByzantineKind::spam:
-    case ByzantineKind::false_fire: break;
+    case ByzantineKind::false_fire:
+    case ByzantineKind::false_arrival: break;
     }
 }
 

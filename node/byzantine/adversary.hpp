@@ -13,7 +13,10 @@
 //   false_fire   at its first tick it reports a fire where it stands, where it sees none. The
 //                defence: glbs.witnesses = 2, a fire counts only once a second robot reports it
 //                from its own sighting.
-// (A false arrival comes next, with its defence: a neighbour's signed range-and-bearing attestation.)
+//   false_arrival  as soon as its chain puts it in R_async, and every 2 s until its arrival
+//                counts, it confirms its arrival wherever it is, with whatever attestations its
+//                neighbours gave it. The defence: glbs.witnesses = 2, an arrival counts only with
+//                a neighbour's signed range-and-bearing attestation that it is at the fire.
 #include "common/robot_io.hpp"
 #include "config/scenario.hpp"
 #include "node/chain/genesis.hpp"
@@ -21,6 +24,7 @@
 #include "node/sync/sync_node.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,7 +43,7 @@ public:
     /// Before the node's step: what the adversary submits through it (spam, a false report). A
     /// lie the controller could have told goes into `requests` too, as the controller's would
     /// (the metrics read the requests: a false report is the run's first report, t_a1).
-    void before_step(sync::SyncNode& node, const SensorReadings& sensors, Deeds& deeds,
+    void before_step(sync::SyncNode& node, const SensorReadings& sensors, chain::TimestampMs now, Deeds& deeds,
                      std::vector<std::string>& requests);
     /// After the node's step: rewrites its outbox. `neighbours` are the peers of this tick,
     /// sorted; `report` says which blocks the node sealed. Added messages take sequence numbers
@@ -51,12 +55,15 @@ public:
 private:
     sync::ChainMessage extra(const sync::SyncNode& node, RobotId to, Tick tick, sync::Payload payload);
     chain::Block forged(const chain::Block& own) const;
+    void claim_arrival(sync::SyncNode& node, Tick tick, chain::TimestampMs now, Deeds& deeds,
+                       std::vector<std::string>& requests);
 
     ByzantineKind m_kind;
     chain::Genesis m_genesis;
     chain::KeyPair m_key;
     std::uint32_t m_seq = 0x8000'0000u;
-    bool m_lied = false; ///< false_fire: the report went out
+    bool m_lied = false;           ///< false_fire: the report went out
+    std::optional<Tick> m_claimed; ///< false_arrival: the tick of its last claim
 };
 
 } // namespace swarm::byzantine

@@ -87,6 +87,7 @@ std::string_view to_string(CallError e)
     case CallError::duplicate_arrival: return "duplicate_arrival";
     case CallError::already_ready: return "already_ready";
     case CallError::not_corroborated: return "not_corroborated";
+    case CallError::not_attested: return "not_attested";
     }
     return "unknown";
 }
@@ -128,7 +129,7 @@ Result<std::vector<Event>, CallError> GlbsContract::apply(const Address& from, c
     return std::visit(Overloaded{
                           [&](const ReportFire& c) { return report(from, c.location, block); },
                           [&](const ConfirmFire& c) { return confirm(from, c.fire, block); },
-                          [&](const ConfirmArrival& c) { return arrive(from, c.fire, block); },
+                          [&](const ConfirmArrival& c) { return arrive(from, c, block); },
                       },
                       call);
 }
@@ -197,8 +198,10 @@ void GlbsContract::confirm_unchecked(Fire& fire, FireId id, const Address& from,
     }
 }
 
-Result<std::vector<Event>, CallError> GlbsContract::arrive(const Address& from, FireId id, const BlockStamp& block)
+Result<std::vector<Event>, CallError> GlbsContract::arrive(const Address& from, const ConfirmArrival& call,
+                                                           const BlockStamp& block)
 {
+    const FireId id = call.fire;
     if (id >= m_fires.size())
         return CallError::unknown_fire;
     Fire& fire = m_fires[id];
@@ -212,6 +215,8 @@ Result<std::vector<Event>, CallError> GlbsContract::arrive(const Address& from, 
     // ready block's facts final.
     if (fire.ready)
         return CallError::already_ready;
+    if (!attested(fire, call, block))
+        return CallError::not_attested;
 
     fire.arrivals.push_back(from);
     std::vector<Event> events{ArrivalConfirmed{id, from, count_of(fire.arrivals)}};
@@ -240,6 +245,20 @@ TimestampMs GlbsContract::trigger_of(const BlockStamp& ready) const
 const GlbsContract::Fire* GlbsContract::find(FireId id) const { return id < m_fires.size() ? &m_fires[id] : nullptr; }
 
 bool GlbsContract::corroborated(const Fire& fire) const { return fire.reporters.size() >= m_params.witnesses; }
+
+bool GlbsContract::attested(const Fire& fire, const ConfirmArrival& call, const BlockStamp& block) const
+{
+    // Who signed each attestation, about whom and which fire, was checked with the transaction
+    // (chain::check); here, what they say: the caller near the fire, lately.
+    const auto radius = static_cast<std::uint64_t>(m_params.same_fire_radius_mm);
+    std::uint32_t good = 0;
+    for (const auto& a : call.attestations)
+        if (a.time_ms <= block.timestamp_ms &&
+            block.timestamp_ms - a.time_ms <= ContractParams::attestation_max_age_ms &&
+            distance_sq(a.subject_at, fire.location) <= radius * radius)
+            ++good;
+    return good + 1 >= m_params.witnesses;
+}
 
 std::optional<FireView> GlbsContract::counted_fire() const
 {

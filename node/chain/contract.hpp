@@ -30,6 +30,9 @@ enum class CallError {
     duplicate_arrival,      ///< the caller already confirmed its arrival at this fire
     already_ready,          ///< the S-GLBS is ready: an arrival would not change R_sync
     not_corroborated,       ///< a confirmation of a fire fewer than `witnesses` robots reported
+    /// an arrival with fewer than `witnesses` − 1 attestations that put the caller at the fire
+    /// (within same_fire_radius_mm, at most attestation_max_age_ms before the block)
+    not_attested,
 };
 std::string_view to_string(CallError e);
 
@@ -161,7 +164,9 @@ private:
     Result<std::vector<Event>, CallError> report(const Address& from, const Location& location,
                                                  const BlockStamp& block);
     Result<std::vector<Event>, CallError> confirm(const Address& from, FireId id, const BlockStamp& block);
-    Result<std::vector<Event>, CallError> arrive(const Address& from, FireId id, const BlockStamp& block);
+    Result<std::vector<Event>, CallError> arrive(const Address& from, const ConfirmArrival& call,
+                                                 const BlockStamp& block);
+    bool attested(const Fire& fire, const ConfirmArrival& call, const BlockStamp& block) const;
     void confirm_unchecked(Fire& fire, FireId id, const Address& from, const BlockStamp& block,
                            std::vector<Event>& events);
     std::vector<Address> extinguishers_of(const Fire& fire) const;

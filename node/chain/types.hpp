@@ -37,8 +37,24 @@ struct ConfirmFire {
     FireId fire = 0;
     friend bool operator==(const ConfirmFire&, const ConfirmFire&) = default;
 };
+/// A neighbour's signed word that it saw `subject` at `subject_at` (issue 13's defence against a
+/// false arrival): its range-and-bearing reading of the subject, which the attester turns into
+/// the common frame with its own pose. The signature (transaction.hpp attestation_payload())
+/// covers every other field.
+struct Attestation {
+    FireId fire = 0;
+    Address subject{};
+    Address attester{};
+    TimestampMs time_ms = 0; ///< the sim time of the reading
+    Location subject_at;
+    Signature signature{};
+    friend bool operator==(const Attestation&, const Attestation&) = default;
+};
 struct ConfirmArrival {
     FireId fire = 0;
+    /// Neighbours' attestations that the caller is at the fire: none in the paper's protocol;
+    /// witnesses − 1 of them, from distinct robots, with glbs.witnesses > 1.
+    std::vector<Attestation> attestations{};
     friend bool operator==(const ConfirmArrival&, const ConfirmArrival&) = default;
 };
 using Call = std::variant<ReportFire, ConfirmFire, ConfirmArrival>;
@@ -52,11 +68,14 @@ struct ContractParams {
     /// A report within this distance of a known fire is that fire again (two robots that find
     /// the same fire before either hears of the other's report), and counts as a confirmation.
     std::uint32_t same_fire_radius_mm = 600;
-    /// Issue 13's defence against a false fire: a fire counts (can be confirmed, is the one the
-    /// swarm acts on) only once this many robots reported it, each from its own sighting. 1 is
-    /// the paper's protocol. At 1 it adds nothing to the genesis or state encodings, so chains
-    /// of the paper's protocol keep their hashes.
+    /// Issue 13's defence against lies that are valid transactions: a fire counts (can be
+    /// confirmed, is the one the swarm acts on) only once this many robots reported it, each
+    /// from its own sighting; an arrival counts only with witnesses − 1 neighbours' attestations
+    /// that the caller is within same_fire_radius_mm of the fire, none older than
+    /// attestation_max_age_ms at the block. 1 is the paper's protocol. At 1 it adds nothing to
+    /// the genesis or state encodings, so chains of the paper's protocol keep their hashes.
     std::uint32_t witnesses = 1;
+    static constexpr TimestampMs attestation_max_age_ms = 5'000;
     std::uint32_t r_sync() const { return r_est + delta_r_sync; }
     std::uint32_t r_async() const { return r_sync() + delta_r_async; }
     friend bool operator==(const ContractParams&, const ContractParams&) = default;

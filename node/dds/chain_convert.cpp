@@ -13,6 +13,24 @@ constexpr std::size_t max_answer_blocks = 256;
 
 template <std::size_t N> void put(std::array<std::uint8_t, N>& out, const std::array<std::uint8_t, N>& in) { out = in; }
 
+swarm_msgs::AttestationMsg to_msg(const Attestation& a)
+{
+    swarm_msgs::AttestationMsg m;
+    m.fire(a.fire);
+    m.subject(a.subject);
+    m.attester(a.attester);
+    m.time_ms(a.time_ms);
+    m.x_mm(a.subject_at.x_mm);
+    m.y_mm(a.subject_at.y_mm);
+    m.signature(a.signature);
+    return m;
+}
+
+Attestation from_msg(const swarm_msgs::AttestationMsg& m)
+{
+    return Attestation{m.fire(), m.subject(), m.attester(), m.time_ms(), Location{m.x_mm(), m.y_mm()}, m.signature()};
+}
+
 swarm_msgs::TransactionMsg to_msg(const Transaction& tx)
 {
     swarm_msgs::TransactionMsg m;
@@ -31,6 +49,8 @@ swarm_msgs::TransactionMsg to_msg(const Transaction& tx)
             } else {
                 m.call(2);
                 m.fire(call.fire);
+                for (const auto& a : call.attestations)
+                    m.attestations().push_back(to_msg(a));
             }
         },
         tx.call);
@@ -38,19 +58,32 @@ swarm_msgs::TransactionMsg to_msg(const Transaction& tx)
     return m;
 }
 
-Result<Transaction, WireError> from_msg(const swarm_msgs::TransactionMsg& m)
+Result<Call, WireError> call_of(const swarm_msgs::TransactionMsg& m)
 {
-    Transaction tx;
-    tx.from = m.from();
-    tx.nonce = m.nonce();
+    // Only an arrival carries attestations: others would be dropped here, unsigned, unseen.
+    if (m.call() != 2 && !m.attestations().empty())
+        return WireError::wrong_count;
     switch (m.call()) {
-    case 0: tx.call = ReportFire{Location{m.x_mm(), m.y_mm()}}; break;
-    case 1: tx.call = ConfirmFire{m.fire()}; break;
-    case 2: tx.call = ConfirmArrival{m.fire()}; break;
+    case 0: return Call{ReportFire{Location{m.x_mm(), m.y_mm()}}};
+    case 1: return Call{ConfirmFire{m.fire()}};
+    case 2: {
+        if (m.attestations().size() > max_attestations)
+            return WireError::oversized;
+        ConfirmArrival a{m.fire(), {}};
+        for (const auto& am : m.attestations())
+            a.attestations.push_back(from_msg(am));
+        return Call{std::move(a)};
+    }
     default: return WireError::unknown_call;
     }
-    tx.signature = m.signature();
-    return tx;
+}
+
+Result<Transaction, WireError> from_msg(const swarm_msgs::TransactionMsg& m)
+{
+    auto call = call_of(m);
+    if (!call)
+        return call.error();
+    return Transaction{m.from(), m.nonce(), std::move(call).value(), m.signature()};
 }
 
 swarm_msgs::BlockMsg to_msg(const Block& b)
@@ -135,10 +168,19 @@ swarm_msgs::ChainMessage to_msg(const sync::ChainMessage& m)
                     msg.locator().push_back(hm);
                 }
                 msg.max_blocks(p.max_blocks);
-            } else {
+            } else if constexpr (std::is_same_v<P, sync::Blocks>) {
                 msg.kind(4);
                 for (const auto& b : p.blocks)
                     msg.blocks().push_back(to_msg(b));
+            } else if constexpr (std::is_same_v<P, sync::AttestationRequest>) {
+                msg.kind(5);
+                swarm_msgs::AttestationRequestMsg r;
+                r.fire(p.fire);
+                r.subject(p.subject);
+                msg.attestation_requests().push_back(r);
+            } else {
+                msg.kind(6);
+                msg.attestations().push_back(to_msg(p.attestation));
             }
         },
         m.payload);
@@ -197,6 +239,17 @@ Result<sync::ChainMessage, WireError> from_msg(const swarm_msgs::ChainMessage& m
         m.payload = std::move(answer);
         break;
     }
+    case 5:
+        if (msg.attestation_requests().size() != 1)
+            return WireError::wrong_count;
+        m.payload =
+            sync::AttestationRequest{msg.attestation_requests()[0].fire(), msg.attestation_requests()[0].subject()};
+        break;
+    case 6:
+        if (msg.attestations().size() != 1)
+            return WireError::wrong_count;
+        m.payload = sync::AttestationAnswer{from_msg(msg.attestations()[0])};
+        break;
     default: return WireError::unknown_kind;
     }
     return m;

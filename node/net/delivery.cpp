@@ -59,6 +59,11 @@ std::size_t encoded_size(const sync::ChainMessage& message)
                                       return chain::encode(p.tx).size();
                                   else if constexpr (std::is_same_v<P, sync::GetBlocks>)
                                       return 4 + hash_bytes * p.locator.size() + 4;
+                                  else if constexpr (std::is_same_v<P, sync::AttestationRequest>)
+                                      return 4 + p.subject.size();
+                                  else if constexpr (std::is_same_v<P, sync::AttestationAnswer>)
+                                      return chain::attestation_payload(0, p.attestation).size() +
+                                             p.attestation.signature.size();
                                   else {
                                       std::size_t bytes = 4;
                                       for (const auto& b : p.blocks)

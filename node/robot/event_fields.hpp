@@ -71,6 +71,8 @@ namespace swarm::robot::values {
 inline constexpr std::string_view report_fire = "report_fire";
 inline constexpr std::string_view confirm_fire = "confirm_fire";
 inline constexpr std::string_view confirm_arrival = "confirm_arrival";
+/// An arrival that waits for neighbours' attestations (glbs.witnesses > 1): asked for, not sent.
+inline constexpr std::string_view ask_attestations = "ask_attestations";
 
 inline constexpr std::string_view fire_known = "fire_known";
 inline constexpr std::string_view confirmed = "confirmed";

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace swarm::robot {
 
@@ -31,7 +32,8 @@ RobotNode::RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis
                                                    static_cast<std::size_t>(config.swarm.robots))
                     : std::nullopt),
       m_chain(genesis, id, static_cast<std::size_t>(config.swarm.robots), key,
-              Rng(config.seed, rng_stream::sealer_base + id), sync_params(config))
+              Rng(config.seed, rng_stream::sealer_base + id), sync_params(config)),
+      m_witnesses(genesis.contract.witnesses)
 {
     for (const auto& b : config.byzantine)
         if (b.robot == static_cast<int>(id))
@@ -92,10 +94,28 @@ chain::Call to_call(const controller::ChainRequest& r)
         return chain::ReportFire{chain::Location{static_cast<std::int32_t>(std::llround(r.location.x() * 1000.0)),
                                                  static_cast<std::int32_t>(std::llround(r.location.y() * 1000.0))}};
     case Kind::confirm_fire: return chain::ConfirmFire{r.fire};
-    case Kind::confirm_arrival: return chain::ConfirmArrival{r.fire};
+    case Kind::confirm_arrival: return chain::ConfirmArrival{r.fire, {}};
     }
     return chain::ConfirmFire{r.fire};
 }
+
+/// Where this robot's range-and-bearing sensor puts each neighbour in the common frame, to the
+/// millimetre: what it attests when a neighbour asks (issue 13).
+std::map<RobotId, chain::Location> sightings(const SensorReadings& s)
+{
+    const auto mm = [](double m) { return static_cast<std::int32_t>(std::llround(m * 1000.0)); };
+    std::map<RobotId, chain::Location> out;
+    for (const auto& n : s.neighbours) {
+        const double a = s.pose.theta + n.bearing;
+        out[n.id] = chain::Location{mm(s.pose.x + n.range * std::cos(a)), mm(s.pose.y + n.range * std::sin(a))};
+    }
+    return out;
+}
+
+/// Answers older than this are from an earlier round of asking: the contract takes an
+/// attestation up to ContractParams::attestation_max_age_ms before the block, and the rest of
+/// that age is for the arrival to reach a block.
+constexpr chain::TimestampMs fresh_attestation_ms = 1'000;
 
 std::string request_name(const controller::ChainRequest& r)
 {
@@ -131,6 +151,32 @@ std::vector<std::string> new_facts(const controller::GlbsView& before, const con
 
 } // namespace
 
+void RobotNode::request(const controller::ChainRequest& r, RobotEvents& events)
+{
+    if (r.kind == controller::ChainRequest::Kind::confirm_arrival && m_witnesses > 1) {
+        m_arrival_wanted = r.fire;
+        m_chain.request_attestations(r.fire);
+        events.requests.emplace_back(values::ask_attestations);
+        return;
+    }
+    m_chain.submit(to_call(r));
+    events.requests.push_back(request_name(r));
+}
+
+void RobotNode::send_attested_arrival(chain::TimestampMs now, RobotEvents& events)
+{
+    if (!m_arrival_wanted)
+        return;
+    auto attestations =
+        m_chain.attestations(*m_arrival_wanted, now > fresh_attestation_ms ? now - fresh_attestation_ms : 0);
+    if (attestations.size() + 1 < m_witnesses)
+        return; // the controller asks again after its resend period
+    attestations.resize(m_witnesses - 1);
+    m_chain.submit(chain::ConfirmArrival{*m_arrival_wanted, std::move(attestations)});
+    events.requests.emplace_back(values::confirm_arrival);
+    m_arrival_wanted.reset();
+}
+
 RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::ChainMessage> inbox)
 {
     // The range-and-bearing neighbours are exactly this robot's links of this tick.
@@ -152,7 +198,9 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     sync::StepReport report;
     RobotStep out;
     for (auto& adversary : m_adversaries)
-        adversary.before_step(m_chain, sensors, events.byzantine, events.requests);
+        adversary.before_step(m_chain, sensors, now, events.byzantine, events.requests);
+    if (m_witnesses > 1)
+        m_chain.see(sightings(sensors));
     out.outbox = m_chain.step(sensors.tick, now, neighbours, std::move(inbox), report);
     for (auto& adversary : m_adversaries)
         adversary.after_step(m_chain, sensors.tick, now, neighbours, report, out.outbox, events.byzantine);
@@ -161,10 +209,9 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     auto view = glbs_view(m_chain.tree().head_state(), m_chain.address());
     mark_pending(view, m_chain.pool().pending(m_chain.address()));
     auto decision = m_controller.step(sensors, view);
-    for (const auto& request : decision.requests) {
-        m_chain.submit(to_call(request));
-        events.requests.push_back(request_name(request));
-    }
+    send_attested_arrival(now, events);
+    for (const auto& r : decision.requests)
+        request(r, events);
     events.glbs = new_facts(m_view, view);
     events.glbs_lost = new_facts(view, m_view);
     // The blocks that switched the A-GLBS and made the S-GLBS ready change in a reorg even while

@@ -48,6 +48,11 @@ public:
     RobotId id() const { return m_id; }
 
 private:
+    /// The controller's request, or for an arrival under glbs.witnesses > 1, a round of asking
+    /// neighbours to attest it (sent by send_attested_arrival() once they answered).
+    void request(const controller::ChainRequest& request, RobotEvents& events);
+    void send_attested_arrival(chain::TimestampMs now, RobotEvents& events);
+
     RobotId m_id;
     chain::TimestampMs m_tick_ms;
     controller::Controller m_controller;
@@ -57,8 +62,12 @@ private:
     sync::SyncNode m_chain;
     /// The faulty mind of a Byzantine robot (config `byzantine`), one per kind; empty: honest.
     std::vector<byzantine::Adversary> m_adversaries;
-    controller::GlbsView m_view; ///< as of the previous tick
-    GlbsBlocks m_blocks;         ///< the head's switch and ready blocks, previous tick
+    /// glbs.witnesses (the genesis's): above 1, an arrival goes out only with witnesses − 1
+    /// neighbours' attestations, and this robot attests what its own sensor sees.
+    std::uint32_t m_witnesses;
+    std::optional<chain::FireId> m_arrival_wanted; ///< asked for attestations, not yet sent
+    controller::GlbsView m_view;                   ///< as of the previous tick
+    GlbsBlocks m_blocks;                           ///< the head's switch and ready blocks, previous tick
     Actuation m_last_actuation;
 };
 

@@ -44,7 +44,21 @@ struct Blocks {
     friend bool operator==(const Blocks&, const Blocks&) = default;
 };
 
-using Payload = std::variant<Status, NewBlock, NewTransaction, GetBlocks, Blocks>;
+/// "Attest that you see me" (issue 13's defence against a false arrival): sent by a robot that
+/// reached `fire` to its neighbours. `subject` is the sender's address, which the answer signs.
+struct AttestationRequest {
+    chain::FireId fire = 0;
+    chain::Address subject{};
+    friend bool operator==(const AttestationRequest&, const AttestationRequest&) = default;
+};
+/// The answer of a neighbour whose range-and-bearing sensor sees the requester.
+struct AttestationAnswer {
+    chain::Attestation attestation;
+    friend bool operator==(const AttestationAnswer&, const AttestationAnswer&) = default;
+};
+
+using Payload =
+    std::variant<Status, NewBlock, NewTransaction, GetBlocks, Blocks, AttestationRequest, AttestationAnswer>;
 
 /// One message from one robot to one linked neighbour, sent during `tick`. `seq` counts the
 /// sender's messages across all destinations; receivers process in (sender, seq) order.

@@ -31,10 +31,16 @@ chain::Bytes content(const Payload& payload)
                 for (const Hash& h : p.locator)
                     out.fixed(h);
                 out.u32(p.max_blocks);
-            } else {
+            } else if constexpr (std::is_same_v<P, Blocks>) {
                 out.count(p.blocks.size());
                 for (const Block& b : p.blocks)
                     out.bytes(chain::encode(b));
+            } else if constexpr (std::is_same_v<P, AttestationRequest>) {
+                out.u32(p.fire);
+                out.fixed(p.subject);
+            } else {
+                out.bytes(chain::attestation_payload(0, p.attestation));
+                out.fixed(p.attestation.signature);
             }
         },
         payload);
@@ -53,6 +59,7 @@ std::string_view to_string(DropReason r)
     case DropReason::invalid_block: return "invalid_block";
     case DropReason::invalid_transaction: return "invalid_transaction";
     case DropReason::unsolicited: return "unsolicited";
+    case DropReason::invalid_attestation: return "invalid_attestation";
     }
     return "unknown";
 }
@@ -111,6 +118,12 @@ std::vector<ChainMessage> SyncNode::step(Tick tick, chain::TimestampMs now, cons
         report.sent.push_back(std::move(tx));
     }
     m_submitted.clear();
+    if (m_attestations_wanted) {
+        for (const RobotId n : m_neighbours)
+            send(n, AttestationRequest{*m_attestations_wanted, m_key.address()});
+        m_attestations_asked.insert(*m_attestations_wanted);
+        m_attestations_wanted.reset();
+    }
 
     seal_if_due(report);
     // Last, so that a greeting or beacon names the head this step ended on.
@@ -169,8 +182,12 @@ void SyncNode::receive(const std::vector<ChainMessage>& inbox, StepReport& repor
                     on_new_transaction(from, p.tx, report);
                 else if constexpr (std::is_same_v<P, GetBlocks>)
                     on_get_blocks(from, p);
-                else
+                else if constexpr (std::is_same_v<P, Blocks>)
                     on_blocks(from, p, report);
+                else if constexpr (std::is_same_v<P, AttestationRequest>)
+                    on_attestation_request(from, p);
+                else
+                    on_attestation(from, p.attestation, report);
             },
             msg->payload);
     }
@@ -243,6 +260,48 @@ void SyncNode::send(RobotId to, Payload payload)
 {
     if (is_neighbour(to))
         m_outbox[to].push_back(std::move(payload));
+}
+
+void SyncNode::request_attestations(chain::FireId fire) { m_attestations_wanted = fire; }
+
+std::vector<chain::Attestation> SyncNode::attestations(chain::FireId fire, chain::TimestampMs since) const
+{
+    std::vector<chain::Attestation> out;
+    for (auto it = m_attestations.lower_bound({fire, chain::Address{}});
+         it != m_attestations.end() && it->first.first == fire; ++it)
+        if (it->second.time_ms >= since)
+            out.push_back(it->second);
+    return out;
+}
+
+void SyncNode::on_attestation_request(RobotId from, const AttestationRequest& request)
+{
+    // Only what this robot's own sensor shows: a neighbour it does not see gets no answer.
+    const auto seen = m_sightings.find(from);
+    if (seen == m_sightings.end())
+        return;
+    chain::Attestation a;
+    a.fire = request.fire;
+    a.subject = request.subject;
+    a.time_ms = m_now;
+    a.subject_at = seen->second;
+    chain::sign(a, m_genesis.chain_id, m_key);
+    send(from, AttestationAnswer{a});
+}
+
+void SyncNode::on_attestation(RobotId from, const chain::Attestation& attestation, StepReport& report)
+{
+    if (attestation.subject != m_key.address() || !m_attestations_asked.contains(attestation.fire)) {
+        report.dropped.push_back({from, DropReason::unsolicited, {}});
+        return;
+    }
+    if (attestation.attester == m_key.address() || !chain::verify(attestation, m_genesis)) {
+        report.dropped.push_back({from, DropReason::invalid_attestation, {}});
+        return;
+    }
+    auto& kept = m_attestations[{attestation.fire, attestation.attester}];
+    if (attestation.time_ms >= kept.time_ms)
+        kept = attestation;
 }
 
 void SyncNode::on_status(RobotId from, const Status& status)

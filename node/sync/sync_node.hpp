@@ -41,7 +41,8 @@ enum class DropReason {
     flood,               ///< over max_inbox_per_peer in one tick
     invalid_block,       ///< refused by the block tree (reason in the rejection)
     invalid_transaction, ///< refused by the context-free transaction check
-    unsolicited,         ///< a Blocks answer nobody asked this peer for
+    unsolicited,         ///< a Blocks or attestation answer nobody asked this peer for
+    invalid_attestation, ///< an attestation answer not signed by a sealer, or not about this node
 };
 std::string_view to_string(DropReason r);
 
@@ -116,6 +117,17 @@ public:
     /// miner waits for its downloader), so that it does not fork off a stale head.
     [[nodiscard]] std::optional<RestoreFailure> restore(const std::vector<Block>& blocks);
 
+    // Attestations (issue 13's defence against a false arrival).
+
+    /// Where this robot's range-and-bearing sensor sees each neighbour during the coming step, in
+    /// the common frame: what it attests when a neighbour asks.
+    void see(std::map<RobotId, chain::Location> sightings) { m_sightings = std::move(sightings); }
+    /// Asks every neighbour, in the next step, to attest that it sees this robot (at `fire`).
+    void request_attestations(chain::FireId fire);
+    /// The attestations of this robot at `fire` that neighbours answered, taken at `since` or
+    /// later, the newest of each attester, in attester order.
+    std::vector<chain::Attestation> attestations(chain::FireId fire, chain::TimestampMs since) const;
+
     const chain::BlockTree& tree() const { return m_tree; }
     const chain::TxPool& pool() const { return m_pool; }
     RobotId id() const { return m_self; }
@@ -146,6 +158,8 @@ private:
     void on_new_transaction(RobotId from, const Transaction& tx, StepReport& report);
     void on_get_blocks(RobotId from, const GetBlocks& request);
     void on_blocks(RobotId from, const Blocks& answer, StepReport& report);
+    void on_attestation_request(RobotId from, const AttestationRequest& request);
+    void on_attestation(RobotId from, const chain::Attestation& attestation, StepReport& report);
 
     void on_add(const chain::AddResult& result, const Hash& hash, const Block& block, RobotId sender, Origin origin,
                 StepReport& report);
@@ -178,8 +192,12 @@ private:
     // The first block accepted per parent and sealer. An honest sealer seals once on a head; at
     // one height on two parents it may (after a reorg), so equivocation is two children of one parent.
     std::map<std::pair<Hash, chain::Address>, Hash> m_sealed_at;
-    std::vector<Transaction> m_submitted;             // since the last step
-    std::map<RobotId, std::vector<Payload>> m_outbox; // this step's, by receiver
+    std::vector<Transaction> m_submitted;               // since the last step
+    std::map<RobotId, std::vector<Payload>> m_outbox;   // this step's, by receiver
+    std::map<RobotId, chain::Location> m_sightings;     // this step's, by neighbour
+    std::optional<chain::FireId> m_attestations_wanted; // asked for in the next step
+    std::set<chain::FireId> m_attestations_asked;       // answers are taken for these fires only
+    std::map<std::pair<chain::FireId, chain::Address>, chain::Attestation> m_attestations; // by fire, attester
     Tick m_tick = 0;
     chain::TimestampMs m_now = 0;
     std::uint32_t m_seq = 0;

@@ -41,6 +41,19 @@ inline std::vector<Call> every_call()
     return {ReportFire{Location{1'000, -2'000}}, ConfirmFire{3}, ConfirmArrival{0xDEADBEEF}};
 }
 
+/// `attester`'s signed word that it saw `subject` at `at` (time `t`) at fire `fire`.
+inline Attestation attestation(const KeyPair& attester, const KeyPair& subject, FireId fire, Location at,
+                               TimestampMs t = 24'000, std::uint32_t chain_id = fixture_chain_id)
+{
+    Attestation a;
+    a.fire = fire;
+    a.subject = subject.address();
+    a.time_ms = t;
+    a.subject_at = at;
+    sign(a, chain_id, attester);
+    return a;
+}
+
 inline Transaction signed_tx(const KeyPair& key, std::uint64_t nonce, const Call& call,
                              std::uint32_t chain_id = fixture_chain_id)
 {

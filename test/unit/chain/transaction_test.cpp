@@ -70,7 +70,7 @@ TEST_F(TransactionTest, UnknownVersionIsRefused)
 
 TEST_F(TransactionTest, UnknownCallTagIsRefused)
 {
-    for (const std::uint8_t tag : {std::uint8_t{3}, std::uint8_t{0xFF}}) {
+    for (const std::uint8_t tag : {std::uint8_t{4}, std::uint8_t{0xFF}}) {
         Bytes b = encode(tx);
         b[tag_offset] = tag;
         EXPECT_EQ(decode_transaction(b).error(), DecodeError::unknown_tag) << int(tag);
@@ -92,12 +92,9 @@ TEST_F(TransactionTest, RandomBytesDecodeToTheirOwnEncodingOrFailWithANamedReaso
         if (b.size() <= tag_offset)
             continue;
         b[0] = transaction_format_version;
-        b[tag_offset] = static_cast<std::uint8_t>(b[tag_offset] % 4);
+        // The calls of fixed size (an attested arrival's count decides its size).
+        b[tag_offset] = static_cast<std::uint8_t>(b[tag_offset] % 3);
         const auto walked = decode_transaction(b);
-        if (b[tag_offset] == 3) {
-            EXPECT_EQ(walked.error(), DecodeError::unknown_tag);
-            continue;
-        }
         const std::size_t size = tag_offset + 1 + call_size[b[tag_offset]] + 64;
         if (b.size() == size) {
             ASSERT_TRUE(walked) << to_string(walked.error());
@@ -106,6 +103,71 @@ TEST_F(TransactionTest, RandomBytesDecodeToTheirOwnEncodingOrFailWithANamedReaso
             EXPECT_EQ(walked.error(), b.size() < size ? DecodeError::truncated : DecodeError::trailing_bytes);
         }
     }
+}
+
+// An arrival with attestations (issue 13): its own tag, so that one without keeps the paper's bytes.
+class AttestedArrivalTest : public TransactionTest {
+protected:
+    ConfirmArrival arrival{2,
+                           {attestation(robot_key(1), robot_key(0), 2, Location{10, -20}),
+                            attestation(robot_key(3), robot_key(0), 2, Location{-5, 7}, 23'500)}};
+    Transaction attested = signed_tx(robot_key(0), 4, arrival);
+};
+
+TEST_F(AttestedArrivalTest, RoundTripsUnderItsOwnTagAndEveryPrefixIsTruncated)
+{
+    const Bytes b = encode(attested);
+    EXPECT_EQ(b[tag_offset], static_cast<std::uint8_t>(CallTag::attested_arrival));
+    const auto back = decode_transaction(b);
+    ASSERT_TRUE(back) << to_string(back.error());
+    EXPECT_EQ(*back, attested);
+    for (std::size_t n = 0; n < b.size(); ++n)
+        EXPECT_EQ(decode_transaction(prefix(b, n)).error(), DecodeError::truncated) << n;
+}
+
+TEST_F(AttestedArrivalTest, AnArrivalWithoutAttestationsKeepsThePapersTagAndSize)
+{
+    const Bytes b = encode(signed_tx(robot_key(0), 4, ConfirmArrival{2}));
+    EXPECT_EQ(b[tag_offset], static_cast<std::uint8_t>(CallTag::confirm_arrival));
+    EXPECT_EQ(b.size(), 1u + 20 + 8 + 1 + 4 + 64);
+}
+
+TEST_F(AttestedArrivalTest, TheAttestedTagWithNoAttestationOrTooManyIsRefused)
+{
+    // A second encoding of the paper's arrival would give one call two hashes.
+    Bytes none = encode(attested);
+    none[tag_offset + 1 + 4 + 3] = 0; // the count (u32, big-endian) becomes 0
+    none.resize(tag_offset + 1 + 4 + 4 + 64);
+    EXPECT_EQ(decode_transaction(none).error(), DecodeError::invalid_value);
+    Bytes many = encode(attested);
+    many[tag_offset + 1 + 4 + 3] = static_cast<std::uint8_t>(max_attestations + 1);
+    EXPECT_EQ(decode_transaction(many).error(), DecodeError::oversized);
+}
+
+TEST_F(AttestedArrivalTest, CheckAcceptsAttestationsOfOtherSealersAboutTheSenderAndThisFire)
+{
+    EXPECT_EQ(check(attested, genesis), std::nullopt);
+}
+
+TEST_F(AttestedArrivalTest, CheckRefusesEveryAttestationThatDoesNotVouchForThisSenderAtThisFire)
+{
+    const auto with = [&](Attestation a) {
+        ConfirmArrival c = arrival;
+        c.attestations[0] = a;
+        return check(signed_tx(robot_key(0), 4, c), genesis);
+    };
+    const Location at{10, -20};
+    EXPECT_EQ(with(attestation(robot_key(1), robot_key(2), 2, at)), TxError::bad_attestation) << "another subject";
+    EXPECT_EQ(with(attestation(robot_key(1), robot_key(0), 3, at)), TxError::bad_attestation) << "another fire";
+    EXPECT_EQ(with(attestation(robot_key(0), robot_key(0), 2, at)), TxError::bad_attestation) << "its own";
+    EXPECT_EQ(with(attestation(robot_key(3), robot_key(0), 2, at)), TxError::bad_attestation) << "an attester twice";
+    EXPECT_EQ(with(attestation(outsider_key(), robot_key(0), 2, at)), TxError::bad_attestation) << "not a sealer";
+    EXPECT_EQ(with(attestation(robot_key(1), robot_key(0), 2, at, 24'000, fixture_chain_id + 1)),
+              TxError::bad_attestation)
+        << "another chain's";
+    Attestation moved = arrival.attestations[0];
+    moved.subject_at.x_mm += 1; // what the attester did not say
+    EXPECT_EQ(with(moved), TxError::bad_attestation);
 }
 
 TEST_F(TransactionTest, SigningPayloadExcludesTheSignature)

@@ -382,6 +382,52 @@ TEST(WitnessesTest, TheSwarmActsOnTheFirstWitnessedFireNotTheFirstReported)
     EXPECT_TRUE(paper.fire(0)->corroborated);
 }
 
+TEST(WitnessesTest, AnArrivalCountsOnlyWithANeighboursRecentAttestationThatPutsItAtTheFire)
+{
+    ContractParams p;
+    p.witnesses = 2;
+    GlbsContract c(p);
+    const BlockStamp b = block_at(5); // t = 10 s
+    ASSERT_TRUE(c.apply(robot(1), ReportFire{fire_location}, b));
+    ASSERT_TRUE(c.apply(robot(2), ReportFire{fire_location}, b));
+    for (std::uint8_t k = 3; k <= 7; ++k)
+        ASSERT_TRUE(c.apply(robot(k), ConfirmFire{0}, b));
+    ASSERT_TRUE(c.async_switched(0));
+
+    // What robot 2 says it saw; the signature was checked with the transaction (chain::check).
+    const auto seen = [&](Location at, TimestampMs t) {
+        Attestation a;
+        a.subject = robot(1);
+        a.attester = robot(2);
+        a.subject_at = at;
+        a.time_ms = t;
+        return ConfirmArrival{0, {a}};
+    };
+    const Location near{fire_location.x_mm + 599, fire_location.y_mm}; // same_fire_radius_mm: 600
+    const std::pair<ConfirmArrival, const char*> refused[] = {
+        {ConfirmArrival{0}, "its own word"},
+        {seen(far_location, 9'000), "seen far from the fire"},
+        {seen(Location{fire_location.x_mm + 601, fire_location.y_mm}, 9'000), "seen just outside"},
+        {seen(near, 10'000 - ContractParams::attestation_max_age_ms - 1), "seen too long ago"},
+        {seen(near, 10'001), "seen after the block"},
+    };
+    for (const auto& [call, why] : refused) {
+        const auto r = c.apply(robot(1), call, b);
+        ASSERT_FALSE(r) << why;
+        EXPECT_EQ(r.error(), CallError::not_attested) << why;
+    }
+    EXPECT_TRUE(c.fire(0)->arrivals.empty());
+    const auto r = c.apply(robot(1), seen(near, 10'000 - ContractParams::attestation_max_age_ms), b);
+    ASSERT_TRUE(r) << to_string(r.error());
+    EXPECT_EQ(c.fire(0)->arrivals, std::vector{robot(1)});
+    // The paper's protocol takes a robot's word for it.
+    GlbsContract paper;
+    ASSERT_TRUE(paper.apply(robot(1), ReportFire{fire_location}, b));
+    for (std::uint8_t k = 2; k <= 7; ++k)
+        ASSERT_TRUE(paper.apply(robot(k), ConfirmFire{0}, b));
+    EXPECT_TRUE(paper.apply(robot(1), ConfirmArrival{0}, b));
+}
+
 TEST(WitnessesTest, OneWitnessKeepsThePapersEncodingByteForByte)
 {
     const BlockStamp b = block_at(1);

@@ -36,6 +36,13 @@ Block some_block()
 
 sync::ChainMessage message(sync::Payload p) { return sync::ChainMessage{4, 9, 1234, 56, std::move(p)}; }
 
+Attestation some_attestation()
+{
+    Attestation a{3, Address{1}, Address{2}, 24'000, Location{-250, 410}, Signature{}};
+    a.signature[0] = 9;
+    return a;
+}
+
 TEST(ChainConvert, EveryPayloadRoundTrips)
 {
     const std::vector<sync::Payload> payloads = {
@@ -44,6 +51,9 @@ TEST(ChainConvert, EveryPayloadRoundTrips)
         sync::NewTransaction{signed_tx(ConfirmArrival{1})},
         sync::GetBlocks{{Hash{7}, Hash{8}}, 32},
         sync::Blocks{{some_block(), some_block()}},
+        sync::NewTransaction{signed_tx(ConfirmArrival{3, {some_attestation(), some_attestation()}})},
+        sync::AttestationRequest{3, Address{7}},
+        sync::AttestationAnswer{some_attestation()},
     };
     for (const auto& p : payloads) {
         const auto m = message(p);
@@ -69,6 +79,15 @@ TEST(ChainConvert, MalformedSamplesAreRefusedWithAReason)
     auto two_blocks = to_msg(message(sync::NewBlock{some_block()}));
     two_blocks.blocks().push_back(two_blocks.blocks()[0]);
     EXPECT_EQ(from_msg(two_blocks).error(), WireError::wrong_count);
+
+    auto no_attestation = to_msg(message(sync::AttestationAnswer{some_attestation()}));
+    no_attestation.attestations().clear();
+    EXPECT_EQ(from_msg(no_attestation).error(), WireError::wrong_count);
+
+    auto attested_report = to_msg(message(sync::NewTransaction{signed_tx(ConfirmFire{1})}));
+    attested_report.transactions()[0].attestations().push_back(
+        to_msg(message(sync::AttestationAnswer{some_attestation()})).attestations()[0]);
+    EXPECT_EQ(from_msg(attested_report).error(), WireError::wrong_count) << "only an arrival carries attestations";
 
     auto bad_call = to_msg(message(sync::NewTransaction{signed_tx(ConfirmFire{1})}));
     bad_call.transactions()[0].call(7);

@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -127,6 +129,91 @@ TEST(ByzantineFalseFire, OneLiarBreaksThePapersSwitchAndTwoWitnessesDefendIt)
 {
     EXPECT_FALSE(fire_out_despite_a_false_report(1)) << "without the defence the swarm goes to the lie";
     EXPECT_TRUE(fire_out_despite_a_false_report(2)) << "a fire counts only once a second robot saw it";
+}
+
+/// The member of R_async farthest from the fire when the honest run of `config` switches, among
+/// those whose own chain already says so (a robot that learns of the switch late has nothing
+/// left to lie about).
+RobotId farthest_of_r_async(const ScenarioConfig& config)
+{
+    auto identity = robot::run_chain(config);
+    const auto keys = identity.keys;
+    sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
+    std::optional<chain::FireView> fire;
+    while (swarm.world().tick() < config.total_ticks() && !(fire && fire->async_switched())) {
+        swarm.step([](Tick, RobotId, const Pose&, Behaviour) {}, [](RobotId, const std::string&) {});
+        fire = swarm.robot(0).chain().tree().head_state().contract().counted_fire();
+    }
+    EXPECT_TRUE(fire && fire->async_switched()) << "the honest swarm never switched";
+    RobotId farthest = 0;
+    double away = 0.0;
+    for (RobotId id = 0; fire && id < keys.size(); ++id) {
+        const auto& own = swarm.robot(id).chain().tree().head_state().contract();
+        const double d = (swarm.world().pose(id).position() - swarm.world().fire().centre).norm();
+        if (own.in_r_async(fire->id, keys[id].address()) && d > away) {
+            farthest = id;
+            away = d;
+        }
+    }
+    // An attestation puts a robot within 0.9 m of the fire's centre (0.6 m of the reported
+    // location, on the 0.3 m patch).
+    EXPECT_GT(away, 1.5) << "no member of R_async is far from the fire: the test would prove nothing";
+    return farthest;
+}
+
+struct FalseArrival {
+    bool fire_out = false;
+    /// The liar's arrival was on an honest robot's chain while the liar was over 1 m from the fire.
+    bool counted_far = false;
+    std::string liar_log;
+};
+
+/// The default scenario in a twice larger arena (14 m², 42 robots, 150 s), with an R_async of 19
+/// robots, some of them still far from the fire at the switch: the farthest claims its arrival
+/// wherever it is.
+FalseArrival run_false_arrival(int witnesses)
+{
+    const std::vector<std::string> sets = {"arena.area=14", "glbs.delta_r_async=12", "clock.duration=150",
+                                           "glbs.witnesses=" + std::to_string(witnesses)};
+    const RobotId liar = farthest_of_r_async(scenario(sets));
+    auto with_liar = sets;
+    with_liar.push_back("byzantine=[{robot: " + std::to_string(liar) + ", kind: false_arrival}]");
+    const auto config = scenario(with_liar);
+    auto identity = robot::run_chain(config);
+    const chain::Address address = identity.keys[liar].address();
+    sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
+    const RobotId honest = liar == 0 ? 1 : 0;
+    FalseArrival out;
+    while (swarm.world().tick() < config.total_ticks()) {
+        swarm.step([](Tick, RobotId, const Pose&, Behaviour) {},
+                   [&](RobotId id, const std::string& line) {
+                       if (id == liar)
+                           out.liar_log += line + "\n";
+                   });
+        out.fire_out = out.fire_out || (swarm.world().last_water() && swarm.world().last_water()->put_out);
+        const auto fire = swarm.robot(honest).chain().tree().head_state().contract().counted_fire();
+        const bool arrived =
+            fire && std::find(fire->arrivals.begin(), fire->arrivals.end(), address) != fire->arrivals.end();
+        const double away = (swarm.world().pose(liar).position() - swarm.world().fire().centre).norm();
+        out.counted_far = out.counted_far || (arrived && away > 1.0);
+    }
+    EXPECT_NE(out.liar_log.find(R"("false_arrival":1)"), std::string::npos) << "the liar never claimed";
+    for (RobotId id = 0; id < swarm.robot_count(); ++id) {
+        if (id != liar) {
+            EXPECT_TRUE(valid_from_genesis(identity.genesis, swarm.robot(id).chain().tree())) << "robot " << id;
+        }
+    }
+    return out;
+}
+
+TEST(ByzantineFalseArrival, ThePapersSwitchCountsALiarFarFromTheFireAndAttestationsDefendIt)
+{
+    const auto paper = run_false_arrival(1);
+    EXPECT_TRUE(paper.counted_far) << "without the defence a claim is an arrival";
+    const auto defended = run_false_arrival(2);
+    EXPECT_FALSE(defended.counted_far) << "an arrival counts only where a neighbour saw the robot";
+    EXPECT_NE(defended.liar_log.find(R"("not_attested")"), std::string::npos) << "the claims revert";
+    EXPECT_TRUE(defended.fire_out);
 }
 
 } // namespace

@@ -74,6 +74,64 @@ TEST(KnownSet, ForgetsTheOldestBeyondItsCapacity)
     EXPECT_EQ(known.size(), 2u);
 }
 
+// Attestations (issue 13's defence against a false arrival): a neighbour attests what its own
+// range-and-bearing sensor shows, signed; the asker keeps the answers that are about itself.
+TEST(SyncNode, ANeighbourAttestsWhereItSeesTheAskerAndNothingItDoesNotSee)
+{
+    Swarm swarm(3, 1, sealing_until(0), full());
+    const chain::Location where{1'200, -300};
+    swarm.nodes[1].see({{0, where}}); // robot 1 sees robot 0 there
+    swarm.nodes[2].see({});           // robot 2 sees nobody
+    swarm.nodes[0].request_attestations(4);
+    swarm.run_until(5);
+    const auto got = swarm.nodes[0].attestations(4, 0);
+    ASSERT_EQ(got.size(), 1u) << "robot 2 does not see robot 0: no answer";
+    EXPECT_EQ(got[0].attester, swarm.nodes[1].address());
+    EXPECT_EQ(got[0].subject, swarm.nodes[0].address());
+    EXPECT_EQ(got[0].fire, 4u);
+    EXPECT_EQ(got[0].subject_at, where);
+    EXPECT_TRUE(chain::verify(got[0], swarm.genesis)) << "signed by robot 1";
+    EXPECT_TRUE(swarm.nodes[0].attestations(5, 0).empty()) << "another fire";
+    EXPECT_TRUE(swarm.nodes[0].attestations(4, got[0].time_ms + 1).empty()) << "taken before `since`";
+}
+
+TEST(SyncNode, AnAttestationNobodyAskedForOrNotSignedByItsAttesterIsDropped)
+{
+    Swarm swarm(2, 1, sealing_until(0), full());
+    swarm.nodes[1].see({{0, chain::Location{1, 2}}});
+    bool forge = false;
+    swarm.tamper = [&](Tick, RobotId receiver, std::vector<ChainMessage>& inbox) {
+        for (auto& m : inbox)
+            if (auto* a = std::get_if<AttestationAnswer>(&m.payload); a && receiver == 0 && forge)
+                a->attestation.subject_at.x_mm += 1'000; // not what robot 1 signed
+    };
+    swarm.nodes[0].request_attestations(0);
+    swarm.run_until(5);
+    ASSERT_EQ(swarm.nodes[0].attestations(0, 0).size(), 1u);
+    forge = true;
+    swarm.nodes[0].request_attestations(0);
+    swarm.run_until(10);
+    std::size_t invalid = 0;
+    for (const auto& r : swarm.reports[0])
+        invalid += count_drops(r, DropReason::invalid_attestation, 1);
+    EXPECT_EQ(invalid, 1u);
+    EXPECT_EQ(swarm.nodes[0].attestations(0, 0)[0].subject_at, (chain::Location{1, 2})) << "the forged one is not kept";
+
+    // Unasked: robot 1 answers a request robot 0 never made (one injected in its name).
+    Swarm other(2, 1, sealing_until(0), full());
+    other.nodes[1].see({{0, chain::Location{1, 2}}});
+    other.tamper = [&](Tick, RobotId receiver, std::vector<ChainMessage>& inbox) {
+        if (receiver == 1 && other.tick == 1)
+            inbox.push_back(ChainMessage{0, 1, 0, 999, AttestationRequest{3, other.nodes[0].address()}});
+    };
+    other.run_until(5);
+    std::size_t unsolicited = 0;
+    for (const auto& r : other.reports[0])
+        unsolicited += count_drops(r, DropReason::unsolicited, 1);
+    EXPECT_EQ(unsolicited, 1u) << "robot 0 asked about no fire";
+    EXPECT_TRUE(other.nodes[0].attestations(3, 0).empty());
+}
+
 TEST(SyncNode, EightRobotsOnALineConvergeOnOneChainFromSeveralSealers)
 {
     Swarm swarm(8, 1, sealing_until(120'000), line());
