@@ -54,8 +54,9 @@ glbs:
   delta_r_sync: 2             # extra robots in R_sync, >= 0; paper, Table 1
   delta_r_async: 1            # extra robots in R_async, >= 0; paper, Table 1
   imposed_delay: 10.0         # Δt, s, >= 0; paper, Table 1 (2.0-30.0 in steps of 0.1)
-  witnesses: 1                # robots that must report a fire from their own sighting before it counts, >= 1;
-                              # 1 is the paper's protocol, 2 the defence against a false report (issue 13)
+  witnesses: 1                # robots whose own sensing a claim needs, >= 1: a fire counts once this many reported
+                              # it, an arrival only with witnesses - 1 neighbours' signed range-and-bearing
+                              # attestations; 1 is the paper's protocol, 2 the defence against lies (issue 13)
 
 dds:
   domain: auto                # DDS domain id in [0, 232] (Fast DDS default ports), or auto: one per run
@@ -65,4 +66,4 @@ dds:
                               # encrypting with the run's certificates (launch/security.sh, docs/security.md)
 
 byzantine: []                 # robots with a faulty mind: [{robot: K, kind: NAME}, ...]; NAME is forged_seal,
-                              # out_of_turn, spam, withhold, equivocate or false_fire (issue 13)
+                              # out_of_turn, spam, withhold, equivocate, false_fire or false_arrival (issue 13)

@@ -209,6 +209,8 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     auto view = glbs_view(m_chain.tree().head_state(), m_chain.address());
     mark_pending(view, m_chain.pool().pending(m_chain.address()));
     auto decision = m_controller.step(sensors, view);
+    if (view.arrived || view.sync_ready)
+        m_arrival_wanted.reset(); // an arrival now would revert
     send_attested_arrival(now, events);
     for (const auto& r : decision.requests)
         request(r, events);

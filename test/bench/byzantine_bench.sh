@@ -3,14 +3,20 @@
 # scenario in swarm-sim, SEEDS seeds per row, with 0, 1 and 2 Byzantine robots of each kind (robots
 # 0 and 1), with glbs.witnesses 1 (the paper) and 2 (the defence). Prints per row the success
 # rate (criterion) and the median A-GLBS and S-GLBS times of the runs that succeeded. No DDS.
-#   test/bench/byzantine_bench.sh [SEEDS] [DURATION_S]
+#   test/bench/byzantine_bench.sh [SEEDS] [DURATION_S] [KIND,KIND...] [--set key=value ...]
+# KINDS: the kinds to run (default: all, and none); --set changes the scenario of every run.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=${SWARM_BUILD_DIR:-$here/build}
 seeds=${1:-10} duration=${2:-200}
+kinds=(none forged_seal out_of_turn spam withhold equivocate false_fire false_arrival)
+[ $# -lt 3 ] || [[ "$3" == --* ]] || IFS=, read -r -a kinds <<<"$3"
+sets=()
+for ((i = 3; i <= $#; i++)); do
+    [ "${!i}" != --set ] || { j=$((i + 1)); sets+=(--set "${!j}"); }
+done
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/byzantine-bench.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-kinds=(none forged_seal out_of_turn spam withhold equivocate false_fire)
 printf "%-12s %-3s %-9s %8s %10s %10s\n" kind n witnesses success "A-GLBS s" "S-GLBS s"
 for kind in "${kinds[@]}"; do
     for n in 1 2; do
@@ -24,7 +30,7 @@ for kind in "${kinds[@]}"; do
             for ((s = 1; s <= seeds; s++)); do
                 run=$tmp/$kind-$n-$w-$s
                 "$build/run/swarm-sim" --no-picture --run-dir "$run" --set seed=$s --set clock.duration=$duration \
-                    --set glbs.witnesses=$w --set "byzantine=$byz" >/dev/null 2>&1
+                    --set glbs.witnesses=$w --set "byzantine=$byz" ${sets[@]+"${sets[@]}"} >/dev/null 2>&1
                 "$build/run/swarm-metrics" "$run" --quiet --partial >/dev/null 2>&1 || true
                 [ -f "$run/result.json" ] && cat "$run/result.json" >>"$rows" && echo >>"$rows"
                 rm -rf "$run"

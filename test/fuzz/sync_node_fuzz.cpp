@@ -172,6 +172,22 @@ ch::Block some_block(FuzzedDataProvider& in)
     return b;
 }
 
+/// An attestation of one genesis robot by another (or by itself), often well signed, about one
+/// of the fires a report may create.
+ch::Attestation some_attestation(FuzzedDataProvider& in)
+{
+    const auto& ks = keys();
+    ch::Attestation a;
+    a.fire = in.ConsumeIntegralInRange<ch::FireId>(0, 1);
+    a.subject = ks[in.ConsumeIntegralInRange<std::size_t>(0, ks.size() - 1)].address();
+    a.time_ms = in.ConsumeIntegralInRange<ch::TimestampMs>(0, max_ticks * tick_ms);
+    a.subject_at = ch::Location{in.ConsumeIntegral<std::int32_t>(), in.ConsumeIntegral<std::int32_t>()};
+    ch::sign(a, genesis().chain_id, ks[in.ConsumeIntegralInRange<std::size_t>(0, ks.size() - 1)]);
+    if (in.ConsumeBool())
+        flip_one_bit(in, a.signature);
+    return a;
+}
+
 ch::Transaction some_tx(FuzzedDataProvider& in)
 {
     const auto& txs = material().txs;
@@ -186,7 +202,14 @@ ch::Transaction some_tx(FuzzedDataProvider& in)
     switch (in.ConsumeIntegralInRange<int>(0, 2)) {
     case 0: tx.call = ch::ReportFire{ch::Location{in.ConsumeIntegral<std::int32_t>(), 0}}; break;
     case 1: tx.call = ch::ConfirmFire{in.ConsumeIntegralInRange<ch::FireId>(0, 1)}; break;
-    default: tx.call = ch::ConfirmArrival{in.ConsumeIntegralInRange<ch::FireId>(0, 1)}; break;
+    default: {
+        ch::ConfirmArrival a{in.ConsumeIntegralInRange<ch::FireId>(0, 1)};
+        const auto n = in.ConsumeIntegralInRange<std::size_t>(0, 2);
+        for (std::size_t i = 0; i < n; ++i)
+            a.attestations.push_back(some_attestation(in));
+        tx.call = std::move(a);
+        break;
+    }
     }
     ch::sign(tx, genesis().chain_id, keys()[in.ConsumeIntegralInRange<std::size_t>(0, keys().size() - 1)]);
     return tx;
@@ -194,7 +217,9 @@ ch::Transaction some_tx(FuzzedDataProvider& in)
 
 Payload some_payload(FuzzedDataProvider& in)
 {
-    switch (in.ConsumeIntegralInRange<int>(0, 4)) {
+    switch (in.ConsumeIntegralInRange<int>(0, 6)) {
+    case 5: return AttestationRequest{in.ConsumeIntegralInRange<ch::FireId>(0, 1), keys()[0].address()};
+    case 6: return AttestationAnswer{some_attestation(in)};
     case 0:
         return Status{some_hash(in), in.ConsumeIntegralInRange<ch::BlockNumber>(0, 100),
                       in.ConsumeIntegralInRange<std::uint64_t>(0, 200)};
@@ -226,6 +251,8 @@ struct TickInput {
     std::vector<RobotId> neighbours;
     std::vector<ChainMessage> inbox;
     std::optional<ch::Call> submit;
+    std::map<RobotId, ch::Location> sightings; ///< what the node's sensor sees (it attests these)
+    bool ask_attestations = false;
 };
 
 std::vector<TickInput> program(FuzzedDataProvider& in)
@@ -249,6 +276,10 @@ std::vector<TickInput> program(FuzzedDataProvider& in)
             m.payload = some_payload(in);
             t.inbox.push_back(std::move(m));
         }
+        for (const RobotId r : t.neighbours)
+            if (in.ConsumeBool())
+                t.sightings[r] = ch::Location{in.ConsumeIntegral<std::int32_t>(), 0};
+        t.ask_attestations = in.ConsumeIntegralInRange<int>(0, 15) == 0;
         if (in.ConsumeIntegralInRange<int>(0, 15) == 0) {
             switch (in.ConsumeIntegralInRange<int>(0, 2)) {
             case 0: t.submit = ch::ReportFire{ch::Location{in.ConsumeIntegral<std::int32_t>(), 0}}; break;
@@ -300,6 +331,9 @@ Outcome run(const std::vector<TickInput>& ticks, bool reversed)
         const TickInput& t = ticks[k];
         if (t.submit)
             (void)node.submit(*t.submit);
+        node.see(t.sightings);
+        if (t.ask_attestations)
+            node.request_attestations(0);
         std::vector<ChainMessage> inbox = t.inbox;
         if (reversed)
             std::reverse(inbox.begin(), inbox.end());
