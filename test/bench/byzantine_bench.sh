@@ -39,7 +39,9 @@ for kind in "${kinds[@]}"; do
 import json, statistics, sys
 rows = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
 ok = [r for r in rows if r["success"]["criterion"]]
-med = lambda k: f"{statistics.median(r[k] for r in ok):.1f}" if ok else "-"
+def med(k):
+    values = [r[k] for r in ok if r[k] is not None]
+    return f"{statistics.median(values):.1f}" if values else "-"
 print(f"{sys.argv[2]:<12} {sys.argv[3]:<3} {sys.argv[4]:<9} {len(ok):>4}/{int(sys.argv[5]):<3} {med('a_glbs_time'):>10} {med('s_glbs_time'):>10}")
 PY
         done
