@@ -62,6 +62,7 @@ inline constexpr std::uint64_t placement = 1;
 inline constexpr std::uint64_t fire = 2;
 inline constexpr std::uint64_t controller_base = 1000; ///< + robot id
 inline constexpr std::uint64_t sealer_base = 100000;   ///< + robot id
+inline constexpr std::uint64_t clock_base = 200000;    ///< + robot id
 inline constexpr std::uint64_t link_base = 1000000;    ///< + receiver × link_stride + sender
 inline constexpr std::uint64_t link_stride = 1000000;
 } // namespace rng_stream

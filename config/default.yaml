@@ -10,6 +10,10 @@ clock:
   duration: 300.0             # s of sim time the run lasts, in (0, 1e6]; swarmswitch default (the fire is out by then in most runs)
   dead_robot_timeout: 10.0    # wall s without an acknowledgement before a robot is dead, in (0, 3600]; swarmswitch default
   startup_timeout: 60.0       # wall s the world waits for every node to come up (and a node for the world), in (0, 3600]; swarmswitch default
+  drift: false                # true: no shared clock; each robot reads its own, with a seeded offset and rate error
+                              # (block timestamps, the trigger); the world and the metrics keep world time (issue 14)
+  max_offset: 0.5             # s, in [0, 3600]: each robot's clock offset, uniform in ±this (clock.drift)
+  max_rate_error: 100.0       # ppm, in [0, 1e5]: each robot's clock rate error, uniform in ±this (clock.drift)
 
 arena:
   area: 7.0                   # m², square, in (0, 10000]; paper, Table 1 (7, 14 or 28)

@@ -496,6 +496,11 @@ const std::vector<Field>& fields()
         // Wall-time waits: bounded, so that a typo cannot stall a run for good.
         number("clock.dead_robot_timeout", Member{&C::clock, &ClockConfig::dead_robot_timeout}, wall_wait, "2.5"),
         number("clock.startup_timeout", Member{&C::clock, &ClockConfig::startup_timeout}, wall_wait, "30"),
+        boolean("clock.drift", Member{&C::clock, &ClockConfig::drift}, "true"),
+        number("clock.max_offset", Member{&C::clock, &ClockConfig::max_offset},
+               {[](double v) { return v >= 0.0 && v <= 3600.0; }, "must be in [0, 3600]"}, "0.05"),
+        number("clock.max_rate_error", Member{&C::clock, &ClockConfig::max_rate_error},
+               {[](double v) { return v >= 0.0 && v <= 1e5; }, "must be in [0, 1e5]"}, "20"),
 
         number("arena.area", Member{&C::arena, &ArenaConfig::area},
                {[](double v) { return v > 0.0 && v <= 10000.0; }, "must be in (0, 10000]"}, "14"),

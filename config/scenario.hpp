@@ -21,6 +21,13 @@ struct ClockConfig {
     double duration = 300.0;          ///< s of sim time the run lasts
     double dead_robot_timeout = 10.0; ///< wall s without an acknowledgement before a robot is dead
     double startup_timeout = 60.0;    ///< wall s the world waits for every node to come up
+    /// Robots without a shared clock (issue 14): each reads a local clock of its own, with a
+    /// seeded offset in ±max_offset s and a rate error in ±max_rate_error ppm
+    /// (node/robot/local_clock.hpp). Block timestamps and the trigger follow it; the world, its
+    /// trace and the metrics keep world time.
+    bool drift = false;
+    double max_offset = 0.5;
+    double max_rate_error = 100.0; ///< ppm
     friend bool operator==(const ClockConfig&, const ClockConfig&) = default;
 };
 

@@ -30,10 +30,6 @@ constexpr double resend_periods = 2.0;
 // turns into the patch instead of running along its edge.
 constexpr double drive_in_inner_wheel = 0.5;
 
-// Block timestamps are whole milliseconds; a tick's sim time is k × tick in floating point. Anything
-// closer than a microsecond is the same instant, so every robot agrees on the trigger tick.
-constexpr double same_instant = 1e-6; // s
-
 Tick to_ticks(double seconds, double tick) { return static_cast<Tick>(std::llround(seconds / tick)); }
 
 /// What this robot's head chain makes it: a member of R_async, navigating to the fire.
@@ -88,10 +84,11 @@ Controller::Controller(const ScenarioConfig& config, RobotId id)
 {
 }
 
-ControllerOutput Controller::step(const SensorReadings& sensors, const GlbsView& view)
+ControllerOutput Controller::step(const SensorReadings& sensors, const GlbsView& view, double clock_s)
 {
     // Each handler may move to the next behaviour and then acts in it in the same tick, so a
     // switch, an arrival or the trigger takes effect at the tick that causes it.
+    m_clock_s = clock_s;
     ControllerOutput out;
     switch (m_behaviour) {
     case Behaviour::detect_fire: detect_fire(sensors, view, out); break;
@@ -225,10 +222,9 @@ void Controller::at_fire(const SensorReadings& sensors, const GlbsView& view, Co
     // Only the extinguishers shoot; the other members of R_sync (and late arrivals) wait here.
     if (!view.sync_ready || !view.extinguisher || !view.trigger_time)
         return;
-    const double now = static_cast<double>(sensors.tick) * m_params.tick;
     // A robot that learns of readiness after the trigger time shoots at once: late, but the
     // world decides whether enough robots shot together.
-    if (now + same_instant < *view.trigger_time)
+    if (m_clock_s + same_instant < *view.trigger_time)
         return;
     m_behaviour = Behaviour::extinguish;
     extinguish(sensors, out);

@@ -24,6 +24,11 @@ namespace swarm::controller {
 /// rebroadcasts, while it is still needed.
 ///
 /// Pure: no clock, no I/O; its randomness comes only from its seeded Rng.
+/// Block timestamps are whole milliseconds; a tick's sim time is k × tick in floating point.
+/// Anything closer than a microsecond is the same instant, so every robot agrees on the trigger
+/// tick (and the metrics, which replay it, with them).
+inline constexpr double same_instant = 1e-6; // s
+
 class Controller {
 public:
     struct Params {
@@ -47,7 +52,14 @@ public:
 
     Controller(const ScenarioConfig& config, RobotId id);
 
-    ControllerOutput step(const SensorReadings& sensors, const GlbsView& view);
+    /// One tick. `clock_s`: what the robot's own clock reads, in s (world time with the shared
+    /// clock), against which it waits for the trigger; its other timers count its ticks.
+    ControllerOutput step(const SensorReadings& sensors, const GlbsView& view, double clock_s);
+    /// With the shared clock: the robot reads world time.
+    ControllerOutput step(const SensorReadings& sensors, const GlbsView& view)
+    {
+        return step(sensors, view, static_cast<double>(sensors.tick) * m_params.tick);
+    }
     Behaviour behaviour() const { return m_behaviour; }
     const Params& params() const { return m_params; }
 
@@ -71,15 +83,16 @@ private:
     std::optional<Vec2> m_sighting;     ///< where this robot saw a fire its chain did not know (what it reports)
     std::optional<Tick> m_report_sent;  ///< tick of its last report_fire request
     std::optional<Tick> m_confirm_sent; ///< tick of its last confirm_fire request
-    std::optional<Tick> m_arrival_sent; ///< tick of its last confirm_arrival request
-    bool m_on_patch = false;            ///< navigating: the ground sensors have seen black
-    Tick m_ticks_left = 0;              ///< of driving onto the patch
-    Tick m_turn_ticks = 0;              ///< driving onto the patch: turned away from robots so long
-    bool m_turning = false;             ///< driving onto the patch: turning away from a robot
-    bool m_turn_left = true;            ///< driving onto the patch: which way it turns
-    Tick m_ticks_shot = 0;              ///< with the water on
-    Tick m_black_ticks = 0;             ///< exploring: turning away from black for this long
-    bool m_leaving_patch = false;       ///< exploring: on the patch, driving off it over black
+    std::optional<Tick> m_arrival_sent;
+    double m_clock_s = 0.0;       ///< the robot's own clock at this step ///< tick of its last confirm_arrival request
+    bool m_on_patch = false;      ///< navigating: the ground sensors have seen black
+    Tick m_ticks_left = 0;        ///< of driving onto the patch
+    Tick m_turn_ticks = 0;        ///< driving onto the patch: turned away from robots so long
+    bool m_turning = false;       ///< driving onto the patch: turning away from a robot
+    bool m_turn_left = true;      ///< driving onto the patch: which way it turns
+    Tick m_ticks_shot = 0;        ///< with the water on
+    Tick m_black_ticks = 0;       ///< exploring: turning away from black for this long
+    bool m_leaving_patch = false; ///< exploring: on the patch, driving off it over black
 };
 
 } // namespace swarm::controller

@@ -26,7 +26,7 @@ sync::SyncParams sync_params(const ScenarioConfig& config)
 
 RobotNode::RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis, RobotId id, chain::KeyPair key)
     : m_id(id), m_tick_ms(static_cast<chain::TimestampMs>(std::llround(config.clock.tick * 1000.0))),
-      m_controller(config, id),
+      m_tick_s(config.clock.tick), m_clock(LocalClock::of(config.clock, config.seed, id)), m_controller(config, id),
       m_network(config.clock.mode == ClockMode::lockstep
                     ? std::optional<net::Delivery>(std::in_place, config.comm, config.clock.tick, config.seed, id,
                                                    static_cast<std::size_t>(config.swarm.robots))
@@ -194,7 +194,10 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
         events.network = delivery.report;
     }
 
-    const chain::TimestampMs now = sensors.tick * m_tick_ms;
+    // World time for the log and the metrics; the robot's own clock for everything it does.
+    const chain::TimestampMs world_ms = sensors.tick * m_tick_ms;
+    const double world_s = static_cast<double>(sensors.tick) * m_tick_s;
+    const chain::TimestampMs now = m_clock ? m_clock->ms(world_s) : world_ms;
     sync::StepReport report;
     RobotStep out;
     for (auto& adversary : m_adversaries)
@@ -208,7 +211,7 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
 
     auto view = glbs_view(m_chain.tree().head_state(), m_chain.address());
     mark_pending(view, m_chain.pool().pending(m_chain.address()));
-    auto decision = m_controller.step(sensors, view);
+    auto decision = m_controller.step(sensors, view, m_clock ? m_clock->seconds(world_s) : world_s);
     if (view.arrived || view.sync_ready)
         m_arrival_wanted.reset(); // an arrival now would revert
     send_attested_arrival(now, events);
@@ -239,7 +242,7 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     m_last_actuation = decision.actuation;
 
     out.actuation = decision.actuation;
-    out.event_line = event_line(sensors.tick, now, report, events);
+    out.event_line = event_line(sensors.tick, world_ms, report, events);
     return out;
 }
 

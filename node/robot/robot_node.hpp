@@ -8,6 +8,7 @@
 #include "node/controller/controller.hpp"
 #include "node/net/delivery.hpp"
 #include "node/robot/event_log.hpp"
+#include "node/robot/local_clock.hpp"
 #include "node/sync/sync_node.hpp"
 
 #include <optional>
@@ -55,6 +56,10 @@ private:
 
     RobotId m_id;
     chain::TimestampMs m_tick_ms;
+    double m_tick_s;
+    /// The robot's own clock (clock.drift), which stamps its blocks and times its shot; nullopt:
+    /// the shared clock, world time.
+    std::optional<LocalClock> m_clock;
     controller::Controller m_controller;
     /// The network between this robot and its links (lockstep); realtime runs take what DDS
     /// delivers, as a physical swarm would.

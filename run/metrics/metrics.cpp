@@ -1,5 +1,8 @@
 #include "run/metrics/metrics.hpp"
 
+#include "node/controller/controller.hpp"
+#include "node/robot/local_clock.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -105,7 +108,7 @@ std::string describe(const char* name, const Milestone& m)
 }
 
 // Orders no run can produce (docs/metrics.md "Impossible orders"). Compared in integer ms.
-void check_order(const Milestones& m, const std::optional<std::int64_t>& ready_ms)
+void check_order(const Milestones& m, std::optional<std::int64_t> ready_ms, bool drift)
 {
     const auto ms = [](const Milestone& x) { return std::llround(*x.time * 1000.0); };
     struct Rule {
@@ -130,7 +133,9 @@ void check_order(const Milestones& m, const std::optional<std::int64_t>& ready_m
         throw InconsistentRun("impossible order: " + describe(r.later_name, *r.later) + " is before " +
                               describe(r.earlier_name, *r.earlier) + ", but " + r.why);
     }
-    if (!ready_ms)
+    // Under clock.drift a block's timestamp is its sealer's clock, not world time: a robot may
+    // hold it "before" it, by world time.
+    if (!ready_ms || drift)
         return;
     char sealed[64];
     std::snprintf(sealed, sizeof sealed, "the ready block's timestamp (%.3f s)",
@@ -141,6 +146,23 @@ void check_order(const Milestones& m, const std::optional<std::int64_t>& ready_m
     if (m.t_s1.time && *ready_ms < ms(m.t_s1))
         throw InconsistentRun(std::string("impossible order: ") + sealed + " is before " + describe("t_s1", m.t_s1) +
                               ", but the ready block holds every R_sync arrival, the last sent at t_s1");
+}
+
+// The first tick at which a robot whose own clock is `clock` sees the trigger (the ready block's
+// timestamp + Δt) come, as its controller waits for it (node/controller).
+Tick drifted_trigger_tick(const robot::LocalClock& clock, std::int64_t ready_ms, double delay_s, double tick_s)
+{
+    const double trigger = static_cast<double>(ready_ms + std::llround(delay_s * 1000.0)) / 1000.0;
+    const auto reads = [&](Tick k) {
+        return clock.seconds(static_cast<double>(k) * tick_s) + controller::same_instant >= trigger;
+    };
+    const double estimate = (trigger - clock.offset()) / (1.0 + clock.rate_ppm() * 1e-6) / tick_s;
+    Tick k = estimate > 1.0 ? static_cast<Tick>(estimate) - 1 : 0;
+    while (k > 0 && reads(k - 1))
+        --k;
+    while (!reads(k))
+        ++k;
+    return k;
 }
 
 // Ground truth at Δt = `delay`, replayed from one run. A robot shoots at the first tick at which
@@ -157,7 +179,9 @@ bool extinguish_in_sync(const RunInput& in, double delay)
             const auto& view = r.shot_views[i];
             if (!view.ready_ms || !view.extinguisher)
                 continue;
-            const Tick at = std::max(view.from, trigger_tick(*view.ready_ms, delay, in.tick));
+            const auto clock = robot::LocalClock::of(in.clock, in.seed, static_cast<RobotId>(r.id));
+            const Tick at = std::max(view.from, clock ? drifted_trigger_tick(*clock, *view.ready_ms, delay, in.tick)
+                                                      : trigger_tick(*view.ready_ms, delay, in.tick));
             if (i + 1 < r.shot_views.size() && at >= r.shot_views[i + 1].from)
                 continue; // the view changed first
             shots.push_back(at);
@@ -388,7 +412,7 @@ RunMetrics compute_metrics(const RunInput& in)
         m.t_s3 = milestone(nth(collect(ready_of, &r_sync), in.glbs.r_est), tick);
         m.trigger = static_cast<double>(*fire.trigger_ms) / 1000.0;
     }
-    check_order(m, ready_block ? fire.ready_ms : std::nullopt);
+    check_order(m, ready_block ? fire.ready_ms : std::nullopt, in.clock.drift);
 
     out.a_glbs_time = difference(m.t_a3, m.t_a1);
     out.navigation_time = difference(m.t_s1, m.t_a2);

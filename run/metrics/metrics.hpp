@@ -84,6 +84,7 @@ struct RunInput {
     int robots = 0;    ///< N, from the config
     double tick = 0.1; ///< s per tick
     GlbsConfig glbs;
+    ClockConfig clock; ///< clock.drift: each robot waits for the trigger on its own clock
     std::vector<RobotRecord> records;
     std::optional<FireRecord> fire; ///< absent: no ground truth for the imposed delay
     std::vector<double> delays;     ///< Δt values to evaluate from this one run

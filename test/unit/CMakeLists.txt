@@ -79,7 +79,7 @@ swarm_unit_test(unit_world_dds
     LIBS swarm::world_dds)
 
 swarm_unit_test(unit_robot
-    SOURCES robot/robot_node_test.cpp robot/event_log_test.cpp robot/run_chain_test.cpp
+    SOURCES robot/robot_node_test.cpp robot/event_log_test.cpp robot/run_chain_test.cpp robot/local_clock_test.cpp
     LIBS swarm::robot)
 
 swarm_unit_test(unit_node_dds
@@ -101,7 +101,7 @@ target_compile_definitions(unit_metrics PRIVATE SWARM_METRICS_BIN="$<TARGET_FILE
 # The in-process runner and the run layer; the fire scenario tests run whole swarms in-process.
 swarm_unit_test(unit_run
     SOURCES run/in_process_swarm_test.cpp run/sim_run_test.cpp run/heads_test.cpp run/fire_scenario_test.cpp
-        run/byzantine_test.cpp
+        run/byzantine_test.cpp run/drift_test.cpp
     LIBS swarm::sim_run swarm::metrics_io swarm::config)
 target_compile_definitions(unit_run PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,0 +1,81 @@
+// The paper's trigger without a shared clock (issue 14): each extinguisher waits for the ready
+// block's timestamp + Δt on its own clock (clock.drift), so their shots spread over as many
+// ticks as their clocks' offsets differ, and the world puts the fire out only when R_est robots
+// start in the same tick.
+#include "node/robot/local_clock.hpp"
+#include "node/robot/run_chain.hpp"
+#include "run/sim/in_process_swarm.hpp"
+#include "run_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <string>
+
+namespace {
+
+using namespace swarm;
+using swarm::run::test::scenario;
+
+struct Shots {
+    bool fire_out = false;
+    std::map<RobotId, Tick> first; ///< each shooter's first tick of water
+};
+
+Shots run(const std::vector<std::string>& sets)
+{
+    const auto config = scenario(sets);
+    auto identity = robot::run_chain(config);
+    sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
+    Shots out;
+    while (swarm.world().tick() < config.total_ticks()) {
+        swarm.step([](Tick, RobotId, const Pose&, Behaviour) {}, [](RobotId, const std::string&) {});
+        if (const auto& water = swarm.world().last_water()) {
+            out.fire_out = out.fire_out || water->put_out;
+            for (const RobotId id : water->started)
+                out.first.emplace(id, water->tick);
+        }
+    }
+    return out;
+}
+
+Tick spread(const Shots& s)
+{
+    const auto [lo, hi] = std::minmax_element(s.first.begin(), s.first.end(),
+                                              [](const auto& a, const auto& b) { return a.second < b.second; });
+    return s.first.empty() ? 0 : hi->second - lo->second;
+}
+
+TEST(Drift, ThePapersTriggerFailsWhenTheExtinguishersClocksDisagreeByMoreThanATick)
+{
+    const std::vector<std::string> base = {"clock.duration=200"};
+    const auto shared = run(base);
+    ASSERT_TRUE(shared.fire_out) << "the paper's switch works with the shared clock";
+    EXPECT_EQ(spread(shared), 0u) << "every extinguisher starts in the same tick";
+
+    // A rate error alone (100 ppm) moves a clock by 20 ms in 200 s: still the same tick.
+    auto rate_only = base;
+    rate_only.insert(rate_only.end(), {"clock.drift=true", "clock.max_offset=0", "clock.max_rate_error=100"});
+    EXPECT_TRUE(run(rate_only).fire_out);
+
+    // Offsets of up to ±0.2 s: the extinguishers read the trigger time at different ticks.
+    auto offsets = base;
+    offsets.insert(offsets.end(), {"clock.drift=true", "clock.max_offset=0.2", "clock.max_rate_error=100"});
+    const auto drifted = run(offsets);
+    EXPECT_FALSE(drifted.fire_out) << "the shots were not synchronous";
+    ASSERT_GE(drifted.first.size(), 2u) << "robots did shoot";
+    EXPECT_GE(spread(drifted), 1u);
+    // Why: each waited for the same trigger on its own clock. Two shooters' first ticks differ
+    // by their clocks' offset difference, to a tick.
+    const auto config = scenario(offsets);
+    for (const auto& [a, ta] : drifted.first)
+        for (const auto& [b, tb] : drifted.first) {
+            const double da = robot::LocalClock::of(config.clock, config.seed, a)->offset();
+            const double db = robot::LocalClock::of(config.clock, config.seed, b)->offset();
+            const double ticks = (static_cast<double>(tb) - static_cast<double>(ta)) * config.clock.tick;
+            EXPECT_NEAR(ticks, da - db, config.clock.tick + 0.01) << "robots " << a << " and " << b;
+        }
+}
+
+} // namespace
