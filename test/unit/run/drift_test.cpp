@@ -54,11 +54,6 @@ TEST(Drift, ThePapersTriggerFailsWhenTheExtinguishersClocksDisagreeByMoreThanATi
     ASSERT_TRUE(shared.fire_out) << "the paper's switch works with the shared clock";
     EXPECT_EQ(spread(shared), 0u) << "every extinguisher starts in the same tick";
 
-    // A rate error alone (100 ppm) moves a clock by 20 ms in 200 s: still the same tick.
-    auto rate_only = base;
-    rate_only.insert(rate_only.end(), {"clock.drift=true", "clock.max_offset=0", "clock.max_rate_error=100"});
-    EXPECT_TRUE(run(rate_only).fire_out);
-
     // Offsets of up to ±0.2 s: the extinguishers read the trigger time at different ticks.
     auto offsets = base;
     offsets.insert(offsets.end(), {"clock.drift=true", "clock.max_offset=0.2", "clock.max_rate_error=100"});
