@@ -153,7 +153,10 @@ TEST(Restart, ANodeStartedAgainAfterItsRobotWasDeclaredDeadRefusesAndLeavesItsFi
     // 10000 s of sim time: the run goes on long after the death (tens of wall seconds at a few
     // thousand ticks a wall second), for the restarted node to find the world; it is stopped
     // with Ctrl-C once the node has given up.
-    const pid_t swarm = start_swarm(runs, "run", four_robots(10000.0, 1.5));
+    // A dead-robot timeout with room: a neighbour of the victim first waits half of it for the
+    // victim's last messages (the lockstep barrier), and under load at 1.5 s it was once late
+    // enough to be declared dead too (CI, 2026-12-15).
+    const pid_t swarm = start_swarm(runs, "run", four_robots(10000.0, 3.0));
     ASSERT_TRUE(wait_for_file_lines(dir + "/trace.tsv", 1 + 4 * 100, 120.0));
     const auto pids = read_pids(dir);
     const std::string node = "node-" + std::to_string(victim);
