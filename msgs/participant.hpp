@@ -1,6 +1,7 @@
 #pragma once
 // The DDS edge every process shares: a loopback-only participant, the project's QoS, and small
 // typed reader/writer wrappers whose listeners only convert-free enqueue (the main loop does work).
+#include "msgs/keyed_type.hpp"
 #include "msgs/run_scope.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -118,7 +119,7 @@ public:
         PubSub probe;
         const std::string type_name = probe.getName();
         if (m_participant->find_type(type_name).empty()) {
-            fdds::TypeSupport type(new PubSub());
+            fdds::TypeSupport type(new KeyLocked<PubSub>());
             // Discovery carries no TypeObject or TypeInformation: with them, every participant
             // built a DynamicType for every endpoint it discovered, the largest share of a node's
             // CPU at 84 processes (perf, docs/decisions.md); and other vendors refuse the
