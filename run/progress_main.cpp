@@ -38,14 +38,19 @@ int main(int argc, char** argv)
                                                  "swarm.sh: ", config.clock.duration);
         using Clock = std::chrono::steady_clock;
         const auto begun = Clock::now();
-        std::optional<Clock::time_point> first_tick; // the rate counts from the run's first tick
+        // The rate counts from the first sim time this follower saw, which may be well past 0
+        // (a fast run, or a follower that started late): from 0 it read 118750000x once.
+        std::optional<Clock::time_point> first_seen;
+        double first_sim = 0.0;
         const auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
         for (;;) {
             const bool ended = std::filesystem::exists(dir.world_summary());
             const auto milestones = follower.poll();
-            if (!first_tick && follower.sim_time() > 0)
-                first_tick = Clock::now();
-            printer.update(follower.sim_time(), first_tick ? since(*first_tick) : 0.0, milestones);
+            if (!first_seen && follower.sim_time() > 0) {
+                first_seen = Clock::now();
+                first_sim = follower.sim_time();
+            }
+            printer.update(follower.sim_time(), first_seen ? since(*first_seen) : 0.0, milestones, first_sim);
             if (ended || stop || (seconds > 0 && since(begun) >= seconds))
                 break;
             std::this_thread::sleep_for(std::chrono::milliseconds(200));

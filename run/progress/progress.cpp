@@ -114,14 +114,14 @@ std::vector<Milestone> RunFollower::poll()
     return out;
 }
 
-std::string status_line(double sim_s, double duration_s, double wall_s)
+std::string status_line(double sim_s, double duration_s, double wall_s, double from_sim_s)
 {
     char text[160];
-    if (sim_s <= 0 || wall_s <= 0) {
+    if (sim_s <= from_sim_s || wall_s <= 0) {
         std::snprintf(text, sizeof text, "t %.1f / %.1f s", sim_s, duration_s);
         return text;
     }
-    const double rate = sim_s / wall_s;
+    const double rate = (sim_s - from_sim_s) / wall_s;
     std::snprintf(text, sizeof text, "t %.1f / %.1f s  %.1fx real time  ETA %.0f s", sim_s, duration_s, rate,
                   std::max(0.0, duration_s - sim_s) / rate);
     return text;
@@ -139,7 +139,7 @@ ProgressPrinter::ProgressPrinter(std::FILE* out, bool terminal, std::string pref
 {
 }
 
-void ProgressPrinter::update(double sim_s, double wall_s, const std::vector<Milestone>& milestones)
+void ProgressPrinter::update(double sim_s, double wall_s, const std::vector<Milestone>& milestones, double from_sim_s)
 {
     // \r\033[K: back to the line's start and clear it, where the status line was drawn.
     const char* clear = m_terminal && m_drawn ? "\r\033[K" : "";
@@ -149,13 +149,13 @@ void ProgressPrinter::update(double sim_s, double wall_s, const std::vector<Mile
     }
     if (m_terminal) {
         std::fprintf(m_out, "%s%s%s", m_drawn ? "\r\033[K" : "", m_prefix.c_str(),
-                     status_line(sim_s, m_duration, wall_s).c_str());
+                     status_line(sim_s, m_duration, wall_s, from_sim_s).c_str());
         m_drawn = true;
     } else {
         const int tenths = m_duration > 0 ? static_cast<int>(std::floor(10.0 * sim_s / m_duration + 1e-9)) : 0;
         if (tenths > m_tenths_shown) {
             m_tenths_shown = tenths;
-            std::fprintf(m_out, "%s%s\n", m_prefix.c_str(), status_line(sim_s, m_duration, wall_s).c_str());
+            std::fprintf(m_out, "%s%s\n", m_prefix.c_str(), status_line(sim_s, m_duration, wall_s, from_sim_s).c_str());
         }
     }
     std::fflush(m_out);

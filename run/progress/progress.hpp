@@ -53,8 +53,9 @@ private:
     std::set<std::string> m_seen;
 };
 
-/// "t 45.2 / 90.0 s  3.1x real time  ETA 14 s"; no rate or ETA before any sim time passed.
-std::string status_line(double sim_s, double duration_s, double wall_s);
+/// "t 45.2 / 90.0 s  3.1x real time  ETA 14 s": the rate of the sim time since `from_sim_s`
+/// over the `wall_s` it took; no rate or ETA before any passed.
+std::string status_line(double sim_s, double duration_s, double wall_s, double from_sim_s = 0.0);
 /// "t 12.3 s  fire reported (t_a1) by robot 4"
 std::string milestone_line(const Milestone& m);
 
@@ -63,7 +64,8 @@ public:
     /// `terminal`: redraw one status line in place; otherwise a status line every tenth of the
     /// duration. Every line starts with `prefix` ("swarm-sim: ").
     ProgressPrinter(std::FILE* out, bool terminal, std::string prefix, double duration_s);
-    void update(double sim_s, double wall_s, const std::vector<Milestone>& milestones);
+    /// `wall_s`: wall time since the sim time was `from_sim_s`.
+    void update(double sim_s, double wall_s, const std::vector<Milestone>& milestones, double from_sim_s = 0.0);
     /// Ends the status line on a terminal.
     void finish();
 

@@ -63,6 +63,13 @@ TEST(Progress, StatusLineGivesRateAndEta)
     EXPECT_EQ(status_line(0, 90, 0), "t 0.0 / 90.0 s");
 }
 
+TEST(Progress, AFollowerThatFirstSawTheRunPastZeroCountsTheRateFromThere)
+{
+    // Its first look found 5.7 s of sim time: that took no wall time of its watching.
+    EXPECT_EQ(status_line(5.7, 30, 0.0, 5.7), "t 5.7 / 30.0 s");
+    EXPECT_EQ(status_line(25.7, 30, 2.0, 5.7), "t 25.7 / 30.0 s  10.0x real time  ETA 0 s");
+}
+
 TEST(Progress, OnAPipeThePrinterWritesPlainLinesATenthOfTheDurationApart)
 {
     char* text = nullptr;
