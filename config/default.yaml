@@ -61,6 +61,10 @@ glbs:
   witnesses: 1                # robots whose own sensing a claim needs, >= 1: a fire counts once this many reported
                               # it, an arrival only with witnesses - 1 neighbours' signed range-and-bearing
                               # attestations; 1 is the paper's protocol, 2 the defence against lies (issue 13)
+  trigger: paper               # when an extinguisher shoots (docs/triggers.md): paper (the ready block's timestamp
+                              # + imposed_delay on the robot's clock), chain_paced (its head trigger_blocks past the
+                              # ready block) or local (a countdown agreed at the fire over the links)
+  trigger_blocks: 1           # chain_paced: blocks past the ready block, >= 1
 
 dds:
   domain: auto                # DDS domain id in [0, 232] (Fast DDS default ports), or auto: one per run

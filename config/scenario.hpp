@@ -14,6 +14,18 @@
 namespace swarm {
 
 enum class ClockMode { lockstep, realtime };
+/// How an extinguisher decides that the S-GLBS is on (issue 14; docs/triggers.md).
+enum class TriggerKind { paper, chain_paced, local };
+/// Its name in a config (glbs.trigger) and in result.json.
+constexpr std::string_view trigger_name(TriggerKind t)
+{
+    switch (t) {
+    case TriggerKind::paper: return "paper";
+    case TriggerKind::chain_paced: return "chain_paced";
+    case TriggerKind::local: return "local";
+    }
+    return "unknown";
+}
 
 struct ClockConfig {
     ClockMode mode = ClockMode::lockstep;
@@ -72,9 +84,14 @@ struct CommConfig {
     double setup_delay = 1.0;     ///< s of unbroken contact before a link carries chain messages
     double latency = 0.25;        ///< s per message
     double jitter = 0.5;          ///< s, uniform in [0, jitter] on top of the latency
-    double bandwidth = 0.0;       ///< bytes per s of sim time per directed link; 0 = unlimited
-    double queue = 65536.0;       ///< bytes that may wait on one link (with a bandwidth)
-    double loss = 0.0;            ///< probability that a message is lost, in [0, 1)
+    /// s, and s of uniform jitter, for a message a node sends straight to its peer (the local
+    /// trigger's countdown): geth's latency above is its fetcher's wait for blocks and
+    /// transactions, which such a message does not go through (docs/network.md).
+    double direct_latency = 0.0;
+    double direct_jitter = 0.0;
+    double bandwidth = 0.0; ///< bytes per s of sim time per directed link; 0 = unlimited
+    double queue = 65536.0; ///< bytes that may wait on one link (with a bandwidth)
+    double loss = 0.0;      ///< probability that a message is lost, in [0, 1)
     friend bool operator==(const CommConfig&, const CommConfig&) = default;
 };
 
@@ -99,6 +116,10 @@ struct GlbsConfig {
     /// Robots that must report a fire from their own sighting before it counts (issue 13's
     /// defence against a false report); 1: the paper's protocol.
     int witnesses = 1;
+    /// paper: the ready block's timestamp + Δt on the robot's clock; chain_paced: its head
+    /// trigger_blocks past the ready block; local: a countdown agreed at the fire.
+    TriggerKind trigger = TriggerKind::paper;
+    int trigger_blocks = 1; ///< chain_paced: k
     int r_sync() const { return r_est + delta_r_sync; }
     int r_async() const { return r_sync() + delta_r_async; }
     friend bool operator==(const GlbsConfig&, const GlbsConfig&) = default;

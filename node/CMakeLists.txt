@@ -46,6 +46,11 @@ add_library(swarm_controller STATIC
 add_library(swarm::controller ALIAS swarm_controller)
 target_link_libraries(swarm_controller PUBLIC swarm::scenario PRIVATE swarm_warnings)
 
+# Pure core: when an extinguisher shoots (the paper's trigger, chain-paced, local agreement).
+add_library(swarm_trigger STATIC trigger/trigger.cpp)
+add_library(swarm::trigger ALIAS swarm_trigger)
+target_link_libraries(swarm_trigger PUBLIC swarm::sync PRIVATE swarm_warnings)
+
 # Pure core: one robot's mind (controller + chain node), its event log lines, and a run's chain
 # identity (keys and genesis) from the config.
 # The event log's field names (header-only): the node writes them, the metrics read them.
@@ -60,7 +65,7 @@ add_library(swarm_robot STATIC
     robot/run_chain.cpp
 )
 add_library(swarm::robot ALIAS swarm_robot)
-target_link_libraries(swarm_robot PUBLIC swarm::controller swarm::sync swarm::net
+target_link_libraries(swarm_robot PUBLIC swarm::controller swarm::sync swarm::net swarm::trigger
                       PRIVATE swarm::json swarm::event_fields swarm_warnings)
 
 # Pure core of the node's DDS edge: the lockstep barrier (transport completeness, before delivery).

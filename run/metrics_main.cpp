@@ -44,11 +44,22 @@ void span(const char* label, const std::optional<double>& t)
         std::printf("  %-19s      -\n", label);
 }
 
+std::string format_seconds(double s)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f s", s);
+    return text;
+}
+
 void print_timeline(const RunMetrics& m)
 {
     const Milestones& ms = m.milestones;
-    std::printf("run: seed %llu, %d robots, imposed delay %.1f s\n", static_cast<unsigned long long>(m.seed), m.robots,
-                m.imposed_delay);
+    if (m.trigger == "paper")
+        std::printf("run: seed %llu, %d robots, imposed delay %.1f s\n", static_cast<unsigned long long>(m.seed),
+                    m.robots, m.imposed_delay);
+    else
+        std::printf("run: seed %llu, %d robots, %s trigger\n", static_cast<unsigned long long>(m.seed), m.robots,
+                    m.trigger.c_str());
     const FinalChain& c = m.final_chain;
     std::printf("  final chain: height %llu, head %.16s, td %llu (robot %d; %d of %d robots end on it, %d agree "
                 "on its switch and ready blocks)\n",
@@ -66,6 +77,9 @@ void print_timeline(const RunMetrics& m)
     span("navigation time", m.navigation_time);
     span("dissemination time", m.dissemination_time);
     span("S-GLBS time", m.s_glbs_time);
+    if (m.extinguishers_shot > 0)
+        std::printf("  extinguishers shot: %d, %s\n", m.extinguishers_shot,
+                    m.shot_spread ? ("spread " + format_seconds(*m.shot_spread)).c_str() : "no spread");
     std::printf("  success: criterion %s / ground truth %s\n", m.criterion ? "yes" : "no",
                 !m.ground_truth ? "unknown" : (*m.ground_truth ? "yes" : "no"));
     if (m.shot_on_final_chain && !*m.shot_on_final_chain)

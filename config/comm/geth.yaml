@@ -20,6 +20,10 @@ comm:
   # 0-0.5 s: each message 0.25-0.75 s, mean 0.5 s per hop.
   latency: 0.25
   jitter: 0.5
+  # A message a node sends straight to a peer (the local trigger's countdown, as a devp2p message
+  # of its own) is written to the peer's TCP connection at once: no fetcher, well under a tick.
+  direct_latency: 0.0
+  direct_jitter: 0.0
   # TCP between containers on one host: no radio limit. A message is lost only when its link
   # breaks (robots part: geth drops the peer, and what was in flight with it).
   bandwidth: 0.0        # unlimited

@@ -6,6 +6,8 @@ comm:
   setup_delay: 0.0
   latency: 0.0
   jitter: 0.0
+  direct_latency: 0.0
+  direct_jitter: 0.0
   bandwidth: 0.0        # unlimited
   queue: 65536.0        # unused without a bandwidth
   loss: 0.0

@@ -14,6 +14,9 @@ comm:
   # A few milliseconds per frame for access and transmission; a 1 kB block is 9 frames.
   latency: 0.01
   jitter: 0.02
+  # A message sent straight to a neighbour (the local trigger's countdown) takes the same radio.
+  direct_latency: 0.01
+  direct_jitter: 0.02
   # A radio's send buffer is small: 16 kB, about 1.3 s of traffic. What does not fit is dropped.
   queue: 16384.0
   # Packet error rate near the edge of the range: a few percent even with retries; 5 %.

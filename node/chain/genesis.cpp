@@ -32,6 +32,7 @@ std::string_view to_string(GenesisError e)
     case GenesisError::address_mismatch: return "address_mismatch";
     case GenesisError::zero_period: return "zero_period";
     case GenesisError::zero_r_est: return "zero_r_est";
+    case GenesisError::zero_trigger_blocks: return "zero_trigger_blocks";
     }
     return "unknown";
 }
@@ -71,14 +72,20 @@ std::optional<GenesisError> check(const Genesis& genesis)
         return GenesisError::zero_period;
     if (genesis.contract.r_est == 0)
         return GenesisError::zero_r_est;
+    // k = 0 would shoot on the ready block itself, which reaches R_sync over t_s2 → t_s3: the
+    // spread the paper's Δt exists to cover.
+    if (genesis.contract.trigger_blocks == 0)
+        return GenesisError::zero_trigger_blocks;
     return std::nullopt;
 }
 
 Bytes encode(const Genesis& genesis)
 {
     Encoder out;
-    const bool witnessed = genesis.contract.witnesses != 1;
-    out.u8(witnessed ? genesis_witnesses_version : genesis_format_version);
+    const auto& c = genesis.contract;
+    const bool triggered = c.trigger != Trigger::paper;
+    const bool witnessed = triggered || c.witnesses != 1;
+    out.u8(triggered ? genesis_trigger_version : witnessed ? genesis_witnesses_version : genesis_format_version);
     out.u32(genesis.chain_id);
     out.u64(genesis.period_ms);
     out.count(genesis.sealers.size());
@@ -86,7 +93,6 @@ Bytes encode(const Genesis& genesis)
         out.fixed(s.address);
         out.fixed(s.key);
     }
-    const auto& c = genesis.contract;
     out.u32(c.r_est);
     out.u32(c.delta_r_sync);
     out.u32(c.delta_r_async);
@@ -94,6 +100,11 @@ Bytes encode(const Genesis& genesis)
     out.u32(c.same_fire_radius_mm);
     if (witnessed)
         out.u32(c.witnesses);
+    if (triggered) {
+        out.u8(static_cast<std::uint8_t>(c.trigger));
+        if (c.trigger == Trigger::chain_paced)
+            out.u32(c.trigger_blocks);
+    }
     return out.take();
 }
 
@@ -102,7 +113,8 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
     Decoder in(data);
     Genesis g;
     const std::uint8_t version = in.u8();
-    if (version != genesis_format_version && version != genesis_witnesses_version) {
+    if (version != genesis_format_version && version != genesis_witnesses_version &&
+        version != genesis_trigger_version) {
         in.fail(DecodeError::unknown_version);
         return *in.error();
     }
@@ -122,12 +134,23 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
     c.delta_r_async = in.u32();
     c.imposed_delay_ms = in.u64();
     c.same_fire_radius_mm = in.u32();
-    const bool witnessed = version == genesis_witnesses_version;
+    const bool triggered = version == genesis_trigger_version;
+    const bool witnessed = triggered || version == genesis_witnesses_version;
     c.witnesses = witnessed ? in.u32() : 1;
+    std::uint8_t trigger = 0;
+    if (triggered) {
+        trigger = in.u8();
+        c.trigger = static_cast<Trigger>(trigger);
+        if (c.trigger == Trigger::chain_paced)
+            c.trigger_blocks = in.u32();
+    }
     if (const auto e = in.finish())
         return *e;
-    // Version 2 with 0 or 1 witnesses is not a genesis encode() makes.
-    if (witnessed && c.witnesses <= 1)
+    // Version 2 with 0 or 1 witnesses, or version 3 with the paper's trigger or one this code
+    // does not know, is not a genesis encode() makes.
+    if (!triggered && witnessed && c.witnesses <= 1)
+        return DecodeError::invalid_value;
+    if (triggered && (trigger == 0 || trigger > static_cast<std::uint8_t>(Trigger::local)))
         return DecodeError::invalid_value;
     // Well-formed bytes of an unusable genesis (unsorted sealers, a wrong address, ...).
     if (check(g))
@@ -142,6 +165,8 @@ Hash genesis_hash(const Genesis& genesis)
     // to the trigger, so one run answers every Δt (issue 5).
     Genesis consensus = genesis;
     consensus.contract.imposed_delay_ms = 0;
+    consensus.contract.trigger = Trigger::paper; // likewise the trigger (ContractParams::trigger)
+    consensus.contract.trigger_blocks = ContractParams::default_trigger_blocks;
     return tagged_hash(hash_tag, encode(consensus));
 }
 

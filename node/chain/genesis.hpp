@@ -21,6 +21,9 @@ inline constexpr std::uint8_t genesis_format_version = 1;
 /// byte rather than an optional last field keeps every encoding prefix-free (test/fuzz/chain_codec
 /// found a version-2 genesis cut before its witnesses decoding as a paper genesis).
 inline constexpr std::uint8_t genesis_witnesses_version = 2;
+/// The format of a genesis whose trigger is not the paper's (issue 14): version 2's fields, then
+/// the trigger, then for chain_paced its trigger_blocks.
+inline constexpr std::uint8_t genesis_trigger_version = 3;
 /// At most this many sealers (the config allows at most 1000 robots, every one a sealer).
 inline constexpr std::size_t max_sealers = 1024;
 
@@ -46,12 +49,13 @@ struct Genesis {
 
 /// Why a genesis is unusable.
 enum class GenesisError {
-    no_sealers,       ///< nobody could seal a block
-    too_many_sealers, ///< more than max_sealers
-    unsorted_sealers, ///< not strictly increasing by address (unsorted or a duplicate)
-    address_mismatch, ///< a sealer's address is not address_of(its key)
-    zero_period,      ///< period_ms == 0
-    zero_r_est,       ///< contract.r_est == 0: a fire nobody needs to put out
+    no_sealers,          ///< nobody could seal a block
+    too_many_sealers,    ///< more than max_sealers
+    unsorted_sealers,    ///< not strictly increasing by address (unsorted or a duplicate)
+    address_mismatch,    ///< a sealer's address is not address_of(its key)
+    zero_period,         ///< period_ms == 0
+    zero_r_est,          ///< contract.r_est == 0: a fire nobody needs to put out
+    zero_trigger_blocks, ///< contract.trigger_blocks == 0: "past the ready block" needs one block
 };
 std::string_view to_string(GenesisError e);
 

@@ -59,6 +59,13 @@ struct ConfirmArrival {
 };
 using Call = std::variant<ReportFire, ConfirmFire, ConfirmArrival>;
 
+/// How an extinguisher decides that the S-GLBS is on (issue 14; node/trigger/trigger.hpp).
+enum class Trigger : std::uint8_t {
+    paper = 0,       ///< the ready block's timestamp + Δt, on the robot's own clock (Section 4.2)
+    chain_paced = 1, ///< its head is trigger_blocks blocks past the ready block
+    local = 2,       ///< a countdown the robots at the fire agree on over their links
+};
+
 /// The GLBS contract's parameters, fixed in the genesis (DESIGN.md "GLBS contract").
 struct ContractParams {
     std::uint32_t r_est = 4;
@@ -76,6 +83,12 @@ struct ContractParams {
     /// the genesis or state encodings, so chains of the paper's protocol keep their hashes.
     std::uint32_t witnesses = 1;
     static constexpr TimestampMs attestation_max_age_ms = 5'000;
+    /// Like Δt, the trigger changes no block or state, only when robots act on a ready block:
+    /// genesis_hash() leaves both out, so one chain serves every trigger up to the first shot.
+    Trigger trigger = Trigger::paper;
+    /// chain_paced: k, the blocks past the ready block. Carried only by a chain-paced genesis.
+    std::uint32_t trigger_blocks = default_trigger_blocks;
+    static constexpr std::uint32_t default_trigger_blocks = 1;
     std::uint32_t r_sync() const { return r_est + delta_r_sync; }
     std::uint32_t r_async() const { return r_sync() + delta_r_async; }
     friend bool operator==(const ContractParams&, const ContractParams&) = default;

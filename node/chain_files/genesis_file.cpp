@@ -25,9 +25,20 @@ constexpr std::size_t max_genesis_file_size = 4 * 1024 * 1024;
 constexpr std::string_view top_keys[] = {"chain_id", "period_ms", "sealers", "contract"};
 constexpr std::string_view sealer_keys[] = {"address", "public_key"};
 constexpr std::string_view contract_keys[] = {
-    "r_est", "delta_r_sync", "delta_r_async", "imposed_delay_ms", "same_fire_radius_mm", "witnesses"};
+    "r_est",     "delta_r_sync", "delta_r_async", "imposed_delay_ms", "same_fire_radius_mm",
+    "witnesses", "trigger",      "trigger_blocks"};
 /// Keys a genesis may leave out: a parameter at the paper's value is not written.
-constexpr std::string_view optional_keys[] = {"witnesses"};
+constexpr std::string_view optional_keys[] = {"witnesses", "trigger", "trigger_blocks"};
+constexpr std::pair<std::string_view, chain::Trigger> trigger_names[] = {
+    {"paper", chain::Trigger::paper}, {"chain_paced", chain::Trigger::chain_paced}, {"local", chain::Trigger::local}};
+
+std::string_view trigger_name(chain::Trigger t)
+{
+    for (const auto& [name, trigger] : trigger_names)
+        if (trigger == t)
+            return name;
+    return "unknown";
+}
 
 // Keeps a message on one line, whatever the YAML text held. Unlike the config loader's
 // yaml::one_line, a line break becomes a space (and a tab stays): genesis messages have always
@@ -177,8 +188,13 @@ std::string genesis_to_yaml(const chain::Genesis& g)
     out << "  delta_r_async: " << c.delta_r_async << "\n";
     out << "  imposed_delay_ms: " << c.imposed_delay_ms << "\n";
     out << "  same_fire_radius_mm: " << c.same_fire_radius_mm << "\n";
-    if (c.witnesses != 1) // written only where it is not the paper's protocol
+    // Written only where they are not the paper's protocol.
+    if (c.witnesses != 1)
         out << "  witnesses: " << c.witnesses << "\n";
+    if (c.trigger != chain::Trigger::paper)
+        out << "  trigger: " << trigger_name(c.trigger) << "\n";
+    if (c.trigger == chain::Trigger::chain_paced)
+        out << "  trigger_blocks: " << c.trigger_blocks << "\n";
     return out.str();
 }
 
@@ -238,6 +254,24 @@ chain::Genesis genesis_from_yaml(const std::string& text, const std::string& nam
         c.witnesses = r.u32_value(contract["witnesses"], "contract.witnesses");
         if (c.witnesses == 0)
             r.fail(contract["witnesses"], "contract.witnesses", "must be >= 1");
+    }
+    if (const YAML::Node t = contract["trigger"]) {
+        const std::string given = t.IsScalar() ? t.Scalar() : "";
+        bool known = false;
+        for (const auto& [n, trigger] : trigger_names)
+            if (n == given) {
+                c.trigger = trigger;
+                known = true;
+            }
+        if (!known)
+            r.fail(t, "contract.trigger", "expected paper, chain_paced or local");
+    }
+    if (const YAML::Node k = contract["trigger_blocks"]) {
+        if (c.trigger != chain::Trigger::chain_paced)
+            r.fail(k, "contract.trigger_blocks", "only a chain_paced trigger counts blocks");
+        c.trigger_blocks = r.u32_value(k, "contract.trigger_blocks");
+        if (c.trigger_blocks == 0)
+            r.fail(k, "contract.trigger_blocks", "must be >= 1");
     }
 
     // Every rule of chain::check() has been reported above with its key and line; this is the

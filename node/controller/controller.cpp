@@ -84,11 +84,10 @@ Controller::Controller(const ScenarioConfig& config, RobotId id)
 {
 }
 
-ControllerOutput Controller::step(const SensorReadings& sensors, const GlbsView& view, double clock_s)
+ControllerOutput Controller::step(const SensorReadings& sensors, const GlbsView& view)
 {
     // Each handler may move to the next behaviour and then acts in it in the same tick, so a
     // switch, an arrival or the trigger takes effect at the tick that causes it.
-    m_clock_s = clock_s;
     ControllerOutput out;
     switch (m_behaviour) {
     case Behaviour::detect_fire: detect_fire(sensors, view, out); break;
@@ -220,11 +219,9 @@ void Controller::at_fire(const SensorReadings& sensors, const GlbsView& view, Co
         return;
     }
     // Only the extinguishers shoot; the other members of R_sync (and late arrivals) wait here.
-    if (!view.sync_ready || !view.extinguisher || !view.trigger_time)
-        return;
-    // A robot that learns of readiness after the trigger time shoots at once: late, but the
-    // world decides whether enough robots shot together.
-    if (m_clock_s + same_instant < *view.trigger_time)
+    // A robot that arrives after the trigger shoots at once: late, but the world decides
+    // whether enough robots shot together.
+    if (!view.sync_ready || !view.extinguisher || !view.triggered)
         return;
     m_behaviour = Behaviour::extinguish;
     extinguish(sensors, out);

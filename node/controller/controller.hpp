@@ -13,7 +13,7 @@ namespace swarm::controller {
 /// the robot's own chain view in, actuation and chain requests out, once per tick.
 ///
 ///   detect_fire ──(A-GLBS switched, in R_async)──▶ navigate_to_fire ──(on the patch)──▶ at_fire
-///   at_fire ──(S-GLBS ready, extinguisher, trigger time reached)──▶ extinguish ──▶ done
+///   at_fire ──(S-GLBS ready, extinguisher, trigger reached)──▶ extinguish ──▶ done
 ///   navigate_to_fire, at_fire ──(no longer in R_async on the head)──▶ detect_fire
 ///
 /// The robot acts on the chain it holds now: its role (member of R_async, of R_sync, extinguisher)
@@ -23,11 +23,8 @@ namespace swarm::controller {
 /// dropped it, or it reverted on the chain that included it) is sent again, as a wallet
 /// rebroadcasts, while it is still needed.
 ///
-/// Pure: no clock, no I/O; its randomness comes only from its seeded Rng.
-/// Block timestamps are whole milliseconds; a tick's sim time is k × tick in floating point.
-/// Anything closer than a microsecond is the same instant, so every robot agrees on the trigger
-/// tick (and the metrics, which replay it, with them).
-inline constexpr double same_instant = 1e-6; // s
+/// Pure: no clock, no I/O; its randomness comes only from its seeded Rng. Its timers count its
+/// own control steps; when to shoot is the trigger's business (node/trigger), read in the view.
 
 class Controller {
 public:
@@ -52,14 +49,8 @@ public:
 
     Controller(const ScenarioConfig& config, RobotId id);
 
-    /// One tick. `clock_s`: what the robot's own clock reads, in s (world time with the shared
-    /// clock), against which it waits for the trigger; its other timers count its ticks.
-    ControllerOutput step(const SensorReadings& sensors, const GlbsView& view, double clock_s);
-    /// With the shared clock: the robot reads world time.
-    ControllerOutput step(const SensorReadings& sensors, const GlbsView& view)
-    {
-        return step(sensors, view, static_cast<double>(sensors.tick) * m_params.tick);
-    }
+    /// One tick.
+    ControllerOutput step(const SensorReadings& sensors, const GlbsView& view);
     Behaviour behaviour() const { return m_behaviour; }
     const Params& params() const { return m_params; }
 
@@ -83,16 +74,15 @@ private:
     std::optional<Vec2> m_sighting;     ///< where this robot saw a fire its chain did not know (what it reports)
     std::optional<Tick> m_report_sent;  ///< tick of its last report_fire request
     std::optional<Tick> m_confirm_sent; ///< tick of its last confirm_fire request
-    std::optional<Tick> m_arrival_sent;
-    double m_clock_s = 0.0;       ///< the robot's own clock at this step ///< tick of its last confirm_arrival request
-    bool m_on_patch = false;      ///< navigating: the ground sensors have seen black
-    Tick m_ticks_left = 0;        ///< of driving onto the patch
-    Tick m_turn_ticks = 0;        ///< driving onto the patch: turned away from robots so long
-    bool m_turning = false;       ///< driving onto the patch: turning away from a robot
-    bool m_turn_left = true;      ///< driving onto the patch: which way it turns
-    Tick m_ticks_shot = 0;        ///< with the water on
-    Tick m_black_ticks = 0;       ///< exploring: turning away from black for this long
-    bool m_leaving_patch = false; ///< exploring: on the patch, driving off it over black
+    std::optional<Tick> m_arrival_sent; ///< tick of its last confirm_arrival request
+    bool m_on_patch = false;            ///< navigating: the ground sensors have seen black
+    Tick m_ticks_left = 0;              ///< of driving onto the patch
+    Tick m_turn_ticks = 0;              ///< driving onto the patch: turned away from robots so long
+    bool m_turning = false;             ///< driving onto the patch: turning away from a robot
+    bool m_turn_left = true;            ///< driving onto the patch: which way it turns
+    Tick m_ticks_shot = 0;              ///< with the water on
+    Tick m_black_ticks = 0;             ///< exploring: turning away from black for this long
+    bool m_leaving_patch = false;       ///< exploring: on the patch, driving off it over black
 };
 
 } // namespace swarm::controller

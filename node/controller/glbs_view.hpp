@@ -19,8 +19,8 @@ struct GlbsView {
     bool arrived = false;         ///< this robot's arrival confirmation is on its chain
     bool sync_ready = false;      ///< the S-GLBS is ready
     bool in_r_sync = false;
-    bool extinguisher = false;          ///< this robot is one of the first R_est arrivals
-    std::optional<double> trigger_time; ///< s of sim time: the ready block's timestamp + Δt
+    bool extinguisher = false;    ///< this robot is one of the first R_est arrivals
+    bool triggered = false;       ///< the S-GLBS trigger is reached (node/trigger/trigger.hpp)
     bool report_pending = false;  ///< a report_fire transaction of this robot waits in its pool (not on its head chain)
     bool confirm_pending = false; ///< likewise a confirm_fire
     bool arrival_pending = false; ///< likewise a confirm_arrival

@@ -1,5 +1,7 @@
 #include "node/dds/chain_convert.hpp"
 
+#include "node/chain/genesis.hpp"
+
 #include <algorithm>
 
 namespace swarm::node {
@@ -10,6 +12,7 @@ using namespace swarm::chain;
 
 constexpr std::size_t max_locator = 64;
 constexpr std::size_t max_answer_blocks = 256;
+constexpr std::size_t max_countdown_holders = chain::max_sealers; // every robot of the largest swarm
 
 template <std::size_t N> void put(std::array<std::uint8_t, N>& out, const std::array<std::uint8_t, N>& in) { out = in; }
 
@@ -135,6 +138,7 @@ std::string_view to_string(WireError e)
     case WireError::wrong_count: return "wrong_count";
     case WireError::unknown_call: return "unknown_call";
     case WireError::oversized: return "oversized";
+    case WireError::bad_steps: return "bad_steps";
     }
     return "unknown";
 }
@@ -178,9 +182,22 @@ swarm_msgs::ChainMessage to_msg(const sync::ChainMessage& m)
                 r.fire(p.fire);
                 r.subject(p.subject);
                 msg.attestation_requests().push_back(r);
-            } else {
+            } else if constexpr (std::is_same_v<P, sync::AttestationAnswer>) {
                 msg.kind(6);
                 msg.attestations().push_back(to_msg(p.attestation));
+            } else {
+                static_assert(std::is_same_v<P, sync::Countdown>);
+                msg.kind(7);
+                swarm_msgs::CountdownMsg c;
+                c.fire(p.fire);
+                c.ready_block(p.ready_block);
+                for (const auto& a : p.holders) {
+                    swarm_msgs::AddressMsg am;
+                    am.value(a);
+                    c.holders().push_back(am);
+                }
+                c.steps(p.steps ? static_cast<std::int32_t>(*p.steps) : -1);
+                msg.countdowns().push_back(std::move(c));
             }
         },
         m.payload);
@@ -250,6 +267,22 @@ Result<sync::ChainMessage, WireError> from_msg(const swarm_msgs::ChainMessage& m
             return WireError::wrong_count;
         m.payload = sync::AttestationAnswer{from_msg(msg.attestations()[0])};
         break;
+    case 7: {
+        if (msg.countdowns().size() != 1)
+            return WireError::wrong_count;
+        const auto& c = msg.countdowns()[0];
+        if (c.holders().size() > max_countdown_holders)
+            return WireError::oversized;
+        if (c.steps() < -1)
+            return WireError::bad_steps;
+        sync::Countdown countdown{c.fire(), c.ready_block(), {}, std::nullopt};
+        for (const auto& a : c.holders())
+            countdown.holders.push_back(a.value());
+        if (c.steps() >= 0)
+            countdown.steps = static_cast<std::uint32_t>(c.steps());
+        m.payload = std::move(countdown);
+        break;
+    }
     default: return WireError::unknown_kind;
     }
     return m;

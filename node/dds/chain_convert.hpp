@@ -11,10 +11,11 @@ namespace swarm::node {
 
 /// Why a sample on swarm/chain is not a chain message.
 enum class WireError {
-    unknown_kind, ///< kind outside 0..4
+    unknown_kind, ///< kind outside 0..7
     wrong_count,  ///< e.g. a new-block message without exactly one block
     unknown_call, ///< a transaction's call tag outside 0..2
-    oversized,    ///< more blocks, transactions or locator hashes than the protocol allows
+    oversized,    ///< more blocks, transactions, locator hashes or holders than the protocol allows
+    bad_steps,    ///< a countdown's steps below -1 (-1 alone means "not counting")
 };
 std::string_view to_string(WireError e);
 

@@ -64,6 +64,8 @@ std::size_t encoded_size(const sync::ChainMessage& message)
                                   else if constexpr (std::is_same_v<P, sync::AttestationAnswer>)
                                       return chain::attestation_payload(0, p.attestation).size() +
                                              p.attestation.signature.size();
+                                  else if constexpr (std::is_same_v<P, sync::Countdown>)
+                                      return 4 + hash_bytes + 4 + 20 * p.holders.size() + 4;
                                   else {
                                       std::size_t bytes = 4;
                                       for (const auto& b : p.blocks)
@@ -83,10 +85,25 @@ Delivery::Delivery(const CommConfig& model, double tick_s, std::uint64_t seed, R
 
 Tick Delivery::max_transit_ticks(const CommConfig& model, double tick_s)
 {
-    std::int64_t us = to_us(model.latency + model.jitter);
+    return std::max(transit_ticks(model, tick_s, false).second, transit_ticks(model, tick_s, true).second);
+}
+
+std::pair<Tick, Tick> Delivery::transit_ticks(const CommConfig& model, double tick_s, bool direct)
+{
+    // schedule(): due = max(sent + 1, ceil(arrival / tick)) with arrival = sent + latency (+ jitter
+    // and the time in the link's queue).
+    const double latency = direct ? model.direct_latency : model.latency;
+    const double jitter = direct ? model.direct_jitter : model.jitter;
+    const Tick least = std::max<Tick>(1, static_cast<Tick>(ceil_div(to_us(latency), to_us(tick_s))));
+    std::int64_t us = to_us(latency + jitter);
     if (model.bandwidth > 0.0)
         us += to_us(model.queue / model.bandwidth);
-    return static_cast<Tick>(ceil_div(us, to_us(tick_s))) + 1;
+    return {least, static_cast<Tick>(ceil_div(us, to_us(tick_s))) + 1};
+}
+
+bool Delivery::direct(const sync::ChainMessage& message)
+{
+    return std::holds_alternative<sync::Countdown>(message.payload);
 }
 
 Delivery::Link& Delivery::link(RobotId sender)
@@ -118,12 +135,13 @@ Delivery::Step Delivery::step(Tick k, const std::vector<RobotId>& links, std::ve
     }
 
     // Everything due by the start of tick k: its link stood through tick k−1 (a break empties it).
+    // A direct message may be due before a block sent earlier.
     for (auto& [sender, l] : m_links) {
-        auto due_end =
-            std::find_if(l.in_flight.begin(), l.in_flight.end(), [&](const InFlight& f) { return f.due > k; });
-        for (auto f = l.in_flight.begin(); f != due_end; ++f)
+        const auto waiting = std::stable_partition(l.in_flight.begin(), l.in_flight.end(),
+                                                   [&](const InFlight& f) { return f.due <= k; });
+        for (auto f = l.in_flight.begin(); f != waiting; ++f)
             out.delivered.push_back(std::move(f->message));
-        l.in_flight.erase(l.in_flight.begin(), due_end);
+        l.in_flight.erase(l.in_flight.begin(), waiting);
     }
     out.delivered = in_sending_order(std::move(out.delivered));
 
@@ -148,8 +166,9 @@ Delivery::Step Delivery::step(Tick k, const std::vector<RobotId>& links, std::ve
 void Delivery::schedule(Link& l, sync::ChainMessage message, DeliveryReport& report)
 {
     // Both draws every time, so a link's stream does not depend on earlier outcomes.
+    const bool is_direct = direct(message);
     const bool lost = l.rng.uniform01() < m_model.loss;
-    const std::int64_t jitter_us = to_us(l.rng.uniform(0.0, m_model.jitter));
+    const std::int64_t jitter_us = to_us(l.rng.uniform(0.0, is_direct ? m_model.direct_jitter : m_model.jitter));
 
     const std::int64_t sent_us = static_cast<std::int64_t>(message.tick) * m_tick_us;
     std::int64_t done_us = sent_us;
@@ -168,8 +187,10 @@ void Delivery::schedule(Link& l, sync::ChainMessage message, DeliveryReport& rep
         ++report.lost;
         return;
     }
-    const std::int64_t arrival_us = std::max(done_us + to_us(m_model.latency) + jitter_us, l.last_arrival_us);
-    l.last_arrival_us = arrival_us;
+    auto& last_us = is_direct ? l.last_direct_arrival_us : l.last_arrival_us;
+    const std::int64_t arrival_us =
+        std::max(done_us + to_us(is_direct ? m_model.direct_latency : m_model.latency) + jitter_us, last_us);
+    last_us = arrival_us;
     const Tick due = std::max<Tick>(message.tick + 1, static_cast<Tick>(ceil_div(arrival_us, m_tick_us)));
     l.in_flight.push_back(InFlight{due, std::move(message)});
 }
@@ -181,6 +202,7 @@ void Delivery::break_link(Link& l, DeliveryReport& report)
     l.up_since.reset();
     l.busy_until_us = 0;
     l.last_arrival_us = 0;
+    l.last_direct_arrival_us = 0;
 }
 
 } // namespace swarm::net

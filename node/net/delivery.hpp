@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace swarm::net {
@@ -60,6 +61,12 @@ public:
     /// Ticks a message can spend between its sending and its delivery (at most): how far back a
     /// receiver must remember its links to judge a sender.
     [[nodiscard]] static Tick max_transit_ticks(const CommConfig& model, double tick_s);
+    /// The least and the most ticks a message, direct (direct()) or not, spends in transit: without
+    /// jitter or queueing (at least 1), and with the most of both.
+    [[nodiscard]] static std::pair<Tick, Tick> transit_ticks(const CommConfig& model, double tick_s, bool direct);
+    /// A message a node writes straight to its peer (the local trigger's countdown): it takes the
+    /// model's direct latency and jitter, and arrives in order with the link's other direct ones.
+    [[nodiscard]] static bool direct(const sync::ChainMessage& message);
 
 private:
     struct InFlight {
@@ -70,10 +77,11 @@ private:
     // Times in integer microseconds of sim time: exact, so every bus computes the same ticks.
     struct Link {
         explicit Link(Rng r) : rng(r) {}
-        std::optional<Tick> up_since;     ///< first tick of the current contact
-        std::int64_t busy_until_us = 0;   ///< when the link has sent everything queued
-        std::int64_t last_arrival_us = 0; ///< messages arrive in order
-        std::vector<InFlight> in_flight;  ///< in sending order (so also by due tick)
+        std::optional<Tick> up_since;            ///< first tick of the current contact
+        std::int64_t busy_until_us = 0;          ///< when the link has sent everything queued
+        std::int64_t last_arrival_us = 0;        ///< messages arrive in order
+        std::int64_t last_direct_arrival_us = 0; ///< and direct ones in their own order
+        std::vector<InFlight> in_flight;         ///< in sending order
         Rng rng;
     };
 

@@ -22,6 +22,18 @@ sync::SyncParams sync_params(const ScenarioConfig& config)
     return p;
 }
 
+/// The trigger's hops are the network model's (lockstep): a block's for the chain-paced trigger,
+/// a direct message's for the local countdown. In realtime DDS delivers within a control step
+/// or two, which is all a robot can assume of it.
+trigger::Params trigger_params(const ScenarioConfig& config, const chain::ContractParams& contract)
+{
+    if (config.clock.mode != ClockMode::lockstep)
+        return trigger::params_for(contract, 1, 2);
+    const auto [least, most] =
+        net::Delivery::transit_ticks(config.comm, config.clock.tick, contract.trigger == chain::Trigger::local);
+    return trigger::params_for(contract, least, most);
+}
+
 } // namespace
 
 RobotNode::RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis, RobotId id, chain::KeyPair key)
@@ -33,7 +45,7 @@ RobotNode::RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis
                     : std::nullopt),
       m_chain(genesis, id, static_cast<std::size_t>(config.swarm.robots), key,
               Rng(config.seed, rng_stream::sealer_base + id), sync_params(config)),
-      m_witnesses(genesis.contract.witnesses)
+      m_trigger(trigger_params(config, genesis.contract), m_chain.address()), m_witnesses(genesis.contract.witnesses)
 {
     for (const auto& b : config.byzantine)
         if (b.robot == static_cast<int>(id))
@@ -67,8 +79,6 @@ controller::GlbsView glbs_view(const chain::ChainState& head, const chain::Addre
     view.sync_ready = fire->sync_ready();
     view.in_r_sync = std::find(fire->r_sync.begin(), fire->r_sync.end(), self) != fire->r_sync.end();
     view.extinguisher = contract.is_extinguisher(fire->id, self);
-    if (fire->trigger_time_ms)
-        view.trigger_time = static_cast<double>(*fire->trigger_time_ms) / 1000.0;
     return view;
 }
 
@@ -207,11 +217,17 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     out.outbox = m_chain.step(sensors.tick, now, neighbours, std::move(inbox), report);
     for (auto& adversary : m_adversaries)
         adversary.after_step(m_chain, sensors.tick, now, neighbours, report, out.outbox, events.byzantine);
+    const auto shot =
+        m_trigger.step(m_chain.tree(), m_clock ? m_clock->seconds(world_s) : world_s, m_chain.countdowns());
+    if (shot.say)
+        for (auto& m : m_chain.tell_neighbours(*shot.say))
+            out.outbox.push_back(std::move(m));
     report.messages_out = out.outbox.size();
 
     auto view = glbs_view(m_chain.tree().head_state(), m_chain.address());
+    view.triggered = shot.shoot;
     mark_pending(view, m_chain.pool().pending(m_chain.address()));
-    auto decision = m_controller.step(sensors, view, m_clock ? m_clock->seconds(world_s) : world_s);
+    auto decision = m_controller.step(sensors, view);
     if (view.arrived || view.sync_ready)
         m_arrival_wanted.reset(); // an arrival now would revert
     send_attested_arrival(now, events);

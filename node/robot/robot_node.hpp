@@ -10,6 +10,7 @@
 #include "node/robot/event_log.hpp"
 #include "node/robot/local_clock.hpp"
 #include "node/sync/sync_node.hpp"
+#include "node/trigger/trigger.hpp"
 
 #include <optional>
 #include <string>
@@ -65,6 +66,8 @@ private:
     /// delivers, as a physical swarm would.
     std::optional<net::Delivery> m_network;
     sync::SyncNode m_chain;
+    /// When this robot, an extinguisher, shoots (the genesis's trigger).
+    trigger::Trigger m_trigger;
     /// The faulty mind of a Byzantine robot (config `byzantine`), one per kind; empty: honest.
     std::vector<byzantine::Adversary> m_adversaries;
     /// glbs.witnesses (the genesis's): above 1, an arrival goes out only with witnesses − 1

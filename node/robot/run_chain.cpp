@@ -23,6 +23,14 @@ chain::ContractParams contract_params(const ScenarioConfig& config)
     // A second report within the fire patch is the same fire (paper, Table 1: the patch's diameter).
     p.same_fire_radius_mm = static_cast<std::uint32_t>(std::llround(config.fire.diameter * 1000.0));
     p.witnesses = static_cast<std::uint32_t>(config.glbs.witnesses);
+    switch (config.glbs.trigger) {
+    case TriggerKind::paper: p.trigger = chain::Trigger::paper; break;
+    case TriggerKind::chain_paced:
+        p.trigger = chain::Trigger::chain_paced;
+        p.trigger_blocks = static_cast<std::uint32_t>(config.glbs.trigger_blocks);
+        break;
+    case TriggerKind::local: p.trigger = chain::Trigger::local; break;
+    }
     return p;
 }
 

@@ -5,6 +5,7 @@
 #include "common/robot_io.hpp"
 #include "node/chain/block.hpp"
 
+#include <optional>
 #include <variant>
 #include <vector>
 
@@ -57,8 +58,18 @@ struct AttestationAnswer {
     friend bool operator==(const AttestationAnswer&, const AttestationAnswer&) = default;
 };
 
+/// Issue 14's local trigger (node/trigger/trigger.hpp): what the sender knows of the shot at the
+/// fire, said to every neighbour at every step while its head is S-GLBS-ready.
+struct Countdown {
+    chain::FireId fire = 0;
+    Hash ready_block{};                   ///< the ready block the sender's head holds
+    std::vector<chain::Address> holders;  ///< robots known to hold it, the sender among them; sorted
+    std::optional<std::uint32_t> steps{}; ///< steps left to the shot, once the sender counts down
+    friend bool operator==(const Countdown&, const Countdown&) = default;
+};
+
 using Payload =
-    std::variant<Status, NewBlock, NewTransaction, GetBlocks, Blocks, AttestationRequest, AttestationAnswer>;
+    std::variant<Status, NewBlock, NewTransaction, GetBlocks, Blocks, AttestationRequest, AttestationAnswer, Countdown>;
 
 /// One message from one robot to one linked neighbour, sent during `tick`. `seq` counts the
 /// sender's messages across all destinations; receivers process in (sender, seq) order.

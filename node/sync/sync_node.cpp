@@ -38,9 +38,18 @@ chain::Bytes content(const Payload& payload)
             } else if constexpr (std::is_same_v<P, AttestationRequest>) {
                 out.u32(p.fire);
                 out.fixed(p.subject);
-            } else {
+            } else if constexpr (std::is_same_v<P, AttestationAnswer>) {
                 out.bytes(chain::attestation_payload(0, p.attestation));
                 out.fixed(p.attestation.signature);
+            } else {
+                static_assert(std::is_same_v<P, Countdown>);
+                out.u32(p.fire);
+                out.fixed(p.ready_block);
+                out.count(p.holders.size());
+                for (const auto& a : p.holders)
+                    out.fixed(a);
+                out.u8(p.steps ? 1 : 0);
+                out.u32(p.steps.value_or(0));
             }
         },
         payload);
@@ -86,6 +95,7 @@ std::vector<ChainMessage> SyncNode::step(Tick tick, chain::TimestampMs now, cons
 {
     report = StepReport{};
     report.messages_in = inbox.size();
+    m_countdowns.clear();
     m_tick = tick;
     m_now = now;
 
@@ -186,11 +196,21 @@ void SyncNode::receive(const std::vector<ChainMessage>& inbox, StepReport& repor
                     on_blocks(from, p, report);
                 else if constexpr (std::is_same_v<P, AttestationRequest>)
                     on_attestation_request(from, p);
-                else
+                else if constexpr (std::is_same_v<P, AttestationAnswer>)
                     on_attestation(from, p.attestation, report);
+                else
+                    m_countdowns.emplace_back(from, p); // the trigger's to judge (RobotNode)
             },
             msg->payload);
     }
+}
+
+std::vector<ChainMessage> SyncNode::tell_neighbours(const Payload& payload)
+{
+    std::vector<ChainMessage> out;
+    for (const RobotId n : m_neighbours)
+        out.push_back(ChainMessage{m_self, n, m_tick, m_seq++, payload});
+    return out;
 }
 
 chain::Transaction SyncNode::submit(const chain::Call& call)

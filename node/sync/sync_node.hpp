@@ -128,6 +128,15 @@ public:
     /// later, the newest of each attester, in attester order.
     std::vector<chain::Attestation> attestations(chain::FireId fire, chain::TimestampMs since) const;
 
+    // The local trigger's countdowns (issue 14): carried and admitted like every message here,
+    // judged by node/trigger.
+
+    /// The countdowns the last step() delivered, by sender, in processing order.
+    const std::vector<std::pair<RobotId, Countdown>>& countdowns() const { return m_countdowns; }
+    /// `payload` to every neighbour of the last step(), sent during its tick after step()'s own
+    /// messages (its seqs follow theirs).
+    std::vector<ChainMessage> tell_neighbours(const Payload& payload);
+
     const chain::BlockTree& tree() const { return m_tree; }
     const chain::TxPool& pool() const { return m_pool; }
     RobotId id() const { return m_self; }
@@ -198,6 +207,7 @@ private:
     std::optional<chain::FireId> m_attestations_wanted; // asked for in the next step
     std::set<chain::FireId> m_attestations_asked;       // answers are taken for these fires only
     std::map<std::pair<chain::FireId, chain::Address>, chain::Attestation> m_attestations; // by fire, attester
+    std::vector<std::pair<RobotId, Countdown>> m_countdowns;                               // the last step's, by sender
     Tick m_tick = 0;
     chain::TimestampMs m_now = 0;
     std::uint32_t m_seq = 0;

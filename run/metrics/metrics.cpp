@@ -1,7 +1,7 @@
 #include "run/metrics/metrics.hpp"
 
-#include "node/controller/controller.hpp"
 #include "node/robot/local_clock.hpp"
+#include "node/trigger/trigger.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -154,7 +154,7 @@ Tick drifted_trigger_tick(const robot::LocalClock& clock, std::int64_t ready_ms,
 {
     const double trigger = static_cast<double>(ready_ms + std::llround(delay_s * 1000.0)) / 1000.0;
     const auto reads = [&](Tick k) {
-        return clock.seconds(static_cast<double>(k) * tick_s) + controller::same_instant >= trigger;
+        return clock.seconds(static_cast<double>(k) * tick_s) + trigger::same_instant >= trigger;
     };
     const double estimate = (trigger - clock.offset()) / (1.0 + clock.rate_ppm() * 1e-6) / tick_s;
     Tick k = estimate > 1.0 ? static_cast<Tick>(estimate) - 1 : 0;
@@ -258,6 +258,7 @@ RunMetrics compute_metrics(const RunInput& in)
     out.seed = in.seed;
     out.robots = in.robots;
     out.imposed_delay = in.glbs.imposed_delay;
+    out.trigger = std::string(trigger_name(in.glbs.trigger));
     const double tick = in.tick;
 
     // Robot ids by address, from each node's own final line.
@@ -410,16 +411,36 @@ RunMetrics compute_metrics(const RunInput& in)
         m.t_s1 = milestone(nth(collect(arrival_of, &r_sync), in.glbs.r_sync()), tick);
         m.t_s2 = milestone(first(collect(ready_of, nullptr)), tick);
         m.t_s3 = milestone(nth(collect(ready_of, &r_sync), in.glbs.r_est), tick);
-        m.trigger = static_cast<double>(*fire.trigger_ms) / 1000.0;
+        if (in.glbs.trigger == TriggerKind::paper) // another trigger does not wait for ready + Δt
+            m.trigger = static_cast<double>(*fire.trigger_ms) / 1000.0;
     }
     check_order(m, ready_block ? fire.ready_ms : std::nullopt, in.clock.drift);
 
     out.a_glbs_time = difference(m.t_a3, m.t_a1);
     out.navigation_time = difference(m.t_s1, m.t_a2);
     out.dissemination_time = difference(m.t_s2, m.t_s1);
-    if (out.dissemination_time)
-        out.s_glbs_time = *out.dissemination_time + in.glbs.imposed_delay;
-    out.criterion = criterion_holds(m, in.glbs.imposed_delay);
+    // The switch to extinguish, as fire.jsonl shows it: every extinguisher's first water-on.
+    std::vector<Tick> shots;
+    if (in.fire)
+        for (const auto& [id, t] : in.fire->first_water)
+            if (extinguishers.contains(id))
+                shots.push_back(t);
+    std::sort(shots.begin(), shots.end());
+    out.extinguishers_shot = static_cast<int>(shots.size());
+    if (shots.size() >= 2)
+        out.shot_spread = static_cast<double>(shots.back() - shots.front()) * tick;
+
+    const bool paper = in.glbs.trigger == TriggerKind::paper;
+    if (paper) {
+        if (out.dissemination_time)
+            out.s_glbs_time = *out.dissemination_time + in.glbs.imposed_delay;
+        out.criterion = criterion_holds(m, in.glbs.imposed_delay);
+    } else {
+        // No Δt: the S-GLBS took from t_s1 to the first extinguisher's switch.
+        if (m.t_s1.time && !shots.empty())
+            out.s_glbs_time = static_cast<double>(shots.front()) * tick - *m.t_s1.time;
+        out.criterion = out.extinguishers_shot == in.glbs.r_est && shots.front() == shots.back();
+    }
     if (in.fire)
         out.ground_truth = in.fire->fire_out.has_value();
     if (in.fire && in.fire->fire_out) {
@@ -449,7 +470,7 @@ RunMetrics compute_metrics(const RunInput& in)
     else if (!out.criterion)
         out.failure = Failure::s_glbs_missed;
 
-    for (const double d : in.delays) {
+    for (const double d : paper ? in.delays : std::vector<double>{}) {
         DelayResult r;
         r.delay = d;
         r.criterion = criterion_holds(m, d);

@@ -8,6 +8,7 @@
 #include "config/scenario.hpp"
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -76,7 +77,9 @@ struct RobotRecord {
 /// The world's ground truth (fire.jsonl).
 struct FireRecord {
     std::optional<Tick> fire_out;
-    std::vector<int> shooters;
+    std::vector<int> shooters{};
+    /// Each robot's first water-on, by robot id: when it switched to extinguish.
+    std::map<int, Tick> first_water{};
 };
 
 struct RunInput {
@@ -150,16 +153,24 @@ struct RunMetrics {
     std::uint64_t seed = 0;
     int robots = 0;
     double imposed_delay = 0.0;
+    std::string trigger = "paper"; ///< glbs.trigger
     FinalChain final_chain;
     Milestones milestones;
     std::optional<double> a_glbs_time, navigation_time, dissemination_time, s_glbs_time;
+    /// The paper's trigger: t_s3 ≤ t_s2 + Δt. Another trigger (glbs.trigger) has no Δt: every
+    /// extinguisher of the final chain switched to extinguish in one tick.
     bool criterion = false;
+    /// s from the first to the last first water-on among the final chain's extinguishers (the
+    /// synchrony itself); null unless fire.jsonl shows two of them shooting.
+    std::optional<double> shot_spread;
+    int extinguishers_shot = 0;       ///< of the final chain's extinguishers, those fire.jsonl shows shooting
     std::optional<bool> ground_truth; ///< null without fire.jsonl
     /// Whether every robot that put the fire out held the final chain's ready block when it shot
     /// (false: the shot came from a fork that lost later). Null unless the fire went out.
     std::optional<bool> shot_on_final_chain;
     Failure failure = Failure::none;
     std::vector<RobotTimes> robot_times;
+    /// The paper's trigger only: the Δt sweep replays its trigger, which no other trigger has.
     std::vector<DelayResult> by_delay;
 };
 

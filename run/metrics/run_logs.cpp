@@ -320,6 +320,15 @@ FireRecord parse_fire_log(std::string_view text, const std::string& name)
 {
     FireRecord f;
     for_each_line(text, name, [&](const JsonValue& v, Tick tick, std::size_t line) {
+        if (const JsonValue* on = v.find(fire_f::water_on)) {
+            if (on->kind != JsonValue::Kind::array)
+                fail(name, line, quoted(fire_f::water_on) + " must be an array");
+            for (const JsonValue& e : on->array) {
+                if (e.kind != JsonValue::Kind::integer)
+                    fail(name, line, quoted(fire_f::water_on) + " must hold robot ids");
+                f.first_water.emplace(static_cast<int>(e.integer), tick);
+            }
+        }
         const JsonValue* out = v.find(fire_f::fire_out);
         if (!out)
             return;
@@ -502,6 +511,7 @@ std::string to_json(const RunMetrics& m, const Completeness& check, const std::v
     w.key("seed").value(m.seed);
     w.key("robots").value(m.robots);
     w.key("imposed_delay").value(m.imposed_delay);
+    w.key("trigger").value(m.trigger);
     const FinalChain& c = m.final_chain;
     w.key("final_chain").begin_object();
     w.key("head").value(c.head);
@@ -532,6 +542,8 @@ std::string to_json(const RunMetrics& m, const Completeness& check, const std::v
     w.key("criterion").value(m.criterion);
     w.key("ground_truth").value(m.ground_truth);
     w.key("shot_on_final_chain").value(m.shot_on_final_chain);
+    w.key("shot_spread").value(m.shot_spread);
+    w.key("extinguishers_shot").value(m.extinguishers_shot);
     w.end_object();
     w.key("failure");
     if (m.failure == Failure::none)

@@ -82,6 +82,10 @@ swarm_unit_test(unit_robot
     SOURCES robot/robot_node_test.cpp robot/event_log_test.cpp robot/run_chain_test.cpp robot/local_clock_test.cpp
     LIBS swarm::robot)
 
+swarm_unit_test(unit_trigger
+    SOURCES trigger/trigger_test.cpp
+    LIBS swarm::trigger)
+
 swarm_unit_test(unit_node_dds
     SOURCES node_dds/chain_convert_test.cpp node_dds/adapter_lines_test.cpp
     LIBS swarm::node_dds)

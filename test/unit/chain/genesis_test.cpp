@@ -98,7 +98,7 @@ TEST_F(GenesisTest, TrailingBytesAreRefused)
 TEST_F(GenesisTest, UnknownVersionIsRefused)
 {
     Bytes b = encode(genesis);
-    b[0] = 3; // 1 and 2 (witnesses) are known
+    b[0] = 4; // 1, 2 (witnesses) and 3 (trigger) are known
     EXPECT_EQ(decode_genesis(b).error(), DecodeError::unknown_version);
 }
 

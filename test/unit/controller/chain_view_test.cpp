@@ -209,7 +209,7 @@ TEST(Membership, AShootingRobotStaysShooting)
     Script s;
     s.arrive();
     s.skip_to(100);
-    EXPECT_TRUE(s.step(ready(10.0), black).actuation.water);
+    EXPECT_TRUE(s.step(ready(), black).actuation.water);
     EXPECT_EQ(s.step(switched(false), black).actuation, (Actuation{0.0, 0.0, true, Behaviour::extinguish}));
     s.run(100, GlbsView{}, black);
     EXPECT_EQ(s.behaviour(), Behaviour::done);

@@ -250,35 +250,25 @@ TEST(FireFsm, KeepsNavigatingOverWhiteGround)
 
 // --- the S-GLBS trigger ----------------------------------------------------------------------
 
-TEST(FireFsm, ShootsFromTheFirstTickAtOrAfterTheTriggerForShootTicks)
+TEST(FireFsm, ShootsFromTheTickTheTriggerIsReachedForShootTicks)
 {
     Script s;
     s.arrive();
-    const double trigger = 30.0; // tick 300
-    while (s.tick() < 300) {
-        const auto out = s.step(ready(trigger), black);
+    const Tick trigger = 300; // the trigger is reached at this tick
+    while (s.tick() < trigger) {
+        const auto out = s.step(ready(false), black);
         ASSERT_FALSE(out.actuation.water) << s.tick();
         ASSERT_EQ(out.actuation.behaviour, Behaviour::at_fire);
     }
     const auto shoot = s.params().shoot_ticks;
     ASSERT_GT(shoot, 1u);
     for (Tick k = 0; k < shoot; ++k) {
-        const auto out = s.step(ready(trigger), black);
+        const auto out = s.step(ready(), black);
         EXPECT_EQ(out.actuation, (Actuation{0.0, 0.0, true, Behaviour::extinguish})) << k;
     }
     for (int k = 0; k < 50; ++k)
-        EXPECT_EQ(s.step(ready(trigger), black).actuation, (Actuation{0.0, 0.0, false, Behaviour::done}));
+        EXPECT_EQ(s.step(ready(), black).actuation, (Actuation{0.0, 0.0, false, Behaviour::done}));
     EXPECT_EQ(s.count(Kind::confirm_arrival), 1u);
-}
-
-TEST(FireFsm, ATriggerARoundingErrorPastATicksTimeFiresAtThatTick)
-{
-    Script s;
-    s.arrive();
-    const double trigger = std::nextafter(2.2, 3.0); // e.g. a timestamp in ms turned into s
-    while (s.tick() < 22)
-        ASSERT_FALSE(s.step(ready(trigger), black).actuation.water);
-    EXPECT_TRUE(s.step(ready(trigger), black).actuation.water);
 }
 
 TEST(FireFsm, LearningOfReadinessAfterTheTriggerShootsAtOnce)
@@ -286,8 +276,7 @@ TEST(FireFsm, LearningOfReadinessAfterTheTriggerShootsAtOnce)
     Script s;
     s.arrive();
     s.run(400, switched(), black);
-    ASSERT_GT(static_cast<double>(s.tick()) * 0.1, 30.0);
-    const auto out = s.step(ready(30.0), black);
+    const auto out = s.step(ready(), black);
     EXPECT_TRUE(out.actuation.water);
     EXPECT_EQ(out.actuation.behaviour, Behaviour::extinguish);
 }
@@ -297,18 +286,16 @@ TEST(FireFsm, AMemberOfRSyncThatIsNotAnExtinguisherNeverShoots)
     Script s;
     s.arrive();
     for (int k = 0; k < 1000; ++k) {
-        const auto out = s.step(ready(10.0, false), black);
+        const auto out = s.step(ready(true, false), black);
         ASSERT_EQ(out.actuation, (Actuation{0.0, 0.0, false, Behaviour::at_fire})) << k;
     }
 }
 
-TEST(FireFsm, ReadinessWithoutATriggerTimeDoesNotShoot)
+TEST(FireFsm, ReadinessBeforeTheTriggerDoesNotShoot)
 {
     Script s;
     s.arrive();
-    auto view = ready(0.0);
-    view.trigger_time.reset();
-    s.run(100, view, black);
+    s.run(100, ready(false), black);
     EXPECT_EQ(s.behaviour(), Behaviour::at_fire);
 }
 
@@ -317,10 +304,10 @@ TEST(FireFsm, StopsShootingWhenThePatchTurnsWhite)
     Script s;
     s.arrive();
     s.skip_to(100);
-    EXPECT_TRUE(s.step(ready(10.0), black).actuation.water);
-    EXPECT_TRUE(s.step(ready(10.0), black).actuation.water);
+    EXPECT_TRUE(s.step(ready(), black).actuation.water);
+    EXPECT_TRUE(s.step(ready(), black).actuation.water);
     ASSERT_LT(2u, s.params().shoot_ticks);
-    const auto out = s.step(ready(10.0), white); // the world put the fire out
+    const auto out = s.step(ready(), white); // the world put the fire out
     EXPECT_EQ(out.actuation, (Actuation{0.0, 0.0, false, Behaviour::done}));
     EXPECT_EQ(s.behaviour(), Behaviour::done);
 }
@@ -332,8 +319,8 @@ TEST(FireFsm, TheFirstShootingTickShootsEvenOverWhiteGround)
     Script s;
     s.arrive();
     s.skip_to(100);
-    EXPECT_TRUE(s.step(ready(10.0), white).actuation.water);
-    EXPECT_EQ(s.step(ready(10.0), white).actuation.behaviour, Behaviour::done);
+    EXPECT_TRUE(s.step(ready(), white).actuation.water);
+    EXPECT_EQ(s.step(ready(), white).actuation.behaviour, Behaviour::done);
 }
 
 // --- determinism -----------------------------------------------------------------------------
@@ -352,7 +339,7 @@ TEST(FireFsm, SameSeedAndInputsGiveTheSameOutputs)
             s.pose = Pose{0.001 * static_cast<double>(k), -0.3, 0.01 * static_cast<double>(k)};
             s.ground = (k % 97 == 0 || k > 1000) ? black : white;
             s.proximity[k % proximity_sensor_count] = (k % 13 == 0) ? 0.6 : 0.0;
-            GlbsView v = k < 300 ? GlbsView{} : k < 600 ? fire_known(false) : k < 1000 ? switched() : ready(120.0);
+            GlbsView v = k < 300 ? GlbsView{} : k < 600 ? fire_known(false) : k < 1000 ? switched() : ready(k >= 1200);
             // A pool that keeps everything the robot sent.
             v.report_pending = count(requests, Kind::report_fire) > 0;
             v.confirm_pending = count(requests, Kind::confirm_fire) > 0;

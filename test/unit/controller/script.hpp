@@ -37,14 +37,14 @@ inline GlbsView switched(bool in_r_async = true)
     return v;
 }
 
-inline GlbsView ready(double trigger_time, bool extinguisher = true)
+inline GlbsView ready(bool triggered = true, bool extinguisher = true)
 {
     auto v = switched();
     v.arrived = true;
     v.sync_ready = true;
     v.in_r_sync = true;
     v.extinguisher = extinguisher;
-    v.trigger_time = trigger_time;
+    v.triggered = triggered;
     return v;
 }
 

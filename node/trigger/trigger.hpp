@@ -1,0 +1,94 @@
+#pragma once
+// When an extinguisher shoots: the last step of the S-GLBS, chosen by the genesis's trigger
+// (glbs.trigger; issue 14, docs/triggers.md). Pure: a robot's head and the countdowns its
+// neighbours said in, "shoot now" and what to say out, once per control step.
+//
+//   paper        the ready block's timestamp + Δt, read on the robot's own clock (Section 4.2).
+//                Needs a shared clock and a Δt, chosen by hand, that covers t_s2 → t_s3.
+//   chain_paced  the robot's head holds block ready + k (k = trigger_blocks). Every robot counts
+//                the same blocks, so no clock is read; the shots spread as one block spreads.
+//                A sealer holds its own block at once, its neighbours one transit later, so the
+//                sealer waits one nominal transit (hop_steps) before it shoots.
+//   local        a gated min-countdown flood. A robot whose head is ready says, every step, which
+//                robots it knows to hold the ready block. Once that set holds every extinguisher,
+//                it starts a countdown of horizon_steps; a neighbour's countdown c, heard one
+//                hop later, counts as c − hop_steps; each robot keeps the least and shoots at 0.
+//                The wait is the swarm's own sync delay, not a Δt: the countdown starts only once
+//                every extinguisher is known to hold the block. Robots that hear each other over
+//                hops of nominal transit shoot in one step; a slower hop delays only until a copy
+//                at nominal transit arrives (one is said every step).
+//
+// Control steps are the robot's own timer (one per tick of its control loop), as every other
+// controller timer; no step number is ever compared between robots.
+#include "node/chain/block_tree.hpp"
+#include "node/sync/messages.hpp"
+
+#include <optional>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace swarm::trigger {
+
+/// Block timestamps are whole milliseconds; a tick's sim time is k × tick in floating point.
+/// Anything closer than a microsecond is the same instant, so every robot agrees on the paper's
+/// trigger tick (and the metrics, which replay it, with them).
+inline constexpr double same_instant = 1e-6; // s
+
+struct Params {
+    chain::Trigger kind = chain::Trigger::paper;
+    std::uint32_t blocks = chain::ContractParams::default_trigger_blocks; ///< chain_paced: k
+    /// One hop's nominal transit in control steps: the network model's transit without jitter or
+    /// queueing (a message sent in step s is heard in step s + hop_steps).
+    Tick hop_steps = 1;
+    /// local: the countdown's start. Long enough for the go to cross the robots at the fire and
+    /// for a copy at nominal transit to arrive.
+    Tick horizon_steps = 3;
+};
+
+/// The trigger's parameters for a genesis's contract and a network model whose one-hop transit
+/// is between `min_transit` and `max_transit` steps.
+Params params_for(const chain::ContractParams& contract, Tick min_transit, Tick max_transit);
+
+struct Step {
+    bool shoot = false;                       ///< the S-GLBS is on for this robot
+    std::optional<sync::Countdown> say{};     ///< local: to every neighbour during this step
+    std::optional<std::uint32_t> countdown{}; ///< local: the steps left, once counting (for the log)
+};
+
+class Trigger {
+public:
+    Trigger(Params params, chain::Address self);
+
+    /// One control step, after the chain node's: `head` is the robot's tree, `clock_s` what its
+    /// own clock reads, `heard` the countdowns its neighbours' messages delivered in this step.
+    Step step(const chain::BlockTree& head, double clock_s,
+              const std::vector<std::pair<RobotId, sync::Countdown>>& heard);
+
+    const Params& params() const { return m_params; }
+
+private:
+    struct Ready {
+        chain::FireId fire = 0;
+        chain::Hash block{};
+        chain::BlockNumber number = 0;
+        std::optional<chain::TimestampMs> trigger_ms; ///< paper: timestamp + Δt
+        std::vector<chain::Address> extinguishers;
+        friend bool operator==(const Ready&, const Ready&) = default;
+    };
+    static std::optional<Ready> ready_of(const chain::BlockTree& head);
+    bool chain_paced(const chain::BlockTree& head, const Ready& ready);
+    Step local(const Ready& ready, const std::vector<std::pair<RobotId, sync::Countdown>>& heard);
+
+    Params m_params;
+    chain::Address m_self;
+    Tick m_step = 0;              ///< control steps taken
+    std::optional<Ready> m_ready; ///< the head's ready block as of the last step
+    // chain_paced
+    std::optional<Tick> m_due; ///< the step to shoot at, once the head held block ready + k
+    // local
+    std::set<chain::Address> m_holders;   ///< known to hold m_ready's block
+    std::optional<std::uint32_t> m_count; ///< steps left, once counting
+};
+
+} // namespace swarm::trigger
