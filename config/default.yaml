@@ -48,6 +48,8 @@ comm:
 
 fire:
   diameter: 0.60              # m, of the black patch, < arena side; paper, Table 1
+  shot_window: 0.0            # s in [0, 10]: glbs.r_est robots at the patch putting their water on within this long
+                              # of one another put the fire out; 0: in one tick, the paper's synchronous shot
 
 chain:
   period: 2.0                 # s of sim time between blocks (Clique period); the lab's default

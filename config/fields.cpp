@@ -555,6 +555,8 @@ const std::vector<Field>& fields()
                             {[](double v) { return v >= 0.0 && v < 1.0; }, "must be in [0, 1)"}, "0.1")),
 
         number("fire.diameter", Member{&C::fire, &FireConfig::diameter}, positive, "0.5"),
+        number("fire.shot_window", Member{&C::fire, &FireConfig::shot_window},
+               {seconds_up_to_10, "must be in [0, 10] s"}, "0.2"),
 
         number("chain.period", Member{&C::chain, &ChainConfig::period}, positive, "1.5"),
         number("chain.seal_until", Member{&C::chain, &ChainConfig::seal_until}, non_negative, "100"),

@@ -97,6 +97,9 @@ struct CommConfig {
 
 struct FireConfig {
     double diameter = 0.60; ///< m (paper, Table 1)
+    /// s: the fire goes out once glbs.r_est robots at the patch turn their water on within this
+    /// long of one another; 0, in one tick: the paper's synchronous shot (docs/triggers.md).
+    double shot_window = 0.0;
     friend bool operator==(const FireConfig&, const FireConfig&) = default;
 };
 

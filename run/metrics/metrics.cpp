@@ -149,7 +149,7 @@ void check_order(const Milestones& m, std::optional<std::int64_t> ready_ms, bool
 }
 
 // The first tick at which a robot whose own clock is `clock` sees the trigger (the ready block's
-// timestamp + Δt) come, as its controller waits for it (node/controller).
+// timestamp + Δt) come, as its trigger waits for it (node/trigger).
 Tick drifted_trigger_tick(const robot::LocalClock& clock, std::int64_t ready_ms, double delay_s, double tick_s)
 {
     const double trigger = static_cast<double>(ready_ms + std::llround(delay_s * 1000.0)) / 1000.0;
@@ -167,8 +167,8 @@ Tick drifted_trigger_tick(const robot::LocalClock& clock, std::int64_t ready_ms,
 
 // Ground truth at Δt = `delay`, replayed from one run. A robot shoots at the first tick at which
 // its head names it an extinguisher of a ready block and the tick's sim time reaches that
-// block's timestamp + Δt (node/controller: a robot that learns late shoots at once). The fire
-// goes out iff r_est robots start in the same tick (world/core). Exact up to the first shot:
+// block's timestamp + Δt (node/trigger: a robot that learns late shoots at once). The fire
+// goes out iff r_est robots start within fire.shot_window (world/core). Exact up to the first shot:
 // nothing before it depends on Δt (docs/metrics.md). The views are each robot's own head, on
 // whatever fork: that is what its controller acted on.
 bool extinguish_in_sync(const RunInput& in, double delay)
@@ -189,15 +189,15 @@ bool extinguish_in_sync(const RunInput& in, double delay)
         }
     }
     std::sort(shots.begin(), shots.end());
-    for (std::size_t i = 0; i < shots.size();) {
+    // Paper, Section 4.1: only shots that start together put the fire out, within
+    // fire.shot_window (one tick by default) as the world judges it.
+    const auto window = static_cast<Tick>(std::llround(in.shot_window / in.tick));
+    for (std::size_t i = 0; i < shots.size(); ++i) {
         std::size_t j = i;
-        while (j < shots.size() && shots[j] == shots[i])
+        while (j < shots.size() && shots[j] <= shots[i] + window)
             ++j;
         if (static_cast<int>(j - i) >= in.glbs.r_est)
             return true;
-        // Paper, Section 4.1: a shot that is not synchronous does not put the fire out; those
-        // robots are done, so later shots cannot join it.
-        i = j;
     }
     return false;
 }
@@ -439,7 +439,8 @@ RunMetrics compute_metrics(const RunInput& in)
         // No Δt: the S-GLBS took from t_s1 to the first extinguisher's switch.
         if (m.t_s1.time && !shots.empty())
             out.s_glbs_time = static_cast<double>(shots.front()) * tick - *m.t_s1.time;
-        out.criterion = out.extinguishers_shot == in.glbs.r_est && shots.front() == shots.back();
+        out.criterion = out.extinguishers_shot == in.glbs.r_est &&
+                        shots.back() - shots.front() <= static_cast<Tick>(std::llround(in.shot_window / tick));
     }
     if (in.fire)
         out.ground_truth = in.fire->fire_out.has_value();

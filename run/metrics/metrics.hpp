@@ -87,7 +87,8 @@ struct RunInput {
     int robots = 0;    ///< N, from the config
     double tick = 0.1; ///< s per tick
     GlbsConfig glbs;
-    ClockConfig clock; ///< clock.drift: each robot waits for the trigger on its own clock
+    ClockConfig clock;        ///< clock.drift: each robot waits for the trigger on its own clock
+    double shot_window = 0.0; ///< fire.shot_window, s
     std::vector<RobotRecord> records;
     std::optional<FireRecord> fire; ///< absent: no ground truth for the imposed delay
     std::vector<double> delays;     ///< Δt values to evaluate from this one run
@@ -158,7 +159,7 @@ struct RunMetrics {
     Milestones milestones;
     std::optional<double> a_glbs_time, navigation_time, dissemination_time, s_glbs_time;
     /// The paper's trigger: t_s3 ≤ t_s2 + Δt. Another trigger (glbs.trigger) has no Δt: every
-    /// extinguisher of the final chain switched to extinguish in one tick.
+    /// extinguisher of the final chain switched to extinguish within fire.shot_window (one tick).
     bool criterion = false;
     /// s from the first to the last first water-on among the final chain's extinguishers (the
     /// synchrony itself); null unless fire.jsonl shows two of them shooting.

@@ -406,6 +406,7 @@ RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vec
     in.robots = config.swarm.robots;
     in.tick = config.clock.tick;
     in.glbs = config.glbs;
+    in.shot_window = config.fire.shot_window;
     in.clock = config.clock;
     check = {};
     // A DDS run has the keys and genesis swarm-keygen wrote (swarm-sim makes its chain in memory

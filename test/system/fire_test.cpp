@@ -1,5 +1,6 @@
 // The fire scenario end to end over the real processes and DDS (paper, Sections 4.1–4.2 and 5):
-// A-GLBS, navigation, S-GLBS with the imposed delay, the world's fire model and the milestones.
+// A-GLBS, navigation, S-GLBS with the imposed delay or the local trigger, the world's fire model
+// and the milestones.
 // The in-process scenarios (imposed delays, the Δt sweep against real runs, failures as results)
 // are unit tests: test/unit/run/fire_scenario_test.cpp.
 #include "common/json.hpp"
@@ -58,6 +59,30 @@ TEST(Fire, OverDdsATooShortImposedDelayMissesTheSynchronousShot)
     EXPECT_EQ(result.find("failure")->string, "s_glbs_missed");
     EXPECT_TRUE(read_file(run.dir + "/fire.jsonl").find("\"water_on\"") != std::string::npos) << "robots did shoot";
     EXPECT_TRUE(read_file(run.dir + "/fire.jsonl").find("fire_out") == std::string::npos) << "but not together";
+}
+
+TEST(Fire, OverDdsTheLocalTriggerPutsTheFireOutWithDriftedClocksAsSwarmSimDoes)
+{
+    // No shared clock and no Δt: the extinguishers agree on a countdown over swarm/chain (kind 7).
+    const auto runs = runs_root("fire_dds_local");
+    std::vector<std::string> sets{"seed=" + std::to_string(seed), "clock.duration=120",
+                                  "glbs.trigger=local",           "clock.drift=true",
+                                  "clock.max_offset=0.5",         "dds.domain=" + std::to_string(random_domain())};
+    const auto run = run_swarm(runs, "dds", sets);
+    ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
+    const auto result = result_of(run.dir);
+    EXPECT_EQ(result.find("trigger")->string, "local");
+    EXPECT_TRUE(flag(result, "success", "ground_truth"));
+    EXPECT_TRUE(flag(result, "success", "criterion"));
+    EXPECT_EQ(result.find("success")->find("shot_spread")->number, 0.0) << "every extinguisher in one tick";
+    sets.pop_back();
+    ASSERT_EQ(run_sim(runs, "sim", sets), 0);
+    for (int r = 0; r < 21; ++r) {
+        const auto file = "/events/node-" + std::to_string(r) + ".jsonl";
+        EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << "robot " << r << "'s log differs";
+    }
+    for (const char* file : {"/trace.tsv", "/fire.jsonl", "/heads.txt"})
+        EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << file << " differs";
 }
 
 } // namespace

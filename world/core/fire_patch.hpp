@@ -18,6 +18,8 @@ struct WaterEvent {
     std::vector<RobotId> started;  ///< turned their water on in this tick
     std::vector<RobotId> at_patch; ///< of those, the ones at the patch
     bool put_out = false;          ///< the fire went out in this tick
+    /// When put out: the robots whose shots did it (at the patch, within fire.shot_window).
+    std::vector<RobotId> shooters{};
 };
 
 } // namespace swarm::world

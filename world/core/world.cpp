@@ -151,10 +151,21 @@ void World::apply_water(std::span<const Actuation> actuation)
     }
     if (event.started.empty())
         return;
-    // Paper, Section 4.1: only R_est robots starting together put the fire out.
-    if (m_fire.burning && event.at_patch.size() >= static_cast<std::size_t>(m_config.glbs.r_est)) {
+    // Paper, Section 4.1: only R_est robots starting together put the fire out; together is
+    // within fire.shot_window (one tick by default).
+    const auto window = static_cast<Tick>(std::llround(m_config.fire.shot_window / m_config.clock.tick));
+    while (!m_patch_starts.empty() && m_patch_starts.front().first + window < m_tick)
+        m_patch_starts.pop_front();
+    for (const RobotId id : event.at_patch)
+        m_patch_starts.emplace_back(m_tick, id);
+    std::vector<RobotId> together;
+    for (const auto& start : m_patch_starts)
+        if (std::find(together.begin(), together.end(), start.second) == together.end())
+            together.push_back(start.second);
+    if (m_fire.burning && together.size() >= static_cast<std::size_t>(m_config.glbs.r_est)) {
         m_fire.burning = false;
         event.put_out = true;
+        event.shooters = std::move(together);
     }
     m_last_water = std::move(event);
 }

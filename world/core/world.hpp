@@ -10,6 +10,7 @@
 #include "world/core/link_script.hpp"
 #include "world/core/spatial_grid.hpp"
 
+#include <deque>
 #include <optional>
 #include <span>
 #include <vector>
@@ -48,7 +49,7 @@ public:
 
     /// The water of the last step(), if some robot turned it on then. The fire goes out iff at
     /// least glbs.r_est robots at the patch turn their water on in the same tick (the paper's
-    /// group-level requirement: a synchronous shot).
+    /// group-level requirement: a synchronous shot), or within fire.shot_window of one another.
     const std::optional<WaterEvent>& last_water() const { return m_last_water; }
     /// A robot is at the patch when its body overlaps the fire disc.
     bool at_patch(RobotId id) const;
@@ -78,6 +79,8 @@ private:
     std::optional<LinkScript> m_script;
     std::vector<bool> m_water; ///< each robot's water in the last step
     std::optional<WaterEvent> m_last_water;
+    /// Water turned on at the patch within fire.shot_window of now: (tick, robot), oldest first.
+    std::deque<std::pair<Tick, RobotId>> m_patch_starts;
 };
 
 } // namespace swarm::world

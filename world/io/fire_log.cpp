@@ -15,7 +15,7 @@ void FireLog::write(const WaterEvent& e)
     if (e.put_out) {
         JsonWriter out;
         out.begin_object().key(f::tick).value(e.tick).key(f::fire_out).value(true);
-        out.key(f::shooters).array(e.at_patch).end_object();
+        out.key(f::shooters).array(e.shooters).end_object();
         m_file.line(out.str());
     }
 }

@@ -78,6 +78,49 @@ TEST_F(GenesisTest, WitnessesRoundTripAndOneKeepsTheGenesisBytes)
     EXPECT_EQ(decode_genesis(paper_with_witnesses).error(), DecodeError::trailing_bytes);
 }
 
+TEST_F(GenesisTest, ATriggerOtherThanThePapersRoundTripsInVersionThreeAndOnlyChainPacedCarriesK)
+{
+    const Bytes paper = encode(genesis);
+    genesis.contract.trigger = Trigger::local;
+    const Bytes local = encode(genesis);
+    EXPECT_EQ(local[0], genesis_trigger_version);
+    EXPECT_EQ(local.size(), paper.size() + 4 + 1) << "the witnesses, then the trigger";
+    genesis.contract.trigger = Trigger::chain_paced;
+    genesis.contract.trigger_blocks = 3;
+    const Bytes paced = encode(genesis);
+    EXPECT_EQ(paced.size(), local.size() + 4);
+    for (std::size_t n = 0; n < paced.size(); ++n)
+        EXPECT_EQ(decode_genesis(prefix(paced, n)).error(), DecodeError::truncated) << n << " bytes";
+    const auto back = decode_genesis(paced);
+    ASSERT_TRUE(back) << to_string(back.error());
+    EXPECT_EQ(*back, genesis);
+    // Version 3 naming the paper's trigger, or one this code does not know, is not canonical.
+    Bytes named_paper = local;
+    named_paper.back() = 0;
+    EXPECT_EQ(decode_genesis(named_paper).error(), DecodeError::invalid_value);
+    Bytes unknown = local;
+    unknown.back() = 3;
+    EXPECT_EQ(decode_genesis(unknown).error(), DecodeError::invalid_value);
+}
+
+TEST_F(GenesisTest, TheTriggerIsNotConsensusEither)
+{
+    // One chain serves every trigger up to the first shot, as it serves every Δt.
+    Genesis other = genesis;
+    other.contract.trigger = Trigger::chain_paced;
+    other.contract.trigger_blocks = 4;
+    EXPECT_EQ(genesis_hash(other), genesis_hash(genesis));
+    other.contract.trigger = Trigger::local;
+    EXPECT_EQ(genesis_hash(other), genesis_hash(genesis));
+}
+
+TEST_F(GenesisTest, CheckRefusesAChainPacedTriggerOfZeroBlocks)
+{
+    genesis.contract.trigger = Trigger::chain_paced;
+    genesis.contract.trigger_blocks = 0;
+    EXPECT_EQ(check(genesis), GenesisError::zero_trigger_blocks);
+}
+
 TEST_F(GenesisTest, EveryPrefixIsTruncated)
 {
     const Bytes b = encode(genesis);
@@ -260,6 +303,7 @@ TEST(GenesisError, EveryReasonHasAName)
     EXPECT_EQ(to_string(GenesisError::address_mismatch), "address_mismatch");
     EXPECT_EQ(to_string(GenesisError::zero_period), "zero_period");
     EXPECT_EQ(to_string(GenesisError::zero_r_est), "zero_r_est");
+    EXPECT_EQ(to_string(GenesisError::zero_trigger_blocks), "zero_trigger_blocks");
 }
 
 } // namespace

@@ -105,6 +105,36 @@ TEST_F(ChainFilesTest, GenesisYamlRoundTrips)
     g.contract.witnesses = 2;
     EXPECT_NE(genesis_to_yaml(g).find("  witnesses: 2\n"), std::string::npos);
     EXPECT_EQ(genesis_from_yaml(genesis_to_yaml(g), "g.yaml"), g);
+    EXPECT_EQ(genesis_to_yaml(g).find("trigger"), std::string::npos) << "the paper's trigger: no new key";
+    g.contract.trigger = chain::Trigger::chain_paced;
+    g.contract.trigger_blocks = 3;
+    EXPECT_NE(genesis_to_yaml(g).find("  trigger: chain_paced\n  trigger_blocks: 3\n"), std::string::npos);
+    EXPECT_EQ(genesis_from_yaml(genesis_to_yaml(g), "g.yaml"), g);
+    g.contract.trigger = chain::Trigger::local;
+    g.contract.trigger_blocks = chain::ContractParams::default_trigger_blocks;
+    EXPECT_EQ(genesis_to_yaml(g).find("trigger_blocks"), std::string::npos) << "only chain_paced counts blocks";
+    EXPECT_EQ(genesis_from_yaml(genesis_to_yaml(g), "g.yaml"), g);
+}
+
+TEST_F(ChainFilesTest, AGenesisTriggerIsOneOfTheThreeAndOnlyChainPacedCountsBlocks)
+{
+    Genesis g = three_robots();
+    g.contract.trigger = chain::Trigger::chain_paced;
+    const std::string paced = genesis_to_yaml(g);
+    const auto replaced = [&](const std::string& from, const std::string& to) {
+        std::string s = paced;
+        s.replace(s.find(from), from.size(), to);
+        return s;
+    };
+    EXPECT_NE(yaml_error(replaced("trigger: chain_paced", "trigger: sometimes"))
+                  .find("contract.trigger: expected paper, chain_paced or local"),
+              std::string::npos);
+    EXPECT_NE(
+        yaml_error(replaced("trigger_blocks: 1", "trigger_blocks: 0")).find("contract.trigger_blocks: must be >= 1"),
+        std::string::npos);
+    EXPECT_NE(yaml_error(replaced("trigger: chain_paced", "trigger: local"))
+                  .find("contract.trigger_blocks: only a chain_paced trigger counts blocks"),
+              std::string::npos);
 }
 
 TEST_F(ChainFilesTest, GenesisErrorsNameFileLineKeyAndReason)

@@ -399,6 +399,46 @@ TEST(Metrics, GroundTruthBoundaryIsTheLastExtinguishersTick)
     EXPECT_TRUE(m.by_delay[2].ground_truth);
 }
 
+TEST(Metrics, WithAShotWindowTheSweepCountsShotsWithinItAsTogether)
+{
+    RunInput in = successful_run();
+    in.delays = {2.9};
+    ASSERT_FALSE(compute_metrics(in).by_delay[0].ground_truth) << "robot 3 shoots at 62.8 s, the others at 62.7 s";
+    in.shot_window = 0.1;
+    EXPECT_TRUE(compute_metrics(in).by_delay[0].ground_truth);
+}
+
+TEST(Metrics, AnotherTriggerIsJudgedByItsShotsNotByADelay)
+{
+    RunInput in = successful_run();
+    in.glbs.trigger = TriggerKind::local;
+    in.delays = {2.0, 30.0};
+    // The four extinguishers' first water-on; robot 7 is no extinguisher.
+    in.fire->first_water = {{0, 640}, {1, 640}, {2, 640}, {3, 640}, {7, 600}};
+    RunMetrics m = compute_metrics(in);
+    EXPECT_EQ(m.trigger, "local");
+    EXPECT_TRUE(m.by_delay.empty()) << "no Δt to replay";
+    EXPECT_FALSE(m.milestones.trigger) << "ready + Δt means nothing to it";
+    EXPECT_EQ(m.extinguishers_shot, 4);
+    EXPECT_NEAR(*m.shot_spread, 0.0, 1e-9);
+    EXPECT_TRUE(m.criterion) << "all four in one tick";
+    EXPECT_NEAR(*m.s_glbs_time, 64.0 - 52.5, 1e-9) << "t_s1 to the first extinguisher's switch";
+    EXPECT_EQ(m.failure, Failure::none);
+
+    in.fire->first_water[2] = 643;
+    m = compute_metrics(in);
+    EXPECT_NEAR(*m.shot_spread, 0.3, 1e-9);
+    EXPECT_FALSE(m.criterion);
+    EXPECT_EQ(m.failure, Failure::s_glbs_missed);
+    in.shot_window = 0.3;
+    EXPECT_TRUE(compute_metrics(in).criterion) << "within the world's shot window";
+
+    in.fire->first_water.erase(2);
+    m = compute_metrics(in);
+    EXPECT_EQ(m.extinguishers_shot, 3);
+    EXPECT_FALSE(m.criterion) << "one extinguisher never shot";
+}
+
 TEST(Metrics, TheSweepFollowsEachRobotsViewThroughReorgs)
 {
     RunInput in = successful_run();

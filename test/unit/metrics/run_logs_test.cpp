@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 namespace swarm::metrics {
 namespace {
 
@@ -203,6 +205,10 @@ TEST(RunLogs, FireLog)
         "fire.jsonl");
     EXPECT_EQ(*out.fire_out, 60);
     EXPECT_EQ(out.shooters, (std::vector<int>{1, 2, 3, 4}));
+    const FireRecord twice = parse_fire_log("{\"tick\":50,\"water_on\":[1],\"at_patch\":[]}\n"
+                                            "{\"tick\":58,\"water_on\":[1,3],\"at_patch\":[3]}\n",
+                                            "fire.jsonl");
+    EXPECT_EQ(twice.first_water, (std::map<int, Tick>{{1, 50}, {3, 58}})) << "each robot's first water-on";
     try {
         (void)parse_fire_log("{\"tick\":1}\n{\"tick\":2,\"fire_out\":1}\n", "fire.jsonl");
         FAIL();

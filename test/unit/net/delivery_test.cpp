@@ -215,6 +215,38 @@ TEST(Delivery, AMessageDueBeforeTheBreakStillArrives)
     EXPECT_EQ(out.delivered.size(), 1u);
 }
 
+TEST(Delivery, ADirectMessageTakesTheDirectLatencyAndOvertakesABlockStillInTheFetchersWait)
+{
+    auto model = ideal();
+    model.latency = 0.5; // geth's fetcher wait for a block
+    model.direct_latency = 0.0;
+    Receiver r(model);
+    r.run_until(10);
+    auto countdown = beacon(1, 10, 2);
+    countdown.payload = sync::Countdown{};
+    ASSERT_TRUE(Delivery::direct(countdown));
+    ASSERT_FALSE(Delivery::direct(beacon(1, 10, 1)));
+    r.step({beacon(1, 10, 1), countdown}); // the beacon first, on the same link
+    r.run_until(20);
+    EXPECT_EQ(r.delivered_at.at(2), 11u);
+    EXPECT_EQ(r.delivered_at.at(1), 15u);
+}
+
+TEST(Delivery, TheTransitBoundsOfEachKindOfMessage)
+{
+    auto model = ideal();
+    model.latency = 0.25;
+    model.jitter = 0.5;
+    model.direct_latency = 0.01;
+    model.direct_jitter = 0.02;
+    EXPECT_EQ(Delivery::transit_ticks(model, tick_s, false), (std::pair<Tick, Tick>{3, 9}));
+    EXPECT_EQ(Delivery::transit_ticks(model, tick_s, true), (std::pair<Tick, Tick>{1, 2}));
+    EXPECT_EQ(Delivery::transit_ticks(ideal(), tick_s, true), (std::pair<Tick, Tick>{1, 1})) << "at least a tick";
+    EXPECT_EQ(Delivery::max_transit_ticks(model, tick_s), 9u);
+    model.direct_latency = 2.0;
+    EXPECT_EQ(Delivery::max_transit_ticks(model, tick_s), 22u) << "the slower kind bounds a link's history";
+}
+
 TEST(Delivery, TheMaximumTransitCoversLatencyJitterAndAFullQueue)
 {
     auto model = ideal();

@@ -54,6 +54,9 @@ TEST(ChainConvert, EveryPayloadRoundTrips)
         sync::NewTransaction{signed_tx(ConfirmArrival{3, {some_attestation(), some_attestation()}})},
         sync::AttestationRequest{3, Address{7}},
         sync::AttestationAnswer{some_attestation()},
+        sync::Countdown{2, Hash{5}, {Address{1}, Address{4}}, std::nullopt},
+        sync::Countdown{2, Hash{5}, {}, 0u},
+        sync::Countdown{0, Hash{}, {Address{9}}, 2'147'483'647u},
     };
     for (const auto& p : payloads) {
         const auto m = message(p);
@@ -96,6 +99,16 @@ TEST(ChainConvert, MalformedSamplesAreRefusedWithAReason)
     auto long_locator = to_msg(message(sync::GetBlocks{}));
     long_locator.locator().resize(1000);
     EXPECT_EQ(from_msg(long_locator).error(), WireError::oversized);
+
+    auto no_countdown = to_msg(message(sync::Countdown{}));
+    no_countdown.countdowns().clear();
+    EXPECT_EQ(from_msg(no_countdown).error(), WireError::wrong_count);
+    auto below_minus_one = to_msg(message(sync::Countdown{}));
+    below_minus_one.countdowns()[0].steps(-2);
+    EXPECT_EQ(from_msg(below_minus_one).error(), WireError::bad_steps) << "-1 alone means not counting";
+    auto crowded = to_msg(message(sync::Countdown{}));
+    crowded.countdowns()[0].holders().resize(2000);
+    EXPECT_EQ(from_msg(crowded).error(), WireError::oversized);
 }
 
 TEST(ChainConvert, TheTickKeepsItsNumberFinalFlagChainCountsInOrderAndWhoIsAlive)

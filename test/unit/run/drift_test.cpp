@@ -1,7 +1,8 @@
-// The paper's trigger without a shared clock (issue 14): each extinguisher waits for the ready
-// block's timestamp + Δt on its own clock (clock.drift), so their shots spread over as many
-// ticks as their clocks' offsets differ, and the world puts the fire out only when R_est robots
-// start in the same tick.
+// The triggers without a shared clock (issue 14). The paper's: each extinguisher waits for the
+// ready block's timestamp + Δt on its own clock (clock.drift), so their shots spread over as
+// many ticks as their clocks' offsets differ, and the world puts the fire out only when R_est
+// robots start in the same tick. The clock-free ones (glbs.trigger chain_paced and local) read
+// no clock at all: the same drifted clocks leave them the fire out.
 #include "node/robot/local_clock.hpp"
 #include "node/robot/run_chain.hpp"
 #include "run/sim/in_process_swarm.hpp"
@@ -71,6 +72,42 @@ TEST(Drift, ThePapersTriggerFailsWhenTheExtinguishersClocksDisagreeByMoreThanATi
             const double ticks = (static_cast<double>(tb) - static_cast<double>(ta)) * config.clock.tick;
             EXPECT_NEAR(ticks, da - db, config.clock.tick + 0.01) << "robots " << a << " and " << b;
         }
+}
+
+/// Clocks ±0.5 s apart and 100 ppm off: every robot reads a time of its own.
+const std::vector<std::string> drifted_clocks = {"clock.duration=200", "clock.drift=true", "clock.max_offset=0.5",
+                                                 "clock.max_rate_error=100"};
+
+std::vector<std::string> with(std::vector<std::string> sets, std::initializer_list<std::string> more)
+{
+    sets.insert(sets.end(), more);
+    return sets;
+}
+
+TEST(Drift, TheLocalTriggerPutsTheFireOutWithClocksHalfASecondApartAndNoDelayChosen)
+{
+    // The default scenario over the paper's geth network, where the paper's trigger fails.
+    ASSERT_FALSE(run(drifted_clocks).fire_out);
+    const auto local = run(with(drifted_clocks, {"glbs.trigger=local"}));
+    EXPECT_TRUE(local.fire_out);
+    EXPECT_EQ(spread(local), 0u) << "every shooter in one tick";
+    EXPECT_GE(local.first.size(), 4u);
+}
+
+TEST(Drift, TheChainPacedTriggerPutsTheFireOutWithinOneBlocksSpreadAcrossTheRobotsAtTheFire)
+{
+    // Its shots spread as the k-th block reaches R_sync: none, or a hop or two on the ideal network.
+    const auto paced = with(drifted_clocks, {"glbs.trigger=chain_paced", "comm.profile=ideal"});
+    const auto one_hop = run(paced);
+    EXPECT_TRUE(one_hop.fire_out);
+    EXPECT_EQ(spread(one_hop), 0u) << "the block reached every extinguisher in one tick";
+    EXPECT_GE(one_hop.first.size(), 4u);
+
+    const auto two_hops = run(with(paced, {"seed=3"}));
+    EXPECT_FALSE(two_hops.fire_out);
+    EXPECT_EQ(spread(two_hops), 2u) << "some extinguishers held it two hops after the first";
+    const auto within = run(with(paced, {"seed=3", "fire.shot_window=0.2"}));
+    EXPECT_TRUE(within.fire_out) << "within the world's window of two ticks";
 }
 
 } // namespace

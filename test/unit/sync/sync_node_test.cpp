@@ -529,6 +529,37 @@ TEST(SyncNode, AnswersGetBlocksFromTheFirstCanonicalLocatorHashCappedByTheBatch)
     EXPECT_EQ(answers, (std::vector<std::vector<chain::BlockNumber>>{{5, 6}, {7, 8, 9}}));
 }
 
+TEST(SyncNode, CountdownsFromLinkedNeighboursAreHandedOnAsTheyCameAndToldToEveryNeighbourAfterTheStepsOwn)
+{
+    const auto genesis = swarm_genesis(4);
+    SyncNode node(genesis, 0, 4, robot_key(0), Rng(1, rng_stream::sealer_base));
+    StepReport report;
+    (void)node.step(0, 0, {1, 2}, {}, report);
+    const Countdown go{0, chain::Hash{3}, {}, 5u};
+    const Countdown wait{0, chain::Hash{3}, {}, std::nullopt};
+    auto out =
+        node.step(1, 100, {1, 2},
+                  {ChainMessage{2, 0, 0, 0, go}, ChainMessage{1, 0, 0, 4, wait}, ChainMessage{3, 0, 0, 0, go}}, report);
+    ASSERT_EQ(node.countdowns().size(), 2u) << "robot 3 was not linked";
+    EXPECT_EQ(node.countdowns()[0], (std::pair<RobotId, Countdown>{1, wait})) << "in (sender, seq) order";
+    EXPECT_EQ(node.countdowns()[1], (std::pair<RobotId, Countdown>{2, go}));
+    EXPECT_EQ(count_drops(report, DropReason::not_linked, 3), 1u);
+    const auto told = node.tell_neighbours(go);
+    ASSERT_EQ(told.size(), 2u);
+    std::uint32_t last = 0;
+    for (const auto& m : out)
+        last = std::max(last, m.seq);
+    for (const auto& m : told) {
+        EXPECT_GT(m.seq, last) << "after the step's own messages";
+        EXPECT_EQ(m.tick, 1u);
+        EXPECT_EQ(m.payload, Payload{go});
+    }
+    EXPECT_EQ(told[0].receiver, 1u);
+    EXPECT_EQ(told[1].receiver, 2u);
+    (void)node.step(2, 200, {1, 2}, {}, report);
+    EXPECT_TRUE(node.countdowns().empty()) << "only the last step's";
+}
+
 TEST(SyncNode, BeaconsAreStaggeredByRobotId)
 {
     SyncParams params;

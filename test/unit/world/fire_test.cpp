@@ -56,6 +56,34 @@ TEST_F(Fire, FewerThanRestOrNotInTheSameTickDoesNot)
     EXPECT_TRUE(world->fire().burning);
 }
 
+TEST_F(Fire, WithAShotWindowShotsStartedWithinItOfOneAnotherPutItOut)
+{
+    config.fire.shot_window = 0.2; // two ticks
+    world.emplace(config);
+    const auto c = world->fire().centre;
+    for (RobotId id = 0; id < 5; ++id)
+        world->place(id, Pose{c.x() - 0.2 + 0.1 * id, c.y(), 0.0});
+    world->step(water({0, 1}));
+    world->step(water({0, 1}));
+    world->step(water({0, 1, 2}));
+    EXPECT_FALSE(world->last_water()->put_out) << "three so far";
+    world->step(water({0, 1, 2, 3})); // 3 ticks after 0 and 1: they are out of the window
+    EXPECT_FALSE(world->last_water()->put_out);
+    world->step(water({0, 1, 2, 3, 4})); // 2, 3 and 4 within two ticks: still three
+    EXPECT_FALSE(world->last_water()->put_out);
+    EXPECT_TRUE(world->fire().burning);
+
+    world.emplace(config);
+    for (RobotId id = 0; id < 5; ++id)
+        world->place(id, Pose{c.x() - 0.2 + 0.1 * id, c.y(), 0.0});
+    world->step(water({0, 1}));
+    world->step(water({0, 1, 2}));
+    world->step(water({0, 1, 2, 3})); // 0 and 1 started two ticks before: within the window
+    ASSERT_TRUE(world->last_water()->put_out);
+    EXPECT_EQ(world->last_water()->shooters, (std::vector<RobotId>{0, 1, 2, 3}));
+    EXPECT_EQ(world->last_water()->at_patch, std::vector<RobotId>{3});
+}
+
 TEST_F(Fire, ShootersAwayFromThePatchDoNotCount)
 {
     world->step(water({0, 1, 2, 5}));
