@@ -89,7 +89,9 @@ def load_result(path: str, n_delays: int):
         return None
     if not isinstance(result, dict) or any(k not in result for k in RESULT_KEYS):
         return None
-    if not isinstance(result["by_delay"], list) or len(result["by_delay"]) != n_delays:
+    # A trigger other than the paper's has no Δt to replay (docs/metrics.md): no by_delay.
+    expected = n_delays if result.get("trigger", "paper") == "paper" else 0
+    if not isinstance(result["by_delay"], list) or len(result["by_delay"]) != expected:
         return None
     return result
 
@@ -387,11 +389,16 @@ def main(argv) -> int:
 
     import collect
     rows = collect.write_runs_csv(out, spec, [r for r in runs if finished(os.path.join(out, "runs", r.name), n_delays)])
-    import figures
-    import report
-    figures.draw(out, spec, rows)
-    report.write(out, spec, rows)
-    sys.stderr.write(f"sweep: wrote {out}/runs.csv ({len(rows)} runs), fig3.png/.svg, fig4.png/.svg, report.md\n")
+    if any(r["trigger_kind"] != "paper" for r in rows):
+        # Figure 4 and the report are about Δt; launch/sweep/triggers.py compares triggers.
+        sys.stderr.write(f"sweep: wrote {out}/runs.csv ({len(rows)} runs); no Δt figures for another trigger "
+                         "than the paper's (launch/sweep/triggers.py compares triggers)\n")
+    else:
+        import figures
+        import report
+        figures.draw(out, spec, rows)
+        report.write(out, spec, rows)
+        sys.stderr.write(f"sweep: wrote {out}/runs.csv ({len(rows)} runs), fig3.png/.svg, fig4.png/.svg, report.md\n")
     if errors:
         sys.stderr.write(f"sweep: {len(errors)} runs failed; rerun with --out {out} to retry them\n")
         return 1
