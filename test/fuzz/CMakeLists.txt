@@ -13,7 +13,7 @@ endfunction()
 
 swarm_fuzz_target(chain_codec LIBS swarm::chain)
 swarm_fuzz_target(chain_rules LIBS swarm::chain)
-swarm_fuzz_target(sync_node LIBS swarm::sync)
+swarm_fuzz_target(sync_node LIBS swarm::sync swarm::trigger)
 swarm_fuzz_target(config_loader LIBS swarm::config swarm::yaml_read swarm::robot)
 swarm_fuzz_target(event_log LIBS swarm::metrics_io)
 swarm_fuzz_target(json LIBS swarm::json)

@@ -22,6 +22,7 @@
 #include "node/chain/keys.hpp"
 #include "node/chain/transaction.hpp"
 #include "node/sync/sync_node.hpp"
+#include "node/trigger/trigger.hpp"
 
 #include <fuzzer/FuzzedDataProvider.h>
 
@@ -217,7 +218,22 @@ ch::Transaction some_tx(FuzzedDataProvider& in)
 
 Payload some_payload(FuzzedDataProvider& in)
 {
-    switch (in.ConsumeIntegralInRange<int>(0, 6)) {
+    switch (in.ConsumeIntegralInRange<int>(0, 7)) {
+    case 7: {
+        // A countdown for a block of the material or any block, naming any of the keys.
+        const auto& all = material().blocks;
+        Countdown c{in.ConsumeIntegralInRange<ch::FireId>(0, 1),
+                    in.ConsumeBool() ? ch::block_hash(all[in.ConsumeIntegralInRange<std::size_t>(0, all.size() - 1)])
+                                     : some_hash(in),
+                    {},
+                    std::nullopt};
+        const auto n = in.ConsumeIntegralInRange<std::size_t>(0, 5);
+        for (std::size_t i = 0; i < n; ++i)
+            c.holders.push_back(keys()[in.ConsumeIntegralInRange<std::size_t>(0, keys().size() - 1)].address());
+        if (in.ConsumeBool())
+            c.steps = in.ConsumeIntegral<std::uint32_t>();
+        return c;
+    }
     case 5: return AttestationRequest{in.ConsumeIntegralInRange<ch::FireId>(0, 1), keys()[0].address()};
     case 6: return AttestationAnswer{some_attestation(in)};
     case 0:
@@ -325,6 +341,10 @@ void check_chain(const SyncNode& node)
 Outcome run(const std::vector<TickInput>& ticks, bool reversed)
 {
     SyncNode node(genesis(), 0, robots, keys()[0], Rng(7, rng_stream::sealer_base));
+    // The local trigger on the node's head, fed whatever countdowns the inbox brought.
+    trigger::Params local;
+    local.kind = ch::Trigger::local;
+    trigger::Trigger shot(local, keys()[0].address());
     Outcome out;
     std::optional<std::uint32_t> last_seq;
     for (Tick k = 0; k < ticks.size(); ++k) {
@@ -364,6 +384,19 @@ Outcome run(const std::vector<TickInput>& ticks, bool reversed)
                     "the last head change names the head");
         for (const ch::Hash& h : report.sealed)
             require(tree.contains(h), "a sealed block is in the tree");
+        for (const auto& [from, countdown] : node.countdowns())
+            require(from != 0 && from < robots && countdown.holders.size() <= 5, "a countdown came from a peer");
+        const auto said = shot.step(node.tree(), static_cast<double>(now) / 1000.0, node.countdowns());
+        require(!said.shoot || (said.countdown && *said.countdown == 0), "the local trigger shoots at 0 only");
+        if (said.say) {
+            require(said.say->holders.size() <= node.tree().head_state().contract().params().r_est,
+                    "a countdown names extinguishers only");
+            for (auto& m : node.tell_neighbours(*said.say)) {
+                require(!last_seq || *last_seq < m.seq, "a countdown's seq follows the step's");
+                last_seq = m.seq;
+                sent.push_back(std::move(m));
+            }
+        }
         out.sent.push_back(std::move(sent));
     }
     check_chain(node);
