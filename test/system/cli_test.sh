@@ -79,7 +79,7 @@ fi
 
 # 1. --help and -h: the usage on stdout, nothing on stderr, exit 0.
 for tool in "$world" "$node" "$keygen" "$sim" "$metrics" "$monitor" "$inject" \
-    "$src/launch/swarm.sh" "$src/launch/sweep.sh"; do
+    "$src/launch/swarm.sh" "$src/launch/sweep.sh" "$src/launch/compare-triggers.sh"; do
     for flag in --help -h; do
         rc=0
         "$tool" "$flag" >"$tmp/out" 2>"$tmp/err" || rc=$?

@@ -3,7 +3,8 @@
 # 2 repetitions, 150 s) writes runs.csv with the right rows and columns, both figures and the
 # report; a rerun skips finished runs (their result.json untouched) and redoes a deleted and a
 # half-written one; another experiment into the same DIR and bad arguments fail with a clear
-# message; swarm-sim --stop-after-ready gives the same result.json as the full run.
+# message; swarm-sim --stop-after-ready gives the same result.json as the full run; and
+# launch/compare-triggers.sh on one cell writes a sweep per configuration and the comparison.
 # usage: sweep_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 src=$1
@@ -138,6 +139,26 @@ then pass "stop-after-ready: same outcome ($(grep -o 'tick [0-9]* of [0-9]*' "$t
 else fail "stop-after-ready changes the outcome"; fi
 grep -q 'stopped at tick' "$tmp/stop.err" || fail "stop-after-ready did not stop early"
 expect_fail "--stop-after-ready: 'soon' is not a number" "$sim" --config "$src/config/default.yaml" --run-dir "$tmp/bad" --stop-after-ready soon
+
+# The trigger comparison on one cell, one run per configuration: six sweeps and the report.
+"$src/launch/compare-triggers.sh" --profiles ideal --reps 1 --arena 7 --density 3 --jobs 2 \
+    --out "$tmp/compare" >/dev/null 2>"$tmp/compare.err" || { fail "compare-triggers.sh failed"; cat "$tmp/compare.err" >&2; }
+if "$py" - "$tmp/compare" <<'EOF'
+import csv, os, sys
+d = sys.argv[1]
+report = open(os.path.join(d, "triggers.md")).read()
+seed = next(csv.DictReader(open(os.path.join(d, "ideal-shared-paper", "runs.csv"))))["seed"]
+for clock in ("shared", "drift"):
+    for trigger in ("paper", "chain_paced", "local"):
+        rows = list(csv.DictReader(open(os.path.join(d, f"ideal-{clock}-{trigger}", "runs.csv"))))
+        assert len(rows) == 1 and rows[0]["trigger_kind"] == trigger, (clock, trigger)
+        assert rows[0]["glbs.trigger"] == trigger
+        assert rows[0]["seed"] == seed, "paired: every configuration runs the same seed"
+        assert f"| {clock} | {trigger} | 1 |" in report, (clock, trigger)
+assert os.path.getsize(os.path.join(d, "triggers.png")) > 10000
+EOF
+then pass "compare-triggers: six sweeps of one seed, triggers.md and triggers.png"
+else fail "compare-triggers: the report or a sweep is wrong"; fi
 
 if [ "$failures" -ne 0 ]; then
     echo "$failures failed" >&2

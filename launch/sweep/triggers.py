@@ -1,0 +1,172 @@
+"""The trigger comparison (issue 14) from the sweeps launch/compare-triggers.sh ran.
+
+Usage: /usr/bin/python3 launch/sweep/triggers.py DIR
+  DIR holds one sweep directory per configuration, named PROFILE-CLOCK-TRIGGER (CLOCK: shared or
+  drift), each with its runs.csv. Writes DIR/triggers.md and DIR/triggers.png/.svg.
+
+Per configuration: runs; fire out (the world's ground truth at the run's own settings: the paper's
+trigger at glbs.imposed_delay); fire out among the runs whose S-GLBS became ready (t_s2 reached,
+so that the A-GLBS and navigation, which no trigger changes, are left out); S-GLBS time over the
+runs that put the fire out (the paper's: t_s1 -> t_s2 + Δt; another trigger's: t_s1 -> the first
+extinguisher's switch); the spread of the extinguishers' first water-on, over the runs where at
+least two shot.
+"""
+from __future__ import annotations
+
+import csv
+import os
+import statistics
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+TRIGGERS = ("paper", "chain_paced", "local")
+CLOCKS = ("shared", "drift")
+COLOURS = {"paper": "#7f7f7f", "chain_paced": "#1f77b4", "local": "#2ca02c"}
+
+
+def number(v: str):
+    return float(v) if v not in ("", None) else None
+
+
+def load(dir_: str) -> dict:
+    """{(profile, clock, trigger): rows} for every PROFILE-CLOCK-TRIGGER/runs.csv under dir_."""
+    out = {}
+    for name in sorted(os.listdir(dir_)):
+        parts = name.rsplit("-", 2)
+        path = os.path.join(dir_, name, "runs.csv")
+        if len(parts) != 3 or parts[1] not in CLOCKS or parts[2] not in TRIGGERS or not os.path.exists(path):
+            continue
+        with open(path, encoding="utf-8") as f:
+            out[tuple(parts)] = list(csv.DictReader(f))
+    return out
+
+
+def quartiles(xs: list[float]) -> str:
+    if not xs:
+        return "-"
+    if len(xs) == 1:
+        return f"{xs[0]:.1f}"
+    q = statistics.quantiles(xs, n=4, method="inclusive")
+    return f"{statistics.median(xs):.1f} ({q[0]:.1f}-{q[2]:.1f})"
+
+
+def summary(rows: list[dict]) -> dict:
+    out = [r["ground_truth"] == "1" for r in rows]
+    ready = [r for r in rows if r["t_s2"] != ""]
+    spreads = [number(r["shot_spread"]) for r in rows if r["shot_spread"] != ""]
+    return {
+        "runs": len(rows),
+        "out": sum(out),
+        "ready": len(ready),
+        "out_ready": sum(1 for r in ready if r["ground_truth"] == "1"),
+        "s_glbs": [number(r["s_glbs_time"]) for r in rows if r["ground_truth"] == "1" and r["s_glbs_time"] != ""],
+        "spreads": spreads,
+        "one_tick": sum(1 for s in spreads if s == 0.0),
+    }
+
+
+def pct(a: int, b: int) -> str:
+    return f"{a}/{b} ({100.0 * a / b:.0f} %)" if b else "-"
+
+
+def cell_rows(rows: list[dict]):
+    cells = {}
+    for r in rows:
+        cells.setdefault((float(r["arena"]), float(r["density"])), []).append(r)
+    return cells
+
+
+def write_report(dir_: str, data: dict) -> None:
+    profiles = sorted({k[0] for k in data})
+    lines = ["# Triggers compared: the paper's, chain-paced and local agreement", "",
+             "Written by `launch/sweep/triggers.py` from the sweeps of `launch/compare-triggers.sh` "
+             "(the Table 1 grid, every comm profile, with the shared clock and with drifted clocks; "
+             "docs/triggers.md says what each trigger does).", ""]
+    for profile in profiles:
+        lines += [f"## {profile}", "",
+                  "| clock | trigger | runs | fire out | fire out once S-GLBS-ready | S-GLBS time, s: median (IQR) "
+                  "| shot spread, s: median (IQR), max | in one tick |",
+                  "|---|---|---|---|---|---|---|---|"]
+        for clock in CLOCKS:
+            for trigger in TRIGGERS:
+                rows = data.get((profile, clock, trigger))
+                if not rows:
+                    continue
+                s = summary(rows)
+                spread = (f"{quartiles(s['spreads'])}, {max(s['spreads']):.1f}" if s["spreads"] else "-")
+                lines.append(f"| {clock} | {trigger} | {s['runs']} | {pct(s['out'], s['runs'])} | "
+                             f"{pct(s['out_ready'], s['ready'])} | {quartiles(s['s_glbs'])} | {spread} | "
+                             f"{pct(s['one_tick'], len(s['spreads']))} |")
+        lines.append("")
+        for clock in CLOCKS:
+            present = [t for t in TRIGGERS if data.get((profile, clock, t))]
+            if not present:
+                continue
+            lines += [f"Fire out once S-GLBS-ready, per cell ({profile}, {clock} clock): "
+                      + ", ".join(present), "",
+                      "| arena m² | density | " + " | ".join(present) + " |",
+                      "|---|---|" + "---|" * len(present)]
+            cells = {t: cell_rows(data[(profile, clock, t)]) for t in present}
+            for key in sorted(cells[present[0]]):
+                vals = []
+                for t in present:
+                    rs = cells[t].get(key, [])
+                    ready = [r for r in rs if r["t_s2"] != ""]
+                    vals.append(pct(sum(1 for r in ready if r["ground_truth"] == "1"), len(ready)))
+                lines.append(f"| {key[0]:g} | {key[1]:g} | " + " | ".join(vals) + " |")
+            lines.append("")
+    with open(os.path.join(dir_, "triggers.md"), "w", encoding="utf-8") as f:
+        f.write("\n".join(lines))
+
+
+def draw(dir_: str, data: dict) -> None:
+    profiles = sorted({k[0] for k in data})
+    fig, axes = plt.subplots(3, len(profiles), figsize=(5.5 * len(profiles), 11), squeeze=False)
+    for col, profile in enumerate(profiles):
+        configs = [(c, t) for c in CLOCKS for t in TRIGGERS if data.get((profile, c, t))]
+        labels = [f"{t}\n{c}" for c, t in configs]
+        colours = [COLOURS[t] for _, t in configs]
+        sums = [summary(data[(profile, c, t)]) for c, t in configs]
+        ax = axes[0][col]
+        ax.bar(range(len(configs)), [100.0 * s["out_ready"] / s["ready"] if s["ready"] else 0 for s in sums],
+               color=colours)
+        ax.set_xticks(range(len(configs)), labels, fontsize=7)
+        ax.set_ylim(0, 100)
+        ax.set_ylabel("fire out once S-GLBS-ready (%)")
+        ax.set_title(f"{profile}: success")
+        ax = axes[1][col]
+        ax.boxplot([s["s_glbs"] or [float("nan")] for s in sums], whis=(0, 100))
+        ax.set_xticks(range(1, len(configs) + 1), labels, fontsize=7)
+        ax.set_ylabel("S-GLBS time (s), runs that put the fire out")
+        ax.set_title(f"{profile}: S-GLBS time")
+        ax = axes[2][col]
+        ax.boxplot([s["spreads"] or [float("nan")] for s in sums], whis=(0, 100))
+        ax.set_xticks(range(1, len(configs) + 1), labels, fontsize=7)
+        ax.set_ylabel("spread of the extinguishers' shots (s)")
+        ax.set_title(f"{profile}: synchrony")
+    fig.tight_layout()
+    fig.savefig(os.path.join(dir_, "triggers.png"), dpi=110)
+    fig.savefig(os.path.join(dir_, "triggers.svg"))
+    plt.close(fig)
+
+
+def main(argv: list[str]) -> int:
+    if len(argv) != 2 or argv[1].startswith("-"):
+        sys.stderr.write("usage: launch/sweep/triggers.py DIR (the --out of launch/compare-triggers.sh)\n")
+        return 2
+    data = load(argv[1])
+    if not data:
+        sys.stderr.write(f"triggers: no PROFILE-CLOCK-TRIGGER/runs.csv under {argv[1]}\n")
+        return 1
+    write_report(argv[1], data)
+    draw(argv[1], data)
+    sys.stderr.write(f"triggers: wrote {argv[1]}/triggers.md, triggers.png/.svg ({len(data)} configurations)\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
