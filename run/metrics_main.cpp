@@ -77,9 +77,10 @@ void print_timeline(const RunMetrics& m)
     span("navigation time", m.navigation_time);
     span("dissemination time", m.dissemination_time);
     span("S-GLBS time", m.s_glbs_time);
-    if (m.extinguishers_shot > 0)
-        std::printf("  extinguishers shot: %d, %s\n", m.extinguishers_shot,
-                    m.shot_spread ? ("spread " + format_seconds(*m.shot_spread)).c_str() : "no spread");
+    if (m.shooters > 0)
+        std::printf("  shooters: %d, %s\n", m.shooters,
+                    m.shot_spread ? ("the first R_est within " + format_seconds(*m.shot_spread)).c_str()
+                                  : "fewer than R_est");
     std::printf("  success: criterion %s / ground truth %s\n", m.criterion ? "yes" : "no",
                 !m.ground_truth ? "unknown" : (*m.ground_truth ? "yes" : "no"));
     if (m.shot_on_final_chain && !*m.shot_on_final_chain)

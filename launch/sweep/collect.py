@@ -16,10 +16,11 @@ Columns (in this order; empty = not reached / unknown; booleans are 1/0):
                       tolerance), so this one column replaces a criterion column per Δt (281 more
                       columns would make the file unreadable); empty when t_s3 was not reached
   trigger_kind        glbs.trigger: paper, chain_paced or local (docs/triggers.md); another than paper
-                      has no Δt, so its criterion is "every extinguisher within fire.shot_window" and
+                      has no Δt, so its criterion is "the first R_est shots within fire.shot_window" and
                       its ok_ and s_glbs_ columns are empty
-  shot_spread         s from the first to the last extinguisher's first water-on (empty: fewer than 2)
-  extinguishers_shot  how many of the final chain's extinguishers turned their water on
+  shot_spread         s from the first to the R_est-th robot's first water-on (fire.jsonl): the synchrony
+                      of the shot that could put the fire out (empty: fewer than R_est shot)
+  shooters            how many robots turned their water on
   ticks_run, sim_s    how much sim time swarm-sim ran (less than clock.duration with stop_after_ready)
   wall_s              wall seconds of swarm-sim + swarm-metrics for this run
   ok_<Δt>             for each Δt of the experiment: 1 iff the fire went out with that Δt
@@ -38,7 +39,7 @@ MILESTONES = ("t_a1", "t_a2", "t_a3", "t_s1", "t_s2", "t_s3", "trigger")
 TIMES = ("a_glbs_time", "navigation_time", "dissemination_time", "s_glbs_time")
 OWN_KEYS = ("seed", "arena.area", "swarm.density")
 TAIL = ("criterion", "ground_truth", "failure", "r_async", "async_completed", "switch_completed",
-        "sync_delay", "trigger_kind", "shot_spread", "extinguishers_shot", "ticks_run", "sim_s", "wall_s")
+        "sync_delay", "trigger_kind", "shot_spread", "shooters", "ticks_run", "sim_s", "wall_s")
 
 
 def columns(spec, override_keys):
@@ -77,7 +78,7 @@ def row_of(info: dict, result: dict, tick: float) -> dict:
                          if m.get("t_s3") is not None and m.get("t_s2") is not None else None)
     row["trigger_kind"] = result.get("trigger", "paper")
     row["shot_spread"] = result["success"].get("shot_spread")
-    row["extinguishers_shot"] = result["success"].get("extinguishers_shot")
+    row["shooters"] = result["success"].get("shooters")
     row["ticks_run"] = info.get("ticks_run")
     row["sim_s"] = round(info["ticks_run"] * tick, 6) if info.get("ticks_run") is not None else None
     row["wall_s"] = info.get("wall_s")

@@ -5,11 +5,11 @@ Usage: /usr/bin/python3 launch/sweep/triggers.py DIR
   drift), each with its runs.csv. Writes DIR/triggers.md and DIR/triggers.png/.svg.
 
 Per configuration: runs; fire out (the world's ground truth at the run's own settings: the paper's
-trigger at glbs.imposed_delay); fire out among the runs whose S-GLBS became ready (t_s2 reached,
-so that the A-GLBS and navigation, which no trigger changes, are left out); S-GLBS time over the
-runs that put the fire out (the paper's: t_s1 -> t_s2 + Δt; another trigger's: t_s1 -> the first
-extinguisher's switch); the spread of the extinguishers' first water-on, over the runs where at
-least two shot.
+trigger at glbs.imposed_delay); the runs in which R_est robots shot at all (the others never got
+that far: A-GLBS, navigation and the chain, which no trigger changes, or too few extinguishers);
+S-GLBS time over the runs that put the fire out (the paper's: t_s1 -> t_s2 + Δt; another
+trigger's: t_s1 -> the first switch); the spread of the first R_est shots (swarm-metrics
+shot_spread), and how often they came in one tick. Every configuration runs the same seeds.
 """
 from __future__ import annotations
 
@@ -55,17 +55,14 @@ def quartiles(xs: list[float]) -> str:
 
 
 def summary(rows: list[dict]) -> dict:
-    out = [r["ground_truth"] == "1" for r in rows]
-    ready = [r for r in rows if r["t_s2"] != ""]
     spreads = [number(r["shot_spread"]) for r in rows if r["shot_spread"] != ""]
     return {
         "runs": len(rows),
-        "out": sum(out),
-        "ready": len(ready),
-        "out_ready": sum(1 for r in ready if r["ground_truth"] == "1"),
+        "out": sum(1 for r in rows if r["ground_truth"] == "1"),
+        "shot": len(spreads),
         "s_glbs": [number(r["s_glbs_time"]) for r in rows if r["ground_truth"] == "1" and r["s_glbs_time"] != ""],
         "spreads": spreads,
-        "one_tick": sum(1 for s in spreads if s == 0.0),
+        "one_tick": sum(1 for x in spreads if x == 0.0),
     }
 
 
@@ -88,8 +85,8 @@ def write_report(dir_: str, data: dict) -> None:
              "docs/triggers.md says what each trigger does).", ""]
     for profile in profiles:
         lines += [f"## {profile}", "",
-                  "| clock | trigger | runs | fire out | fire out once S-GLBS-ready | S-GLBS time, s: median (IQR) "
-                  "| shot spread, s: median (IQR), max | in one tick |",
+                  "| clock | trigger | runs | fire out | R_est robots shot | S-GLBS time, s: median (IQR) "
+                  "| spread of the first R_est shots, s: median (IQR), max | in one tick |",
                   "|---|---|---|---|---|---|---|---|"]
         for clock in CLOCKS:
             for trigger in TRIGGERS:
@@ -99,15 +96,14 @@ def write_report(dir_: str, data: dict) -> None:
                 s = summary(rows)
                 spread = (f"{quartiles(s['spreads'])}, {max(s['spreads']):.1f}" if s["spreads"] else "-")
                 lines.append(f"| {clock} | {trigger} | {s['runs']} | {pct(s['out'], s['runs'])} | "
-                             f"{pct(s['out_ready'], s['ready'])} | {quartiles(s['s_glbs'])} | {spread} | "
-                             f"{pct(s['one_tick'], len(s['spreads']))} |")
+                             f"{pct(s['shot'], s['runs'])} | {quartiles(s['s_glbs'])} | {spread} | "
+                             f"{pct(s['one_tick'], s['shot'])} |")
         lines.append("")
         for clock in CLOCKS:
             present = [t for t in TRIGGERS if data.get((profile, clock, t))]
             if not present:
                 continue
-            lines += [f"Fire out once S-GLBS-ready, per cell ({profile}, {clock} clock): "
-                      + ", ".join(present), "",
+            lines += [f"Fire out per cell ({profile}, {clock} clock), the same seeds for every trigger:", "",
                       "| arena m² | density | " + " | ".join(present) + " |",
                       "|---|---|" + "---|" * len(present)]
             cells = {t: cell_rows(data[(profile, clock, t)]) for t in present}
@@ -115,8 +111,7 @@ def write_report(dir_: str, data: dict) -> None:
                 vals = []
                 for t in present:
                     rs = cells[t].get(key, [])
-                    ready = [r for r in rs if r["t_s2"] != ""]
-                    vals.append(pct(sum(1 for r in ready if r["ground_truth"] == "1"), len(ready)))
+                    vals.append(pct(sum(1 for r in rs if r["ground_truth"] == "1"), len(rs)))
                 lines.append(f"| {key[0]:g} | {key[1]:g} | " + " | ".join(vals) + " |")
             lines.append("")
     with open(os.path.join(dir_, "triggers.md"), "w", encoding="utf-8") as f:
@@ -132,11 +127,10 @@ def draw(dir_: str, data: dict) -> None:
         colours = [COLOURS[t] for _, t in configs]
         sums = [summary(data[(profile, c, t)]) for c, t in configs]
         ax = axes[0][col]
-        ax.bar(range(len(configs)), [100.0 * s["out_ready"] / s["ready"] if s["ready"] else 0 for s in sums],
-               color=colours)
+        ax.bar(range(len(configs)), [100.0 * s["out"] / s["runs"] if s["runs"] else 0 for s in sums], color=colours)
         ax.set_xticks(range(len(configs)), labels, fontsize=7)
         ax.set_ylim(0, 100)
-        ax.set_ylabel("fire out once S-GLBS-ready (%)")
+        ax.set_ylabel("fire out (% of runs)")
         ax.set_title(f"{profile}: success")
         ax = axes[1][col]
         ax.boxplot([s["s_glbs"] or [float("nan")] for s in sums], whis=(0, 100))
@@ -146,7 +140,7 @@ def draw(dir_: str, data: dict) -> None:
         ax = axes[2][col]
         ax.boxplot([s["spreads"] or [float("nan")] for s in sums], whis=(0, 100))
         ax.set_xticks(range(1, len(configs) + 1), labels, fontsize=7)
-        ax.set_ylabel("spread of the extinguishers' shots (s)")
+        ax.set_ylabel("spread of the first R_est shots (s)")
         ax.set_title(f"{profile}: synchrony")
     fig.tight_layout()
     fig.savefig(os.path.join(dir_, "triggers.png"), dpi=110)

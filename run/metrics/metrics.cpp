@@ -419,16 +419,18 @@ RunMetrics compute_metrics(const RunInput& in)
     out.a_glbs_time = difference(m.t_a3, m.t_a1);
     out.navigation_time = difference(m.t_s1, m.t_a2);
     out.dissemination_time = difference(m.t_s2, m.t_s1);
-    // The switch to extinguish, as fire.jsonl shows it: every extinguisher's first water-on.
+    // The switch to extinguish as the world saw it (fire.jsonl): every shooter's first water-on,
+    // whatever fork made it an extinguisher. The first R_est of them are the shot that could put
+    // the fire out.
     std::vector<Tick> shots;
     if (in.fire)
         for (const auto& [id, t] : in.fire->first_water)
-            if (extinguishers.contains(id))
-                shots.push_back(t);
+            shots.push_back(t);
     std::sort(shots.begin(), shots.end());
-    out.extinguishers_shot = static_cast<int>(shots.size());
-    if (shots.size() >= 2)
-        out.shot_spread = static_cast<double>(shots.back() - shots.front()) * tick;
+    out.shooters = static_cast<int>(shots.size());
+    const auto r_est = static_cast<std::size_t>(in.glbs.r_est);
+    if (shots.size() >= r_est)
+        out.shot_spread = static_cast<double>(shots[r_est - 1] - shots.front()) * tick;
 
     const bool paper = in.glbs.trigger == TriggerKind::paper;
     if (paper) {
@@ -439,8 +441,7 @@ RunMetrics compute_metrics(const RunInput& in)
         // No Δt: the S-GLBS took from t_s1 to the first extinguisher's switch.
         if (m.t_s1.time && !shots.empty())
             out.s_glbs_time = static_cast<double>(shots.front()) * tick - *m.t_s1.time;
-        out.criterion = out.extinguishers_shot == in.glbs.r_est &&
-                        shots.back() - shots.front() <= static_cast<Tick>(std::llround(in.shot_window / tick));
+        out.criterion = out.shot_spread && *out.shot_spread <= in.shot_window + time_epsilon;
     }
     if (in.fire)
         out.ground_truth = in.fire->fire_out.has_value();

@@ -158,13 +158,13 @@ struct RunMetrics {
     FinalChain final_chain;
     Milestones milestones;
     std::optional<double> a_glbs_time, navigation_time, dissemination_time, s_glbs_time;
-    /// The paper's trigger: t_s3 ≤ t_s2 + Δt. Another trigger (glbs.trigger) has no Δt: every
-    /// extinguisher of the final chain switched to extinguish within fire.shot_window (one tick).
+    /// The paper's trigger: t_s3 ≤ t_s2 + Δt. Another trigger (glbs.trigger) has no Δt: the
+    /// first R_est shots came within fire.shot_window (one tick).
     bool criterion = false;
-    /// s from the first to the last first water-on among the final chain's extinguishers (the
-    /// synchrony itself); null unless fire.jsonl shows two of them shooting.
+    /// s from the first to the R_est-th robot's first water-on (fire.jsonl): the synchrony of the
+    /// shot that could put the fire out; null when fewer than R_est robots shot.
     std::optional<double> shot_spread;
-    int extinguishers_shot = 0;       ///< of the final chain's extinguishers, those fire.jsonl shows shooting
+    int shooters = 0;                 ///< robots that turned their water on
     std::optional<bool> ground_truth; ///< null without fire.jsonl
     /// Whether every robot that put the fire out held the final chain's ready block when it shot
     /// (false: the shot came from a fork that lost later). Null unless the fire went out.

@@ -544,7 +544,7 @@ std::string to_json(const RunMetrics& m, const Completeness& check, const std::v
     w.key("ground_truth").value(m.ground_truth);
     w.key("shot_on_final_chain").value(m.shot_on_final_chain);
     w.key("shot_spread").value(m.shot_spread);
-    w.key("extinguishers_shot").value(m.extinguishers_shot);
+    w.key("shooters").value(m.shooters);
     w.end_object();
     w.key("failure");
     if (m.failure == Failure::none)

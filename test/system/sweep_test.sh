@@ -68,7 +68,7 @@ assert [r["robots"] for r in rows] == ["14", "14", "28", "28"], [r["robots"] for
 want = ["arena", "density", "robots", "rep", "seed", "clock.duration", "glbs.r_est", "comm.line_of_sight",
         "t_a1", "t_a2", "t_a3", "t_s1", "t_s2", "t_s3", "trigger", "a_glbs_time", "navigation_time",
         "dissemination_time", "s_glbs_time", "criterion", "ground_truth", "failure", "r_async",
-        "async_completed", "switch_completed", "sync_delay", "trigger_kind", "shot_spread", "extinguishers_shot", "ticks_run", "sim_s", "wall_s"]
+        "async_completed", "switch_completed", "sync_delay", "trigger_kind", "shot_spread", "shooters", "ticks_run", "sim_s", "wall_s"]
 delays = [f"{2.0 + i / 10:.1f}" for i in range(281)]
 want += [f"ok_{d}" for d in delays] + [f"s_glbs_{d}" for d in delays]
 assert cols == want, [c for c in want if c not in cols] or [c for c in cols if c not in want]

@@ -413,16 +413,16 @@ TEST(Metrics, AnotherTriggerIsJudgedByItsShotsNotByADelay)
     RunInput in = successful_run();
     in.glbs.trigger = TriggerKind::local;
     in.delays = {2.0, 30.0};
-    // The four extinguishers' first water-on; robot 7 is no extinguisher.
-    in.fire->first_water = {{0, 640}, {1, 640}, {2, 640}, {3, 640}, {7, 600}};
+    // Every shooter's first water-on; robot 5 shoots late, once a reorg made it an extinguisher.
+    in.fire->first_water = {{0, 640}, {1, 640}, {2, 640}, {3, 640}, {5, 700}};
     RunMetrics m = compute_metrics(in);
     EXPECT_EQ(m.trigger, "local");
     EXPECT_TRUE(m.by_delay.empty()) << "no Δt to replay";
     EXPECT_FALSE(m.milestones.trigger) << "ready + Δt means nothing to it";
-    EXPECT_EQ(m.extinguishers_shot, 4);
-    EXPECT_NEAR(*m.shot_spread, 0.0, 1e-9);
-    EXPECT_TRUE(m.criterion) << "all four in one tick";
-    EXPECT_NEAR(*m.s_glbs_time, 64.0 - 52.5, 1e-9) << "t_s1 to the first extinguisher's switch";
+    EXPECT_EQ(m.shooters, 5);
+    EXPECT_NEAR(*m.shot_spread, 0.0, 1e-9) << "the first R_est shots";
+    EXPECT_TRUE(m.criterion) << "the first four in one tick";
+    EXPECT_NEAR(*m.s_glbs_time, 64.0 - 52.5, 1e-9) << "t_s1 to the first switch";
     EXPECT_EQ(m.failure, Failure::none);
 
     in.fire->first_water[2] = 643;
@@ -434,9 +434,11 @@ TEST(Metrics, AnotherTriggerIsJudgedByItsShotsNotByADelay)
     EXPECT_TRUE(compute_metrics(in).criterion) << "within the world's shot window";
 
     in.fire->first_water.erase(2);
+    in.fire->first_water.erase(5);
     m = compute_metrics(in);
-    EXPECT_EQ(m.extinguishers_shot, 3);
-    EXPECT_FALSE(m.criterion) << "one extinguisher never shot";
+    EXPECT_EQ(m.shooters, 3);
+    EXPECT_FALSE(m.shot_spread) << "fewer than R_est shot";
+    EXPECT_FALSE(m.criterion);
 }
 
 TEST(Metrics, TheSweepFollowsEachRobotsViewThroughReorgs)
