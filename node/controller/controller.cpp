@@ -67,7 +67,6 @@ Controller::Params Controller::params_from(const ScenarioConfig& config)
     Params p;
     p.walk = RandomWalk::params_from(config);
     p.navigate = Navigator::params_from(config);
-    p.tick = config.clock.tick;
     p.ground_sensors = config.robot.ground_sensors;
     p.on_patch_ticks = to_ticks(on_patch_distance / config.robot.cruise_speed, config.clock.tick);
     p.shoot_ticks = to_ticks(shoot_duration, config.clock.tick);

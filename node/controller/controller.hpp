@@ -31,7 +31,6 @@ public:
     struct Params {
         RandomWalk::Params walk;
         Navigator::Params navigate;
-        double tick = 0.1;        ///< s of sim time per tick
         double black_below = 0.5; ///< a ground reading below this is the fire patch
         /// Robot frame (x forward, y left), m: where the ground sensors are, to turn away from black.
         std::array<Vec2, ground_sensor_count> ground_sensors{Vec2{0.03, -0.009}, Vec2{0.03, 0.0}, Vec2{0.03, 0.009}};
