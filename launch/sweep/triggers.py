@@ -9,7 +9,8 @@ trigger at glbs.imposed_delay); the runs in which R_est robots shot at all (the 
 that far: A-GLBS, navigation and the chain, which no trigger changes, or too few extinguishers);
 S-GLBS time over the runs that put the fire out (the paper's: t_s1 -> t_s2 + Δt; another
 trigger's: t_s1 -> the first switch); the spread of the first R_est shots (swarm-metrics
-shot_spread), and how often they came in one tick. Every configuration runs the same seeds.
+shot_spread), and how often they came in one tick, within 0.5 s and within 1 s (what a
+fire.shot_window that wide would need). Every configuration runs the same seeds.
 """
 from __future__ import annotations
 
@@ -66,6 +67,12 @@ def summary(rows: list[dict]) -> dict:
     }
 
 
+def within(s: dict, window: float) -> int:
+    """Runs whose first R_est shots came within `window` s: those a fire.shot_window that wide
+    would judge together (the world also wants them at the patch)."""
+    return sum(1 for x in s["spreads"] if x <= window + 1e-9)
+
+
 def pct(a: int, b: int) -> str:
     return f"{a}/{b} ({100.0 * a / b:.0f} %)" if b else "-"
 
@@ -86,8 +93,8 @@ def write_report(dir_: str, data: dict) -> None:
     for profile in profiles:
         lines += [f"## {profile}", "",
                   "| clock | trigger | runs | fire out | R_est robots shot | S-GLBS time, s: median (IQR) "
-                  "| spread of the first R_est shots, s: median (IQR), max | in one tick |",
-                  "|---|---|---|---|---|---|---|---|"]
+                  "| spread of the first R_est shots, s: median (IQR), max | in one tick | within 0.5 s | within 1 s |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
         for clock in CLOCKS:
             for trigger in TRIGGERS:
                 rows = data.get((profile, clock, trigger))
@@ -97,21 +104,24 @@ def write_report(dir_: str, data: dict) -> None:
                 spread = (f"{quartiles(s['spreads'])}, {max(s['spreads']):.1f}" if s["spreads"] else "-")
                 lines.append(f"| {clock} | {trigger} | {s['runs']} | {pct(s['out'], s['runs'])} | "
                              f"{pct(s['shot'], s['runs'])} | {quartiles(s['s_glbs'])} | {spread} | "
-                             f"{pct(s['one_tick'], s['shot'])} |")
+                             f"{pct(s['one_tick'], s['shot'])} | {pct(within(s, 0.5), s['shot'])} | "
+                             f"{pct(within(s, 1.0), s['shot'])} |")
         lines.append("")
         for clock in CLOCKS:
             present = [t for t in TRIGGERS if data.get((profile, clock, t))]
             if not present:
                 continue
-            lines += [f"Fire out per cell ({profile}, {clock} clock), the same seeds for every trigger:", "",
+            lines += [f"Per cell ({profile}, {clock} clock), the same seeds for every trigger: fire out, then the "
+                      "median S-GLBS time (s) of the runs that put it out:", "",
                       "| arena m² | density | " + " | ".join(present) + " |",
                       "|---|---|" + "---|" * len(present)]
             cells = {t: cell_rows(data[(profile, clock, t)]) for t in present}
             for key in sorted(cells[present[0]]):
                 vals = []
                 for t in present:
-                    rs = cells[t].get(key, [])
-                    vals.append(pct(sum(1 for r in rs if r["ground_truth"] == "1"), len(rs)))
+                    s = summary(cells[t].get(key, []))
+                    median = f", {statistics.median(s['s_glbs']):.1f}" if s["s_glbs"] else ""
+                    vals.append(f"{s['out']}/{s['runs']}{median}")
                 lines.append(f"| {key[0]:g} | {key[1]:g} | " + " | ".join(vals) + " |")
             lines.append("")
     with open(os.path.join(dir_, "triggers.md"), "w", encoding="utf-8") as f:
