@@ -192,6 +192,15 @@ std::string to_json(const swarm_msgs::ChainMessage& msg)
         w.begin_object().key("fire").value(r.fire()).key("subject").value(to_hex(r.subject())).end_object();
     w.end_array().key("attestations");
     write(w, msg.attestations());
+    w.key("countdowns").begin_array();
+    for (const auto& c : msg.countdowns()) {
+        w.begin_object().key("fire").value(c.fire()).key("ready_block").value(to_hex(c.ready_block()));
+        w.key("holders").begin_array();
+        for (const auto& a : c.holders())
+            w.value(to_hex(a.value()));
+        w.end_array().key("steps").value(c.steps()).end_object();
+    }
+    w.end_array();
     w.end_object();
     return w.str();
 }

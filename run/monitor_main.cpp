@@ -140,7 +140,7 @@ template <class Step> void loop(double seconds, Step step)
 
 const char* kind_name(int k)
 {
-    static const char* names[] = {"status", "block", "tx", "get_blocks", "blocks", "attest?", "attested"};
+    static const char* names[] = {"status", "block", "tx", "get_blocks", "blocks", "attest?", "attested", "countdown"};
     return k >= 0 && k < static_cast<int>(std::size(names)) ? names[k] : "?";
 }
 

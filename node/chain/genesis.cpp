@@ -146,9 +146,9 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
     }
     if (const auto e = in.finish())
         return *e;
-    // Version 2 with 0 or 1 witnesses, or version 3 with the paper's trigger or one this code
-    // does not know, is not a genesis encode() makes.
-    if (!triggered && witnessed && c.witnesses <= 1)
+    // Version 2 with 0 or 1 witnesses, or version 3 with 0 witnesses, the paper's trigger or one
+    // this code does not know, is not a genesis encode() makes (nor one read_genesis_file takes).
+    if (witnessed && (c.witnesses == 0 || (!triggered && c.witnesses == 1)))
         return DecodeError::invalid_value;
     if (triggered && (trigger == 0 || trigger > static_cast<std::uint8_t>(Trigger::local)))
         return DecodeError::invalid_value;

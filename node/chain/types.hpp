@@ -84,7 +84,7 @@ struct ContractParams {
     std::uint32_t witnesses = 1;
     static constexpr TimestampMs attestation_max_age_ms = 5'000;
     /// Like Δt, the trigger changes no block or state, only when robots act on a ready block:
-    /// genesis_hash() leaves both out, so one chain serves every trigger up to the first shot.
+    /// genesis_hash() leaves both out: paired runs share their chain until the first ready head.
     Trigger trigger = Trigger::paper;
     /// chain_paced: k, the blocks past the ready block. Carried only by a chain-paced genesis.
     std::uint32_t trigger_blocks = default_trigger_blocks;

@@ -13,7 +13,8 @@ Params params_for(const chain::ContractParams& contract, Tick min_transit, Tick 
     // Three of the slowest hops: the go crosses the robots at the fire (one hop when they all see
     // each other, as the paper's R_sync around one patch does), and a copy at nominal transit,
     // one of which is said every step, has time to correct a slow one (docs/triggers.md).
-    p.horizon_steps = 3 * std::max<Tick>(1, max_transit);
+    // Bounded so that a count fits the wire's int32 whatever the model says.
+    p.horizon_steps = std::min<Tick>(3 * std::max<Tick>(1, max_transit), 1'000'000);
     return p;
 }
 
@@ -27,7 +28,7 @@ std::optional<Trigger::Ready> Trigger::ready_of(const chain::BlockTree& head)
     const auto block = head.canonical(fire->ready->number);
     if (!block)
         return std::nullopt;
-    return Ready{fire->id, *block, fire->ready->number, fire->trigger_time_ms, fire->extinguishers};
+    return Ready{fire->id, *block, fire->ready->number, fire->trigger_time_ms, fire->extinguishers, fire->r_sync};
 }
 
 Step Trigger::step(const chain::BlockTree& head, double clock_s,
@@ -40,6 +41,7 @@ Step Trigger::step(const chain::BlockTree& head, double clock_s,
         m_due.reset();
         m_holders.clear();
         m_count.reset();
+        m_steps_at_zero = 0;
     }
     m_ready = std::move(ready);
     if (!m_ready)
@@ -69,12 +71,18 @@ bool Trigger::chain_paced(const chain::BlockTree& head, const Ready& ready)
 
 Step Trigger::local(const Ready& ready, const std::vector<std::pair<RobotId, sync::Countdown>>& heard)
 {
+    // The robots at the fire agree among themselves; a robot elsewhere whose head is ready has
+    // nothing to add and would only load its links.
+    if (std::find(ready.r_sync.begin(), ready.r_sync.end(), m_self) == ready.r_sync.end())
+        return Step{};
     const auto& shooters = ready.extinguishers;
     const auto is_shooter = [&](const chain::Address& a) {
         return std::find(shooters.begin(), shooters.end(), a) != shooters.end();
     };
     if (m_count && *m_count > 0)
         --*m_count; // a step passed
+    else if (m_count)
+        ++m_steps_at_zero;
     // Only extinguishers are worth naming: the gate waits for them alone, and a message stays
     // R_est addresses long whatever a neighbour claims.
     if (is_shooter(m_self))
@@ -97,7 +105,9 @@ Step Trigger::local(const Ready& ready, const std::vector<std::pair<RobotId, syn
     Step out;
     out.shoot = m_count && *m_count == 0;
     out.countdown = m_count;
-    out.say = sync::Countdown{ready.fire, ready.block, {m_holders.begin(), m_holders.end()}, m_count};
+    // A horizon after its shot, whoever could still hear the go has.
+    if (m_steps_at_zero <= m_params.horizon_steps)
+        out.say = sync::Countdown{ready.fire, ready.block, {m_holders.begin(), m_holders.end()}, m_count};
     return out;
 }
 

@@ -9,8 +9,8 @@
 //                the same blocks, so no clock is read; the shots spread as one block spreads.
 //                A sealer holds its own block at once, its neighbours one transit later, so the
 //                sealer waits one nominal transit (hop_steps) before it shoots.
-//   local        a gated min-countdown flood. A robot whose head is ready says, every step, which
-//                robots it knows to hold the ready block. Once that set holds every extinguisher,
+//   local        a gated min-countdown flood among R_sync. A member whose head is ready says, every
+//                step, which extinguishers it knows to hold the ready block. Once that set holds every extinguisher,
 //                it starts a countdown of horizon_steps; a neighbour's countdown c, heard one
 //                hop later, counts as c − hop_steps; each robot keeps the least and shoots at 0.
 //                The wait is the swarm's own sync delay, not a Δt: the countdown starts only once
@@ -53,7 +53,7 @@ Params params_for(const chain::ContractParams& contract, Tick min_transit, Tick 
 struct Step {
     bool shoot = false;                       ///< the S-GLBS is on for this robot
     std::optional<sync::Countdown> say{};     ///< local: to every neighbour during this step
-    std::optional<std::uint32_t> countdown{}; ///< local: the steps left, once counting (for the log)
+    std::optional<std::uint32_t> countdown{}; ///< local: the steps left, once counting
 };
 
 class Trigger {
@@ -74,6 +74,7 @@ private:
         chain::BlockNumber number = 0;
         std::optional<chain::TimestampMs> trigger_ms; ///< paper: timestamp + Δt
         std::vector<chain::Address> extinguishers;
+        std::vector<chain::Address> r_sync;
         friend bool operator==(const Ready&, const Ready&) = default;
     };
     static std::optional<Ready> ready_of(const chain::BlockTree& head);
@@ -89,6 +90,7 @@ private:
     // local
     std::set<chain::Address> m_holders;   ///< known to hold m_ready's block
     std::optional<std::uint32_t> m_count; ///< steps left, once counting
+    Tick m_steps_at_zero = 0;             ///< steps since the count reached 0
 };
 
 } // namespace swarm::trigger

@@ -419,9 +419,9 @@ RunMetrics compute_metrics(const RunInput& in)
     out.a_glbs_time = difference(m.t_a3, m.t_a1);
     out.navigation_time = difference(m.t_s1, m.t_a2);
     out.dissemination_time = difference(m.t_s2, m.t_s1);
-    // The switch to extinguish as the world saw it (fire.jsonl): every shooter's first water-on,
-    // whatever fork made it an extinguisher. The first R_est of them are the shot that could put
-    // the fire out.
+    // The switch to extinguish as the world judged it (fire.jsonl): every robot's first water-on
+    // at the patch, whatever fork made it an extinguisher. The first R_est of them are the shot
+    // that could put the fire out.
     std::vector<Tick> shots;
     if (in.fire)
         for (const auto& [id, t] : in.fire->first_water)
@@ -441,7 +441,9 @@ RunMetrics compute_metrics(const RunInput& in)
         // No Δt: the S-GLBS took from t_s1 to the first extinguisher's switch.
         if (m.t_s1.time && !shots.empty())
             out.s_glbs_time = static_cast<double>(shots.front()) * tick - *m.t_s1.time;
-        out.criterion = out.shot_spread && *out.shot_spread <= in.shot_window + time_epsilon;
+        // In ticks, as the world counts fire.shot_window.
+        out.criterion = shots.size() >= r_est &&
+                        shots[r_est - 1] - shots.front() <= static_cast<Tick>(std::llround(in.shot_window / tick));
     }
     if (in.fire)
         out.ground_truth = in.fire->fire_out.has_value();

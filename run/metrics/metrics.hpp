@@ -78,7 +78,7 @@ struct RobotRecord {
 struct FireRecord {
     std::optional<Tick> fire_out;
     std::vector<int> shooters{};
-    /// Each robot's first water-on, by robot id: when it switched to extinguish.
+    /// Each robot's first water-on at the patch, by robot id: when its shot counted for the fire.
     std::map<int, Tick> first_water{};
 };
 

@@ -320,12 +320,13 @@ FireRecord parse_fire_log(std::string_view text, const std::string& name)
 {
     FireRecord f;
     for_each_line(text, name, [&](const JsonValue& v, Tick tick, std::size_t line) {
-        if (const JsonValue* on = v.find(fire_f::water_on)) {
+        // Only water turned on at the patch counts for the fire (world/core), so only that here.
+        if (const JsonValue* on = v.find(fire_f::at_patch)) {
             if (on->kind != JsonValue::Kind::array)
-                fail(name, line, quoted(fire_f::water_on) + " must be an array");
+                fail(name, line, quoted(fire_f::at_patch) + " must be an array");
             for (const JsonValue& e : on->array) {
                 if (e.kind != JsonValue::Kind::integer)
-                    fail(name, line, quoted(fire_f::water_on) + " must hold robot ids");
+                    fail(name, line, quoted(fire_f::at_patch) + " must hold robot ids");
                 f.first_water.emplace(static_cast<int>(e.integer), tick);
             }
         }

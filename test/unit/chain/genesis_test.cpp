@@ -101,6 +101,10 @@ TEST_F(GenesisTest, ATriggerOtherThanThePapersRoundTripsInVersionThreeAndOnlyCha
     Bytes unknown = local;
     unknown.back() = 3;
     EXPECT_EQ(decode_genesis(unknown).error(), DecodeError::invalid_value);
+    Bytes no_witnesses = local;
+    no_witnesses[no_witnesses.size() - 2] = 0; // the witnesses' last byte, before the trigger
+    ASSERT_EQ(no_witnesses[no_witnesses.size() - 3], 0);
+    EXPECT_EQ(decode_genesis(no_witnesses).error(), DecodeError::invalid_value) << "0 witnesses: nobody to report";
 }
 
 TEST_F(GenesisTest, TheTriggerIsNotConsensusEither)

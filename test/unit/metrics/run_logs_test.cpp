@@ -208,7 +208,7 @@ TEST(RunLogs, FireLog)
     const FireRecord twice = parse_fire_log("{\"tick\":50,\"water_on\":[1],\"at_patch\":[]}\n"
                                             "{\"tick\":58,\"water_on\":[1,3],\"at_patch\":[3]}\n",
                                             "fire.jsonl");
-    EXPECT_EQ(twice.first_water, (std::map<int, Tick>{{1, 50}, {3, 58}})) << "each robot's first water-on";
+    EXPECT_EQ(twice.first_water, (std::map<int, Tick>{{3, 58}})) << "each robot's first water-on at the patch";
     try {
         (void)parse_fire_log("{\"tick\":1}\n{\"tick\":2,\"fire_out\":1}\n", "fire.jsonl");
         FAIL();

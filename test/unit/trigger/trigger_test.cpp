@@ -308,6 +308,27 @@ TEST_F(Local, ACountdownForAnotherReadyBlockIsNotHeard)
     EXPECT_FALSE(said->steps);
 }
 
+TEST_F(Local, ARobotOutsideRSyncTakesNoPartAndAMemberFallsSilentAHorizonAfterItsShot)
+{
+    Trigger outsider(with(chain::Trigger::local, 1, 1, 3), address(6)); // in R_async, not R_sync
+    sync::Countdown go{0, tree.head_hash(), {}, 0u};
+    const auto ready = tree.canonical(ready_number);
+    ASSERT_TRUE(ready);
+    go.ready_block = *ready;
+    for (int k = 0; k < 5; ++k) {
+        const auto out = outsider.step(tree, 0.0, {{1, go}});
+        EXPECT_FALSE(out.say) << k;
+        EXPECT_FALSE(out.shoot) << k;
+    }
+    Trigger member(with(chain::Trigger::local, 1, 1, 3), address(0));
+    EXPECT_TRUE(member.step(tree, 0.0, {{1, go}}).shoot) << "a go heard at 0 is due now";
+    for (int k = 0; k < 3; ++k)
+        EXPECT_TRUE(member.step(tree, 0.0, {}).say) << "stragglers may still hear it: " << k;
+    const auto late = member.step(tree, 0.0, {});
+    EXPECT_TRUE(late.shoot);
+    EXPECT_FALSE(late.say) << "a horizon after its shot, nothing left to tell";
+}
+
 TEST(TriggerParams, TheHopsComeFromTheNetworkModelAndTheKFromTheContract)
 {
     chain::ContractParams c;
