@@ -438,8 +438,9 @@ RunMetrics compute_metrics(const RunInput& in)
             out.s_glbs_time = *out.dissemination_time + in.glbs.imposed_delay;
         out.criterion = criterion_holds(m, in.glbs.imposed_delay);
     } else {
-        // No Δt: the S-GLBS took from t_s1 to the first extinguisher's switch.
-        if (m.t_s1.time && !shots.empty())
+        // No Δt: the S-GLBS took from t_s1 to the first switch. A shot before the final chain's
+        // t_s1 came from a fork's ready block: the final chain's S-GLBS has no time then.
+        if (m.t_s1.time && !shots.empty() && static_cast<double>(shots.front()) * tick >= *m.t_s1.time)
             out.s_glbs_time = static_cast<double>(shots.front()) * tick - *m.t_s1.time;
         // In ticks, as the world counts fire.shot_window.
         out.criterion = shots.size() >= r_est &&

@@ -433,8 +433,10 @@ TEST(Metrics, AnotherTriggerIsJudgedByItsShotsNotByADelay)
     in.shot_window = 0.3;
     EXPECT_TRUE(compute_metrics(in).criterion) << "within the world's shot window";
 
-    in.fire->first_water.erase(2);
-    in.fire->first_water.erase(5);
+    in.fire->first_water = {{0, 500}, {1, 500}, {2, 500}, {3, 500}};
+    EXPECT_FALSE(compute_metrics(in).s_glbs_time) << "a shot before the final chain's t_s1 came from a fork";
+
+    in.fire->first_water = {{0, 640}, {1, 640}, {3, 640}};
     m = compute_metrics(in);
     EXPECT_EQ(m.shooters, 3);
     EXPECT_FALSE(m.shot_spread) << "fewer than R_est shot";
