@@ -27,6 +27,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 TRIGGERS = ("paper", "chain_paced", "local")
 CLOCKS = ("shared", "drift")
 COLOURS = {"paper": "#7f7f7f", "chain_paced": "#1f77b4", "local": "#2ca02c"}
+PAPER_DELAYS = (2.0, 5.0, 10.0, 20.0, 30.0)
 
 
 def number(v: str):
@@ -124,6 +125,24 @@ def write_report(dir_: str, data: dict) -> None:
                     vals.append(f"{s['out']}/{s['runs']}{median}")
                 lines.append(f"| {key[0]:g} | {key[1]:g} | " + " | ".join(vals) + " |")
             lines.append("")
+    lines += ["## The paper's trigger at other delays", "",
+              "From each paper run's Δt replay (swarm-metrics `by_delay`, columns `ok_Δt` and `s_glbs_Δt`): "
+              "fire out, then the median S-GLBS time (s) of the runs that put it out.", "",
+              "| profile | clock | " + " | ".join(f"Δt {d:g} s" for d in PAPER_DELAYS) + " |",
+              "|---|---|" + "---|" * len(PAPER_DELAYS)]
+    for profile in profiles:
+        for clock in CLOCKS:
+            rows = data.get((profile, clock, "paper"))
+            if not rows:
+                continue
+            vals = []
+            for d in PAPER_DELAYS:
+                ok = [r for r in rows if r.get(f"ok_{d:.1f}") == "1"]
+                times = [number(r[f"s_glbs_{d:.1f}"]) for r in ok if r.get(f"s_glbs_{d:.1f}")]
+                median = f", {statistics.median(times):.1f}" if times else ""
+                vals.append(f"{len(ok)}/{len(rows)}{median}")
+            lines.append(f"| {profile} | {clock} | " + " | ".join(vals) + " |")
+    lines.append("")
     with open(os.path.join(dir_, "triggers.md"), "w", encoding="utf-8") as f:
         f.write("\n".join(lines))
 
