@@ -27,10 +27,14 @@ using eprosima::fastrtps::rtps::Locator_t;
 /// ports measured 654 KB (549,408 + 2 × 52,416 bytes); with a margin, 1 MiB.
 constexpr std::uint64_t shm_per_participant = std::uint64_t{1} << 20;
 
-/// Every statistics topic of Fast DDS 2.9 (fastdds/statistics/topic_names.hpp), for dds.statistics.
+/// The statistics topics of Fast DDS 2.9 (fastdds/statistics/topic_names.hpp) for dds.statistics:
+/// all but NETWORK_LATENCY_TOPIC and RTPS_LOST_TOPIC. Those two are written from the transport's
+/// receive threads, which in 2.9 may still run while the participant deletes their writers: a
+/// node crashed there at exit (SIGSEGV in RTPSWriter::new_change under
+/// StatisticsParticipantImpl::process_network_timestamp, 1 run in 10; docs/decisions.md).
 constexpr const char* statistics_topics =
-    "HISTORY_LATENCY_TOPIC;NETWORK_LATENCY_TOPIC;PUBLICATION_THROUGHPUT_TOPIC;SUBSCRIPTION_THROUGHPUT_TOPIC;"
-    "RTPS_SENT_TOPIC;RTPS_LOST_TOPIC;HEARTBEAT_COUNT_TOPIC;ACKNACK_COUNT_TOPIC;NACKFRAG_COUNT_TOPIC;"
+    "HISTORY_LATENCY_TOPIC;PUBLICATION_THROUGHPUT_TOPIC;SUBSCRIPTION_THROUGHPUT_TOPIC;"
+    "RTPS_SENT_TOPIC;HEARTBEAT_COUNT_TOPIC;ACKNACK_COUNT_TOPIC;NACKFRAG_COUNT_TOPIC;"
     "GAP_COUNT_TOPIC;DATA_COUNT_TOPIC;RESENT_DATAS_TOPIC;SAMPLE_DATAS_TOPIC;PDP_PACKETS_TOPIC;EDP_PACKETS_TOPIC;"
     "DISCOVERY_TOPIC;PHYSICAL_DATA_TOPIC";
 
