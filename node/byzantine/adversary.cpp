@@ -2,6 +2,7 @@
 
 #include "node/chain/block.hpp"
 #include "node/chain/clique.hpp"
+#include "node/robot/event_fields.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,25 +29,23 @@ Adversary::Adversary(ByzantineKind kind, chain::Genesis genesis, chain::KeyPair 
 {
 }
 
-void Adversary::before_step(sync::SyncNode& node, const SensorReadings& sensors, chain::TimestampMs now, Deeds& deeds,
-                            std::vector<std::string>& requests)
+std::vector<chain::Call> Adversary::before_step(sync::SyncNode& node, const SensorReadings& sensors,
+                                                chain::TimestampMs now, Deeds& deeds)
 {
     if (m_kind == ByzantineKind::false_fire && !m_lied) {
         const Vec2 here = sensors.pose.position();
-        (void)node.submit(
+        const chain::Call lie =
             chain::ReportFire{chain::Location{static_cast<std::int32_t>(std::llround(here.x() * 1000.0)),
-                                              static_cast<std::int32_t>(std::llround(here.y() * 1000.0))}});
+                                              static_cast<std::int32_t>(std::llround(here.y() * 1000.0))}};
+        (void)node.submit(lie);
         m_lied = true;
-        deeds.emplace_back("false_fire", 1);
-        requests.emplace_back("report_fire");
-        return;
+        deeds.emplace_back(robot::values::false_fire, 1); // the metrics tell made-up reports by it
+        return {lie};
     }
-    if (m_kind == ByzantineKind::false_arrival) {
-        claim_arrival(node, sensors.tick, now, deeds, requests);
-        return;
-    }
+    if (m_kind == ByzantineKind::false_arrival)
+        return claim_arrival(node, sensors.tick, now, deeds);
     if (m_kind != ByzantineKind::spam)
-        return;
+        return {};
     // Valid, signed, each with the next nonce: only the pools' limits stop them. A fire that does
     // not exist makes every one revert, but each takes a place in a block.
     std::uint64_t sent = 0;
@@ -56,22 +55,23 @@ void Adversary::before_step(sync::SyncNode& node, const SensorReadings& sensors,
     }
     if (sent > 0)
         deeds.emplace_back("spammed", sent);
+    return {};
 }
 
-void Adversary::claim_arrival(sync::SyncNode& node, Tick tick, chain::TimestampMs now, Deeds& deeds,
-                              std::vector<std::string>& requests)
+std::vector<chain::Call> Adversary::claim_arrival(sync::SyncNode& node, Tick tick, chain::TimestampMs now, Deeds& deeds)
 {
     const auto& contract = node.tree().head_state().contract();
     const auto fire = contract.counted_fire();
     if (!fire || !fire->async_switched() || fire->sync_ready() || !contract.in_r_async(fire->id, m_key.address()) ||
         contract.has_arrived(fire->id, m_key.address()) || (m_claimed && tick < *m_claimed + claim_every))
-        return;
-    (void)node.submit(
-        chain::ConfirmArrival{fire->id, node.attestations(fire->id, now > claim_every_ms ? now - claim_every_ms : 0)});
+        return {};
+    const chain::Call lie =
+        chain::ConfirmArrival{fire->id, node.attestations(fire->id, now > claim_every_ms ? now - claim_every_ms : 0)};
+    (void)node.submit(lie);
     node.request_attestations(fire->id);
     m_claimed = tick;
     deeds.emplace_back("false_arrival", 1);
-    requests.emplace_back("confirm_arrival");
+    return {lie};
 }
 
 sync::ChainMessage Adversary::extra(const sync::SyncNode& node, RobotId to, Tick tick, sync::Payload payload)

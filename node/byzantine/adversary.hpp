@@ -40,11 +40,11 @@ public:
 
     ByzantineKind kind() const { return m_kind; }
 
-    /// Before the node's step: what the adversary submits through it (spam, a false report). A
-    /// lie the controller could have told goes into `requests` too, as the controller's would
-    /// (the metrics read the requests: a false report is the run's first report, t_a1).
-    void before_step(sync::SyncNode& node, const SensorReadings& sensors, chain::TimestampMs now, Deeds& deeds,
-                     std::vector<std::string>& requests);
+    /// Before the node's step: what the adversary submits through it (spam, a false report).
+    /// Returns the lies the controller could have told (a report, an arrival), which the robot
+    /// logs as its requests, as it logs the controller's: the metrics read them.
+    std::vector<chain::Call> before_step(sync::SyncNode& node, const SensorReadings& sensors, chain::TimestampMs now,
+                                         Deeds& deeds);
     /// After the node's step: rewrites its outbox. `neighbours` are the peers of this tick,
     /// sorted; `report` says which blocks the node sealed. Added messages take sequence numbers
     /// from a range of their own, above any an honest node reaches.
@@ -55,8 +55,7 @@ public:
 private:
     sync::ChainMessage extra(const sync::SyncNode& node, RobotId to, Tick tick, sync::Payload payload);
     chain::Block forged(const chain::Block& own) const;
-    void claim_arrival(sync::SyncNode& node, Tick tick, chain::TimestampMs now, Deeds& deeds,
-                       std::vector<std::string>& requests);
+    std::vector<chain::Call> claim_arrival(sync::SyncNode& node, Tick tick, chain::TimestampMs now, Deeds& deeds);
 
     ByzantineKind m_kind;
     chain::Genesis m_genesis;

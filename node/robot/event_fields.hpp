@@ -31,6 +31,8 @@ inline constexpr std::string_view lost = "lost";
 inline constexpr std::string_view cut = "cut";
 inline constexpr std::string_view overflow = "overflow";
 inline constexpr std::string_view request = "request";
+inline constexpr std::string_view report_at = "report_at";
+inline constexpr std::string_view location = "location"; // the final line's fire: where it was reported
 inline constexpr std::string_view glbs = "glbs";
 inline constexpr std::string_view glbs_lost = "glbs_lost";
 inline constexpr std::string_view switch_block = "switch_block";
@@ -69,6 +71,7 @@ inline constexpr std::string_view pool_refused = "pool_refused"; ///< transactio
 namespace swarm::robot::values {
 
 inline constexpr std::string_view report_fire = "report_fire";
+inline constexpr std::string_view false_fire = "false_fire"; // a Byzantine deed: a made-up report
 inline constexpr std::string_view confirm_fire = "confirm_fire";
 inline constexpr std::string_view confirm_arrival = "confirm_arrival";
 /// An arrival that waits for neighbours' attestations (glbs.witnesses > 1): asked for, not sent.

@@ -9,15 +9,6 @@ namespace {
 
 namespace f = fields;
 
-std::string_view call_name(const chain::Call& call)
-{
-    switch (call.index()) {
-    case 0: return values::report_fire;
-    case 1: return values::confirm_fire;
-    default: return values::confirm_arrival;
-    }
-}
-
 void hash_or_null(JsonWriter& w, const std::optional<chain::Hash>& hash)
 {
     if (hash)
@@ -41,6 +32,15 @@ void string_list(JsonWriter& w, std::string_view key, const std::vector<std::str
 }
 
 } // namespace
+
+std::string_view call_name(const chain::Call& call)
+{
+    switch (call.index()) {
+    case 0: return values::report_fire;
+    case 1: return values::confirm_fire;
+    default: return values::confirm_arrival;
+    }
+}
 
 std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepReport& r, const RobotEvents& robot)
 {
@@ -104,6 +104,8 @@ std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepRep
         w.end_object();
     }
     string_list(w, f::request, robot.requests);
+    if (robot.report_at)
+        w.key(f::report_at).begin_array().value(robot.report_at->x_mm).value(robot.report_at->y_mm).end_array();
     string_list(w, f::glbs, robot.glbs);
     string_list(w, f::glbs_lost, robot.glbs_lost);
     if (robot.switch_block)
@@ -158,6 +160,7 @@ std::string final_line(Tick tick, const sync::SyncNode& chain)
     } else {
         const auto head = head_glbs_blocks(tree);
         w.begin_object();
+        w.key(f::location).begin_array().value(fire->location.x_mm).value(fire->location.y_mm).end_array();
         hash_or_null(w.key(f::switch_block), head.switch_block);
         hash_or_null(w.key(f::ready_block), head.ready_block);
         w.key(f::ready_ms);

@@ -12,7 +12,10 @@ namespace swarm::robot {
 
 /// What the robot (rather than its chain node) did in a tick.
 struct RobotEvents {
-    std::vector<std::string> requests;  ///< transactions the controller asked for ("report_fire", ...)
+    std::vector<std::string> requests; ///< transactions the controller asked for ("report_fire", ...)
+    /// Where a report_fire request of the tick says the fire is: the metrics' t_a1 is the first
+    /// report of the fire the swarm acts on, not of another one (a lie).
+    std::optional<chain::Location> report_at;
     std::vector<std::string> glbs;      ///< GLBS facts that became true on the robot's head
     std::vector<std::string> glbs_lost; ///< facts a reorg took away
     /// The head's A-GLBS switch block, when it changed (nullopt inside: the head has none now).
@@ -40,6 +43,9 @@ struct GlbsBlocks {
     friend bool operator==(const GlbsBlocks&, const GlbsBlocks&) = default;
 };
 GlbsBlocks head_glbs_blocks(const chain::BlockTree& tree);
+
+/// The name of a call in the log's request, tx and reverted lists.
+std::string_view call_name(const chain::Call& call);
 
 /// The line for `tick` (sim time `now_ms`), or "" when nothing happened. No trailing newline.
 std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepReport& report,

@@ -127,17 +127,6 @@ std::map<RobotId, chain::Location> sightings(const SensorReadings& s)
 /// that age is for the arrival to reach a block.
 constexpr chain::TimestampMs fresh_attestation_ms = 1'000;
 
-std::string request_name(const controller::ChainRequest& r)
-{
-    using Kind = controller::ChainRequest::Kind;
-    switch (r.kind) {
-    case Kind::report_fire: return std::string(values::report_fire);
-    case Kind::confirm_fire: return std::string(values::confirm_fire);
-    case Kind::confirm_arrival: return std::string(values::confirm_arrival);
-    }
-    return "unknown";
-}
-
 /// The facts that hold in `now` but did not in `before`, by the names of the event log.
 std::vector<std::string> new_facts(const controller::GlbsView& before, const controller::GlbsView& now)
 {
@@ -169,8 +158,16 @@ void RobotNode::request(const controller::ChainRequest& r, RobotEvents& events)
         events.requests.emplace_back(values::ask_attestations);
         return;
     }
-    m_chain.submit(to_call(r));
-    events.requests.push_back(request_name(r));
+    const chain::Call call = to_call(r);
+    m_chain.submit(call);
+    note_request(call, events);
+}
+
+void RobotNode::note_request(const chain::Call& call, RobotEvents& events)
+{
+    events.requests.emplace_back(call_name(call));
+    if (const auto* report = std::get_if<chain::ReportFire>(&call))
+        events.report_at = report->location;
 }
 
 void RobotNode::send_attested_arrival(chain::TimestampMs now, RobotEvents& events)
@@ -182,8 +179,9 @@ void RobotNode::send_attested_arrival(chain::TimestampMs now, RobotEvents& event
     if (attestations.size() + 1 < m_witnesses)
         return; // the controller asks again after its resend period
     attestations.resize(m_witnesses - 1);
-    m_chain.submit(chain::ConfirmArrival{*m_arrival_wanted, std::move(attestations)});
-    events.requests.emplace_back(values::confirm_arrival);
+    const chain::Call call = chain::ConfirmArrival{*m_arrival_wanted, std::move(attestations)};
+    m_chain.submit(call);
+    note_request(call, events);
     m_arrival_wanted.reset();
 }
 
@@ -211,7 +209,8 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     sync::StepReport report;
     RobotStep out;
     for (auto& adversary : m_adversaries)
-        adversary.before_step(m_chain, sensors, now, events.byzantine, events.requests);
+        for (const auto& lie : adversary.before_step(m_chain, sensors, now, events.byzantine))
+            note_request(lie, events);
     if (m_witnesses > 1)
         m_chain.see(sightings(sensors));
     out.outbox = m_chain.step(sensors.tick, now, neighbours, std::move(inbox), report);

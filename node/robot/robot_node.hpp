@@ -54,6 +54,8 @@ private:
     /// neighbours to attest it (sent by send_attested_arrival() once they answered).
     void request(const controller::ChainRequest& request, RobotEvents& events);
     void send_attested_arrival(chain::TimestampMs now, RobotEvents& events);
+    /// Logs a call this robot submits as its request (the controller's, or an adversary's lie).
+    static void note_request(const chain::Call& call, RobotEvents& events);
 
     RobotId m_id;
     chain::TimestampMs m_tick_ms;

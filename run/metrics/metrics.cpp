@@ -303,6 +303,10 @@ RunMetrics compute_metrics(const RunInput& in)
     const std::optional<std::string>& switch_block = fire.switch_block;
     const std::optional<std::string>& ready_block = fire.ready_block;
     chain.switch_block = switch_block;
+    chain.fire = fire.location;
+    for (const RobotRecord& r : in.records)
+        for (const RobotRecord::Report& report : r.reports)
+            chain.fire_made_up = chain.fire_made_up || (fire.location && report.made_up && report.at == fire.location);
     chain.ready_block = ready_block;
     if (ready_block && fire.ready_ms)
         chain.ready = static_cast<double>(*fire.ready_ms) / 1000.0;
@@ -352,7 +356,7 @@ RunMetrics compute_metrics(const RunInput& in)
         t.in_r_async = r_async.contains(r.id);
         t.in_r_sync = r_sync.contains(r.id);
         t.extinguisher = extinguishers.contains(r.id);
-        t.report = seconds(r.report, tick);
+        t.report = seconds(r.first_report(), tick);
         t.confirm = seconds(r.confirm, tick);
         t.arrival = seconds(r.arrival, tick);
         t.async_switched = seconds(h.switched, tick);
@@ -360,7 +364,7 @@ RunMetrics compute_metrics(const RunInput& in)
         t.reverted = r.reverted;
         out.robot_times.push_back(t);
         // A member's transaction is on the final chain, so its log must show the request.
-        if (t.in_r_async && !r.report && !r.confirm)
+        if (t.in_r_async && r.reports.empty() && !r.confirm)
             throw InconsistentRun("robot " + std::to_string(r.id) +
                                   " is in the final R_async but its log has no report_fire or confirm_fire request");
         if (t.in_r_sync && !r.arrival)
@@ -391,7 +395,14 @@ RunMetrics compute_metrics(const RunInput& in)
             return std::nullopt;
         return hits[static_cast<std::size_t>(n - 1)];
     };
-    const auto report_of = [](const RobotRecord& r, const Held&) { return r.report; };
+    // t_a1 is the first report of the fire the swarm acts on: a made-up report (issue 13) only
+    // when it created that fire. Without places (an older log), the first report of all.
+    const auto report_of = [&](const RobotRecord& r, const Held&) -> std::optional<Tick> {
+        for (const RobotRecord::Report& report : r.reports)
+            if (!fire.location || !report.made_up || report.at == fire.location)
+                return report.tick;
+        return std::nullopt;
+    };
     const auto arrival_of = [](const RobotRecord& r, const Held&) { return r.arrival; };
     const auto switched_of = [](const RobotRecord&, const Held& h) { return h.switched; };
     const auto ready_of = [](const RobotRecord&, const Held& h) { return h.ready; };

@@ -28,7 +28,15 @@ struct BlockView {
 };
 
 /// What a final head's contract says about the scenario's fire. Addresses and hashes in hex.
+/// A place in the common frame, in mm, as the contract holds it.
+struct PlaceMm {
+    std::int64_t x = 0;
+    std::int64_t y = 0;
+    friend bool operator==(const PlaceMm&, const PlaceMm&) = default;
+};
+
 struct FinalFire {
+    std::optional<PlaceMm> location;         ///< where it was reported (none: a log from before this key)
     std::optional<std::string> switch_block; ///< the block that turned the A-GLBS switch on
     std::optional<std::string> ready_block;  ///< the block that made the S-GLBS ready
     std::optional<std::int64_t> ready_ms;    ///< the ready block's timestamp
@@ -50,9 +58,21 @@ struct FinalHead {
 /// What one robot's event log says.
 struct RobotRecord {
     int id = 0;
-    std::optional<Tick> report;  ///< first report_fire request
+    /// Every report_fire request: where it said the fire is (none: a log from before that key),
+    /// and whether a Byzantine mind made it up (its line names the false_fire deed).
+    struct Report {
+        Tick tick = 0;
+        std::optional<PlaceMm> at;
+        bool made_up = false;
+        friend bool operator==(const Report&, const Report&) = default;
+    };
+    std::vector<Report> reports;
     std::optional<Tick> confirm; ///< first confirm_fire request
     std::optional<Tick> arrival; ///< first confirm_arrival request
+    std::optional<Tick> first_report() const
+    {
+        return reports.empty() ? std::nullopt : std::optional<Tick>(reports.front().tick);
+    }
     /// Every change of the head's A-GLBS switch block (resp. S-GLBS ready block), in tick order,
     /// each differing from the one before: on which block the robot's head said the switch
     /// turned on, through reorgs.
@@ -123,6 +143,8 @@ struct FinalChain {
     int agreeing = 0; ///< how many robots end on a head with the same switch and ready blocks
     std::optional<std::string> switch_block, ready_block;
     std::optional<double> ready; ///< the ready block's timestamp, s
+    std::optional<PlaceMm> fire; ///< where its fire was reported: the place the swarm goes to
+    bool fire_made_up = false;   ///< a made-up report created that fire (RobotRecord::Report)
 };
 
 enum class Failure { none, too_few_robots, fire_not_found, async_not_switched, sync_not_ready, s_glbs_missed };

@@ -156,6 +156,29 @@ std::vector<std::string> addresses(const JsonValue& v, std::string_view key, con
     return out;
 }
 
+// The line names a Byzantine mind's false report among its deeds.
+bool made_up(const JsonValue& v, const std::string& name, std::size_t line)
+{
+    const JsonValue* deeds = v.find(ev::byzantine);
+    if (!deeds)
+        return false;
+    if (deeds->kind != JsonValue::Kind::object)
+        fail(name, line, quoted(ev::byzantine) + " must be an object");
+    return deeds->find(robot::values::false_fire) != nullptr;
+}
+
+// [x_mm, y_mm], or absent (a log written before the key existed).
+std::optional<PlaceMm> place_or_none(const JsonValue* v, std::string_view key, const std::string& name,
+                                     std::size_t line)
+{
+    if (!v)
+        return std::nullopt;
+    if (v->kind != JsonValue::Kind::array || v->array.size() != 2 || v->array[0].kind != JsonValue::Kind::integer ||
+        v->array[1].kind != JsonValue::Kind::integer)
+        fail(name, line, quoted(key) + " must be [x_mm, y_mm], two integers");
+    return PlaceMm{v->array[0].integer, v->array[1].integer};
+}
+
 std::string ready_needs_times()
 {
     return "a " + quoted(ev::ready_block) + " needs " + quoted(ev::ready_ms) + " and " + quoted(ev::trigger_ms);
@@ -190,6 +213,7 @@ FinalHead parse_final(const JsonValue& f, const std::string& name, std::size_t l
         return member(fire, key, name, line, where.c_str());
     };
     FinalFire x;
+    x.location = place_or_none(fire.find(ev::location), ev::location, name, line);
     x.switch_block = block_or_null(in_fire(ev::switch_block), ev::switch_block, name, line);
     x.ready_block = block_or_null(in_fire(ev::ready_block), ev::ready_block, name, line);
     x.ready_ms = integer_or_null(in_fire(ev::ready_ms), ev::ready_ms, name, line);
@@ -298,7 +322,8 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
         (void)integer(v, ev::trigger_ms, name, line); // type-checked; the final chain's trigger counts
         for (const std::string& req : strings(v, ev::request, name, line)) {
             if (req == robot::values::report_fire)
-                first(r.report, tick);
+                r.reports.push_back(
+                    {tick, place_or_none(v.find(ev::report_at), ev::report_at, name, line), made_up(v, name, line)});
             else if (req == robot::values::confirm_fire)
                 first(r.confirm, tick);
             else if (req == robot::values::confirm_arrival)
@@ -525,6 +550,12 @@ std::string to_json(const RunMetrics& m, const Completeness& check, const std::v
     w.key("switch_block").value(c.switch_block);
     w.key("ready_block").value(c.ready_block);
     w.key("ready").value(c.ready);
+    w.key("fire");
+    if (c.fire)
+        w.begin_array().value(c.fire->x).value(c.fire->y).end_array();
+    else
+        w.null();
+    w.key("fire_made_up").value(c.fire_made_up);
     w.end_object();
     const Milestones& ms = m.milestones;
     w.key("milestones").begin_object();

@@ -35,6 +35,8 @@ TEST(EventLines, AnEventLineAndTheFinalLineReadBackAsTheFactsTheyReport)
                       {6, chain::ConfirmFire{0}, chain::CallError::duplicate_confirmation}};
     robot::RobotEvents first_robot;
     first_robot.requests = {std::string(robot::values::report_fire)};
+    first_robot.report_at = chain::Location{1234, -567};
+    first_robot.byzantine = {{std::string(robot::values::false_fire), 1}};
     first_robot.glbs = {std::string(robot::values::sync_ready), std::string(robot::values::extinguisher)};
     first_robot.switch_block = std::optional<chain::Hash>(hash_of(0xab));
     first_robot.ready_block = std::optional<chain::Hash>(hash_of(0xcd));
@@ -54,7 +56,7 @@ TEST(EventLines, AnEventLineAndTheFinalLineReadBackAsTheFactsTheyReport)
                              "\n";
     const RobotRecord r = parse_robot_events(text, 0, "node-0.jsonl");
 
-    EXPECT_EQ(r.report, 950u);
+    EXPECT_EQ(r.reports, (std::vector<RobotRecord::Report>{{950, PlaceMm{1234, -567}, true}}));
     EXPECT_EQ(r.confirm, 960u);
     EXPECT_EQ(r.arrival, 960u);
     EXPECT_EQ(r.switch_views, (std::vector<BlockView>{{950, chain::to_hex(hash_of(0xab))}}));

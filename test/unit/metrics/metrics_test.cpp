@@ -59,8 +59,8 @@ RunInput successful_run()
             r.shot_views = {{r.ready_views[0].from, 59800, true}};
         in.records.push_back(r);
     }
-    in.records[4].report = 130;
-    in.records[2].report = 123; // the first report: t_a1 12.3, robot 2
+    in.records[4].reports = {{130, {}}};
+    in.records[2].reports = {{123, {}}}; // the first report: t_a1 12.3, robot 2
     in.fire = FireRecord{700, {0, 1, 2, 3}};
     return in;
 }
@@ -80,6 +80,46 @@ std::string inconsistency(const RunInput& in)
         return e.what();
     }
     return "";
+}
+
+// A made-up report (issue 13, false_fire) made a fire of its own; unless the swarm acts on that
+// one, the switch waited for none of it.
+TEST(Metrics, TheFirstReportIsTheFirstOfTheFireTheSwarmActsOnNotAnEarlierLie)
+{
+    RunInput in = successful_run();
+    const PlaceMm fire_at{1000, -200}, lie_at{-900, 700};
+    for (RobotRecord& r : in.records)
+        r.final->fire->location = fire_at;
+    in.records[4].reports = {{130, PlaceMm{1300, -200}, false}};
+    in.records[2].reports = {{123, PlaceMm{1000, 500}, true}};                     // a lie, the first report
+    in.records[7].reports = {{0, lie_at, true}, {140, PlaceMm{990, -210}, false}}; // a lie, then its own sighting
+    RunMetrics m = compute_metrics(in);
+    EXPECT_DOUBLE_EQ(*m.milestones.t_a1.time, 13.0);
+    EXPECT_EQ(*m.milestones.t_a1.robot, 4);
+    EXPECT_NEAR(*m.a_glbs_time, 36.0 - 13.0, 1e-9);
+    EXPECT_FALSE(m.final_chain.fire_made_up);
+
+    in.records[4].reports.clear();
+    m = compute_metrics(in);
+    EXPECT_DOUBLE_EQ(*m.milestones.t_a1.time, 14.0) << "robot 7's own sighting, not its lie at 0";
+    EXPECT_EQ(*m.milestones.t_a1.robot, 7);
+    EXPECT_DOUBLE_EQ(*m.robot_times[7].report, 0.0) << "per robot: its first report, whatever it was";
+
+    // The swarm acts on the fire robot 7's lie created: the lie is t_a1.
+    for (RobotRecord& r : in.records)
+        r.final->fire->location = lie_at;
+    m = compute_metrics(in);
+    EXPECT_DOUBLE_EQ(*m.milestones.t_a1.time, 0.0);
+    EXPECT_EQ(*m.milestones.t_a1.robot, 7);
+    EXPECT_TRUE(m.final_chain.fire_made_up);
+
+    // A log from before the places: the first report of all, as before.
+    for (RobotRecord& r : in.records)
+        r.final->fire->location.reset();
+    in.records[7].reports = {{140, {}, false}};
+    m = compute_metrics(in);
+    EXPECT_DOUBLE_EQ(*m.milestones.t_a1.time, 12.3);
+    EXPECT_FALSE(m.final_chain.fire_made_up);
 }
 
 TEST(Metrics, EveryMilestoneByItsDefinitionAndInOrder)
@@ -289,8 +329,8 @@ TEST(Metrics, ImpossibleOrdersAreErrorsNamingBothMilestones)
     EXPECT_NE(e.find("t_s2 = 59.8 s (robot 0) is before t_a2 = 65.0 s"), std::string::npos) << e;
 
     in = successful_run();
-    in.records[2].report = 400; // the first report after the switch
-    in.records[4].report.reset();
+    in.records[2].reports = {{400, {}}}; // the first report after the switch
+    in.records[4].reports.clear();
     e = inconsistency(in);
     EXPECT_NE(e.find("t_a2 = 30.0 s (robot 0) is before t_a1 = 40.0 s (robot 2)"), std::string::npos) << e;
 

@@ -42,7 +42,7 @@ TEST(RunLogs, ReadsRequestsBlockChangesRevertsAndTheFinalHead)
         "],\"r_sync\":[" + quoted(address('c')) + "],\"extinguishers\":[]}}}\n";
     const RobotRecord r = parse_robot_events(text, 3, "node-3.jsonl");
     EXPECT_EQ(r.id, 3);
-    EXPECT_EQ(*r.report, 123);
+    EXPECT_EQ(*r.first_report(), 123);
     EXPECT_EQ(*r.confirm, 150);
     EXPECT_EQ(*r.arrival, 900);
     EXPECT_EQ(r.switch_views, (std::vector<BlockView>{{812, block('5')}}));
@@ -93,7 +93,7 @@ TEST(RunLogs, BlockViewsRecordEveryChangeThroughReorgs)
         0, "n");
     EXPECT_EQ(r.switch_views, (std::vector<BlockView>{{10, block('1')}, {30, block('5')}}));
     EXPECT_EQ(r.ready_views, (std::vector<BlockView>{{20, block('2')}, {30, std::nullopt}, {45, block('b')}}));
-    EXPECT_EQ(*r.report, 31) << "the first request counts";
+    EXPECT_EQ(*r.first_report(), 31) << "the first request counts";
 }
 
 void expect_error(const std::string& text, const std::string& where, bool declared_dead = false)
@@ -158,7 +158,7 @@ TEST(RunLogs, ARobotDeclaredDeadMayEndWithoutAFinalLineAndMidLine)
     const std::string cut = "{\"tick\":1,\"request\":[\"report_fire\"]}\n{\"tick\":2,\"glbs\":[\"fire_kn";
     expect_error(cut, "node-0.jsonl:2:"); // alive: a broken log
     const RobotRecord r = parse_robot_events(cut, 0, "node-0.jsonl", true);
-    EXPECT_EQ(*r.report, 1);
+    EXPECT_EQ(*r.first_report(), 1);
     EXPECT_FALSE(r.final.has_value());
     EXPECT_TRUE(parse_robot_events("", 0, "node-0.jsonl", true).shot_views.empty());
 }
@@ -177,7 +177,7 @@ TEST(RunLogs, ATornLastLineOfARobotDeclaredDeadIsIgnoredWithAWarningNamingFileAn
     std::vector<std::string> warnings;
     const RobotRecord r = parse_robot_events("{\"tick\":1,\"request\":[\"report_fire\"]}\n{\"tick\":2,\"req", 3,
                                              "run/events/node-3.jsonl", true, &warnings);
-    EXPECT_EQ(*r.report, 1);
+    EXPECT_EQ(*r.first_report(), 1);
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_EQ(warnings[0], "run/events/node-3.jsonl:2: a torn last line, ignored (robot 3 was declared dead)");
     warnings.clear();

@@ -80,7 +80,9 @@ TEST_F(LoneRobot, SealsOneInTurnBlockEveryChainPeriod)
 
 TEST_F(LoneRobot, ReportsAFireItsGroundSensorsSeeAndItsNextBlockRecordsIt)
 {
-    EXPECT_EQ(step(black).event_line, "{\"tick\":0,\"t_ms\":0,\"in\":0,\"out\":0,\"request\":[\"report_fire\"]}");
+    EXPECT_EQ(step(black).event_line,
+              "{\"tick\":0,\"t_ms\":0,\"in\":0,\"out\":0,\"request\":[\"report_fire\"],\"report_at\":[1000,1000]}")
+        << "where it stands, in mm";
     EXPECT_EQ(step().event_line,
               "{\"tick\":1,\"t_ms\":100,\"in\":0,\"out\":0,\"tx\":[{\"nonce\":0,\"call\":\"report_fire\"}]}")
         << "submitted in tick 0, reported as sent in the next step";

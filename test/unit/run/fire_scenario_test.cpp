@@ -79,5 +79,29 @@ TEST_F(Fire, FailuresAreResultsNotCrashes)
     EXPECT_EQ(at(at(shortened, "milestones"), "t_a1").kind, JsonValue::Kind::null);
 }
 
+// t_a1 is the first report of the fire the swarm acts on (issue 13): robot 0's made-up report
+// at tick 0 when the swarm went there, the first real sighting when two witnesses kept it from
+// counting.
+TEST_F(Fire, ALieIsTheFirstReportOnlyWhenTheSwarmActsOnIt)
+{
+    const auto lied = [&](int witnesses) {
+        const auto config = scenario({"clock.duration=150", "glbs.witnesses=" + std::to_string(witnesses),
+                                      "byzantine=[{robot: 0, kind: false_fire}]"});
+        const auto dir = run_dir("w" + std::to_string(witnesses));
+        sim::run_sim(config, dir);
+        return result_of(dir, config);
+    };
+    const auto paper = lied(1);
+    EXPECT_TRUE(at(at(paper, "final_chain"), "fire_made_up").boolean);
+    EXPECT_EQ(at(at(paper, "milestones"), "t_a1").number, 0.0);
+    EXPECT_EQ(at(at(paper, "per_robot").array[0], "report").number, 0.0) << "the liar's, at tick 0";
+
+    const auto defended = lied(2);
+    EXPECT_FALSE(at(at(defended, "final_chain"), "fire_made_up").boolean);
+    EXPECT_TRUE(flag(defended, "success", "ground_truth"));
+    EXPECT_GT(at(at(defended, "milestones"), "t_a1").number, 0.0) << "a robot's own sighting, after the lie";
+    EXPECT_EQ(at(at(defended, "per_robot").array[0], "report").number, 0.0) << "the liar's own first report";
+}
+
 } // namespace
 } // namespace swarm::run::test
