@@ -153,7 +153,7 @@ enum class ByzantineKind : std::uint8_t {
     withhold,      ///< never sends a block, neither its own nor anyone's
     equivocate,    ///< two blocks at each height it seals, each sent to half of its neighbours
     false_fire,    ///< reports a fire where there is none
-    false_arrival, ///< claims arrival at the fire as soon as it is in R_async, wherever it is
+    false_arrival, ///< claims arrival at the fire as soon as it is in R_async, wherever it is, and never goes
 };
 
 inline constexpr ByzantineKind byzantine_kinds[] = {

@@ -74,6 +74,12 @@ std::vector<chain::Call> Adversary::claim_arrival(sync::SyncNode& node, Tick tic
     return {lie};
 }
 
+void Adversary::mislead(controller::GlbsView& view) const
+{
+    if (m_kind == ByzantineKind::false_arrival)
+        view.in_r_async = false;
+}
+
 sync::ChainMessage Adversary::extra(const sync::SyncNode& node, RobotId to, Tick tick, sync::Payload payload)
 {
     return sync::ChainMessage{node.id(), to, tick, m_seq++, std::move(payload)};

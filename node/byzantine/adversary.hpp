@@ -15,12 +15,15 @@
 //                from its own sighting.
 //   false_arrival  as soon as its chain puts it in R_async, and every 2 s until its arrival
 //                counts, it confirms its arrival wherever it is, with whatever attestations its
-//                neighbours gave it. The defence: glbs.witnesses = 2, an arrival counts only with
-//                a neighbour's signed range-and-bearing attestation that it is at the fire.
+//                neighbours gave it, and it never goes to the fire: its controller is told it is
+//                not in R_async, so it keeps searching. The defence: glbs.witnesses = 2, an
+//                arrival counts only with a neighbour's signed range-and-bearing attestation
+//                that it is at the fire.
 #include "common/robot_io.hpp"
 #include "config/scenario.hpp"
 #include "node/chain/genesis.hpp"
 #include "node/chain/keys.hpp"
+#include "node/controller/glbs_view.hpp"
 #include "node/sync/sync_node.hpp"
 
 #include <cstdint>
@@ -45,6 +48,10 @@ public:
     /// logs as its requests, as it logs the controller's: the metrics read them.
     std::vector<chain::Call> before_step(sync::SyncNode& node, const SensorReadings& sensors, chain::TimestampMs now,
                                          Deeds& deeds);
+    /// What the robot's own controller is told of the GLBS: a false arriver's body stays away
+    /// (without it, its honest controller went to the fire anyway and shot there, and the lie
+    /// only moved it up the arrival order).
+    void mislead(controller::GlbsView& view) const;
     /// After the node's step: rewrites its outbox. `neighbours` are the peers of this tick,
     /// sorted; `report` says which blocks the node sealed. Added messages take sequence numbers
     /// from a range of their own, above any an honest node reaches.

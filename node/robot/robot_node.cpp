@@ -226,7 +226,10 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     auto view = glbs_view(m_chain.tree().head_state(), m_chain.address());
     view.triggered = shot.shoot;
     mark_pending(view, m_chain.pool().pending(m_chain.address()));
-    auto decision = m_controller.step(sensors, view);
+    controller::GlbsView mind = view;
+    for (const auto& adversary : m_adversaries)
+        adversary.mislead(mind);
+    auto decision = m_controller.step(sensors, mind);
     if (view.arrived || view.sync_ready)
         m_arrival_wanted.reset(); // an arrival now would revert
     send_attested_arrival(now, events);

@@ -131,36 +131,6 @@ TEST(ByzantineFalseFire, OneLiarBreaksThePapersSwitchAndTwoWitnessesDefendIt)
     EXPECT_TRUE(fire_out_despite_a_false_report(2)) << "a fire counts only once a second robot saw it";
 }
 
-/// The member of R_async farthest from the fire when the honest run of `config` switches, among
-/// those whose own chain already says so (a robot that learns of the switch late has nothing
-/// left to lie about).
-RobotId farthest_of_r_async(const ScenarioConfig& config)
-{
-    auto identity = robot::run_chain(config);
-    const auto keys = identity.keys;
-    sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
-    std::optional<chain::FireView> fire;
-    while (swarm.world().tick() < config.total_ticks() && !(fire && fire->async_switched())) {
-        swarm.step([](Tick, RobotId, const Pose&, Behaviour) {}, [](RobotId, const std::string&) {});
-        fire = swarm.robot(0).chain().tree().head_state().contract().counted_fire();
-    }
-    EXPECT_TRUE(fire && fire->async_switched()) << "the honest swarm never switched";
-    RobotId farthest = 0;
-    double away = 0.0;
-    for (RobotId id = 0; fire && id < keys.size(); ++id) {
-        const auto& own = swarm.robot(id).chain().tree().head_state().contract();
-        const double d = (swarm.world().pose(id).position() - swarm.world().fire().centre).norm();
-        if (own.in_r_async(fire->id, keys[id].address()) && d > away) {
-            farthest = id;
-            away = d;
-        }
-    }
-    // An attestation puts a robot within 0.9 m of the fire's centre (0.6 m of the reported
-    // location, on the 0.3 m patch).
-    EXPECT_GT(away, 1.5) << "no member of R_async is far from the fire: the test would prove nothing";
-    return farthest;
-}
-
 struct FalseArrival {
     bool fire_out = false;
     /// The liar's arrival was on an honest robot's chain while the liar was over 1 m from the fire.
@@ -168,21 +138,17 @@ struct FalseArrival {
     std::string liar_log;
 };
 
-/// The default scenario in a twice larger arena (14 m², 42 robots, 150 s), with an R_async of 19
-/// robots, some of them still far from the fire at the switch: the farthest claims its arrival
-/// wherever it is.
+/// The default scenario (200 s) with robot 0 a false arriver: it claims its arrival as soon as
+/// its chain puts it in R_async, and stays away. With this seed its chain does.
 FalseArrival run_false_arrival(int witnesses)
 {
-    const std::vector<std::string> sets = {"arena.area=14", "glbs.delta_r_async=12", "clock.duration=150",
-                                           "glbs.witnesses=" + std::to_string(witnesses)};
-    const RobotId liar = farthest_of_r_async(scenario(sets));
-    auto with_liar = sets;
-    with_liar.push_back("byzantine=[{robot: " + std::to_string(liar) + ", kind: false_arrival}]");
-    const auto config = scenario(with_liar);
+    const RobotId liar = 0;
+    const auto config = scenario({"seed=30", "clock.duration=200", "glbs.witnesses=" + std::to_string(witnesses),
+                                  "byzantine=[{robot: 0, kind: false_arrival}]"});
     auto identity = robot::run_chain(config);
     const chain::Address address = identity.keys[liar].address();
     sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
-    const RobotId honest = liar == 0 ? 1 : 0;
+    const RobotId honest = 1;
     FalseArrival out;
     while (swarm.world().tick() < config.total_ticks()) {
         swarm.step([](Tick, RobotId, const Pose&, Behaviour) {},
@@ -210,6 +176,7 @@ TEST(ByzantineFalseArrival, ThePapersSwitchCountsALiarFarFromTheFireAndAttestati
 {
     const auto paper = run_false_arrival(1);
     EXPECT_TRUE(paper.counted_far) << "without the defence a claim is an arrival";
+    EXPECT_FALSE(paper.fire_out) << "an extinguisher that never came: too few shots";
     const auto defended = run_false_arrival(2);
     EXPECT_FALSE(defended.counted_far) << "an arrival counts only where a neighbour saw the robot";
     EXPECT_NE(defended.liar_log.find(R"("not_attested")"), std::string::npos) << "the claims revert";
