@@ -39,7 +39,7 @@ std::vector<chain::Call> Adversary::before_step(sync::SyncNode& node, const Sens
                                               static_cast<std::int32_t>(std::llround(here.y() * 1000.0))}};
         (void)node.submit(lie);
         m_lied = true;
-        deeds.emplace_back(robot::values::false_fire, 1); // the metrics tell made-up reports by it
+        deeds.emplace_back(robot::deeds::false_fire, 1); // the metrics tell made-up reports by it
         return {lie};
     }
     if (m_kind == ByzantineKind::false_arrival)

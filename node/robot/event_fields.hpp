@@ -71,7 +71,6 @@ inline constexpr std::string_view pool_refused = "pool_refused"; ///< transactio
 namespace swarm::robot::values {
 
 inline constexpr std::string_view report_fire = "report_fire";
-inline constexpr std::string_view false_fire = "false_fire"; // a Byzantine deed: a made-up report
 inline constexpr std::string_view confirm_fire = "confirm_fire";
 inline constexpr std::string_view confirm_arrival = "confirm_arrival";
 /// An arrival that waits for neighbours' attestations (glbs.witnesses > 1): asked for, not sent.
@@ -87,3 +86,8 @@ inline constexpr std::string_view in_r_sync = "in_r_sync";
 inline constexpr std::string_view extinguisher = "extinguisher";
 
 } // namespace swarm::robot::values
+
+// The Byzantine deeds the metrics match on (in byzantine; node/byzantine/adversary.cpp).
+namespace swarm::robot::deeds {
+inline constexpr std::string_view false_fire = "false_fire"; ///< a made-up report
+} // namespace swarm::robot::deeds

@@ -12,7 +12,7 @@ namespace swarm::robot {
 
 /// What the robot (rather than its chain node) did in a tick.
 struct RobotEvents {
-    std::vector<std::string> requests; ///< transactions the controller asked for ("report_fire", ...)
+    std::vector<std::string> requests; ///< transactions the controller (or a Byzantine mind) asked for
     /// Where a report_fire request of the tick says the fire is: the metrics' t_a1 is the first
     /// report of the fire the swarm acts on, not of another one (a lie).
     std::optional<chain::Location> report_at;

@@ -108,6 +108,12 @@ std::string describe(const char* name, const Milestone& m)
 }
 
 // Orders no run can produce (docs/metrics.md "Impossible orders"). Compared in integer ms.
+// The report created the fire: a fire's location is its first report's place (the contract).
+bool created(const RobotRecord::Report& report, const FinalFire& fire)
+{
+    return report.at && fire.location && *report.at == *fire.location;
+}
+
 void check_order(const Milestones& m, std::optional<std::int64_t> ready_ms, bool drift)
 {
     const auto ms = [](const Milestone& x) { return std::llround(*x.time * 1000.0); };
@@ -304,9 +310,13 @@ RunMetrics compute_metrics(const RunInput& in)
     const std::optional<std::string>& ready_block = fire.ready_block;
     chain.switch_block = switch_block;
     chain.fire = fire.location;
-    for (const RobotRecord& r : in.records)
-        for (const RobotRecord::Report& report : r.reports)
-            chain.fire_made_up = chain.fire_made_up || (fire.location && report.made_up && report.at == fire.location);
+    if (fire.location) {
+        bool made_up = false;
+        for (const RobotRecord& r : in.records)
+            for (const RobotRecord::Report& report : r.reports)
+                made_up = made_up || (report.made_up && created(report, fire));
+        chain.fire_made_up = made_up;
+    }
     chain.ready_block = ready_block;
     if (ready_block && fire.ready_ms)
         chain.ready = static_cast<double>(*fire.ready_ms) / 1000.0;
@@ -396,10 +406,11 @@ RunMetrics compute_metrics(const RunInput& in)
         return hits[static_cast<std::size_t>(n - 1)];
     };
     // t_a1 is the first report of the fire the swarm acts on: a made-up report (issue 13) only
-    // when it created that fire. Without places (an older log), the first report of all.
+    // when it created that fire, and never when the final chain acts on none. A report without a
+    // place is from a log older than report_at: it counts, as every report did then.
     const auto report_of = [&](const RobotRecord& r, const Held&) -> std::optional<Tick> {
         for (const RobotRecord::Report& report : r.reports)
-            if (!fire.location || !report.made_up || report.at == fire.location)
+            if (!report.made_up || !report.at || created(report, fire))
                 return report.tick;
         return std::nullopt;
     };

@@ -27,7 +27,6 @@ struct BlockView {
     friend bool operator==(const BlockView&, const BlockView&) = default;
 };
 
-/// What a final head's contract says about the scenario's fire. Addresses and hashes in hex.
 /// A place in the common frame, in mm, as the contract holds it.
 struct PlaceMm {
     std::int64_t x = 0;
@@ -35,6 +34,7 @@ struct PlaceMm {
     friend bool operator==(const PlaceMm&, const PlaceMm&) = default;
 };
 
+/// What a final head's contract says about the scenario's fire. Addresses and hashes in hex.
 struct FinalFire {
     std::optional<PlaceMm> location;         ///< where it was reported (none: a log from before this key)
     std::optional<std::string> switch_block; ///< the block that turned the A-GLBS switch on
@@ -144,7 +144,9 @@ struct FinalChain {
     std::optional<std::string> switch_block, ready_block;
     std::optional<double> ready; ///< the ready block's timestamp, s
     std::optional<PlaceMm> fire; ///< where its fire was reported: the place the swarm goes to
-    bool fire_made_up = false;   ///< a made-up report created that fire (RobotRecord::Report)
+    /// A made-up report created that fire (RobotRecord::Report); none: no fire, or a log
+    /// without places.
+    std::optional<bool> fire_made_up;
 };
 
 enum class Failure { none, too_few_robots, fire_not_found, async_not_switched, sync_not_ready, s_glbs_missed };

@@ -164,7 +164,7 @@ bool made_up(const JsonValue& v, const std::string& name, std::size_t line)
         return false;
     if (deeds->kind != JsonValue::Kind::object)
         fail(name, line, quoted(ev::byzantine) + " must be an object");
-    return deeds->find(robot::values::false_fire) != nullptr;
+    return deeds->find(robot::deeds::false_fire) != nullptr;
 }
 
 // [x_mm, y_mm], or absent (a log written before the key existed).
@@ -320,10 +320,13 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
             shot = now;
         }
         (void)integer(v, ev::trigger_ms, name, line); // type-checked; the final chain's trigger counts
+        // A robot reports at most once a tick (the controller waits while its report is pending,
+        // and a lie is pending before the controller runs), so the place and the deed are that one's.
+        const auto report_at = place_or_none(v.find(ev::report_at), ev::report_at, name, line);
+        const bool lie = made_up(v, name, line);
         for (const std::string& req : strings(v, ev::request, name, line)) {
             if (req == robot::values::report_fire)
-                r.reports.push_back(
-                    {tick, place_or_none(v.find(ev::report_at), ev::report_at, name, line), made_up(v, name, line)});
+                r.reports.push_back({tick, report_at, lie});
             else if (req == robot::values::confirm_fire)
                 first(r.confirm, tick);
             else if (req == robot::values::confirm_arrival)

@@ -81,12 +81,12 @@ bool same_final(const FinalHead& a, const FinalHead& b)
     const FinalFire& y = *b.fire;
     return x.switch_block == y.switch_block && x.ready_block == y.ready_block && x.ready_ms == y.ready_ms &&
            x.trigger_ms == y.trigger_ms && x.r_async == y.r_async && x.r_sync == y.r_sync &&
-           x.extinguishers == y.extinguishers;
+           x.extinguishers == y.extinguishers && x.location == y.location;
 }
 
 bool same_record(const RobotRecord& a, const RobotRecord& b)
 {
-    return a.id == b.id && a.report == b.report && a.confirm == b.confirm && a.arrival == b.arrival &&
+    return a.id == b.id && a.reports == b.reports && a.confirm == b.confirm && a.arrival == b.arrival &&
            a.switch_views == b.switch_views && a.ready_views == b.ready_views && a.shot_views == b.shot_views &&
            a.reverted == b.reverted && a.final.has_value() == b.final.has_value() &&
            (!a.final || same_final(*a.final, *b.final));

@@ -36,7 +36,7 @@ TEST(EventLines, AnEventLineAndTheFinalLineReadBackAsTheFactsTheyReport)
     robot::RobotEvents first_robot;
     first_robot.requests = {std::string(robot::values::report_fire)};
     first_robot.report_at = chain::Location{1234, -567};
-    first_robot.byzantine = {{std::string(robot::values::false_fire), 1}};
+    first_robot.byzantine = {{std::string(robot::deeds::false_fire), 1}};
     first_robot.glbs = {std::string(robot::values::sync_ready), std::string(robot::values::extinguisher)};
     first_robot.switch_block = std::optional<chain::Hash>(hash_of(0xab));
     first_robot.ready_block = std::optional<chain::Hash>(hash_of(0xcd));

@@ -97,7 +97,7 @@ TEST(Metrics, TheFirstReportIsTheFirstOfTheFireTheSwarmActsOnNotAnEarlierLie)
     EXPECT_DOUBLE_EQ(*m.milestones.t_a1.time, 13.0);
     EXPECT_EQ(*m.milestones.t_a1.robot, 4);
     EXPECT_NEAR(*m.a_glbs_time, 36.0 - 13.0, 1e-9);
-    EXPECT_FALSE(m.final_chain.fire_made_up);
+    EXPECT_EQ(m.final_chain.fire_made_up, false);
 
     in.records[4].reports.clear();
     m = compute_metrics(in);
@@ -111,15 +111,27 @@ TEST(Metrics, TheFirstReportIsTheFirstOfTheFireTheSwarmActsOnNotAnEarlierLie)
     m = compute_metrics(in);
     EXPECT_DOUBLE_EQ(*m.milestones.t_a1.time, 0.0);
     EXPECT_EQ(*m.milestones.t_a1.robot, 7);
-    EXPECT_TRUE(m.final_chain.fire_made_up);
+    EXPECT_EQ(m.final_chain.fire_made_up, true);
 
-    // A log from before the places: the first report of all, as before.
-    for (RobotRecord& r : in.records)
-        r.final->fire->location.reset();
-    in.records[7].reports = {{140, {}, false}};
+    // The final chain acts on no fire: no lie is its first report.
+    for (RobotRecord& r : in.records) {
+        r.final->fire.reset();
+        r.switch_views.clear();
+        r.ready_views.clear();
+        r.shot_views.clear();
+    }
     m = compute_metrics(in);
+    EXPECT_DOUBLE_EQ(*m.milestones.t_a1.time, 14.0);
+    EXPECT_FALSE(m.final_chain.fire_made_up.has_value());
+}
+
+TEST(Metrics, ALogWithoutPlacesHasItsFirstReportOfAllAsT_a1)
+{
+    RunInput in = successful_run();
+    in.records[2].reports = {{123, {}, true}}; // made up, in a log from before report_at
+    const RunMetrics m = compute_metrics(in);
     EXPECT_DOUBLE_EQ(*m.milestones.t_a1.time, 12.3);
-    EXPECT_FALSE(m.final_chain.fire_made_up);
+    EXPECT_FALSE(m.final_chain.fire_made_up.has_value());
 }
 
 TEST(Metrics, EveryMilestoneByItsDefinitionAndInOrder)

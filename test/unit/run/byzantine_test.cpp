@@ -133,7 +133,7 @@ TEST(ByzantineFalseFire, OneLiarBreaksThePapersSwitchAndTwoWitnessesDefendIt)
 
 struct FalseArrival {
     bool fire_out = false;
-    /// The liar's arrival was on an honest robot's chain while the liar was over 1 m from the fire.
+    /// The liar's arrival came on an honest robot's chain while the liar was over 1 m from the fire.
     bool counted_far = false;
     std::string liar_log;
 };
@@ -150,6 +150,7 @@ FalseArrival run_false_arrival(int witnesses)
     sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
     const RobotId honest = 1;
     FalseArrival out;
+    std::optional<double> counted_away; // the liar's distance from the fire when its arrival first counted
     while (swarm.world().tick() < config.total_ticks()) {
         swarm.step([](Tick, RobotId, const Pose&, Behaviour) {},
                    [&](RobotId id, const std::string& line) {
@@ -161,8 +162,10 @@ FalseArrival run_false_arrival(int witnesses)
         const bool arrived =
             fire && std::find(fire->arrivals.begin(), fire->arrivals.end(), address) != fire->arrivals.end();
         const double away = (swarm.world().pose(liar).position() - swarm.world().fire().centre).norm();
-        out.counted_far = out.counted_far || (arrived && away > 1.0);
+        if (arrived && !counted_away)
+            counted_away = away;
     }
+    out.counted_far = counted_away && *counted_away > 1.0;
     EXPECT_NE(out.liar_log.find(R"("false_arrival":1)"), std::string::npos) << "the liar never claimed";
     for (RobotId id = 0; id < swarm.robot_count(); ++id) {
         if (id != liar) {
