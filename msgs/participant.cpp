@@ -28,14 +28,17 @@ using eprosima::fastrtps::rtps::Locator_t;
 constexpr std::uint64_t shm_per_participant = std::uint64_t{1} << 20;
 
 /// The statistics topics of Fast DDS 2.9 (fastdds/statistics/topic_names.hpp) for dds.statistics:
-/// all but NETWORK_LATENCY_TOPIC and RTPS_LOST_TOPIC. Those two are written from the transport's
+/// all but four. NETWORK_LATENCY_TOPIC and RTPS_LOST_TOPIC are written from the transport's
 /// receive threads, which in 2.9 may still run while the participant deletes their writers: a
 /// node crashed there at exit (SIGSEGV in RTPSWriter::new_change under
-/// StatisticsParticipantImpl::process_network_timestamp, 1 run in 10; docs/decisions.md).
+/// StatisticsParticipantImpl::process_network_timestamp, 1 run in 10). PDP_PACKETS_TOPIC and
+/// EDP_PACKETS_TOPIC are written from inside a discovery writer's send, with its lock held: a
+/// world deadlocked there at exit, against a receive thread removing a departed participant
+/// (StatisticsParticipantImpl::on_edp_packet, 2 runs in 15; docs/decisions.md).
 constexpr const char* statistics_topics =
     "HISTORY_LATENCY_TOPIC;PUBLICATION_THROUGHPUT_TOPIC;SUBSCRIPTION_THROUGHPUT_TOPIC;"
     "RTPS_SENT_TOPIC;HEARTBEAT_COUNT_TOPIC;ACKNACK_COUNT_TOPIC;NACKFRAG_COUNT_TOPIC;"
-    "GAP_COUNT_TOPIC;DATA_COUNT_TOPIC;RESENT_DATAS_TOPIC;SAMPLE_DATAS_TOPIC;PDP_PACKETS_TOPIC;EDP_PACKETS_TOPIC;"
+    "GAP_COUNT_TOPIC;DATA_COUNT_TOPIC;RESENT_DATAS_TOPIC;SAMPLE_DATAS_TOPIC;"
     "DISCOVERY_TOPIC;PHYSICAL_DATA_TOPIC";
 
 /// Free bytes in /dev/shm; 0 when it cannot be read (then shared memory is not used either).
