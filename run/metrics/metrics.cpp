@@ -107,13 +107,13 @@ std::string describe(const char* name, const Milestone& m)
     return buf;
 }
 
-// Orders no run can produce (docs/metrics.md "Impossible orders"). Compared in integer ms.
 // The report created the fire: a fire's location is its first report's place (the contract).
 bool created(const RobotRecord::Report& report, const FinalFire& fire)
 {
     return report.at && fire.location && *report.at == *fire.location;
 }
 
+// Orders no run can produce (docs/metrics.md "Impossible orders"). Compared in integer ms.
 void check_order(const Milestones& m, std::optional<std::int64_t> ready_ms, bool drift)
 {
     const auto ms = [](const Milestone& x) { return std::llround(*x.time * 1000.0); };
