@@ -573,6 +573,10 @@ const std::vector<Field>& fields()
                    {trigger_name(TriggerKind::local), TriggerKind::local}},
                "local"),
         integer("glbs.trigger_blocks", Member{&C::glbs, &GlbsConfig::trigger_blocks}, 1, 1000, "3"),
+        choice("glbs.ready_on", Member{&C::glbs, &GlbsConfig::ready_on},
+               std::vector<std::pair<std::string_view, ReadyOn>>{{ready_on_name(ReadyOn::block), ReadyOn::block},
+                                                                 {ready_on_name(ReadyOn::state), ReadyOn::state}},
+               "state"),
 
         integer_or_auto("dds.domain", Member{&C::dds, &DdsConfig::domain}, 0, max_dds_domain, DdsConfig::auto_domain,
                         "7", " (Fast DDS default ports)"),

@@ -26,6 +26,9 @@ constexpr std::string_view trigger_name(TriggerKind t)
     }
     return "unknown";
 }
+/// What an extinguisher waits on through a reorg (issue 23; docs/triggers.md "Ready on").
+enum class ReadyOn { block, state };
+constexpr std::string_view ready_on_name(ReadyOn r) { return r == ReadyOn::block ? "block" : "state"; }
 
 struct ClockConfig {
     ClockMode mode = ClockMode::lockstep;
@@ -123,6 +126,10 @@ struct GlbsConfig {
     /// trigger_blocks past the ready block; local: a countdown agreed at the fire.
     TriggerKind trigger = TriggerKind::paper;
     int trigger_blocks = 1; ///< chain_paced: k
+    /// block: the head's ready block, as the paper (a reorg that replaces it starts the wait over);
+    /// state: the ready decision (fire, R_sync, extinguishers) whatever block carries it, timed
+    /// from the earliest ready block that carried it.
+    ReadyOn ready_on = ReadyOn::block;
     int r_sync() const { return r_est + delta_r_sync; }
     int r_async() const { return r_sync() + delta_r_async; }
     friend bool operator==(const GlbsConfig&, const GlbsConfig&) = default;

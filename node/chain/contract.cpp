@@ -232,7 +232,14 @@ std::vector<Address> GlbsContract::extinguishers_of(const Fire& fire) const
     if (!fire.ready)
         return {};
     const auto n = std::min<std::size_t>(m_params.r_est, fire.arrivals.size());
-    return {fire.arrivals.begin(), fire.arrivals.begin() + static_cast<std::ptrdiff_t>(n)};
+    // The paper's first r_est arrivals depend on the order a block lists them in, which differs
+    // between two forks' blocks of the same arrivals; every member of R_sync is at the fire, so
+    // under ready_on: state the r_est lowest addresses shoot, the same on every fork.
+    auto chosen = fire.arrivals;
+    if (m_params.ready_on == ReadyOn::state)
+        std::sort(chosen.begin(), chosen.end());
+    chosen.resize(n);
+    return chosen;
 }
 
 TimestampMs GlbsContract::trigger_of(const BlockStamp& ready) const

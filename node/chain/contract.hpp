@@ -4,7 +4,8 @@
 //
 //   ReportFire → ConfirmFire ×(r_async − 1) → A-GLBS switch (R_async fixed)
 //              → ConfirmArrival ×r_sync (members of R_async only) → S-GLBS ready
-//                (R_sync, extinguishers = first r_est arrivals, trigger time = ready block + Δt)
+//                (R_sync, extinguishers = first r_est arrivals, trigger time = ready block + Δt;
+//                 under ready_on: state the r_est lowest addresses of R_sync)
 //
 // Every fire progresses on its own; several may be open at once.
 #include "node/chain/encoding.hpp"

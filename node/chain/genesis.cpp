@@ -83,9 +83,13 @@ Bytes encode(const Genesis& genesis)
 {
     Encoder out;
     const auto& c = genesis.contract;
-    const bool triggered = c.trigger != Trigger::paper;
+    const bool on_state = c.ready_on == ReadyOn::state;
+    const bool triggered = on_state || c.trigger != Trigger::paper;
     const bool witnessed = triggered || c.witnesses != 1;
-    out.u8(triggered ? genesis_trigger_version : witnessed ? genesis_witnesses_version : genesis_format_version);
+    out.u8(on_state    ? genesis_ready_version
+           : triggered ? genesis_trigger_version
+           : witnessed ? genesis_witnesses_version
+                       : genesis_format_version);
     out.u32(genesis.chain_id);
     out.u64(genesis.period_ms);
     out.count(genesis.sealers.size());
@@ -105,6 +109,8 @@ Bytes encode(const Genesis& genesis)
         if (c.trigger == Trigger::chain_paced)
             out.u32(c.trigger_blocks);
     }
+    if (on_state)
+        out.u8(static_cast<std::uint8_t>(c.ready_on));
     return out.take();
 }
 
@@ -114,7 +120,7 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
     Genesis g;
     const std::uint8_t version = in.u8();
     if (version != genesis_format_version && version != genesis_witnesses_version &&
-        version != genesis_trigger_version) {
+        version != genesis_trigger_version && version != genesis_ready_version) {
         in.fail(DecodeError::unknown_version);
         return *in.error();
     }
@@ -134,7 +140,8 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
     c.delta_r_async = in.u32();
     c.imposed_delay_ms = in.u64();
     c.same_fire_radius_mm = in.u32();
-    const bool triggered = version == genesis_trigger_version;
+    const bool on_state = version == genesis_ready_version;
+    const bool triggered = on_state || version == genesis_trigger_version;
     const bool witnessed = triggered || version == genesis_witnesses_version;
     c.witnesses = witnessed ? in.u32() : 1;
     std::uint8_t trigger = 0;
@@ -144,13 +151,21 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
         if (c.trigger == Trigger::chain_paced)
             c.trigger_blocks = in.u32();
     }
+    std::uint8_t ready_on = 0;
+    if (on_state) {
+        ready_on = in.u8();
+        c.ready_on = static_cast<ReadyOn>(ready_on);
+    }
     if (const auto e = in.finish())
         return *e;
     // Version 2 with 0 or 1 witnesses, or version 3 with 0 witnesses, the paper's trigger or one
     // this code does not know, is not a genesis encode() makes (nor one read_genesis_file takes).
     if (witnessed && (c.witnesses == 0 || (!triggered && c.witnesses == 1)))
         return DecodeError::invalid_value;
-    if (triggered && (trigger == 0 || trigger > static_cast<std::uint8_t>(Trigger::local)))
+    // Version 4 says ready_on only to say state, and may carry the paper's trigger.
+    if (triggered && ((!on_state && trigger == 0) || trigger > static_cast<std::uint8_t>(Trigger::local)))
+        return DecodeError::invalid_value;
+    if (on_state && ready_on != static_cast<std::uint8_t>(ReadyOn::state))
         return DecodeError::invalid_value;
     // Well-formed bytes of an unusable genesis (unsorted sealers, a wrong address, ...).
     if (check(g))
@@ -167,6 +182,7 @@ Hash genesis_hash(const Genesis& genesis)
     consensus.contract.imposed_delay_ms = 0;
     consensus.contract.trigger = Trigger::paper; // likewise the trigger (ContractParams::trigger)
     consensus.contract.trigger_blocks = ContractParams::default_trigger_blocks;
+    consensus.contract.ready_on = ReadyOn::block; // and what the extinguishers wait on
     return tagged_hash(hash_tag, encode(consensus));
 }
 

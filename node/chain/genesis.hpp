@@ -24,6 +24,9 @@ inline constexpr std::uint8_t genesis_witnesses_version = 2;
 /// The format of a genesis whose trigger is not the paper's (issue 14): version 2's fields, then
 /// the trigger, then for chain_paced its trigger_blocks.
 inline constexpr std::uint8_t genesis_trigger_version = 3;
+/// The format of a genesis whose extinguishers wait on the ready state (issue 23): version 3's
+/// fields (its trigger may be the paper's), then ready_on.
+inline constexpr std::uint8_t genesis_ready_version = 4;
 /// At most this many sealers (the config allows at most 1000 robots, every one a sealer).
 inline constexpr std::size_t max_sealers = 1024;
 

@@ -66,6 +66,12 @@ enum class Trigger : std::uint8_t {
     local = 2,       ///< a countdown the robots at the fire agree on over their links
 };
 
+/// What an extinguisher waits on through a reorg (issue 23; node/trigger/ready_hold.hpp).
+enum class ReadyOn : std::uint8_t {
+    block = 0, ///< the head's ready block: a reorg that replaces it starts the wait over (the paper)
+    state = 1, ///< the ready decision, whatever block carries it, from the first block that did
+};
+
 /// The GLBS contract's parameters, fixed in the genesis (DESIGN.md "GLBS contract").
 struct ContractParams {
     std::uint32_t r_est = 4;
@@ -89,6 +95,9 @@ struct ContractParams {
     /// chain_paced: k, the blocks past the ready block. Carried only by a chain-paced genesis.
     std::uint32_t trigger_blocks = default_trigger_blocks;
     static constexpr std::uint32_t default_trigger_blocks = 1;
+    /// Like the trigger, not consensus: carried by a genesis from format version 4 only when
+    /// it is `state`, left out of genesis_hash().
+    ReadyOn ready_on = ReadyOn::block;
     std::uint32_t r_sync() const { return r_est + delta_r_sync; }
     std::uint32_t r_async() const { return r_sync() + delta_r_async; }
     friend bool operator==(const ContractParams&, const ContractParams&) = default;

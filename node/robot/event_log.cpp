@@ -2,6 +2,7 @@
 
 #include "common/json.hpp"
 #include "node/robot/event_fields.hpp"
+#include "node/trigger/ready_hold.hpp"
 
 namespace swarm::robot {
 
@@ -116,6 +117,10 @@ std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepRep
         w.key(f::ready_ms).value(*robot.ready_ms);
     if (robot.trigger_ms)
         w.key(f::trigger_ms).value(*robot.trigger_ms);
+    if (robot.ready_state)
+        hash_or_null(w.key(f::ready_state), *robot.ready_state);
+    if (robot.state_ms)
+        w.key(f::state_ms).value(*robot.state_ms);
     if (robot.behaviour)
         w.key(f::behaviour).value(to_string(*robot.behaviour));
     if (robot.water)
@@ -175,6 +180,10 @@ std::string final_line(Tick tick, const sync::SyncNode& chain)
         hex_list(w, fire->r_sync);
         w.key(f::extinguishers);
         hex_list(w, fire->extinguishers);
+        if (tree.head_state().contract().params().ready_on == chain::ReadyOn::state) {
+            const auto state = trigger::ready_state_of(tree.head_state());
+            hash_or_null(w.key(f::ready_state), state ? std::optional(trigger::digest(*state)) : std::nullopt);
+        }
         w.end_object();
     }
     w.end_object();

@@ -24,15 +24,19 @@ struct RobotEvents {
     std::optional<std::optional<chain::Hash>> ready_block;
     std::optional<chain::TimestampMs> ready_ms;   ///< the ready block's timestamp
     std::optional<chain::TimestampMs> trigger_ms; ///< the trigger time
-    std::optional<Behaviour> behaviour;           ///< the behaviour, when it changed
-    std::optional<bool> water;                    ///< the water, when it changed
-    net::DeliveryReport network;                  ///< incoming messages the network lost
+    /// glbs.ready_on: state: the held ready state, when it or its time changed (nullopt inside:
+    /// none held now); state_ms comes with it.
+    std::optional<std::optional<chain::Hash>> ready_state;
+    std::optional<chain::TimestampMs> state_ms;
+    std::optional<Behaviour> behaviour; ///< the behaviour, when it changed
+    std::optional<bool> water;          ///< the water, when it changed
+    net::DeliveryReport network;        ///< incoming messages the network lost
     /// A Byzantine robot's deeds of the tick, by name (node/byzantine/adversary.hpp).
     std::vector<std::pair<std::string, std::uint64_t>> byzantine;
     bool empty() const
     {
         return network.empty() && requests.empty() && glbs.empty() && glbs_lost.empty() && !switch_block &&
-               !ready_block && !behaviour && !water && byzantine.empty();
+               !ready_block && !ready_state && !behaviour && !water && byzantine.empty();
     }
 };
 

@@ -82,6 +82,24 @@ controller::GlbsView glbs_view(const chain::ChainState& head, const chain::Addre
     return view;
 }
 
+void hold_roles(controller::GlbsView& view, const trigger::ReadyState& state, const chain::Address& self)
+{
+    // A held state keeps the robot at the fire with its role while its head lacks the state's
+    // blocks; what is on its chain (confirmed, arrived) stays the head's, so that a transaction a
+    // reorg dropped is sent again.
+    const auto member = [&](const std::vector<chain::Address>& list) {
+        return std::find(list.begin(), list.end(), self) != list.end();
+    };
+    view.fire_known = true;
+    view.fire = state.fire;
+    view.fire_location = Vec2{state.location.x_mm / 1000.0, state.location.y_mm / 1000.0};
+    view.async_switched = true;
+    view.sync_ready = true;
+    view.in_r_sync = member(state.r_sync);
+    view.in_r_async = view.in_r_async || view.in_r_sync;
+    view.extinguisher = member(state.extinguishers);
+}
+
 void mark_pending(controller::GlbsView& view, const std::vector<chain::Transaction>& own_pending)
 {
     for (const auto& tx : own_pending) {
@@ -224,6 +242,8 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     report.messages_out = out.outbox.size();
 
     auto view = glbs_view(m_chain.tree().head_state(), m_chain.address());
+    if (const auto& held = m_trigger.held())
+        hold_roles(view, held->state, m_chain.address());
     view.triggered = shot.shoot;
     mark_pending(view, m_chain.pool().pending(m_chain.address()));
     controller::GlbsView mind = view;
@@ -252,6 +272,17 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
         }
     }
     m_blocks = blocks;
+    if (m_trigger.params().ready_on == chain::ReadyOn::state) {
+        const auto& held = m_trigger.held();
+        const auto name = held ? std::optional(held->digest) : std::nullopt;
+        const auto since = held ? std::optional(held->since_ms) : std::nullopt;
+        if (name != m_held_state || since != m_held_since) {
+            events.ready_state = name;
+            events.state_ms = since;
+        }
+        m_held_state = name;
+        m_held_since = since;
+    }
     if (decision.actuation.behaviour != m_last_actuation.behaviour)
         events.behaviour = decision.actuation.behaviour;
     if (decision.actuation.water != m_last_actuation.water)

@@ -26,6 +26,8 @@ struct RobotStep {
 
 /// What the robot's own chain head says about the first fire, as the controller sees it.
 controller::GlbsView glbs_view(const chain::ChainState& head, const chain::Address& self);
+/// glbs.ready_on: state: the roles `state` gives this robot, over its head's view.
+void hold_roles(controller::GlbsView& view, const trigger::ReadyState& state, const chain::Address& self);
 /// Marks which of the robot's requests still wait in its pool (not yet on its head chain).
 void mark_pending(controller::GlbsView& view, const std::vector<chain::Transaction>& own_pending);
 
@@ -75,9 +77,11 @@ private:
     /// glbs.witnesses (the genesis's): above 1, an arrival goes out only with witnesses − 1
     /// neighbours' attestations, and this robot attests what its own sensor sees.
     std::uint32_t m_witnesses;
-    std::optional<chain::FireId> m_arrival_wanted; ///< asked for attestations, not yet sent
-    controller::GlbsView m_view;                   ///< as of the previous tick
-    GlbsBlocks m_blocks;                           ///< the head's switch and ready blocks, previous tick
+    std::optional<chain::FireId> m_arrival_wanted;  ///< asked for attestations, not yet sent
+    controller::GlbsView m_view;                    ///< as of the previous tick
+    std::optional<chain::Hash> m_held_state;        ///< glbs.ready_on: state: the held state's digest, previous tick
+    std::optional<chain::TimestampMs> m_held_since; ///< and its state_ms
+    GlbsBlocks m_blocks;                            ///< the head's switch and ready blocks, previous tick
     Actuation m_last_actuation;
 };
 

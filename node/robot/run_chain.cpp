@@ -31,6 +31,7 @@ chain::ContractParams contract_params(const ScenarioConfig& config)
         break;
     case TriggerKind::local: p.trigger = chain::Trigger::local; break;
     }
+    p.ready_on = config.glbs.ready_on == ReadyOn::state ? chain::ReadyOn::state : chain::ReadyOn::block;
     return p;
 }
 

@@ -9,6 +9,8 @@ Params params_for(const chain::ContractParams& contract, Tick min_transit, Tick 
     Params p;
     p.kind = contract.trigger;
     p.blocks = contract.trigger_blocks;
+    p.ready_on = contract.ready_on;
+    p.imposed_delay_ms = contract.imposed_delay_ms;
     p.hop_steps = std::max<Tick>(1, min_transit);
     // Three of the slowest hops: the go crosses the robots at the fire (one hop when they all see
     // each other, as the paper's R_sync around one patch does), and a copy at nominal transit,
@@ -22,6 +24,14 @@ Trigger::Trigger(Params params, chain::Address self) : m_params(params), m_self(
 
 std::optional<Trigger::Ready> Trigger::ready_of(const chain::BlockTree& head)
 {
+    if (m_params.ready_on == chain::ReadyOn::state) {
+        const auto& held = m_hold.step(head);
+        if (!held)
+            return std::nullopt;
+        return Ready{
+            held->state.fire,          held->digest,      held->number, held->since_ms + m_params.imposed_delay_ms,
+            held->state.extinguishers, held->state.r_sync};
+    }
     const auto fire = head.head_state().contract().counted_fire();
     if (!fire || !fire->ready)
         return std::nullopt;
@@ -59,7 +69,9 @@ Step Trigger::step(const chain::BlockTree& head, double clock_s,
 bool Trigger::chain_paced(const chain::BlockTree& head, const Ready& ready)
 {
     if (!m_due) {
-        const auto at = head.canonical(ready.number + m_params.blocks);
+        if (!ready.number)
+            return false; // a held state's blocks are not on this head (yet)
+        const auto at = head.canonical(*ready.number + m_params.blocks);
         if (!at)
             return false;
         // Its own block reaches its neighbours one transit after it holds it.

@@ -22,6 +22,7 @@
 // controller timer; no step number is ever compared between robots.
 #include "node/chain/block_tree.hpp"
 #include "node/sync/messages.hpp"
+#include "node/trigger/ready_hold.hpp"
 
 #include <optional>
 #include <set>
@@ -44,6 +45,10 @@ struct Params {
     /// local: the countdown's start. Long enough for the go to cross the robots at the fire and
     /// for a copy at nominal transit to arrive.
     Tick horizon_steps = 3;
+    /// block: wait on the head's ready block (the paper); state: on the ready state it decided,
+    /// through reorgs (ready_hold.hpp). A countdown then names the state's digest as its block.
+    chain::ReadyOn ready_on = chain::ReadyOn::block;
+    std::uint64_t imposed_delay_ms = 10'000; ///< Δt, for the paper's trigger under ready_on: state
 };
 
 /// The trigger's parameters for a genesis's contract and a network model whose one-hop transit
@@ -66,23 +71,26 @@ public:
               const std::vector<std::pair<RobotId, sync::Countdown>>& heard);
 
     const Params& params() const { return m_params; }
+    /// ready_on: state: the ready state this robot waits on (none under ready_on: block).
+    const std::optional<ReadyHold::Held>& held() const { return m_hold.held(); }
 
 private:
     struct Ready {
         chain::FireId fire = 0;
-        chain::Hash block{};
-        chain::BlockNumber number = 0;
+        chain::Hash block{};                      ///< the ready block, or under ready_on: state the state's digest
+        std::optional<chain::BlockNumber> number; ///< the head's ready block's; none while a state is held without it
         std::optional<chain::TimestampMs> trigger_ms; ///< paper: timestamp + Δt
         std::vector<chain::Address> extinguishers;
         std::vector<chain::Address> r_sync;
         friend bool operator==(const Ready&, const Ready&) = default;
     };
-    static std::optional<Ready> ready_of(const chain::BlockTree& head);
+    std::optional<Ready> ready_of(const chain::BlockTree& head);
     bool chain_paced(const chain::BlockTree& head, const Ready& ready);
     Step local(const Ready& ready, const std::vector<std::pair<RobotId, sync::Countdown>>& heard);
 
     Params m_params;
     chain::Address m_self;
+    ReadyHold m_hold;             ///< ready_on: state only
     Tick m_step = 0;              ///< control steps taken
     std::optional<Ready> m_ready; ///< the head's ready block as of the last step
     // chain_paced

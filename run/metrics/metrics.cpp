@@ -179,16 +179,18 @@ Tick drifted_trigger_tick(const robot::LocalClock& clock, std::int64_t ready_ms,
 // whatever fork: that is what its controller acted on.
 bool extinguish_in_sync(const RunInput& in, double delay)
 {
+    const bool on_state = in.glbs.ready_on == ReadyOn::state;
     std::vector<Tick> shots;
     for (const RobotRecord& r : in.records) {
-        for (std::size_t i = 0; i < r.shot_views.size(); ++i) {
-            const auto& view = r.shot_views[i];
+        const auto& views = on_state ? r.state_views : r.shot_views;
+        for (std::size_t i = 0; i < views.size(); ++i) {
+            const auto& view = views[i];
             if (!view.ready_ms || !view.extinguisher)
                 continue;
             const auto clock = robot::LocalClock::of(in.clock, in.seed, static_cast<RobotId>(r.id));
             const Tick at = std::max(view.from, clock ? drifted_trigger_tick(*clock, *view.ready_ms, delay, in.tick)
                                                       : trigger_tick(*view.ready_ms, delay, in.tick));
-            if (i + 1 < r.shot_views.size() && at >= r.shot_views[i + 1].from)
+            if (i + 1 < views.size() && at >= views[i + 1].from)
                 continue; // the view changed first
             shots.push_back(at);
             break;
@@ -343,9 +345,16 @@ RunMetrics compute_metrics(const RunInput& in)
     if (ready_block) {
         size_check("R_sync", fire.r_sync.size(), in.glbs.r_sync());
         size_check("the extinguishers", fire.extinguishers.size(), in.glbs.r_est);
+        // The contract's choice (node/chain/contract.cpp): lowercase hex of equal length sorts as
+        // the addresses' bytes do.
+        auto chosen = fire.r_sync;
+        if (in.glbs.ready_on == ReadyOn::state)
+            std::sort(chosen.begin(), chosen.end());
         for (std::size_t i = 0; i < fire.extinguishers.size(); ++i)
-            if (fire.extinguishers[i] != fire.r_sync[i])
-                throw InconsistentRun("the extinguishers are not the first r_est of R_sync" + where);
+            if (fire.extinguishers[i] != chosen[i])
+                throw InconsistentRun(std::string("the extinguishers are not the ") +
+                                      (in.glbs.ready_on == ReadyOn::state ? "lowest r_est addresses" : "first r_est") +
+                                      " of R_sync" + where);
         for (const std::string& a : fire.r_sync)
             if (std::find(fire.r_async.begin(), fire.r_async.end(), a) == fire.r_async.end())
                 throw InconsistentRun("R_sync member " + a + " is not in R_async" + where);
@@ -471,17 +480,20 @@ RunMetrics compute_metrics(const RunInput& in)
     if (in.fire)
         out.ground_truth = in.fire->fire_out.has_value();
     if (in.fire && in.fire->fire_out) {
-        // The block each shooter's head named as ready when the fire went out.
+        // The block each shooter's head named as ready when the fire went out; under
+        // glbs.ready_on: state, the state it held.
+        const bool on_state = in.glbs.ready_on == ReadyOn::state;
+        const auto& final_name = on_state ? fire.ready_state : ready_block;
         bool on_final = !in.fire->shooters.empty();
         for (const int shooter : in.fire->shooters) {
             const auto it = std::find_if(in.records.begin(), in.records.end(),
                                          [&](const RobotRecord& r) { return r.id == shooter; });
             std::optional<std::string> named;
             if (it != in.records.end())
-                for (const BlockView& v : it->ready_views)
+                for (const BlockView& v : on_state ? it->held_states : it->ready_views)
                     if (v.from <= *in.fire->fire_out)
                         named = v.block;
-            on_final = on_final && ready_block && named == ready_block;
+            on_final = on_final && final_name && named == final_name;
         }
         out.shot_on_final_chain = on_final;
     }

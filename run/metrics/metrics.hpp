@@ -44,6 +44,7 @@ struct FinalFire {
     std::vector<std::string> r_async;        ///< in confirmation order (empty until switched)
     std::vector<std::string> r_sync;         ///< in arrival order (empty until ready)
     std::vector<std::string> extinguishers;  ///< the first r_est of r_sync
+    std::optional<std::string> ready_state;  ///< glbs.ready_on: state: the ready state's digest
 };
 
 /// A node's last line: its head and what that head says.
@@ -90,8 +91,12 @@ struct RobotRecord {
         friend bool operator==(const ShotView&, const ShotView&) = default;
     };
     std::vector<ShotView> shot_views; ///< in tick order, each differing from the one before
-    int reverted = 0;                 ///< own transactions reported reverted on a new head chain
-    std::optional<FinalHead> final;   ///< none: the node did not finish (it was declared dead)
+    /// glbs.ready_on: state: the same of the ready state the robot held (ready_ms is its
+    /// state_ms), which outlives the head's ready block through a reorg; and which state it was.
+    std::vector<ShotView> state_views;
+    std::vector<BlockView> held_states;
+    int reverted = 0;               ///< own transactions reported reverted on a new head chain
+    std::optional<FinalHead> final; ///< none: the node did not finish (it was declared dead)
 };
 
 /// The world's ground truth (fire.jsonl).

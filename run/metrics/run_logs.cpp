@@ -221,6 +221,8 @@ FinalHead parse_final(const JsonValue& f, const std::string& name, std::size_t l
     x.r_async = addresses(in_fire(ev::r_async), ev::r_async, name, line);
     x.r_sync = addresses(in_fire(ev::r_sync), ev::r_sync, name, line);
     x.extinguishers = addresses(in_fire(ev::extinguishers), ev::extinguishers, name, line);
+    if (const JsonValue* state = fire.find(ev::ready_state))
+        x.ready_state = block_or_null(*state, ev::ready_state, name, line);
     if (x.ready_block && !x.switch_block)
         fail(name, line, "a " + quoted(ev::ready_block) + " without a " + quoted(ev::switch_block));
     if (x.ready_block && (!x.ready_ms || !x.trigger_ms))
@@ -279,7 +281,7 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
     }
     RobotRecord r;
     r.id = id;
-    RobotRecord::ShotView shot;
+    RobotRecord::ShotView shot, held;
     std::size_t final_at = 0;
     for_each_line(text, name, [&](const JsonValue& v, Tick tick, std::size_t line) {
         if (final_at)
@@ -302,22 +304,39 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
 
         RobotRecord::ShotView now = shot;
         now.from = tick;
+        std::optional<bool> extinguisher;
         for (const std::string& fact : strings(v, ev::glbs, name, line))
             if (fact == robot::values::extinguisher)
-                now.extinguisher = true;
+                extinguisher = true;
+        bool sync_ready_lost = false;
         for (const std::string& fact : strings(v, ev::glbs_lost, name, line)) {
             if (fact == robot::values::extinguisher)
-                now.extinguisher = false;
-            if (fact == robot::values::sync_ready)
-                now.ready_ms.reset();
+                extinguisher = false;
+            sync_ready_lost = sync_ready_lost || fact == robot::values::sync_ready;
         }
-        if (ready_block && !ready)
+        now.extinguisher = extinguisher.value_or(now.extinguisher);
+        if (sync_ready_lost || (ready_block && !ready))
             now.ready_ms.reset();
         if (const auto ready_ms = integer(v, ev::ready_ms, name, line))
             now.ready_ms = ready_ms;
         if (now.ready_ms != shot.ready_ms || now.extinguisher != shot.extinguisher) {
             r.shot_views.push_back(now);
             shot = now;
+        }
+        // Under glbs.ready_on: state the facts are the held state's, and its time is state_ms.
+        RobotRecord::ShotView state = held;
+        state.from = tick;
+        state.extinguisher = extinguisher.value_or(state.extinguisher);
+        if (const JsonValue* name_of = v.find(ev::ready_state)) {
+            auto digest = block_or_null(*name_of, ev::ready_state, name, line);
+            state.ready_ms = digest ? integer(v, ev::state_ms, name, line) : std::nullopt;
+            if (digest && !state.ready_ms)
+                fail(name, line, "a " + quoted(ev::ready_state) + " needs " + quoted(ev::state_ms));
+            change(r.held_states, tick, std::move(digest));
+        }
+        if (state.ready_ms != held.ready_ms || state.extinguisher != held.extinguisher) {
+            r.state_views.push_back(state);
+            held = state;
         }
         (void)integer(v, ev::trigger_ms, name, line); // type-checked; the final chain's trigger counts
         // A robot reports at most once a tick (the controller waits while its report is pending,

@@ -145,7 +145,7 @@ TEST_F(GenesisTest, TrailingBytesAreRefused)
 TEST_F(GenesisTest, UnknownVersionIsRefused)
 {
     Bytes b = encode(genesis);
-    b[0] = 4; // 1, 2 (witnesses) and 3 (trigger) are known
+    b[0] = 5; // 1, 2 (witnesses), 3 (trigger) and 4 (ready_on) are known
     EXPECT_EQ(decode_genesis(b).error(), DecodeError::unknown_version);
 }
 

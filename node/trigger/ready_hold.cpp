@@ -1,0 +1,96 @@
+#include "node/trigger/ready_hold.hpp"
+
+#include "node/chain/encoding.hpp"
+#include "node/chain/hash.hpp"
+
+#include <algorithm>
+
+namespace swarm::trigger {
+
+namespace {
+
+constexpr std::string_view digest_tag = "swarmswitch/ready-state";
+
+bool contains(const std::vector<chain::Address>& list, const chain::Address& a)
+{
+    return std::find(list.begin(), list.end(), a) != list.end();
+}
+
+std::vector<chain::Address> sorted(std::vector<chain::Address> list)
+{
+    std::sort(list.begin(), list.end());
+    return list;
+}
+
+} // namespace
+
+std::optional<ReadyState> ready_state_of(const chain::ChainState& head)
+{
+    const auto fire = head.contract().counted_fire();
+    if (!fire || !fire->ready)
+        return std::nullopt;
+    return ReadyState{fire->id, fire->location, sorted(fire->r_sync), sorted(fire->extinguishers)};
+}
+
+chain::Hash digest(const ReadyState& state)
+{
+    chain::Encoder out;
+    out.u32(state.fire);
+    out.i32(state.location.x_mm);
+    out.i32(state.location.y_mm);
+    for (const auto* list : {&state.r_sync, &state.extinguishers}) {
+        out.count(list->size());
+        for (const auto& a : *list)
+            out.fixed(a);
+    }
+    return chain::tagged_hash(digest_tag, out.data());
+}
+
+bool ReadyHold::contradicts(const chain::ChainState& head, const ReadyState& state)
+{
+    const auto fire = head.contract().counted_fire();
+    if (!fire)
+        return false; // a chain that has not heard of the fire yet: its report waits in a pool
+    if (fire->location != state.location)
+        return true;
+    if (fire->ready)
+        return ready_state_of(head) != state;
+    for (const auto& a : fire->arrivals)
+        if (!contains(state.r_sync, a))
+            return true;
+    if (fire->async_switched())
+        for (const auto& a : state.r_sync)
+            if (!contains(fire->r_async, a))
+                return true;
+    return false;
+}
+
+chain::TimestampMs ReadyHold::earliest(const chain::Hash& d, chain::TimestampMs ts)
+{
+    for (auto& [seen, at] : m_seen)
+        if (seen == d)
+            return at = std::min(at, ts);
+    m_seen.emplace_back(d, ts);
+    return ts;
+}
+
+const std::optional<ReadyHold::Held>& ReadyHold::step(const chain::BlockTree& head)
+{
+    const auto& state = head.head_state();
+    if (auto ready = ready_state_of(state)) {
+        const auto fire = state.contract().fire(ready->fire);
+        Held now;
+        now.digest = digest(*ready);
+        now.since_ms = earliest(now.digest, fire->ready->timestamp_ms);
+        now.number = fire->ready->number;
+        now.state = std::move(*ready);
+        m_held = std::move(now);
+    } else if (m_held && contradicts(state, m_held->state)) {
+        m_held.reset();
+    } else if (m_held) {
+        m_held->number.reset();
+    }
+    return m_held;
+}
+
+} // namespace swarm::trigger
