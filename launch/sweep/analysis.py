@@ -66,6 +66,17 @@ def failure_pct(c: Cell, i: int) -> float:
     return 100.0 * sum(1 for r in c.rows if not success_at(r, i)) / c.n
 
 
+def not_monotone(row) -> bool:
+    """The fire went out at some Δt and not at a larger one: waiting longer made the run fail."""
+    ok = [d["ground_truth"] is True for d in row["by_delay"]]
+    return any(ok[i] and not all(ok[i:]) for i in range(len(ok)))
+
+
+def a_glbs_completed(c: Cell) -> list:
+    """The runs whose R_async all switched (t_a3 reached): what the S-GLBS is judged on."""
+    return [r for r in c.rows if r["t_a3"] is not None]
+
+
 def failure_curve(c: Cell, n_delays: int) -> np.ndarray:
     return np.array([failure_pct(c, i) for i in range(n_delays)])
 

@@ -24,6 +24,10 @@ FAILURES = ("too_few_robots", "fire_not_found", "async_not_switched", "sync_not_
 # "falls"/"grows": Spearman's rank correlation with the variable at most -0.5 (at least +0.5) and
 # the last value below (above) the first: a trend, not a strict monotony, over noisy medians.
 RHO = 0.5
+# Below this many runs per cell a cell's failure share moves in steps of more than 10 points and
+# the verdicts on its trends are noise (2 repetitions gave firm "yes" and "no" before): the
+# findings then say they have too few runs instead of a verdict.
+MIN_RUNS_FOR_VERDICT = 10
 
 
 def f1(x: float, digits: int = 1) -> str:
@@ -292,12 +296,36 @@ def write(out: str, spec, rows) -> None:
             hist.append([f"[{lo:g}, {hi:g})" if lo > 0 else "0", k, pct(k, len(every))])
         lines += ["All runs that reached t_s3:", ""] + table(["t_s3 − t_s2 (s)", "runs", "share"], hist)
 
+    # Monotone in Δt.
+    lines += ["## Waiting longer never makes a run fail", "",
+              "Not monotone = the fire went out at some Δt and not at a larger one (by_delay ground truth, "
+              "runs.csv `ok_` columns in Δt order); failed at the largest Δt is over the runs whose A-GLBS "
+              "completed (t_a3 reached), which is what the S-GLBS is judged on.", ""]
+    trs = []
+    total_nm = total_done = total_last = 0
+    for c in cs:
+        nm = sum(1 for r in c.rows if r["by_delay"] and analysis.not_monotone(r))
+        done = analysis.a_glbs_completed(c)
+        last = sum(1 for r in done if r["by_delay"] and not analysis.success_at(r, nd - 1))
+        total_nm, total_done, total_last = total_nm + nm, total_done + len(done), total_last + last
+        trs.append([label(c.area), label(c.density), c.n, nm, f"{last}/{len(done)}"])
+    trs.append(["all", "", sum(c.n for c in cs), f"{total_nm} ({pct(total_nm, sum(c.n for c in cs))})",
+                f"{total_last}/{total_done} ({pct(total_last, total_done)})"])
+    lines += table(["arena m²", "density", "runs", "not monotone", f"failed at Δt={delays[-1]:g} s"], trs)
+
     # Findings.
     lines += ["## The paper's findings and ours", "",
               f"Each verdict is computed from the data above: \"falls\"/\"grows\" = Spearman's ρ ≤ −{RHO} (≥ +{RHO}) "
               "and the last value below (above) the first; yes = in every arena/cell checked, partly = in some, "
               "no = in none, n/a = this sweep's grid cannot show it.", ""]
-    lines += table(["finding", "paper", "ours", "agrees"], findings(spec, cs, period))
+    found = findings(spec, cs, period)
+    fewest = min((c.n for c in cs), default=0)
+    if fewest < MIN_RUNS_FOR_VERDICT:
+        lines += [f"Too few runs for a verdict: the smallest cell has {fewest} run(s), and a verdict needs at least "
+                  f"{MIN_RUNS_FOR_VERDICT} per cell (`--reps {MIN_RUNS_FOR_VERDICT}`); the data are shown, not judged.",
+                  ""]
+        found = [f[:3] + ["too few runs"] for f in found]
+    lines += table(["finding", "paper", "ours", "agrees"], found)
     with open(os.path.join(out, "report.md.tmp"), "w", encoding="utf-8") as f:
         f.write("\n".join(lines))
     os.replace(os.path.join(out, "report.md.tmp"), os.path.join(out, "report.md"))

@@ -65,11 +65,11 @@ bool ReadyHold::contradicts(const chain::ChainState& head, const ReadyState& sta
     return false;
 }
 
-chain::TimestampMs ReadyHold::earliest(const chain::Hash& d, chain::TimestampMs ts)
+chain::TimestampMs ReadyHold::first_seen(const chain::Hash& d, chain::TimestampMs ts)
 {
-    for (auto& [seen, at] : m_seen)
+    for (const auto& [seen, at] : m_seen)
         if (seen == d)
-            return at = std::min(at, ts);
+            return at;
     m_seen.emplace_back(d, ts);
     return ts;
 }
@@ -81,7 +81,7 @@ const std::optional<ReadyHold::Held>& ReadyHold::step(const chain::BlockTree& he
         const auto fire = state.contract().fire(ready->fire);
         Held now;
         now.digest = digest(*ready);
-        now.since_ms = earliest(now.digest, fire->ready->timestamp_ms);
+        now.since_ms = first_seen(now.digest, fire->ready->timestamp_ms);
         now.number = fire->ready->number;
         now.state = std::move(*ready);
         m_held = std::move(now);

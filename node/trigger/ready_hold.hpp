@@ -13,8 +13,10 @@
 //     members of the state's R_sync, its R_async, once switched, holds them, and its fire is the
 //     same): the arrivals wait in the pool to be sealed again;
 // it follows a head ready with another state, and lets go of a head that contradicts it.
-// The wait is timed from the earliest ready block this robot saw carry the state, so robots that
-// saw the minority's and the majority's ready blocks of one state shoot on the earlier.
+// The wait is timed from the ready block that first brought the state to this robot, and a later
+// block of the same state, earlier or later, never moves it: a timer moved back mid-wait fires at
+// once, at the reorg's tick, which differs from robot to robot (seed 15 of the default scenario
+// split so when the majority's earlier block of the fire group's state arrived 17 s into the wait).
 //
 // Pure: the robot's head in, the held state out, once per control step.
 #include "node/chain/block_tree.hpp"
@@ -44,7 +46,7 @@ public:
     struct Held {
         ReadyState state;
         chain::Hash digest{};
-        chain::TimestampMs since_ms = 0;          ///< the earliest timestamp of a ready block seen carrying it
+        chain::TimestampMs since_ms = 0;          ///< the timestamp of the ready block that first brought it
         std::optional<chain::BlockNumber> number; ///< the head's ready block's, while the head is ready with it
         friend bool operator==(const Held&, const Held&) = default;
     };
@@ -58,10 +60,10 @@ public:
     static bool contradicts(const chain::ChainState& head, const ReadyState& state);
 
 private:
-    chain::TimestampMs earliest(const chain::Hash& digest, chain::TimestampMs ts);
+    chain::TimestampMs first_seen(const chain::Hash& digest, chain::TimestampMs ts);
 
     std::optional<Held> m_held;
-    /// Every state seen ready, with its earliest ready block's timestamp; a handful per run.
+    /// Every state seen ready, with the timestamp of the block that first brought it; a handful per run.
     std::vector<std::pair<chain::Hash, chain::TimestampMs>> m_seen;
 };
 

@@ -83,7 +83,7 @@ swarm_unit_test(unit_robot
     LIBS swarm::robot)
 
 swarm_unit_test(unit_trigger
-    SOURCES trigger/trigger_test.cpp
+    SOURCES trigger/trigger_test.cpp trigger/ready_hold_test.cpp
     LIBS swarm::trigger)
 
 swarm_unit_test(unit_node_dds

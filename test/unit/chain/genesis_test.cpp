@@ -118,6 +118,34 @@ TEST_F(GenesisTest, TheTriggerIsNotConsensusEither)
     EXPECT_EQ(genesis_hash(other), genesis_hash(genesis));
 }
 
+TEST_F(GenesisTest, ReadyOnStateRoundTripsInVersionFourWithThePapersTriggerAndIsNotConsensus)
+{
+    const Bytes paper = encode(genesis);
+    genesis.contract.ready_on = ReadyOn::state;
+    const Bytes on_state = encode(genesis);
+    EXPECT_EQ(on_state[0], genesis_ready_version);
+    EXPECT_EQ(on_state.size(), paper.size() + 4 + 1 + 1) << "the witnesses, the trigger, then ready_on";
+    for (std::size_t n = 0; n < on_state.size(); ++n)
+        EXPECT_EQ(decode_genesis(prefix(on_state, n)).error(), DecodeError::truncated) << n << " bytes";
+    const auto back = decode_genesis(on_state);
+    ASSERT_TRUE(back) << to_string(back.error());
+    EXPECT_EQ(*back, genesis);
+    // Version 4 exists to say state: naming block, or a value this code does not know, is refused.
+    for (const int other : {0, 2}) {
+        Bytes b = on_state;
+        b.back() = static_cast<std::uint8_t>(other);
+        EXPECT_EQ(decode_genesis(b).error(), DecodeError::invalid_value) << other;
+    }
+    genesis.contract.trigger = Trigger::local;
+    const auto local = decode_genesis(encode(genesis));
+    ASSERT_TRUE(local);
+    EXPECT_EQ(*local, genesis);
+    // What the robots wait on changes no block: one chain serves both up to the first shot.
+    Genesis block = genesis;
+    block.contract.ready_on = ReadyOn::block;
+    EXPECT_EQ(genesis_hash(block), genesis_hash(genesis));
+}
+
 TEST_F(GenesisTest, CheckRefusesAChainPacedTriggerOfZeroBlocks)
 {
     genesis.contract.trigger = Trigger::chain_paced;
