@@ -21,6 +21,10 @@ Columns (in this order; empty = not reached / unknown; booleans are 1/0):
   shot_spread         s from the first to the R_est-th robot's first water-on (fire.jsonl): the synchrony
                       of the shot that could put the fire out (empty: fewer than R_est shot)
   shooters            how many robots turned their water on
+  shot_on_final_chain 1 iff the robots that put the fire out shot on the final chain's ready block
+                      (glbs.ready_on: state: its ready state); empty unless the fire went out
+  contradicted        glbs.ready_on: state: robots whose held ready state a reorg took away or
+                      replaced (empty under block)
   ticks_run, sim_s    how much sim time swarm-sim ran (less than clock.duration with stop_after_ready)
   wall_s              wall seconds of swarm-sim + swarm-metrics for this run
   ok_<Δt>             for each Δt of the experiment: 1 iff the fire went out with that Δt
@@ -39,7 +43,8 @@ MILESTONES = ("t_a1", "t_a2", "t_a3", "t_s1", "t_s2", "t_s3", "trigger")
 TIMES = ("a_glbs_time", "navigation_time", "dissemination_time", "s_glbs_time")
 OWN_KEYS = ("seed", "arena.area", "swarm.density")
 TAIL = ("criterion", "ground_truth", "failure", "r_async", "async_completed", "switch_completed",
-        "sync_delay", "trigger_kind", "shot_spread", "shooters", "ticks_run", "sim_s", "wall_s")
+        "sync_delay", "trigger_kind", "shot_spread", "shooters", "shot_on_final_chain", "contradicted", "ticks_run",
+        "sim_s", "wall_s")
 
 
 def columns(spec, override_keys):
@@ -79,6 +84,8 @@ def row_of(info: dict, result: dict, tick: float) -> dict:
     row["trigger_kind"] = result.get("trigger", "paper")
     row["shot_spread"] = result["success"].get("shot_spread")
     row["shooters"] = result["success"].get("shooters")
+    row["shot_on_final_chain"] = result["success"].get("shot_on_final_chain")
+    row["contradicted"] = result["success"].get("contradicted")
     row["ticks_run"] = info.get("ticks_run")
     row["sim_s"] = round(info["ticks_run"] * tick, 6) if info.get("ticks_run") is not None else None
     row["wall_s"] = info.get("wall_s")

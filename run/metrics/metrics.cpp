@@ -498,6 +498,16 @@ RunMetrics compute_metrics(const RunInput& in)
         out.shot_on_final_chain = on_final;
     }
 
+    if (in.glbs.ready_on == ReadyOn::state) {
+        // held_states lists changes only: a state followed by anything was let go of.
+        const auto let_go = [](const BlockView& state, const BlockView&) { return state.block.has_value(); };
+        int contradicted = 0;
+        for (const RobotRecord& r : in.records)
+            contradicted +=
+                std::adjacent_find(r.held_states.begin(), r.held_states.end(), let_go) != r.held_states.end();
+        out.contradicted = contradicted;
+    }
+
     if (in.robots < in.glbs.r_async())
         out.failure = Failure::too_few_robots;
     else if (!m.t_a1.time)

@@ -198,6 +198,9 @@ struct RunMetrics {
     /// Whether every robot that put the fire out held the final chain's ready block when it shot
     /// (false: the shot came from a fork that lost later). Null unless the fire went out.
     std::optional<bool> shot_on_final_chain;
+    /// glbs.ready_on: state only: robots whose held ready state a reorg took away or replaced by
+    /// another (a reorg the state could not outlive). Null under ready_on: block.
+    std::optional<int> contradicted;
     Failure failure = Failure::none;
     std::vector<RobotTimes> robot_times;
     /// The paper's trigger only: the Δt sweep replays its trigger, which no other trigger has.

@@ -599,6 +599,7 @@ std::string to_json(const RunMetrics& m, const Completeness& check, const std::v
     w.key("shot_on_final_chain").value(m.shot_on_final_chain);
     w.key("shot_spread").value(m.shot_spread);
     w.key("shooters").value(m.shooters);
+    w.key("contradicted").value(m.contradicted);
     w.end_object();
     w.key("failure");
     if (m.failure == Failure::none)
