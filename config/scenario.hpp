@@ -154,18 +154,20 @@ struct DdsConfig {
 /// What a Byzantine robot does wrong (issue 13): the same process, a faulty mind
 /// (node/byzantine/adversary.hpp says how each one lies).
 enum class ByzantineKind : std::uint8_t {
-    forged_seal,   ///< blocks sealed in another robot's name, the seal its own signature
-    out_of_turn,   ///< seals a block every tick, whatever Clique's schedule and its recent-signer rule say
-    spam,          ///< a flood of valid transactions every tick
-    withhold,      ///< never sends a block, neither its own nor anyone's
-    equivocate,    ///< two blocks at each height it seals, each sent to half of its neighbours
-    false_fire,    ///< reports a fire where there is none
-    false_arrival, ///< claims arrival at the fire as soon as it is in R_async, wherever it is, and never goes
+    forged_seal,     ///< blocks sealed in another robot's name, the seal its own signature
+    out_of_turn,     ///< seals a block every tick, whatever Clique's schedule and its recent-signer rule say
+    spam,            ///< a flood of valid transactions every tick
+    withhold,        ///< never sends a block, neither its own nor anyone's
+    equivocate,      ///< two blocks at each height it seals, each sent to half of its neighbours
+    false_fire,      ///< reports a fire where there is none
+    false_arrival,   ///< claims arrival at the fire as soon as it is in R_async, wherever it is, and never goes
+    false_countdown, ///< local trigger: says, signed, that the shot is now, from its first countdown on
 };
 
-inline constexpr ByzantineKind byzantine_kinds[] = {
-    ByzantineKind::forged_seal, ByzantineKind::out_of_turn, ByzantineKind::spam,         ByzantineKind::withhold,
-    ByzantineKind::equivocate,  ByzantineKind::false_fire,  ByzantineKind::false_arrival};
+inline constexpr ByzantineKind byzantine_kinds[] = {ByzantineKind::forged_seal,   ByzantineKind::out_of_turn,
+                                                    ByzantineKind::spam,          ByzantineKind::withhold,
+                                                    ByzantineKind::equivocate,    ByzantineKind::false_fire,
+                                                    ByzantineKind::false_arrival, ByzantineKind::false_countdown};
 
 /// The kind's name in a config and in the event log.
 inline std::string_view to_string(ByzantineKind k)
@@ -178,6 +180,7 @@ inline std::string_view to_string(ByzantineKind k)
     case ByzantineKind::equivocate: return "equivocate";
     case ByzantineKind::false_fire: return "false_fire";
     case ByzantineKind::false_arrival: return "false_arrival";
+    case ByzantineKind::false_countdown: return "false_countdown";
     }
     return "?";
 }

@@ -196,9 +196,15 @@ std::string to_json(const swarm_msgs::ChainMessage& msg)
     for (const auto& c : msg.countdowns()) {
         w.begin_object().key("fire").value(c.fire()).key("ready_block").value(to_hex(c.ready_block()));
         w.key("holders").begin_array();
-        for (const auto& a : c.holders())
-            w.value(to_hex(a.value()));
-        w.end_array().key("steps").value(c.steps()).end_object();
+        for (const auto& h : c.holders())
+            w.begin_object()
+                .key("holder")
+                .value(to_hex(h.holder()))
+                .key("signature")
+                .value(to_hex(h.signature()))
+                .end_object();
+        w.end_array().key("steps").value(c.steps());
+        w.key("signer").value(to_hex(c.signer())).key("signature").value(to_hex(c.signature())).end_object();
     }
     w.end_array();
     w.end_object();

@@ -26,6 +26,7 @@ target_link_libraries(swarm_chain PUBLIC swarm::common OpenSSL::Crypto PRIVATE s
 # Pure core: the chain sync protocol, one robot's node as a state machine (inbox in, outbox out).
 add_library(swarm_sync STATIC
     sync/known_set.cpp
+    sync/messages.cpp
     sync/sync_node.cpp
 )
 add_library(swarm::sync ALIAS swarm_sync)

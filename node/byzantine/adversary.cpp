@@ -170,8 +170,17 @@ void Adversary::after_step(const sync::SyncNode& node, Tick tick, chain::Timesta
     }
     case ByzantineKind::spam:
     case ByzantineKind::false_fire:
-    case ByzantineKind::false_arrival: break;
+    case ByzantineKind::false_arrival:
+    case ByzantineKind::false_countdown: break;
     }
+}
+
+void Adversary::countdown(sync::Countdown& say, Deeds& deeds) const
+{
+    if (m_kind != ByzantineKind::false_countdown)
+        return;
+    say.steps = 0;
+    deeds.emplace_back("false_countdown", 1);
 }
 
 } // namespace swarm::byzantine

@@ -19,6 +19,12 @@
 //                not in R_async, so it keeps searching. The defence: glbs.witnesses = 2, an
 //                arrival counts only with a neighbour's signed range-and-bearing attestation
 //                that it is at the fire.
+// A lie in a signed message of its own:
+//   false_countdown  a member of R_sync under the local trigger that says, signed, that the shot
+//                is now (a count of 0) from its first countdown on, to make the others shoot
+//                before every extinguisher holds the ready block. The defence (node/trigger): a
+//                count only from a member of R_sync, only once the receiver's own gate is open,
+//                and never more than one slow hop below its own gate's count.
 #include "common/robot_io.hpp"
 #include "config/scenario.hpp"
 #include "node/chain/genesis.hpp"
@@ -52,6 +58,8 @@ public:
     /// (without it, its honest controller went to the fire anyway and shot there, and the lie
     /// only moved it up the arrival order).
     void mislead(controller::GlbsView& view) const;
+    /// What the robot's trigger says to its neighbours, before the node signs it.
+    void countdown(sync::Countdown& say, Deeds& deeds) const;
     /// After the node's step: rewrites its outbox. `neighbours` are the peers of this tick,
     /// sorted; `report` says which blocks the node sealed. Added messages take sequence numbers
     /// from a range of their own, above any an honest node reaches.

@@ -191,12 +191,15 @@ swarm_msgs::ChainMessage to_msg(const sync::ChainMessage& m)
                 swarm_msgs::CountdownMsg c;
                 c.fire(p.fire);
                 c.ready_block(p.ready_block);
-                for (const auto& a : p.holders) {
-                    swarm_msgs::AddressMsg am;
-                    am.value(a);
-                    c.holders().push_back(am);
+                for (const auto& h : p.holders) {
+                    swarm_msgs::HoldingMsg hm;
+                    hm.holder(h.holder);
+                    hm.signature(h.signature);
+                    c.holders().push_back(hm);
                 }
                 c.steps(p.steps ? static_cast<std::int32_t>(*p.steps) : -1);
+                c.signer(p.signer);
+                c.signature(p.signature);
                 msg.countdowns().push_back(std::move(c));
             }
         },
@@ -275,9 +278,9 @@ Result<sync::ChainMessage, WireError> from_msg(const swarm_msgs::ChainMessage& m
             return WireError::oversized;
         if (c.steps() < -1)
             return WireError::bad_steps;
-        sync::Countdown countdown{c.fire(), c.ready_block(), {}, std::nullopt};
-        for (const auto& a : c.holders())
-            countdown.holders.push_back(a.value());
+        sync::Countdown countdown{c.fire(), c.ready_block(), {}, std::nullopt, c.signer(), c.signature()};
+        for (const auto& h : c.holders())
+            countdown.holders.push_back({h.holder(), h.signature()});
         if (c.steps() >= 0)
             countdown.steps = static_cast<std::uint32_t>(c.steps());
         m.payload = std::move(countdown);

@@ -65,7 +65,7 @@ std::size_t encoded_size(const sync::ChainMessage& message)
                                       return chain::attestation_payload(0, p.attestation).size() +
                                              p.attestation.signature.size();
                                   else if constexpr (std::is_same_v<P, sync::Countdown>)
-                                      return 4 + hash_bytes + 4 + 20 * p.holders.size() + 4;
+                                      return 4 + hash_bytes + 4 + (20 + 64) * p.holders.size() + 4 + 20 + 64;
                                   else {
                                       std::size_t bytes = 4;
                                       for (const auto& b : p.blocks)

@@ -43,6 +43,10 @@ inline constexpr std::string_view trigger_ms = "trigger_ms";
 /// null), with state_ms, the timestamp of the ready block that first brought it: Δt counts from it.
 inline constexpr std::string_view ready_state = "ready_state";
 inline constexpr std::string_view state_ms = "state_ms";
+/// The local trigger's countdowns it would not take: {outsider, too_low} (node/trigger).
+inline constexpr std::string_view countdown_refused = "countdown_refused";
+inline constexpr std::string_view outsider = "outsider";
+inline constexpr std::string_view too_low = "too_low";
 inline constexpr std::string_view behaviour = "behaviour";
 inline constexpr std::string_view water = "water";
 

@@ -125,6 +125,12 @@ std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepRep
         w.key(f::behaviour).value(to_string(*robot.behaviour));
     if (robot.water)
         w.key(f::water).value(*robot.water ? "on" : "off");
+    if (!robot.countdowns_refused.empty()) {
+        w.key(f::countdown_refused).begin_object();
+        w.key(f::outsider).value(robot.countdowns_refused.outsider);
+        w.key(f::too_low).value(robot.countdowns_refused.too_low);
+        w.end_object();
+    }
     if (!robot.byzantine.empty()) {
         w.key(f::byzantine).begin_object();
         for (const auto& [deed, count] : robot.byzantine)

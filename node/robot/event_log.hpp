@@ -3,6 +3,7 @@
 // function of the step's report, so the multi-process run and swarm-sim write the same bytes.
 #include "node/net/delivery.hpp"
 #include "node/sync/sync_node.hpp"
+#include "node/trigger/trigger.hpp"
 
 #include <optional>
 #include <string>
@@ -31,12 +32,14 @@ struct RobotEvents {
     std::optional<Behaviour> behaviour; ///< the behaviour, when it changed
     std::optional<bool> water;          ///< the water, when it changed
     net::DeliveryReport network;        ///< incoming messages the network lost
+    /// The local trigger's countdowns of the tick it would not take, by why (issue 23).
+    trigger::Refused countdowns_refused;
     /// A Byzantine robot's deeds of the tick, by name (node/byzantine/adversary.hpp).
     std::vector<std::pair<std::string, std::uint64_t>> byzantine;
     bool empty() const
     {
         return network.empty() && requests.empty() && glbs.empty() && glbs_lost.empty() && !switch_block &&
-               !ready_block && !ready_state && !behaviour && !water && byzantine.empty();
+               !ready_block && !ready_state && !behaviour && !water && byzantine.empty() && countdowns_refused.empty();
     }
 };
 

@@ -234,11 +234,14 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     out.outbox = m_chain.step(sensors.tick, now, neighbours, std::move(inbox), report);
     for (auto& adversary : m_adversaries)
         adversary.after_step(m_chain, sensors.tick, now, neighbours, report, out.outbox, events.byzantine);
-    const auto shot =
-        m_trigger.step(m_chain.tree(), m_clock ? m_clock->seconds(world_s) : world_s, m_chain.countdowns());
-    if (shot.say)
+    auto shot = m_trigger.step(m_chain.tree(), m_clock ? m_clock->seconds(world_s) : world_s, m_chain.countdowns());
+    if (shot.say) {
+        for (auto& adversary : m_adversaries)
+            adversary.countdown(*shot.say, events.byzantine);
         for (auto& m : m_chain.tell_neighbours(*shot.say))
             out.outbox.push_back(std::move(m));
+    }
+    events.countdowns_refused = shot.refused;
     report.messages_out = out.outbox.size();
 
     auto view = glbs_view(m_chain.tree().head_state(), m_chain.address());

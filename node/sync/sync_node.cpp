@@ -45,11 +45,10 @@ chain::Bytes content(const Payload& payload)
                 static_assert(std::is_same_v<P, Countdown>);
                 out.u32(p.fire);
                 out.fixed(p.ready_block);
-                out.count(p.holders.size());
-                for (const auto& a : p.holders)
-                    out.fixed(a);
-                out.u8(p.steps ? 1 : 0);
-                out.u32(p.steps.value_or(0));
+                out.bytes(countdown_payload(0, p));
+                out.fixed(p.signature);
+                for (const auto& h : p.holders)
+                    out.fixed(h.signature);
             }
         },
         payload);
@@ -69,6 +68,7 @@ std::string_view to_string(DropReason r)
     case DropReason::invalid_transaction: return "invalid_transaction";
     case DropReason::unsolicited: return "unsolicited";
     case DropReason::invalid_attestation: return "invalid_attestation";
+    case DropReason::invalid_countdown: return "invalid_countdown";
     }
     return "unknown";
 }
@@ -198,6 +198,8 @@ void SyncNode::receive(const std::vector<ChainMessage>& inbox, StepReport& repor
                     on_attestation_request(from, p);
                 else if constexpr (std::is_same_v<P, AttestationAnswer>)
                     on_attestation(from, p.attestation, report);
+                else if (!verify(p, m_genesis))
+                    report.dropped.push_back({from, DropReason::invalid_countdown, {}});
                 else
                     m_countdowns.emplace_back(from, p); // the trigger's to judge (RobotNode)
             },
@@ -211,6 +213,12 @@ std::vector<ChainMessage> SyncNode::tell_neighbours(const Payload& payload)
     for (const RobotId n : m_neighbours)
         out.push_back(ChainMessage{m_self, n, m_tick, m_seq++, payload});
     return out;
+}
+
+std::vector<ChainMessage> SyncNode::tell_neighbours(Countdown countdown)
+{
+    sign(countdown, m_genesis.chain_id, m_key);
+    return tell_neighbours(Payload{std::move(countdown)});
 }
 
 chain::Transaction SyncNode::submit(const chain::Call& call)

@@ -43,6 +43,7 @@ enum class DropReason {
     invalid_transaction, ///< refused by the context-free transaction check
     unsolicited,         ///< a Blocks or attestation answer nobody asked this peer for
     invalid_attestation, ///< an attestation answer not signed by a sealer, or not about this node
+    invalid_countdown,   ///< a countdown whose signer or a holder is no sealer, or whose signature fails
 };
 std::string_view to_string(DropReason r);
 
@@ -136,6 +137,8 @@ public:
     /// `payload` to every neighbour of the last step(), sent during its tick after step()'s own
     /// messages (its seqs follow theirs).
     std::vector<ChainMessage> tell_neighbours(const Payload& payload);
+    /// A countdown, signed as this node's (its own holding, then the whole).
+    std::vector<ChainMessage> tell_neighbours(Countdown countdown);
 
     const chain::BlockTree& tree() const { return m_tree; }
     const chain::TxPool& pool() const { return m_pool; }

@@ -17,6 +17,7 @@ Params params_for(const chain::ContractParams& contract, Tick min_transit, Tick 
     // one of which is said every step, has time to correct a slow one (docs/triggers.md).
     // Bounded so that a count fits the wire's int32 whatever the model says.
     p.horizon_steps = std::min<Tick>(3 * std::max<Tick>(1, max_transit), 1'000'000);
+    p.slack_steps = std::min<Tick>(std::max<Tick>(1, max_transit), p.horizon_steps);
     return p;
 }
 
@@ -50,6 +51,7 @@ Step Trigger::step(const chain::BlockTree& head, double clock_s,
     if (!ready || !m_ready || ready->block != m_ready->block) {
         m_due.reset();
         m_holders.clear();
+        m_gate.reset();
         m_count.reset();
         m_steps_at_zero = 0;
     }
@@ -85,41 +87,68 @@ Step Trigger::local(const Ready& ready, const std::vector<std::pair<RobotId, syn
 {
     // The robots at the fire agree among themselves; a robot elsewhere whose head is ready has
     // nothing to add and would only load its links.
-    if (std::find(ready.r_sync.begin(), ready.r_sync.end(), m_self) == ready.r_sync.end())
+    const auto in = [](const std::vector<chain::Address>& list, const chain::Address& a) {
+        return std::find(list.begin(), list.end(), a) != list.end();
+    };
+    if (!in(ready.r_sync, m_self))
         return Step{};
     const auto& shooters = ready.extinguishers;
-    const auto is_shooter = [&](const chain::Address& a) {
-        return std::find(shooters.begin(), shooters.end(), a) != shooters.end();
-    };
+    Step out;
     if (m_count && *m_count > 0)
         --*m_count; // a step passed
     else if (m_count)
         ++m_steps_at_zero;
     // Only extinguishers are worth naming: the gate waits for them alone, and a message stays
-    // R_est addresses long whatever a neighbour claims.
-    if (is_shooter(m_self))
-        m_holders.insert(m_self);
+    // R_est holdings long whatever a neighbour claims. Each holding is its holder's own signed
+    // word (the sync node checked it), so nobody opens a gate by naming others.
+    if (in(shooters, m_self))
+        m_holders.try_emplace(m_self); // signed by the node on the way out
+    std::vector<std::uint32_t> counts;
     for (const auto& [from, c] : heard) {
         if (c.fire != ready.fire || c.ready_block != ready.block)
             continue; // another fork's countdown: its robots have not agreed on this block
-        for (const auto& a : c.holders)
-            if (is_shooter(a))
-                m_holders.insert(a);
+        if (!in(ready.r_sync, c.signer)) {
+            ++out.refused.outsider; // only the robots at the fire have a say
+            continue;
+        }
+        for (const auto& h : c.holders)
+            if (in(shooters, h.holder) && h.holder != m_self)
+                m_holders.try_emplace(h.holder, h.signature);
         if (c.steps) {
             // Said one nominal hop ago: now that many steps fewer are left.
-            const auto now = *c.steps > m_params.hop_steps ? *c.steps - static_cast<std::uint32_t>(m_params.hop_steps)
-                                                           : std::uint32_t{0};
-            m_count = m_count ? std::min(*m_count, now) : now;
+            counts.push_back(*c.steps > m_params.hop_steps ? *c.steps - static_cast<std::uint32_t>(m_params.hop_steps)
+                                                           : std::uint32_t{0});
         }
     }
-    if (!m_count && m_holders.size() == shooters.size())
+    if (!m_gate && m_holders.size() == shooters.size()) {
+        m_gate = m_step;
         m_count = static_cast<std::uint32_t>(m_params.horizon_steps);
-    Step out;
+    }
+    // A count is taken only once this robot's own gate is open, and never more than one slow
+    // hop below what its own gate says: an honest member's gate opens at most that much earlier.
+    // So a member of R_sync that lies (false_countdown) moves nobody's shot by more than the
+    // slack, and none before every extinguisher signed that it holds the block.
+    for (const auto count : counts) {
+        if (!m_gate)
+            break; // its holdings come with the counts: the gate opens once they are all here
+        // Signed: the count a gate gives reaches 0, and the slack goes below it.
+        const auto since_gate = static_cast<std::int64_t>(m_step - *m_gate);
+        const auto natural = std::max<std::int64_t>(0, static_cast<std::int64_t>(m_params.horizon_steps) - since_gate);
+        if (static_cast<std::int64_t>(count) < natural - static_cast<std::int64_t>(m_params.slack_steps)) {
+            ++out.refused.too_low;
+            continue;
+        }
+        m_count = std::min(*m_count, count);
+    }
     out.shoot = m_count && *m_count == 0;
     out.countdown = m_count;
     // A horizon after its shot, whoever could still hear the go has.
-    if (m_steps_at_zero <= m_params.horizon_steps)
-        out.say = sync::Countdown{ready.fire, ready.block, {m_holders.begin(), m_holders.end()}, m_count};
+    if (m_steps_at_zero <= m_params.horizon_steps) {
+        sync::Countdown say{ready.fire, ready.block, {}, m_count};
+        for (const auto& [holder, signature] : m_holders)
+            say.holders.push_back({holder, signature});
+        out.say = std::move(say);
+    }
     return out;
 }
 

@@ -10,9 +10,12 @@
 //                A sealer holds its own block at once, its neighbours one transit later, so the
 //                sealer waits one nominal transit (hop_steps) before it shoots.
 //   local        a gated min-countdown flood among R_sync. A member whose head is ready says, every
-//                step, which extinguishers it knows to hold the ready block. Once that set holds every extinguisher,
-//                it starts a countdown of horizon_steps; a neighbour's countdown c, heard one
-//                hop later, counts as c − hop_steps; each robot keeps the least and shoots at 0.
+//                step, the signed holdings of the ready block it has of the extinguishers. Once it
+//                has every extinguisher's, its gate opens: it starts a countdown of horizon_steps;
+//                a neighbour's countdown c, heard one hop later, counts as c − hop_steps; each
+//                robot keeps the least and shoots at 0. It takes a count only from a signed member
+//                of its R_sync, only once its own gate is open, and never more than slack_steps
+//                below its own gate's count (issue 23).
 //                The wait is the swarm's own sync delay, not a Δt: the countdown starts only once
 //                every extinguisher is known to hold the block. Robots that hear each other over
 //                hops of nominal transit shoot in one step; a slower hop delays only until a copy
@@ -24,8 +27,8 @@
 #include "node/sync/messages.hpp"
 #include "node/trigger/ready_hold.hpp"
 
+#include <map>
 #include <optional>
-#include <set>
 #include <utility>
 #include <vector>
 
@@ -45,6 +48,9 @@ struct Params {
     /// local: the countdown's start. Long enough for the go to cross the robots at the fire and
     /// for a copy at nominal transit to arrive.
     Tick horizon_steps = 3;
+    /// local: the most a member's gate may open before this robot's, the slowest direct hop: a
+    /// count heard never takes this robot's more than this below what its own gate says.
+    Tick slack_steps = 1;
     /// block: wait on the head's ready block (the paper); state: on the ready state it decided,
     /// through reorgs (ready_hold.hpp). A countdown then names the state's digest as its block.
     chain::ReadyOn ready_on = chain::ReadyOn::block;
@@ -55,10 +61,18 @@ struct Params {
 /// is between `min_transit` and `max_transit` steps.
 Params params_for(const chain::ContractParams& contract, Tick min_transit, Tick max_transit);
 
+/// local: countdowns heard for this robot's ready block that it would not take (issue 23).
+struct Refused {
+    std::uint32_t outsider = 0; ///< signed by a robot outside its R_sync
+    std::uint32_t too_low = 0;  ///< a count below what its own gate and one slow hop allow
+    bool empty() const { return outsider == 0 && too_low == 0; }
+};
+
 struct Step {
     bool shoot = false;                       ///< the S-GLBS is on for this robot
-    std::optional<sync::Countdown> say{};     ///< local: to every neighbour during this step
+    std::optional<sync::Countdown> say{};     ///< local: to every neighbour during this step (signed on the way out)
     std::optional<std::uint32_t> countdown{}; ///< local: the steps left, once counting
+    Refused refused{};
 };
 
 class Trigger {
@@ -96,7 +110,9 @@ private:
     // chain_paced
     std::optional<Tick> m_due; ///< the step to shoot at, once the head held block ready + k
     // local
-    std::set<chain::Address> m_holders;   ///< known to hold m_ready's block
+    std::map<chain::Address, chain::Signature>
+        m_holders;                        ///< extinguishers whose signed holding of m_ready's block it has
+    std::optional<Tick> m_gate;           ///< the step its own gate opened
     std::optional<std::uint32_t> m_count; ///< steps left, once counting
     Tick m_steps_at_zero = 0;             ///< steps since the count reached 0
 };

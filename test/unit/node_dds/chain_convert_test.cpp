@@ -54,9 +54,14 @@ TEST(ChainConvert, EveryPayloadRoundTrips)
         sync::NewTransaction{signed_tx(ConfirmArrival{3, {some_attestation(), some_attestation()}})},
         sync::AttestationRequest{3, Address{7}},
         sync::AttestationAnswer{some_attestation()},
-        sync::Countdown{2, Hash{5}, {Address{1}, Address{4}}, std::nullopt},
-        sync::Countdown{2, Hash{5}, {}, 0u},
-        sync::Countdown{0, Hash{}, {Address{9}}, 2'147'483'647u},
+        sync::Countdown{2,
+                        Hash{5},
+                        {{Address{1}, Signature{3}}, {Address{4}, Signature{5}}},
+                        std::nullopt,
+                        Address{1},
+                        Signature{8}},
+        sync::Countdown{2, Hash{5}, {}, 0u, Address{2}, Signature{9}},
+        sync::Countdown{0, Hash{}, {{Address{9}, Signature{}}}, 2'147'483'647u},
     };
     for (const auto& p : payloads) {
         const auto m = message(p);

@@ -529,14 +529,43 @@ TEST(SyncNode, AnswersGetBlocksFromTheFirstCanonicalLocatorHashCappedByTheBatch)
     EXPECT_EQ(answers, (std::vector<std::vector<chain::BlockNumber>>{{5, 6}, {7, 8, 9}}));
 }
 
+TEST(SyncNode, AForgedCountdownIsDroppedWithAReasonAndTheNodeGoesOn)
+{
+    const auto genesis = swarm_genesis(4);
+    SyncNode node(genesis, 0, 4, robot_key(0), Rng(1, rng_stream::sealer_base));
+    StepReport report;
+    (void)node.step(0, 0, {1, 2}, {}, report);
+    Countdown honest{0, chain::Hash{3}, {{robot_key(1).address(), {}}}, 2u};
+    sign(honest, genesis.chain_id, robot_key(1));
+    Countdown lowered = honest; // a relay that lowers a signed count
+    lowered.steps = 0;
+    Countdown named = honest; // robot 2 names robot 1's holding without its signature
+    named.holders[0].signature = {};
+    sign(named, genesis.chain_id, robot_key(2)); // its own signature over the whole is good
+    Countdown outsider{0, chain::Hash{3}, {}, 0u};
+    sign(outsider, genesis.chain_id, outsider_key()); // no sealer of this swarm
+    StepReport r;
+    (void)node.step(1, 100, {1, 2},
+                    {ChainMessage{1, 0, 0, 0, lowered}, ChainMessage{2, 0, 0, 0, named},
+                     ChainMessage{2, 0, 0, 1, outsider}, ChainMessage{1, 0, 0, 1, honest}},
+                    r);
+    EXPECT_EQ(count_drops(r, DropReason::invalid_countdown, 1), 1u);
+    EXPECT_EQ(count_drops(r, DropReason::invalid_countdown, 2), 2u);
+    ASSERT_EQ(node.countdowns().size(), 1u);
+    EXPECT_EQ(node.countdowns()[0].second, honest);
+}
+
 TEST(SyncNode, CountdownsFromLinkedNeighboursAreHandedOnAsTheyCameAndToldToEveryNeighbourAfterTheStepsOwn)
 {
     const auto genesis = swarm_genesis(4);
     SyncNode node(genesis, 0, 4, robot_key(0), Rng(1, rng_stream::sealer_base));
     StepReport report;
     (void)node.step(0, 0, {1, 2}, {}, report);
-    const Countdown go{0, chain::Hash{3}, {}, 5u};
-    const Countdown wait{0, chain::Hash{3}, {}, std::nullopt};
+    // Signed by robots 2 and 1, with robot 1's holding (issue 23).
+    Countdown go{0, chain::Hash{3}, {}, 5u};
+    sign(go, genesis.chain_id, robot_key(2));
+    Countdown wait{0, chain::Hash{3}, {{robot_key(1).address(), {}}}, std::nullopt};
+    sign(wait, genesis.chain_id, robot_key(1));
     auto out =
         node.step(1, 100, {1, 2},
                   {ChainMessage{2, 0, 0, 0, go}, ChainMessage{1, 0, 0, 4, wait}, ChainMessage{3, 0, 0, 0, go}}, report);
@@ -544,7 +573,8 @@ TEST(SyncNode, CountdownsFromLinkedNeighboursAreHandedOnAsTheyCameAndToldToEvery
     EXPECT_EQ(node.countdowns()[0], (std::pair<RobotId, Countdown>{1, wait})) << "in (sender, seq) order";
     EXPECT_EQ(node.countdowns()[1], (std::pair<RobotId, Countdown>{2, go}));
     EXPECT_EQ(count_drops(report, DropReason::not_linked, 3), 1u);
-    const auto told = node.tell_neighbours(go);
+    const Countdown mine{0, chain::Hash{3}, {{node.address(), {}}}, 4u};
+    const auto told = node.tell_neighbours(mine);
     ASSERT_EQ(told.size(), 2u);
     std::uint32_t last = 0;
     for (const auto& m : out)
@@ -552,7 +582,10 @@ TEST(SyncNode, CountdownsFromLinkedNeighboursAreHandedOnAsTheyCameAndToldToEvery
     for (const auto& m : told) {
         EXPECT_GT(m.seq, last) << "after the step's own messages";
         EXPECT_EQ(m.tick, 1u);
-        EXPECT_EQ(m.payload, Payload{go});
+        const auto& said = std::get<Countdown>(m.payload);
+        EXPECT_EQ(said.signer, node.address()) << "signed as its own";
+        EXPECT_TRUE(verify(said, genesis)) << "its holding and the whole";
+        EXPECT_EQ(said.steps, mine.steps);
     }
     EXPECT_EQ(told[0].receiver, 1u);
     EXPECT_EQ(told[1].receiver, 2u);

@@ -181,9 +181,10 @@ TEST_F(Hold, TheLocalCountdownKeepsCountingThroughAReorgThatKeepsTheState)
     const auto shooters = lowest_four({0, 1, 2, 3, 4, 5});
     Trigger t(p, fixture.sealer(shooters[0]).address());
     // The others say they hold the state: the gate opens at once, the count starts at 3.
-    sync::Countdown others{0, digest(*ready_state_of(minority.head_state())), {}, std::nullopt};
+    sync::Countdown others{
+        0, digest(*ready_state_of(minority.head_state())), {}, std::nullopt, fixture.sealer(shooters[1]).address()};
     for (const auto r : shooters)
-        others.holders.push_back(fixture.sealer(r).address());
+        others.holders.push_back({fixture.sealer(r).address(), {}});
     const std::vector<std::pair<RobotId, sync::Countdown>> heard{{1, others}};
     EXPECT_EQ(t.step(minority, 0.0, heard).countdown, 3u);
     EXPECT_EQ(t.step(majority, 0.0, {}).countdown, 2u) << "not started over by the other block";

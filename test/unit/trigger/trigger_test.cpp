@@ -51,6 +51,15 @@ protected:
         return seal_next(t, arrivals);
     }
     const chain::Address& address(std::size_t sealer) const { return fixture.sealer(sealer).address(); }
+    /// Unsigned holdings of these sealers (the sync node checks signatures, not the trigger).
+    std::vector<sync::Holding> holdings(std::vector<std::size_t> sealers) const
+    {
+        std::vector<sync::Holding> out;
+        for (const auto s : sealers)
+            out.push_back({address(s), {}});
+        std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.holder < b.holder; });
+        return out;
+    }
 
     chain::test::ChainFixture fixture{7};
     BlockTree tree{fixture.genesis};
@@ -58,7 +67,8 @@ protected:
 
 Params with(chain::Trigger kind, std::uint32_t blocks = 1, Tick hop = 1, Tick horizon = 3)
 {
-    return Params{kind, blocks, hop, horizon};
+    // params_for: the horizon is three slowest hops, the slack one.
+    return Params{kind, blocks, hop, horizon, std::max<Tick>(1, horizon / 3)};
 }
 
 // --- the paper's trigger ---------------------------------------------------------------------
@@ -135,7 +145,7 @@ struct Swarm {
     Swarm(std::vector<Trigger> robots, std::vector<const BlockTree*> trees_, Tick hop_, Tick jitter_ = 0,
           double loss_ = 0.0, std::uint64_t seed = 1)
         : triggers(std::move(robots)), trees(std::move(trees_)), hop(hop_), jitter(jitter_), loss(loss_),
-          inflight(triggers.size()), shot(triggers.size()), rng(seed)
+          inflight(triggers.size()), shot(triggers.size()), counting_from(triggers.size()), rng(seed)
     {
     }
     void step()
@@ -153,11 +163,18 @@ struct Swarm {
                 }
             if (gone.count(r))
                 continue;
-            const auto out = triggers[r].step(*trees[r], 0.0, heard);
+            auto out = triggers[r].step(*trees[r], 0.0, heard);
+            refused.outsider += out.refused.outsider;
+            refused.too_low += out.refused.too_low;
             if (out.shoot && !shot[r])
                 shot[r] = now;
             if (!out.say)
                 continue;
+            out.say->signer = addresses[r]; // the sync node signs it (its signatures are checked there)
+            if (liars.count(r))
+                out.say->steps = 0; // false_countdown
+            if (out.say->steps && !counting_from[r])
+                counting_from[r] = now;
             for (RobotId q = 0; q < triggers.size(); ++q) {
                 const bool lost = rng.uniform01() < loss;
                 const Tick late =
@@ -189,6 +206,10 @@ struct Swarm {
     std::vector<std::vector<InFlight>> inflight;
     std::vector<std::optional<Tick>> shot;
     std::set<RobotId> gone;
+    std::set<RobotId> liars;                        ///< say 0 from their first countdown on
+    std::vector<chain::Address> addresses;          ///< robot r signs as addresses[r]
+    std::vector<std::optional<Tick>> counting_from; ///< the step each robot first said a count
+    Refused refused;
     Rng rng;
     Tick now = 0;
 };
@@ -210,7 +231,10 @@ protected:
             robots.emplace_back(with(chain::Trigger::local, 1, hop, horizon), address(i));
             trees.push_back(&tree);
         }
-        return Swarm(std::move(robots), std::move(trees), hop, jitter, loss, seed);
+        Swarm s(std::move(robots), std::move(trees), hop, jitter, loss, seed);
+        for (std::size_t i = 0; i < 6; ++i)
+            s.addresses.push_back(address(i));
+        return s;
     }
     const std::vector<RobotId> extinguishers{0, 1, 2, 3};
     BlockTree lagging{fixture.genesis};
@@ -299,34 +323,70 @@ TEST_F(Local, AMemberThatIsNoExtinguisherLeavingChangesNothing)
 TEST_F(Local, ACountdownForAnotherReadyBlockIsNotHeard)
 {
     Trigger t(with(chain::Trigger::local, 1, 1, 3), address(0));
-    sync::Countdown other{0, chain::Hash{}, {address(0), address(1), address(2), address(3)}, 0u};
+    sync::Countdown other{0, chain::Hash{}, holdings({0, 1, 2, 3}), 0u, address(1)};
     for (int k = 0; k < 10; ++k)
         EXPECT_FALSE(t.step(tree, 0.0, {{1, other}}).shoot) << k;
     auto said = t.step(tree, 0.0, {}).say;
     ASSERT_TRUE(said);
-    EXPECT_EQ(said->holders, std::vector<chain::Address>{address(0)}) << "only itself: nobody heard on its block";
+    EXPECT_EQ(said->holders, holdings({0})) << "only itself: nobody heard on its block";
     EXPECT_FALSE(said->steps);
 }
 
 TEST_F(Local, ARobotOutsideRSyncTakesNoPartAndAMemberFallsSilentAHorizonAfterItsShot)
 {
     Trigger outsider(with(chain::Trigger::local, 1, 1, 3), address(6)); // in R_async, not R_sync
-    sync::Countdown go{0, tree.head_hash(), {}, 0u};
     const auto ready = tree.canonical(ready_number);
     ASSERT_TRUE(ready);
-    go.ready_block = *ready;
+    // Robot 1's count of 1, said a hop ago with every extinguisher's holding: 0 left now.
+    const sync::Countdown go{0, *ready, holdings({0, 1, 2, 3}), 1u, address(1)};
     for (int k = 0; k < 5; ++k) {
         const auto out = outsider.step(tree, 0.0, {{1, go}});
         EXPECT_FALSE(out.say) << k;
         EXPECT_FALSE(out.shoot) << k;
     }
     Trigger member(with(chain::Trigger::local, 1, 1, 3), address(0));
-    EXPECT_TRUE(member.step(tree, 0.0, {{1, go}}).shoot) << "a go heard at 0 is due now";
+    const auto first = member.step(tree, 0.0, {{1, go}});
+    EXPECT_EQ(first.countdown, 3u) << "its gate opened now: a count of 0 is more than one slow hop below its 3";
+    EXPECT_EQ(first.refused.too_low, 1u);
+    EXPECT_EQ(member.step(tree, 0.0, {{1, {0, *ready, {}, 2u, address(1)}}}).countdown, 1u) << "2 - 1 is in reach";
+    EXPECT_TRUE(member.step(tree, 0.0, {}).shoot);
     for (int k = 0; k < 3; ++k)
         EXPECT_TRUE(member.step(tree, 0.0, {}).say) << "stragglers may still hear it: " << k;
     const auto late = member.step(tree, 0.0, {});
     EXPECT_TRUE(late.shoot);
     EXPECT_FALSE(late.say) << "a horizon after its shot, nothing left to tell";
+}
+
+TEST_F(Local, ACountdownSignedByARobotOutsideRSyncIsRefusedAndOpensNoGate)
+{
+    Trigger member(with(chain::Trigger::local, 1, 1, 3), address(0));
+    const auto ready = tree.canonical(ready_number);
+    const sync::Countdown forged{0, *ready, holdings({0, 1, 2, 3}), 0u, address(6)};
+    for (int k = 0; k < 5; ++k) {
+        const auto out = member.step(tree, 0.0, {{6, forged}});
+        EXPECT_FALSE(out.shoot) << k;
+        EXPECT_FALSE(out.countdown) << "the outsider's holdings do not count either: " << k;
+        EXPECT_EQ(out.refused.outsider, 1u) << k;
+    }
+}
+
+TEST_F(Local, ASignedLieOfAMemberMovesNoShotBeforeTheGateNorMoreThanOneSlowHop)
+{
+    // Robot 4 is in R_sync, no extinguisher, and says 0 from its first countdown on
+    // (false_countdown). Without the rule the others took it at once: robots whose gate was
+    // still shut shot on hearing it, before every extinguisher held the block.
+    auto honest = swarm(1, 6);
+    honest.run(30);
+    auto lied = swarm(1, 6);
+    lied.liars.insert(4);
+    lied.run(30);
+    const auto shots = lied.shots(extinguishers);
+    ASSERT_EQ(shots.size(), 1u) << "the extinguishers still shoot together";
+    ASSERT_TRUE(*shots.begin());
+    const auto on_time = **honest.shots(extinguishers).begin();
+    EXPECT_LE(on_time - **shots.begin(), 2u) << "at most one slow hop (2 steps) early";
+    EXPECT_GT(lied.refused.too_low, 0u);
+    EXPECT_EQ(honest.refused.too_low, 0u) << "honest counts are never refused";
 }
 
 TEST(TriggerParams, TheHopsComeFromTheNetworkModelAndTheKFromTheContract)
