@@ -27,11 +27,13 @@ sync::SyncParams sync_params(const ScenarioConfig& config)
 /// or two, which is all a robot can assume of it.
 trigger::Params trigger_params(const ScenarioConfig& config, const chain::ContractParams& contract)
 {
-    if (config.clock.mode != ClockMode::lockstep)
-        return trigger::params_for(contract, 1, 2);
     const auto [least, most] =
-        net::Delivery::transit_ticks(config.comm, config.clock.tick, contract.trigger == chain::Trigger::local);
-    return trigger::params_for(contract, least, most);
+        config.clock.mode != ClockMode::lockstep
+            ? std::pair<Tick, Tick>{1, 2}
+            : net::Delivery::transit_ticks(config.comm, config.clock.tick, contract.trigger == chain::Trigger::local);
+    auto p = trigger::params_for(contract, least, most);
+    p.period_ms = static_cast<chain::TimestampMs>(std::llround(config.chain.period * 1000.0));
+    return p;
 }
 
 } // namespace

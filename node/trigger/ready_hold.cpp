@@ -65,23 +65,28 @@ bool ReadyHold::contradicts(const chain::ChainState& head, const ReadyState& sta
     return false;
 }
 
-chain::TimestampMs ReadyHold::first_seen(const chain::Hash& d, chain::TimestampMs ts)
+chain::TimestampMs ReadyHold::since(const chain::Hash& d, chain::TimestampMs ts, chain::TimestampMs now_ms)
 {
-    for (const auto& [seen, at] : m_seen)
-        if (seen == d)
-            return at;
-    m_seen.emplace_back(d, ts);
+    for (auto& seen : m_seen)
+        if (seen.digest == d) {
+            const bool sibling =
+                ts < seen.since_ms && seen.since_ms - ts <= m_sibling_ms && now_ms <= seen.first_ms + m_sibling_ms;
+            if (sibling)
+                seen.since_ms = ts;
+            return seen.since_ms;
+        }
+    m_seen.push_back({d, ts, now_ms});
     return ts;
 }
 
-const std::optional<ReadyHold::Held>& ReadyHold::step(const chain::BlockTree& head)
+const std::optional<ReadyHold::Held>& ReadyHold::step(const chain::BlockTree& head, chain::TimestampMs now_ms)
 {
     const auto& state = head.head_state();
     if (auto ready = ready_state_of(state)) {
         const auto fire = state.contract().fire(ready->fire);
         Held now;
         now.digest = digest(*ready);
-        now.since_ms = first_seen(now.digest, fire->ready->timestamp_ms);
+        now.since_ms = since(now.digest, fire->ready->timestamp_ms, now_ms);
         now.number = fire->ready->number;
         now.state = std::move(*ready);
         m_held = std::move(now);

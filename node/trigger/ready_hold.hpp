@@ -13,10 +13,17 @@
 //     members of the state's R_sync, its R_async, once switched, holds them, and its fire is the
 //     same): the arrivals wait in the pool to be sealed again;
 // it follows a head ready with another state, and lets go of a head that contradicts it.
-// The wait is timed from the ready block that first brought the state to this robot, and a later
-// block of the same state, earlier or later, never moves it: a timer moved back mid-wait fires at
-// once, at the reorg's tick, which differs from robot to robot (seed 15 of the default scenario
-// split so when the majority's earlier block of the fire group's state arrived 17 s into the wait).
+// The wait is timed from the ready block that first brought the state to this robot, moved to
+// an earlier block of the same state only when that one is at most a block period earlier and
+// comes within a block period of the first (a sibling that fork choice resolves within a hop):
+//   - two sibling blocks of one height then time every robot's wait alike (a7-d2-r07 of the geth
+//     sweep split 0.5 s when each robot kept the sibling it saw first: 96 runs failed at
+//     Δt = 30 s instead of 23);
+//   - an earlier block that comes later, mid-wait (the majority's, after the fire group's),
+//     would move the timer back past now and fire it at once, at each robot's own reorg tick
+//     (seeds 5 and 15 of the default scenario split so, 11 s and 17 s into the wait).
+// Both rules read only the head and the robot's clock, never Δt: the metrics replay every Δt
+// from the times the node logs (state_ms).
 //
 // Pure: the robot's head in, the held state out, once per control step.
 #include "node/chain/block_tree.hpp"
@@ -43,6 +50,10 @@ chain::Hash digest(const ReadyState& state);
 
 class ReadyHold {
 public:
+    /// `sibling_ms`: a block of the held state at most this much earlier, seen at most this long
+    /// after the first, moves the wait (the chain's block period).
+    explicit ReadyHold(chain::TimestampMs sibling_ms = 2000) : m_sibling_ms(sibling_ms) {}
+
     struct Held {
         ReadyState state;
         chain::Hash digest{};
@@ -51,8 +62,8 @@ public:
         friend bool operator==(const Held&, const Held&) = default;
     };
 
-    /// One step: what the robot holds after seeing `head`.
-    const std::optional<Held>& step(const chain::BlockTree& head);
+    /// One step: what the robot holds after seeing `head` when its own clock reads `now_ms`.
+    const std::optional<Held>& step(const chain::BlockTree& head, chain::TimestampMs now_ms);
     const std::optional<Held>& held() const { return m_held; }
 
     /// True iff `head` (not ready, or ready with another state) says something `state` cannot
@@ -60,11 +71,16 @@ public:
     static bool contradicts(const chain::ChainState& head, const ReadyState& state);
 
 private:
-    chain::TimestampMs first_seen(const chain::Hash& digest, chain::TimestampMs ts);
+    chain::TimestampMs since(const chain::Hash& digest, chain::TimestampMs ts, chain::TimestampMs now_ms);
 
+    struct Seen {
+        chain::Hash digest{};
+        chain::TimestampMs since_ms = 0; ///< what the wait is timed from
+        chain::TimestampMs first_ms = 0; ///< the robot's clock when it first held the state
+    };
+    chain::TimestampMs m_sibling_ms;
     std::optional<Held> m_held;
-    /// Every state seen ready, with the timestamp of the block that first brought it; a handful per run.
-    std::vector<std::pair<chain::Hash, chain::TimestampMs>> m_seen;
+    std::vector<Seen> m_seen; ///< every state seen ready: a handful per run
 };
 
 } // namespace swarm::trigger

@@ -1,6 +1,7 @@
 #include "node/trigger/trigger.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace swarm::trigger {
 
@@ -21,12 +22,13 @@ Params params_for(const chain::ContractParams& contract, Tick min_transit, Tick 
     return p;
 }
 
-Trigger::Trigger(Params params, chain::Address self) : m_params(params), m_self(self) {}
+Trigger::Trigger(Params params, chain::Address self) : m_params(params), m_self(self), m_hold(params.period_ms) {}
 
-std::optional<Trigger::Ready> Trigger::ready_of(const chain::BlockTree& head)
+std::optional<Trigger::Ready> Trigger::ready_of(const chain::BlockTree& head, double clock_s)
 {
     if (m_params.ready_on == chain::ReadyOn::state) {
-        const auto& held = m_hold.step(head);
+        const auto& held =
+            m_hold.step(head, static_cast<chain::TimestampMs>(std::llround(std::max(0.0, clock_s) * 1000.0)));
         if (!held)
             return std::nullopt;
         return Ready{
@@ -46,7 +48,7 @@ Step Trigger::step(const chain::BlockTree& head, double clock_s,
                    const std::vector<std::pair<RobotId, sync::Countdown>>& heard)
 {
     ++m_step;
-    auto ready = ready_of(head);
+    auto ready = ready_of(head, clock_s);
     // A head with another ready block (a reorg) starts the protocol over for that block.
     if (!ready || !m_ready || ready->block != m_ready->block) {
         m_due.reset();

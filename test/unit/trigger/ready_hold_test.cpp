@@ -19,12 +19,14 @@ class Hold : public ::testing::Test {
 protected:
     Hold() { fixture.genesis.contract.ready_on = chain::ReadyOn::state; }
 
-    chain::Hash seal_next(BlockTree& t, std::vector<chain::Transaction> txs = {}, std::size_t sealer = 99)
+    /// The next block, in turn, at 2 s × its number (+ `late_ms`, then by sealer `sealer`).
+    chain::Hash seal_next(BlockTree& t, std::vector<chain::Transaction> txs = {}, chain::TimestampMs late_ms = 0,
+                          std::size_t sealer = 6)
     {
         const chain::BlockNumber n = t.height() + 1;
-        const auto who = sealer == 99 ? fixture.in_turn_for(n) : sealer;
-        const auto block = fixture.child(t, t.head_hash(), who, n * period_ms, std::move(txs));
-        EXPECT_EQ(t.add(block, n * period_ms).status, chain::AddStatus::accepted);
+        const auto who = late_ms == 0 ? fixture.in_turn_for(n) : sealer;
+        const auto block = fixture.child(t, t.head_hash(), who, n * period_ms + late_ms, std::move(txs));
+        EXPECT_EQ(t.add(block, n * period_ms + late_ms).status, chain::AddStatus::accepted);
         return chain::block_hash(block);
     }
     BlockTree switched()
@@ -37,18 +39,19 @@ protected:
         return t;
     }
     /// Arrivals of `robots`, in that order, in the next block.
-    void arrive(BlockTree& t, const std::vector<std::size_t>& robots)
+    void arrive(BlockTree& t, const std::vector<std::size_t>& robots, chain::TimestampMs late_ms = 0)
     {
         std::vector<chain::Transaction> txs;
         for (const auto r : robots)
             txs.push_back(fixture.tx(r, 1, chain::ConfirmArrival{0}));
-        seal_next(t, txs);
+        seal_next(t, txs, late_ms);
     }
     Trigger paper(chain::ReadyOn on, std::size_t robot) const
     {
         Params p;
         p.ready_on = on;
         p.imposed_delay_ms = delay_ms;
+        p.period_ms = period_ms;
         return Trigger(p, fixture.sealer(robot).address());
     }
     /// The lowest four addresses of sealers 0-5: the extinguishers under ready_on: state.
@@ -98,17 +101,44 @@ TEST_F(Hold, AReorgOntoAnotherBlockOfTheSameStateKeepsTheWaitAndItsStart)
     EXPECT_TRUE(state.step(majority, at_minority, {}).shoot) << "timed from the minority's block, which it saw first";
     EXPECT_EQ(state.held()->since_ms, 2 * period_ms);
 
-    // Nor does an earlier block of the state move a wait that started later: a timer moved back
-    // would fire at once, at the tick of each robot's own reorg.
+    // Nor does a block of the state more than a period earlier move a wait that started later:
+    // a timer moved back would fire at once, at the tick of each robot's own reorg.
+    BlockTree latest = switched();
+    seal_next(latest);
+    seal_next(latest);
+    arrive(latest, {0, 1, 2, 3, 4, 5}); // block 4, 8 s
     auto later_first = paper(chain::ReadyOn::state, robot);
-    EXPECT_FALSE(later_first.step(majority, 0.0, {}).shoot);
+    EXPECT_FALSE(later_first.step(latest, 0.0, {}).shoot);
     EXPECT_FALSE(later_first.step(minority, at_minority, {}).shoot);
-    EXPECT_EQ(later_first.held()->since_ms, 3 * period_ms);
+    EXPECT_EQ(later_first.held()->since_ms, 4 * period_ms);
 
     auto block = paper(chain::ReadyOn::block, robot);
     EXPECT_FALSE(block.step(minority, at_minority - 0.1, {}).shoot);
     EXPECT_FALSE(block.step(majority, at_minority, {}).shoot) << "the paper's wait starts over from 6 s";
     EXPECT_TRUE(block.step(majority, seconds(3 * period_ms + delay_ms), {}).shoot);
+}
+
+TEST_F(Hold, ASiblingOfTheSameStateSealedWithinAPeriodTimesEveryRobotsWaitAlike)
+{
+    // Two blocks at height 2 with the same arrivals, 4.0 s in turn and 4.5 s out of turn: a robot
+    // that saw the later sibling first moves its wait to the earlier one, as fork choice does,
+    // when it comes within a period.
+    BlockTree in_turn = switched(), out_of_turn = switched();
+    arrive(in_turn, {0, 1, 2, 3, 4, 5});
+    arrive(out_of_turn, {0, 1, 2, 3, 4, 5}, 500);
+    const auto robot = lowest_four({0, 1, 2, 3, 4, 5}).front();
+    auto saw_late = paper(chain::ReadyOn::state, robot);
+    saw_late.step(out_of_turn, 0.0, {});
+    EXPECT_EQ(saw_late.held()->since_ms, 2 * period_ms + 500);
+    saw_late.step(in_turn, 0.0, {});
+    EXPECT_EQ(saw_late.held()->since_ms, 2 * period_ms);
+    saw_late.step(out_of_turn, 0.0, {});
+    EXPECT_EQ(saw_late.held()->since_ms, 2 * period_ms) << "never moved later";
+    // The earlier sibling more than a period after the robot first held the state: mid-wait.
+    auto heard_late = paper(chain::ReadyOn::state, robot);
+    heard_late.step(out_of_turn, 10.0, {});
+    heard_late.step(in_turn, 12.1, {});
+    EXPECT_EQ(heard_late.held()->since_ms, 2 * period_ms + 500);
 }
 
 TEST_F(Hold, AHeadThatIsNotReadyButContradictsNothingKeepsTheState)
