@@ -70,5 +70,35 @@ TEST_F(ReadyOn, EveryRunThatNoReorgContradictedPutsTheFireOutAtEveryLargerDelayO
     EXPECT_LT(contradicted, 8) << "a property of no run is no property";
 }
 
+// A member of R_sync that signs its own lie (false_countdown: a count of 0 from its first
+// countdown on) under the local trigger. Robot 1 is in R_sync and no extinguisher in the default
+// scenario. The others refuse every count below what their own gate and one slow hop allow, so
+// no robot shoots before every extinguisher holds the ready state, and the shot moves by at most
+// one slow hop (one tick on geth): the world's one-tick window still sees two steps, a window of
+// one tick (fire.shot_window 0.1 s) one shot.
+TEST_F(ReadyOn, ASignedFalseCountdownMovesTheShotByAtMostOneHopAndIsRefusedBelowThat)
+{
+    const auto run_with = [&](const char* window, const char* name) {
+        const auto config =
+            scenario({"glbs.trigger=local", "glbs.ready_on=state", "clock.duration=150",
+                      std::string("fire.shot_window=") + window, "byzantine=[{robot: 1, kind: false_countdown}]"});
+        const auto dir = run_dir(name);
+        sim::run_sim(config, dir);
+        return std::pair{result_of(dir, config), dir};
+    };
+    const auto [strict, dir] = run_with("0", "strict");
+    EXPECT_NE(read_file(dir.event_log(1)).find(R"("false_countdown":1)"), std::string::npos) << "the liar lied";
+    std::string honest;
+    for (int id = 0; id < 21; ++id)
+        if (id != 1)
+            honest += read_file(dir.event_log(id));
+    EXPECT_NE(honest.find(R"("countdown_refused":{"outsider":0,"too_low":1})"), std::string::npos);
+    const auto& success = at(strict, "success");
+    EXPECT_EQ(at(success, "shooters").number, 4.0) << "only the extinguishers shoot";
+    EXPECT_LE(at(success, "shot_spread").number, 0.1 + 1e-9) << "one slow hop at most";
+    const auto [tolerant, _] = run_with("0.1", "tolerant");
+    EXPECT_TRUE(at(at(tolerant, "success"), "ground_truth").boolean);
+}
+
 } // namespace
 } // namespace swarm::run::test
