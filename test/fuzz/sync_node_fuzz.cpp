@@ -228,10 +228,20 @@ Payload some_payload(FuzzedDataProvider& in)
                     {},
                     std::nullopt};
         const auto n = in.ConsumeIntegralInRange<std::size_t>(0, 5);
-        for (std::size_t i = 0; i < n; ++i)
-            c.holders.push_back(keys()[in.ConsumeIntegralInRange<std::size_t>(0, keys().size() - 1)].address());
+        const auto any_key = [&]() -> const ch::KeyPair& {
+            return keys()[in.ConsumeIntegralInRange<std::size_t>(0, keys().size() - 1)];
+        };
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto& k = any_key();
+            c.holders.push_back(
+                {k.address(), k.sign(holding_payload(genesis().chain_id, c.fire, c.ready_block, k.address()))});
+        }
         if (in.ConsumeBool())
             c.steps = in.ConsumeIntegral<std::uint32_t>();
+        // Signed by any robot of the swarm (its own holding again), or forged after signing.
+        sign(c, genesis().chain_id, any_key());
+        if (in.ConsumeBool())
+            c.signature[in.ConsumeIntegralInRange<std::size_t>(0, c.signature.size() - 1)] ^= 1;
         return c;
     }
     case 5: return AttestationRequest{in.ConsumeIntegralInRange<ch::FireId>(0, 1), keys()[0].address()};
