@@ -56,6 +56,12 @@ for f in fig3 fig4; do
 done
 grep -q '## The paper' "$out/report.md" && grep -q '| A-GLBS time falls' "$out/report.md" \
     && pass "report.md" || fail "report.md lacks the findings"
+# Two repetitions a cell judge nothing; the runs not monotone in Δt are counted per cell and in all.
+grep -q 'Too few runs for a verdict: the smallest cell has 2 run(s)' "$out/report.md" \
+    && ! grep -qE '\| (yes|no|partly) \|$' "$out/report.md" \
+    && grep -qE '^\| all \|  \| 4 \| [0-4] \([0-9]+%\) \| [0-4]/[0-4] ' "$out/report.md" \
+    && pass "report.md: no verdict from 2 runs a cell; the runs not monotone in Δt" \
+    || fail "report.md gives verdicts on 2 runs a cell or lacks the monotony table"
 
 "$py" - "$out" <<'EOF' || fail "runs.csv"
 import csv, hashlib, sys
@@ -68,7 +74,8 @@ assert [r["robots"] for r in rows] == ["14", "14", "28", "28"], [r["robots"] for
 want = ["arena", "density", "robots", "rep", "seed", "clock.duration", "glbs.r_est", "comm.line_of_sight",
         "t_a1", "t_a2", "t_a3", "t_s1", "t_s2", "t_s3", "trigger", "a_glbs_time", "navigation_time",
         "dissemination_time", "s_glbs_time", "criterion", "ground_truth", "failure", "r_async",
-        "async_completed", "switch_completed", "sync_delay", "trigger_kind", "shot_spread", "shooters", "ticks_run", "sim_s", "wall_s"]
+        "async_completed", "switch_completed", "sync_delay", "trigger_kind", "shot_spread", "shooters",
+        "shot_on_final_chain", "contradicted", "ticks_run", "sim_s", "wall_s"]
 delays = [f"{2.0 + i / 10:.1f}" for i in range(281)]
 want += [f"ok_{d}" for d in delays] + [f"s_glbs_{d}" for d in delays]
 assert cols == want, [c for c in want if c not in cols] or [c for c in cols if c not in want]
