@@ -64,6 +64,7 @@ void write(JsonWriter& w, const swarm_msgs::TransactionMsg& t)
         .value(to_hex(t.signature()))
         .key("attestations");
     write(w, t.attestations());
+    w.key("at_ms").value(static_cast<std::int64_t>(t.at_ms()));
     w.end_object();
 }
 

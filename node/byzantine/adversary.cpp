@@ -65,8 +65,9 @@ std::vector<chain::Call> Adversary::claim_arrival(sync::SyncNode& node, Tick tic
     if (!fire || !fire->async_switched() || fire->sync_ready() || !contract.in_r_async(fire->id, m_key.address()) ||
         contract.has_arrived(fire->id, m_key.address()) || (m_claimed && tick < *m_claimed + claim_every))
         return {};
-    const chain::Call lie =
-        chain::ConfirmArrival{fire->id, node.attestations(fire->id, now > claim_every_ms ? now - claim_every_ms : 0)};
+    chain::ConfirmArrival lie{fire->id, node.attestations(fire->id, now > claim_every_ms ? now - claim_every_ms : 0)};
+    if (m_genesis.contract.ready_on == chain::ReadyOn::state)
+        lie.at_ms = now; // its own clock, as an honest arrival says
     (void)node.submit(lie);
     node.request_attestations(fire->id);
     m_claimed = tick;

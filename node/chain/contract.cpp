@@ -88,6 +88,7 @@ std::string_view to_string(CallError e)
     case CallError::already_ready: return "already_ready";
     case CallError::not_corroborated: return "not_corroborated";
     case CallError::not_attested: return "not_attested";
+    case CallError::arrival_time_out_of_range: return "arrival_time_out_of_range";
     }
     return "unknown";
 }
@@ -217,8 +218,15 @@ Result<std::vector<Event>, CallError> GlbsContract::arrive(const Address& from, 
         return CallError::already_ready;
     if (!attested(fire, call, block))
         return CallError::not_attested;
+    const bool timed = m_params.ready_on == ReadyOn::state;
+    // No lower bound: a reorg can seal the switch again after the robots arrived. A backdated
+    // time moves the wait's start only when it is R_sync's latest, so at most to the second latest.
+    if (timed && (!call.at_ms || *call.at_ms > block.timestamp_ms))
+        return CallError::arrival_time_out_of_range;
 
     fire.arrivals.push_back(from);
+    if (timed)
+        fire.arrived_ms.push_back(*call.at_ms);
     std::vector<Event> events{ArrivalConfirmed{id, from, count_of(fire.arrivals)}};
     if (count_of(fire.arrivals) >= m_params.r_sync()) {
         fire.ready = block;
@@ -292,6 +300,7 @@ std::optional<FireView> GlbsContract::fire(FireId id) const
     if (f->switched)
         v.r_async = f->confirmations;
     v.arrivals = f->arrivals;
+    v.arrived_ms = f->arrived_ms;
     v.ready = f->ready;
     if (f->ready) {
         v.r_sync = f->arrivals;
@@ -401,6 +410,9 @@ void GlbsContract::encode(Encoder& out) const
         encode_addresses(out, f.confirmations);
         encode_optional_stamp(out, f.switched);
         encode_addresses(out, f.arrivals);
+        if (m_params.ready_on == ReadyOn::state) // the paper's encoding stays, byte for byte
+            for (const TimestampMs t : f.arrived_ms)
+                out.u64(t);
         encode_optional_stamp(out, f.ready);
     }
 }

@@ -34,6 +34,8 @@ enum class CallError {
     /// an arrival with fewer than `witnesses` − 1 attestations that put the caller at the fire
     /// (within same_fire_radius_mm, at most attestation_max_age_ms before the block)
     not_attested,
+    /// ready_on: state: an arrival without its time, or timed after its own block: from the future
+    arrival_time_out_of_range,
 };
 std::string_view to_string(CallError e);
 
@@ -98,6 +100,7 @@ struct FireView {
     std::optional<BlockStamp> switched;         ///< the block that turned the A-GLBS switch on
     std::vector<Address> r_async;               ///< empty until switched
     std::vector<Address> arrivals;              ///< in order; equals r_sync once ready
+    std::vector<TimestampMs> arrived_ms;        ///< ready_on: state: each arrival's own time, in order
     std::optional<BlockStamp> ready;            ///< the block that made the S-GLBS ready
     std::vector<Address> r_sync;                ///< empty until ready
     std::vector<Address> extinguishers;         ///< the first r_est of r_sync; empty until ready
@@ -156,7 +159,8 @@ private:
         std::vector<Address> reporters;     // distinct, in order; the primary state only with witnesses > 1
         std::vector<Address> confirmations; // stops growing at r_async: then it is R_async
         std::optional<BlockStamp> switched;
-        std::vector<Address> arrivals; // stops growing at r_sync: then it is R_sync
+        std::vector<Address> arrivals;       // stops growing at r_sync: then it is R_sync
+        std::vector<TimestampMs> arrived_ms; // ready_on: state only, with arrivals
         std::optional<BlockStamp> ready;
         friend bool operator==(const Fire&, const Fire&) = default;
     };

@@ -61,7 +61,16 @@ void encode_unsigned(Encoder& out, const Transaction& tx)
         out.u8(static_cast<std::uint8_t>(CallTag::confirm_fire));
         out.u32(c->fire);
     } else if (const auto* a = std::get_if<ConfirmArrival>(&tx.call)) {
-        if (a->attestations.empty()) {
+        if (a->at_ms) {
+            out.u8(static_cast<std::uint8_t>(CallTag::timed_arrival));
+            out.u32(a->fire);
+            out.u64(*a->at_ms);
+            out.count(a->attestations.size());
+            for (const auto& att : a->attestations) {
+                encode_unsigned(out, att);
+                out.fixed(att.signature);
+            }
+        } else if (a->attestations.empty()) {
             out.u8(static_cast<std::uint8_t>(CallTag::confirm_arrival));
             out.u32(a->fire);
         } else {
@@ -124,6 +133,15 @@ Transaction decode_transaction(Decoder& in)
             in.fail(DecodeError::invalid_value);
             return tx;
         }
+        for (std::size_t i = 0; i < n && in.ok(); ++i)
+            a.attestations.push_back(decode_attestation(in));
+        tx.call = std::move(a);
+        break;
+    }
+    case static_cast<std::uint8_t>(CallTag::timed_arrival): {
+        ConfirmArrival a{in.u32(), {}};
+        a.at_ms = in.u64();
+        const auto n = in.count(max_attestations);
         for (std::size_t i = 0; i < n && in.ok(); ++i)
             a.attestations.push_back(decode_attestation(in));
         tx.call = std::move(a);

@@ -27,7 +27,14 @@ inline constexpr std::uint8_t transaction_format_version = 1;
 
 /// The call tags on the wire: the index of the alternative in Call.
 /// An arrival with attestations has a tag of its own, so that one without keeps the paper's bytes.
-enum class CallTag : std::uint8_t { report_fire = 0, confirm_fire = 1, confirm_arrival = 2, attested_arrival = 3 };
+/// A timed arrival (ready_on: state) has one too, with its attestations, if any, after the time.
+enum class CallTag : std::uint8_t {
+    report_fire = 0,
+    confirm_fire = 1,
+    confirm_arrival = 2,
+    attested_arrival = 3,
+    timed_arrival = 4,
+};
 
 /// At most this many attestations in one arrival (glbs.witnesses − 1 are needed).
 inline constexpr std::size_t max_attestations = 8;

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -55,6 +56,10 @@ struct ConfirmArrival {
     /// Neighbours' attestations that the caller is at the fire: none in the paper's protocol;
     /// witnesses − 1 of them, from distinct robots, with glbs.witnesses > 1.
     std::vector<Attestation> attestations{};
+    /// Under ready_on: state (issue 23): the caller's clock when it arrived, which every fork's
+    /// ready block carries alike; the latest of R_sync's is when the wait starts. None in the
+    /// paper's protocol.
+    std::optional<TimestampMs> at_ms{};
     friend bool operator==(const ConfirmArrival&, const ConfirmArrival&) = default;
 };
 using Call = std::variant<ReportFire, ConfirmFire, ConfirmArrival>;

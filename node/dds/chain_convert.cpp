@@ -37,6 +37,7 @@ Attestation from_msg(const swarm_msgs::AttestationMsg& m)
 swarm_msgs::TransactionMsg to_msg(const Transaction& tx)
 {
     swarm_msgs::TransactionMsg m;
+    m.at_ms(-1);
     put(m.from(), tx.from);
     m.nonce(tx.nonce);
     std::visit(
@@ -54,6 +55,8 @@ swarm_msgs::TransactionMsg to_msg(const Transaction& tx)
                 m.fire(call.fire);
                 for (const auto& a : call.attestations)
                     m.attestations().push_back(to_msg(a));
+                if (call.at_ms)
+                    m.at_ms(static_cast<std::int64_t>(*call.at_ms));
             }
         },
         tx.call);
@@ -66,6 +69,9 @@ Result<Call, WireError> call_of(const swarm_msgs::TransactionMsg& m)
     // Only an arrival carries attestations: others would be dropped here, unsigned, unseen.
     if (m.call() != 2 && !m.attestations().empty())
         return WireError::wrong_count;
+    // Only an arrival carries a time, and none is -1.
+    if ((m.call() != 2 && m.at_ms() != -1) || m.at_ms() < -1)
+        return WireError::bad_time;
     switch (m.call()) {
     case 0: return Call{ReportFire{Location{m.x_mm(), m.y_mm()}}};
     case 1: return Call{ConfirmFire{m.fire()}};
@@ -75,6 +81,8 @@ Result<Call, WireError> call_of(const swarm_msgs::TransactionMsg& m)
         ConfirmArrival a{m.fire(), {}};
         for (const auto& am : m.attestations())
             a.attestations.push_back(from_msg(am));
+        if (m.at_ms() >= 0)
+            a.at_ms = static_cast<chain::TimestampMs>(m.at_ms());
         return Call{std::move(a)};
     }
     default: return WireError::unknown_call;
@@ -139,6 +147,7 @@ std::string_view to_string(WireError e)
     case WireError::unknown_call: return "unknown_call";
     case WireError::oversized: return "oversized";
     case WireError::bad_steps: return "bad_steps";
+    case WireError::bad_time: return "bad_time";
     }
     return "unknown";
 }

@@ -31,9 +31,7 @@ trigger::Params trigger_params(const ScenarioConfig& config, const chain::Contra
         config.clock.mode != ClockMode::lockstep
             ? std::pair<Tick, Tick>{1, 2}
             : net::Delivery::transit_ticks(config.comm, config.clock.tick, contract.trigger == chain::Trigger::local);
-    auto p = trigger::params_for(contract, least, most);
-    p.period_ms = static_cast<chain::TimestampMs>(std::llround(config.chain.period * 1000.0));
-    return p;
+    return trigger::params_for(contract, least, most);
 }
 
 } // namespace
@@ -170,7 +168,7 @@ std::vector<std::string> new_facts(const controller::GlbsView& before, const con
 
 } // namespace
 
-void RobotNode::request(const controller::ChainRequest& r, RobotEvents& events)
+void RobotNode::request(const controller::ChainRequest& r, chain::TimestampMs now, RobotEvents& events)
 {
     if (r.kind == controller::ChainRequest::Kind::confirm_arrival && m_witnesses > 1) {
         m_arrival_wanted = r.fire;
@@ -178,9 +176,20 @@ void RobotNode::request(const controller::ChainRequest& r, RobotEvents& events)
         events.requests.emplace_back(values::ask_attestations);
         return;
     }
-    const chain::Call call = to_call(r);
+    chain::Call call = to_call(r);
+    if (auto* arrival = std::get_if<chain::ConfirmArrival>(&call))
+        arrival->at_ms = arrival_time(arrival->fire, now);
     m_chain.submit(call);
     note_request(call, events);
+}
+
+std::optional<chain::TimestampMs> RobotNode::arrival_time(chain::FireId fire, chain::TimestampMs now)
+{
+    if (m_trigger.params().ready_on != chain::ReadyOn::state)
+        return std::nullopt; // the paper's arrival carries no time
+    // The first time it arrived, in every arrival it sends again: a reorg that dropped one must
+    // not make the same arrivals another state.
+    return m_arrived_at.try_emplace(fire, now).first->second;
 }
 
 void RobotNode::note_request(const chain::Call& call, RobotEvents& events)
@@ -199,7 +208,8 @@ void RobotNode::send_attested_arrival(chain::TimestampMs now, RobotEvents& event
     if (attestations.size() + 1 < m_witnesses)
         return; // the controller asks again after its resend period
     attestations.resize(m_witnesses - 1);
-    const chain::Call call = chain::ConfirmArrival{*m_arrival_wanted, std::move(attestations)};
+    const chain::Call call =
+        chain::ConfirmArrival{*m_arrival_wanted, std::move(attestations), arrival_time(*m_arrival_wanted, now)};
     m_chain.submit(call);
     note_request(call, events);
     m_arrival_wanted.reset();
@@ -259,7 +269,7 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
         m_arrival_wanted.reset(); // an arrival now would revert
     send_attested_arrival(now, events);
     for (const auto& r : decision.requests)
-        request(r, events);
+        request(r, now, events);
     events.glbs = new_facts(m_view, view);
     events.glbs_lost = new_facts(view, m_view);
     // The blocks that switched the A-GLBS and made the S-GLBS ready change in a reorg even while
@@ -280,7 +290,7 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     if (m_trigger.params().ready_on == chain::ReadyOn::state) {
         const auto& held = m_trigger.held();
         const auto name = held ? std::optional(held->digest) : std::nullopt;
-        const auto since = held ? std::optional(held->since_ms) : std::nullopt;
+        const auto since = held ? std::optional(held->state.since_ms) : std::nullopt;
         if (name != m_held_state || since != m_held_since) {
             events.ready_state = name;
             events.state_ms = since;

@@ -12,6 +12,7 @@
 #include "node/sync/sync_node.hpp"
 #include "node/trigger/trigger.hpp"
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,7 +55,9 @@ public:
 private:
     /// The controller's request, or for an arrival under glbs.witnesses > 1, a round of asking
     /// neighbours to attest it (sent by send_attested_arrival() once they answered).
-    void request(const controller::ChainRequest& request, RobotEvents& events);
+    void request(const controller::ChainRequest& request, chain::TimestampMs now, RobotEvents& events);
+    /// ready_on: state: the time an arrival at `fire` carries, its first one's; none otherwise.
+    std::optional<chain::TimestampMs> arrival_time(chain::FireId fire, chain::TimestampMs now);
     void send_attested_arrival(chain::TimestampMs now, RobotEvents& events);
     /// Logs a call this robot submits as its request (the controller's, or an adversary's lie).
     static void note_request(const chain::Call& call, RobotEvents& events);
@@ -77,8 +80,9 @@ private:
     /// glbs.witnesses (the genesis's): above 1, an arrival goes out only with witnesses − 1
     /// neighbours' attestations, and this robot attests what its own sensor sees.
     std::uint32_t m_witnesses;
-    std::optional<chain::FireId> m_arrival_wanted;  ///< asked for attestations, not yet sent
-    controller::GlbsView m_view;                    ///< as of the previous tick
+    std::optional<chain::FireId> m_arrival_wanted;            ///< asked for attestations, not yet sent
+    std::map<chain::FireId, chain::TimestampMs> m_arrived_at; ///< ready_on: state: its first arrival at each fire
+    controller::GlbsView m_view;                              ///< as of the previous tick
     std::optional<chain::Hash> m_held_state;        ///< glbs.ready_on: state: the held state's digest, previous tick
     std::optional<chain::TimestampMs> m_held_since; ///< and its state_ms
     GlbsBlocks m_blocks;                            ///< the head's switch and ready blocks, previous tick

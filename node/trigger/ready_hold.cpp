@@ -29,7 +29,10 @@ std::optional<ReadyState> ready_state_of(const chain::ChainState& head)
     const auto fire = head.contract().counted_fire();
     if (!fire || !fire->ready)
         return std::nullopt;
-    return ReadyState{fire->id, fire->location, sorted(fire->r_sync), sorted(fire->extinguishers)};
+    ReadyState state{fire->id, fire->location, sorted(fire->r_sync), sorted(fire->extinguishers)};
+    for (std::size_t i = 0; i < fire->r_sync.size() && i < fire->arrived_ms.size(); ++i)
+        state.since_ms = std::max(state.since_ms, fire->arrived_ms[i]);
+    return state;
 }
 
 chain::Hash digest(const ReadyState& state)
@@ -43,6 +46,7 @@ chain::Hash digest(const ReadyState& state)
         for (const auto& a : *list)
             out.fixed(a);
     }
+    out.u64(state.since_ms);
     return chain::tagged_hash(digest_tag, out.data());
 }
 
@@ -65,29 +69,13 @@ bool ReadyHold::contradicts(const chain::ChainState& head, const ReadyState& sta
     return false;
 }
 
-chain::TimestampMs ReadyHold::since(const chain::Hash& d, chain::TimestampMs ts, chain::TimestampMs now_ms)
-{
-    for (auto& seen : m_seen)
-        if (seen.digest == d) {
-            const bool sibling =
-                ts < seen.since_ms && seen.since_ms - ts <= m_sibling_ms && now_ms <= seen.first_ms + m_sibling_ms;
-            if (sibling)
-                seen.since_ms = ts;
-            return seen.since_ms;
-        }
-    m_seen.push_back({d, ts, now_ms});
-    return ts;
-}
-
-const std::optional<ReadyHold::Held>& ReadyHold::step(const chain::BlockTree& head, chain::TimestampMs now_ms)
+const std::optional<ReadyHold::Held>& ReadyHold::step(const chain::BlockTree& head)
 {
     const auto& state = head.head_state();
     if (auto ready = ready_state_of(state)) {
-        const auto fire = state.contract().fire(ready->fire);
         Held now;
         now.digest = digest(*ready);
-        now.since_ms = since(now.digest, fire->ready->timestamp_ms, now_ms);
-        now.number = fire->ready->number;
+        now.number = state.contract().fire(ready->fire)->ready->number;
         now.state = std::move(*ready);
         m_held = std::move(now);
     } else if (m_held && contradicts(state, m_held->state)) {

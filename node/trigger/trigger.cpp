@@ -1,7 +1,6 @@
 #include "node/trigger/trigger.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace swarm::trigger {
 
@@ -22,18 +21,17 @@ Params params_for(const chain::ContractParams& contract, Tick min_transit, Tick 
     return p;
 }
 
-Trigger::Trigger(Params params, chain::Address self) : m_params(params), m_self(self), m_hold(params.period_ms) {}
+Trigger::Trigger(Params params, chain::Address self) : m_params(params), m_self(self) {}
 
-std::optional<Trigger::Ready> Trigger::ready_of(const chain::BlockTree& head, double clock_s)
+std::optional<Trigger::Ready> Trigger::ready_of(const chain::BlockTree& head)
 {
     if (m_params.ready_on == chain::ReadyOn::state) {
-        const auto& held =
-            m_hold.step(head, static_cast<chain::TimestampMs>(std::llround(std::max(0.0, clock_s) * 1000.0)));
+        const auto& held = m_hold.step(head);
         if (!held)
             return std::nullopt;
-        return Ready{
-            held->state.fire,          held->digest,      held->number, held->since_ms + m_params.imposed_delay_ms,
-            held->state.extinguishers, held->state.r_sync};
+        const auto& s = held->state;
+        return Ready{s.fire,          held->digest, held->number, s.since_ms + m_params.imposed_delay_ms,
+                     s.extinguishers, s.r_sync};
     }
     const auto fire = head.head_state().contract().counted_fire();
     if (!fire || !fire->ready)
@@ -48,7 +46,7 @@ Step Trigger::step(const chain::BlockTree& head, double clock_s,
                    const std::vector<std::pair<RobotId, sync::Countdown>>& heard)
 {
     ++m_step;
-    auto ready = ready_of(head, clock_s);
+    auto ready = ready_of(head);
     // A head with another ready block (a reorg) starts the protocol over for that block.
     if (!ready || !m_ready || ready->block != m_ready->block) {
         m_due.reset();

@@ -55,7 +55,6 @@ struct Params {
     /// through reorgs (ready_hold.hpp). A countdown then names the state's digest as its block.
     chain::ReadyOn ready_on = chain::ReadyOn::block;
     std::uint64_t imposed_delay_ms = 10'000; ///< Δt, for the paper's trigger under ready_on: state
-    chain::TimestampMs period_ms = 2000;     ///< the chain's block period (ReadyHold's siblings)
 };
 
 /// The trigger's parameters for a genesis's contract and a network model whose one-hop transit
@@ -99,7 +98,7 @@ private:
         std::vector<chain::Address> r_sync;
         friend bool operator==(const Ready&, const Ready&) = default;
     };
-    std::optional<Ready> ready_of(const chain::BlockTree& head, double clock_s);
+    std::optional<Ready> ready_of(const chain::BlockTree& head);
     bool chain_paced(const chain::BlockTree& head, const Ready& ready);
     Step local(const Ready& ready, const std::vector<std::pair<RobotId, sync::Countdown>>& heard);
 

@@ -52,11 +52,28 @@ std::optional<double> difference(const Milestone& later, const Milestone& earlie
     return *later.time - *earlier.time;
 }
 
-bool criterion_holds(const Milestones& m, double delay)
+// Where the paper's wait starts: the ready block (t_s2), or under glbs.ready_on: state the last
+// arrival of R_sync (t_s1), which every fork's ready block carries alike (docs/triggers.md).
+const Milestone& wait_start(const Milestones& m, ReadyOn ready_on)
 {
-    if (!m.t_s2.time || !m.t_s3.time)
+    return ready_on == ReadyOn::state ? m.t_s1 : m.t_s2;
+}
+
+bool criterion_holds(const Milestones& m, ReadyOn ready_on, double delay)
+{
+    const Milestone& start = wait_start(m, ready_on);
+    if (!start.time || !m.t_s2.time || !m.t_s3.time)
         return false;
-    return *m.t_s3.time - *m.t_s2.time <= delay + time_epsilon;
+    return *m.t_s3.time - *start.time <= delay + time_epsilon;
+}
+
+/// S-GLBS time at Δt = `delay`: t_s1 to the shot (Section 5).
+std::optional<double> s_glbs_time(const Milestones& m, ReadyOn ready_on, double delay)
+{
+    const Milestone& start = wait_start(m, ready_on);
+    if (!m.t_s1.time || !m.t_s2.time || !start.time)
+        return std::nullopt;
+    return *start.time - *m.t_s1.time + delay;
 }
 
 // The first tick at which the robot's head named `block` (a reorg may take it away and bring it
@@ -465,9 +482,8 @@ RunMetrics compute_metrics(const RunInput& in)
 
     const bool paper = in.glbs.trigger == TriggerKind::paper;
     if (paper) {
-        if (out.dissemination_time)
-            out.s_glbs_time = *out.dissemination_time + in.glbs.imposed_delay;
-        out.criterion = criterion_holds(m, in.glbs.imposed_delay);
+        out.s_glbs_time = s_glbs_time(m, in.glbs.ready_on, in.glbs.imposed_delay);
+        out.criterion = criterion_holds(m, in.glbs.ready_on, in.glbs.imposed_delay);
     } else {
         // No Δt: the S-GLBS took from t_s1 to the first switch. A shot before the final chain's
         // t_s1 came from a fork's ready block: the final chain's S-GLBS has no time then.
@@ -522,10 +538,9 @@ RunMetrics compute_metrics(const RunInput& in)
     for (const double d : paper ? in.delays : std::vector<double>{}) {
         DelayResult r;
         r.delay = d;
-        r.criterion = criterion_holds(m, d);
+        r.criterion = criterion_holds(m, in.glbs.ready_on, d);
         r.ground_truth = extinguish_in_sync(in, d);
-        if (out.dissemination_time)
-            r.s_glbs_time = *out.dissemination_time + d;
+        r.s_glbs_time = s_glbs_time(m, in.glbs.ready_on, d);
         out.by_delay.push_back(r);
     }
     return out;

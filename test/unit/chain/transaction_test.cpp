@@ -70,7 +70,7 @@ TEST_F(TransactionTest, UnknownVersionIsRefused)
 
 TEST_F(TransactionTest, UnknownCallTagIsRefused)
 {
-    for (const std::uint8_t tag : {std::uint8_t{4}, std::uint8_t{0xFF}}) {
+    for (const std::uint8_t tag : {std::uint8_t{5}, std::uint8_t{0xFF}}) {
         Bytes b = encode(tx);
         b[tag_offset] = tag;
         EXPECT_EQ(decode_transaction(b).error(), DecodeError::unknown_tag) << int(tag);
@@ -123,6 +123,22 @@ TEST_F(AttestedArrivalTest, RoundTripsUnderItsOwnTagAndEveryPrefixIsTruncated)
     EXPECT_EQ(*back, attested);
     for (std::size_t n = 0; n < b.size(); ++n)
         EXPECT_EQ(decode_transaction(prefix(b, n)).error(), DecodeError::truncated) << n;
+}
+
+TEST_F(AttestedArrivalTest, ATimedArrivalRoundTripsUnderItsOwnTagWithOrWithoutAttestations)
+{
+    // glbs.ready_on: state (issue 23): the arrival says when the robot arrived.
+    for (auto timed : {ConfirmArrival{2, {}, 41'300}, ConfirmArrival{2, arrival.attestations, 41'300}}) {
+        const Transaction timed_tx = signed_tx(robot_key(0), 4, timed);
+        const Bytes b = encode(timed_tx);
+        EXPECT_EQ(b[tag_offset], static_cast<std::uint8_t>(CallTag::timed_arrival));
+        const auto back = decode_transaction(b);
+        ASSERT_TRUE(back) << to_string(back.error());
+        EXPECT_EQ(*back, timed_tx);
+        EXPECT_NE(tx_hash(timed_tx), tx_hash(signed_tx(robot_key(0), 4, ConfirmArrival{2, timed.attestations})));
+        for (std::size_t n = 0; n < b.size(); ++n)
+            EXPECT_EQ(decode_transaction(prefix(b, n)).error(), DecodeError::truncated) << n;
+    }
 }
 
 TEST_F(AttestedArrivalTest, AnArrivalWithoutAttestationsKeepsThePapersTagAndSize)

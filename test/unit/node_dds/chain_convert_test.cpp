@@ -52,6 +52,8 @@ TEST(ChainConvert, EveryPayloadRoundTrips)
         sync::GetBlocks{{Hash{7}, Hash{8}}, 32},
         sync::Blocks{{some_block(), some_block()}},
         sync::NewTransaction{signed_tx(ConfirmArrival{3, {some_attestation(), some_attestation()}})},
+        sync::NewTransaction{signed_tx(ConfirmArrival{3, {}, 0})},
+        sync::NewTransaction{signed_tx(ConfirmArrival{3, {some_attestation()}, 71'250})},
         sync::AttestationRequest{3, Address{7}},
         sync::AttestationAnswer{some_attestation()},
         sync::Countdown{2,
@@ -96,6 +98,13 @@ TEST(ChainConvert, MalformedSamplesAreRefusedWithAReason)
     attested_report.transactions()[0].attestations().push_back(
         to_msg(message(sync::AttestationAnswer{some_attestation()})).attestations()[0]);
     EXPECT_EQ(from_msg(attested_report).error(), WireError::wrong_count) << "only an arrival carries attestations";
+
+    auto timed_report = to_msg(message(sync::NewTransaction{signed_tx(ConfirmFire{1})}));
+    timed_report.transactions()[0].at_ms(5);
+    EXPECT_EQ(from_msg(timed_report).error(), WireError::bad_time) << "only an arrival carries a time";
+    auto before_zero = to_msg(message(sync::NewTransaction{signed_tx(ConfirmArrival{1})}));
+    before_zero.transactions()[0].at_ms(-2);
+    EXPECT_EQ(from_msg(before_zero).error(), WireError::bad_time) << "-1 alone means none";
 
     auto bad_call = to_msg(message(sync::NewTransaction{signed_tx(ConfirmFire{1})}));
     bad_call.transactions()[0].call(7);

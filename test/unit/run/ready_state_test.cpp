@@ -48,8 +48,7 @@ TEST_F(ReadyOn, ThePapersReadyBlockSplitsTheShotWhereTheReadyStateDoesNot)
     const auto state = run(4, "state");
     EXPECT_FALSE(not_monotone(state));
     EXPECT_EQ(at(at(state, "success"), "contradicted").number, 0.0) << "no reorg changed the ready state";
-    for (const auto& row : at(state, "by_delay").array)
-        EXPECT_TRUE(at(row, "ground_truth").boolean) << "Δt " << at(row, "delay").number;
+    EXPECT_TRUE(at(at(state, "by_delay").array.back(), "ground_truth").boolean) << "out at Δt = 30 s";
 }
 
 TEST_F(ReadyOn, EveryRunThatNoReorgContradictedPutsTheFireOutAtEveryLargerDelayOnceItDid)

@@ -14,7 +14,8 @@ namespace {
 using chain::BlockTree;
 
 // Seven sealers in turn (|R_async| 7, |R_sync| 6, R_est 4). Block 1 switches the A-GLBS; the
-// arrivals come in a block of their own, ready at 2 s × its number.
+// arrivals come in a block of their own, at 2 s × its number; robot r arrived at 3 s + r × 0.1 s
+// (robot 6 at 5 s), as its arrival says.
 class Hold : public ::testing::Test {
 protected:
     Hold() { fixture.genesis.contract.ready_on = chain::ReadyOn::state; }
@@ -39,11 +40,12 @@ protected:
         return t;
     }
     /// Arrivals of `robots`, in that order, in the next block.
+    static chain::TimestampMs arrived_ms(std::size_t robot) { return robot == 6 ? 5000 : 3000 + 100 * robot; }
     void arrive(BlockTree& t, const std::vector<std::size_t>& robots, chain::TimestampMs late_ms = 0)
     {
         std::vector<chain::Transaction> txs;
         for (const auto r : robots)
-            txs.push_back(fixture.tx(r, 1, chain::ConfirmArrival{0}));
+            txs.push_back(fixture.tx(r, 1, chain::ConfirmArrival{0, {}, arrived_ms(r)}));
         seal_next(t, txs, late_ms);
     }
     Trigger paper(chain::ReadyOn on, std::size_t robot) const
@@ -51,7 +53,6 @@ protected:
         Params p;
         p.ready_on = on;
         p.imposed_delay_ms = delay_ms;
-        p.period_ms = period_ms;
         return Trigger(p, fixture.sealer(robot).address());
     }
     /// The lowest four addresses of sealers 0-5: the extinguishers under ready_on: state.
@@ -85,60 +86,51 @@ TEST_F(Hold, TheSameArrivalsInAnotherOrderAreTheSameStateAndTheLowestAddressesSh
     EXPECT_EQ(fire->extinguishers, b.head_state().contract().fire(0)->extinguishers);
 }
 
-TEST_F(Hold, AReorgOntoAnotherBlockOfTheSameStateKeepsTheWaitAndItsStart)
+TEST_F(Hold, AReorgOntoAnotherBlockOfTheSameStateKeepsTheWaitTimedFromTheArrivals)
 {
     // The minority's ready block is block 2 (4 s); the majority's chain carries the same
-    // arrivals a block later (6 s), in another order.
+    // arrivals a block later (6 s), in another order. The state's wait starts at the last
+    // arrival, 3.5 s, on both: whichever block a robot saw first, and whenever it moves.
     BlockTree minority = switched(), majority = switched();
     arrive(minority, {0, 1, 2, 3, 4, 5});
     seal_next(majority);
     arrive(majority, {3, 1, 5, 0, 2, 4});
+    EXPECT_EQ(ready_state_of(minority.head_state())->since_ms, arrived_ms(5));
+    EXPECT_EQ(ready_state_of(minority.head_state()), ready_state_of(majority.head_state()));
     const auto robot = lowest_four({0, 1, 2, 3, 4, 5}).front();
-    const double at_minority = seconds(2 * period_ms + delay_ms);
-
-    auto state = paper(chain::ReadyOn::state, robot);
-    EXPECT_FALSE(state.step(minority, at_minority - 0.1, {}).shoot);
-    EXPECT_TRUE(state.step(majority, at_minority, {}).shoot) << "timed from the minority's block, which it saw first";
-    EXPECT_EQ(state.held()->since_ms, 2 * period_ms);
-
-    // Nor does a block of the state more than a period earlier move a wait that started later:
-    // a timer moved back would fire at once, at the tick of each robot's own reorg.
-    BlockTree latest = switched();
-    seal_next(latest);
-    seal_next(latest);
-    arrive(latest, {0, 1, 2, 3, 4, 5}); // block 4, 8 s
-    auto later_first = paper(chain::ReadyOn::state, robot);
-    EXPECT_FALSE(later_first.step(latest, 0.0, {}).shoot);
-    EXPECT_FALSE(later_first.step(minority, at_minority, {}).shoot);
-    EXPECT_EQ(later_first.held()->since_ms, 4 * period_ms);
-
+    const double trigger_s = seconds(arrived_ms(5) + delay_ms);
+    for (const auto* first : {&minority, &majority}) {
+        auto state = paper(chain::ReadyOn::state, robot);
+        EXPECT_FALSE(state.step(*first, trigger_s - 0.1, {}).shoot);
+        EXPECT_TRUE(state.step(first == &minority ? majority : minority, trigger_s, {}).shoot);
+    }
     auto block = paper(chain::ReadyOn::block, robot);
-    EXPECT_FALSE(block.step(minority, at_minority - 0.1, {}).shoot);
-    EXPECT_FALSE(block.step(majority, at_minority, {}).shoot) << "the paper's wait starts over from 6 s";
+    EXPECT_FALSE(block.step(minority, seconds(2 * period_ms + delay_ms) - 0.1, {}).shoot);
+    EXPECT_FALSE(block.step(majority, seconds(2 * period_ms + delay_ms), {}).shoot) << "the paper's starts over at 6 s";
     EXPECT_TRUE(block.step(majority, seconds(3 * period_ms + delay_ms), {}).shoot);
 }
 
-TEST_F(Hold, ASiblingOfTheSameStateSealedWithinAPeriodTimesEveryRobotsWaitAlike)
+TEST_F(Hold, SiblingBlocksOfOneStateAtOtherTimesGiveOneTime)
 {
-    // Two blocks at height 2 with the same arrivals, 4.0 s in turn and 4.5 s out of turn: a robot
-    // that saw the later sibling first moves its wait to the earlier one, as fork choice does,
-    // when it comes within a period.
+    // Two blocks at height 2 with the same arrivals, 4.0 s in turn and 4.5 s out of turn.
     BlockTree in_turn = switched(), out_of_turn = switched();
     arrive(in_turn, {0, 1, 2, 3, 4, 5});
     arrive(out_of_turn, {0, 1, 2, 3, 4, 5}, 500);
-    const auto robot = lowest_four({0, 1, 2, 3, 4, 5}).front();
-    auto saw_late = paper(chain::ReadyOn::state, robot);
-    saw_late.step(out_of_turn, 0.0, {});
-    EXPECT_EQ(saw_late.held()->since_ms, 2 * period_ms + 500);
-    saw_late.step(in_turn, 0.0, {});
-    EXPECT_EQ(saw_late.held()->since_ms, 2 * period_ms);
-    saw_late.step(out_of_turn, 0.0, {});
-    EXPECT_EQ(saw_late.held()->since_ms, 2 * period_ms) << "never moved later";
-    // The earlier sibling more than a period after the robot first held the state: mid-wait.
-    auto heard_late = paper(chain::ReadyOn::state, robot);
-    heard_late.step(out_of_turn, 10.0, {});
-    heard_late.step(in_turn, 12.1, {});
-    EXPECT_EQ(heard_late.held()->since_ms, 2 * period_ms + 500);
+    ASSERT_NE(in_turn.head_hash(), out_of_turn.head_hash());
+    EXPECT_EQ(ready_state_of(in_turn.head_state()), ready_state_of(out_of_turn.head_state()));
+}
+
+TEST_F(Hold, UnderReadyOnStateAnArrivalWithoutItsTimeOrFromTheFutureReverts)
+{
+    BlockTree t = switched();
+    std::vector<chain::Transaction> txs{fixture.tx(0, 1, chain::ConfirmArrival{0}),
+                                        fixture.tx(1, 1, chain::ConfirmArrival{0, {}, 2 * period_ms + 1})};
+    for (std::size_t r = 2; r < 6; ++r)
+        txs.push_back(fixture.tx(r, 1, chain::ConfirmArrival{0, {}, arrived_ms(r)}));
+    seal_next(t, txs); // block 2, 4 s
+    const auto fire = t.head_state().contract().fire(0);
+    EXPECT_EQ(fire->arrivals.size(), 4u) << "robot 0 said no time, robot 1 one after its block";
+    EXPECT_FALSE(fire->sync_ready());
 }
 
 TEST_F(Hold, AHeadThatIsNotReadyButContradictsNothingKeepsTheState)
@@ -149,7 +141,7 @@ TEST_F(Hold, AHeadThatIsNotReadyButContradictsNothingKeepsTheState)
     seal_next(majority);
     arrive(majority, {0, 1}); // two of the state's arrivals: still nothing against it
     const auto robot = lowest_four({0, 1, 2, 3, 4, 5}).front();
-    const double trigger_s = seconds(2 * period_ms + delay_ms);
+    const double trigger_s = seconds(2 * period_ms + delay_ms); // the paper's; the state's is earlier
 
     auto state = paper(chain::ReadyOn::state, robot);
     state.step(minority, 0.0, {});
@@ -176,15 +168,15 @@ TEST_F(Hold, AHeadThatContradictsTheStateLetsItGo)
     EXPECT_FALSE(ReadyHold::contradicts(switched().head_state(), *ready_state_of(minority.head_state())));
 }
 
-TEST_F(Hold, AReorgOntoAnotherStateIsFollowedAndTimedFromItsOwnBlock)
+TEST_F(Hold, AReorgOntoAnotherStateIsFollowedAndTimedFromItsOwnArrivals)
 {
     BlockTree first = switched(), second = switched();
     arrive(first, {0, 1, 2, 3, 4, 5});
     seal_next(second);
-    arrive(second, {1, 2, 3, 4, 5, 6}); // robot 6 instead of robot 0
+    arrive(second, {1, 2, 3, 4, 5, 6}); // robot 6 (at 5 s) instead of robot 0
     const auto before = ready_state_of(first.head_state()), after = ready_state_of(second.head_state());
     ASSERT_NE(*before, *after);
-    // A robot that shoots in both states waits from the second block once its head moved there.
+    // A robot that shoots in both states waits from robot 6's arrival once its head moved there.
     std::size_t both = 99;
     for (const auto r : lowest_four({1, 2, 3, 4, 5, 6}))
         for (const auto q : lowest_four({0, 1, 2, 3, 4, 5}))
@@ -192,10 +184,10 @@ TEST_F(Hold, AReorgOntoAnotherStateIsFollowedAndTimedFromItsOwnBlock)
     ASSERT_NE(both, 99u);
     auto t = paper(chain::ReadyOn::state, both);
     EXPECT_FALSE(t.step(first, 0.0, {}).shoot);
-    EXPECT_FALSE(t.step(second, seconds(2 * period_ms + delay_ms), {}).shoot);
+    EXPECT_FALSE(t.step(second, seconds(arrived_ms(5) + delay_ms), {}).shoot);
     EXPECT_EQ(t.held()->digest, digest(*after));
-    EXPECT_EQ(t.held()->since_ms, 3 * period_ms);
-    EXPECT_TRUE(t.step(second, seconds(3 * period_ms + delay_ms), {}).shoot);
+    EXPECT_EQ(t.held()->state.since_ms, arrived_ms(6));
+    EXPECT_TRUE(t.step(second, seconds(arrived_ms(6) + delay_ms), {}).shoot);
 }
 
 TEST_F(Hold, TheLocalCountdownKeepsCountingThroughAReorgThatKeepsTheState)
