@@ -68,8 +68,9 @@ glbs:
                               # ready block) or local (a countdown agreed at the fire over the links)
   trigger_blocks: 1           # chain_paced: blocks past the ready block, >= 1
   ready_on: block             # what an extinguisher waits on through a reorg (docs/triggers.md "Ready on"): block
-                              # (the head's ready block; the paper) or state (the ready decision whatever block
-                              # carries it, from the first that did; the r_est lowest addresses of R_sync shoot)
+                              # (the head's ready block, Δt from its timestamp; the paper) or state (the ready
+                              # decision whatever block carries it, Δt from R_sync's last arrival; the r_est
+                              # lowest addresses of R_sync shoot)
 
 dds:
   domain: auto                # DDS domain id in [0, 232] (Fast DDS default ports), or auto: one per run

@@ -128,7 +128,7 @@ struct GlbsConfig {
     int trigger_blocks = 1; ///< chain_paced: k
     /// block: the head's ready block, as the paper (a reorg that replaces it starts the wait over);
     /// state: the ready decision (fire, R_sync, extinguishers) whatever block carries it, timed
-    /// from the ready block that first brought it.
+    /// from R_sync's last arrival, which every arrival says.
     ReadyOn ready_on = ReadyOn::block;
     int r_sync() const { return r_est + delta_r_sync; }
     int r_async() const { return r_sync() + delta_r_async; }

@@ -40,7 +40,7 @@ inline constexpr std::string_view ready_block = "ready_block";
 inline constexpr std::string_view ready_ms = "ready_ms";
 inline constexpr std::string_view trigger_ms = "trigger_ms";
 /// glbs.ready_on: state only: the ready state the robot waits on, when it changed (its digest, or
-/// null), with state_ms, the timestamp of the ready block that first brought it: Δt counts from it.
+/// null), with state_ms, R_sync's last arrival time in it: Δt counts from it.
 inline constexpr std::string_view ready_state = "ready_state";
 inline constexpr std::string_view state_ms = "state_ms";
 /// The local trigger's countdowns it would not take: {outsider, too_low} (node/trigger).

@@ -189,6 +189,11 @@ std::string final_line(Tick tick, const sync::SyncNode& chain)
         if (tree.head_state().contract().params().ready_on == chain::ReadyOn::state) {
             const auto state = trigger::ready_state_of(tree.head_state());
             hash_or_null(w.key(f::ready_state), state ? std::optional(trigger::digest(*state)) : std::nullopt);
+            w.key(f::state_ms);
+            if (state)
+                w.value(state->since_ms);
+            else
+                w.null();
         }
         w.end_object();
     }

@@ -459,8 +459,12 @@ RunMetrics compute_metrics(const RunInput& in)
         m.t_s1 = milestone(nth(collect(arrival_of, &r_sync), in.glbs.r_sync()), tick);
         m.t_s2 = milestone(first(collect(ready_of, nullptr)), tick);
         m.t_s3 = milestone(nth(collect(ready_of, &r_sync), in.glbs.r_est), tick);
-        if (in.glbs.trigger == TriggerKind::paper) // another trigger does not wait for ready + Δt
-            m.trigger = static_cast<double>(*fire.trigger_ms) / 1000.0;
+        // Another trigger does not wait for a time + Δt; under ready_on: state the wait starts at
+        // R_sync's last arrival.
+        if (in.glbs.trigger == TriggerKind::paper)
+            m.trigger = in.glbs.ready_on == ReadyOn::state && fire.state_ms
+                            ? static_cast<double>(*fire.state_ms) / 1000.0 + in.glbs.imposed_delay
+                            : static_cast<double>(*fire.trigger_ms) / 1000.0;
     }
     check_order(m, ready_block ? fire.ready_ms : std::nullopt, in.clock.drift);
 

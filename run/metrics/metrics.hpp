@@ -45,6 +45,7 @@ struct FinalFire {
     std::vector<std::string> r_sync;         ///< in arrival order (empty until ready)
     std::vector<std::string> extinguishers;  ///< the first r_est of r_sync
     std::optional<std::string> ready_state;  ///< glbs.ready_on: state: the ready state's digest
+    std::optional<std::int64_t> state_ms;    ///< and R_sync's last arrival time in it: the wait's start
 };
 
 /// A node's last line: its head and what that head says.

@@ -223,6 +223,8 @@ FinalHead parse_final(const JsonValue& f, const std::string& name, std::size_t l
     x.extinguishers = addresses(in_fire(ev::extinguishers), ev::extinguishers, name, line);
     if (const JsonValue* state = fire.find(ev::ready_state))
         x.ready_state = block_or_null(*state, ev::ready_state, name, line);
+    if (const JsonValue* since = fire.find(ev::state_ms))
+        x.state_ms = integer_or_null(*since, ev::state_ms, name, line);
     if (x.ready_block && !x.switch_block)
         fail(name, line, "a " + quoted(ev::ready_block) + " without a " + quoted(ev::switch_block));
     if (x.ready_block && (!x.ready_ms || !x.trigger_ms))
