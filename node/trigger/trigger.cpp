@@ -17,7 +17,11 @@ Params params_for(const chain::ContractParams& contract, Tick min_transit, Tick 
     // one of which is said every step, has time to correct a slow one (docs/triggers.md).
     // Bounded so that a count fits the wire's int32 whatever the model says.
     p.horizon_steps = std::min<Tick>(3 * std::max<Tick>(1, max_transit), 1'000'000);
-    p.slack_steps = std::min<Tick>(std::max<Tick>(1, max_transit), p.horizon_steps);
+    // Honest gates open as the holdings cross R_sync, up to the horizon's hops apart (two robots
+    // on either side of the patch are two hops apart): with one slow hop of slack such robots
+    // refused each other's counts and shot ticks apart (docs/decisions.md). A liar still makes
+    // nobody shoot before its own gate opened and one hop passed.
+    p.slack_steps = std::max<Tick>(1, p.horizon_steps - p.hop_steps);
     return p;
 }
 

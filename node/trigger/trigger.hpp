@@ -48,9 +48,9 @@ struct Params {
     /// local: the countdown's start. Long enough for the go to cross the robots at the fire and
     /// for a copy at nominal transit to arrive.
     Tick horizon_steps = 3;
-    /// local: the most a member's gate may open before this robot's, the slowest direct hop: a
-    /// count heard never takes this robot's more than this below what its own gate says.
-    Tick slack_steps = 1;
+    /// local: the most a member's gate may open before this robot's (the horizon less one hop):
+    /// a count heard never takes this robot's more than this below what its own gate says.
+    Tick slack_steps = 2;
     /// block: wait on the head's ready block (the paper); state: on the ready state it decided,
     /// through reorgs (ready_hold.hpp). A countdown then names the state's digest as its block.
     chain::ReadyOn ready_on = chain::ReadyOn::block;

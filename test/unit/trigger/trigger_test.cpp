@@ -67,8 +67,8 @@ protected:
 
 Params with(chain::Trigger kind, std::uint32_t blocks = 1, Tick hop = 1, Tick horizon = 3)
 {
-    // params_for: the horizon is three slowest hops, the slack one.
-    return Params{kind, blocks, hop, horizon, std::max<Tick>(1, horizon / 3)};
+    // params_for: the horizon is three slowest hops, the slack the horizon less one hop.
+    return Params{kind, blocks, hop, horizon, std::max<Tick>(1, horizon - hop)};
 }
 
 // --- the paper's trigger ---------------------------------------------------------------------
@@ -179,7 +179,7 @@ struct Swarm {
                 const bool lost = rng.uniform01() < loss;
                 const Tick late =
                     jitter > 0 ? static_cast<Tick>(rng.uniform(0.0, static_cast<double>(jitter) + 1.0)) : 0;
-                if (q != r && !lost)
+                if (q != r && !lost && !deaf.count({r, q}))
                     inflight[q].push_back(InFlight{now + hop + late, r, *out.say});
             }
         }
@@ -207,6 +207,7 @@ struct Swarm {
     std::vector<std::optional<Tick>> shot;
     std::set<RobotId> gone;
     std::set<RobotId> liars;                        ///< say 0 from their first countdown on
+    std::set<std::pair<RobotId, RobotId>> deaf;     ///< (from, to): no link
     std::vector<chain::Address> addresses;          ///< robot r signs as addresses[r]
     std::vector<std::optional<Tick>> counting_from; ///< the step each robot first said a count
     Refused refused;
@@ -370,11 +371,12 @@ TEST_F(Local, ACountdownSignedByARobotOutsideRSyncIsRefusedAndOpensNoGate)
     }
 }
 
-TEST_F(Local, ASignedLieOfAMemberMovesNoShotBeforeTheGateNorMoreThanOneSlowHop)
+TEST_F(Local, ASignedLieOfAMemberMovesNoShotBeforeTheGateAndOneHop)
 {
     // Robot 4 is in R_sync, no extinguisher, and says 0 from its first countdown on
     // (false_countdown). Without the rule the others took it at once: robots whose gate was
-    // still shut shot on hearing it, before every extinguisher held the block.
+    // still shut shot on hearing it, before every extinguisher held the block. Now every gate
+    // opens at step 1 (one hop after the holdings were said) and nobody shoots before step 2.
     auto honest = swarm(1, 6);
     honest.run(30);
     auto lied = swarm(1, 6);
@@ -383,10 +385,24 @@ TEST_F(Local, ASignedLieOfAMemberMovesNoShotBeforeTheGateNorMoreThanOneSlowHop)
     const auto shots = lied.shots(extinguishers);
     ASSERT_EQ(shots.size(), 1u) << "the extinguishers still shoot together";
     ASSERT_TRUE(*shots.begin());
-    const auto on_time = **honest.shots(extinguishers).begin();
-    EXPECT_LE(on_time - **shots.begin(), 2u) << "at most one slow hop (2 steps) early";
-    EXPECT_GT(lied.refused.too_low, 0u);
+    EXPECT_GE(**shots.begin(), 2u) << "not before the gate and one hop";
+    EXPECT_LT(**shots.begin(), **honest.shots(extinguishers).begin()) << "the lie moved the shot";
+    EXPECT_GT(lied.refused.too_low, 0u) << "the 0 said at the gate is refused";
     EXPECT_EQ(honest.refused.too_low, 0u) << "honest counts are never refused";
+}
+
+TEST_F(Local, CountsRelayedAcrossThePatchAreTakenSoRobotsTwoHopsApartShootTogether)
+{
+    // Robots 0 and 3 do not hear each other: their holdings and counts cross through the others,
+    // so their gates open two hops apart. One slow hop of slack (a horizon of 3 hops, as on
+    // geth) made them refuse each other's relayed counts and shoot ticks apart.
+    auto s = swarm(1, 3);
+    s.deaf = {{0, 3}, {3, 0}};
+    s.run(40);
+    const auto shots = s.shots(extinguishers);
+    EXPECT_EQ(shots.size(), 1u);
+    EXPECT_TRUE(*shots.begin());
+    EXPECT_EQ(s.refused.too_low, 0u);
 }
 
 TEST(TriggerParams, TheHopsComeFromTheNetworkModelAndTheKFromTheContract)
