@@ -71,11 +71,11 @@ TEST_F(ReadyOn, EveryRunThatNoReorgContradictedPutsTheFireOutAtEveryLargerDelayO
 
 // A member of R_sync that signs its own lie (false_countdown: a count of 0 from its first
 // countdown on) under the local trigger. Robot 1 is in R_sync and no extinguisher in the default
-// scenario. The others refuse every count below what their own gate and one slow hop allow, so
-// no robot shoots before every extinguisher holds the ready state, and the shot moves by at most
-// one slow hop (one tick on geth): the world's one-tick window still sees two steps, a window of
-// one tick (fire.shot_window 0.1 s) one shot.
-TEST_F(ReadyOn, ASignedFalseCountdownMovesTheShotByAtMostOneHopAndIsRefusedBelowThat)
+// scenario. The others refuse every count below what their own gate and the slack allow, so no
+// robot shoots before every extinguisher holds the ready state; the lie still moves the shot a
+// tick or two earlier for those who hear it first, one tick apart: the world's one-tick window
+// sees two steps, a window of one tick (fire.shot_window 0.1 s) one shot.
+TEST_F(ReadyOn, ASignedFalseCountdownIsRefusedAtTheGateAndSplitsTheShotByOneTickAtMost)
 {
     const auto run_with = [&](const char* window, const char* name) {
         const auto config =
@@ -94,7 +94,7 @@ TEST_F(ReadyOn, ASignedFalseCountdownMovesTheShotByAtMostOneHopAndIsRefusedBelow
     EXPECT_NE(honest.find(R"("countdown_refused":{"outsider":0,"too_low":1})"), std::string::npos);
     const auto& success = at(strict, "success");
     EXPECT_EQ(at(success, "shooters").number, 4.0) << "only the extinguishers shoot";
-    EXPECT_LE(at(success, "shot_spread").number, 0.1 + 1e-9) << "one slow hop at most";
+    EXPECT_LE(at(success, "shot_spread").number, 0.1 + 1e-9) << "one tick at most";
     const auto [tolerant, _] = run_with("0.1", "tolerant");
     EXPECT_TRUE(at(at(tolerant, "success"), "ground_truth").boolean);
 }

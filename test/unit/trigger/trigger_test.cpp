@@ -163,6 +163,8 @@ struct Swarm {
                 }
             if (gone.count(r))
                 continue;
+            if (const auto it = deaf_until.find(r); it != deaf_until.end() && now < it->second)
+                heard.clear();
             auto out = triggers[r].step(*trees[r], 0.0, heard);
             refused.outsider += out.refused.outsider;
             refused.too_low += out.refused.too_low;
@@ -179,7 +181,7 @@ struct Swarm {
                 const bool lost = rng.uniform01() < loss;
                 const Tick late =
                     jitter > 0 ? static_cast<Tick>(rng.uniform(0.0, static_cast<double>(jitter) + 1.0)) : 0;
-                if (q != r && !lost && !deaf.count({r, q}))
+                if (q != r && !lost)
                     inflight[q].push_back(InFlight{now + hop + late, r, *out.say});
             }
         }
@@ -207,7 +209,7 @@ struct Swarm {
     std::vector<std::optional<Tick>> shot;
     std::set<RobotId> gone;
     std::set<RobotId> liars;                        ///< say 0 from their first countdown on
-    std::set<std::pair<RobotId, RobotId>> deaf;     ///< (from, to): no link
+    std::map<RobotId, Tick> deaf_until;             ///< hears nothing before that step
     std::vector<chain::Address> addresses;          ///< robot r signs as addresses[r]
     std::vector<std::optional<Tick>> counting_from; ///< the step each robot first said a count
     Refused refused;
@@ -391,16 +393,17 @@ TEST_F(Local, ASignedLieOfAMemberMovesNoShotBeforeTheGateAndOneHop)
     EXPECT_EQ(honest.refused.too_low, 0u) << "honest counts are never refused";
 }
 
-TEST_F(Local, CountsRelayedAcrossThePatchAreTakenSoRobotsTwoHopsApartShootTogether)
+TEST_F(Local, AnExtinguisherWhoseGateOpensTwoStepsLateTakesTheOthersCount)
 {
-    // Robots 0 and 3 do not hear each other: their holdings and counts cross through the others,
-    // so their gates open two hops apart. One slow hop of slack (a horizon of 3 hops, as on
-    // geth) made them refuse each other's relayed counts and shoot ticks apart.
+    // Robot 3 is heard from step 0 but hears nothing before step 3 (a link that came up late):
+    // the others open their gates at step 1, robot 3 at step 3, and the count it then hears is
+    // two below its own. The geth horizon is 3 steps; with one step of slack it refused that
+    // honest count and shot two steps after the others.
     auto s = swarm(1, 3);
-    s.deaf = {{0, 3}, {3, 0}};
+    s.deaf_until[3] = 3;
     s.run(40);
     const auto shots = s.shots(extinguishers);
-    EXPECT_EQ(shots.size(), 1u);
+    ASSERT_EQ(shots.size(), 1u) << "one step for all";
     EXPECT_TRUE(*shots.begin());
     EXPECT_EQ(s.refused.too_low, 0u);
 }
