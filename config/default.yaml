@@ -1,11 +1,11 @@
-# swarmswitch default scenario (DESIGN.md, "Defaults"). Every key is optional: a missing key keeps
+# swarmswitch default scenario (README, "Config"). Every key is optional: a missing key keeps
 # this value (the struct defaults in config/scenario.hpp). Override any key on the command line with
 # --set KEY=VALUE, e.g. --set arena.area=14 or --set 'robot.proximity_angles_deg=[0,45,90,135,180,225,270,315]'.
 
 seed: 1                       # integer in [0, 2^64-1]; every random draw of the run derives from it
 
 clock:
-  mode: lockstep              # lockstep | realtime (DESIGN.md, "Time")
+  mode: lockstep              # lockstep | realtime (README, "Time")
   tick: 0.1                   # s of sim time per tick, in (0, 1]; ARGoS experiments of the lab
   duration: 300.0             # s of sim time the run lasts, in (0, 1e6]; swarmswitch default (the fire is out by then in most runs)
   dead_robot_timeout: 10.0    # wall s without an acknowledgement before a robot is dead, in (0, 3600]; swarmswitch default

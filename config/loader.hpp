@@ -23,7 +23,7 @@ struct ConfigOverride {
 /// Parses "key.path=value"; throws ConfigError naming the argument when it has no '=' or key.
 ConfigOverride parse_override(const std::string& argument);
 
-/// Loads, applies overrides, validates. Every key is optional (the defaults are DESIGN.md's),
+/// Loads, applies overrides, validates. Every key is optional (the defaults are config/default.yaml's),
 /// unknown keys, wrong types, out-of-range and inconsistent values are errors.
 ScenarioConfig load_config(const std::string& path, const std::vector<ConfigOverride>& overrides = {});
 

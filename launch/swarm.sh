@@ -100,7 +100,7 @@ mv "$validated" "$snapshot"
 trap - EXIT
 robots=$(awk '/^swarm:/{s=1;next} /^[^ #]/{s=0} s && $1=="robots:"{print $2}' "$snapshot")
 [ -n "$robots" ] || { echo "swarm.sh: no swarm.robots in $snapshot" >&2; exit 1; }
-# Every robot's key and the genesis exist before any process starts (DESIGN.md "Genesis").
+# Every robot's key and the genesis exist before any process starts (node/chain/genesis.hpp).
 "$keygen_bin" --config "$snapshot" --out "$run"
 # dds.security: on: the run's CA, certificates and signed permissions, before any participant.
 [ "$security" != on ] || "$here/launch/security.sh" "$run"

@@ -103,7 +103,7 @@ fdds::DomainParticipantQos profile_qos(const RunScope& run)
 {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     // Without load_profiles() first, an XML default profile (FASTRTPS_DEFAULT_PROFILES_FILE)
-    // would be ignored by get_default_participant_qos() (measured, DESIGN.md).
+    // would be ignored by get_default_participant_qos() (measured: docs/decisions.md, "Fast DDS facts").
     factory->load_profiles();
     fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
     if (run.profile_file.empty()) {

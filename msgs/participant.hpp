@@ -123,7 +123,8 @@ public:
             // Discovery carries no TypeObject or TypeInformation: with them, every participant
             // built a DynamicType for every endpoint it discovered, the largest share of a node's
             // CPU at 84 processes (perf, docs/decisions.md); and other vendors refuse the
-            // type-information parameter (DESIGN.md). Types match by name, as in DDS before XTypes.
+            // type-information parameter (docs/decisions.md, "Seeing a swarm"). Types match by name, as in DDS before
+            // XTypes.
             type->auto_fill_type_object(false);
             type->auto_fill_type_information(false);
             if (type.register_type(m_participant) != ReturnCode_t::RETCODE_OK)

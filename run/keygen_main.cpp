@@ -1,6 +1,6 @@
 // swarm-keygen --config FILE [--set key=value ...] --out DIR: writes every robot's key
 // (DIR/keys/robot-K.pem), the run's genesis (DIR/genesis.yaml) and a new run id (DIR/run-id)
-// before any process starts (DESIGN.md "Genesis"). The keys are derived from the scenario seed
+// before any process starts (node/chain/genesis.hpp). The keys are derived from the scenario seed
 // (chain::derive_robot_key), so the same config gives the same keys and the same block hashes: simulation keys, not
 // secrets.
 #include "config/command_line.hpp"

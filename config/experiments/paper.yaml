@@ -21,7 +21,7 @@ delays: {from: 2.0, to: 30.0, step: 0.1}
 # and the walk to the fire and the chain's spread grow with the arena's side (√area). The old
 # sweep used 300-900 s; we keep 300 s for 7 m² (the README's default), twice that for 14 m² and
 # three times for 28 m², more than the √area scaling of navigation asks, to leave room for sparse
-# swarms at density 1, where the chain stalls while the swarm is partitioned (DESIGN.md,
+# swarms at density 1, where the chain stalls while the swarm is partitioned (docs/network.md,
 # "Partitions"). Measured with the geth comm profile (72 runs, densities 1-6, Dec 2026): t_s2 had
 # a median of 98 s and a maximum of 260 s in 7 m², a median of 125 s and a maximum of 262 s in
 # 14 m², and 29-401 s in the three of four 28 m² runs that got ready, all inside these caps. A run still not ready at the cap

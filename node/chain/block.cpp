@@ -152,7 +152,7 @@ std::optional<BlockError> check(const Block& block, const Genesis& genesis)
     if (h.difficulty != diff_noturn && h.difficulty != diff_inturn)
         return BlockError::bad_difficulty;
     // EIP-225 lets sealers vote signers in and out; this swarm's signer set is fixed in the
-    // genesis (every robot is a sealer, DESIGN.md "Genesis"), so only genesis sealers may seal.
+    // genesis (every robot is a sealer), so only genesis sealers may seal.
     const auto index = genesis.sealer_index(h.sealer);
     if (!index)
         return BlockError::unknown_sealer;

@@ -185,7 +185,7 @@ void BlockTree::hold(std::map<Hash, Held>& pool, std::size_t limit, const Hash& 
 
 bool BlockTree::better_than_head(const Hash& hash) const
 {
-    // DESIGN.md fork choice: highest total difficulty; then the lower height (more blocks in
+    // Fork choice: highest total difficulty; then the lower height (more blocks in
     // turn); then the lower hash, a deterministic stand-in for geth's coin flip.
     const Entry& e = entry(hash);
     const Hash& head = head_hash();

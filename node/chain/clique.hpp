@@ -45,7 +45,7 @@ bool in_turn(const Genesis& genesis, BlockNumber number, const Address& sealer);
 /// When one sealer may seal on a head. Geth stamps the block parent.time + period and delays
 /// an out-of-turn broadcast by the wiggle; we stamp it with the sim time at which it is sealed,
 /// wiggle included. Reason: the GLBS trigger is the ready block's timestamp + Δt and must mean
-/// "when its sealer, the first holder, made it" (DESIGN.md); every Clique rule still holds.
+/// "when its sealer, the first holder, made it" (the paper's t_s2); every Clique rule still holds.
 class SealingSchedule {
 public:
     SealingSchedule(const Genesis& genesis, const Address& self, Rng rng);

@@ -160,7 +160,7 @@ Result<std::vector<Event>, CallError> GlbsContract::report(const Address& from, 
     fire.reported = block;
     fire.reporters.push_back(from);
     std::vector<Event> events{FireReported{id, location, from}};
-    // DESIGN.md: the reporter's report counts as its confirmation.
+    // The reporter's report counts as its confirmation.
     confirm_unchecked(fire, id, from, block, events);
     return events;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The GLBS smart contract (DESIGN.md "GLBS contract"; paper, Sections 4.1-4.2): a deterministic
+// The GLBS smart contract (paper, Sections 4.1-4.2): a deterministic
 // state machine applied per transaction, in block order, with the block's number and timestamp.
 //
 //   ReportFire → ConfirmFire ×(r_async − 1) → A-GLBS switch (R_async fixed)

@@ -1,5 +1,5 @@
 #pragma once
-// The genesis: what every robot agrees on before the first block (DESIGN.md "Genesis"). The launch
+// The genesis: what every robot agrees on before the first block (README, "Running swarms": genesis.yaml). The launch
 // script writes it once (swarm-keygen); every node loads the same one, and genesis_hash() names it.
 #include "node/chain/block.hpp"
 #include "node/chain/encoding.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Ed25519 keys through OpenSSL 3's EVP API (DESIGN.md "Keys and hashes"). Ed25519 signatures are
+// Ed25519 keys through OpenSSL 3's EVP API. Ed25519 signatures are
 // deterministic (RFC 8032 §5.1.6), so the same key and message always give the same signature and
 // reruns of a simulation give identical block hashes. Nothing here throws: construction and PEM
 // parsing return a Result, verification returns a bool.

@@ -216,7 +216,7 @@ std::optional<TxError> check(const Transaction& tx, const Genesis& genesis)
 {
     if (tx.call.valueless_by_exception())
         return TxError::malformed;
-    // DESIGN.md "Transactions": only sealers (every robot) may send transactions.
+    // Only sealers (every robot) may send transactions.
     const auto index = genesis.sealer_index(tx.from);
     if (!index)
         return TxError::unknown_sender;

@@ -29,7 +29,7 @@ struct Location {
     friend bool operator==(const Location&, const Location&) = default;
 };
 
-// The GLBS contract's calls (DESIGN.md "GLBS contract").
+// The GLBS contract's calls (node/chain/contract.hpp).
 struct ReportFire {
     Location location;
     friend bool operator==(const ReportFire&, const ReportFire&) = default;
@@ -77,7 +77,7 @@ enum class ReadyOn : std::uint8_t {
     state = 1, ///< the ready decision, whatever block carries it, from the first block that did
 };
 
-/// The GLBS contract's parameters, fixed in the genesis (DESIGN.md "GLBS contract").
+/// The GLBS contract's parameters, fixed in the genesis (node/chain/contract.hpp).
 struct ContractParams {
     std::uint32_t r_est = 4;
     std::uint32_t delta_r_sync = 2;

@@ -1,5 +1,5 @@
 #pragma once
-// The lockstep barrier of the DDS node (DESIGN.md "Time"): the transport underneath the delivery
+// The lockstep barrier of the DDS node (README, "Time"): the transport underneath the delivery
 // core must be lossless and take one tick, and DDS only promises lossless. So a node holds tick k
 // back until every chain message its peers sent to it during tick k−1 is here, by the counts the
 // world relays with tick k (each actuation carries its sender's counts).

@@ -1,6 +1,6 @@
 #pragma once
 // The delivery core: when, and whether, a chain message sent over a link reaches its receiver
-// (DESIGN.md "Time" and "Network model"). One instance per receiving robot, pure and seeded, so
+// (docs/network.md). One instance per receiving robot, pure and seeded, so
 // that every bus that feeds it — the DDS node, the in-process runner, the unit tests' toy bus —
 // delivers the same messages at the same ticks, byte for byte.
 //

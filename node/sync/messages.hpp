@@ -1,5 +1,5 @@
 #pragma once
-// What chain nodes say to each other (DESIGN.md "Wire": swarm/chain). Domain values: the DDS
+// What chain nodes say to each other (README, "Topics": swarm/chain). Domain values: the DDS
 // adapter converts them to and from swarm_msgs::ChainMessage, the in-process bus carries them as
 // they are.
 #include "common/robot_io.hpp"

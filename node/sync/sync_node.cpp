@@ -151,7 +151,7 @@ std::vector<ChainMessage> SyncNode::step(Tick tick, chain::TimestampMs now, cons
 
 void SyncNode::receive(const std::vector<ChainMessage>& inbox, StepReport& report)
 {
-    // DESIGN.md "Time": messages are processed in (sender id, sender sequence) order. The rest of
+    // Messages are processed in (sender id, sender sequence) order. The rest of
     // the key only orders duplicated (sender, seq) pairs, which an honest sender never produces,
     // independently of the delivery order: down to the payload's content, since two such
     // messages may differ in nothing else (found by test/fuzz/sync_node). Pointers are sorted,
@@ -262,7 +262,7 @@ std::optional<DropReason> SyncNode::admit(const ChainMessage& msg, std::map<Robo
         return DropReason::misaddressed;
     if (msg.sender >= m_robots)
         return DropReason::unknown_sender;
-    // DESIGN.md delivery rule: only a robot linked to us during the tick it sent in may talk to
+    // The delivery rule (docs/network.md): only a robot linked to us during the tick it sent in may talk to
     // us; anything else is a stale, replayed or forged message.
     if (!linked_at(msg.sender, msg.tick))
         return DropReason::not_linked;
@@ -541,7 +541,7 @@ void SyncNode::greet_and_beacon(Tick tick)
 
 bool SyncNode::ahead_of_us(const Status& status) const
 {
-    // The tree's fork choice (DESIGN.md): higher total difficulty, then lower height, then
+    // The tree's fork choice (node/chain/block_tree.cpp): higher total difficulty, then lower height, then
     // lower hash.
     const auto td = m_tree.total_difficulty();
     if (status.total_difficulty != td)

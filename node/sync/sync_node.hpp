@@ -35,7 +35,7 @@ struct SyncParams {
 
 /// Why a message from a peer was not used. Counted by name in the node's event log.
 enum class DropReason {
-    not_linked,          ///< DESIGN.md delivery rule: sender was not linked at the sending tick
+    not_linked,          ///< the delivery rule (docs/network.md): sender was not linked at the sending tick
     misaddressed,        ///< receiver is not this node, or sender is this node
     unknown_sender,      ///< not a robot of this swarm
     flood,               ///< over max_inbox_per_peer in one tick

@@ -268,7 +268,7 @@ std::vector<double> default_delays() { return delay_range(2.0, 30.0, 0.1); }
 
 bool better_head(const FinalHead& a, const FinalHead& b)
 {
-    // DESIGN.md "Fork choice", as node/chain/block_tree.cpp: equal-length lowercase hex compares
+    // Fork choice, as node/chain/block_tree.cpp: equal-length lowercase hex compares
     // as the bytes do.
     if (a.td != b.td)
         return a.td > b.td;

@@ -211,7 +211,7 @@ struct RunMetrics {
 /// Every metric of one run; throws InconsistentRun (docs/metrics.md "Errors").
 [[nodiscard]] RunMetrics compute_metrics(const RunInput& input);
 
-/// True iff `a` beats `b` by the chain's fork choice (DESIGN.md): the higher total difficulty,
+/// True iff `a` beats `b` by the chain's fork choice (node/chain/block_tree.cpp): the higher total difficulty,
 /// then the lower height, then the lower hash.
 [[nodiscard]] bool better_head(const FinalHead& a, const FinalHead& b);
 

@@ -21,7 +21,7 @@ namespace swarm::sim {
 
 namespace {
 
-/// DESIGN.md "Fork choice": the highest total difficulty, then the lower height, then the lower hash.
+/// Fork choice (node/chain/block_tree.cpp): the highest total difficulty, then the lower height, then the lower hash.
 bool better(const chain::BlockTree& a, const chain::BlockTree& b)
 {
     if (a.total_difficulty() != b.total_difficulty())

@@ -12,7 +12,7 @@
 //   sum to the total difficulty, and every pooled executable transaction passes check() (the
 //   node never accepts what its validators refuse);
 // - the same inputs with every inbox in reverse order give the same messages and the same head
-//   (DESIGN.md: messages are processed in (sender, seq) order, whatever the delivery order).
+//   (messages are processed in (sender, seq) order, whatever the delivery order).
 #include "fuzz_check.hpp"
 
 #include "common/rng.hpp"

@@ -37,7 +37,7 @@ public:
 };
 
 /// The world's DDS edge: publishes the clock, each robot's sensors, the link mask and the world
-/// state; collects actuations; runs the clock in lockstep or realtime mode (DESIGN.md "Time").
+/// state; collects actuations; runs the clock in lockstep or realtime mode (README, "Time").
 class WorldAdapter {
 public:
     /// `run`: the DDS scope of the run (its domain and id), which only its own nodes share.

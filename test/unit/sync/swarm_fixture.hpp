@@ -1,7 +1,7 @@
 #pragma once
 // N sync nodes on a toy in-memory bus: what j sends during tick k is in i's hands at the start
 // of tick k+1, and i's delivery core (node/net, the same one the robots use) plays the network:
-// with the ideal model, delivered iff i and j are linked in the link mask of tick k (DESIGN.md).
+// with the ideal model, delivered iff i and j are linked in the link mask of tick k (docs/network.md).
 // Link masks are a function of the tick. The bus checks the node's side of the contract on every
 // message (sender, a peer as receiver, increasing seq).
 #include "node/chain/genesis.hpp"

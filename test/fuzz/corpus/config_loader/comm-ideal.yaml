@@ -1,4 +1,4 @@
-# The ideal network: DESIGN.md's original delivery rule. A chain message sent during tick k reaches
+# The ideal network: the original delivery rule (docs/network.md). A chain message sent during tick k reaches
 # every linked neighbour at the start of tick k+1, whatever its size; nothing is lost, a link
 # carries messages from the first tick of contact. Use it to separate the chain's own delays
 # (block period, sealing turns, partitions) from the network's.
