@@ -43,9 +43,7 @@ chain::Bytes content(const Payload& payload)
                 out.fixed(p.attestation.signature);
             } else {
                 static_assert(std::is_same_v<P, Countdown>);
-                out.u32(p.fire);
-                out.fixed(p.ready_block);
-                out.bytes(countdown_payload(0, p));
+                out.bytes(countdown_payload(0, p)); // every field but the signatures
                 out.fixed(p.signature);
                 for (const auto& h : p.holders)
                     out.fixed(h.signature);
