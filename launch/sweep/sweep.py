@@ -175,6 +175,11 @@ class Runner:
         cmd = [self.sim, "--run-dir", run_dir, "--config", self.spec.base, "--no-picture"]
         for k, v in run.overrides(self.spec):
             cmd += ["--set", f"{k}={v}"]
+        # by_delay is exact only up to the run's own first shot (docs/metrics.md, "Every Δt from
+        # one run"): a run that shot at 10 s has put the fire out before a 30 s shot would come,
+        # so it cannot tell what 30 s would have done. Each run therefore runs at the largest Δt
+        # it is replayed at, last, so that no override undercuts it.
+        cmd += ["--set", f"glbs.imposed_delay={self.spec.delays[1]:g}"]
         if self.spec.stop_after_ready is not None:
             cmd += ["--stop-after-ready", f"{self.spec.stop_after_ready:g}"]
         return cmd

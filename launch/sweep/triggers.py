@@ -4,8 +4,8 @@ Usage: /usr/bin/python3 launch/sweep/triggers.py DIR
   DIR holds one sweep directory per configuration, named PROFILE-CLOCK-TRIGGER (CLOCK: shared or
   drift), each with its runs.csv. Writes DIR/triggers.md and DIR/triggers.png/.svg.
 
-Per configuration: runs; fire out (the world's ground truth at the run's own settings: the paper's
-trigger at glbs.imposed_delay); the runs in which R_est robots shot at all (the others never got
+Per configuration: runs; fire out (the world's ground truth at the run's own settings; the paper's
+trigger at Δt = 10 s, replayed from its by_delay columns); the runs in which R_est robots shot at all (the others never got
 that far: A-GLBS, navigation and the chain, which no trigger changes, or too few extinguishers);
 S-GLBS time over the runs that put the fire out (the paper's: t_s1 -> t_s2 + Δt; another
 trigger's: t_s1 -> the first switch); the spread of the first R_est shots (swarm-metrics
@@ -28,6 +28,7 @@ TRIGGERS = ("paper", "chain_paced", "local")
 CLOCKS = ("shared", "drift")
 COLOURS = {"paper": "#7f7f7f", "chain_paced": "#1f77b4", "local": "#2ca02c"}
 PAPER_DELAYS = (2.0, 5.0, 10.0, 20.0, 30.0)
+PAPER_DELAY = 10.0  # the paper's trigger is compared at Table 1's default Δt
 
 
 def number(v: str):
@@ -56,13 +57,23 @@ def quartiles(xs: list[float]) -> str:
     return f"{statistics.median(xs):.1f} ({q[0]:.1f}-{q[2]:.1f})"
 
 
+def outcome(r: dict) -> tuple[str, str]:
+    """(fire out, S-GLBS time) of one run. The paper's trigger is judged at PAPER_DELAY from its
+    by_delay columns: a sweep runs it at its largest replayed Δt (launch/sweep/sweep.py)."""
+    key = f"{PAPER_DELAY:.1f}"
+    if r.get("trigger_kind") == "paper" and f"ok_{key}" in r:
+        return r[f"ok_{key}"], r[f"s_glbs_{key}"]
+    return r["ground_truth"], r["s_glbs_time"]
+
+
 def summary(rows: list[dict]) -> dict:
     spreads = [number(r["shot_spread"]) for r in rows if r["shot_spread"] != ""]
+    outs = [outcome(r) for r in rows]
     return {
         "runs": len(rows),
-        "out": sum(1 for r in rows if r["ground_truth"] == "1"),
+        "out": sum(1 for ok, _ in outs if ok == "1"),
         "shot": len(spreads),
-        "s_glbs": [number(r["s_glbs_time"]) for r in rows if r["ground_truth"] == "1" and r["s_glbs_time"] != ""],
+        "s_glbs": [number(t) for ok, t in outs if ok == "1" and t != ""],
         "spreads": spreads,
         "one_tick": sum(1 for x in spreads if x == 0.0),
     }

@@ -43,6 +43,9 @@ inline constexpr std::string_view trigger_ms = "trigger_ms";
 /// null), with state_ms, R_sync's last arrival time in it: Δt counts from it.
 inline constexpr std::string_view ready_state = "ready_state";
 inline constexpr std::string_view state_ms = "state_ms";
+/// With a held state: the timestamp of the ready block that first brought it (node/trigger:
+/// where a robot that learns the state after its shot time waits from).
+inline constexpr std::string_view state_block_ms = "state_block_ms";
 /// The local trigger's countdowns it would not take: {outsider, too_low} (node/trigger).
 inline constexpr std::string_view countdown_refused = "countdown_refused";
 inline constexpr std::string_view outsider = "outsider";

@@ -121,6 +121,8 @@ std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepRep
         hash_or_null(w.key(f::ready_state), *robot.ready_state);
     if (robot.state_ms)
         w.key(f::state_ms).value(*robot.state_ms);
+    if (robot.state_block_ms)
+        w.key(f::state_block_ms).value(*robot.state_block_ms);
     if (robot.behaviour)
         w.key(f::behaviour).value(to_string(*robot.behaviour));
     if (robot.water)

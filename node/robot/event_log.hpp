@@ -26,9 +26,10 @@ struct RobotEvents {
     std::optional<chain::TimestampMs> ready_ms;   ///< the ready block's timestamp
     std::optional<chain::TimestampMs> trigger_ms; ///< the trigger time
     /// glbs.ready_on: state: the held ready state, when it or its time changed (nullopt inside:
-    /// none held now); state_ms comes with it.
+    /// none held now); state_ms and state_block_ms come with it.
     std::optional<std::optional<chain::Hash>> ready_state;
     std::optional<chain::TimestampMs> state_ms;
+    std::optional<chain::TimestampMs> state_block_ms;
     std::optional<Behaviour> behaviour; ///< the behaviour, when it changed
     std::optional<bool> water;          ///< the water, when it changed
     net::DeliveryReport network;        ///< incoming messages the network lost

@@ -25,13 +25,16 @@ sync::SyncParams sync_params(const ScenarioConfig& config)
 /// The trigger's hops are the network model's (lockstep): a block's for the chain-paced trigger,
 /// a direct message's for the local countdown. In realtime DDS delivers within a control step
 /// or two, which is all a robot can assume of it.
-trigger::Params trigger_params(const ScenarioConfig& config, const chain::ContractParams& contract)
+trigger::Params trigger_params(const ScenarioConfig& config, const chain::Genesis& genesis)
 {
+    const auto& contract = genesis.contract;
     const auto [least, most] =
         config.clock.mode != ClockMode::lockstep
             ? std::pair<Tick, Tick>{1, 2}
             : net::Delivery::transit_ticks(config.comm, config.clock.tick, contract.trigger == chain::Trigger::local);
-    return trigger::params_for(contract, least, most);
+    auto p = trigger::params_for(contract, least, most);
+    p.period_ms = genesis.period_ms;
+    return p;
 }
 
 } // namespace
@@ -45,7 +48,7 @@ RobotNode::RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis
                     : std::nullopt),
       m_chain(genesis, id, static_cast<std::size_t>(config.swarm.robots), key,
               Rng(config.seed, rng_stream::sealer_base + id), sync_params(config)),
-      m_trigger(trigger_params(config, genesis.contract), m_chain.address()), m_witnesses(genesis.contract.witnesses)
+      m_trigger(trigger_params(config, genesis), m_chain.address()), m_witnesses(genesis.contract.witnesses)
 {
     for (const auto& b : config.byzantine)
         if (b.robot == static_cast<int>(id))
@@ -294,6 +297,7 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
         if (name != m_held_state || since != m_held_since) {
             events.ready_state = name;
             events.state_ms = since;
+            events.state_block_ms = held ? std::optional(held->block_ms) : std::nullopt;
         }
         m_held_state = name;
         m_held_since = since;

@@ -75,7 +75,10 @@ const std::optional<ReadyHold::Held>& ReadyHold::step(const chain::BlockTree& he
     if (auto ready = ready_state_of(state)) {
         Held now;
         now.digest = digest(*ready);
-        now.number = state.contract().fire(ready->fire)->ready->number;
+        const chain::BlockStamp block =
+            *state.contract().fire(ready->fire)->ready; // a copy: fire() returns a view by value
+        now.number = block.number;
+        now.block_ms = m_held && m_held->digest == now.digest ? m_held->block_ms : block.timestamp_ms;
         now.state = std::move(*ready);
         m_held = std::move(now);
     } else if (m_held && contradicts(state, m_held->state)) {

@@ -46,6 +46,9 @@ public:
         ReadyState state;
         chain::Hash digest{};
         std::optional<chain::BlockNumber> number; ///< the head's ready block's, while the head is ready with it
+        /// The timestamp of the ready block that first carried the state to this robot (kept
+        /// through reorgs that keep the state): where a robot that learns late waits from.
+        chain::TimestampMs block_ms = 0;
         friend bool operator==(const Held&, const Held&) = default;
     };
 

@@ -34,8 +34,10 @@ std::optional<Trigger::Ready> Trigger::ready_of(const chain::BlockTree& head)
         if (!held)
             return std::nullopt;
         const auto& s = held->state;
-        return Ready{s.fire,          held->digest, held->number, s.since_ms + m_params.imposed_delay_ms,
-                     s.extinguishers, s.r_sync};
+        return Ready{
+            s.fire,          held->digest,
+            held->number,    trigger_ms(s.since_ms, held->block_ms, m_params.imposed_delay_ms, m_params.period_ms),
+            s.extinguishers, s.r_sync};
     }
     const auto fire = head.head_state().contract().counted_fire();
     if (!fire || !fire->ready)
@@ -63,9 +65,7 @@ Step Trigger::step(const chain::BlockTree& head, double clock_s,
     if (!m_ready)
         return Step{};
     switch (m_params.kind) {
-    case chain::Trigger::paper:
-        return Step{m_ready->trigger_ms &&
-                    clock_s + same_instant >= static_cast<double>(*m_ready->trigger_ms) / 1000.0};
+    case chain::Trigger::paper: return Step{m_ready->trigger_ms && reached(clock_s, *m_ready->trigger_ms)};
     case chain::Trigger::chain_paced: return Step{chain_paced(head, *m_ready)};
     case chain::Trigger::local: return local(*m_ready, heard);
     }

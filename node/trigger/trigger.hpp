@@ -5,6 +5,8 @@
 //
 //   paper        the ready block's timestamp + Δt, read on the robot's own clock (Section 4.2).
 //                Needs a shared clock and a Δt, chosen by hand, that covers t_s2 → t_s3.
+//                Under ready_on: state, the later of the held state's since_ms + Δt and the
+//                ready block that brought the state + min(Δt, one block period) (trigger_ms()).
 //   chain_paced  the robot's head holds block ready + k (k = trigger_blocks). Every robot counts
 //                the same blocks, so no clock is read; the shots spread as one block spreads.
 //                A sealer holds its own block at once, its neighbours one transit later, so the
@@ -27,6 +29,7 @@
 #include "node/sync/messages.hpp"
 #include "node/trigger/ready_hold.hpp"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <utility>
@@ -38,6 +41,12 @@ namespace swarm::trigger {
 /// Anything closer than a microsecond is the same instant, so every robot agrees on the paper's
 /// trigger tick (and the metrics, which replay it, with them).
 inline constexpr double same_instant = 1e-6; // s
+
+/// True iff a clock reading `clock_s` has come to `time_ms`.
+inline bool reached(double clock_s, std::uint64_t time_ms)
+{
+    return clock_s + same_instant >= static_cast<double>(time_ms) / 1000.0;
+}
 
 struct Params {
     chain::Trigger kind = chain::Trigger::paper;
@@ -55,7 +64,25 @@ struct Params {
     /// through reorgs (ready_hold.hpp). A countdown then names the state's digest as its block.
     chain::ReadyOn ready_on = chain::ReadyOn::block;
     std::uint64_t imposed_delay_ms = 10'000; ///< Δt, for the paper's trigger under ready_on: state
+    std::uint64_t period_ms = 2000;          ///< the chain's block period (the genesis's)
 };
+
+/// The paper's trigger time under ready_on: state, for a state whose wait starts at `since_ms`
+/// and that came to the robot in a ready block stamped `block_ms`:
+///   max(since_ms + Δt, block_ms + min(Δt, period)).
+/// The first term is the same on every fork. The second keeps a robot whose group stalled for
+/// longer than Δt (its arrivals sealed only when it met the majority) from shooting the moment
+/// it learns, a hop before its neighbours: it waits a block period from the block that brought
+/// the state, long enough for that block to cross the robots at the fire. Both grow with Δt, so
+/// a longer Δt never brings a shot forward; once Δt ≥ block_ms − since_ms + period on every
+/// fork, the time is the same on all of them; and it is never later than the paper's
+/// block_ms + Δt.
+/// Inline: swarm-metrics replays it without the node's libraries.
+inline std::uint64_t trigger_ms(std::uint64_t since_ms, std::uint64_t block_ms, std::uint64_t delay_ms,
+                                std::uint64_t period_ms)
+{
+    return std::max(since_ms + delay_ms, block_ms + std::min(delay_ms, period_ms));
+}
 
 /// The trigger's parameters for a genesis's contract and a network model whose one-hop transit
 /// is between `min_transit` and `max_transit` steps.

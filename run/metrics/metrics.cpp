@@ -52,28 +52,33 @@ std::optional<double> difference(const Milestone& later, const Milestone& earlie
     return *later.time - *earlier.time;
 }
 
-// Where the paper's wait starts: the ready block (t_s2), or under glbs.ready_on: state the last
-// arrival of R_sync (t_s1), which every fork's ready block carries alike (docs/triggers.md).
-const Milestone& wait_start(const Milestones& m, ReadyOn ready_on)
+std::uint64_t period_ms(const RunInput& in) { return static_cast<std::uint64_t>(std::llround(in.period * 1000.0)); }
+
+// When the final chain's robots shoot at Δt = `delay`, in s of sim time: t_s2 + Δt (the paper),
+// or under glbs.ready_on: state the node's trigger_ms() with R_sync's last arrival (t_s1) as the
+// start and t_s2 as the block that brought the state (docs/triggers.md).
+std::optional<double> shot_time(const Milestones& m, const RunInput& in, double delay)
 {
-    return ready_on == ReadyOn::state ? m.t_s1 : m.t_s2;
+    if (!m.t_s2.time || (in.glbs.ready_on == ReadyOn::state && !m.t_s1.time))
+        return std::nullopt;
+    if (in.glbs.ready_on == ReadyOn::block)
+        return *m.t_s2.time + delay;
+    return std::max(*m.t_s1.time + delay, *m.t_s2.time + std::min(delay, in.period));
 }
 
-bool criterion_holds(const Milestones& m, ReadyOn ready_on, double delay)
+bool criterion_holds(const Milestones& m, const RunInput& in, double delay)
 {
-    const Milestone& start = wait_start(m, ready_on);
-    if (!start.time || !m.t_s2.time || !m.t_s3.time)
-        return false;
-    return *m.t_s3.time - *start.time <= delay + time_epsilon;
+    const auto shot = shot_time(m, in, delay);
+    return shot && m.t_s3.time && *m.t_s3.time <= *shot + time_epsilon;
 }
 
 /// S-GLBS time at Δt = `delay`: t_s1 to the shot (Section 5).
-std::optional<double> s_glbs_time(const Milestones& m, ReadyOn ready_on, double delay)
+std::optional<double> s_glbs_time(const Milestones& m, const RunInput& in, double delay)
 {
-    const Milestone& start = wait_start(m, ready_on);
-    if (!m.t_s1.time || !m.t_s2.time || !start.time)
+    const auto shot = shot_time(m, in, delay);
+    if (!shot || !m.t_s1.time)
         return std::nullopt;
-    return *start.time - *m.t_s1.time + delay;
+    return *shot - *m.t_s1.time;
 }
 
 // The first tick at which the robot's head named `block` (a reorg may take it away and bring it
@@ -205,8 +210,16 @@ bool extinguish_in_sync(const RunInput& in, double delay)
             if (!view.ready_ms || !view.extinguisher)
                 continue;
             const auto clock = robot::LocalClock::of(in.clock, in.seed, static_cast<RobotId>(r.id));
-            const Tick at = std::max(view.from, clock ? drifted_trigger_tick(*clock, *view.ready_ms, delay, in.tick)
-                                                      : trigger_tick(*view.ready_ms, delay, in.tick));
+            std::int64_t ready_ms = *view.ready_ms;
+            double wait = delay;
+            if (on_state) { // the node's trigger_ms(), in integer ms as it computes it
+                ready_ms = static_cast<std::int64_t>(
+                    trigger::trigger_ms(static_cast<std::uint64_t>(ready_ms), static_cast<std::uint64_t>(view.block_ms),
+                                        static_cast<std::uint64_t>(std::llround(delay * 1000.0)), period_ms(in)));
+                wait = 0.0;
+            }
+            const Tick at = std::max(view.from, clock ? drifted_trigger_tick(*clock, ready_ms, wait, in.tick)
+                                                      : trigger_tick(ready_ms, wait, in.tick));
             if (i + 1 < views.size() && at >= views[i + 1].from)
                 continue; // the view changed first
             shots.push_back(at);
@@ -459,12 +472,16 @@ RunMetrics compute_metrics(const RunInput& in)
         m.t_s1 = milestone(nth(collect(arrival_of, &r_sync), in.glbs.r_sync()), tick);
         m.t_s2 = milestone(first(collect(ready_of, nullptr)), tick);
         m.t_s3 = milestone(nth(collect(ready_of, &r_sync), in.glbs.r_est), tick);
-        // Another trigger does not wait for a time + Δt; under ready_on: state the wait starts at
-        // R_sync's last arrival.
+        // Another trigger does not wait for a time + Δt; under ready_on: state the final chain's
+        // state and ready block give the node's trigger_ms().
         if (in.glbs.trigger == TriggerKind::paper)
-            m.trigger = in.glbs.ready_on == ReadyOn::state && fire.state_ms
-                            ? static_cast<double>(*fire.state_ms) / 1000.0 + in.glbs.imposed_delay
-                            : static_cast<double>(*fire.trigger_ms) / 1000.0;
+            m.trigger =
+                in.glbs.ready_on == ReadyOn::state && fire.state_ms && fire.ready_ms
+                    ? static_cast<double>(trigger::trigger_ms(
+                          static_cast<std::uint64_t>(*fire.state_ms), static_cast<std::uint64_t>(*fire.ready_ms),
+                          static_cast<std::uint64_t>(std::llround(in.glbs.imposed_delay * 1000.0)), period_ms(in))) /
+                          1000.0
+                    : static_cast<double>(*fire.trigger_ms) / 1000.0;
     }
     check_order(m, ready_block ? fire.ready_ms : std::nullopt, in.clock.drift);
 
@@ -486,8 +503,8 @@ RunMetrics compute_metrics(const RunInput& in)
 
     const bool paper = in.glbs.trigger == TriggerKind::paper;
     if (paper) {
-        out.s_glbs_time = s_glbs_time(m, in.glbs.ready_on, in.glbs.imposed_delay);
-        out.criterion = criterion_holds(m, in.glbs.ready_on, in.glbs.imposed_delay);
+        out.s_glbs_time = s_glbs_time(m, in, in.glbs.imposed_delay);
+        out.criterion = criterion_holds(m, in, in.glbs.imposed_delay);
     } else {
         // No Δt: the S-GLBS took from t_s1 to the first switch. A shot before the final chain's
         // t_s1 came from a fork's ready block: the final chain's S-GLBS has no time then.
@@ -542,9 +559,9 @@ RunMetrics compute_metrics(const RunInput& in)
     for (const double d : paper ? in.delays : std::vector<double>{}) {
         DelayResult r;
         r.delay = d;
-        r.criterion = criterion_holds(m, in.glbs.ready_on, d);
+        r.criterion = criterion_holds(m, in, d);
         r.ground_truth = extinguish_in_sync(in, d);
-        r.s_glbs_time = s_glbs_time(m, in.glbs.ready_on, d);
+        r.s_glbs_time = s_glbs_time(m, in, d);
         out.by_delay.push_back(r);
     }
     return out;

@@ -89,6 +89,9 @@ struct RobotRecord {
         Tick from = 0;
         std::optional<std::int64_t> ready_ms;
         bool extinguisher = false;
+        /// state_views only: the timestamp of the ready block that brought the state (node/trigger,
+        /// trigger_ms()).
+        std::int64_t block_ms = 0;
         friend bool operator==(const ShotView&, const ShotView&) = default;
     };
     std::vector<ShotView> shot_views; ///< in tick order, each differing from the one before
@@ -115,6 +118,7 @@ struct RunInput {
     GlbsConfig glbs;
     ClockConfig clock;        ///< clock.drift: each robot waits for the trigger on its own clock
     double shot_window = 0.0; ///< fire.shot_window, s
+    double period = 2.0;      ///< chain.period, s
     std::vector<RobotRecord> records;
     std::optional<FireRecord> fire; ///< absent: no ground truth for the imposed delay
     std::vector<double> delays;     ///< Δt values to evaluate from this one run

@@ -332,8 +332,12 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
         if (const JsonValue* name_of = v.find(ev::ready_state)) {
             auto digest = block_or_null(*name_of, ev::ready_state, name, line);
             state.ready_ms = digest ? integer(v, ev::state_ms, name, line) : std::nullopt;
-            if (digest && !state.ready_ms)
-                fail(name, line, "a " + quoted(ev::ready_state) + " needs " + quoted(ev::state_ms));
+            const auto block_ms = digest ? integer(v, ev::state_block_ms, name, line) : std::nullopt;
+            if (digest && (!state.ready_ms || !block_ms))
+                fail(name, line,
+                     "a " + quoted(ev::ready_state) + " needs " + quoted(ev::state_ms) + " and " +
+                         quoted(ev::state_block_ms));
+            state.block_ms = block_ms.value_or(0);
             change(r.held_states, tick, std::move(digest));
         }
         if (state.ready_ms != held.ready_ms || state.extinguisher != held.extinguisher) {
@@ -457,6 +461,7 @@ RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vec
     in.tick = config.clock.tick;
     in.glbs = config.glbs;
     in.shot_window = config.fire.shot_window;
+    in.period = config.chain.period;
     in.clock = config.clock;
     check = {};
     // A DDS run has the keys and genesis swarm-keygen wrote (swarm-sim makes its chain in memory

@@ -28,7 +28,10 @@ class ReadyOn : public RunsFixture {
 protected:
     JsonValue run(std::uint64_t seed, const char* ready_on)
     {
-        const auto config = scenario({"seed=" + std::to_string(seed), std::string("glbs.ready_on=") + ready_on});
+        // At the largest Δt replayed, as a sweep runs: the replay is exact only up to the run's
+        // own shot (docs/metrics.md).
+        const auto config = scenario(
+            {"seed=" + std::to_string(seed), std::string("glbs.ready_on=") + ready_on, "glbs.imposed_delay=30"});
         const auto dir = run_dir(std::string(ready_on) + std::to_string(seed));
         sim::SimOptions options;
         options.stop_after_ready = 400; // ticks: the largest Δt (30 s) and a margin, as a sweep runs

@@ -48,11 +48,11 @@ protected:
             txs.push_back(fixture.tx(r, 1, chain::ConfirmArrival{0, {}, arrived_ms(r)}));
         seal_next(t, txs, late_ms);
     }
-    Trigger paper(chain::ReadyOn on, std::size_t robot) const
+    Trigger paper(chain::ReadyOn on, std::size_t robot, chain::TimestampMs delay = delay_ms) const
     {
         Params p;
         p.ready_on = on;
-        p.imposed_delay_ms = delay_ms;
+        p.imposed_delay_ms = delay;
         return Trigger(p, fixture.sealer(robot).address());
     }
     /// The lowest four addresses of sealers 0-5: the extinguishers under ready_on: state.
@@ -108,6 +108,53 @@ TEST_F(Hold, AReorgOntoAnotherBlockOfTheSameStateKeepsTheWaitTimedFromTheArrival
     EXPECT_FALSE(block.step(minority, seconds(2 * period_ms + delay_ms) - 0.1, {}).shoot);
     EXPECT_FALSE(block.step(majority, seconds(2 * period_ms + delay_ms), {}).shoot) << "the paper's starts over at 6 s";
     EXPECT_TRUE(block.step(majority, seconds(3 * period_ms + delay_ms), {}).shoot);
+}
+
+TEST_F(Hold, AGroupThatStalledLongerThanTheDelayWaitsABlockPeriodFromTheBlockThatBroughtTheState)
+{
+    // The arrivals (the last at 3.5 s) are sealed only at 24 s, when the group met the majority:
+    // 3.5 s + Δt has long passed. Shooting at once would split the group by the block's spread;
+    // each waits one block period from the block instead, and shoots with the others at 26 s.
+    BlockTree t = switched();
+    arrive(t, {0, 1, 2, 3, 4, 5}, 20'000);
+    const auto robots = lowest_four({0, 1, 2, 3, 4, 5});
+    auto early = paper(chain::ReadyOn::state, robots[0]), late = paper(chain::ReadyOn::state, robots[1]);
+    EXPECT_FALSE(early.step(t, 24.1, {}).shoot) << "the first to learn";
+    EXPECT_FALSE(late.step(t, 25.9, {}).shoot) << "a hop and more later";
+    EXPECT_TRUE(early.step(t, 26.0, {}).shoot);
+    EXPECT_TRUE(late.step(t, 26.0, {}).shoot);
+}
+
+TEST_F(Hold, TheBlockThatBroughtTheStateStaysItsBlockThroughAReorgThatKeepsTheState)
+{
+    // Δt 2 s: the minority's block (4 s) brings the state; the majority's (6 s) replaces it. The
+    // shot stays at 4 s + min(Δt, period) = 6 s, not 8 s from the block the head has now.
+    BlockTree minority = switched(), majority = switched();
+    arrive(minority, {0, 1, 2, 3, 4, 5});
+    seal_next(majority);
+    arrive(majority, {3, 1, 5, 0, 2, 4});
+    auto robot = paper(chain::ReadyOn::state, lowest_four({0, 1, 2, 3, 4, 5}).front(), 2000);
+    EXPECT_FALSE(robot.step(minority, 5.9, {}).shoot);
+    EXPECT_EQ(robot.held()->block_ms, 2 * period_ms);
+    EXPECT_TRUE(robot.step(majority, 6.0, {}).shoot);
+    EXPECT_EQ(robot.held()->block_ms, 2 * period_ms);
+}
+
+TEST(TriggerMs, ALongerDelayNeverShootsEarlierNeverLaterThanThePapersAndForkFreeOnceLongEnough)
+{
+    const std::uint64_t period = 2000;
+    for (std::uint64_t since = 0; since <= 4000; since += 500)
+        for (std::uint64_t block = since; block <= since + 40'000; block += 700)
+            for (std::uint64_t delay = 0; delay <= 40'000; delay += 100) {
+                const auto t = trigger_ms(since, block, delay, period);
+                EXPECT_LE(trigger_ms(since, block, delay, period), trigger_ms(since, block, delay + 100, period));
+                EXPECT_LE(t, block + delay) << "the paper's";
+                EXPECT_GE(t, since + delay);
+                EXPECT_GE(t, block + std::min(delay, period));
+                if (delay >= block - since + period) {
+                    EXPECT_EQ(t, since + delay) << "every fork's block this early gives the same time";
+                }
+            }
 }
 
 TEST_F(Hold, SiblingBlocksOfOneStateAtOtherTimesGiveOneTime)
