@@ -67,10 +67,10 @@ glbs:
                               # + imposed_delay on the robot's clock), chain_paced (its head trigger_blocks past the
                               # ready block) or local (a countdown agreed at the fire over the links)
   trigger_blocks: 1           # chain_paced: blocks past the ready block, >= 1
-  ready_on: block             # what an extinguisher waits on through a reorg (docs/triggers.md "Ready on"): block
-                              # (the head's ready block, Δt from its timestamp; the paper) or state (the ready
-                              # decision whatever block carries it, Δt from R_sync's last arrival; the r_est
-                              # lowest addresses of R_sync shoot)
+  ready_on: state             # what an extinguisher waits on through a reorg (docs/triggers.md "Ready on"): state
+                              # (the ready decision whatever block carries it, Δt from R_sync's last arrival; the
+                              # r_est lowest addresses of R_sync shoot; chosen from docs/results/ready-state) or
+                              # block (the head's ready block, Δt from its timestamp; the paper's)
 
 dds:
   domain: auto                # DDS domain id in [0, 232] (Fast DDS default ports), or auto: one per run

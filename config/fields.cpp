@@ -576,7 +576,7 @@ const std::vector<Field>& fields()
         choice("glbs.ready_on", Member{&C::glbs, &GlbsConfig::ready_on},
                std::vector<std::pair<std::string_view, ReadyOn>>{{ready_on_name(ReadyOn::block), ReadyOn::block},
                                                                  {ready_on_name(ReadyOn::state), ReadyOn::state}},
-               "state"),
+               "block"),
 
         integer_or_auto("dds.domain", Member{&C::dds, &DdsConfig::domain}, 0, max_dds_domain, DdsConfig::auto_domain,
                         "7", " (Fast DDS default ports)"),

@@ -129,7 +129,7 @@ struct GlbsConfig {
     /// block: the head's ready block, as the paper (a reorg that replaces it starts the wait over);
     /// state: the ready decision (fire, R_sync, extinguishers) whatever block carries it, timed
     /// from R_sync's last arrival, which every arrival says.
-    ReadyOn ready_on = ReadyOn::block;
+    ReadyOn ready_on = ReadyOn::state; // docs/results/ready-state
     int r_sync() const { return r_est + delta_r_sync; }
     int r_async() const { return r_sync() + delta_r_async; }
     friend bool operator==(const GlbsConfig&, const GlbsConfig&) = default;

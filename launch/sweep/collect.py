@@ -5,16 +5,18 @@ Columns (in this order; empty = not reached / unknown; booleans are 1/0):
   one column per config override the sweep passed, named by its key (clock.duration, glbs.r_est, ...)
   t_a1, t_a2, t_a3, t_s1, t_s2, t_s3, trigger        milestones, s of sim time (docs/metrics.md)
   a_glbs_time, navigation_time, dissemination_time, s_glbs_time   (s_glbs_time at the run's own Δt)
-  criterion, ground_truth, failure                   at the run's own Δt (glbs.imposed_delay)
+  criterion, ground_truth, failure                   at the run's own Δt (glbs.imposed_delay: the sweep
+                                                     runs every run at the largest Δt of delays)
   r_async             |R_async| as the metrics see it: robots that per_robot marks in_r_async (ever in
                       R_async on their own head; more than R_est + ΔR_sync + ΔR_async when a reorg
                       changed the set)
   async_completed     1 iff every robot of R_async switched (t_a3 reached)
   switch_completed    1 iff the whole GLBS completed at the run's own Δt: failure is empty and the
                       fire went out (ground truth)
-  sync_delay          t_s3 - t_s2. The criterion at Δt = d holds iff sync_delay <= d (1e-9 s
-                      tolerance), so this one column replaces a criterion column per Δt (281 more
-                      columns would make the file unreadable); empty when t_s3 was not reached
+  sync_delay          t_s3 - t_s2. Under glbs.ready_on: block the criterion at Δt = d holds iff
+                      sync_delay <= d (1e-9 s tolerance), so this one column replaces a criterion
+                      column per Δt (281 more columns would make the file unreadable); empty when
+                      t_s3 was not reached. Under state: docs/metrics.md
   trigger_kind        glbs.trigger: paper, chain_paced or local (docs/triggers.md); another than paper
                       has no Δt, so its criterion is "the first R_est shots within fire.shot_window" and
                       its ok_ and s_glbs_ columns are empty

@@ -25,10 +25,10 @@ constexpr std::size_t max_genesis_file_size = 4 * 1024 * 1024;
 constexpr std::string_view top_keys[] = {"chain_id", "period_ms", "sealers", "contract"};
 constexpr std::string_view sealer_keys[] = {"address", "public_key"};
 constexpr std::string_view contract_keys[] = {
-    "r_est",     "delta_r_sync", "delta_r_async", "imposed_delay_ms", "same_fire_radius_mm",
-    "witnesses", "trigger",      "trigger_blocks"};
+    "r_est",     "delta_r_sync", "delta_r_async",  "imposed_delay_ms", "same_fire_radius_mm",
+    "witnesses", "trigger",      "trigger_blocks", "ready_on"};
 /// Keys a genesis may leave out: a parameter at the paper's value is not written.
-constexpr std::string_view optional_keys[] = {"witnesses", "trigger", "trigger_blocks"};
+constexpr std::string_view optional_keys[] = {"witnesses", "trigger", "trigger_blocks", "ready_on"};
 constexpr std::pair<std::string_view, chain::Trigger> trigger_names[] = {
     {"paper", chain::Trigger::paper}, {"chain_paced", chain::Trigger::chain_paced}, {"local", chain::Trigger::local}};
 
@@ -195,6 +195,8 @@ std::string genesis_to_yaml(const chain::Genesis& g)
         out << "  trigger: " << trigger_name(c.trigger) << "\n";
     if (c.trigger == chain::Trigger::chain_paced)
         out << "  trigger_blocks: " << c.trigger_blocks << "\n";
+    if (c.ready_on == chain::ReadyOn::state)
+        out << "  ready_on: state\n";
     return out.str();
 }
 
@@ -272,6 +274,12 @@ chain::Genesis genesis_from_yaml(const std::string& text, const std::string& nam
         c.trigger_blocks = r.u32_value(k, "contract.trigger_blocks");
         if (c.trigger_blocks == 0)
             r.fail(k, "contract.trigger_blocks", "must be >= 1");
+    }
+    if (const YAML::Node o = contract["ready_on"]) {
+        const std::string given = o.IsScalar() ? o.Scalar() : "";
+        if (given != "block" && given != "state")
+            r.fail(o, "contract.ready_on", "expected block or state");
+        c.ready_on = given == "state" ? chain::ReadyOn::state : chain::ReadyOn::block;
     }
 
     // Every rule of chain::check() has been reported above with its key and line; this is the

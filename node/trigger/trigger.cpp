@@ -12,11 +12,14 @@ Params params_for(const chain::ContractParams& contract, Tick min_transit, Tick 
     p.ready_on = contract.ready_on;
     p.imposed_delay_ms = contract.imposed_delay_ms;
     p.hop_steps = std::max<Tick>(1, min_transit);
-    // Three of the slowest hops: the go crosses the robots at the fire (one hop when they all see
+    // Six of the slowest hops: the go crosses the robots at the fire (one hop when they all see
     // each other, as the paper's R_sync around one patch does), and a copy at nominal transit,
-    // one of which is said every step, has time to correct a slow one (docs/triggers.md).
+    // one of which is said every step, has time to correct a slow one (docs/triggers.md). The
+    // last holding can reach the far side of the patch three slow hops after its holder's gate
+    // opened, and a gate that opens that late refused every honest count with a horizon of three:
+    // 3 of the 8 drifted-clock failures on geth shot one tick apart so (issue 23).
     // Bounded so that a count fits the wire's int32 whatever the model says.
-    p.horizon_steps = std::min<Tick>(3 * std::max<Tick>(1, max_transit), 1'000'000);
+    p.horizon_steps = std::min<Tick>(6 * std::max<Tick>(1, max_transit), 1'000'000);
     // Honest gates open as the holdings cross R_sync, up to the horizon's hops apart (two robots
     // on either side of the patch are two hops apart): with one slow hop of slack such robots
     // refused each other's counts and shot ticks apart (docs/decisions.md). A liar still makes
@@ -138,8 +141,10 @@ Step Trigger::local(const Ready& ready, const std::vector<std::pair<RobotId, syn
         // Signed: the count a gate gives reaches 0, and the slack goes below it.
         const auto since_gate = static_cast<std::int64_t>(m_step - *m_gate);
         const auto natural = std::max<std::int64_t>(0, static_cast<std::int64_t>(m_params.horizon_steps) - since_gate);
-        if (static_cast<std::int64_t>(count) < natural - static_cast<std::int64_t>(m_params.slack_steps)) {
-            ++out.refused.too_low;
+        const auto floor = natural - static_cast<std::int64_t>(m_params.slack_steps);
+        if (static_cast<std::int64_t>(count) < floor) {
+            ++out.refused.too_low; // taken only down to the floor: the gate that said it opened earlier still
+            m_count = std::min(*m_count, static_cast<std::uint32_t>(std::max<std::int64_t>(0, floor)));
             continue;
         }
         m_count = std::min(*m_count, count);

@@ -17,7 +17,8 @@
 //                a neighbour's countdown c, heard one hop later, counts as c − hop_steps; each
 //                robot keeps the least and shoots at 0. It takes a count only from a signed member
 //                of its R_sync, only once its own gate is open, and never more than slack_steps
-//                below its own gate's count (issue 23).
+//                below its own gate's count: a lower one is taken down to that floor only
+//                (issue 23).
 //                The wait is the swarm's own sync delay, not a Δt: the countdown starts only once
 //                every extinguisher is known to hold the block. Robots that hear each other over
 //                hops of nominal transit shoot in one step; a slower hop delays only until a copy

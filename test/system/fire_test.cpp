@@ -6,6 +6,7 @@
 #include "common/json.hpp"
 #include "run_helpers.hpp"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 
 namespace swarm::systest {
@@ -42,7 +43,11 @@ TEST(Fire, TheDefaultScenarioOverDdsPutsTheFireOutWithEveryMilestoneInOrder)
         EXPECT_LE(last, v->number) << key << " out of order";
         last = v->number;
     }
-    EXPECT_NEAR(m->find("trigger")->number - m->find("t_s2")->number, 10.0, 0.11) << "trigger = ready block + Δt";
+    // glbs.ready_on: state: Δt from R_sync's last arrival, or a block period past the block
+    // that brought the state if that is later (node/trigger/trigger.hpp).
+    const double t_s1 = m->find("t_s1")->number, t_s2 = m->find("t_s2")->number;
+    EXPECT_NEAR(m->find("trigger")->number, std::max(t_s1 + 10.0, t_s2 + 2.0), 0.11)
+        << "trigger = max(t_s1 + Δt, t_s2 + period)";
     EXPECT_TRUE(read_file(run.dir + "/fire.jsonl").find("\"fire_out\":true") != std::string::npos);
 }
 

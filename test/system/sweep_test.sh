@@ -90,9 +90,14 @@ for r in rows:
     if r["t_s2"]:
         # stop-after-ready: the run ended 40 s (max Δt + margin) after t_s2
         assert abs(float(r["sim_s"]) - min(150.0, float(r["t_s2"]) + 40.1)) < 1e-6, (r["sim_s"], r["t_s2"])
-        assert abs(float(r["s_glbs_30.0"]) - float(r["dissemination_time"]) - 30) < 1e-6
+        # ready_on: state: Δt counts from t_s1, or a block period from t_s2 if that is later
+        assert abs(float(r["s_glbs_30.0"]) - max(30.0, float(r["dissemination_time"]) + 2.0)) < 1e-6
 print("ok: runs.csv: 4 rows,", len(cols), "columns, seeds as documented")
 EOF
+# Every run runs at the largest Δt it is replayed at: by_delay is exact only up to its own shot.
+for cfg in "$out"/runs/*/config.yaml; do
+    grep -qE '^  imposed_delay: 30(\.0)?( |$)' "$cfg" || fail "$cfg does not run at Δt = 30 s: $(grep imposed_delay "$cfg")"
+done
 
 # 2. Resume: finished runs are skipped, a deleted and a half-written run are redone.
 stamp() { stat -c '%i %Y %s' "$out/runs/$1/result.json"; }

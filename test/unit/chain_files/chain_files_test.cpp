@@ -114,6 +114,15 @@ TEST_F(ChainFilesTest, GenesisYamlRoundTrips)
     g.contract.trigger_blocks = chain::ContractParams::default_trigger_blocks;
     EXPECT_EQ(genesis_to_yaml(g).find("trigger_blocks"), std::string::npos) << "only chain_paced counts blocks";
     EXPECT_EQ(genesis_from_yaml(genesis_to_yaml(g), "g.yaml"), g);
+    // The DDS nodes read the genesis file, not the config: without the key they waited on the
+    // paper's block while the config and the metrics said state.
+    EXPECT_EQ(genesis_to_yaml(g).find("ready_on"), std::string::npos) << "the paper's ready block: no new key";
+    g.contract.ready_on = chain::ReadyOn::state;
+    EXPECT_NE(genesis_to_yaml(g).find("  ready_on: state\n"), std::string::npos);
+    EXPECT_EQ(genesis_from_yaml(genesis_to_yaml(g), "g.yaml"), g);
+    std::string bad = genesis_to_yaml(g);
+    bad.replace(bad.find("ready_on: state"), 15, "ready_on: soon");
+    EXPECT_NE(yaml_error(bad).find("contract.ready_on: expected block or state"), std::string::npos);
 }
 
 TEST_F(ChainFilesTest, AGenesisTriggerIsOneOfTheThreeAndOnlyChainPacedCountsBlocks)

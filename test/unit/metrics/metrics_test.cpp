@@ -40,6 +40,7 @@ RunInput successful_run()
     in.robots = 9;
     in.tick = 0.1;
     in.glbs.imposed_delay = 10.0;
+    in.glbs.ready_on = ReadyOn::block; // the paper's: these records carry ready blocks, no held states
     for (int id = 0; id < 9; ++id) {
         RobotRecord r;
         r.id = id;

@@ -125,6 +125,7 @@ public:
         config.seed = 10;
         config.swarm.robots = robots;
         config.clock.duration = 80.0;
+        config.glbs.ready_on = ReadyOn::block; // the paper's: these logs name ready blocks, no held states
         write("config.yaml", to_yaml(config));
         write("fire.jsonl", "{\"tick\":700,\"water_on\":[0,1,2,3],\"at_patch\":[0,1,2,3,4,6]}\n"
                             "{\"tick\":700,\"fire_out\":true,\"shooters\":[0,1,2,3]}\n");

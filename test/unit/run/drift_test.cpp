@@ -98,16 +98,16 @@ TEST(Drift, TheChainPacedTriggerPutsTheFireOutWithinOneBlocksSpreadAcrossTheRobo
 {
     // Its shots spread as the k-th block reaches R_sync: none, or a hop or two on the ideal network.
     const auto paced = with(drifted_clocks, {"glbs.trigger=chain_paced", "comm.profile=ideal"});
-    const auto one_hop = run(paced);
+    const auto one_hop = run(with(paced, {"seed=3"}));
     EXPECT_TRUE(one_hop.fire_out);
     EXPECT_EQ(spread(one_hop), 0u) << "the block reached every extinguisher in one tick";
     EXPECT_GE(one_hop.first.size(), 4u);
 
-    const auto two_hops = run(with(paced, {"seed=3"}));
+    const auto two_hops = run(paced);
     EXPECT_FALSE(two_hops.fire_out);
-    EXPECT_EQ(spread(two_hops), 2u) << "some extinguishers held it two hops after the first";
-    const auto within = run(with(paced, {"seed=3", "fire.shot_window=0.2"}));
-    EXPECT_TRUE(within.fire_out) << "within the world's window of two ticks";
+    EXPECT_EQ(spread(two_hops), 1u) << "some extinguishers held it a hop after the first";
+    const auto within = run(with(paced, {"fire.shot_window=0.1"}));
+    EXPECT_TRUE(within.fire_out) << "within the world's window of a tick";
 }
 
 } // namespace

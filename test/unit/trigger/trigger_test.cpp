@@ -349,10 +349,12 @@ TEST_F(Local, ARobotOutsideRSyncTakesNoPartAndAMemberFallsSilentAHorizonAfterIts
     }
     Trigger member(with(chain::Trigger::local, 1, 1, 3), address(0));
     const auto first = member.step(tree, 0.0, {{1, go}});
-    EXPECT_EQ(first.countdown, 3u) << "its gate opened now: a count of 0 is more than one slow hop below its 3";
+    EXPECT_EQ(first.countdown, 1u) << "its gate opened now: a count of 0 is more than the slack (2) below its 3, "
+                                      "so it is taken only down to 1";
     EXPECT_EQ(first.refused.too_low, 1u);
-    EXPECT_EQ(member.step(tree, 0.0, {{1, {0, *ready, {}, 2u, address(1)}}}).countdown, 1u) << "2 - 1 is in reach";
-    EXPECT_TRUE(member.step(tree, 0.0, {}).shoot);
+    const auto second = member.step(tree, 0.0, {{1, {0, *ready, {}, 2u, address(1)}}});
+    EXPECT_EQ(second.countdown, 0u) << "2 - 1 is in reach, and its own is lower";
+    EXPECT_TRUE(second.shoot);
     for (int k = 0; k < 3; ++k)
         EXPECT_TRUE(member.step(tree, 0.0, {}).say) << "stragglers may still hear it: " << k;
     const auto late = member.step(tree, 0.0, {});
@@ -417,7 +419,7 @@ TEST(TriggerParams, TheHopsComeFromTheNetworkModelAndTheKFromTheContract)
     EXPECT_EQ(p.kind, chain::Trigger::chain_paced);
     EXPECT_EQ(p.blocks, 3u);
     EXPECT_EQ(p.hop_steps, 3u);
-    EXPECT_EQ(p.horizon_steps, 27u);
+    EXPECT_EQ(p.horizon_steps, 54u) << "six of the slowest hops";
 }
 
 } // namespace
