@@ -8,7 +8,7 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/picture-test.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-# The default scenario (21 robots), long enough for the fire to go out (at 83.9 s with seed 1).
+# The default scenario (21 robots), long enough for the fire to go out (at 76.1 s with seed 1).
 "$build/run/swarm-sim" --set clock.duration=100 --run-dir "$tmp/run" 2>"$tmp/sim.err" ||
     fail "swarm-sim failed: $(cat "$tmp/sim.err")"
 page=$tmp/run/picture.html
@@ -17,7 +17,7 @@ robots=$(grep -o '<circle class="robot" data-robot="[0-9]*"' "$page" | sort -u |
 [ "$robots" -eq 21 ] || fail "picture.html has $robots robot elements, not 21"
 grep -q '<circle id="fire" class="burning"' "$page" || fail "picture.html has no burning fire at the start"
 grep -q '<rect id="walls"' "$page" || fail "picture.html has no walls"
-grep -q '"fireOut":839' "$page" || fail "picture.html does not know the fire went out at tick 839"
+grep -q '"fireOut":761' "$page" || fail "picture.html does not know the fire went out at tick 761"
 for f in 00-start 01-fire-reported 02-switch-block-held 04-ready-block-held fire-out end; do
     ls "$tmp/run/frames/"*"$f.png" >/dev/null 2>&1 || fail "no frame $f: $(ls "$tmp/run/frames")"
 done

@@ -88,8 +88,9 @@ for r in rows:
     assert r["r_async"] == "0" or int(r["r_async"]) >= 7, r["r_async"]
     assert all(r[f"ok_{d}"] in ("0", "1") for d in delays)
     if r["t_s2"]:
-        # stop-after-ready: the run ended 40 s (max Δt + margin) after t_s2
-        assert abs(float(r["sim_s"]) - min(150.0, float(r["t_s2"]) + 40.1)) < 1e-6, (r["sim_s"], r["t_s2"])
+        # stop-after-ready: the run ended 40 s (max Δt + margin) after the best chain's ready
+        # block was first held: t_s2, or later when a reorg brought the state in a later block
+        assert float(r["sim_s"]) >= min(150.0, float(r["t_s2"]) + 40.1) - 1e-6, (r["sim_s"], r["t_s2"])
         # ready_on: state: Δt counts from t_s1, or a block period from t_s2 if that is later
         assert abs(float(r["s_glbs_30.0"]) - max(30.0, float(r["dissemination_time"]) + 2.0)) < 1e-6
 print("ok: runs.csv: 4 rows,", len(cols), "columns, seeds as documented")
