@@ -11,7 +11,7 @@ target_include_directories(swarm_yaml_read PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swarm_yaml_read PUBLIC yaml-cpp PRIVATE swarm_warnings)
 
 # ... and the YAML loader that produces them (with genesis_file, the only code that sees yaml-cpp).
-add_library(swarm_config STATIC loader.cpp fields.cpp command_line.cpp)
+add_library(swarm_config STATIC loader.cpp fields.cpp command_line.cpp doubts.cpp)
 add_library(swarm::config ALIAS swarm_config)
 target_link_libraries(swarm_config PUBLIC swarm::scenario PRIVATE swarm::yaml_read yaml-cpp swarm_warnings)
 # Where the shipped comm profiles (config/comm/NAME.yaml) are, for configs that name one.

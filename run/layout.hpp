@@ -33,6 +33,7 @@
 #include <filesystem>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace swarm::run {
 
@@ -59,6 +60,28 @@ public:
     std::filesystem::path world_summary() const { return m_root / "world-summary.json"; }
     std::filesystem::path heads() const { return m_root / "heads.txt"; }
     std::filesystem::path result() const { return m_root / "result.json"; }
+    std::filesystem::path logs() const { return m_root / "logs"; }
+    std::filesystem::path pids() const { return m_root / "pids"; }
+
+    /// Every entry of the root that some program of a run writes (the list above): what --force
+    /// may replace, and nothing else.
+    std::vector<std::filesystem::path> written() const
+    {
+        std::vector<std::filesystem::path> out{config(),        run_id(), keys(),     genesis(), events(),
+                                               chain(),         trace(),  fire_log(), arena(),   security(),
+                                               world_summary(), heads(),  result(),   logs(),    pids()};
+        for (const char* picture : {"picture.html", "frames", "timeline.png"})
+            out.push_back(m_root / picture);
+        return out;
+    }
+    /// True iff a run has written here (any entry of written() exists).
+    bool holds_a_run() const
+    {
+        for (const auto& p : written())
+            if (std::filesystem::exists(std::filesystem::symlink_status(p)))
+                return true;
+        return false;
+    }
 
 private:
     static std::string node(RobotId id) { return "node-" + std::to_string(id); }

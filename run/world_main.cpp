@@ -1,6 +1,7 @@
 // swarm-world [--config FILE] [--set key=value ...] (--run-dir DIR [--links FILE] | --write-config FILE)
 // The one world process: owns the clock, the arena, every body and the fire.
 #include "config/command_line.hpp"
+#include "config/doubts.hpp"
 #include "msgs/process.hpp"
 #include "run/identity.hpp"
 #include "run/layout.hpp"
@@ -46,7 +47,11 @@ int main(int argc, char** argv)
         const swarm::run::RunDir dir(args.option("--run-dir"));
         const std::string links_file = args.option("--links");
         if (write_only) {
-            swarm::write_config_file(args.option("--write-config"), args.load());
+            // launch/swarm.sh validates a run's config so: what it cannot do is said before it starts.
+            const auto config = args.load();
+            for (const auto& doubt : swarm::glbs_doubts(config))
+                std::fprintf(stderr, "swarm-world: warning: %s\n", doubt.c_str());
+            swarm::write_config_file(args.option("--write-config"), config);
             return 0;
         }
         const auto config = swarm::run::join_run_config(args, dir);

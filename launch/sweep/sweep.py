@@ -172,7 +172,8 @@ class Runner:
 
     def sim_command(self, run: Run, run_dir: str) -> list[str]:
         # A sweep's runs are figures' rows, not pictures: --no-picture keeps ~2 s per run off.
-        cmd = [self.sim, "--run-dir", run_dir, "--config", self.spec.base, "--no-picture"]
+        # Its own swarm-metrics call below replays the experiment's delays.
+        cmd = [self.sim, "--run-dir", run_dir, "--config", self.spec.base, "--no-picture", "--no-metrics"]
         for k, v in run.overrides(self.spec):
             cmd += ["--set", f"{k}={v}"]
         # by_delay is exact only up to the run's own first shot (docs/metrics.md, "Every Δt from

@@ -19,7 +19,7 @@ for n in 21 42; do
     SWARM_BUILD_DIR=$build "$here/test/system/in_netns.sh" "$here/launch/swarm.sh" --runs "$runs" --name "dds$n" \
         "${sets[@]}" --set dds.domain=$((RANDOM % 200 + 10)) >/dev/null 2>&1
     start=$(date +%s.%N)
-    "$build/run/swarm-sim" --config "$here/config/default.yaml" "${sets[@]}" --run-dir "$runs/sim$n" >/dev/null 2>&1
+    "$build/run/swarm-sim" --no-metrics --config "$here/config/default.yaml" "${sets[@]}" --run-dir "$runs/sim$n" >/dev/null 2>&1
     end=$(date +%s.%N)
     dds_wall=$(grep -o '"wall_seconds":[0-9.]*' "$runs/dds$n/world-summary.json" | cut -d: -f2)
     cat "$runs/dds$n"/events/node-*.stats.json | awk -v n="$n" -v s="$sim" -v dw="$dds_wall" \

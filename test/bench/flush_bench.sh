@@ -35,7 +35,7 @@ dds_once() { # BUILD NAME: wall s per sim s of one DDS run
 sim_once() { # BUILD NAME: wall s per sim s of one swarm-sim run (the whole process)
     local t0 t1
     t0=$(date +%s.%N)
-    "$1/run/swarm-sim" --run-dir "$runs/$2" --config "$here/config/default.yaml" --set swarm.robots="$robots" \
+    "$1/run/swarm-sim" --no-metrics --run-dir "$runs/$2" --config "$here/config/default.yaml" --set swarm.robots="$robots" \
         --set arena.area="$area" --set clock.duration="$sim" >/dev/null 2>&1
     t1=$(date +%s.%N)
     awk -v a="$t0" -v b="$t1" -v s="$sim" 'BEGIN { printf "%.4f", (b - a) / s }'

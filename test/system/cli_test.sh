@@ -209,6 +209,26 @@ expect 1 "chain.period" "A bad config is refused before a run directory is claim
     bash "$src/launch/swarm.sh" --runs "$tmp/runs" --name new --set chain.period=-1
 [ ! -e "$tmp/runs/new" ] && pass "... and none is" || fail "a refused config left $tmp/runs/new"
 
+# 9. swarm-sim never overwrites a run either (issue 24), says what a config cannot do, and ends
+# with the timeline as swarm.sh does.
+"$sim" --run-dir "$tmp/simrun" --set clock.duration=1 --no-picture >"$tmp/sim.out" 2>/dev/null
+grep -q '^  t_a1 ' "$tmp/sim.out" && [ -s "$tmp/simrun/result.json" ] \
+    && pass "swarm-sim prints the run's timeline and writes result.json" || fail "swarm-sim printed no timeline"
+cp "$tmp/simrun/result.json" "$tmp/result.before"
+expect 2 "$tmp/simrun holds a run already: --force replaces it" "swarm-sim refuses a run directory that holds a run" -- \
+    "$sim" --run-dir "$tmp/simrun" --set clock.duration=0.5 --no-picture
+cmp -s "$tmp/simrun/result.json" "$tmp/result.before" && pass "... and leaves its result as it was" \
+    || fail "the refused swarm-sim touched the old run"
+mkdir "$tmp/simrun/notes" && echo mine >"$tmp/simrun/notes/keep.txt"
+expect 0 "" "swarm-sim --force replaces a run" -- "$sim" --run-dir "$tmp/simrun" --set clock.duration=0.5 --no-picture --force
+[ -s "$tmp/simrun/notes/keep.txt" ] && grep -q '"duration": 0.5\|duration: 0.5' "$tmp/simrun/config.yaml" \
+    && pass "... keeping what no run wrote there" || fail "--force lost notes/ or kept the old config"
+expect 0 "warning: 5 robots cannot switch: |R_async| = glbs.r_est + glbs.delta_r_sync + glbs.delta_r_async = 7" \
+    "swarm-sim says before the run that 5 robots cannot switch" -- \
+    "$sim" --run-dir "$tmp/few" --set swarm.robots=5 --set clock.duration=0.5 --no-picture --no-metrics
+expect 0 "warning: 5 robots cannot switch" "... and so does swarm.sh's config check" -- \
+    "$world" --set swarm.robots=5 --write-config "$tmp/few.yaml"
+
 # Nothing above wrote into the CWD.
 if [ -z "$(ls -A "$tmp/cwd")" ]; then pass "No tool wrote into the current directory"
 else fail "the CWD holds $(ls -A "$tmp/cwd" | tr '\n' ' ')"; fi

@@ -1,3 +1,4 @@
+#include "config/doubts.hpp"
 #include "config/loader.hpp"
 #include "test/unit/config/print_config.hpp"
 
@@ -57,6 +58,22 @@ TEST(Loader, RobotsAreRoundedAreaTimesDensity)
     EXPECT_EQ(load_config_text("arena: {area: 28}\nswarm: {density: 6}\n", "x.yaml").swarm.robots, 168);
     EXPECT_EQ(load_config_text("swarm: {density: 1.5}\n", "x.yaml").swarm.robots, 11); // 10.5 → 11
     EXPECT_EQ(load_config_text("swarm: {density: 1.4}\n", "x.yaml").swarm.robots, 10); // 9.8 → 10
+}
+
+TEST(Doubts, ASwarmTooSmallForRAsyncOrExactlyItIsSaidTheDefaultIsNot)
+{
+    ScenarioConfig c;
+    EXPECT_TRUE(glbs_doubts(c).empty()) << "21 robots, |R_async| 7";
+    c.swarm.robots = 5;
+    ASSERT_EQ(glbs_doubts(c).size(), 1u);
+    EXPECT_NE(glbs_doubts(c)[0].find("5 robots cannot switch: |R_async| = glbs.r_est + glbs.delta_r_sync + "
+                                     "glbs.delta_r_async = 7"),
+              std::string::npos);
+    c.swarm.robots = 7;
+    ASSERT_EQ(glbs_doubts(c).size(), 1u);
+    EXPECT_NE(glbs_doubts(c)[0].find("exactly |R_async|"), std::string::npos);
+    c.glbs.delta_r_async = 0; // |R_async| 6 of 7 robots
+    EXPECT_TRUE(glbs_doubts(c).empty());
 }
 
 TEST(Loader, ExplicitRobotsWinOverDensity)

@@ -1,0 +1,28 @@
+#pragma once
+// Claiming a run directory before a program writes a run into it (issue 24): a run's results
+// are never overwritten by accident, and --force replaces only what a run wrote there.
+#include "config/command_line.hpp"
+#include "run/layout.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace swarm::run {
+
+/// Ready for a new run: `dir` holds nothing a run writes. Otherwise a UsageError (exit 2),
+/// unless `force`: then the entries a run writes (RunDir::written) are removed and anything else
+/// stays; a directory without a config.yaml is no run's and is refused even so.
+inline void claim(const RunDir& dir, bool force)
+{
+    if (!dir.holds_a_run())
+        return;
+    const std::string root = dir.root().string();
+    if (!force)
+        throw UsageError(root + " holds a run already: --force replaces it");
+    if (!std::filesystem::exists(dir.config()))
+        throw UsageError(root + " is not a run directory (no config.yaml): not replaced");
+    for (const auto& entry : dir.written())
+        std::filesystem::remove_all(entry);
+}
+
+} // namespace swarm::run
