@@ -14,6 +14,22 @@ const std::atomic<bool>& stop_requested();
 /// instead of a silent death.
 void install_stop_handlers();
 
+/// Ends the process with `code` once its files are flushed and closed, without destroying its
+/// DDS entities (issue 24). Fast DDS 2.9.1 asserts in a process that receives a peer's goodbye
+/// (DATA(p[UD]), sent from ~BuiltinProtocols inside delete_participant) while the peer's lease
+/// timer is running: PDPListener → PDP::remove_remote_participant cancels the timer, which a
+/// running TimedEventImpl ignores, and clears the proxy's GUID; the callback then gets the PDP
+/// mutex and PDP.cpp:1140 asserts GUID_t::unknown() != remote_participant->m_guid. No order of
+/// deleting our own entities stops that, since the event thread stops only inside our own
+/// delete_participant. A participant that is never deleted says no goodbye: its peers drop it when
+/// its lease ends, inside the timer itself. Its shared-memory files stay for launch/swarm.sh's
+/// clean-up (`fastdds shm clean` after a process run by hand).
+[[noreturn]] void end_process(int code);
+/// From now on a Participant's destructor leaves its DDS participant to end_process (a program
+/// whose participants live in functions that return, as swarm-monitor's verbs do).
+void keep_participants_until_exit();
+bool participants_kept_until_exit();
+
 /// Wall-clock helpers for the adapters (cores never see a clock).
 using WallClock = std::chrono::steady_clock;
 inline double seconds_since(WallClock::time_point start)

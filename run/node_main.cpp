@@ -98,7 +98,7 @@ struct Robot {
 
 int main(int argc, char** argv)
 {
-    return swarm::run_tool("swarm-node", usage, [&] {
+    return swarm::run_tool("swarm-node", usage, [&]() -> int {
         const auto args =
             swarm::parse_command_line(argc, argv, {"--id", "--ids", "--run-dir", "--interface", "--peers"});
         const swarm::run::RunDir dir(args.required("--run-dir"));
@@ -153,12 +153,19 @@ int main(int argc, char** argv)
             });
         for (auto& t : threads)
             t.join();
+        // Every file is closed by now (NodeAdapter::run): the process ends without DDS teardown.
         for (const auto& e : errors)
-            if (e)
-                std::rethrow_exception(e);
+            if (e) {
+                try {
+                    std::rethrow_exception(e);
+                } catch (const std::exception& error) {
+                    std::fprintf(stderr, "swarm-node: %s\n", error.what());
+                }
+                swarm::dds::end_process(1);
+            }
         for (const auto e : exits)
             if (e != swarm::node::NodeExit::finished)
-                return static_cast<int>(e);
-        return 0;
+                swarm::dds::end_process(static_cast<int>(e));
+        swarm::dds::end_process(0);
     });
 }

@@ -76,6 +76,6 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "swarm-world: %llu ticks in %.2f wall s%s\n",
                      static_cast<unsigned long long>(summary.ticks), summary.wall_seconds,
                      summary.interrupted ? " (interrupted)" : "");
-        return 0;
+        swarm::dds::end_process(0); // every file is closed: no DDS teardown (msgs/process.hpp)
     });
 }
