@@ -152,7 +152,7 @@ world_pid=$!
 pids+=("$world_pid")
 echo "world - $world_pid" >>"$run/pids"
 # Sim time, wall rate, ETA and the GLBS milestones as they happen, from the run's files (stderr).
-"$progress_bin" --run-dir "$run" &
+"$progress_bin" --run-dir "$run" --world-pid "$world_pid" &
 progress_pid=$!
 
 # Node processes start in waves of 16 per core, each once the one before has matched its sensors,

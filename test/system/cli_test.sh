@@ -229,6 +229,18 @@ expect 0 "warning: 5 robots cannot switch: |R_async| = glbs.r_est + glbs.delta_r
 expect 0 "warning: 5 robots cannot switch" "... and so does swarm.sh's config check" -- \
     "$world" --set swarm.robots=5 --write-config "$tmp/few.yaml"
 
+# 10. swarm-progress ends when its world is gone, as after kill -9 of the launcher and the world
+# (issue 24): it waited for a summary nobody would write.
+sleep 600 &
+fake_world=$!
+"$build/run/swarm-progress" --run-dir "$tmp/four" --world-pid "$fake_world" 2>/dev/null &
+progress=$!
+kill -9 "$fake_world"; wait "$fake_world" 2>/dev/null || true
+if timeout 30 tail --pid="$progress" -f /dev/null; then
+    rc=0; wait "$progress" || rc=$?
+    [ "$rc" -eq 0 ] && pass "swarm-progress ends when its world is gone" || fail "swarm-progress --world-pid exited $rc"
+else fail "swarm-progress outlived its world"; kill "$progress"; fi
+
 # Nothing above wrote into the CWD.
 if [ -z "$(ls -A "$tmp/cwd")" ]; then pass "No tool wrote into the current directory"
 else fail "the CWD holds $(ls -A "$tmp/cwd" | tr '\n' ' ')"; fi
