@@ -5,6 +5,7 @@
 #include "run/layout.hpp"
 
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 
 namespace swarm::run {
@@ -12,6 +13,17 @@ namespace swarm::run {
 /// Ready for a new run: `dir` holds nothing a run writes. Otherwise a UsageError (exit 2),
 /// unless `force`: then the entries a run writes (RunDir::written) are removed and anything else
 /// stays; a directory without a config.yaml is no run's and is refused even so.
+/// A program that adds its own files to a run refuses (UsageError, exit 2) a run that holds them
+/// already: a second world emptied a finished run's trace, a second keygen replaced its keys.
+inline void refuse_own_output(const RunDir& dir, std::initializer_list<std::filesystem::path> outputs,
+                              const std::string& program)
+{
+    for (const auto& p : outputs)
+        if (std::filesystem::exists(std::filesystem::symlink_status(p)))
+            throw UsageError(dir.root().string() + " holds " + p.filename().string() + " already: " + program +
+                             " has run there; a new run needs a new directory");
+}
+
 inline void claim(const RunDir& dir, bool force)
 {
     if (!dir.holds_a_run())

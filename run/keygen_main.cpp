@@ -11,6 +11,7 @@
 #include "node/chain_files/genesis_file.hpp"
 #include "node/chain_files/key_file.hpp"
 #include "node/robot/run_chain.hpp"
+#include "run/claim.hpp"
 #include "run/identity.hpp"
 #include "run/layout.hpp"
 
@@ -40,6 +41,7 @@ int main(int argc, char** argv)
         const auto args = swarm::parse_command_line(argc, argv, {"--out"});
         const swarm::run::RunDir dir(args.required("--out"));
         const auto config = args.load();
+        swarm::run::refuse_own_output(dir, {dir.run_id(), dir.genesis(), dir.keys()}, "swarm-keygen");
 
         const fs::path keys_dir = dir.keys();
         std::error_code ec;

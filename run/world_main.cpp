@@ -3,6 +3,7 @@
 #include "config/command_line.hpp"
 #include "config/doubts.hpp"
 #include "msgs/process.hpp"
+#include "run/claim.hpp"
 #include "run/identity.hpp"
 #include "run/layout.hpp"
 #include "run/run_config.hpp"
@@ -49,12 +50,19 @@ int main(int argc, char** argv)
         if (write_only) {
             // launch/swarm.sh validates a run's config so: what it cannot do is said before it starts.
             const auto config = args.load();
+            // A run's config.yaml sits beside its run id or its event logs: the run was made with it.
+            const std::filesystem::path file(args.option("--write-config"));
+            const swarm::run::RunDir beside(file.parent_path());
+            if (file.filename() == beside.config().filename() &&
+                (std::filesystem::exists(beside.run_id()) || std::filesystem::exists(beside.events())))
+                throw swarm::UsageError(file.string() + " is a run's config: its run was made with it");
             for (const auto& doubt : swarm::glbs_doubts(config))
                 std::fprintf(stderr, "swarm-world: warning: %s\n", doubt.c_str());
             swarm::write_config_file(args.option("--write-config"), config);
             return 0;
         }
         const auto config = swarm::run::join_run_config(args, dir);
+        swarm::run::refuse_own_output(dir, {dir.trace(), dir.fire_log(), dir.world_summary()}, "a world");
 
         const auto scope = swarm::run::run_scope(config, dir, args);
         swarm::dds::install_stop_handlers();

@@ -229,7 +229,22 @@ expect 0 "warning: 5 robots cannot switch: |R_async| = glbs.r_est + glbs.delta_r
 expect 0 "warning: 5 robots cannot switch" "... and so does swarm.sh's config check" -- \
     "$world" --set swarm.robots=5 --write-config "$tmp/few.yaml"
 
-# 10. swarm-progress ends when its world is gone, as after kill -9 of the launcher and the world
+# 10. A program that adds its files to a run refuses a run that has them (issue 24): a second
+# world emptied a finished run's trace, a second keygen replaced its keys and run id.
+cp -r "$tmp/four" "$tmp/done" && echo kept >"$tmp/done/trace.tsv"
+expect 2 "$tmp/done holds trace.tsv already: a world has run there" "swarm-world refuses a run a world has written" -- \
+    "$world" --run-dir "$tmp/done"
+[ "$(cat "$tmp/done/trace.tsv")" = kept ] && pass "... and leaves its trace" || fail "swarm-world touched the old trace"
+run_id=$(cat "$tmp/four/run-id")
+expect 2 "$tmp/four holds run-id already: swarm-keygen has run there" "swarm-keygen refuses a run it has written" -- \
+    "$keygen" --config "$tmp/four/config.yaml" --out "$tmp/four"
+[ "$(cat "$tmp/four/run-id")" = "$run_id" ] && pass "... and keeps its run id" || fail "swarm-keygen replaced the run id"
+expect 2 "$tmp/four/config.yaml is a run's config" "--write-config refuses a run's config.yaml" -- \
+    "$world" --write-config "$tmp/four/config.yaml"
+"$world" --write-config "$tmp/plain.yaml" 2>/dev/null && "$world" --write-config "$tmp/plain.yaml" 2>/dev/null \
+    && pass "... and writes any other file again" || fail "--write-config refused a plain file"
+
+# 11. swarm-progress ends when its world is gone, as after kill -9 of the launcher and the world
 # (issue 24): it waited for a summary nobody would write.
 sleep 600 &
 fake_world=$!
