@@ -9,7 +9,8 @@
 # processes per core; under dds.security, always one (launch/security.sh makes the run's
 # certificates and permissions in security/).
 # --name NAME names the run directory; an existing one is refused (exit 2, untouched) unless
-# --force is given, which replaces it (only a run directory: one with a config.yaml).
+# --force is given, which replaces what a run wrote there (only in a run directory: a config.yaml
+# beside a run-id or events/) and keeps anything else.
 # --links FILE scripts the link mask (tests and experiments; format in world/io/link_script_file.hpp).
 #
 # Creates the run directory RUNS/NAME/ (default runs/<config>-<time>/; its files are listed in
@@ -79,10 +80,20 @@ fi
 if [ -n "$name" ]; then
     run=$runs/$name
     if [ -e "$run" ] && [ -n "$force" ]; then
-        [ -f "$run/config.yaml" ] || { echo "swarm.sh: $run is not a run directory (no config.yaml): not replaced" >&2; exit 2; }
-        rm -rf "$run"
+        # A run's directory: its config.yaml beside a run id or event logs (run/claim.hpp, as
+        # swarm-sim --force). Only what a run writes goes (run/layout.hpp); anything else stays.
+        [ -f "$run/config.yaml" ] && { [ -f "$run/run-id" ] || [ -d "$run/events" ]; } || {
+            echo "swarm.sh: $run is not a run directory (no config.yaml beside a run-id or events/): not replaced" >&2
+            exit 2
+        }
+        for entry in config.yaml run-id keys genesis.yaml events chain trace.tsv fire.jsonl arena.json security \
+            world-summary.json heads.txt result.json logs pids picture.html frames timeline.png; do
+            rm -rf "${run:?}/$entry"
+        done
+    elif ! mkdir "$run" 2>/dev/null; then
+        echo "swarm.sh: run directory $run exists: --force replaces it" >&2
+        exit 2
     fi
-    mkdir "$run" 2>/dev/null || { echo "swarm.sh: run directory $run exists: --force replaces it" >&2; exit 2; }
 else
     # The default name, made unique when two launches start within one second.
     base=$runs/$(basename "$config" .yaml)-$(date +%Y%m%d-%H%M%S)

@@ -201,8 +201,12 @@ expect 2 "swarm.sh: run directory $tmp/runs/old exists: --force replaces it" \
     "swarm.sh refuses to reuse a run directory" -- bash "$src/launch/swarm.sh" --runs "$tmp/runs" --name old
 [ -s "$tmp/runs/old/events/node-7.jsonl" ] && [ -z "$(ls -A "$tmp/runs" | grep -v '^old$\|^other$')" ] \
     && pass "... and leaves it, and the runs directory, as they were" || fail "the refused launch touched $tmp/runs"
-expect 2 "not a run directory (no config.yaml): not replaced" "--force replaces only a run directory" -- \
-    bash "$src/launch/swarm.sh" --runs "$tmp/runs" --name other --force
+expect 2 "not a run directory (no config.yaml beside a run-id or events/): not replaced" \
+    "--force replaces only a run directory" -- bash "$src/launch/swarm.sh" --runs "$tmp/runs" --name other --force
+mkdir -p "$tmp/runs/project/src" && cp "$tmp/four/config.yaml" "$tmp/runs/project/" && echo code >"$tmp/runs/project/src/main.c"
+expect 2 "not a run directory" "--force refuses a project folder that merely has a config.yaml" -- \
+    bash "$src/launch/swarm.sh" --runs "$tmp/runs" --name project --force
+[ -s "$tmp/runs/project/src/main.c" ] && pass "... and its src/ stays" || fail "--force deleted a project's src/"
 expect 2 "--force replaces a named run: it needs --name" "--force without --name is a usage error" -- \
     bash "$src/launch/swarm.sh" --force
 expect 1 "chain.period" "A bad config is refused before a run directory is claimed" -- \
