@@ -468,8 +468,13 @@ RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vec
     // and writes neither), and its world writes the summary: who it gave up on, how far it got.
     const std::filesystem::path summary = run.world_summary();
     const bool dds_run = std::filesystem::exists(run.genesis());
-    if (std::filesystem::exists(summary)) {
-        const WorldSummary s = parse_world_summary(read_text_file(summary.string()), summary.string());
+    const std::string summary_text =
+        std::filesystem::exists(summary) ? read_text_file(summary.string()) : std::string();
+    if (std::filesystem::exists(summary) && summary_text.empty()) {
+        // A world that could not write it (a full disk) left an empty file: the run is incomplete.
+        check.missing.push_back(summary.string() + ": empty (the world could not write its summary)");
+    } else if (std::filesystem::exists(summary)) {
+        const WorldSummary s = parse_world_summary(summary_text, summary.string());
         check.dead = s.dead;
         if (s.ticks == 0)
             check.missing.push_back(summary.string() + ": the world never started (ticks 0)");

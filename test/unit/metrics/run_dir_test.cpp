@@ -390,6 +390,9 @@ TEST(RunDir, AnInterruptedRunAndARunWhoseWorldNeverStartedAreIncomplete)
     EXPECT_TRUE(has(incomplete_error(dir), "world-summary.json: interrupted after 412 ticks"));
     run.write("world-summary.json", summary_json(0, "[]", false));
     EXPECT_TRUE(has(incomplete_error(dir), "world-summary.json: the world never started (ticks 0)"));
+    run.write("world-summary.json", "");
+    EXPECT_TRUE(has(incomplete_error(dir), "world-summary.json: empty (the world could not write its summary)"))
+        << "a full disk's empty file is an incomplete run, not a parse error (issue 24)";
     run.write("world-summary.json", summary_json(800, "[]", false));
     EXPECT_EQ(incomplete_error(dir), "") << "complete";
 }
