@@ -127,7 +127,9 @@ int main(int argc, char** argv)
             robots.push_back({std::make_unique<swarm::robot::RobotNode>(config, genesis, id, std::move(keys[i])), {}});
             files.push_back({dir.event_log(id).string(), dir.stats(id).string(), dir.block_store(id).string()});
             restarts.emplace_back();
-            if (std::filesystem::exists(files.back().event_log))
+            // An empty log is a start that never got going (exit 4 at start-up), not a restart.
+            std::error_code ec;
+            if (std::filesystem::file_size(files.back().event_log, ec) > 0 && !ec)
                 restarts.back() = restore(*robots.back().node, files.back().block_store, genesis);
         }
         const bool restarted =

@@ -59,6 +59,11 @@ if [ "$mode" = no-world ]; then
         || fail "the message names no timeout or stage: $(cat "$tmp/err")"
     [ $((SECONDS - start)) -lt 30 ] && pass "It gives up in about clock.startup_timeout" \
         || fail "the node took $((SECONDS - start)) s to give up"
+    # Its empty event log is no restart: tried again, it starts afresh (issue 24).
+    expect 4 "swarm-node 0: no world on domain" "A node tried again after a failed start" -- \
+        bash "$src/test/system/in_netns.sh" "$node" --id 0 --run-dir "$tmp/run"
+    ! grep -q "restarting" "$tmp/err" && pass "... starts afresh, not as a restart at tick 0" \
+        || fail "the retried node took its empty log for a restart: $(cat "$tmp/err")"
 
     # --force replaces a finished run: nothing of the old one is left beside the new one.
     mkdir -p "$tmp/runs/old/events"
