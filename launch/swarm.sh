@@ -51,7 +51,9 @@ while [ $# -gt 0 ]; do
         --set=*) sets+=(--set "${1#--set=}"); shift ;;
         --name) name=$2; shift 2 ;;
         --runs) runs=$2; shift 2 ;;
-        --links) links=$(cd "$(dirname "$2")" && pwd)/$(basename "$2"); shift 2 ;;
+        --links)
+            [ -f "$2" ] || { echo "swarm.sh: --links $2: no such file" >&2; exit 2; }
+            links=$(cd "$(dirname "$2")" && pwd)/$(basename "$2"); shift 2 ;;
         --force) force=1; shift ;;
         --pack) pack=$2; shift 2 ;;
         -h|--help) awk 'NR == 1 { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$0"; exit 0 ;;
@@ -68,7 +70,7 @@ done
 mkdir -p "$runs"
 validated=$(mktemp "$runs/.config.XXXXXX")
 trap 'rm -f "$validated"' EXIT
-"$world_bin" --config "$config" ${sets[@]+"${sets[@]}"} --write-config "$validated"
+"$world_bin" --config "$config" ${sets[@]+"${sets[@]}"} ${links:+--links "$links"} --write-config "$validated"
 security=$(awk '/^dds:/{s=1;next} /^[^ #]/{s=0} s && $1=="security:"{print $2}' "$validated")
 if [ "$security" = on ]; then
     # A participant presents one robot's permissions: one robot per node process.

@@ -1,4 +1,4 @@
-// swarm-world [--config FILE] [--set key=value ...] (--run-dir DIR [--links FILE] | --write-config FILE)
+// swarm-world [--config FILE] [--set key=value ...] (--run-dir DIR | --write-config FILE) [--links FILE]
 // The one world process: owns the clock, the arena, every body and the fire.
 #include "config/command_line.hpp"
 #include "config/doubts.hpp"
@@ -23,12 +23,12 @@ namespace {
 constexpr const char* usage =
     "usage: swarm-world [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE]\n"
     "                   [--interface ADDR --peers A,B,...]\n"
-    "       swarm-world [--config FILE] [--set key=value ...] --write-config FILE\n"
+    "       swarm-world [--config FILE] [--set key=value ...] --write-config FILE [--links FILE]\n"
     "  the world of the run in DIR, with the run's DIR/config.yaml (a --config or --set that contradicts\n"
     "  it is refused), on domain dds.domain (auto: the one DIR/run-id names); --interface and --peers\n"
     "  spread a swarm over hosts: this host's IPv4 address and every host's (UDP only);\n"
-    "  or validate --config (default: the shipped config/default.yaml) and --set, write the effective\n"
-    "  config and exit. Exit: 0 done, 1 error (also: not every node came up within\n"
+    "  or validate --config (default: the shipped config/default.yaml), --set and --links, write the\n"
+    "  effective config and exit. Exit: 0 done, 1 error (also: not every node came up within\n"
     "  clock.startup_timeout), 2 usage error.\n";
 
 } // namespace
@@ -42,9 +42,9 @@ int main(int argc, char** argv)
         // A live world writes into its run directory only: never into the CWD by default.
         if (!write_only)
             (void)args.required("--run-dir");
-        else if (args.options.contains("--run-dir") || args.options.contains("--links") ||
-                 args.options.contains("--interface") || args.options.contains("--peers"))
-            throw swarm::UsageError("--write-config takes no --run-dir, --links, --interface or --peers");
+        else if (args.options.contains("--run-dir") || args.options.contains("--interface") ||
+                 args.options.contains("--peers"))
+            throw swarm::UsageError("--write-config takes no --run-dir, --interface or --peers");
         const swarm::run::RunDir dir(args.option("--run-dir"));
         const std::string links_file = args.option("--links");
         if (write_only) {
@@ -58,6 +58,8 @@ int main(int argc, char** argv)
                 throw swarm::UsageError(file.string() + " is a run's config: its run was made with it");
             for (const auto& doubt : swarm::glbs_doubts(config))
                 std::fprintf(stderr, "swarm-world: warning: %s\n", doubt.c_str());
+            if (!links_file.empty()) // checked against the config's swarm before any run starts
+                (void)swarm::world::read_link_script(links_file, static_cast<std::size_t>(config.swarm.robots));
             swarm::write_config_file(args.option("--write-config"), config);
             return 0;
         }

@@ -180,7 +180,7 @@ expect 1 "clock.startup_timeout: must be in (0, 3600]" "A startup timeout beyond
 
 # 5. A live world needs its run directory.
 expect 2 "swarm-world: --run-dir is required" "swarm-world without arguments starts nothing" -- "$world"
-expect 2 "--write-config takes no --run-dir, --links, --interface or --peers" "swarm-world refuses --write-config with a run" -- \
+expect 2 "--write-config takes no --run-dir, --interface or --peers" "swarm-world refuses --write-config with a run" -- \
     "$world" --write-config "$tmp/c.yaml" --run-dir "$tmp/w"
 
 # 6. The default config from any directory; a given relative one relative to the CWD.
@@ -217,6 +217,16 @@ expect 2 "--force replaces a named run: it needs --name" "--force without --name
 expect 1 "chain.period" "A bad config is refused before a run directory is claimed" -- \
     bash "$src/launch/swarm.sh" --runs "$tmp/runs" --name new --set chain.period=-1
 [ ! -e "$tmp/runs/new" ] && pass "... and none is" || fail "a refused config left $tmp/runs/new"
+
+# 8b. A links file is checked before anything starts (issue 24): a missing one by its own path,
+# a bad one with its line, and no run directory is claimed.
+expect 2 "swarm.sh: --links /nonexist/x.links: no such file" "swarm.sh names a missing links file" -- \
+    bash "$src/launch/swarm.sh" --runs "$tmp/runs" --name linked --links /nonexist/x.links
+printf '0-99999999999999999999999: all\n' >"$tmp/huge.links"
+expect 1 "huge.links:1: tick 99999999999999999999999 is out of range" \
+    "swarm.sh refuses a links file with a tick out of range before it starts" -- \
+    bash "$src/launch/swarm.sh" --runs "$tmp/runs" --name linked --links "$tmp/huge.links"
+[ ! -e "$tmp/runs/linked" ] && pass "... and claims no run directory" || fail "a refused links file left $tmp/runs/linked"
 
 # 9. swarm-sim never overwrites a run either (issue 24), says what a config cannot do, and ends
 # with the timeline as swarm.sh does.

@@ -1,6 +1,8 @@
 #include "world/io/link_script_file.hpp"
 
+#include <charconv>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace swarm::world {
@@ -16,7 +18,11 @@ Tick parse_tick(const std::string& s, const std::string& name, int line)
 {
     if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
         fail(name, line, "expected a tick number, got '" + s + "'");
-    return std::stoull(s);
+    Tick tick = 0;
+    if (std::from_chars(s.data(), s.data() + s.size(), tick).ec != std::errc())
+        fail(name, line,
+             "tick " + s + " is out of range (at most " + std::to_string(std::numeric_limits<Tick>::max()) + ")");
+    return tick;
 }
 
 } // namespace
