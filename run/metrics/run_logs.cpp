@@ -530,6 +530,10 @@ RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vec
 
 std::string read_text_file(const std::string& path)
 {
+    // An ifstream opens a directory and reads nothing: a directory named like a log read as an
+    // empty log, "no final line", which --partial then accepted.
+    if (std::filesystem::is_directory(path))
+        throw LogError(path + ": is a directory, not a file");
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw LogError(path + ": cannot open");

@@ -410,6 +410,28 @@ TEST(RunDir, AMissingEventLogOrATornLineOfALiveRobotIsIncomplete)
         << e;
 }
 
+TEST(RunDir, ADirectoryWhereAnEventLogShouldBeIsAnErrorEvenWithPartial)
+{
+    ForkedRun run;
+    const std::string dir = run.dir();
+    fs::remove(run.path() / "events/node-3.jsonl");
+    fs::create_directory(run.path() / "events/node-3.jsonl");
+    const ScenarioConfig config = load_config(dir + "/config.yaml");
+    for (const bool partial : {false, true}) {
+        std::vector<std::string> warnings;
+        Completeness check;
+        try {
+            (void)read_run(dir, config, warnings, check, partial);
+            ADD_FAILURE() << "accepted with partial " << partial;
+        } catch (const IncompleteRun& e) {
+            ADD_FAILURE() << "an incomplete run, not an unreadable one: " << e.what();
+        } catch (const std::exception& e) {
+            EXPECT_NE(std::string(e.what()).find("events/node-3.jsonl: is a directory, not a file"), std::string::npos)
+                << e.what();
+        }
+    }
+}
+
 TEST(RunDir, PartialAcceptsAnIncompleteRunAndListsWhatWasMissing)
 {
     ForkedRun run;
