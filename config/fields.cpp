@@ -442,6 +442,12 @@ Field byzantine(std::string_view example)
                              "expected a robot id in [0, " + std::to_string(max_robots) + "), got " +
                                  describe(item["robot"]));
                     b.robot = static_cast<int>(robot);
+                    // One kind a robot: the adversary acts as one liar (and the list stays at most N long).
+                    for (std::size_t j = 0; j < c.byzantine.size(); ++j)
+                        if (c.byzantine[j].robot == b.robot)
+                            fail(v.where(item["robot"]), item_path + ".robot",
+                                 "robot " + std::to_string(b.robot) + " is listed already (" + p + "[" +
+                                     std::to_string(j) + "]): one kind a robot");
                     const YAML::Node kind = item["kind"];
                     const auto it =
                         std::find_if(std::begin(byzantine_kinds), std::end(byzantine_kinds),

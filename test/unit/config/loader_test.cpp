@@ -469,6 +469,9 @@ TEST(Loader, ByzantineRobotsAreAListOfRobotAndKindCheckedAgainstTheSwarm)
               std::string::npos);
     EXPECT_NE(error_of("byzantine: spam\n").find("byzantine: expected a list of {robot: K, kind: NAME} maps"),
               std::string::npos);
+    // Listed twice (issue 24: 300,000 entries ran at 770 MB): one kind a robot, so at most N entries.
+    EXPECT_EQ(error_of("byzantine:\n  - {robot: 1, kind: spam}\n  - {robot: 1, kind: withhold}\n"),
+              "x.yaml:3: byzantine[1].robot: robot 1 is listed already (byzantine[0]): one kind a robot");
 }
 
 } // namespace
