@@ -14,12 +14,16 @@ namespace swarm::run {
 /// unless `force`: then the entries a run writes (RunDir::written) are removed and anything else
 /// stays; a directory without a config.yaml is no run's and is refused even so.
 /// A program that adds its own files to a run refuses (UsageError, exit 2) a run that holds them
-/// already: a second world emptied a finished run's trace, a second keygen replaced its keys.
+/// already: a second world emptied a finished run's trace, a second keygen replaced its keys. An
+/// output is a file with something in it, or a directory; an empty file or a device (a test's
+/// /dev/full) is none.
 inline void refuse_own_output(const RunDir& dir, std::initializer_list<std::filesystem::path> outputs,
                               const std::string& program)
 {
+    namespace fs = std::filesystem;
+    std::error_code ec;
     for (const auto& p : outputs)
-        if (std::filesystem::exists(std::filesystem::symlink_status(p)))
+        if (fs::is_directory(p, ec) || (fs::is_regular_file(p, ec) && fs::file_size(p, ec) > 0))
             throw UsageError(dir.root().string() + " holds " + p.filename().string() + " already: " + program +
                              " has run there; a new run needs a new directory");
 }
