@@ -10,9 +10,6 @@
 
 namespace swarm::run {
 
-/// Ready for a new run: `dir` holds nothing a run writes. Otherwise a UsageError (exit 2),
-/// unless `force`: then the entries a run writes (RunDir::written) are removed and anything else
-/// stays; a directory without a config.yaml is no run's and is refused even so.
 /// A program that adds its own files to a run refuses (UsageError, exit 2) a run that holds them
 /// already: a second world emptied a finished run's trace, a second keygen replaced its keys. An
 /// output is a file with something in it, or a directory; an empty file or a device (a test's
@@ -28,6 +25,9 @@ inline void refuse_own_output(const RunDir& dir, std::initializer_list<std::file
                              " has run there; a new run needs a new directory");
 }
 
+/// Ready for a new run: `dir` holds nothing a run writes. Otherwise a UsageError (exit 2),
+/// unless `force`: then the entries a run writes (RunDir::written) are removed and anything else
+/// stays; a directory that is no run's (RunDir::is_a_run) is refused even so.
 inline void claim(const RunDir& dir, bool force)
 {
     if (!dir.holds_a_run())
@@ -35,8 +35,8 @@ inline void claim(const RunDir& dir, bool force)
     const std::string root = dir.root().string();
     if (!force)
         throw UsageError(root + " holds a run already: --force replaces it");
-    if (!std::filesystem::exists(dir.config()))
-        throw UsageError(root + " is not a run directory (no config.yaml): not replaced");
+    if (!dir.is_a_run())
+        throw UsageError(root + " is not a run directory (no config.yaml beside a run-id or events/): not replaced");
     for (const auto& entry : dir.written())
         std::filesystem::remove_all(entry);
 }

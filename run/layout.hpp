@@ -74,6 +74,13 @@ public:
             out.push_back(m_root / picture);
         return out;
     }
+    /// A run's directory: its config.yaml beside a run id or event logs (launch/swarm.sh --force
+    /// asks the same).
+    bool is_a_run() const
+    {
+        return std::filesystem::exists(config()) &&
+               (std::filesystem::exists(run_id()) || std::filesystem::exists(events()));
+    }
     /// True iff a run has written here (any entry of written() exists).
     bool holds_a_run() const
     {

@@ -50,11 +50,10 @@ int main(int argc, char** argv)
         if (write_only) {
             // launch/swarm.sh validates a run's config so: what it cannot do is said before it starts.
             const auto config = args.load();
-            // A run's config.yaml sits beside its run id or its event logs: the run was made with it.
+            // A run's config.yaml: the run was made with it.
             const std::filesystem::path file(args.option("--write-config"));
             const swarm::run::RunDir beside(file.parent_path());
-            if (file.filename() == beside.config().filename() &&
-                (std::filesystem::exists(beside.run_id()) || std::filesystem::exists(beside.events())))
+            if (file.filename() == beside.config().filename() && beside.is_a_run())
                 throw swarm::UsageError(file.string() + " is a run's config: its run was made with it");
             for (const auto& doubt : swarm::glbs_doubts(config))
                 std::fprintf(stderr, "swarm-world: warning: %s\n", doubt.c_str());

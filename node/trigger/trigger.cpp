@@ -143,7 +143,7 @@ Step Trigger::local(const Ready& ready, const std::vector<std::pair<RobotId, syn
         const auto natural = std::max<std::int64_t>(0, static_cast<std::int64_t>(m_params.horizon_steps) - since_gate);
         const auto floor = natural - static_cast<std::int64_t>(m_params.slack_steps);
         if (static_cast<std::int64_t>(count) < floor) {
-            ++out.refused.too_low; // taken only down to the floor: the gate that said it opened earlier still
+            ++out.refused.too_low; // an honest gate may have opened the slack earlier: down to the floor
             m_count = std::min(*m_count, static_cast<std::uint32_t>(std::max<std::int64_t>(0, floor)));
             continue;
         }
