@@ -10,6 +10,8 @@
 // (test/unit/config/fields_test.cpp checks that the three agree).
 #include "config/loader.hpp"
 
+#include "common/whole_file.hpp"
+
 #include "common/file_error.hpp"
 #include "config/fields.hpp"
 #include "config/yaml_read.hpp"
@@ -544,9 +546,7 @@ std::vector<ConfigKey> config_keys()
 
 void write_config_file(const std::string& path, const ScenarioConfig& config)
 {
-    std::ofstream out(path);
-    if (!(out << to_yaml(config)) || !out.flush())
-        throw FileError("cannot write " + path);
+    write_whole_file(path, to_yaml(config), "config");
 }
 
 } // namespace swarm

@@ -6,6 +6,7 @@
 // lists what was missing in result.json's "incomplete".
 // swarm-metrics --heads RUN: writes RUN/heads.txt (each robot's final head, from its event log)
 // and prints it; launch/swarm.sh calls it after every run, finished or not.
+#include "common/whole_file.hpp"
 #include "config/command_line.hpp"
 #include "config/loader.hpp"
 #include "run/layout.hpp"
@@ -165,14 +166,7 @@ int main(int argc, char** argv)
             // Not a result: the logs contradict each other; result.json is not written.
             throw InconsistentRun(run + ": " + e.what());
         }
-        const std::filesystem::path out = dir.result();
-        std::ofstream file(out);
-        file << to_json(metrics, check, warnings, partial);
-        file.close(); // a full disk shows at the flush, not before
-        if (!file) {
-            std::filesystem::remove(out, ignored);
-            throw LogError(out.string() + ": cannot write");
-        }
+        swarm::write_whole_file(dir.result().string(), to_json(metrics, check, warnings, partial), "result");
         if (!quiet) {
             print_timeline(metrics);
             for (const int k : check.dead)

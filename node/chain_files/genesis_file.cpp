@@ -1,5 +1,7 @@
 #include "node/chain_files/genesis_file.hpp"
 
+#include "common/whole_file.hpp"
+
 #include "config/yaml_read.hpp"
 #include "node/chain/hash.hpp"
 
@@ -50,8 +52,6 @@ std::string one_line(std::string_view text)
         out += (ch == '\n' || ch == '\r') ? ' ' : ch;
     return out;
 }
-
-std::string errno_text(int err) { return std::generic_category().message(err); }
 
 class Reader {
 public:
@@ -291,14 +291,7 @@ chain::Genesis genesis_from_yaml(const std::string& text, const std::string& nam
 
 void write_genesis_file(const std::string& path, const chain::Genesis& genesis)
 {
-    const std::string text = genesis_to_yaml(genesis);
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out)
-        throw FileError(path + ": cannot create: " + errno_text(errno));
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out)
-        throw FileError(path + ": cannot write");
+    write_whole_file(path, genesis_to_yaml(genesis), "genesis");
 }
 
 chain::Genesis read_genesis_file(const std::string& path)

@@ -1,5 +1,7 @@
 #include "node/chain_files/key_file.hpp"
 
+#include "common/whole_file.hpp"
+
 #include "common/line_file.hpp"
 
 #include <fcntl.h>
@@ -28,23 +30,12 @@ void write_key_file(const std::string& path, const chain::KeyPair& key)
     const auto pem = key.to_pem();
     if (!pem)
         fail(path, "cannot encode the key: " + std::string(chain::to_string(pem.error())));
-    // open(2) with mode 0600 rather than an ofstream: the private key is never readable by others,
-    // not even between creating the file and a later chmod.
-    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, S_IRUSR | S_IWUSR);
-    if (fd < 0)
-        fail(path, "cannot create: " + errno_text(errno));
-    // An existing file keeps its old mode through O_TRUNC; tighten it.
-    if (::fchmod(fd, S_IRUSR | S_IWUSR) != 0) {
-        const int err = errno;
-        ::close(fd);
-        fail(path, "cannot set mode 0600: " + errno_text(err));
+    // Mode 0600 from its creation on: the private key is never readable by others.
+    try {
+        write_whole_file(path, *pem, "key", S_IRUSR | S_IWUSR);
+    } catch (const FileError& e) {
+        throw KeyFileError(e.what());
     }
-    if (const int err = write_all(fd, *pem); err != 0) {
-        ::close(fd);
-        fail(path, "cannot write: " + errno_text(err));
-    }
-    if (::close(fd) != 0)
-        fail(path, "cannot write: " + errno_text(errno));
 }
 
 chain::KeyPair read_key_file(const std::string& path)

@@ -1,5 +1,7 @@
 #include "run/metrics/heads.hpp"
 
+#include "common/whole_file.hpp"
+
 #include "common/file_error.hpp"
 #include "run/metrics/run_logs.hpp"
 
@@ -53,10 +55,7 @@ std::string heads_text(const run::RunDir& dir, int robots)
 
 void write_heads(const run::RunDir& dir, const std::string& text)
 {
-    std::ofstream out(dir.heads());
-    out << text;
-    if (!out.flush())
-        throw FileError(dir.heads().string() + ": cannot write");
+    write_whole_file(dir.heads().string(), text, "heads");
 }
 
 } // namespace swarm::metrics

@@ -1,5 +1,7 @@
 #include "world/dds/world_summary.hpp"
 
+#include "common/whole_file.hpp"
+
 #include "common/file_error.hpp"
 #include "common/json.hpp"
 #include "world/io/log_fields.hpp"
@@ -34,13 +36,7 @@ std::string summary_json(const RunSummary& s)
 
 void write_summary(const std::string& path, const RunSummary& summary)
 {
-    std::ofstream out(path);
-    if (!out)
-        throw FileError("cannot create " + path);
-    out << summary_json(summary);
-    out.flush();
-    if (!out)
-        throw FileError("cannot write " + path);
+    write_whole_file(path, summary_json(summary), "world summary");
 }
 
 } // namespace swarm::world

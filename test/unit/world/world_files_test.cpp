@@ -1,4 +1,5 @@
 // The world's file edge fails with FileError, naming the file.
+#include "common/whole_file.hpp"
 #include "world/io/fire_log.hpp"
 #include "world/io/link_script_file.hpp"
 #include "world/io/trace_writer.hpp"
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
 
 namespace swarm::world {
 namespace {
@@ -60,6 +62,39 @@ TEST(WorldFiles, ALineFileOnAFullDiskThrowsAFileErrorNamingItWhenItFlushes)
     } catch (const FileError& e) {
         EXPECT_EQ(std::string(e.what()), "cannot write event log /dev/full: No space left on device");
     }
+}
+
+// A file written whole (issue 24): a failed write named the file without a reason and left an
+// empty one behind (a 0-byte config snapshot, a 0-byte key).
+TEST(WorldFiles, AWholeFileIsReplacedOrLeftAsItWasWithTheReason)
+{
+    const auto dir = std::filesystem::temp_directory_path() / ("swarm_whole_file_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string path = (dir / "summary.json").string();
+    write_whole_file(path, "old\n", "world summary");
+    std::filesystem::create_directory(path + ".tmp"); // the write's own file cannot be made
+    try {
+        write_whole_file(path, "new\n", "world summary");
+        ADD_FAILURE() << "a failed write went unnoticed";
+    } catch (const FileError& e) {
+        EXPECT_EQ(std::string(e.what()), "cannot write world summary " + path + ": Is a directory");
+    }
+    std::ifstream old_file(path);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(old_file), {}), "old\n") << "the old file stays whole";
+    std::filesystem::remove(path + ".tmp");
+    write_whole_file(path, "new\n", "key", S_IRUSR | S_IWUSR);
+    std::ifstream new_file(path);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(new_file), {}), "new\n");
+    EXPECT_EQ(std::filesystem::status(path).permissions() & std::filesystem::perms::all,
+              std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+    EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+    try {
+        write_whole_file(missing_dir + "/c.yaml", "x", "config");
+        ADD_FAILURE();
+    } catch (const FileError& e) {
+        EXPECT_EQ(std::string(e.what()), "cannot write config " + missing_dir + "/c.yaml: No such file or directory");
+    }
+    std::filesystem::remove_all(dir);
 }
 
 TEST(WorldFiles, ALineFileOnAFullDiskThrowsAFileErrorWhenItCloses)
