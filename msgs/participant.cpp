@@ -1,7 +1,5 @@
 #include "msgs/participant.hpp"
 
-#include "msgs/process.hpp"
-
 #include "msgs/addressee_filter.hpp"
 
 #include "SwarmTypeObject.h"
@@ -285,8 +283,6 @@ fdds::Subscriber* Participant::subscriber(const std::string& partition)
 
 Participant::~Participant()
 {
-    if (participants_kept_until_exit())
-        return; // its goodbye could abort a peer (msgs/process.hpp, end_process)
     m_participant->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(m_participant);
 }

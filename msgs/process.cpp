@@ -23,10 +23,6 @@ extern "C" void on_bus_error(int)
 
 const std::atomic<bool>& stop_requested() { return g_stop; }
 
-std::atomic<bool> g_keep_participants{false};
-void keep_participants_until_exit() { g_keep_participants = true; }
-bool participants_kept_until_exit() { return g_keep_participants; }
-
 void end_process(int code)
 {
     std::fflush(stdout);

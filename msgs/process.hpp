@@ -25,10 +25,6 @@ void install_stop_handlers();
 /// its lease ends, inside the timer itself. Its shared-memory files stay for launch/swarm.sh's
 /// clean-up (`fastdds shm clean` after a process run by hand).
 [[noreturn]] void end_process(int code);
-/// From now on a Participant's destructor leaves its DDS participant to end_process (a program
-/// whose participants live in functions that return, as swarm-monitor's verbs do).
-void keep_participants_until_exit();
-bool participants_kept_until_exit();
 
 /// Wall-clock helpers for the adapters (cores never see a clock).
 using WallClock = std::chrono::steady_clock;

@@ -468,9 +468,10 @@ int replay(const Target& t, const CommandLine& args, double seconds)
 int main(int argc, char** argv)
 {
     // The monitor takes the run's own scenario: --config and --set are not among its options.
-    // Its participants say no goodbye: end_process, below, ends it (msgs/process.hpp).
-    swarm::dds::keep_participants_until_exit();
-    swarm::dds::end_process(run_tool("swarm-monitor", usage, [&] {
+    // Unlike the swarm's processes, the monitor deletes its participant at its end: it comes and
+    // goes while a swarm runs, and one that left without a goodbye stayed a reader the swarm kept
+    // writing to until its lease ran out (docs/decisions.md, issue 24).
+    return run_tool("swarm-monitor", usage, [&] {
         const auto args =
             parse_command_line(argc, argv,
                                CommandLineSpec{.options = {"--run-dir", "--domain", "--run-id", "--robots", "--seconds",
@@ -498,5 +499,5 @@ int main(int argc, char** argv)
         if (verb == "replay")
             return replay(t, args, seconds);
         return summary(t, seconds);
-    }));
+    });
 }
