@@ -265,7 +265,7 @@ expect 2 "$tmp/four/config.yaml is a run's config" "--write-config refuses a run
 
 # 11. swarm-progress ends when its world is gone, as after kill -9 of the launcher and the world
 # (issue 24): it waited for a summary nobody would write.
-sleep 600 &
+tail -f /dev/null & # a stand-in world: a process that lives until it is killed
 fake_world=$!
 "$build/run/swarm-progress" --run-dir "$tmp/four" --world-pid "$fake_world" 2>/dev/null &
 progress=$!
