@@ -52,7 +52,13 @@ std::optional<double> difference(const Milestone& later, const Milestone& earlie
     return *later.time - *earlier.time;
 }
 
-std::uint64_t period_ms(const RunInput& in) { return static_cast<std::uint64_t>(std::llround(in.period * 1000.0)); }
+/// The node's trigger_ms() (node/trigger/trigger.hpp) at Δt = `delay` s, in integer ms as it computes it.
+std::int64_t state_trigger_ms(const RunInput& in, std::int64_t since_ms, std::int64_t block_ms, double delay)
+{
+    const auto ms = [](double s) { return static_cast<std::uint64_t>(std::llround(s * 1000.0)); };
+    return static_cast<std::int64_t>(trigger::trigger_ms(
+        static_cast<std::uint64_t>(since_ms), static_cast<std::uint64_t>(block_ms), ms(delay), ms(in.period)));
+}
 
 // When the final chain's robots shoot at Δt = `delay`, in s of sim time: t_s2 + Δt (the paper),
 // or under glbs.ready_on: state the node's trigger_ms() with R_sync's last arrival (t_s1) as the
@@ -212,10 +218,8 @@ bool extinguish_in_sync(const RunInput& in, double delay)
             const auto clock = robot::LocalClock::of(in.clock, in.seed, static_cast<RobotId>(r.id));
             std::int64_t ready_ms = *view.ready_ms;
             double wait = delay;
-            if (on_state) { // the node's trigger_ms(), in integer ms as it computes it
-                ready_ms = static_cast<std::int64_t>(
-                    trigger::trigger_ms(static_cast<std::uint64_t>(ready_ms), static_cast<std::uint64_t>(view.block_ms),
-                                        static_cast<std::uint64_t>(std::llround(delay * 1000.0)), period_ms(in)));
+            if (on_state) {
+                ready_ms = state_trigger_ms(in, ready_ms, view.block_ms, delay);
                 wait = 0.0;
             }
             const Tick at = std::max(view.from, clock ? drifted_trigger_tick(*clock, ready_ms, wait, in.tick)
@@ -477,9 +481,7 @@ RunMetrics compute_metrics(const RunInput& in)
         if (in.glbs.trigger == TriggerKind::paper)
             m.trigger =
                 in.glbs.ready_on == ReadyOn::state && fire.state_ms && fire.ready_ms
-                    ? static_cast<double>(trigger::trigger_ms(
-                          static_cast<std::uint64_t>(*fire.state_ms), static_cast<std::uint64_t>(*fire.ready_ms),
-                          static_cast<std::uint64_t>(std::llround(in.glbs.imposed_delay * 1000.0)), period_ms(in))) /
+                    ? static_cast<double>(state_trigger_ms(in, *fire.state_ms, *fire.ready_ms, in.glbs.imposed_delay)) /
                           1000.0
                     : static_cast<double>(*fire.trigger_ms) / 1000.0;
     }
