@@ -47,10 +47,11 @@ constexpr const char* usage =
 /// A robot whose event log exists ran before in this run: its chain comes back from its block
 /// store (read, not changed yet), every block validated again. A stored block the chain refuses
 /// is an error, not a block to drop: the store is then not this robot's chain.
-swarm::node::Restart restore(swarm::robot::RobotNode& robot, const std::string& path,
+swarm::node::Restart restore(swarm::robot::RobotNode& robot, const swarm::node::NodeFiles& files,
                              const swarm::chain::Genesis& genesis)
 {
-    const auto stored = swarm::chain_files::read_block_store(path, swarm::chain::genesis_hash(genesis));
+    const auto& path = files.block_store;
+    const auto stored = swarm::chain_files::read_block_store(path, {swarm::chain::genesis_hash(genesis), files.run_id});
     const auto who = "swarm-node " + std::to_string(robot.id());
     if (stored.torn_bytes != 0)
         std::fprintf(stderr, "%s: block store %s: ignoring a torn tail of %zu bytes at byte %zu (%s)\n", who.c_str(),
@@ -125,12 +126,13 @@ int main(int argc, char** argv)
         for (std::size_t i = 0; i < ids.size(); ++i) {
             const auto id = ids[i];
             robots.push_back({std::make_unique<swarm::robot::RobotNode>(config, genesis, id, std::move(keys[i])), {}});
-            files.push_back({dir.event_log(id).string(), dir.stats(id).string(), dir.block_store(id).string()});
+            files.push_back(
+                {dir.event_log(id).string(), dir.stats(id).string(), dir.block_store(id).string(), scope.id});
             restarts.emplace_back();
             // An empty log is a start that never got going (exit 4 at start-up), not a restart.
             std::error_code ec;
             if (std::filesystem::file_size(files.back().event_log, ec) > 0 && !ec)
-                restarts.back() = restore(*robots.back().node, files.back().block_store, genesis);
+                restarts.back() = restore(*robots.back().node, files.back(), genesis);
         }
         const bool restarted =
             std::any_of(restarts.begin(), restarts.end(), [](const auto& r) { return r.has_value(); });

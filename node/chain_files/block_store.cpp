@@ -1,6 +1,7 @@
 #include "node/chain_files/block_store.hpp"
 
 #include "common/file_error.hpp"
+#include "common/hex.hpp"
 #include "common/line_file.hpp"
 
 #include <fcntl.h>
@@ -16,6 +17,7 @@
 #include <fstream>
 #include <iterator>
 #include <optional>
+#include <stdexcept>
 
 namespace swarm::chain_files {
 namespace {
@@ -85,6 +87,14 @@ Record record_at(std::string_view bytes, std::size_t at)
     return r;
 }
 
+/// A foreign header's run id as text: its bytes, or their hex when they are not printable.
+std::string printable(std::string_view bytes)
+{
+    if (std::all_of(bytes.begin(), bytes.end(), [](char c) { return c >= 0x20 && c < 0x7f; }))
+        return std::string(bytes);
+    return "0x" + to_hex(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+}
+
 } // namespace
 
 std::uint32_t crc32c(std::string_view data)
@@ -95,11 +105,15 @@ std::uint32_t crc32c(std::string_view data)
     return c ^ 0xffffffffu;
 }
 
-std::string block_store_header(const chain::Hash& genesis)
+std::string block_store_header(const StoreOwner& owner)
 {
+    if (owner.run_id.size() != block_store_run_id_size)
+        throw std::invalid_argument("a block store's run id has " + std::to_string(block_store_run_id_size) +
+                                    " characters, not " + std::to_string(owner.run_id.size()));
     std::string out(block_store_magic);
     put_u32(out, block_store_version);
-    out.append(genesis.begin(), genesis.end());
+    out.append(owner.genesis.begin(), owner.genesis.end());
+    out += owner.run_id;
     return out;
 }
 
@@ -115,22 +129,27 @@ std::string block_store_record(const chain::Block& block)
     return out;
 }
 
-StoredChain parse_block_store(std::string_view bytes, const chain::Hash& genesis, const std::string& name)
+StoredChain parse_block_store(std::string_view bytes, const StoreOwner& owner, const std::string& name)
 {
     StoredChain out;
-    const std::string header = block_store_header(genesis);
+    const std::string header = block_store_header(owner);
+    constexpr std::size_t genesis_at = block_store_magic.size() + 4;
+    constexpr std::size_t run_id_at = genesis_at + 32;
     const std::string_view magic = block_store_magic;
     if (bytes.substr(0, magic.size()) != magic.substr(0, std::min(bytes.size(), magic.size())))
         fail(name, "not a block store (its first bytes are not \"" + std::string(magic) + "\")");
     if (bytes.size() >= magic.size() + 4 && get_u32(bytes, magic.size()) != block_store_version)
         fail(name, "format version " + std::to_string(get_u32(bytes, magic.size())) + ", this program reads " +
                        std::to_string(block_store_version));
-    if (bytes.size() >= header.size() && bytes.substr(0, header.size()) != header) {
+    if (bytes.size() >= header.size() && bytes.substr(0, run_id_at) != std::string_view(header).substr(0, run_id_at)) {
         chain::Hash theirs{};
-        std::memcpy(theirs.data(), bytes.data() + magic.size() + 4, theirs.size());
+        std::memcpy(theirs.data(), bytes.data() + genesis_at, theirs.size());
         fail(name, "the chain of another genesis (" + chain::to_hex(theirs) + ", this run's is " +
-                       chain::to_hex(genesis) + ")");
+                       chain::to_hex(owner.genesis) + ")");
     }
+    if (bytes.size() >= header.size() && bytes.substr(0, header.size()) != header)
+        fail(name, "the store of another run (run id " + printable(bytes.substr(run_id_at, block_store_run_id_size)) +
+                       ", this run's is " + owner.run_id + "): a node restarts only from its own run's store");
     if (bytes.size() < header.size()) {
         // Killed while creating the file: a prefix of the header, nothing stored yet.
         if (bytes != std::string_view(header).substr(0, bytes.size()))
@@ -168,7 +187,7 @@ StoredChain parse_block_store(std::string_view bytes, const chain::Hash& genesis
     return out;
 }
 
-StoredChain read_block_store(const std::string& path, const chain::Hash& genesis)
+StoredChain read_block_store(const std::string& path, const StoreOwner& owner)
 {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec))
@@ -181,10 +200,10 @@ StoredChain read_block_store(const std::string& path, const chain::Hash& genesis
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (in.bad())
         throw FileError("cannot read block store " + path + ": " + std::strerror(errno));
-    return parse_block_store(bytes, genesis, path);
+    return parse_block_store(bytes, owner, path);
 }
 
-BlockStore::BlockStore(const std::string& path, const chain::Hash& genesis, std::size_t keep)
+BlockStore::BlockStore(const std::string& path, const StoreOwner& owner, std::size_t keep)
     : m_file(path, O_WRONLY | O_CREAT | O_APPEND, "cannot create", "block store " + path)
 {
     const int fd = m_file.fd();
@@ -202,7 +221,7 @@ BlockStore::BlockStore(const std::string& path, const chain::Hash& genesis, std:
     if (regular && ::ftruncate(fd, static_cast<off_t>(keep)) != 0)
         throw FileError("cannot create " + m_file.name() + ": " + std::strerror(errno));
     if (keep == 0) {
-        m_file.add(block_store_header(genesis));
+        m_file.add(block_store_header(owner));
         m_file.write_pending();
     }
 }

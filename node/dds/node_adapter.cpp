@@ -121,17 +121,17 @@ struct NodeAdapter::Impl {
     /// what they hold: the log's whole lines, the store's whole records (a torn tail is cut).
     void open_files()
     {
-        const auto genesis = chain::genesis_hash(robot.chain().tree().genesis());
+        const chain_files::StoreOwner owner{chain::genesis_hash(robot.chain().tree().genesis()), files.run_id};
         if (!restart) {
             log.emplace(files.event_log, "event log");
-            store.emplace(files.block_store, genesis);
+            store.emplace(files.block_store, owner);
             return;
         }
         log.emplace(files.event_log, "event log", LineFile::Append{});
         if (log->torn_bytes() != 0)
             std::fprintf(stderr, "%s: cut a torn last line (%zu bytes, no newline) off %s\n", who.c_str(),
                          log->torn_bytes(), log->name().c_str());
-        store.emplace(files.block_store, genesis, restart->store_bytes);
+        store.emplace(files.block_store, owner, restart->store_bytes);
         stored = robot.chain().tree().accepted().size(); // the restored blocks are the store's records
     }
 

@@ -22,6 +22,7 @@ struct NodeFiles {
     std::string event_log;   ///< JSON lines (node/robot/event_log.hpp)
     std::string stats;       ///< its traffic figures
     std::string block_store; ///< every block its tree accepted (node/chain_files/block_store.hpp)
+    std::string run_id;      ///< the run's id, which the block store is stamped with
 };
 
 /// A node that finds its robot's files from an earlier process of the run (issue 10), whose

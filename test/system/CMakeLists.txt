@@ -2,7 +2,7 @@
 # launch/swarm.sh inside a private network namespace with a private /dev/shm (needs root).
 add_executable(system_swarm swarm_test.cpp chain_test.cpp fire_test.cpp durable_test.cpp isolation_test.cpp
                             restart_test.cpp scale_test.cpp run_helpers.cpp)
-target_link_libraries(system_swarm PRIVATE swarm::metrics_io swarm::chain_files GTest::gtest_main swarm_warnings)
+target_link_libraries(system_swarm PRIVATE swarm::metrics_io swarm::chain_files swarm::identity GTest::gtest_main swarm_warnings)
 target_compile_definitions(system_swarm PRIVATE
     SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SWARM_BUILD_DIR="${PROJECT_BINARY_DIR}")

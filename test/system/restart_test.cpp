@@ -6,6 +6,7 @@
 #include "node/chain/genesis.hpp"
 #include "node/chain_files/block_store.hpp"
 #include "node/chain_files/genesis_file.hpp"
+#include "run/identity.hpp"
 #include "run_helpers.hpp"
 
 #include <gtest/gtest.h>
@@ -69,7 +70,8 @@ int finish_node(pid_t pid, double timeout_s)
 std::size_t stored_blocks(const std::string& bytes, const std::string& dir)
 {
     const auto genesis = chain_files::read_genesis_file(dir + "/genesis.yaml");
-    return chain_files::parse_block_store(bytes, chain::genesis_hash(genesis), "store").blocks.size();
+    const chain_files::StoreOwner owner{chain::genesis_hash(genesis), run::read_run_id(run::RunDir(dir))};
+    return chain_files::parse_block_store(bytes, owner, "store").blocks.size();
 }
 
 TEST(Restart, ANodeKilledMidRunReloadsItsChainFromItsStoreRejoinsAndEndsOnTheSwarmsChain)
@@ -180,6 +182,20 @@ TEST(Restart, ANodeStartedAgainAfterItsRobotWasDeclaredDeadRefusesAndLeavesItsFi
         << said;
     EXPECT_EQ(read_file(log), log_before) << "the log of a refused restart changed";
     EXPECT_EQ(read_file(store), store_before) << "the store of a refused restart changed";
+
+    // The store of another run of the same config and seed (same genesis, other run id), as a
+    // copy between run directories leaves it: refused before the node looks for the world.
+    std::string foreign = store_before;
+    const std::size_t run_id_at = chain_files::block_store_header_size - chain_files::block_store_run_id_size;
+    foreign.replace(run_id_at, chain_files::block_store_run_id_size, "0123456789abcdef");
+    write_file(store, foreign);
+    const pid_t copied = restart_node(swarm, dir, victim, output);
+    EXPECT_EQ(finish_node(copied, 60.0), 1);
+    const std::string refused = read_file(output);
+    EXPECT_TRUE(has(refused, "the store of another run (run id 0123456789abcdef, this run's is " +
+                                 run::read_run_id(run::RunDir(dir)) + ")"))
+        << refused;
+    write_file(store, store_before);
 
     kill(-swarm, SIGINT); // Ctrl-C: the world writes its summary, marked interrupted
     (void)wait_swarm(swarm, runs, "run");

@@ -38,7 +38,7 @@ protected:
             parent = chain::block_hash(block);
             blocks.push_back(block);
         }
-        genesis = chain::genesis_hash(chain.genesis);
+        genesis = {chain::genesis_hash(chain.genesis), "5eed5eed5eed5eed"};
     }
     void TearDown() override { fs::remove_all(dir); }
 
@@ -73,7 +73,7 @@ protected:
     }
 
     chain::test::ChainFixture chain{4};
-    chain::Hash genesis{};
+    StoreOwner genesis; ///< this run's chain and id
     std::vector<chain::Block> blocks;
     fs::path dir;
 };
@@ -201,7 +201,7 @@ TEST_F(BlockStoreTest, ARecordThatPassesItsChecksumButDoesNotDecodeIsAnError)
         record.push_back(static_cast<char>((crc >> shift) & 0xff));
     record += junk;
     const auto error = parse_error(block_store_header(genesis) + record);
-    EXPECT_EQ(error.rfind("block store s.blocks: record 1 at byte 44 passes its checksum but does not decode (", 0), 0u)
+    EXPECT_EQ(error.rfind("block store s.blocks: record 1 at byte 60 passes its checksum but does not decode (", 0), 0u)
         << error;
 }
 
@@ -211,12 +211,23 @@ TEST_F(BlockStoreTest, AFileThatIsNotThisChainsStoreIsRefusedWithItsReason)
               "block store s.blocks: not a block store (its first bytes are not \"SWBLOCKS\")");
     EXPECT_EQ(parse_error("SWB\n"), "block store s.blocks: not a block store (its first bytes are not \"SWBLOCKS\")");
     auto version = block_store_header(genesis);
-    version[11] = 2;
-    EXPECT_EQ(parse_error(version), "block store s.blocks: format version 2, this program reads 1");
-    chain::Hash other = genesis;
-    other[0] ^= 0xff;
+    version[11] = 1; // the first format, whose header named no run
+    EXPECT_EQ(parse_error(version), "block store s.blocks: format version 1, this program reads 2");
+    StoreOwner other = genesis;
+    other.genesis[0] ^= 0xff;
     EXPECT_EQ(parse_error(block_store_header(other)).rfind("block store s.blocks: the chain of another genesis (", 0),
               0u);
+    // Another run of the same config and seed: the same genesis, blocks that all validate.
+    StoreOwner rerun = genesis;
+    rerun.run_id = "0123456789abcdef";
+    BlockStore(path("rerun.blocks"), rerun).close();
+    EXPECT_EQ(parse_error(bytes_of(path("rerun.blocks"))),
+              "block store s.blocks: the store of another run (run id 0123456789abcdef, this run's is "
+              "5eed5eed5eed5eed): a node restarts only from its own run's store");
+    std::string garbled = block_store_header(genesis);
+    garbled[block_store_header_size - 1] = '\n';
+    EXPECT_EQ(parse_error(garbled).rfind("block store s.blocks: the store of another run (run id 0x", 0), 0u);
+    EXPECT_THROW((void)block_store_header({genesis.genesis, "short"}), std::invalid_argument);
     EXPECT_EQ(parse_error(block_store_header(other).substr(0, 20)),
               "block store s.blocks: a damaged header (20 bytes)");
 }
