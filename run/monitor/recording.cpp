@@ -5,6 +5,7 @@
 #include "common/json.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 
@@ -31,6 +32,13 @@ bool from_hex(const std::string& text, Bytes& out)
         out.push_back(static_cast<std::uint8_t>(hi << 4 | lo));
     }
     return true;
+}
+
+std::string text_of(double seconds)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", seconds);
+    return buf;
 }
 
 } // namespace
@@ -110,6 +118,13 @@ Recording read_recording(const std::string& path)
             fail("a sample needs \"t\" (a number), \"topic\" and \"cdr\" (strings)");
         RecordedSample s;
         s.t = t->number;
+        // t paces the replay: a sample far in the future would hold it for that long.
+        if (!std::isfinite(s.t) || s.t < 0 || s.t > max_recording_s)
+            fail("\"t\" " + text_of(s.t) + " is not a time within a recording (0 to " + text_of(max_recording_s) +
+                 " s)");
+        if (!recording.samples.empty() && s.t < recording.samples.back().t)
+            fail("\"t\" " + text_of(s.t) + " is before the previous sample's " + text_of(recording.samples.back().t) +
+                 ": a recording keeps the order samples arrived in");
         s.codec = find_codec(topic->string);
         if (s.codec == nullptr)
             fail("no topic " + topic->string + " in a swarm run");

@@ -14,6 +14,9 @@
 namespace swarm::monitor {
 
 inline constexpr int recording_version = 1;
+/// The latest `t` a recording holds: a week, far beyond any run's, near enough that a replay
+/// paced by a damaged `t` ends.
+inline constexpr double max_recording_s = 7 * 24 * 3600.0;
 
 struct RecordedSample {
     double t = 0;
@@ -44,7 +47,9 @@ private:
     std::uint64_t m_samples = 0;
 };
 
-/// Reads a recording; throws swarm::FileError "FILE:LINE: reason" on a line that is not one.
+/// Reads a recording; throws swarm::FileError "FILE:LINE: reason" on a line that is not one:
+/// `t` outside [0, max_recording_s] or before the previous line's, or a "cdr" that is not exactly
+/// the bytes of one sample of its topic.
 Recording read_recording(const std::string& path);
 
 } // namespace swarm::monitor

@@ -82,10 +82,14 @@ template <class PubSub, class Msg> bool deserialize(const Bytes& cdr, Msg& msg)
     std::copy(cdr.begin(), cdr.end(), payload.data);
     payload.length = static_cast<std::uint32_t>(cdr.size());
     try {
-        return type.deserialize(&payload, &msg);
+        if (!type.deserialize(&payload, &msg))
+            return false;
     } catch (const std::exception&) {
         return false; // fastcdr throws on a short buffer
     }
+    // Only the bytes serialize() makes of what they decode to: a decoder stops where the type
+    // ends, so a prefix that decodes with megabytes of anything after it was a sample too.
+    return serialize<PubSub>(msg) == cdr;
 }
 
 } // namespace detail

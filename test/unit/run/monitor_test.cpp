@@ -1,6 +1,7 @@
 // swarm-monitor's pure parts: a recording reads back what was written, refuses what is not one,
 // and the chain table shows each robot's head and the forks it saw.
 #include "common/file_error.hpp"
+#include "common/hex.hpp"
 #include "node/dds/chain_convert.hpp"
 #include "run/monitor/chain_table.hpp"
 #include "run/monitor/recording.hpp"
@@ -83,6 +84,50 @@ TEST(Recording, RefusesALineThatIsNotASampleNamingTheLine)
     expect_refused(header + "{\"t\":0,\"topic\":\"swarm/tick\",\"cdr\":\"0g\"}\n", ":2: \"cdr\" is not a sample");
     expect_refused(header + "{\"t\":0,\"topic\":\"swarm/tick\",\"cdr\":\"0001\"}\n", ":2: \"cdr\" is not a sample");
     expect_refused(header + "not json\n", ":2: not JSON");
+}
+
+TEST(Recording, RefusesATimeThatWouldHoldTheReplayOrRunBackwards)
+{
+    const TempFile path("times.rec");
+    swarm_msgs::ClockTick tick;
+    const auto cdr = detail::serialize<swarm_msgs::ClockTickPubSubType>(tick);
+    const auto line = [&](const std::string& t) {
+        return "{\"t\":" + t + ",\"topic\":\"swarm/tick\",\"cdr\":\"" + to_hex(cdr.data(), cdr.size()) + "\"}\n";
+    };
+    const std::string header = "{\"swarm_recording\":1,\"run\":\"*\",\"domain\":3}\n";
+    const auto refusal = [&](const std::string& text) -> std::string {
+        std::ofstream(path.path) << text;
+        try {
+            (void)read_recording(path.string());
+        } catch (const FileError& e) {
+            return e.what();
+        }
+        return "(accepted)";
+    };
+    EXPECT_EQ(refusal(header + line("1e12")),
+              path.string() + ":2: \"t\" 1e+12 is not a time within a recording (0 to 604800 s)");
+    EXPECT_EQ(refusal(header + line("-5")),
+              path.string() + ":2: \"t\" -5 is not a time within a recording (0 to 604800 s)");
+    EXPECT_EQ(refusal(header + line("2") + line("1.5")),
+              path.string() + ":3: \"t\" 1.5 is before the previous sample's 2: a recording keeps the order samples "
+                              "arrived in");
+    EXPECT_EQ(refusal(header + line("0") + line("0") + line("604800")), "(accepted)");
+}
+
+TEST(Recording, RefusesBytesBeyondTheSample)
+{
+    // A decoder stops where the type ends: a megabyte of zeros decodes as a sensors sample of
+    // zeros, and a real sample with bytes after it as that sample.
+    swarm_msgs::ClockTick tick;
+    tick.tick(7);
+    auto cdr = detail::serialize<swarm_msgs::ClockTickPubSubType>(tick);
+    swarm_msgs::ClockTick back;
+    ASSERT_TRUE(detail::deserialize<swarm_msgs::ClockTickPubSubType>(cdr, back));
+    cdr.push_back(0);
+    EXPECT_FALSE(detail::deserialize<swarm_msgs::ClockTickPubSubType>(cdr, back));
+    const Bytes zeros(1 << 20, 0);
+    for (const auto& codec : codecs())
+        EXPECT_FALSE(codec.json(zeros)) << codec.topic;
 }
 
 sync::ChainMessage status(RobotId sender, std::uint64_t height, std::uint8_t head)
