@@ -59,6 +59,9 @@ if [ "$mode" = no-world ]; then
         || fail "the message names no timeout or stage: $(cat "$tmp/err")"
     [ $((SECONDS - start)) -lt 30 ] && pass "It gives up in about clock.startup_timeout" \
         || fail "the node took $((SECONDS - start)) s to give up"
+    expect 1 "no live swarm for run $tmp/run: 0 of 21 nodes matched after 2 s (clock.startup_timeout)" \
+        "swarm-inject without a live swarm says so within clock.startup_timeout" -- \
+        bash "$src/test/system/in_netns.sh" "$inject" --run-dir "$tmp/run"
     # Its empty event log is no restart: tried again, it starts afresh (issue 24).
     expect 4 "swarm-node 0: no world on domain" "A node tried again after a failed start" -- \
         bash "$src/test/system/in_netns.sh" "$node" --id 0 --run-dir "$tmp/run"
@@ -78,6 +81,8 @@ if [ "$mode" = no-world ]; then
         fail "swarm.sh --force: exit $rc, $(ls "$tmp/runs/old/events" 2>&1 | tr '\n' ' ')"
         cat "$tmp/err" >&2
     fi
+    expect 1 "has ended (it has a world-summary.json): swarm-inject joins a running swarm" \
+        "swarm-inject on a finished run says it has ended" -- "$inject" --run-dir "$tmp/runs/old"
     [ "$failures" -eq 0 ] || { echo "$failures check(s) failed" >&2; exit 1; }
     exit 0
 fi

@@ -15,7 +15,9 @@
 #include "run/identity.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -29,6 +31,9 @@ int inject(int argc, char** argv)
         argc, argv, CommandLineSpec{.options = {"--run-dir", "--target", "--at"}, .scenario = false});
     const run::RunDir dir(args.required("--run-dir"));
     Tick at = static_cast<Tick>(args.integer("--at", 0, 1'000'000'000, 50));
+    if (std::filesystem::exists(dir.world_summary()))
+        throw std::runtime_error("the run in " + dir.root().string() +
+                                 " has ended (it has a world-summary.json): swarm-inject joins a running swarm");
     const auto config = load_config(dir.config().string());
     const int robots = config.swarm.robots;
     if (robots < 2)
@@ -54,10 +59,28 @@ int inject(int argc, char** argv)
     at = std::max<Tick>(at, 100);
     // Matching a new writer can take longer than a small lockstep swarm needs for the nodes'
     // link history (64 ticks): a message stamped before the match would arrive as "not linked".
-    while (out.matched() < robots) // every node's inbox, the target's among them
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    while (now < at)
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    // Each wait gives up after clock.startup_timeout without progress, as a node does: a run
+    // directory with no live swarm must not hold the injector forever.
+    const double patience = config.clock.startup_timeout;
+    const auto wait_for = [&](auto done, auto progress, const auto& what) {
+        auto last = progress();
+        auto since = std::chrono::steady_clock::now();
+        while (!done()) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            if (const auto p = progress(); p != last) {
+                last = p;
+                since = std::chrono::steady_clock::now();
+            } else if (std::chrono::steady_clock::now() - since > std::chrono::duration<double>(patience)) {
+                throw std::runtime_error("no live swarm for run " + dir.root().string() + ": " + what() + " after " +
+                                         std::to_string(static_cast<int>(patience)) + " s (clock.startup_timeout)");
+            }
+        }
+    };
+    wait_for([&] { return out.matched() >= robots; }, // every node's inbox, the target's among them
+             [&] { return out.matched(); },
+             [&] { return std::to_string(out.matched()) + " of " + std::to_string(robots) + " nodes matched"; });
+    wait_for([&] { return now >= at; }, [&] { return Tick{now}; },
+             [&] { return "no tick from the world since tick " + std::to_string(Tick{now}); });
     const Tick k = now;
     // Stamped with the sender's current tick, as a robot would.
     const auto stamp = [&] { return Tick{now}; };
@@ -98,7 +121,8 @@ constexpr const char* usage =
     "usage: swarm-inject --run-dir DIR [--target K] [--at TICK]\n"
     "  joins the running swarm of the run in DIR (of N >= 2 robots), waits for\n"
     "  tick TICK (in [0, 1000000000], default 50; at least 100) and sends robot K (in [0, N), default 0)\n"
-    "  six bad chain messages. Exit: 0 sent, 1 error, 2 usage error.\n";
+    "  six bad chain messages. Without a live swarm (a finished run, or no node or tick for\n"
+    "  clock.startup_timeout) it says so and exits 1. Exit: 0 sent, 1 error, 2 usage error.\n";
 
 } // namespace
 
