@@ -66,4 +66,5 @@ target_link_libraries(swarm_metrics_io PUBLIC swarm::metrics swarm::json
 
 # ... and the tool.
 add_executable(swarm-metrics metrics_main.cpp)
-target_link_libraries(swarm-metrics PRIVATE swarm::metrics_io swarm::config swarm_warnings)
+target_link_libraries(swarm-metrics PRIVATE swarm::metrics_io swarm::config swarm::chain_files swarm::robot
+                      swarm_warnings)

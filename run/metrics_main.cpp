@@ -9,6 +9,9 @@
 #include "common/whole_file.hpp"
 #include "config/command_line.hpp"
 #include "config/loader.hpp"
+#include "node/chain/genesis.hpp"
+#include "node/chain_files/genesis_file.hpp"
+#include "node/robot/run_chain.hpp"
 #include "run/layout.hpp"
 #include "run/metrics/heads.hpp"
 #include "run/metrics/metrics.hpp"
@@ -43,6 +46,18 @@ void span(const char* label, const std::optional<double>& t)
         std::printf("  %-19s %6.1f s\n", label, *t);
     else
         std::printf("  %-19s      -\n", label);
+}
+
+/// The chain this run's nodes ran: a DDS run's genesis.yaml (swarm-keygen), or the one swarm-sim
+/// makes in memory from the config.
+RunGenesis run_genesis(const swarm::run::RunDir& dir, const swarm::ScenarioConfig& config)
+{
+    if (std::filesystem::exists(dir.genesis()))
+        return {swarm::chain::to_hex(
+                    swarm::chain::genesis_hash(swarm::chain_files::read_genesis_file(dir.genesis().string()))),
+                dir.genesis().string()};
+    return {swarm::chain::to_hex(swarm::chain::genesis_hash(swarm::robot::run_chain(config).genesis)),
+            "made from " + dir.config().string() + ", as swarm-sim makes it"};
 }
 
 std::string format_seconds(double s)
@@ -153,6 +168,7 @@ int main(int argc, char** argv)
         } catch (const IncompleteRun& e) {
             throw IncompleteRun(run + ": " + e.what());
         }
+        check_genesis(in, run, run_genesis(dir, config));
         in.delays = delays;
         for (const std::string& w : warnings)
             std::cerr << "swarm-metrics: warning: " << w << "\n";
@@ -171,6 +187,10 @@ int main(int argc, char** argv)
             print_timeline(metrics);
             for (const int k : check.dead)
                 std::printf("  robot %d was declared dead by the world\n", k);
+            for (const auto& r : metrics.restarts)
+                std::printf("  robot %d was restarted at %.1f s (tick %llu), reloading %llu blocks\n", r.robot, r.t,
+                            static_cast<unsigned long long>(r.tick),
+                            static_cast<unsigned long long>(r.reloaded_blocks));
         }
     } catch (const std::exception& e) {
         std::cerr << "swarm-metrics: " << e.what() << "\n";

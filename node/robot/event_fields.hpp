@@ -61,9 +61,11 @@ inline constexpr std::string_view count = "count";
 inline constexpr std::string_view restart = "restart";
 inline constexpr std::string_view reloaded_blocks = "reloaded_blocks";
 
-// The final line: {tick, final: {height, head, td, address, fire}}; fire is null or holds
-// switch_block, ready_block, ready_ms, trigger_ms and the three address lists.
+// The final line: {tick, final: {height, head, td, address, genesis, fire}}; fire is null or
+// holds switch_block, ready_block, ready_ms, trigger_ms and the three address lists. genesis is
+// the chain's genesis hash: a log copied in from another run's chain is refused by it.
 inline constexpr std::string_view final_head = "final";
+inline constexpr std::string_view genesis = "genesis";
 inline constexpr std::string_view td = "td";
 inline constexpr std::string_view address = "address";
 inline constexpr std::string_view fire = "fire";

@@ -1,6 +1,7 @@
 #include "node/robot/event_log.hpp"
 
 #include "common/json.hpp"
+#include "node/chain/genesis.hpp"
 #include "node/robot/event_fields.hpp"
 #include "node/trigger/ready_hold.hpp"
 
@@ -166,6 +167,7 @@ std::string final_line(Tick tick, const sync::SyncNode& chain)
     w.key(f::head).value(chain::to_hex(tree.head_hash()));
     w.key(f::td).value(tree.total_difficulty());
     w.key(f::address).value(chain::to_hex(chain.address()));
+    w.key(f::genesis).value(chain::to_hex(chain::genesis_hash(tree.genesis())));
     w.key(f::fire);
     const auto fire = tree.head_state().contract().counted_fire();
     if (!fire) {

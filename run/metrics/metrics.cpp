@@ -416,6 +416,8 @@ RunMetrics compute_metrics(const RunInput& in)
         t.sync_ready = seconds(h.ready, tick);
         t.reverted = r.reverted;
         out.robot_times.push_back(t);
+        for (const auto& restart : r.restarts)
+            out.restarts.push_back({r.id, restart.tick, tick_seconds(restart.tick, tick), restart.reloaded_blocks});
         // A member's transaction is on the final chain, so its log must show the request.
         if (t.in_r_async && r.reports.empty() && !r.confirm)
             throw InconsistentRun("robot " + std::to_string(r.id) +

@@ -55,6 +55,7 @@ struct FinalHead {
     std::uint64_t td = 0;          ///< total difficulty
     std::string address;           ///< the robot's own address: maps the contract's lists to ids
     std::optional<FinalFire> fire; ///< none: the head knows no fire
+    std::string genesis;           ///< the chain's genesis hash, hex
 };
 
 /// What one robot's event log says.
@@ -101,6 +102,13 @@ struct RobotRecord {
     std::vector<BlockView> held_states;
     int reverted = 0;               ///< own transactions reported reverted on a new head chain
     std::optional<FinalHead> final; ///< none: the node did not finish (it was declared dead)
+    /// A node started again by hand in the run (issue 10): the tick it rejoined at and the
+    /// blocks it reloaded from its store (its restart lines).
+    struct Restart {
+        Tick tick = 0;
+        std::uint64_t reloaded_blocks = 0;
+    };
+    std::vector<Restart> restarts;
 };
 
 /// The world's ground truth (fire.jsonl).
@@ -176,6 +184,14 @@ struct RobotTimes {
     int reverted = 0;
 };
 
+/// A node started again by hand during the run (its log's restart line).
+struct RestartTimes {
+    int robot = 0;
+    Tick tick = 0;
+    double t = 0.0; ///< s of sim time
+    std::uint64_t reloaded_blocks = 0;
+};
+
 /// One imposed delay evaluated on this run.
 struct DelayResult {
     double delay = 0.0;
@@ -208,6 +224,7 @@ struct RunMetrics {
     std::optional<int> contradicted;
     Failure failure = Failure::none;
     std::vector<RobotTimes> robot_times;
+    std::vector<RestartTimes> restarts; ///< by robot, then tick
     /// The paper's trigger only: the Δt sweep replays its trigger, which no other trigger has.
     std::vector<DelayResult> by_delay;
 };

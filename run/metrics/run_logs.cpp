@@ -203,6 +203,10 @@ FinalHead parse_final(const JsonValue& f, const std::string& name, std::size_t l
     if (address.kind != JsonValue::Kind::string || !is_hex(address.string, address_hex))
         fail(name, line, quoted(ev::address) + " must be an address (40 lowercase hex digits)");
     h.address = address.string;
+    const JsonValue& genesis = in_final(ev::genesis);
+    if (genesis.kind != JsonValue::Kind::string || !is_hex(genesis.string, hash_hex))
+        fail(name, line, quoted(ev::genesis) + " must be a block hash (64 lowercase hex digits)");
+    h.genesis = genesis.string;
     const JsonValue& fire = in_final(ev::fire);
     if (fire.kind == JsonValue::Kind::null)
         return h;
@@ -265,7 +269,7 @@ std::size_t torn_line(std::string_view text)
 }
 
 RobotRecord parse_robot_events(std::string_view text, int id, const std::string& name, bool declared_dead,
-                               std::vector<std::string>* warnings)
+                               std::vector<std::string>* warnings, std::int64_t tick_ms)
 {
     if (const std::size_t torn = torn_line(text)) {
         // A node killed while writing (or, before issue 10, with output still buffered) leaves its
@@ -285,6 +289,7 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
     r.id = id;
     RobotRecord::ShotView shot, held;
     std::size_t final_at = 0;
+    std::optional<std::pair<Tick, std::size_t>> last_step; // the tick and line of the last step's line
     for_each_line(text, name, [&](const JsonValue& v, Tick tick, std::size_t line) {
         if (final_at)
             fail(name, line, "a line after the final line (line " + std::to_string(final_at) + ")");
@@ -292,6 +297,28 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
             r.final = parse_final(*f, name, line);
             final_at = line;
             return;
+        }
+        if (const JsonValue* restart = v.find(ev::restart)) {
+            if (restart->kind != JsonValue::Kind::object)
+                fail(name, line, quoted(ev::restart) + " must be an object");
+            r.restarts.push_back({tick, count(member(*restart, ev::reloaded_blocks, name, line, "a restart line"),
+                                              ev::reloaded_blocks, name, line)});
+            last_step.reset(); // the tick its killed process logged but did not finish comes again
+            return;
+        }
+        // A node writes one line a step, stamped with the step's time: a second line for a tick, or
+        // a time that is not the tick's, is a log edited or spliced after the run (issue 24).
+        if (const auto t_ms = integer(v, ev::t_ms, name, line)) {
+            if (last_step && tick <= last_step->first)
+                fail(name, line,
+                     "a second line for tick " + std::to_string(tick) + " (line " + std::to_string(last_step->second) +
+                         " has tick " + std::to_string(last_step->first) + "): a node writes one line a tick");
+            if (tick_ms > 0 && *t_ms != static_cast<std::int64_t>(tick) * tick_ms)
+                fail(name, line,
+                     quoted(ev::t_ms) + " " + std::to_string(*t_ms) + " is not tick " + std::to_string(tick) + "'s " +
+                         std::to_string(static_cast<std::int64_t>(tick) * tick_ms) + " (clock.tick " +
+                         std::to_string(tick_ms) + " ms)");
+            last_step = {tick, line};
         }
         if (const JsonValue* s = v.find(ev::switch_block))
             change(r.switch_views, tick, block_or_null(*s, ev::switch_block, name, line));
@@ -485,6 +512,7 @@ RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vec
         check.missing.push_back(summary.string() +
                                 ": missing (a DDS run, it has genesis.yaml: the world did not finish)");
     }
+    const auto tick_ms = static_cast<std::int64_t>(std::llround(config.clock.tick * 1000.0));
     for (int k = 0; k < config.swarm.robots; ++k) {
         const std::string path = run.event_log(static_cast<RobotId>(k)).string();
         const bool declared_dead = std::find(check.dead.begin(), check.dead.end(), k) != check.dead.end();
@@ -501,7 +529,7 @@ RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vec
                                     std::to_string(k) + " was not declared dead)");
         // Read as a dead robot's log: what is missing was noted above, and --partial takes the rest.
         std::vector<std::string> notes;
-        in.records.push_back(parse_robot_events(text, k, path, true, &notes));
+        in.records.push_back(parse_robot_events(text, k, path, true, &notes, tick_ms));
         if (declared_dead)
             warnings.insert(warnings.end(), notes.begin(), notes.end());
         if (!in.records.back().final) {
@@ -526,6 +554,15 @@ RunInput read_run(const std::string& dir, const ScenarioConfig& config, std::vec
     else
         warnings.push_back(fire.string() + " missing; ground truth unknown");
     return in;
+}
+
+void check_genesis(const RunInput& in, const std::string& dir, const RunGenesis& run)
+{
+    for (const RobotRecord& r : in.records)
+        if (r.final && r.final->genesis != run.hash)
+            throw LogError(run::RunDir(dir).event_log(static_cast<RobotId>(r.id)).string() +
+                           ": its final line names genesis " + r.final->genesis + ", and this run's (" + run.source +
+                           ") is " + run.hash + ": a log of another run's chain");
 }
 
 std::string read_text_file(const std::string& path)
@@ -653,6 +690,14 @@ std::string to_json(const RunMetrics& m, const Completeness& check, const std::v
     // Only when there is something to say, so that complete runs keep their bytes (issue 10).
     if (!check.dead.empty())
         w.key("dead").array(check.dead);
+    if (!m.restarts.empty()) {
+        w.key("restarts").begin_array();
+        for (const RestartTimes& r : m.restarts) {
+            w.begin_object().key("robot").value(r.robot).key("tick").value(r.tick).key("t").value(r.t);
+            w.key("reloaded_blocks").value(r.reloaded_blocks).end_object();
+        }
+        w.end_array();
+    }
     if (!warnings.empty())
         w.key("warnings").array(warnings);
     if (partial)

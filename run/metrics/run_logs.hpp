@@ -28,9 +28,12 @@ public:
 /// end with its final line and a newline. With `declared_dead` a node killed mid-run may have
 /// left no final line and a torn last line (no newline): the torn line is ignored, and
 /// `warnings` (when given) says so, naming the file and line. Without it a torn last line is a
-/// LogError "<name>:<line>: a torn last line ...".
+/// LogError "<name>:<line>: a torn last line ...". A step's line (one with "t_ms") comes once a
+/// tick, and with `tick_ms` > 0 its t_ms must be tick × tick_ms (clock.tick): either is a
+/// LogError naming the line.
 [[nodiscard]] RobotRecord parse_robot_events(std::string_view text, int id, const std::string& name,
-                                             bool declared_dead = false, std::vector<std::string>* warnings = nullptr);
+                                             bool declared_dead = false, std::vector<std::string>* warnings = nullptr,
+                                             std::int64_t tick_ms = 0);
 
 /// The 1-based number of the torn last line of `text` (one without its newline), or 0.
 [[nodiscard]] std::size_t torn_line(std::string_view text);
@@ -56,6 +59,17 @@ struct WorldSummary {
 
 /// The robots world-summary.json declares dead.
 [[nodiscard]] std::vector<int> parse_dead_robots(std::string_view text, const std::string& name);
+
+/// The chain a run's nodes ran: its genesis hash (hex) and where it was read from, for errors.
+struct RunGenesis {
+    std::string hash;
+    std::string source; ///< "genesis.yaml", or how swarm-sim made it
+};
+
+/// Throws LogError naming the first robot whose final line names another genesis than `run`:
+/// its log was copied in from another run (the same config and seed make the same genesis and,
+/// in lockstep, the same bytes, so only a log that could not be this run's is refused).
+void check_genesis(const RunInput& in, const std::string& dir, const RunGenesis& run);
 
 /// A whole file's text; throws LogError if it cannot be read.
 [[nodiscard]] std::string read_text_file(const std::string& path);

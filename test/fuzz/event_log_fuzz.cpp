@@ -72,7 +72,7 @@ template <class View> void in_order_and_changing(const std::vector<View>& views,
 
 bool same_final(const FinalHead& a, const FinalHead& b)
 {
-    if (a.height != b.height || a.head != b.head || a.td != b.td || a.address != b.address ||
+    if (a.height != b.height || a.head != b.head || a.td != b.td || a.address != b.address || a.genesis != b.genesis ||
         a.fire.has_value() != b.fire.has_value())
         return false;
     if (!a.fire)

@@ -97,7 +97,7 @@ swarm_unit_test(unit_lockstep
 
 swarm_unit_test(unit_metrics
     SOURCES metrics/metrics_test.cpp metrics/run_logs_test.cpp metrics/run_dir_test.cpp metrics/event_line_test.cpp
-    LIBS swarm::metrics swarm::metrics_io swarm::robot swarm::config)
+    LIBS swarm::metrics swarm::metrics_io swarm::robot swarm::chain_files swarm::config)
 # The run-directory tests also run the tool on them.
 add_dependencies(unit_metrics swarm-metrics)
 target_compile_definitions(unit_metrics PRIVATE SWARM_METRICS_BIN="$<TARGET_FILE:swarm-metrics>")

@@ -44,7 +44,7 @@ RunInput successful_run()
     for (int id = 0; id < 9; ++id) {
         RobotRecord r;
         r.id = id;
-        r.final = FinalHead{40, final_head, 70, address(id), final_fire()};
+        r.final = FinalHead{40, final_head, 70, address(id), final_fire(), {}};
         if (id < 7) {
             r.confirm = 150 + id;
             r.switch_views = {{300 + 10 * id, switch_s}}; // robot 0 first (t_a2 30.0), robot 6 last (t_a3 36.0)
@@ -70,7 +70,7 @@ RunInput successful_run()
 void other_final(RunInput& in, int id, std::uint64_t td, std::uint64_t height, const std::string& head,
                  std::optional<FinalFire> fire)
 {
-    in.records[static_cast<std::size_t>(id)].final = FinalHead{height, head, td, address(id), std::move(fire)};
+    in.records[static_cast<std::size_t>(id)].final = FinalHead{height, head, td, address(id), std::move(fire), {}};
 }
 
 std::string inconsistency(const RunInput& in)
@@ -247,7 +247,7 @@ TEST(Metrics, AFinalChainWithoutTheSwitchFailsEvenIfAForkHadIt)
 
 TEST(Metrics, TheFinalChainIsTheBestFinalHeadByTotalDifficultyThenHeightThenHash)
 {
-    FinalHead a{40, block('c'), 70, address(0), std::nullopt};
+    FinalHead a{40, block('c'), 70, address(0), std::nullopt, {}};
     FinalHead b = a;
     b.td = 71;
     EXPECT_TRUE(better_head(b, a)) << "the higher td";
@@ -531,7 +531,7 @@ TEST(Metrics, FireNotFound)
         RobotRecord& r = in.records[static_cast<std::size_t>(id)];
         r = RobotRecord{};
         r.id = id;
-        r.final = FinalHead{3, final_head, 5, address(id), std::nullopt};
+        r.final = FinalHead{3, final_head, 5, address(id), std::nullopt, {}};
     }
     in.fire = FireRecord{};
     const RunMetrics m = compute_metrics(in);

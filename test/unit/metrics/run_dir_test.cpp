@@ -2,6 +2,9 @@
 // in the event log's format, fire.jsonl), read the way swarm-metrics reads them. The run has a
 // fork: an abandoned chain switched, and was even ready, before the chain that won.
 #include "config/loader.hpp"
+#include "node/chain/genesis.hpp"
+#include "node/chain_files/genesis_file.hpp"
+#include "node/robot/run_chain.hpp"
 #include "run/metrics/metrics.hpp"
 #include "run/metrics/run_logs.hpp"
 
@@ -127,6 +130,9 @@ public:
         config.clock.duration = 80.0;
         config.glbs.ready_on = ReadyOn::block; // the paper's: these logs name ready blocks, no held states
         write("config.yaml", to_yaml(config));
+        // The chain swarm-sim makes of this config: swarm-metrics refuses a log of another.
+        m_chain = robot::run_chain(config).genesis;
+        m_genesis = chain::to_hex(chain::genesis_hash(m_chain));
         write("fire.jsonl", "{\"tick\":700,\"water_on\":[0,1,2,3],\"at_patch\":[0,1,2,3,4,6]}\n"
                             "{\"tick\":700,\"fire_out\":true,\"shooters\":[0,1,2,3]}\n");
     }
@@ -143,6 +149,9 @@ public:
         line += (line.empty() ? "" : ",") + fields;
     }
     Final& final_of(int k) { return m_final[k]; }
+    const std::string& genesis() const { return m_genesis; }
+    /// swarm-keygen's genesis.yaml, which makes the run a DDS run.
+    void write_genesis() { write("genesis.yaml", chain_files::genesis_to_yaml(m_chain)); }
     std::map<int, std::string>& lines_of(int k) { return m_lines[k]; }
 
     /// Writes the event logs (robot `without_final`: none) and reads the run as swarm-metrics does.
@@ -156,7 +165,8 @@ public:
             if (k != without_final)
                 text += "{\"tick\":799,\"final\":{\"height\":" + std::to_string(f.height) +
                         ",\"head\":" + quoted(f.head) + ",\"td\":" + std::to_string(f.td) +
-                        ",\"address\":" + quoted(address(k)) + ",\"fire\":" + f.fire + "}}\n";
+                        ",\"address\":" + quoted(address(k)) + ",\"genesis\":" + "\"" + m_genesis + "\"" +
+                        ",\"fire\":" + f.fire + "}}\n";
             write("events/node-" + std::to_string(k) + ".jsonl", text);
         }
         return m_dir.string();
@@ -177,6 +187,8 @@ private:
     fs::path m_dir;
     std::map<int, std::map<int, std::string>> m_lines;
     std::map<int, Final> m_final;
+    chain::Genesis m_chain;
+    std::string m_genesis; ///< its hash, hex
 };
 
 TEST(RunDir, MilestonesFollowTheChainThatWon)
@@ -373,7 +385,7 @@ TEST(RunDir, ADdsRunWithoutItsWorldSummaryOrANodesFinalLineIsRefusedNamingEach)
 {
     ForkedRun run;
     const std::string dir = run.dir(7);
-    run.write("genesis.yaml", "# swarm-keygen's: a DDS run\n");
+    run.write_genesis();                  // a DDS run
     run.write("events/node-6.jsonl", ""); // killed before its first line
     const std::string e = incomplete_error(dir);
     EXPECT_TRUE(has(e, "incomplete run (swarm-metrics --partial accepts it)")) << e;
@@ -469,7 +481,7 @@ TEST(RunDir, ADeadRobotsTornLogIsAResultThatNamesTheRobot)
 {
     ForkedRun run;
     const std::string dir = run.dir(7);
-    run.write("genesis.yaml", "# a DDS run\n");
+    run.write_genesis(); // a DDS run
     run.write("world-summary.json", summary_json(800, "[7]", false));
     std::ofstream(run.path() / "events/node-7.jsonl", std::ios::app) << "{\"tick\":650,\"glbs\":[\"fire_kn";
     const Tool t = swarm_metrics(dir);
@@ -482,11 +494,47 @@ TEST(RunDir, ADeadRobotsTornLogIsAResultThatNamesTheRobot)
     EXPECT_FALSE(has(json, "\"incomplete\"")) << "nothing is missing: a dead robot is a result";
 }
 
+TEST(RunDir, ALogOfAnotherRunsChainIsRefusedNamingIt)
+{
+    for (const bool dds : {false, true}) {
+        SCOPED_TRACE(dds ? "a DDS run (genesis.yaml)" : "a swarm-sim run (the config's chain)");
+        ForkedRun run;
+        const std::string dir = run.dir();
+        if (dds) {
+            run.write_genesis();
+            run.write("world-summary.json", summary_json(800, "[]", false));
+        }
+        ASSERT_EQ(swarm_metrics(dir + " --quiet").status, 0);
+        const std::string other(64, '7');
+        std::string log = text_of(run.path() / "events/node-3.jsonl");
+        log.replace(log.find(run.genesis()), other.size(), other);
+        run.write("events/node-3.jsonl", log);
+        const Tool t = swarm_metrics(dir + " --quiet");
+        EXPECT_EQ(t.status, 1);
+        EXPECT_TRUE(has(t.output, "node-3.jsonl: its final line names genesis " + other + ", and this run's ("))
+            << t.output;
+        EXPECT_TRUE(has(t.output, ") is " + run.genesis() + ": a log of another run's chain")) << t.output;
+    }
+}
+
+TEST(RunDir, ARestartIsInTheResult)
+{
+    ForkedRun run;
+    run.lines_of(2)[450] =
+        "\"restart\":{\"reloaded_blocks\":12,\"height\":12,\"head\":\"" + std::string(64, '4') + "\"}";
+    const std::string dir = run.dir();
+    const Tool t = swarm_metrics(dir);
+    ASSERT_EQ(t.status, 0) << t.output;
+    EXPECT_TRUE(has(t.output, "robot 2 was restarted at 45.0 s (tick 450), reloading 12 blocks")) << t.output;
+    EXPECT_TRUE(has(text_of(run.path() / "result.json"),
+                    "\"restarts\":[{\"robot\":2,\"tick\":450,\"t\":45,\"reloaded_blocks\":12}]"));
+}
+
 TEST(RunDir, ACompleteRunsResultHasNoDeadWarningsOrIncompleteKeys)
 {
     ForkedRun run;
     const std::string dir = run.dir();
-    run.write("genesis.yaml", "# a DDS run\n");
+    run.write_genesis(); // a DDS run
     run.write("world-summary.json", summary_json(800, "[]", false));
     ASSERT_EQ(swarm_metrics(dir + " --quiet").status, 0);
     const std::string json = text_of(run.path() / "result.json");

@@ -12,11 +12,14 @@ std::string block(char digit) { return std::string(64, digit); }
 std::string address(char digit) { return std::string(40, digit); }
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
+const std::string genesis(64, 'd');
+
 // A final line whose head knows no fire.
 std::string final_line(int tick, char address_digit = '1')
 {
     return "{\"tick\":" + std::to_string(tick) + ",\"final\":{\"height\":40,\"head\":" + quoted(block('f')) +
-           ",\"td\":70,\"address\":" + quoted(address(address_digit)) + ",\"fire\":null}}\n";
+           ",\"td\":70,\"address\":" + quoted(address(address_digit)) + ",\"genesis\":" + quoted(genesis) +
+           ",\"fire\":null}}\n";
 }
 
 TEST(RunLogs, ReadsRequestsBlockChangesRevertsAndTheFinalHead)
@@ -36,7 +39,7 @@ TEST(RunLogs, ReadsRequestsBlockChangesRevertsAndTheFinalHead)
         "\"reverted\":[{\"nonce\":3,\"call\":\"confirm_arrival\",\"reason\":\"not_in_r_async\"}]}\n"
         "{\"tick\":1048,\"water\":\"on\",\"behaviour\":\"extinguish\"}\n"
         "{\"tick\":2000,\"final\":{\"height\":40,\"head\":" +
-        quoted(block('f')) + ",\"td\":70,\"address\":" + quoted(address('a')) +
+        quoted(block('f')) + ",\"td\":70,\"address\":" + quoted(address('a')) + ",\"genesis\":" + quoted(genesis) +
         ",\"fire\":{\"switch_block\":" + quoted(block('5')) + ",\"ready_block\":" + quoted(block('b')) +
         ",\"ready_ms\":94800,\"trigger_ms\":104800,\"r_async\":[" + quoted(address('a')) + "," + quoted(address('c')) +
         "],\"r_sync\":[" + quoted(address('c')) + "],\"extinguishers\":[]}}}\n";
@@ -131,6 +134,34 @@ TEST(RunLogs, TicksThatGoBackAreAnErrorNamingFileAndLine)
     EXPECT_THROW((void)parse_fire_log("{\"tick\":9,\"fire_out\":true}\n{\"tick\":8}\n", "fire.jsonl"), LogError);
 }
 
+TEST(RunLogs, AnEditedOrSplicedLogIsAnErrorNamingTheLine)
+{
+    const auto read = [](const std::string& text) {
+        try {
+            (void)parse_robot_events(text, 0, "node-0.jsonl", false, nullptr, 100);
+        } catch (const LogError& e) {
+            return std::string(e.what());
+        }
+        return std::string("(accepted)");
+    };
+    const std::string before = "{\"tick\":26,\"t_ms\":2600,\"in\":1,\"out\":0}\n";
+    // The probe's edit: robot 0's report moved a tick early, its t_ms left as written.
+    EXPECT_EQ(read(before + "{\"tick\":26,\"t_ms\":2700,\"in\":0,\"out\":1,\"request\":[\"report_fire\"]}\n" +
+                   final_line(30)),
+              "node-0.jsonl:2: a second line for tick 26 (line 1 has tick 26): a node writes one line a tick");
+    EXPECT_EQ(read("{\"tick\":26,\"t_ms\":2700,\"in\":0,\"out\":1}\n" + final_line(30)),
+              "node-0.jsonl:1: \"t_ms\" 2700 is not tick 26's 2600 (clock.tick 100 ms)");
+    EXPECT_EQ(read(before + "{\"tick\":27,\"t_ms\":2700,\"in\":0,\"out\":1}\n" + final_line(27)), "(accepted)");
+    // A restarted node steps again the tick its killed process logged but never finished.
+    const std::string restart =
+        "{\"tick\":26,\"restart\":{\"reloaded_blocks\":4,\"height\":4,\"head\":" + quoted(block('4')) + "}}\n";
+    EXPECT_EQ(read(before + restart + before + final_line(30)), "(accepted)");
+    const RobotRecord r = parse_robot_events(before + restart + before + final_line(30), 0, "node-0.jsonl");
+    ASSERT_EQ(r.restarts.size(), 1u);
+    EXPECT_EQ(r.restarts[0].tick, 26u);
+    EXPECT_EQ(r.restarts[0].reloaded_blocks, 4u);
+}
+
 TEST(RunLogs, TheFinalLineIsRequiredAndChecked)
 {
     expect_error("{\"tick\":1}\n", "run/events/node-0.jsonl: no final line");
@@ -140,15 +171,22 @@ TEST(RunLogs, TheFinalLineIsRequiredAndChecked)
                  "node-0.jsonl:1: the final line has no \"address\"");
     expect_error("{\"tick\":2,\"final\":{\"height\":4,\"head\":\"" + block('f') + "\",\"td\":7,\"address\":\"" +
                      address('1') + "\"}}\n",
+                 ":1: the final line has no \"genesis\"");
+    expect_error("{\"tick\":2,\"final\":{\"height\":4,\"head\":\"" + block('f') + "\",\"td\":7,\"address\":\"" +
+                     address('1') + "\",\"genesis\":\"f00\",\"fire\":null}}\n",
+                 ":1: \"genesis\" must be a block hash");
+    expect_error("{\"tick\":2,\"final\":{\"height\":4,\"head\":\"" + block('f') + "\",\"td\":7,\"address\":\"" +
+                     address('1') + "\",\"genesis\":" + quoted(genesis) + "}}\n",
                  ":1: the final line has no \"fire\"");
     expect_error(final_line(5) + "{\"tick\":6}\n", ":2: a line after the final line (line 1)");
     expect_error("{\"tick\":2,\"final\":{\"height\":4,\"head\":\"" + block('f') + "\",\"td\":7,\"address\":\"" +
-                     address('1') + "\",\"fire\":{\"switch_block\":null,\"ready_block\":" + quoted(block('b')) +
+                     address('1') + "\",\"genesis\":" + quoted(genesis) +
+                     ",\"fire\":{\"switch_block\":null,\"ready_block\":" + quoted(block('b')) +
                      ",\"ready_ms\":1,\"trigger_ms\":2,\"r_async\":[],\"r_sync\":[],\"extinguishers\":[]}}}\n",
                  ":1: a \"ready_block\" without a \"switch_block\"");
     expect_error("{\"tick\":2,\"final\":{\"height\":4,\"head\":\"" + block('f') + "\",\"td\":7,\"address\":\"" +
-                     address('1') +
-                     "\",\"fire\":{\"switch_block\":null,\"ready_block\":null,\"ready_ms\":null,"
+                     address('1') + "\",\"genesis\":" + quoted(genesis) +
+                     ",\"fire\":{\"switch_block\":null,\"ready_block\":null,\"ready_ms\":null,"
                      "\"trigger_ms\":null,\"r_async\":[\"robot-1\"],\"r_sync\":[],\"extinguishers\":[]}}}\n",
                  ":1: \"r_async\" must hold addresses");
 }

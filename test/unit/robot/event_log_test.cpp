@@ -110,7 +110,8 @@ TEST(FinalLine, ARobotWhoseChainKnowsNoFireNamesItsHeadAndAddress)
     const auto& tree = node.tree();
     EXPECT_EQ(final_line(2999, node), "{\"tick\":2999,\"final\":{\"height\":0,\"head\":\"" +
                                           chain::to_hex(tree.head_hash()) + "\",\"td\":0,\"address\":\"" +
-                                          chain::to_hex(identity.keys[1].address()) + "\",\"fire\":null}}");
+                                          chain::to_hex(identity.keys[1].address()) + "\",\"genesis\":\"" +
+                                          chain::to_hex(chain::genesis_hash(identity.genesis)) + "\",\"fire\":null}}");
 }
 
 // Seven sealers (|R_async| = 7, |R_sync| = 6 under the default contract), each block sealed in turn.

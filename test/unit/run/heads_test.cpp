@@ -24,7 +24,7 @@ std::string final_line(int tick, int height)
 {
     return "{\"tick\":" + std::to_string(tick) + ",\"final\":{\"height\":" + std::to_string(height) + ",\"head\":\"" +
            head_hash + "\",\"td\":" + std::to_string(2 * height) + ",\"address\":\"" + std::string(40, 'a') +
-           "\",\"fire\":null}}";
+           "\",\"genesis\":\"" + std::string(64, 'd') + "\",\"fire\":null}}";
 }
 
 void write_log(const std::filesystem::path& path, const std::string& text)
