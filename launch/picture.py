@@ -10,10 +10,12 @@
 
 launch/swarm.sh and swarm-sim run it at the end of a run; by hand:
   /usr/bin/python3 launch/picture.py RUN_DIR
-Exit 0 done, 1 a run directory it cannot read.
+Each file is written whole (FILE.tmp, then renamed): a failed write leaves the old one or none.
+Exit 0 done, 1 a run directory it cannot read or a file it cannot write, 2 usage error.
 """
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
@@ -35,7 +37,12 @@ class RunFiles:
     def __init__(self, run: str):
         self.run = run
         with open(os.path.join(run, "config.yaml")) as f:
-            config = yaml.safe_load(f)
+            try:
+                config = yaml.safe_load(f)
+            except yaml.YAMLError as e:
+                raise ValueError(f"config.yaml is not YAML: {e}") from None
+        if not isinstance(config, dict) or not all(isinstance(config.get(k), dict) for k in ("clock", "comm", "robot")):
+            raise ValueError("config.yaml is not a run's config (it needs clock, comm and robot sections)")
         self.tick_s = float(config["clock"]["tick"])
         self.range = float(config["comm"]["range"])
         with open(os.path.join(run, "arena.json")) as f:
@@ -213,7 +220,7 @@ def write_page(run: RunFiles, path: str):
     legend = " ".join(f'<span style="background:{COLOURS[b]}"></span>{b}' for b in BEHAVIOURS)
     milestones = "<br>".join(f"t {t * run.tick_s:.1f} s: {what}" + (f" (robot {robot})" if robot is not None else "")
                              for t, what, robot in run.milestones)
-    with open(path, "w") as f:
+    with whole_file(path) as tmp, open(tmp, "w") as f:
         f.write(PAGE % {
             "name": os.path.basename(os.path.abspath(run.run)), "robots": run.robots, "legend": legend,
             "view": f"{-h} {-h} {2 * h} {2 * h}", "svg": svg_first_frame(run), "last": max(0, len(run.frames) - 1),
@@ -254,7 +261,8 @@ def write_frames(run: RunFiles, folder: str, plt):
         draw_arena(ax, run, frame)
         who = f", robot {robot}" if robot is not None else ""
         ax.set_title(f"t {tick * run.tick_s:.1f} s: {what}{who}", fontsize=10)
-        fig.savefig(os.path.join(folder, f"{n:02d}-{what.replace(' ', '-')}.png"), dpi=100, bbox_inches="tight")
+        with whole_file(os.path.join(folder, f"{n:02d}-{what.replace(' ', '-')}.png")) as tmp:
+            fig.savefig(tmp, dpi=100, bbox_inches="tight", format="png")
         plt.close(fig)
 
 
@@ -274,28 +282,53 @@ def write_timeline(run: RunFiles, path: str, plt):
     ax.set_xlabel("sim time (s)")
     ax.set_ylabel("head height (blocks), one line per robot")
     ax.set_title("GLBS milestones and head heights")
-    fig.savefig(path, dpi=100, bbox_inches="tight")
+    with whole_file(path) as tmp:
+        fig.savefig(tmp, dpi=100, bbox_inches="tight", format="png")
     plt.close(fig)
 
 
+@contextlib.contextmanager
+def whole_file(path: str):
+    """Yields PATH.tmp to write; renames it to PATH when the block succeeds, else removes it."""
+    tmp = path + ".tmp"
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.remove(tmp)
+        raise
+
+
 def main(argv):
-    if len(argv) != 2 or argv[1] in ("-h", "--help"):
+    if len(argv) == 2 and argv[1] in ("-h", "--help"):
         print(__doc__)
-        return 0 if len(argv) == 2 else 2
+        return 0
+    if len(argv) != 2 or argv[1].startswith("-"):
+        what = "takes one RUN_DIR" if len(argv) != 2 else f"unknown option {argv[1]}"
+        sys.stderr.write(f"picture.py: {what}\nusage: /usr/bin/python3 launch/picture.py RUN_DIR (--help for more)\n")
+        return 2
+    if not os.path.isdir(argv[1]):
+        sys.stderr.write(f"picture.py: {argv[1]}: not a directory\n")
+        return 1
     try:
         run = RunFiles(argv[1])
-    except (OSError, KeyError, ValueError) as e:
+    except (OSError, KeyError, ValueError, TypeError) as e:
         sys.stderr.write(f"picture.py: {argv[1]}: cannot read the run: {e}\n")
         return 1
     if not run.frames:
         sys.stderr.write(f"picture.py: {argv[1]}: the trace has no tick\n")
         return 1
-    write_page(run, os.path.join(run.run, "picture.html"))
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    write_frames(run, os.path.join(run.run, "frames"), plt)
-    write_timeline(run, os.path.join(run.run, "timeline.png"), plt)
+    try:
+        write_page(run, os.path.join(run.run, "picture.html"))
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        write_frames(run, os.path.join(run.run, "frames"), plt)
+        write_timeline(run, os.path.join(run.run, "timeline.png"), plt)
+    except OSError as e:
+        sys.stderr.write(f"picture.py: {argv[1]}: cannot write {e.filename or 'a picture'}: {e.strerror or e}\n")
+        return 1
     return 0
 
 

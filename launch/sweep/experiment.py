@@ -155,6 +155,9 @@ def load(path: str, *, arenas=None, densities=None, reps=None, cli_overrides=())
             doc = yaml.safe_load(f)
     except OSError as e:
         raise ExperimentError(f"{path}: cannot read: {e.strerror}") from None
+    except UnicodeDecodeError as e:
+        raise ExperimentError(f"{path}: not a text file (byte {e.start} is not UTF-8): "
+                              "an experiment is a YAML file") from None
     except yaml.YAMLError as e:
         raise ExperimentError(f"{path}: not YAML: {e}") from None
     if not isinstance(doc, dict):

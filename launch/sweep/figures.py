@@ -35,8 +35,16 @@ def colour(spec, density: float) -> str:
 
 
 def save(fig, out: str, name: str) -> None:
-    fig.savefig(os.path.join(out, name + ".png"), dpi=130)
-    fig.savefig(os.path.join(out, name + ".svg"))
+    # Each whole or not at all: a sweep stopped (Ctrl-C, a full disk) while drawing leaves the
+    # figures of its last finish, never a truncated one.
+    for ext, options in (("png", {"dpi": 130}), ("svg", {})):
+        path = os.path.join(out, f"{name}.{ext}")
+        try:
+            fig.savefig(path + ".tmp", format=ext, **options)
+            os.replace(path + ".tmp", path)
+        finally:
+            if os.path.exists(path + ".tmp"):
+                os.remove(path + ".tmp")
     plt.close(fig)
 
 

@@ -273,9 +273,18 @@ def positive_int(option: str, text: str) -> int:
 def check_spec(out: str, spec) -> None:
     """Refuses to resume into a DIR made with another experiment or other overrides."""
     path = os.path.join(out, "sweep-spec.json")
+    if os.path.exists(out) and not os.path.isdir(out):
+        raise UsageError(f"--out {out} is a file, not a directory: --out names the sweep directory")
     if os.path.exists(path):
-        with open(path, encoding="utf-8") as f:
-            old = json.load(f)
+        try:
+            with open(path, encoding="utf-8") as f:
+                old = json.load(f)
+        except (OSError, UnicodeDecodeError, ValueError) as e:
+            raise UsageError(f"--out {out}: its sweep-spec.json cannot be read ({e}); it is not this sweep's: "
+                             f"use a new --out (or remove {out})") from None
+        if not isinstance(old, dict):
+            raise UsageError(f"--out {out}: its sweep-spec.json is not a sweep spec (not a JSON object); "
+                             f"use a new --out (or remove {out})")
         old_identity = {k: old.get(k) for k in spec.identity()}
         new_identity = json.loads(json.dumps(spec.identity()))
         if old_identity != new_identity:
@@ -336,6 +345,8 @@ def main(argv) -> int:
                 raise UsageError(f"{build}/run/{tool} not found: build first (launch/build.sh) "
                                  f"or set SWARM_BUILD_DIR")
         out = os.path.abspath(a.out)
+        if os.path.exists(out) and not os.path.isdir(out):
+            raise UsageError(f"--out {out} is a file, not a directory: --out names the sweep directory")
         runner = Runner(spec, out, build, a.keep_trace)
         runs = plan(spec)
         preflight(runner, runs[0])
@@ -393,6 +404,20 @@ def main(argv) -> int:
     for e in errors:
         sys.stderr.write(f"sweep: {e}\n")
 
+    try:
+        return finish(out, spec, runs, n_delays, errors)
+    except KeyboardInterrupt:
+        sys.stderr.write(f"sweep: interrupted while writing runs.csv, the figures or the report; every run is "
+                         f"kept: rerun with --out {out} to write them\n")
+        return 130
+    except OSError as e:
+        sys.stderr.write(f"sweep: cannot write {e.filename or 'the results'}: {e.strerror or e}; every run is kept: "
+                         f"rerun with --out {out} to write them\n")
+        return 1
+
+
+def finish(out: str, spec, runs, n_delays: int, errors: list[str]) -> int:
+    """runs.csv, the figures and the report from the finished runs."""
     import collect
     rows = collect.write_runs_csv(out, spec, [r for r in runs if finished(os.path.join(out, "runs", r.name), n_delays)])
     if any(r["trigger_kind"] != "paper" for r in rows):

@@ -74,3 +74,9 @@ add_test(NAME picture.ThePageHasOneRobotElementPerRobotAndTheFireAndEveryMilesto
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/picture_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(picture.ThePageHasOneRobotElementPerRobotAndTheFireAndEveryMilestoneHasAFrame
                      PROPERTIES LABELS sweep TIMEOUT 120)
+
+# The README's single-host swarm examples, read from README.md and run as a user pastes them.
+add_test(NAME system.Readme.EverySwarmExampleOfTheReadmeEndsWithItsTimelineAndKeepsItsClaim
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(system.Readme.EverySwarmExampleOfTheReadmeEndsWithItsTimelineAndKeepsItsClaim
+                     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 900)

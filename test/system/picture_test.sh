@@ -23,6 +23,34 @@ for f in 00-start 01-fire-reported 02-switch-block-held 04-ready-block-held fire
 done
 file_type=$(head -c 8 "$tmp/run/timeline.png" | od -An -c | tr -d ' ')
 [ "$file_type" = '211PNG\r\n032\n' ] || fail "timeline.png is not a PNG ($file_type)"
+# Misuse and failures end in one line and an exit code, never a traceback (issue 24).
+picture() { rc=0; /usr/bin/python3 "$src/launch/picture.py" "$@" >"$tmp/p.out" 2>"$tmp/p.err" || rc=$?; }
+expect() { # expect RC NEEDLE SENTENCE
+    [ "$rc" -eq "$1" ] && grep -qF -- "$2" "$tmp/p.err" && ! grep -q Traceback "$tmp/p.err" ||
+        fail "$3: exit $rc, $(cat "$tmp/p.err")"
+}
+picture
+expect 2 "picture.py: takes one RUN_DIR" "picture.py with no argument"
+[ ! -s "$tmp/p.out" ] || fail "picture.py's usage error went to stdout"
+picture --frob
+expect 2 "picture.py: unknown option --frob" "picture.py --frob"
+picture --help
+[ "$rc" -eq 0 ] && grep -q '^A picture of one run' "$tmp/p.out" || fail "picture.py --help: exit $rc"
+cp -r "$tmp/run" "$tmp/bad"
+echo "clock: [unclosed" >"$tmp/bad/config.yaml"
+picture "$tmp/bad"
+expect 1 "cannot read the run: config.yaml is not YAML" "a bad config.yaml"
+echo "42" >"$tmp/bad/config.yaml"
+picture "$tmp/bad"
+expect 1 "config.yaml is not a run's config" "a config.yaml that is not a mapping"
+# A write that fails (here PATH.tmp is a directory; a full disk fails the same way, midway)
+# leaves the page it replaces whole.
+before=$(md5sum <"$page")
+mkdir "$page.tmp"
+picture "$tmp/run"
+expect 1 "cannot write $page.tmp: Is a directory" "a page that cannot be written"
+[ "$(md5sum <"$page")" = "$before" ] || fail "a failed write changed picture.html"
+rmdir "$page.tmp"
 # --no-picture leaves it out (launch/sweep.sh's runs).
 "$build/run/swarm-sim" --set clock.duration=1 --run-dir "$tmp/bare" --no-picture 2>/dev/null
 [ ! -e "$tmp/bare/picture.html" ] || fail "--no-picture drew a picture"

@@ -125,7 +125,18 @@ expect_fail "glbs.nope" "$src/launch/sweep.sh" "$tmp/tiny.yaml" --set glbs.nope=
 expect_fail "seed: is the sweep's own variable" "$src/launch/sweep.sh" "$tmp/tiny.yaml" --set seed=3 --out "$tmp/other"
 expect_fail "no clock.duration for arena 14" "$src/launch/sweep.sh" "$tmp/tiny.yaml" --arena 14 --out "$tmp/other"
 expect_fail "cannot read" "$src/launch/sweep.sh" "$tmp/missing.yaml" --out "$tmp/other"
+head -c 64 /dev/urandom | tr '\n' '\377' >"$tmp/binary.yaml"
+printf '\377\376' >>"$tmp/binary.yaml"
+expect_fail "not a text file (byte" "$src/launch/sweep.sh" "$tmp/binary.yaml" --out "$tmp/other"
+touch "$tmp/a-file"
+expect_fail "--out $tmp/a-file is a file, not a directory" "$src/launch/sweep.sh" "$tmp/tiny.yaml" --out "$tmp/a-file"
 [ ! -e "$tmp/other" ] && pass "nothing written for a refused sweep" || fail "a refused sweep wrote $tmp/other"
+cp -r "$out" "$tmp/corrupt"
+echo '{"name": "tiny", ' >"$tmp/corrupt/sweep-spec.json"
+expect_fail "its sweep-spec.json cannot be read" "$src/launch/sweep.sh" "$tmp/tiny.yaml" --out "$tmp/corrupt"
+echo '[1, 2]' >"$tmp/corrupt/sweep-spec.json"
+expect_fail "its sweep-spec.json is not a sweep spec" "$src/launch/sweep.sh" "$tmp/tiny.yaml" --out "$tmp/corrupt"
+for f in "$tmp"/err*; do ! grep -q Traceback "$f" || fail "a traceback in $f: $(cat "$f")"; done
 
 # 4. swarm-sim --stop-after-ready: the same outcome as the full run in fewer ticks. Equal: every
 # milestone, the A-GLBS and dissemination times, success, failure, and ground truth and criterion
