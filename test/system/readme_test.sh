@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The README's single-host swarm examples, run as a user would paste them (issue 24). The lines
 # are read from README.md itself, so an example that is edited or added is tested as it reads:
-# every `launch/swarm.sh --set ...` line of its code blocks. One that sets no clock.duration runs
-# SHORT_S of sim time instead of the scenario's 300 s, to stay under a minute.
-# Each must end with exit 0 and print its timeline. A run that succeeds says so; one that does
-# not says why ("failure: <reason>"), and the README's own claim in the line's comment
-# ("fire out at T s") must hold.
+# every `launch/swarm.sh --set ...` line of its code blocks.
+# - Over DDS, each must end with exit 0 and print its timeline. One that sets no clock.duration
+#   runs SHORT_S of sim time instead of the scenario's 300 s, to stay under a minute; its fire
+#   is not out yet, and its timeline must say so by a named failure.
+# - At its full length, in swarm-sim (which writes a DDS run's bytes, system.Chain.*), each must
+#   succeed, and the README's own claim in the line's comment ("fire out at T s") must hold.
 #   readme_test.sh SOURCE_DIR BUILD_DIR        (root: each run in a private network namespace)
 set -euo pipefail
 src=$(cd "$1" && pwd)
@@ -45,23 +46,32 @@ for line in "${examples[@]}"; do
         cat "$tmp/out" >&2
         continue
     fi
+    shortened=
+    [[ " ${words[*]} " == *"clock.duration="* ]] || shortened=1
     if grep -q '^  success: criterion yes / ground truth yes' "$tmp/out"; then
-        pass "$what: succeeds"
-    elif grep -q '^  failure: [a-z_]' "$tmp/out"; then
-        pass "$what: says why it does not succeed ($(grep -o 'failure: [a-z_]*' "$tmp/out"))"
+        pass "$what: succeeds over DDS"
+    elif [ -n "$shortened" ] && grep -q '^  failure: [a-z_]' "$tmp/out"; then
+        pass "$what: ${short_s} s over DDS end cleanly, and say why the fire is not out yet ($(grep -o 'failure: [a-z_]*' "$tmp/out"))"
     else
-        fail "$what: neither a success nor a named failure"
+        fail "$what: over DDS, neither a success nor (shortened) a named failure"
         cat "$tmp/out" >&2
     fi
+    # The whole run, as the user gets it: swarm-sim with the line's settings.
+    sets=()
+    for ((i = 0; i < ${#words[@]}; i++)); do
+        [ "${words[i]}" != --set ] || sets+=(--set "${words[i + 1]}")
+    done
+    sim=$tmp/sim-$n
+    "$build/run/swarm-sim" --run-dir "$sim" --no-picture "${sets[@]}" >"$tmp/sim.out" 2>&1 ||
+        { fail "$what: swarm-sim failed"; cat "$tmp/sim.out" >&2; continue; }
+    grep -q '^  success: criterion yes / ground truth yes' "$tmp/sim.out" && pass "$what: the whole run succeeds" ||
+        { fail "$what: the whole run does not succeed"; cat "$tmp/sim.out" >&2; }
     if [[ "$claim" =~ fire\ out\ at\ ([0-9.]+)\ s ]]; then
-        name=${args[*]}
-        name=${name##*--name }
-        name=${name%% *}
         got=$(/usr/bin/python3 -c '
 import json, sys, yaml
 tick = yaml.safe_load(open(sys.argv[1] + "/config.yaml"))["clock"]["tick"]
 out = [json.loads(l)["tick"] for l in open(sys.argv[1] + "/fire.jsonl") if "fire_out" in l]
-print(f"{out[0] * tick:.1f}" if out else "never")' "$tmp/runs/$name")
+print(f"{out[0] * tick:.1f}" if out else "never")' "$sim")
         if [ "$got" != never ] && awk -v a="$got" -v b="${BASH_REMATCH[1]}" 'BEGIN { exit !(a - b < 0.5 && b - a < 0.5) }'; then
             pass "$what: the fire goes out at $got s, as its comment says"
         else
