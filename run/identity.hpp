@@ -19,10 +19,16 @@ std::string new_run_id();
 void write_run_id(const RunDir& dir, const std::string& id);
 /// The run's id, or a swarm::FileError naming the file when it is missing or not an id.
 std::string read_run_id(const RunDir& dir);
-/// The DDS domain an `auto` domain stands for: one of [1, 232] named by the id (0 stays free
-/// for tools that assume the default domain).
-int domain_of(const std::string& id);
-/// The DDS scope of the run in `dir`: its id, and dds.domain or, for `auto`, domain_of(id).
+/// The highest DDS domain whose ports fit in 16 bits for a run of `robots`. Fast DDS's highest
+/// port is its user unicast one, 7400 + 250 × domain + 11 + 2 × participant id, and a run's
+/// participant ids go up to 2 × robots + 8 (a restarted node's, node/dds/node_adapter.cpp): 232
+/// up to 27 robots, 229 for 168, 227 for 336.
+int max_domain(int robots);
+/// The DDS domain an `auto` domain stands for: one of [1, max_domain(robots)] named by the id (0
+/// stays free for tools that assume the default domain).
+int domain_of(const std::string& id, int robots);
+/// The DDS scope of the run in `dir`: its id, and dds.domain or, for `auto`, domain_of(id, N).
+/// Throws std::runtime_error naming dds.domain for a domain above max_domain(N).
 dds::RunScope run_scope(const ScenarioConfig& config, const RunDir& dir);
 /// The same, placed on this host by `--interface ADDR` and `--peers A,B,...` (a swarm spread
 /// over hosts; both IPv4 addresses, the peers every host of the run) when they are given;
