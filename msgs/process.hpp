@@ -26,6 +26,9 @@ void install_stop_handlers();
 /// clean-up (`fastdds shm clean` after a process run by hand).
 [[noreturn]] void end_process(int code);
 
+/// CPU seconds (user + system) this process has used so far, all its threads (getrusage).
+double process_cpu_seconds();
+
 /// Wall-clock helpers for the adapters (cores never see a clock).
 using WallClock = std::chrono::steady_clock;
 inline double seconds_since(WallClock::time_point start)

@@ -3,6 +3,8 @@
 #include "common/json.hpp"
 #include "node/robot/event_fields.hpp"
 
+#include <cmath>
+
 namespace swarm::node {
 
 namespace f = robot::fields;
@@ -37,6 +39,11 @@ std::string stats_json(const TrafficStats& stats)
     w.begin_object().key("ticks").value(stats.ticks);
     w.key("chain_messages_out").value(stats.chain_messages_out);
     w.key("chain_bytes_out").value(stats.chain_bytes_out);
+    w.key("process_cpu_s")
+        .begin_object()
+        .key("until_first_tick")
+        .value(std::round(stats.process_cpu_until_first_tick_s * 1000) / 1000);
+    w.key("total").value(std::round(stats.process_cpu_s * 1000) / 1000).end_object();
     if (stats.restart) {
         w.key(f::restart).begin_object().key(f::tick).value(stats.restart->tick);
         w.key(f::reloaded_blocks).value(stats.restart->reloaded_blocks).end_object();

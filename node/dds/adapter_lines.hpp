@@ -36,9 +36,16 @@ struct TrafficStats {
         std::uint64_t reloaded_blocks = 0;
     };
     std::optional<Restart> restart; ///< a restarted node's; counts above are this process's
+    /// CPU seconds (user + system) of the whole process: until it stepped its first tick
+    /// (start-up, discovery), and in all. A process of several robots writes the same figures
+    /// in each robot's file. For test/bench/scale_bench.sh, which cannot sample a run that lasts
+    /// a second from outside.
+    double process_cpu_until_first_tick_s = 0;
+    double process_cpu_s = 0;
 };
-/// {"ticks":..,"chain_messages_out":..,"chain_bytes_out":..}, and for a restarted node
-/// "restart":{"tick":..,"reloaded_blocks":..}; no trailing newline.
+/// {"ticks":..,"chain_messages_out":..,"chain_bytes_out":..,"process_cpu_s":{"until_first_tick":..,
+/// "total":..}}, and for a restarted node "restart":{"tick":..,"reloaded_blocks":..}; no trailing
+/// newline.
 std::string stats_json(const TrafficStats& stats);
 
 } // namespace swarm::node

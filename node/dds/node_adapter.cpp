@@ -271,6 +271,8 @@ struct NodeAdapter::Impl {
     {
         TickReport report{due.readings.tick, robot.step(due.readings, std::move(due.arrived)),
                           std::move(due.gave_up_on), std::move(due.wire_dropped)};
+        if (last_done < 0)
+            cpu_until_first_tick = dds::process_cpu_seconds();
         last_done = static_cast<std::int64_t>(report.tick);
         last_tick = report.tick;
         return report;
@@ -337,6 +339,8 @@ struct NodeAdapter::Impl {
         figures.chain_bytes_out = bytes_out;
         if (restart)
             figures.restart = TrafficStats::Restart{joined_at, restart->reloaded_blocks};
+        figures.process_cpu_until_first_tick_s = cpu_until_first_tick;
+        figures.process_cpu_s = dds::process_cpu_seconds();
         stats.line(stats_json(figures));
         stats.close();
     }
@@ -359,6 +363,7 @@ struct NodeAdapter::Impl {
     std::optional<chain_files::BlockStore> store; ///< likewise
     std::size_t stored = 0;                       ///< blocks of the tree's accepted() in the store
     Tick joined_at = 0;                           ///< a restarted node's first tick
+    double cpu_until_first_tick = 0;              ///< the process's CPU s when this robot stepped its first
     dds::WallClock::time_point started = dds::WallClock::now(); ///< the barrier's wall clock
     std::int64_t last_done = -1;                                ///< the last tick stepped; -1 before tick 0
     Tick last_tick = 0;

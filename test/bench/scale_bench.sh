@@ -30,15 +30,20 @@ while [ $# -gt 0 ]; do
 done
 runs=$(mktemp -d)
 trap 'rm -rf "$runs"' EXIT
-hz=$(getconf CLK_TCK)
 
 # The node processes in RUN/pids (a packed process holds several robots: once each).
 node_pids() { awk '$1 == "node" { print $3 }' "$1/pids" | sort -u; }
-# CPU seconds (user + system) of the node processes, from /proc.
-node_cpu() {
-    node_pids "$1" | while read -r pid; do
-        cut -d' ' -f14,15 "/proc/$pid/stat" 2>/dev/null || true
-    done | awk -v hz="$hz" '{ s += $1 + $2 } END { printf "%.3f", s / hz }'
+# The node processes' CPU seconds (user + system) from their first tick to their end, and the
+# ticks they ran, each process once (its first robot's stats): what each process measured itself
+# (getrusage), since a run of a few wall seconds ends between two samples taken from outside, and
+# a process gone from /proc had made the difference negative.
+node_cpu_run() {
+    awk '$1 == "node" && !seen[$3]++ { print $2 }' "$1/pids" | while read -r id; do
+        cat "$1/events/node-$id.stats.json"; echo
+    done | /usr/bin/python3 -c '
+import json, sys
+cpu = [json.loads(l)["process_cpu_s"] for l in sys.stdin if l.strip()]
+print("%.3f" % sum(c["total"] - c["until_first_tick"] for c in cpu))'
 }
 # KiB of resident memory of the node processes in RUN/pids.
 node_rss() {
@@ -55,8 +60,8 @@ bench_one() { # N PACK
     local dir=$runs/$name
     local pack_arg=(--pack "$pack")
     [ "$pack" != auto ] || pack_arg=()
-    export -f node_pids node_cpu node_rss ticks_traced
-    SWARM_BUILD_DIR=$build hz=$hz "$here/test/system/in_netns.sh" bash -c '
+    export -f node_pids node_rss ticks_traced
+    SWARM_BUILD_DIR=$build "$here/test/system/in_netns.sh" bash -c '
         dir=$1 n=$2 sim=$3; shift 3
         start=$(date +%s.%N)
         "$@" >"$dir.out" 2>&1 &
@@ -64,13 +69,10 @@ bench_one() { # N PACK
         # Ready: the world traced tick 0.
         until [ "$(ticks_traced "$dir" "$n")" -ge 1 ] || ! kill -0 $launch 2>/dev/null; do sleep 0.1; done
         echo "ready $(awk -v a="$start" -v b="$(date +%s.%N)" "BEGIN { print b - a }")" >"$dir.bench"
-        # Steady state: CPU between a third and two thirds of the run; RSS at a third.
+        # RSS at a third of the run, when every process has long been up.
         third=$(( sim * 10 / 3 ))
         until [ "$(ticks_traced "$dir" "$n")" -ge $third ] || ! kill -0 $launch 2>/dev/null; do sleep 0.1; done
-        echo "t1 $(ticks_traced "$dir" "$n") $(node_cpu "$dir")" >>"$dir.bench"
         echo "rss $(node_rss "$dir")" >>"$dir.bench"
-        until [ "$(ticks_traced "$dir" "$n")" -ge $((2 * third)) ] || ! kill -0 $launch 2>/dev/null; do sleep 0.1; done
-        echo "t2 $(ticks_traced "$dir" "$n") $(node_cpu "$dir")" >>"$dir.bench"
         wait $launch
         echo "status $?" >>"$dir.bench"
     ' bench "$dir" "$n" "$sim" "$here/launch/swarm.sh" --runs "$runs" --name "$name" ${pack_arg[@]+"${pack_arg[@]}"} \
@@ -84,20 +86,20 @@ bench_one() { # N PACK
         return
     fi
     per=$(awk '$1 == "node" { n[$3]++ } END { for (p in n) if (n[p] > m) m = n[p]; print m }' "$dir/pids")
+    local cpu_run
+    cpu_run=$(node_cpu_run "$dir")
     wall=$(grep -o '"wall_seconds":[0-9.e+-]*' "$dir/world-summary.json" | cut -d: -f2)
     cat "$dir"/events/node-*.stats.json | tr ',{}' '\n\n\n' | awk -F: -v n="$n" -v pack="$per" -v wall="$wall" \
-        -v sim="$sim" -v bench="$dir.bench" '
+        -v sim="$sim" -v bench="$dir.bench" -v cpu_run="$cpu_run" '
         $1 == "\"chain_messages_out\"" { msgs += $2 }
         $1 == "\"chain_bytes_out\"" { bytes += $2 }
         END {
             while ((getline line < bench) > 0) {
                 split(line, f, " ")
                 if (f[1] == "ready") ready = f[2]
-                if (f[1] == "t1") { k1 = f[2]; c1 = f[3] }
-                if (f[1] == "t2") { k2 = f[2]; c2 = f[3] }
                 if (f[1] == "rss") rss = f[2]
             }
-            cpu = (k2 > k1) ? (c2 - c1) / ((k2 - k1) * n) * 1e6 : 0
+            cpu = cpu_run / (sim * 10 * n) * 1e6
             # Per tick the world writes a tick, the links, the world state and N sensors, and
             # reads N actuations; chain messages are counted by the nodes that sent them.
             samples = (msgs + (3 + 2 * n) * sim * 10) / sim
@@ -115,5 +117,5 @@ for n in "${size_list[@]}"; do
         bench_one "$n" "$pack"
     done
 done
-echo "µs CPU/rt: node CPU per robot tick between a third and two thirds of the run; MiB/rob: node RSS per"
+echo "µs CPU/rt: node CPU per robot tick from each process's first tick to its end (its own getrusage); MiB/rob: node RSS per"
 echo "robot at a third; samples/s: every DDS sample of the run per sim s; chain B/s: CDR bytes of chain messages."
