@@ -154,6 +154,13 @@ fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
             udp->maxInitialPeersRange = static_cast<std::uint32_t>(options.max_participant_id + 1);
             transport = udp;
         }
+    // A packed process's robots share this participant, so a write reaches its own robots'
+    // readers inside the writing thread (intraprocess delivery), which holds a send buffer and
+    // the writer's mutex meanwhile, while a reader answering a heartbeat holds its own mutex and
+    // waits for a buffer. The fixed pool (2 + one per receive thread) ran dry at 42 robots a
+    // process and every thread waited in SendBuffersManager::get_buffer for good: 3 runs of 5
+    // lost a process (issue 25). A pool that grows never makes a thread wait.
+    qos.allocation().send_buffers.dynamic = true;
     if (options.run.statistics)
         qos.properties().properties().emplace_back("fastdds.statistics", statistics_topics);
     if (!options.run.security_dir.empty())
