@@ -78,6 +78,8 @@ dds:
   statistics: false           # Fast DDS statistics topics, for Fast DDS Monitor
   security: off               # on: DDS Security, every participant authenticated, access-controlled and
                               # encrypting with the run's certificates (launch/security.sh, docs/security.md)
+  discovery: simple           # simple: every participant announces itself to every other; server: to the
+                              # world's participant, the run's discovery server (issue 25)
 
 byzantine: []                 # robots with a faulty mind: [{robot: K, kind: NAME}, ...]; NAME is forged_seal,
                               # out_of_turn, spam, withhold, equivocate, false_fire or false_arrival (issue 13)

@@ -591,6 +591,8 @@ const std::vector<Field>& fields()
         boolean("dds.statistics", Member{&C::dds, &DdsConfig::statistics}, "true"),
         choice("dds.security", Member{&C::dds, &DdsConfig::security},
                std::vector<std::pair<std::string_view, bool>>{{"off", false}, {"on", true}}, "on"),
+        choice("dds.discovery", Member{&C::dds, &DdsConfig::discovery_server},
+               std::vector<std::pair<std::string_view, bool>>{{"simple", false}, {"server", true}}, "server"),
 
         byzantine("[{robot: 0, kind: equivocate}, {robot: 1, kind: spam}]"),
     };

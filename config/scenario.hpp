@@ -148,6 +148,10 @@ struct DdsConfig {
     /// DDS Security (`on`): every participant authenticates with the run's certificates, is held
     /// to its signed permissions and encrypts (launch/security.sh makes them; docs/security.md).
     bool security = false;
+    /// How participants find each other: `simple`, each announces itself to every other (N²
+    /// messages), or `server`, each to the world's participant, which is the run's discovery
+    /// server (Fast DDS's server-client discovery; msgs/participant.cpp).
+    bool discovery_server = false;
     friend bool operator==(const DdsConfig&, const DdsConfig&) = default;
 };
 

@@ -129,6 +129,49 @@ fdds::DomainParticipantQos profile_qos(const RunScope& run)
     return qos;
 }
 
+/// The run's discovery server's GUID prefix, which its clients must know beforehand: "SW", then
+/// the run id's 8 bytes, then 0 0. Another run's server is another prefix, so no client of one
+/// run can take another's server for its own.
+eprosima::fastrtps::rtps::GuidPrefix_t server_prefix(const std::string& run_id)
+{
+    eprosima::fastrtps::rtps::GuidPrefix_t prefix;
+    prefix.value[0] = 'S';
+    prefix.value[1] = 'W';
+    for (std::size_t i = 0; i < 8 && 2 * i + 1 < run_id.size(); ++i)
+        prefix.value[2 + i] =
+            static_cast<eprosima::fastrtps::rtps::octet>(std::stoul(run_id.substr(2 * i, 2), nullptr, 16));
+    return prefix;
+}
+
+/// dds.discovery: server. The world's participant (id 0) is the server, at its own metatraffic
+/// unicast port, which the domain alone gives (7400 + 250 × domain + 10); every other participant
+/// announces itself to it only, instead of to every participant id of the run.
+void use_discovery_server(fdds::DomainParticipantQos& qos, const ParticipantOptions& options)
+{
+    using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
+    auto& builtin = qos.wire_protocol().builtin;
+    Locator_t server;
+    server.kind = LOCATOR_KIND_UDPv4;
+    IPLocator::setIPv4(server, options.run.interface);
+    server.port = static_cast<std::uint32_t>(7400 + 250 * options.run.domain + 10);
+    const auto prefix = server_prefix(options.run.id);
+    builtin.initialPeersList.clear();
+    if (options.discovery == ParticipantOptions::Discovery::server) {
+        builtin.discovery_config.discoveryProtocol = DiscoveryProtocol_t::SERVER;
+        qos.wire_protocol().prefix = prefix;
+        builtin.metatrafficUnicastLocatorList.clear();
+        builtin.metatrafficUnicastLocatorList.push_back(server);
+        return;
+    }
+    builtin.discovery_config.discoveryProtocol = options.discovery == ParticipantOptions::Discovery::observer
+                                                     ? DiscoveryProtocol_t::SUPER_CLIENT
+                                                     : DiscoveryProtocol_t::CLIENT;
+    eprosima::fastdds::rtps::RemoteServerAttributes remote;
+    remote.guidPrefix = prefix;
+    remote.metatrafficUnicastLocatorList.push_back(server);
+    builtin.discovery_config.m_DiscoveryServers.push_back(remote);
+}
+
 fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
 {
     fdds::DomainParticipantQos qos = profile_qos(options.run);
@@ -137,17 +180,16 @@ fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
 
     // The profile chose the transports; the run decides where they reach. Shared memory reaches
     // no other host, and fills a /dev/shm that has no room; UDP goes on the run's interface and
-    // probes every participant id of the run. Under DDS Security, shared memory lost
-    // authentication handshakes: in each of 3 runs of 8 robots, 2 or 3 nodes never authenticated
-    // a peer (Fast DDS 2.9 gives up after 5 requests in 4 s and never retries); over UDP alone,
-    // none did in runs of 8 and 21 (docs/security.md).
+    // probes every participant id of the run.
     auto& transports = qos.transport().user_transports;
-    const bool shm_ok = !options.run.spread() && options.run.security_dir.empty() && shm_has_room(options);
+    const bool shm_ok = !options.run.spread() && shm_has_room(options);
     std::erase_if(transports, [&](const auto& t) {
         return !shm_ok && std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t);
     });
+    bool has_udp = false;
     for (auto& transport : transports)
         if (auto given = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(transport)) {
+            has_udp = true;
             // A copy: the profile's descriptor is shared by every participant of the process.
             auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(*given);
             udp->interfaceWhiteList.assign(1, options.run.interface);
@@ -179,6 +221,23 @@ fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
     }
     builtin.metatrafficMulticastLocatorList.clear();
     builtin.avoid_builtin_multicast = true;
+    // Under DDS Security, discovery and the handshakes go on one UDP port; user data still goes
+    // on shared memory. With shared memory among the metatraffic locators a participant hears
+    // each announcement on two receive threads, and Fast DDS 2.9.1 matches a discovered
+    // participant's handshake endpoints through one temporary proxy per participant, unlocked
+    // (SecurityManager::match_builtin_endpoints, SecurityManager.cpp:2050-2083; fixed upstream in
+    // 2.9.2 by e5fa64f57c): two discoveries at once registered the wrong GUID, and one direction
+    // of that pair's handshake never arrived (docs/security.md).
+    if (shm_ok && has_udp && !options.run.security_dir.empty()) {
+        Locator_t meta;
+        meta.kind = LOCATOR_KIND_UDPv4;
+        IPLocator::setIPv4(meta, options.run.interface);
+        meta.port = 0; // Fast DDS fills in the participant's well-known metatraffic unicast port
+        builtin.metatrafficUnicastLocatorList.clear();
+        builtin.metatrafficUnicastLocatorList.push_back(meta);
+    }
+    if (options.run.discovery_server)
+        use_discovery_server(qos, options);
     // Every participant announces itself to every other, so the run's announcements grow with
     // the square of its participants: at 169 processes on 2 cores, parsing them kept the load
     // above 50 with nothing else running. Beyond 30 participants each announces less often, so

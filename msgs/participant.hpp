@@ -54,6 +54,13 @@ struct ParticipantOptions {
     /// Under DDS Security, whose certificate, key and permissions this participant presents:
     /// security_identity(), e.g. "robot-3" (files NAME.pem, NAME.key, NAME.permissions.p7s).
     std::string identity{};
+    /// Under dds.discovery: server, what this participant is to the run's discovery server.
+    enum class Discovery {
+        member,   ///< a client: told of the participants and the endpoints its own match
+        server,   ///< the server itself (the world)
+        observer, ///< a super-client, told of every endpoint (swarm-monitor)
+    };
+    Discovery discovery = Discovery::member;
 };
 
 /// The identities launch/security.sh makes: one per robot, the world's and a read-only monitor's.

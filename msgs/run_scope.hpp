@@ -25,6 +25,9 @@ struct RunScope {
     /// DDS Security (dds.security): the folder of the run's CA, governance, certificates and
     /// permissions (launch/security.sh); empty: no security.
     std::string security_dir;
+    /// dds.discovery: server: the world's participant (id 0, its ports known from the domain) is
+    /// the run's discovery server, named by the run id; every other participant is its client.
+    bool discovery_server = false;
     static constexpr const char* loopback = "127.0.0.1";
     bool spread() const { return interface != loopback; }
 };

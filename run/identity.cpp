@@ -88,6 +88,7 @@ dds::RunScope run_scope(const ScenarioConfig& config, const RunDir& dir)
     scope.statistics = config.dds.statistics;
     if (config.dds.security)
         scope.security_dir = dir.security().string();
+    scope.discovery_server = config.dds.discovery_server;
     return scope;
 }
 
@@ -111,6 +112,9 @@ dds::RunScope run_scope(const ScenarioConfig& config, const RunDir& dir, const C
         throw UsageError("--interface and --peers go together (a swarm spread over hosts)");
     if (!interface)
         return scope;
+    if (scope.discovery_server)
+        throw UsageError("dds.discovery: server is for one host so far (its clients find the world's "
+                         "participant on loopback); a swarm spread over hosts uses dds.discovery: simple");
     scope.interface = ipv4("--interface", args.option("--interface"));
     const std::string list = args.option("--peers");
     for (std::size_t start = 0; start <= list.size();) {

@@ -91,6 +91,7 @@ swarm::dds::ParticipantOptions monitor_options(const Target& t,
     swarm::dds::ParticipantOptions o{t.scope, "swarm-monitor", t.robots + 3, t.robots + 8, t.robots + 2};
     o.listener = listener;
     o.identity = swarm::dds::monitor_identity;
+    o.discovery = swarm::dds::ParticipantOptions::Discovery::observer; // list and echo see every endpoint
     return o;
 }
 

@@ -33,6 +33,7 @@ dds::ParticipantOptions options(const ScenarioConfig& config, const dds::RunScop
 {
     dds::ParticipantOptions o{run, "swarm-world", 0, config.swarm.robots + 8, config.swarm.robots + 1};
     o.identity = dds::world_identity;
+    o.discovery = dds::ParticipantOptions::Discovery::server;
     return o;
 }
 
