@@ -69,6 +69,13 @@ add_test(NAME system.Security.ASecuredSwarmPutsTheFireOutAsInSwarmSimAndNoIntrud
 set_tests_properties(system.Security.ASecuredSwarmPutsTheFireOutAsInSwarmSimAndNoIntruderReadsOrWritesAnyTopic
                      PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 180)
 
+# Secured swarms over shared memory: three 8-robot runs in a row authenticate every pair.
+add_test(NAME system.Security.SecuredSwarmsOverSharedMemoryAuthenticateEveryPairAndWriteSwarmSimsLogs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/security_shm_test.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(system.Security.SecuredSwarmsOverSharedMemoryAuthenticateEveryPairAndWriteSwarmSimsLogs
+                     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 300)
+
 # The picture of a run (launch/picture.py, run by swarm-sim): no DDS, no root.
 add_test(NAME picture.ThePageHasOneRobotElementPerRobotAndTheFireAndEveryMilestoneHasAFrame
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/picture_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
