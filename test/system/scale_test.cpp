@@ -36,6 +36,30 @@ TEST(Scale, RobotsPackedSeveralToAProcessWriteTheBytesOfOneProcessPerRobot)
         EXPECT_TRUE(read_file(packed.dir + file) == read_file(runs + "/sim" + file)) << file << " differs";
 }
 
+TEST(Scale, FortyProcessesFindEachOtherThroughTheDiscoveryServerAndWriteSwarmSimsBytes)
+{
+    // dds.discovery: server (issue 25): every node announces itself to the world's participant
+    // only, so nothing but the server could have told the nodes of each other.
+    const auto runs = runs_root("scale_discovery_server");
+    const std::vector<std::string> sets{"swarm.robots=40",      "arena.area=13.4",
+                                        "clock.duration=10",    "seed=5",
+                                        "dds.discovery=server", "dds.domain=" + std::to_string(random_domain())};
+    const auto run = run_swarm(runs, "server", sets, {"--pack", "1"});
+    ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
+    const auto pids = read_pids(run.dir);
+    std::set<pid_t> processes;
+    for (const auto& [name, pid] : pids)
+        processes.insert(pid);
+    EXPECT_EQ(processes.size(), 41u) << "the world and one process per robot";
+    ASSERT_EQ(run_sim(runs, "sim", {sets.begin(), sets.end() - 1}), 0);
+    for (int r = 0; r < 40; ++r) {
+        const auto file = "/events/node-" + std::to_string(r) + ".jsonl";
+        EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << "robot " << r << "'s log differs";
+    }
+    for (const char* file : {"/trace.tsv", "/fire.jsonl", "/heads.txt"})
+        EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << file << " differs";
+}
+
 TEST(Scale, TheLauncherPacksRobotsIntoTwoProcessesPerCoreBeyondSixteenRobotsPerCore)
 {
     const int cores = static_cast<int>(std::thread::hardware_concurrency());
