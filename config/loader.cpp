@@ -403,6 +403,12 @@ void Loader::check_consistency(ScenarioConfig& c) const
              "must be smaller than the arena side sqrt(arena.area) = " + short_number(c.arena.side()) + " m, got " +
                  short_number(c.fire.diameter));
 
+    if (c.dds.discovery_server && c.dds.security)
+        fail(where_any({"dds.discovery", "dds.security"}), "dds.discovery",
+             "server does not go with dds.security: on: Fast DDS 2.9.1's discovery server aborts as soon as "
+             "secured clients join (SecurityManager.cpp:2272, encode_rtps_message: Assertion "
+             "'receiving_list.size() > 0'); use dds.discovery: simple");
+
     if (c.robot.wheel_base > 2.0 * c.robot.body_radius)
         fail(where_any({"robot.wheel_base", "robot.body_radius"}), "robot.wheel_base",
              "must be <= 2 x robot.body_radius = " + short_number(2.0 * c.robot.body_radius) + " m, got " +

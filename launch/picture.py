@@ -59,7 +59,7 @@ class RunFiles:
     def _trace(self) -> list[dict]:
         by_tick: dict[int, list] = {}
         with open(os.path.join(self.run, "trace.tsv")) as f:
-            next(f)  # header
+            next(f, None)  # the header (an empty trace: a world that never ticked)
             for line in f:
                 tick, robot, x, y, theta, behaviour = line.rstrip("\n").split("\t")
                 robots = by_tick.setdefault(int(tick), [])

@@ -240,6 +240,14 @@ TEST(LoaderErrors, TooManyRobotsForTheArena)
                        "x.yaml:2: swarm.density: round(arena.area x swarm.density)");
 }
 
+TEST(LoaderErrors, ADiscoveryServerWithSecurityIsRefusedWithFastDdssReason)
+{
+    EXPECT_STARTS_WITH(error_of("dds:\n  security: on\n  discovery: server\n"),
+                       "x.yaml:3: dds.discovery: server does not go with dds.security: on: Fast DDS 2.9.1's discovery "
+                       "server aborts");
+    EXPECT_TRUE(load_config_text("dds:\n  discovery: server\n", "x.yaml").dds.discovery_server);
+}
+
 TEST(LoaderErrors, FireLargerThanArena)
 {
     // side of 7 m² ≈ 2.65 m
