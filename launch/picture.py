@@ -96,6 +96,8 @@ class RunFiles:
             series = heights.setdefault(robot, [])
             with open(os.path.join(events, name)) as f:
                 for line in f:
+                    if not line.endswith("\n"):
+                        break  # a torn last line: the node was killed while writing it
                     event = json.loads(line)
                     tick = event.get("tick")
                     if tick is None:

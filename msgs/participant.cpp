@@ -14,6 +14,7 @@
 #include <memory>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <sys/statvfs.h>
 
 namespace swarm::dds {
@@ -270,6 +271,16 @@ Participant::Participant(const ParticipantOptions& options)
         fdds::StatusMask::none());
     if (m_participant == nullptr)
         throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.run.domain));
+    if (options.run.discovery_server) {
+        // What Fast DDS made of it, not what was asked: the log shows the run's discovery.
+        const auto& discovery = m_participant->get_qos().wire_protocol().builtin.discovery_config;
+        std::ostringstream role;
+        role << discovery.discoveryProtocol;
+        for (const auto& server : discovery.m_DiscoveryServers)
+            for (const auto& at : server.metatrafficUnicastLocatorList)
+                role << " of " << IPLocator::ip_to_string(at) << ":" << at.port;
+        std::fprintf(stderr, "%s: discovery: %s\n", options.name.c_str(), role.str().c_str());
+    }
     // Writers filter for the readers that announce this class only if their participant knows it.
     if (m_participant->register_content_filter_factory(addressee_filter_class, &addressee_filter_factory()) !=
         ReturnCode_t::RETCODE_OK)

@@ -48,7 +48,8 @@ constexpr const char* usage =
     "                          every sample of every topic into FILE (JSON lines; never overwritten)\n"
     "    replay FILE [--rate R] [--wait W]\n"
     "                          publishes FILE's samples again into the run pointed at, at R times\n"
-    "                          the recorded pace (0: at once; default 1), after waiting up to W s\n"
+    "                          the recorded pace (0: at once, else at least 0.001; default 1), after waiting up to W "
+    "s\n"
     "                          (default 10) for a reader of every topic\n"
     "  --seconds S: stop after S wall s (0, the default: at Ctrl-C; list: 5). Numbers: S, W, R in\n"
     "  [0, 1000000], C in [1, 1e12], K in [0, 999], N in [1, 1000]. Exit: 0 done, 1 error, 2 usage\n"
@@ -404,7 +405,8 @@ int record(const Target& t, const CommandLine& args, double seconds)
     swarm::dds::Participant participant(monitor_options(t));
     SampleQueue queue;
     const auto subs = subscribe_all(participant, t.robots, queue);
-    loop(seconds, [&](double now) {
+    // A recording ends where replay's bound on `t` is, so that every one replays.
+    loop(seconds > 0 ? seconds : monitor::max_recording_s, [&](double now) {
         for (const auto& s : queue.take()) {
             if (file.samples() == count)
                 break;
@@ -422,6 +424,11 @@ int replay(const Target& t, const CommandLine& args, double seconds)
     if (args.positionals.size() != 2)
         throw UsageError("replay needs one FILE");
     const double rate = args.number("--rate", 0.0, 1e6, 1.0);
+    if (rate > 0 && rate < 1e-3)
+        throw UsageError("--rate " + std::to_string(rate) +
+                         ": 0 (at once) or at least 0.001: slower would pace a "
+                         "recording's " +
+                         std::to_string(static_cast<long long>(monitor::max_recording_s)) + " s over years");
     const double wait = args.number("--wait", 0.0, 1e6, 10.0);
     if (t.scope.id == "*")
         throw UsageError("replay writes into one run: --run-id ID (or --run-dir DIR)");

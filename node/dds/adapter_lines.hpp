@@ -36,10 +36,10 @@ struct TrafficStats {
         std::uint64_t reloaded_blocks = 0;
     };
     std::optional<Restart> restart; ///< a restarted node's; counts above are this process's
-    /// CPU seconds (user + system) of the whole process: until it stepped its first tick
-    /// (start-up, discovery), and in all. A process of several robots writes the same figures
-    /// in each robot's file. For test/bench/scale_bench.sh, which cannot sample a run that lasts
-    /// a second from outside.
+    /// CPU seconds (user + system) of the whole process: when this robot stepped its first tick
+    /// (start-up, discovery), and when its file was written. A process of several robots writes
+    /// nearly the same figures in each robot's file, so a reader takes one per process. For test/bench/scale_bench.sh,
+    /// which cannot sample a run that lasts a second from outside.
     double process_cpu_until_first_tick_s = 0;
     double process_cpu_s = 0;
 };

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 
 namespace swarm::metrics {
@@ -313,6 +314,8 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
                 fail(name, line,
                      "a second line for tick " + std::to_string(tick) + " (line " + std::to_string(last_step->second) +
                          " has tick " + std::to_string(last_step->first) + "): a node writes one line a tick");
+            if (tick_ms > 0 && static_cast<std::int64_t>(tick) > std::numeric_limits<std::int64_t>::max() / tick_ms)
+                fail(name, line, quoted(ev::tick) + " " + std::to_string(tick) + " is beyond any run's length");
             if (tick_ms > 0 && *t_ms != static_cast<std::int64_t>(tick) * tick_ms)
                 fail(name, line,
                      quoted(ev::t_ms) + " " + std::to_string(*t_ms) + " is not tick " + std::to_string(tick) + "'s " +

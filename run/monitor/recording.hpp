@@ -14,9 +14,10 @@
 namespace swarm::monitor {
 
 inline constexpr int recording_version = 1;
-/// The latest `t` a recording holds: a week, far beyond any run's, near enough that a replay
-/// paced by a damaged `t` ends.
-inline constexpr double max_recording_s = 7 * 24 * 3600.0;
+/// The latest `t` a recording holds: swarm-monitor record's longest --seconds (and where a
+/// recording without one stops), far beyond any run's, near enough that a replay paced by a
+/// damaged `t` ends.
+inline constexpr double max_recording_s = 1e6;
 
 struct RecordedSample {
     double t = 0;

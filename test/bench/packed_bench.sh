@@ -39,5 +39,5 @@ for ((i = 1; i <= n; i++)); do
     [ "${dead:-0}" -eq 0 ] || grep -m1 'declared dead at tick' "$tmp/run-$i/logs/world.log"
     rm -rf "$tmp/run-$i"
 done
-printf 'packed_bench: %d runs of 168 robots in 4 processes, %s s of sim time: %d lost robots, %d failed, %d hung; wall s median %s\n' \
+printf 'packed_bench: %d runs of 168 robots in 4 processes, %s s of sim time: %d runs lost robots, %d failed, %d hung; wall s median %s\n' \
     "$n" "$sim" "$lost" "$failed" "$hangs" "$(printf '%s\n' "${walls[@]}" | sort -n | awk '{ a[NR] = $1 } END { print a[int((NR + 1) / 2)] }')"

@@ -95,7 +95,8 @@ bool same_record(const RobotRecord& a, const RobotRecord& b)
 std::optional<RobotRecord> read_events(std::string_view text, bool dead, std::vector<std::string>& warnings)
 {
     std::optional<RobotRecord> r;
-    only_log_errors([&] { r = parse_robot_events(text, 3, log_name, dead, &warnings); }, log_name, text);
+    // With the tick checked against t_ms (clock.tick 100 ms), as swarm-metrics reads a run.
+    only_log_errors([&] { r = parse_robot_events(text, 3, log_name, dead, &warnings, 100); }, log_name, text);
     return r;
 }
 

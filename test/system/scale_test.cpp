@@ -46,6 +46,13 @@ TEST(Scale, FortyProcessesFindEachOtherThroughTheDiscoveryServerAndWriteSwarmSim
                                         "dds.discovery=server", "dds.domain=" + std::to_string(random_domain())};
     const auto run = run_swarm(runs, "server", sets, {"--pack", "1"});
     ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
+    // What Fast DDS made of each participant, as each process logs it.
+    EXPECT_NE(read_file(run.dir + "/logs/world.log").find("swarm-world: discovery: SERVER"), std::string::npos);
+    for (const int r : {0, 39})
+        EXPECT_NE(
+            read_file(run.dir + "/logs/node-" + std::to_string(r) + ".log").find(": discovery: CLIENT of 127.0.0.1:"),
+            std::string::npos)
+            << "robot " << r;
     const auto pids = read_pids(run.dir);
     std::set<pid_t> processes;
     for (const auto& [name, pid] : pids)

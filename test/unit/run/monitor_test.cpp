@@ -105,13 +105,13 @@ TEST(Recording, RefusesATimeThatWouldHoldTheReplayOrRunBackwards)
         return "(accepted)";
     };
     EXPECT_EQ(refusal(header + line("1e12")),
-              path.string() + ":2: \"t\" 1e+12 is not a time within a recording (0 to 604800 s)");
+              path.string() + ":2: \"t\" 1e+12 is not a time within a recording (0 to 1e+06 s)");
     EXPECT_EQ(refusal(header + line("-5")),
-              path.string() + ":2: \"t\" -5 is not a time within a recording (0 to 604800 s)");
+              path.string() + ":2: \"t\" -5 is not a time within a recording (0 to 1e+06 s)");
     EXPECT_EQ(refusal(header + line("2") + line("1.5")),
               path.string() + ":3: \"t\" 1.5 is before the previous sample's 2: a recording keeps the order samples "
                               "arrived in");
-    EXPECT_EQ(refusal(header + line("0") + line("0") + line("604800")), "(accepted)");
+    EXPECT_EQ(refusal(header + line("0") + line("0") + line("1000000")), "(accepted)");
 }
 
 TEST(Recording, RefusesBytesBeyondTheSample)
