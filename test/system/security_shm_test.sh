@@ -19,16 +19,13 @@ for ((i = 1; i <= runs; i++)); do
     SWARM_BUILD_DIR=$build "$src/launch/swarm.sh" --runs "$tmp" --name "secured-$i" "${sets[@]}" \
         --set dds.security=on >"$tmp/out-$i" 2>&1 &
     swarm=$!
-    # A node's maps while it runs: the segments of the shared-memory transport.
+    # Robot 0's maps once its log says it matched its sensors: it then lives until the world's
+    # last tick, which waits for every node's handshakes. tail ends with the launcher at the latest.
     mapped=
-    while kill -0 "$swarm" 2>/dev/null; do
-        pid=$(awk '$1 == "node" { print $3; exit }' "$run/pids" 2>/dev/null || true)
-        if [ -n "$pid" ] && grep -q '/dev/shm/fastrtps_' "/proc/$pid/maps" 2>/dev/null; then
-            mapped=1
-            break
-        fi
-        sleep 0.1
-    done
+    if grep -q -m1 'start-up: matched its sensors' < <(tail -n +1 -F --pid="$swarm" "$run/logs/node-0.log" 2>/dev/null); then
+        pid=$(awk '$1 == "node" && $2 == 0 { print $3 }' "$run/pids")
+        ! grep -q '/dev/shm/fastrtps_' "/proc/$pid/maps" 2>/dev/null || mapped=1
+    fi
     rc=0
     wait "$swarm" || rc=$?
     [ "$rc" -eq 0 ] || fail "secured run $i: exit $rc: $(tail -5 "$tmp/out-$i")"
