@@ -153,11 +153,13 @@ void use_discovery_server(fdds::DomainParticipantQos& qos, const ParticipantOpti
     auto& builtin = qos.wire_protocol().builtin;
     Locator_t server;
     server.kind = LOCATOR_KIND_UDPv4;
-    IPLocator::setIPv4(server, options.run.interface);
-    server.port = static_cast<std::uint32_t>(7400 + 250 * options.run.domain + 10);
+    if (!IPLocator::setIPv4(server, options.run.server_host()))
+        throw DdsError("'" + options.run.server_host() + "' is not an IPv4 address");
+    server.port = static_cast<std::uint32_t>(options.run.server_port());
     const auto prefix = server_prefix(options.run.id);
     builtin.initialPeersList.clear();
     if (options.discovery == ParticipantOptions::Discovery::server) {
+        IPLocator::setIPv4(server, options.run.interface); // the server listens where it is
         builtin.discovery_config.discoveryProtocol = DiscoveryProtocol_t::SERVER;
         qos.wire_protocol().prefix = prefix;
         builtin.metatrafficUnicastLocatorList.clear();
@@ -273,13 +275,18 @@ Participant::Participant(const ParticipantOptions& options)
         throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.run.domain));
     if (options.run.discovery_server) {
         // What Fast DDS made of it, not what was asked: the log shows the run's discovery.
-        const auto& discovery = m_participant->get_qos().wire_protocol().builtin.discovery_config;
+        // A client on another host is given the server's ADDR:PORT from this line (README).
+        const auto& builtin = m_participant->get_qos().wire_protocol().builtin;
         std::ostringstream role;
-        role << discovery.discoveryProtocol;
-        for (const auto& server : discovery.m_DiscoveryServers)
+        role << builtin.discovery_config.discoveryProtocol;
+        if (options.discovery == ParticipantOptions::Discovery::server)
+            for (const auto& at : builtin.metatrafficUnicastLocatorList)
+                role << " on " << IPLocator::ip_to_string(at) << ":" << at.port;
+        for (const auto& server : builtin.discovery_config.m_DiscoveryServers)
             for (const auto& at : server.metatrafficUnicastLocatorList)
                 role << " of " << IPLocator::ip_to_string(at) << ":" << at.port;
-        std::fprintf(stderr, "%s: discovery: %s\n", options.name.c_str(), role.str().c_str());
+        m_discovery = role.str();
+        std::fprintf(stderr, "%s: discovery: %s\n", options.name.c_str(), m_discovery.c_str());
     }
     // Writers filter for the readers that announce this class only if their participant knows it.
     if (m_participant->register_content_filter_factory(addressee_filter_class, &addressee_filter_factory()) !=
@@ -311,12 +318,15 @@ TopicQos TopicQos::chain_from(std::uint32_t sender)
     // One writer holds what its robot sends to every neighbour: a few ticks of a busy node's
     // messages, which a KEEP_LAST history must not overwrite before they are acknowledged. Its
     // heartbeat goes to every robot's inbox: at 10 Hz, 84 robot processes spent most of their
-    // time on heartbeats and acknowledgements (docs/decisions.md).
+    // time on heartbeats and acknowledgements (docs/decisions.md). So inboxes do not acknowledge
+    // at all: each heartbeat asked N inboxes for N answers, N² a second in the swarm; a
+    // heartbeat now asks only an inbox that misses a sample, for its repair (issue 25).
     return TopicQos{.depth = 1024,
                     .max_instances = 1,
                     .transient_local = true,
                     .partition = robot_partition(sender),
-                    .heartbeat_s = 1.0};
+                    .heartbeat_s = 1.0,
+                    .positive_acks_for_s = 3.0};
 }
 
 TopicQos TopicQos::chain_inbox()
@@ -424,6 +434,16 @@ fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const TopicQos&
     fdds::DataWriterQos wq = pub->get_default_datawriter_qos();
     apply(wq, qos);
     wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(qos.heartbeat_s);
+    wq.reliable_writer_qos().disable_heartbeat_piggyback = true;
+    // Each sample sent to a reader arms that reader's nack-suppression timer; at Fast DDS's 0 s it
+    // fired at once, one wake-up of the event thread per sample and reader. At 50 ms it is still
+    // armed when the next tick's sample goes out (perf, docs/decisions.md).
+    wq.reliable_writer_qos().times.nackSupressionDuration = eprosima::fastrtps::Duration_t(0, 50'000'000);
+    if (qos.positive_acks_for_s > 0) {
+        wq.reliable_writer_qos().disable_positive_acks.enabled = true;
+        wq.reliable_writer_qos().disable_positive_acks.duration =
+            eprosima::fastrtps::Duration_t(qos.positive_acks_for_s);
+    }
     // A chain writer has every other robot's inbox as a filtered reader; beyond the default 32,
     // Fast DDS would send the rest every sample and leave them to filter it.
     wq.writer_resource_limits().reader_filters_allocation =

@@ -80,8 +80,13 @@ struct TopicQos {
     /// sample and reader, on a fixed set of endpoints.
     std::string partition;
     /// How often a writer with unacknowledged samples heartbeats: to every matched reader, and
-    /// readers acknowledge only then. A lost sample is repaired within it.
-    double heartbeat_s = 0.1;
+    /// readers acknowledge only then. A lost sample is repaired within it, so a lockstep tick
+    /// whose sample was lost stalls that long; no sample carries a heartbeat of its own (every
+    /// sample of a full KEEP_LAST history did, and every reader answered each one: issue 25).
+    double heartbeat_s = 1.0;
+    /// > 0: readers never acknowledge (their heartbeats are final, answered only by a reader that
+    /// misses a sample), and the writer takes a sample as delivered after this many seconds.
+    double positive_acks_for_s = 0;
 
     // The project's non-default QoS, by what they carry (TopicQos{} is a state topic: the clock,
     // the link mask, the world state, a robot's actuation).
@@ -116,6 +121,9 @@ public:
     explicit Participant(const ParticipantOptions& options);
     ~Participant();
     int domain() const { return m_domain; }
+    /// Under dds.discovery: server, what this participant is to the server and where it is, e.g.
+    /// "CLIENT of 127.0.0.1:12010"; empty under simple discovery.
+    const std::string& discovery() const { return m_discovery; }
     Participant(const Participant&) = delete;
     Participant& operator=(const Participant&) = delete;
 
@@ -162,6 +170,7 @@ private:
 
     std::string m_run_partition;
     int m_domain;
+    std::string m_discovery;
     /// Several robots' nodes share one participant (one thread each) and create writers as
     /// they meet neighbours: entity creation and deletion, and the maps below, are serialised.
     mutable std::recursive_mutex m_mutex;

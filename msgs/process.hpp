@@ -4,6 +4,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <type_traits>
 
 namespace swarm::dds {
 
@@ -40,13 +41,22 @@ inline double seconds_since(WallClock::time_point start)
 /// Waits are bounded so that the loop re-checks stop_requested() promptly.
 class Mailbox {
 public:
+    /// Runs `fn` under the lock, then wakes the waiter. An `fn` that returns bool wakes it only
+    /// when it returns true: a sample that cannot end the wait (a tick whose readings are not here
+    /// yet, one acknowledgement of many) costs the waiting thread no wake-up, which on 2 cores was
+    /// a large share of a tick's CPU (issue 25).
     template <class Fn> void post(Fn&& fn)
     {
+        bool wake = true;
         {
             std::lock_guard lock(m_mutex);
-            fn();
+            if constexpr (std::is_same_v<decltype(fn()), bool>)
+                wake = fn();
+            else
+                fn();
         }
-        m_cv.notify_all();
+        if (wake)
+            m_cv.notify_all();
     }
     /// Waits until pred() (called under the lock) holds or `timeout_s` passes; returns pred().
     template <class Pred> bool wait(double timeout_s, Pred pred)

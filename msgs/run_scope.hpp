@@ -28,8 +28,15 @@ struct RunScope {
     /// dds.discovery: server: the world's participant (id 0, its ports known from the domain) is
     /// the run's discovery server, named by the run id; every other participant is its client.
     bool discovery_server = false;
+    /// Where the clients find it: `--discovery-server ADDR[:PORT]` on another host; empty: this
+    /// host's interface, at server_port().
+    std::string server_address;
+    int server_port_given = 0; ///< 0: server_port()
     static constexpr const char* loopback = "127.0.0.1";
     bool spread() const { return interface != loopback; }
+    /// The discovery server's metatraffic port: the world's, which the domain alone gives.
+    int server_port() const { return server_port_given != 0 ? server_port_given : 7400 + 250 * domain + 10; }
+    const std::string& server_host() const { return server_address.empty() ? interface : server_address; }
 };
 
 } // namespace swarm::dds

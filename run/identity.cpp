@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <arpa/inet.h>
+#include <charconv>
 #include <cstdint>
 #include <fstream>
 #include <random>
@@ -102,19 +103,49 @@ std::string ipv4(std::string_view option, const std::string& text)
     return text;
 }
 
+/// `--discovery-server ADDR[:PORT]`: PORT defaults to the server's port on this run's domain.
+void parse_server(const std::string& text, dds::RunScope& scope)
+{
+    const auto colon = text.find(':');
+    scope.server_address = ipv4("--discovery-server", text.substr(0, colon));
+    if (colon == std::string::npos)
+        return;
+    const std::string port = text.substr(colon + 1);
+    int value = 0;
+    const auto [end, error] = std::from_chars(port.data(), port.data() + port.size(), value);
+    if (error != std::errc{} || end != port.data() + port.size() || value < 1 || value > 65535)
+        throw UsageError("--discovery-server: '" + port + "' is not a port in [1, 65535]");
+    scope.server_port_given = value;
+}
+
 } // namespace
 
 dds::RunScope run_scope(const ScenarioConfig& config, const RunDir& dir, const CommandLine& args)
 {
     auto scope = run_scope(config, dir);
     const bool interface = args.options.contains("--interface"), peers = args.options.contains("--peers");
+    const bool server = args.options.contains("--discovery-server");
+    if (scope.discovery_server) {
+        // The world's host needs only --interface (the server listens there); another host's
+        // participants also need the server's address, instead of every host's.
+        if (peers)
+            throw UsageError("--peers is for dds.discovery: simple; under dds.discovery: server a host needs only "
+                             "--interface ADDR and, away from the world's host, --discovery-server ADDR[:PORT]");
+        if (server && !interface)
+            throw UsageError("--discovery-server needs --interface ADDR (this host's address on the network the "
+                             "server is on)");
+        if (interface)
+            scope.interface = ipv4("--interface", args.option("--interface"));
+        if (server)
+            parse_server(args.option("--discovery-server"), scope);
+        return scope;
+    }
+    if (server)
+        throw UsageError("--discovery-server needs dds.discovery: server (this run's is simple: give --peers)");
     if (interface != peers)
         throw UsageError("--interface and --peers go together (a swarm spread over hosts)");
     if (!interface)
         return scope;
-    if (scope.discovery_server)
-        throw UsageError("dds.discovery: server is for one host so far (its clients find the world's "
-                         "participant on loopback); a swarm spread over hosts uses dds.discovery: simple");
     scope.interface = ipv4("--interface", args.option("--interface"));
     const std::string list = args.option("--peers");
     for (std::size_t start = 0; start <= list.size();) {

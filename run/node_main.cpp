@@ -32,11 +32,14 @@
 namespace {
 
 constexpr const char* usage =
-    "usage: swarm-node (--id K | --ids A-B) --run-dir DIR [--interface ADDR --peers A,B,...]\n"
+    "usage: swarm-node (--id K | --ids A-B) --run-dir DIR\n"
+    "                  [--interface ADDR (--peers A,B,... | --discovery-server ADDR[:PORT])]\n"
     "                  [--config FILE] [--set key=value ...]\n"
     "  robot K (in [0, swarm.robots)), or robots A to B in one process, of the run in DIR, with the\n"
     "  run's DIR/config.yaml (a --config or --set that contradicts it is refused). --interface and\n"
-    "  --peers spread a swarm over hosts: this host's IPv4 address and every host's (UDP only).\n"
+    "  --peers spread a swarm over hosts: this host's IPv4 address and every host's (UDP only); under\n"
+    "  dds.discovery: server, --discovery-server replaces --peers: the world's address and the port\n"
+    "  its log names (\"discovery: SERVER on ADDR:PORT\"; default: the domain's).\n"
     "  Started again in a run where it ran before (its event log exists), it restores its chain from\n"
     "  its block store and rejoins, appending to its files.\n"
     "  Exit (the first robot's that did not finish): 0 the run finished, 1 error, 2 usage error,\n"
@@ -100,8 +103,8 @@ struct Robot {
 int main(int argc, char** argv)
 {
     return swarm::run_tool("swarm-node", usage, [&]() -> int {
-        const auto args =
-            swarm::parse_command_line(argc, argv, {"--id", "--ids", "--run-dir", "--interface", "--peers"});
+        const auto args = swarm::parse_command_line(
+            argc, argv, {"--id", "--ids", "--run-dir", "--interface", "--peers", "--discovery-server"});
         const swarm::run::RunDir dir(args.required("--run-dir"));
         const auto config = swarm::run::join_run_config(args, dir);
         const auto ids = robots_of(args, config);

@@ -22,11 +22,12 @@ namespace {
 
 constexpr const char* usage =
     "usage: swarm-world [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE]\n"
-    "                   [--interface ADDR --peers A,B,...]\n"
+    "                   [--interface ADDR [--peers A,B,...]]\n"
     "       swarm-world [--config FILE] [--set key=value ...] --write-config FILE [--links FILE]\n"
     "  the world of the run in DIR, with the run's DIR/config.yaml (a --config or --set that contradicts\n"
     "  it is refused), on domain dds.domain (auto: the one DIR/run-id names); --interface and --peers\n"
-    "  spread a swarm over hosts: this host's IPv4 address and every host's (UDP only);\n"
+    "  spread a swarm over hosts: this host's IPv4 address and every host's (UDP only; under\n"
+    "  dds.discovery: server, --interface alone: the world is the discovery server, on ADDR);\n"
     "  or validate --config (default: the shipped config/default.yaml), --set and --links, write the\n"
     "  effective config and exit. Exit: 0 done, 1 error (also: not every node came up within\n"
     "  clock.startup_timeout), 2 usage error.\n";

@@ -78,7 +78,10 @@ struct NodeAdapter::Impl {
               participant, topics::tick, dds::TopicQos{},
               [this](swarm_msgs::ClockTick&& t) {
                   auto announced = from_msg(t);
-                  mailbox.post([&] { inbox.tick = std::move(announced); });
+                  mailbox.post([&] {
+                      inbox.tick = std::move(announced);
+                      return wakes_loop();
+                  });
               },
               [this](int matched) {
                   mailbox.post([&] {
@@ -95,7 +98,10 @@ struct NodeAdapter::Impl {
                              if (s.robot_id() != id)
                                  return;
                              auto readings = dds::from_msg(s);
-                             mailbox.post([&] { inbox.sensors = std::move(readings); });
+                             mailbox.post([&] {
+                                 inbox.sensors = std::move(readings);
+                                 return wakes_loop();
+                             });
                          }),
           // One reader and one writer for the whole run, whoever the neighbours are: the reader's
           // filter has the writers send it what is addressed to this robot alone.
@@ -108,6 +114,7 @@ struct NodeAdapter::Impl {
                                    ++inbox.wire_dropped[std::string(to_string(converted.error()))];
                                else
                                    inbox.chain.arrived(std::move(converted).value());
+                               return wakes_loop();
                            });
                        }),
           chain_writer(participant, topics::chain, dds::TopicQos::chain_from(id)),
@@ -208,10 +215,10 @@ struct NodeAdapter::Impl {
             if (dds::seconds_since(since) >= config.clock.startup_timeout) {
                 std::fprintf(stderr,
                              "swarm-node %u: %s on domain %d after %g s (clock.startup_timeout): clock %s, "
-                             "sensors %s, chain endpoints %s (%s)\n",
+                             "sensors %s, chain endpoints %s (%s)%s\n",
                              id, clock ? "not ready" : "no world", participant.domain(), config.clock.startup_timeout,
                              clock ? "matched" : "unmatched", sensors ? "matched" : "unmatched",
-                             chain ? "matched" : "unmatched", chain_counts().c_str());
+                             chain ? "matched" : "unmatched", chain_counts().c_str(), server_unheard(clock).c_str());
                 return false;
             }
             mailbox.wait(0.05, [] { return false; });
@@ -219,6 +226,28 @@ struct NodeAdapter::Impl {
         actuation_writer.send(dds::to_msg(id, -1, Actuation{}, {}), who, 0);
         std::fprintf(stderr, "%s: start-up: announced ready after %.2f s\n", who.c_str(), dds::seconds_since(since));
         return true;
+    }
+
+    /// Under the mailbox lock: whether what came in lets wait_for_tick() return now. Pure, for the
+    /// listeners to ask before they wake the loop; only the barrier's give-up is left to the
+    /// loop's own bounded wait.
+    bool wakes_loop() const
+    {
+        const auto& in = inbox;
+        if (!in.tick)
+            return false;
+        if (in.tick->final_tick || (restart && !log))
+            return true;
+        return readings_due() && (!lockstep || in.chain.missing(*in.tick).empty());
+    }
+
+    /// For a start that timed out under dds.discovery: server: the world is the server, so a node
+    /// that never matched the clock never heard from it.
+    std::string server_unheard(bool clock_matched) const
+    {
+        if (participant.discovery().empty() || clock_matched)
+            return "";
+        return "; the discovery server never answered (this node is its " + participant.discovery() + ")";
     }
 
     /// Waits (a bounded while, so that the caller sees a stop) for the next tick to step, and

@@ -4,16 +4,19 @@
 # robot is ready, wall s per sim s, node CPU per robot tick, RSS per robot, and the DDS samples
 # and chain bytes per sim s. Figures only: nothing is asserted. Each run is in a private network
 # namespace like the system tests (needs root); runs that fail are reported as such.
-#   test/bench/scale_bench.sh [--sizes 7,21,42,84,168] [--packs 1,auto,21] [--sim SECONDS] [--startup S]
-#                             [--set key=value ...]
+#   test/bench/scale_bench.sh [--sizes 7,21,42,84,168] [--packs 1,auto,21] [--discovery simple,server]
+#                             [--sim SECONDS] [--startup S] [--set key=value ...]
 # A pack is robots per process, or auto for the launcher's choice; the table's pack column is the
-# most robots any process held. --set goes to every run (e.g. dds.security=on; security_bench.sh).
-# Defaults: all five sizes, one process per robot, 20 s of sim time, 600 s startup timeout.
+# most robots any process held. --discovery lists the dds.discovery modes to run each size and
+# pack in. --set goes to every run (e.g. dds.security=on; security_bench.sh).
+# Defaults: all five sizes, one process per robot, simple discovery, 20 s of sim time, 600 s
+# startup timeout.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=${SWARM_BUILD_DIR:-$here/build}
 sizes=7,21,42,84,168
 packs=1
+discoveries=simple
 sim=20
 startup=600
 sets=()
@@ -21,10 +24,11 @@ while [ $# -gt 0 ]; do
     case $1 in
         --sizes) sizes=$2; shift 2 ;;
         --packs) packs=$2; shift 2 ;;
+        --discovery) discoveries=$2; shift 2 ;;
         --sim) sim=$2; shift 2 ;;
         --startup) startup=$2; shift 2 ;;
         --set) sets+=(--set "$2"); shift 2 ;;
-        -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) echo "scale_bench.sh: unknown argument $1" >&2; exit 2 ;;
     esac
 done
@@ -54,8 +58,8 @@ node_rss() {
 # Ticks in RUN's trace so far (a header, then one line per robot and tick).
 ticks_traced() { echo $(( ( $( (wc -l <"$1/trace.tsv") 2>/dev/null || echo 1) - 1) / $2 )); }
 
-bench_one() { # N PACK
-    local n=$1 pack=$2 name=n$1-p$2 area
+bench_one() { # N PACK DISCOVERY
+    local n=$1 pack=$2 discovery=$3 name=n$1-p$2-$3 area
     area=$(awk -v n="$n" 'BEGIN { printf "%.3f", n / 3 }') # the default density, 3 robots/m²
     local dir=$runs/$name
     local pack_arg=(--pack "$pack")
@@ -77,11 +81,12 @@ bench_one() { # N PACK
         echo "status $?" >>"$dir.bench"
     ' bench "$dir" "$n" "$sim" "$here/launch/swarm.sh" --runs "$runs" --name "$name" ${pack_arg[@]+"${pack_arg[@]}"} \
         --set swarm.robots="$n" --set arena.area="$area" --set clock.duration="$sim" \
-        --set clock.startup_timeout="$startup" --set dds.domain=$((RANDOM % 200 + 10)) ${sets[@]+"${sets[@]}"} || true
+        --set clock.startup_timeout="$startup" --set dds.discovery="$discovery" \
+        --set dds.domain=$((RANDOM % 200 + 10)) ${sets[@]+"${sets[@]}"} || true
     local status wall per
     status=$(awk '$1 == "status" { print $2 }' "$dir.bench" 2>/dev/null)
     if [ "${status:-1}" != 0 ] || [ ! -s "$dir/world-summary.json" ]; then
-        printf "%5d %5s  failed (exit %s): %s\n" "$n" "$pack" "${status:-?}" \
+        printf "%5d %5s %6s  failed (exit %s): %s\n" "$n" "$pack" "$discovery" "${status:-?}" \
             "$(grep -m1 -h 'not ready\|error\|cannot' "$dir/logs/world.log" "$dir.out" 2>/dev/null | head -c 120)"
         return
     fi
@@ -89,7 +94,7 @@ bench_one() { # N PACK
     local cpu_run
     cpu_run=$(node_cpu_run "$dir")
     wall=$(grep -o '"wall_seconds":[0-9.e+-]*' "$dir/world-summary.json" | cut -d: -f2)
-    cat "$dir"/events/node-*.stats.json | tr ',{}' '\n\n\n' | awk -F: -v n="$n" -v pack="$per" -v wall="$wall" \
+    cat "$dir"/events/node-*.stats.json | tr ',{}' '\n\n\n' | awk -F: -v n="$n" -v pack="$per" -v disc="$discovery" -v wall="$wall" \
         -v sim="$sim" -v bench="$dir.bench" -v cpu_run="$cpu_run" '
         $1 == "\"chain_messages_out\"" { msgs += $2 }
         $1 == "\"chain_bytes_out\"" { bytes += $2 }
@@ -103,18 +108,21 @@ bench_one() { # N PACK
             # Per tick the world writes a tick, the links, the world state and N sensors, and
             # reads N actuations; chain messages are counted by the nodes that sent them.
             samples = (msgs + (3 + 2 * n) * sim * 10) / sim
-            printf "%5d %5d %8.1f %9.3f %10.0f %8.1f %12.0f %12.0f\n", n, pack, ready, wall / sim, cpu,
+            printf "%5d %5d %6s %8.1f %9.3f %10.0f %8.1f %12.0f %12.0f\n", n, pack, disc, ready, wall / sim, cpu,
                    rss / n / 1024, samples, bytes / sim
         }'
 }
 
 echo "lockstep over Fast DDS, $sim s of sim time, $(nproc) cores, $(date -u +%F)${sets[*]:+, ${sets[*]}}"
-printf "%5s %5s %8s %9s %10s %8s %12s %12s\n" N pack "ready s" "wall/sim" "µs CPU/rt" "MiB/rob" "samples/s" "chain B/s"
+printf "%5s %5s %6s %8s %9s %10s %8s %12s %12s\n" N pack disc "ready s" "wall/sim" "µs CPU/rt" "MiB/rob" "samples/s" "chain B/s"
 IFS=, read -r -a size_list <<<"$sizes"
 IFS=, read -r -a pack_list <<<"$packs"
+IFS=, read -r -a discovery_list <<<"$discoveries"
 for n in "${size_list[@]}"; do
     for pack in "${pack_list[@]}"; do
-        bench_one "$n" "$pack"
+        for discovery in "${discovery_list[@]}"; do
+            bench_one "$n" "$pack" "$discovery"
+        done
     done
 done
 echo "µs CPU/rt: node CPU per robot tick from each process's first tick to its end (its own getrusage); MiB/rob: node RSS per"

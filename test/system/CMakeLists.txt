@@ -40,6 +40,11 @@ add_test(NAME system.Hosts.ASwarmSpreadOverThreeHostsWritesTheBytesOfAOneHostRun
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(system.Hosts.ASwarmSpreadOverThreeHostsWritesTheBytesOfAOneHostRun
                      PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 180)
+add_test(NAME system.Hosts.HostsThatKnowOnlyTheDiscoveryServerWriteTheBytesOfAOneHostRun
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/hosts_test.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} server)
+set_tests_properties(system.Hosts.HostsThatKnowOnlyTheDiscoveryServerWriteTheBytesOfAOneHostRun
+                     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 180)
 
 # swarm-monitor against a live 3-robot swarm: its verbs, its passivity, and a udp capture that
 # tshark decodes (test/system/monitor_test.sh).

@@ -101,11 +101,12 @@ TEST(Chain, BadMessagesFromAHostileParticipantAreRejectedAndCountedAndNodesKeepR
     const auto links = write_file(runs + "/links.txt", "0-: all\n");
     const int domain = random_domain();
     std::ostringstream script;
-    // Inside one private namespace: the swarm, and the injector once the run has its id. 300 s of
-    // sim time (about 8 wall s) outlast the injector's discovery (up to one 3 s announcement
-    // period when it starts before the world), so that its messages land mid-run.
+    // Inside one private namespace: the swarm, and the injector once the run has its id. 600 s of
+    // sim time (about 12 wall s idle, twice that beside stress-ng --cpu 2) outlast the injector's
+    // discovery (up to one 3 s announcement period when it starts before the world), so that its
+    // messages land mid-run. 300 s stopped being enough once a tick took less CPU (issue 25).
     script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '" << runs << "' --name run --links '" << links
-           << "' --set swarm.robots=4 --set arena.area=1 --set clock.duration=300 --set dds.domain=" << domain
+           << "' --set swarm.robots=4 --set arena.area=1 --set clock.duration=600 --set dds.domain=" << domain
            << " & swarm=$!; while [ ! -f '" << runs << "/run/run-id' ]; do sleep 0.1; done; '" << SWARM_BUILD_DIR
            << "/test/system/swarm-inject' --run-dir '" << runs << "/run' --target 2 --at 150 > '" << runs
            << "/inject.log' 2>&1; wait $swarm";
@@ -175,7 +176,7 @@ TEST(Chain, AMonitorAttachedToARunningSwarmSeesTheWorldAndTheChainTraffic)
            << runs
            // Long enough in sim time that the monitor, which may take a discovery period to
            // find the run, still sees most of it: 6 robots step hundreds of ticks a wall second.
-           << "' --name run --set swarm.robots=6 --set arena.area=1 --set clock.duration=300 --set dds.domain="
+           << "' --name run --set swarm.robots=6 --set arena.area=1 --set clock.duration=600 --set dds.domain="
            << domain << " >/dev/null 2>&1 & swarm=$!; while [ ! -f '" << runs << "/run/run-id' ]; do sleep 0.1; done; '"
            << SWARM_BUILD_DIR << "/run/swarm-monitor' --run-dir '" << runs << "/run' --seconds 60 > '" << runs
            << "/monitor.txt'; wait $swarm";

@@ -67,6 +67,14 @@ if [ "$mode" = no-world ]; then
         bash "$src/test/system/in_netns.sh" "$node" --id 0 --run-dir "$tmp/run"
     ! grep -q "restarting" "$tmp/err" && pass "... starts afresh, not as a restart at tick 0" \
         || fail "the retried node took its empty log for a restart: $(cat "$tmp/err")"
+    # Under dds.discovery: server the world is the server: a node that never heard from it says
+    # so, and where it looked (issue 25).
+    mkdir "$tmp/server"
+    "$world" --set clock.startup_timeout=2 --set dds.discovery=server --write-config "$tmp/server/config.yaml"
+    "$keygen" --config "$tmp/server/config.yaml" --out "$tmp/server" >/dev/null
+    expect 4 "the discovery server never answered (this node is its CLIENT of 127.0.0.1:" \
+        "A node whose discovery server never answers says so within clock.startup_timeout" -- \
+        bash "$src/test/system/in_netns.sh" "$node" --id 0 --run-dir "$tmp/server"
 
     # --force replaces a finished run: nothing of the old one is left beside the new one.
     mkdir -p "$tmp/runs/old/events"

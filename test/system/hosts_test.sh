@@ -3,9 +3,12 @@
 # bridge, as this project's own test hosts. The world runs on host 1, robots 0-1 on host 2 and
 # 2-3 on host 3; DDS goes over UDP between them. The run must write the bytes of a one-host run
 # (swarm-sim's, which a one-host DDS run matches). Run inside test/system/in_netns.sh (root).
-#   test/system/hosts_test.sh SOURCE_DIR BUILD_DIR
+# With `server` (issue 25), the run has dds.discovery: server: the world is the discovery server
+# on host 1, and each other host is given only the address and port the world's log names, not
+# every host's address.
+#   test/system/hosts_test.sh SOURCE_DIR BUILD_DIR [server]
 set -euo pipefail
-src=$1 build=$2
+src=$1 build=$2 mode=${3:-peers}
 bin=$build/run
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/hosts-test.XXXXXX")
 hosts=(1 2 3)
@@ -35,15 +38,36 @@ done
 sets=(--set swarm.robots=4 --set arena.area=2 --set clock.duration=30 --set seed=3)
 run=$tmp/run
 mkdir -p "$run/logs"
-"$bin/swarm-world" "${sets[@]}" --write-config "$run/config.yaml"
+discovery=()
+[ "$mode" = peers ] || discovery=(--set dds.discovery=server)
+"$bin/swarm-world" "${sets[@]}" "${discovery[@]}" --write-config "$run/config.yaml"
 "$bin/swarm-keygen" --config "$run/config.yaml" --out "$run" >/dev/null
 on() { local h=$1; shift; ip netns exec "swarm-h$h" "$@"; }
-on 2 "$bin/swarm-node" --ids 0-1 --run-dir "$run" --interface 10.77.0.2 --peers "$peers" >"$run/logs/node-0-1.log" 2>&1 &
-n2=$!
-on 3 "$bin/swarm-node" --ids 2-3 --run-dir "$run" --interface 10.77.0.3 --peers "$peers" >"$run/logs/node-2-3.log" 2>&1 &
-n3=$!
 status=0
-on 1 "$bin/swarm-world" --run-dir "$run" --interface 10.77.0.1 --peers "$peers" >"$run/logs/world.log" 2>&1 || status=$?
+if [ "$mode" = peers ]; then
+    on 2 "$bin/swarm-node" --ids 0-1 --run-dir "$run" --interface 10.77.0.2 --peers "$peers" >"$run/logs/node-0-1.log" 2>&1 &
+    n2=$!
+    on 3 "$bin/swarm-node" --ids 2-3 --run-dir "$run" --interface 10.77.0.3 --peers "$peers" >"$run/logs/node-2-3.log" 2>&1 &
+    n3=$!
+    on 1 "$bin/swarm-world" --run-dir "$run" --interface 10.77.0.1 --peers "$peers" >"$run/logs/world.log" 2>&1 || status=$?
+else
+    # The world first: the other hosts take the server's address and port from its log.
+    on 1 "$bin/swarm-world" --run-dir "$run" --interface 10.77.0.1 >"$run/logs/world.log" 2>&1 &
+    world=$!
+    server=$(grep -m1 -o 'discovery: SERVER on [0-9.:]*' < <(tail -F --pid=$world "$run/logs/world.log" 2>/dev/null) |
+        awk '{ print $4 }') || true
+    echo "the world's discovery server: ${server:-none}"
+    [[ "$server" == 10.77.0.1:* ]] || { echo "FAIL: the world's log names no server on 10.77.0.1" >&2; cat "$run/logs/world.log" >&2; exit 1; }
+    on 2 "$bin/swarm-node" --ids 0-1 --run-dir "$run" --interface 10.77.0.2 --discovery-server "$server" >"$run/logs/node-0-1.log" 2>&1 &
+    n2=$!
+    on 3 "$bin/swarm-node" --ids 2-3 --run-dir "$run" --interface 10.77.0.3 --discovery-server "$server" >"$run/logs/node-2-3.log" 2>&1 &
+    n3=$!
+    wait $world || status=$?
+    for log in node-0-1 node-2-3; do
+        grep -q "discovery: CLIENT of $server" "$run/logs/$log.log" && echo "ok: $log is a client of $server" ||
+            { echo "FAIL: $log is no client of $server" >&2; status=1; }
+    done
+fi
 wait $n2 || status=$?
 wait $n3 || status=$?
 cat "$run/logs/world.log"

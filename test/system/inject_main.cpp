@@ -49,8 +49,12 @@ int inject(int argc, char** argv)
     std::atomic<Tick> now{0};
     swarm::dds::Reader<swarm_msgs::ClockTick, swarm_msgs::ClockTickPubSubType> ticks(
         participant, topics::tick, swarm::dds::TopicQos{}, [&](swarm_msgs::ClockTick&& t) { now = t.tick(); });
-    swarm::dds::Writer<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> out(
-        participant, topics::chain, swarm::dds::TopicQos::chain_from(sender));
+    // A robot's chain writer takes a sample as delivered after a while, unacknowledged; this one
+    // ends its process after flush(), which must mean that every inbox has the samples.
+    auto qos = swarm::dds::TopicQos::chain_from(sender);
+    qos.positive_acks_for_s = 0;
+    swarm::dds::Writer<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> out(participant, topics::chain,
+                                                                                         qos);
     // The test counts the nodes' rejections; a sample DDS refused would make it fail unexplained.
     auto send = [&](const swarm_msgs::ChainMessage& m) {
         if (!out.write(m))

@@ -64,20 +64,34 @@ struct WorldAdapter::Impl {
         mailbox.post([&] {
             if (a.robot_id() != id) {
                 ++foreign_actuations;
-                return;
+                return false;
             }
             auto& slot = latest[id];
             if (a.tick() < slot.tick)
-                return; // late duplicate
+                return false; // late duplicate
             // Latched: later acknowledgements replace the message. No later one can replace
             // it in the reader's history before it is read (depth 1): the node sends its
             // next only after the next tick, which waits for this one.
             if (a.rejoin())
                 slot.restarted = true;
+            const bool answers = slot.tick < awaited && a.tick() >= awaited;
             slot.tick = a.tick();
             slot.msg = std::move(a);
             slot.received = WallClock::now();
+            // The loop waits for every robot's answer: the last one wakes it, not each one.
+            return answers && --unanswered == 0;
         });
+    }
+
+    /// Under the mailbox lock: from now on the loop waits until every robot alive has answered
+    /// `tick` (-1: is ready).
+    void await_answers(std::int64_t tick)
+    {
+        awaited = tick;
+        unanswered = 0;
+        for (RobotId id = 0; id < latest.size(); ++id)
+            if (world.alive(id) && latest[id].tick < tick)
+                ++unanswered;
     }
 
     void publish(const std::vector<swarm_msgs::ChainCount>& chain_counts, bool final_tick);
@@ -93,6 +107,8 @@ struct WorldAdapter::Impl {
     FireLog& fire_log;
     Mailbox mailbox;
     std::vector<Latest> latest; ///< guarded by mailbox
+    std::int64_t awaited = -1;  ///< the tick whose answers the loop waits for; guarded by mailbox
+    std::size_t unanswered = 0; ///< robots alive that have not answered it; guarded by mailbox
     dds::Participant participant;
     dds::Writer<swarm_msgs::ClockTick, swarm_msgs::ClockTickPubSubType> tick_writer;
     using SensorsWriter = dds::Writer<swarm_msgs::Sensors, swarm_msgs::SensorsPubSubType>;
@@ -132,6 +148,10 @@ void WorldAdapter::Impl::publish(const std::vector<swarm_msgs::ChainCount>& chai
 void WorldAdapter::Impl::wait_for_nodes()
 {
     const auto start = WallClock::now();
+    {
+        std::lock_guard lock(mailbox.mutex());
+        await_answers(-1);
+    }
     const bool all_ready = mailbox.wait(config.clock.startup_timeout, [&] {
         for (const auto& l : latest)
             if (l.tick < -1)
@@ -187,6 +207,10 @@ std::vector<Actuation> WorldAdapter::Impl::collect_lockstep(Tick k, RunSummary& 
         return true;
     };
     const auto start = WallClock::now();
+    {
+        std::lock_guard lock(mailbox.mutex());
+        await_answers(want);
+    }
     while (!mailbox.wait(0.05, all_acked)) {
         if (dds::stop_requested())
             break;

@@ -1,11 +1,13 @@
 // A run's DDS domain (run/identity.hpp): an automatic domain and an explicit one both leave every
-// participant's ports inside 16 bits, however many robots the run has.
+// participant's ports inside 16 bits, however many robots the run has; and where a host of a
+// spread run finds its peers or its discovery server.
 #include "run/identity.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -61,6 +63,75 @@ TEST(Domain, AnExplicitDomainTooHighForTheRunIsRefusedNamingTheKey)
     config.dds.domain = 229;
     EXPECT_EQ(run_scope(config, RunDir(dir)).domain, 229);
     std::filesystem::remove_all(dir);
+}
+
+/// A run directory with an id, for run_scope(); removed with the fixture.
+class Scope : public ::testing::Test {
+protected:
+    Scope() : m_dir(std::filesystem::temp_directory_path() / ("swarm_scope_test_" + std::to_string(::getpid())))
+    {
+        std::filesystem::create_directories(m_dir);
+        write_run_id(RunDir(m_dir), "00000000000000e6");
+        config.dds.domain = 12;
+    }
+    ~Scope() override { std::filesystem::remove_all(m_dir); }
+    dds::RunScope scope(std::map<std::string, std::string, std::less<>> options) const
+    {
+        CommandLine args;
+        args.options = std::move(options);
+        return run_scope(config, RunDir(m_dir), args);
+    }
+    /// The UsageError's message for `options`, or "" when they are accepted.
+    std::string refusal(std::map<std::string, std::string, std::less<>> options) const
+    {
+        try {
+            (void)scope(std::move(options));
+        } catch (const UsageError& e) {
+            return e.what();
+        }
+        return "";
+    }
+    ScenarioConfig config;
+
+private:
+    std::filesystem::path m_dir;
+};
+
+TEST_F(Scope, AHostOfAServerRunNeedsOnlyItsAddressAndTheServers)
+{
+    config.dds.discovery_server = true;
+    const auto world = scope({{"--interface", "10.77.0.1"}});
+    EXPECT_EQ(world.interface, "10.77.0.1");
+    EXPECT_EQ(world.server_host(), "10.77.0.1"); // the world's host: the server is here
+    EXPECT_EQ(world.server_port(), 7400 + 250 * 12 + 10);
+
+    const auto node = scope({{"--interface", "10.77.0.2"}, {"--discovery-server", "10.77.0.1:10410"}});
+    EXPECT_EQ(node.interface, "10.77.0.2");
+    EXPECT_EQ(node.server_host(), "10.77.0.1");
+    EXPECT_EQ(node.server_port(), 10410);
+    EXPECT_TRUE(node.peers.empty());
+    EXPECT_EQ(scope({{"--interface", "10.77.0.2"}, {"--discovery-server", "10.77.0.1"}}).server_port(), 10410);
+    EXPECT_EQ(scope({}).server_host(), dds::RunScope::loopback);
+}
+
+TEST_F(Scope, AServerAddressThatCannotBeUsedIsRefusedSayingWhy)
+{
+    config.dds.discovery_server = true;
+    EXPECT_NE(refusal({{"--interface", "10.77.0.2"}, {"--peers", "10.77.0.1,10.77.0.2"}})
+                  .find("--peers is for dds.discovery: simple"),
+              std::string::npos);
+    EXPECT_NE(refusal({{"--discovery-server", "10.77.0.1"}}).find("--discovery-server needs --interface"),
+              std::string::npos);
+    EXPECT_EQ(refusal({{"--interface", "10.77.0.2"}, {"--discovery-server", "world:10410"}}),
+              "--discovery-server: 'world' is not an IPv4 address");
+    for (const char* port : {"0", "65536", "x", "", "10410x"})
+        EXPECT_EQ(refusal({{"--interface", "10.77.0.2"}, {"--discovery-server", std::string("10.77.0.1:") + port}}),
+                  std::string("--discovery-server: '") + port + "' is not a port in [1, 65535]")
+            << port;
+    config.dds.discovery_server = false;
+    EXPECT_NE(refusal({{"--interface", "10.77.0.2"}, {"--discovery-server", "10.77.0.1"}})
+                  .find("--discovery-server needs dds.discovery: server"),
+              std::string::npos);
 }
 
 } // namespace
