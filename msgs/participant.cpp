@@ -405,10 +405,9 @@ namespace {
 template <class Qos> void apply(Qos& q, const TopicQos& t)
 {
     q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-    // A write that cannot go into its writer's history within this time is refused. On a loaded
-    // machine, in processes holding many robots, that happened now and then for no lasting
-    // reason (Fast DDS's default 100 ms): Writer::send retries, and a short time-out keeps the
-    // stall short. KEEP_LAST never waits for a reader.
+    // A write that cannot go into its writer's history within this time is refused (Writer::send
+    // says so). KEEP_LAST never waits for a reader, so only a writer's own lock held elsewhere
+    // makes it wait: a short time-out keeps such a stall short.
     q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 50'000'000);
     q.durability().kind = t.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
     q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;

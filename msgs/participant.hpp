@@ -196,26 +196,16 @@ public:
     /// Writes `msg` where the protocol above already handles a sample that never arrives (a
     /// node's barrier gives up on it, the world declares a silent node dead): a refusal is only
     /// said on stderr, "<who>: tick T: DDS refused a sample on <topic>", to name such a stall's cause.
+    /// Once, not again: the retries of a time-out that once stood here predate the fixes of the
+    /// getKey() race (KeyLocked) and of the send-buffer pool, and 50 packed 168-robot runs
+    /// without them refused no write (docs/decisions.md, issue 25).
     void send(const Msg& msg, std::string_view who, std::uint64_t tick)
     {
-        // A write can time out on its writer's history while Fast DDS's own threads work on it
-        // (seen in processes that hold 21 robots: retrying went through at once). Its time-out
-        // is short (participant.cpp), so such a stall is too; every attempt is a new sample.
-        int attempt = 1;
-        ReturnCode_t code = ReturnCode_t::RETCODE_OK;
-        for (;; ++attempt) {
-            code = m_writer->write(const_cast<Msg*>(&msg), fdds::HANDLE_NIL);
-            if (code != ReturnCode_t::RETCODE_TIMEOUT || attempt == max_attempts)
-                break;
-        }
+        const ReturnCode_t code = m_writer->write(const_cast<Msg*>(&msg), fdds::HANDLE_NIL);
         if (code != ReturnCode_t::RETCODE_OK)
-            std::fprintf(stderr, "%.*s: tick %llu: DDS refused a sample on %s (return code %d, %d attempts)\n",
+            std::fprintf(stderr, "%.*s: tick %llu: DDS refused a sample on %s (return code %d)\n",
                          static_cast<int>(who.size()), who.data(), static_cast<unsigned long long>(tick),
-                         m_topic.c_str(), static_cast<int>(code()), attempt);
-        else if (attempt > 1)
-            std::fprintf(stderr, "%.*s: tick %llu: a sample on %s went through at attempt %d\n",
-                         static_cast<int>(who.size()), who.data(), static_cast<unsigned long long>(tick),
-                         m_topic.c_str(), attempt);
+                         m_topic.c_str(), static_cast<int>(code()));
     }
     int matched() const { return m_matched.load(); }
     /// Waits until every matched reader has every sample, or the timeout passes.
@@ -226,7 +216,6 @@ public:
     }
 
 private:
-    static constexpr int max_attempts = 100; ///< × the writers' 50 ms time-out: 5 s
     void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& status) override
     {
         m_matched = status.current_count;

@@ -3,8 +3,8 @@
 # (28 m² at density 6, the README's default packing: 42 robots in each of 4 swarm-node
 # processes), SIM seconds each, over Fast DDS in a private network namespace and /dev/shm
 # (test/system/in_netns.sh). For each run: its exit, the robots the world declared dead (a
-# process that stopped acknowledging), whether it hung (no end within the timeout), and its wall
-# time. A benchmark: it prints figures and exits 0; it asserts nothing.
+# process that stopped acknowledging), the writes DDS refused (any process's log), whether it
+# hung (no end within the timeout), and its wall time. A benchmark: it prints figures and exits 0; it asserts nothing.
 #
 #   test/bench/packed_bench.sh [N] [--sim SIM] [--set key=value ...]    N runs (default 10), SIM 10 s
 # Needs root (unshare) and a build (launch/build.sh).
@@ -22,7 +22,7 @@ done
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/packed-bench.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 
-lost=0 hangs=0 failed=0 walls=()
+lost=0 hangs=0 failed=0 refusals=0 walls=()
 for ((i = 1; i <= n; i++)); do
     rc=0
     start=$(date +%s.%N)
@@ -31,13 +31,16 @@ for ((i = 1; i <= n; i++)); do
         >"$tmp/out-$i" 2>&1 || rc=$?
     wall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
     dead=$(grep -c 'declared dead at tick' "$tmp/run-$i/logs/world.log" 2>/dev/null || true)
+    refused=$(cat "$tmp/run-$i"/logs/*.log 2>/dev/null | grep -c 'DDS refused a sample' || true)
+    refusals=$((refusals + ${refused:-0}))
     [ "$rc" -ne 124 ] || hangs=$((hangs + 1))
     [ "$rc" -eq 0 ] || failed=$((failed + 1))
     [ "${dead:-0}" -eq 0 ] || lost=$((lost + 1))
     walls+=("$wall")
-    printf 'run %d: exit %d, %d robots declared dead, %s s wall\n' "$i" "$rc" "${dead:-0}" "$wall"
+    printf 'run %d: exit %d, %d robots declared dead, %d writes refused, %s s wall\n' "$i" "$rc" "${dead:-0}" \
+        "${refused:-0}" "$wall"
     [ "${dead:-0}" -eq 0 ] || grep -m1 'declared dead at tick' "$tmp/run-$i/logs/world.log"
     rm -rf "$tmp/run-$i"
 done
-printf 'packed_bench: %d runs of 168 robots in 4 processes, %s s of sim time: %d runs lost robots, %d failed, %d hung; wall s median %s\n' \
-    "$n" "$sim" "$lost" "$failed" "$hangs" "$(printf '%s\n' "${walls[@]}" | sort -n | awk '{ a[NR] = $1 } END { print a[int((NR + 1) / 2)] }')"
+printf 'packed_bench: %d runs of 168 robots in 4 processes, %s s of sim time: %d runs lost robots, %d failed, %d hung, %d writes refused; wall s median %s\n' \
+    "$n" "$sim" "$lost" "$failed" "$hangs" "$refusals" "$(printf '%s\n' "${walls[@]}" | sort -n | awk '{ a[NR] = $1 } END { print a[int((NR + 1) / 2)] }')"

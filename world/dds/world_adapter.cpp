@@ -78,8 +78,9 @@ struct WorldAdapter::Impl {
             slot.tick = a.tick();
             slot.msg = std::move(a);
             slot.received = WallClock::now();
-            // The loop waits for every robot's answer: the last one wakes it, not each one.
-            return answers && --unanswered == 0;
+            // The loop waits for every robot's answer: the last one wakes it, not each one. (A
+            // robot declared dead may still answer: then the loop wakes early and waits again.)
+            return answers && unanswered > 0 && --unanswered == 0;
         });
     }
 
