@@ -196,9 +196,9 @@ public:
     /// Writes `msg` where the protocol above already handles a sample that never arrives (a
     /// node's barrier gives up on it, the world declares a silent node dead): a refusal is only
     /// said on stderr, "<who>: tick T: DDS refused a sample on <topic>", to name such a stall's cause.
-    /// Once, not again: the retries of a time-out that once stood here predate the fixes of the
-    /// getKey() race (KeyLocked) and of the send-buffer pool, and 50 packed 168-robot runs
-    /// without them refused no write (docs/decisions.md, issue 25).
+    /// One attempt: a time-out here meant a writer's lock held by a thread that waited for a send
+    /// buffer, which the growing pool (participant.cpp) ended; 50 packed 168-robot runs without a
+    /// retry refused no write (docs/decisions.md, issue 25).
     void send(const Msg& msg, std::string_view who, std::uint64_t tick)
     {
         const ReturnCode_t code = m_writer->write(const_cast<Msg*>(&msg), fdds::HANDLE_NIL);

@@ -175,7 +175,8 @@ TEST(Chain, AMonitorAttachedToARunningSwarmSeesTheWorldAndTheChainTraffic)
     script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '"
            << runs
            // Long enough in sim time that the monitor, which may take a discovery period to
-           // find the run, still sees most of it: 6 robots step hundreds of ticks a wall second.
+           // find the run, still sees most of it: 6 robots step hundreds of ticks a wall second
+           // (600 s: 300 s became about 5 wall s once a tick took less CPU, issue 25).
            << "' --name run --set swarm.robots=6 --set arena.area=1 --set clock.duration=600 --set dds.domain="
            << domain << " >/dev/null 2>&1 & swarm=$!; while [ ! -f '" << runs << "/run/run-id' ]; do sleep 0.1; done; '"
            << SWARM_BUILD_DIR << "/run/swarm-monitor' --run-dir '" << runs << "/run' --seconds 60 > '" << runs
@@ -184,7 +185,7 @@ TEST(Chain, AMonitorAttachedToARunningSwarmSeesTheWorldAndTheChainTraffic)
     ASSERT_EQ(status, 0);
     const auto lines = read_lines(runs + "/monitor.txt");
     ASSERT_GE(lines.size(), 10u) << read_file(runs + "/monitor.txt");
-    EXPECT_EQ(lines.back().rfind("tick 3000 ", 0), 0u) << "it follows the run to its end: " << lines.back();
+    EXPECT_EQ(lines.back().rfind("tick 6000 ", 0), 0u) << "it follows the run to its end: " << lines.back();
     EXPECT_TRUE(lines.back().find("status=") != std::string::npos) << lines.back();
     EXPECT_TRUE(lines.back().find("block=") != std::string::npos) << lines.back();
     EXPECT_EQ(read_lines(runs + "/run/heads.txt").size(), 6u) << "the swarm ran undisturbed";
