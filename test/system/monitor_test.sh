@@ -40,8 +40,9 @@ start_swarm() {
 
 case $mode in
 verbs)
-    # In real time the swarm runs long enough for every verb.
-    start_swarm live --set clock.mode=realtime --set clock.duration=60
+    # In real time the swarm runs long enough for every verb, however long a late joiner takes to
+    # catch up on a busy machine (the cleanup ends it).
+    start_swarm live --set clock.mode=realtime --set clock.duration=300
     "$monitor" list --run-dir "$run" --seconds 5 >"$tmp/list.txt"
     for t in "${topics[@]}"; do
         grep -q "^$t " "$tmp/list.txt" || fail "list shows no $t: $(cat "$tmp/list.txt")"
