@@ -159,7 +159,6 @@ void use_discovery_server(fdds::DomainParticipantQos& qos, const ParticipantOpti
     const auto prefix = server_prefix(options.run.id);
     builtin.initialPeersList.clear();
     if (options.discovery == ParticipantOptions::Discovery::server) {
-        IPLocator::setIPv4(server, options.run.interface); // the server listens where it is
         builtin.discovery_config.discoveryProtocol = DiscoveryProtocol_t::SERVER;
         qos.wire_protocol().prefix = prefix;
         builtin.metatrafficUnicastLocatorList.clear();

@@ -28,8 +28,8 @@ struct RunScope {
     /// dds.discovery: server: the world's participant (id 0, its ports known from the domain) is
     /// the run's discovery server, named by the run id; every other participant is its client.
     bool discovery_server = false;
-    /// Where the clients find it: `--discovery-server ADDR[:PORT]` on another host; empty: this
-    /// host's interface, at server_port().
+    /// Where the clients find it, and where the world (which takes no --discovery-server) listens:
+    /// `--discovery-server ADDR[:PORT]` on another host; empty: this host's interface.
     std::string server_address;
     int server_port_given = 0; ///< 0: server_port()
     static constexpr const char* loopback = "127.0.0.1";

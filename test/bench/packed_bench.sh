@@ -4,7 +4,8 @@
 # processes), SIM seconds each, over Fast DDS in a private network namespace and /dev/shm
 # (test/system/in_netns.sh). For each run: its exit, the robots the world declared dead (a
 # process that stopped acknowledging), the writes DDS refused (any process's log), whether it
-# hung (no end within the timeout), and its wall time. A benchmark: it prints figures and exits 0; it asserts nothing.
+# hung (no end within the timeout), and its wall time. A benchmark: it prints figures and exits
+# 0; it asserts nothing.
 #
 #   test/bench/packed_bench.sh [N] [--sim SIM] [--set key=value ...]    N runs (default 10), SIM 10 s
 # Needs root (unshare) and a build (launch/build.sh).
