@@ -2,7 +2,7 @@
 # Launch a swarm: one swarm-world and one swarm-node per robot, over Fast DDS on this machine.
 #
 # usage: launch/swarm.sh [CONFIG] [--set key=value ...] [--name NAME [--force]] [--runs DIR] [--links FILE]
-#                        [--pack P]
+#                        [--pack P] [--record FILE] [--start-when FILE]
 #
 # --pack P puts P robots in each swarm-node process (swarm-node --ids A-B); logs/node-A-B.log is
 # such a process's output. Default: a process per robot up to 16 robots per core, else two
@@ -12,6 +12,11 @@
 # --force is given, which replaces what a run wrote there (only in a run directory: a config.yaml
 # beside a run-id or events/) and keeps anything else.
 # --links FILE scripts the link mask (tests and experiments; format in world/io/link_script_file.hpp).
+# --start-when FILE: the world holds its first tick, once every node is up, until FILE exists
+# (a tool that must see the whole run: swarm-monitor --matched-file FILE), up to clock.startup_timeout.
+# --record FILE records every sample of the run into FILE (swarm-monitor record, its output in
+# logs/monitor.log), from the first tick: the world holds tick 0 until the monitor has matched
+# every writer of the run.
 #
 # Creates the run directory RUNS/NAME/ (default runs/<config>-<time>/; its files are listed in
 # run/layout.hpp): the effective config, keys and genesis, one event log per node, the world's
@@ -30,6 +35,7 @@ node_bin=$build/run/swarm-node
 keygen_bin=$build/run/swarm-keygen
 metrics_bin=$build/run/swarm-metrics
 progress_bin=$build/run/swarm-progress
+monitor_bin=$build/run/swarm-monitor
 
 config=$here/config/default.yaml
 sets=()
@@ -38,13 +44,15 @@ runs=$here/runs
 links=
 force=
 pack=
+record=
+start_when=
 # An option's value, or a usage error naming the option when there is none.
 need_value() {
     [ $# -ge 2 ] || { echo "swarm.sh: $1 needs a value (--help for the usage)" >&2; exit 2; }
 }
 while [ $# -gt 0 ]; do
     case $1 in
-        --set|--name|--runs|--links|--pack) need_value "$@" ;;
+        --set|--name|--runs|--links|--pack|--record|--start-when) need_value "$@" ;;
     esac
     case $1 in
         --set) sets+=(--set "$2"); shift 2 ;;
@@ -56,14 +64,19 @@ while [ $# -gt 0 ]; do
             links=$(cd "$(dirname "$2")" && pwd)/$(basename "$2"); shift 2 ;;
         --force) force=1; shift ;;
         --pack) pack=$2; shift 2 ;;
+        --record)
+            [ ! -e "$2" ] || { echo "swarm.sh: --record $2: the file exists (a recording is never overwritten)" >&2; exit 2; }
+            record=$(cd "$(dirname "$2")" && pwd)/$(basename "$2"); shift 2 ;;
+        --start-when) start_when=$(cd "$(dirname "$2")" && pwd)/$(basename "$2"); shift 2 ;;
         -h|--help) awk 'NR == 1 { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$0"; exit 0 ;;
         -*) echo "swarm.sh: unknown option $1" >&2; exit 2 ;;
         *) config=$1; shift ;;
     esac
 done
 [ -z "$pack" ] || [[ "$pack" =~ ^[1-9][0-9]{0,3}$ ]] || { echo "swarm.sh: --pack: '$pack' is not a number of robots per process in [1, 9999]" >&2; exit 2; }
+[ -z "$record" ] || [ -z "$start_when" ] || { echo "swarm.sh: --record holds the first tick for its own monitor: no --start-when with it" >&2; exit 2; }
 [ -z "$force" ] || [ -n "$name" ] || { echo "swarm.sh: --force replaces a named run: it needs --name" >&2; exit 2; }
-for bin in "$world_bin" "$node_bin" "$keygen_bin" "$metrics_bin" "$progress_bin"; do
+for bin in "$world_bin" "$node_bin" "$keygen_bin" "$metrics_bin" "$progress_bin" ${record:+"$monitor_bin"}; do
     [ -x "$bin" ] || { echo "swarm.sh: $bin is missing: build first (see README)" >&2; exit 2; }
 done
 # Validate once, up front, before any directory is touched; every process gets this snapshot.
@@ -121,6 +134,7 @@ robots=$(awk '/^swarm:/{s=1;next} /^[^ #]/{s=0} s && $1=="robots:"{print $2}' "$
 pids=()
 world_pid=
 progress_pid=
+monitor_pid=
 cleanup() {
     trap - INT TERM EXIT
     [ -z "$progress_pid" ] || kill -TERM "$progress_pid" 2>/dev/null || true
@@ -130,6 +144,10 @@ cleanup() {
     for pid in "${pids[@]}"; do
         while kill -0 "$pid" 2>/dev/null && [ $SECONDS -lt $deadline ]; do sleep 0.1; done
     done
+    # The monitor records until asked to stop: once the swarm has written its last sample.
+    [ -z "$monitor_pid" ] || { pids+=("$monitor_pid"); kill -TERM "$monitor_pid" 2>/dev/null || true; }
+    deadline=$((SECONDS + 10))
+    while [ -n "$monitor_pid" ] && kill -0 "$monitor_pid" 2>/dev/null && [ $SECONDS -lt $deadline ]; do sleep 0.1; done
     for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
     sleep 0.5
     for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
@@ -160,7 +178,16 @@ trap cleanup EXIT
 # there: 84 robots on 2 cores ran at 0.27 wall s per sim s one process each, 0.08 in four).
 cores=$(nproc)
 per=${pack:-$(( robots <= 16 * cores ? 1 : (robots + 2 * cores - 1) / (2 * cores) ))}
-"$world_bin" --config "$snapshot" --run-dir "$run" ${links:+--links "$links"} >"$run/logs/world.log" 2>&1 &
+# The monitor's readers exist before any writer of the run, and the world's first tick waits for
+# it to have matched every one of them.
+if [ -n "$record" ]; then
+    start_when=$run/logs/monitor.matched
+    "$monitor_bin" record "$record" --run-dir "$run" --matched-file "$start_when" >"$run/logs/monitor.log" 2>&1 &
+    monitor_pid=$!
+    echo "monitor - $monitor_pid" >>"$run/pids"
+fi
+"$world_bin" --config "$snapshot" --run-dir "$run" ${links:+--links "$links"} ${start_when:+--start-when "$start_when"} \
+    >"$run/logs/world.log" 2>&1 &
 world_pid=$!
 pids+=("$world_pid")
 echo "world - $world_pid" >>"$run/pids"

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <deque>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -51,6 +52,9 @@ constexpr const char* usage =
     "                          the recorded pace (0: at once, else at least 0.001; default 1), after waiting up to W "
     "s\n"
     "                          (default 10) for a reader of every topic\n"
+    "  summary and record --matched-file M (with --run-dir): create M once every writer of the run\n"
+    "  that the verb reads is matched (a world started with --start-when M holds its first tick until\n"
+    "  then: launch/swarm.sh --start-when, --record).\n"
     "  --seconds S: stop after S wall s (0, the default: at Ctrl-C; list: 5). Numbers: S, W, R in\n"
     "  [0, 1000000], C in [1, 1e12], K in [0, 999], N in [1, 1000]. Exit: 0 done, 1 error, 2 usage\n"
     "  error.\n";
@@ -138,6 +142,30 @@ template <class Step> void loop(double seconds, Step step)
     step(swarm::dds::seconds_since(start));
 }
 
+/// --matched-file M: M is created once the monitor has matched every writer of the run that its
+/// verb reads, so that a world started with --start-when M holds its first tick until then.
+class MatchedGate {
+public:
+    MatchedGate(const Target& t, const CommandLine& args) : m_file(args.option("--matched-file")), m_robots(t.robots)
+    {
+        if (!m_file.empty() && !args.options.contains("--run-dir"))
+            throw UsageError("--matched-file needs --run-dir: the run's config says how many writers it has");
+    }
+    template <class Matched> void open_if(Matched every_writer_matched)
+    {
+        if (m_file.empty() || !every_writer_matched())
+            return;
+        if (!std::ofstream(m_file))
+            throw std::runtime_error("cannot create " + m_file);
+        std::fprintf(stderr, "swarm-monitor: matched every writer of the run (the world and %d robots)\n", m_robots);
+        m_file.clear();
+    }
+
+private:
+    std::string m_file;
+    int m_robots = 0;
+};
+
 // ---- summary -------------------------------------------------------------------------------------
 
 const char* kind_name(int k)
@@ -146,8 +174,9 @@ const char* kind_name(int k)
     return k >= 0 && k < static_cast<int>(std::size(names)) ? names[k] : "?";
 }
 
-int summary(const Target& t, double seconds)
+int summary(const Target& t, const CommandLine& args, double seconds)
 {
+    MatchedGate gate(t, args);
     struct Seen {
         std::mutex mutex;
         std::optional<swarm_msgs::WorldState> world;
@@ -168,6 +197,7 @@ int summary(const Target& t, double seconds)
         });
     std::uint64_t last_second = ~0ULL;
     loop(seconds, [&](double) {
+        gate.open_if([&] { return world.matched() >= 1 && chain.matched() >= t.robots; });
         std::lock_guard lock(seen.mutex);
         if (!seen.world)
             return false;
@@ -396,17 +426,29 @@ int chain(const Target& t, double seconds)
 
 // ---- record and replay ---------------------------------------------------------------------------
 
+/// Whether each subscription has matched every writer a run of `robots` has of its topic: the
+/// world's, and one per robot of a robot's topic.
+bool every_writer_matched(const std::vector<std::unique_ptr<monitor::Subscription>>& subs, int robots)
+{
+    for (std::size_t i = 0; i < subs.size(); ++i)
+        if (subs[i]->matched() < (monitor::codecs()[i].per_robot ? robots : 1))
+            return false;
+    return true;
+}
+
 int record(const Target& t, const CommandLine& args, double seconds)
 {
     if (args.positionals.size() != 2)
         throw UsageError("record needs one FILE");
     const auto count = static_cast<std::uint64_t>(args.integer("--count", 1, 1'000'000'000'000LL, 1'000'000'000'000LL));
+    MatchedGate gate(t, args);
     monitor::RecordingWriter file(args.positionals[1], t.scope.id, t.scope.domain);
     swarm::dds::Participant participant(monitor_options(t));
     SampleQueue queue;
     const auto subs = subscribe_all(participant, t.robots, queue);
     // A recording ends where replay's bound on `t` is, so that every one replays.
     loop(seconds > 0 ? seconds : monitor::max_recording_s, [&](double now) {
+        gate.open_if([&] { return every_writer_matched(subs, t.robots); });
         for (const auto& s : queue.take()) {
             if (file.samples() == count)
                 break;
@@ -483,7 +525,7 @@ int main(int argc, char** argv)
         const auto args =
             parse_command_line(argc, argv,
                                CommandLineSpec{.options = {"--run-dir", "--domain", "--run-id", "--robots", "--seconds",
-                                                           "--robot", "--count", "--rate", "--wait"},
+                                                           "--robot", "--count", "--rate", "--wait", "--matched-file"},
                                                .max_positionals = 2,
                                                .scenario = false});
         const std::string verb = args.positionals.empty() ? "summary" : args.positionals[0];
@@ -491,6 +533,8 @@ int main(int argc, char** argv)
             throw UsageError("no verb '" + verb + "': summary, list, echo, hz, chain, record or replay");
         if (verb != "echo" && verb != "record" && verb != "replay" && args.positionals.size() > 1)
             throw UsageError(verb + " takes no argument ('" + args.positionals[1] + "')");
+        if (verb != "summary" && verb != "record" && args.options.contains("--matched-file"))
+            throw UsageError("--matched-file goes with summary and record");
         const double seconds = args.number("--seconds", 0.0, 1e6, 0.0);
         const Target t = target_of(args);
         swarm::dds::install_stop_handlers();
@@ -506,6 +550,6 @@ int main(int argc, char** argv)
             return record(t, args, seconds);
         if (verb == "replay")
             return replay(t, args, seconds);
-        return summary(t, seconds);
+        return summary(t, args, seconds);
     });
 }

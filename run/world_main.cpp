@@ -22,30 +22,32 @@ namespace {
 
 constexpr const char* usage =
     "usage: swarm-world [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE]\n"
-    "                   [--interface ADDR [--peers A,B,...]]\n"
+    "                   [--interface ADDR [--peers A,B,...]] [--start-when FILE]\n"
     "       swarm-world [--config FILE] [--set key=value ...] --write-config FILE [--links FILE]\n"
     "  the world of the run in DIR, with the run's DIR/config.yaml (a --config or --set that contradicts\n"
     "  it is refused), on domain dds.domain (auto: the one DIR/run-id names); --interface and --peers\n"
     "  spread a swarm over hosts: this host's IPv4 address and every host's (UDP only; under\n"
     "  dds.discovery: server, --interface alone: the world is the discovery server, on ADDR);\n"
+    "  --start-when: the first tick waits, once every node is up, until FILE exists (swarm-monitor\n"
+    "  record --matched-file: a recording from tick 0);\n"
     "  or validate --config (default: the shipped config/default.yaml), --set and --links, write the\n"
-    "  effective config and exit. Exit: 0 done, 1 error (also: not every node came up within\n"
-    "  clock.startup_timeout), 2 usage error.\n";
+    "  effective config and exit. Exit: 0 done, 1 error (also: not every node came up, or FILE did\n"
+    "  not appear, within clock.startup_timeout), 2 usage error.\n";
 
 } // namespace
 
 int main(int argc, char** argv)
 {
     return swarm::run_tool("swarm-world", usage, [&] {
-        const auto args =
-            swarm::parse_command_line(argc, argv, {"--run-dir", "--write-config", "--links", "--interface", "--peers"});
+        const auto args = swarm::parse_command_line(
+            argc, argv, {"--run-dir", "--write-config", "--links", "--interface", "--peers", "--start-when"});
         const bool write_only = args.options.contains("--write-config");
         // A live world writes into its run directory only: never into the CWD by default.
         if (!write_only)
             (void)args.required("--run-dir");
         else if (args.options.contains("--run-dir") || args.options.contains("--interface") ||
-                 args.options.contains("--peers"))
-            throw swarm::UsageError("--write-config takes no --run-dir, --interface or --peers");
+                 args.options.contains("--peers") || args.options.contains("--start-when"))
+            throw swarm::UsageError("--write-config takes no --run-dir, --interface, --peers or --start-when");
         const swarm::run::RunDir dir(args.option("--run-dir"));
         const std::string links_file = args.option("--links");
         if (write_only) {
@@ -79,7 +81,7 @@ int main(int argc, char** argv)
                      config.swarm.robots, config.clock.duration,
                      config.clock.mode == swarm::ClockMode::lockstep ? "lockstep" : "realtime", scope.id.c_str(),
                      scope.domain);
-        const auto summary = adapter.run();
+        const auto summary = adapter.run(args.option("--start-when"));
         trace.close();
         fire_log.close();
         swarm::world::write_summary(dir.world_summary().string(), summary);

@@ -75,7 +75,8 @@ private:
 };
 
 /// `reader_qos(robots)` for the monitor's reader, `writer_qos(msg, robots)` for the partition and
-/// QoS its writer in a run has; `robot_of`, when given, names the robots a sample involves.
+/// QoS its writer in a run has; `involves`, when given, names the robots a sample involves, and
+/// then each robot writes the topic on a writer of its own.
 template <class Msg, class PubSub>
 TopicCodec codec(const char* topic, std::function<dds::TopicQos(int)> reader_qos,
                  std::function<dds::TopicQos(const Msg&, int)> writer_qos,
@@ -84,6 +85,7 @@ TopicCodec codec(const char* topic, std::function<dds::TopicQos(int)> reader_qos
     TopicCodec c;
     c.topic = topic;
     c.type = PubSub().getName();
+    c.per_robot = static_cast<bool>(involves);
     if (involves)
         c.involves = [involves](const Bytes& cdr, std::uint32_t robot) {
             Msg msg;

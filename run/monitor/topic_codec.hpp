@@ -52,6 +52,8 @@ struct TopicCodec {
     /// Whether a sample is about, from or to `robot` (echo --robot); empty for a topic whose
     /// samples are the whole swarm's (the clock, the link mask, the world state).
     std::function<bool(const Bytes&, std::uint32_t robot)> involves;
+    /// Whether a run has a writer of the topic per robot (else one: the world's).
+    bool per_robot = false;
     /// The sample as one JSON object (msgs/sample_json.hpp), or nothing when the bytes are not one.
     std::function<std::optional<std::string>(const Bytes&)> json;
     std::function<std::unique_ptr<Subscription>(dds::Participant&, int robots, std::function<void(Sample&&)>)>

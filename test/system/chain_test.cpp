@@ -172,15 +172,13 @@ TEST(Chain, AMonitorAttachedToARunningSwarmSeesTheWorldAndTheChainTraffic)
     const auto runs = runs_root("monitor");
     const int domain = random_domain();
     std::ostringstream script;
-    script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '"
-           << runs
-           // Long enough in sim time that the monitor, which may take a discovery period to
-           // find the run, still sees most of it: 6 robots step hundreds of ticks a wall second
-           // (600 s: 300 s became about 5 wall s once a tick took less CPU, issue 25).
-           << "' --name run --set swarm.robots=6 --set arena.area=1 --set clock.duration=600 --set dds.domain="
+    // The world holds its first tick until the monitor has found the run: 6 robots step thousands
+    // of ticks a wall second, and a monitor may take longer than the whole run to discover it.
+    script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '" << runs << "' --start-when '" << runs
+           << "/matched' --name run --set swarm.robots=6 --set arena.area=1 --set clock.duration=600 --set dds.domain="
            << domain << " >/dev/null 2>&1 & swarm=$!; while [ ! -f '" << runs << "/run/run-id' ]; do sleep 0.1; done; '"
-           << SWARM_BUILD_DIR << "/run/swarm-monitor' --run-dir '" << runs << "/run' --seconds 60 > '" << runs
-           << "/monitor.txt'; wait $swarm";
+           << SWARM_BUILD_DIR << "/run/swarm-monitor' --run-dir '" << runs << "/run' --matched-file '" << runs
+           << "/matched' --seconds 60 > '" << runs << "/monitor.txt'; wait $swarm";
     const auto status = run_script_in_netns(script.str());
     ASSERT_EQ(status, 0);
     const auto lines = read_lines(runs + "/monitor.txt");

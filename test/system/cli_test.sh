@@ -174,6 +174,8 @@ expect 2 "--robot applies to swarm/sensors" "echo --robot on a topic of the whol
     "$monitor" echo swarm/tick --robot 1 --run-dir "$tmp/four"
 expect 2 "replay writes into one run" "replay into every run of a domain is refused" -- \
     "$monitor" replay "$tmp/none.rec" --domain 5
+expect 2 "--matched-file needs --run-dir" "record --matched-file without a run's config is refused" -- \
+    "$monitor" record "$tmp/none.rec" --domain 5 --matched-file "$tmp/m"
 printf '{"swarm_recording":1,"run":"*","domain":5}\n{"t":0,"topic":"swarm/tick","cdr":"0001"}\n' >"$tmp/short.rec"
 expect 1 "short.rec:2: \"cdr\" is not a sample of swarm/tick" "A recording with a sample that is no sample is refused, naming its line" -- \
     "$monitor" replay "$tmp/short.rec" --domain 5 --run-id 00000000000000ff
@@ -193,7 +195,7 @@ expect 1 "clock.startup_timeout: must be in (0, 3600]" "A startup timeout beyond
 
 # 5. A live world needs its run directory.
 expect 2 "swarm-world: --run-dir is required" "swarm-world without arguments starts nothing" -- "$world"
-expect 2 "--write-config takes no --run-dir, --interface or --peers" "swarm-world refuses --write-config with a run" -- \
+expect 2 "--write-config takes no --run-dir, --interface, --peers or --start-when" "swarm-world refuses --write-config with a run" -- \
     "$world" --write-config "$tmp/c.yaml" --run-dir "$tmp/w"
 
 # 6. The default config from any directory; a given relative one relative to the CWD.
@@ -206,10 +208,12 @@ expect 1 "default.yaml" "A relative --config is relative to the CWD, not to the 
     && pass "swarm-keygen without --config uses the shipped default" || { fail "swarm-keygen default"; cat "$tmp/err" >&2; }
 
 # 7. launch/swarm.sh: an option without its value.
-for opt in --set --name --runs --links; do
+for opt in --set --name --runs --links --record; do
     expect 2 "swarm.sh: $opt needs a value" "swarm.sh $opt without a value is a usage error" -- \
         bash "$src/launch/swarm.sh" "$opt"
 done
+expect 2 "the file exists (a recording is never overwritten)" "swarm.sh --record never overwrites a file" -- \
+    bash "$src/launch/swarm.sh" --record "$tmp/c.yaml"
 
 # 8. launch/swarm.sh never mixes two runs' files: a reused --name is refused unless --force.
 mkdir -p "$tmp/runs/old/events" "$tmp/runs/other"

@@ -121,22 +121,27 @@ print(f"record/replay: {len(live)} samples of {len(topics)} topics round-trip")
 EOF
     ;;
 passive)
-    # Lockstep: the same config and seed twice, once with a monitor recording all it sees.
+    # Lockstep: the same config and seed twice, once recorded from its first tick by a monitor
+    # (launch/swarm.sh --record: the world holds tick 0 until the monitor has matched every writer).
     sets=(--set clock.duration=200 --set seed=5)
     start_swarm alone "${sets[@]}"
     wait "$swarm_pid" || fail "the run without a monitor failed: $(cat "$tmp/alone.out")"
-    start_swarm watched "${sets[@]}"
-    "$monitor" record "$tmp/watched.rec" --run-dir "$run" &
-    recorder=$!
-    pids+=("$recorder")
+    start_swarm watched "${sets[@]}" --record "$tmp/watched.rec"
     wait "$swarm_pid" || fail "the run with a monitor failed: $(cat "$tmp/watched.out")"
-    kill -INT "$recorder"
-    wait "$recorder"
-    [ "$(wc -l <"$tmp/watched.rec")" -gt 100 ] || fail "the monitor recorded almost nothing"
+    grep -q "the first tick waits for" "$run/logs/world.log" || fail "the world did not wait: $(cat "$run/logs/world.log")"
     for f in trace.tsv fire.jsonl heads.txt result.json events/node-0.jsonl events/node-1.jsonl events/node-2.jsonl; do
         cmp "$tmp/alone/$f" "$tmp/watched/$f" || fail "$f differs with a monitor attached"
     done
-    echo "passive: $(($(wc -l <"$tmp/watched.rec") - 1)) samples recorded; the run's files are identical"
+    python3 - "$tmp/watched.rec" <<'EOF' || fail "--record did not record every topic from tick 0"
+import json, sys
+samples = [json.loads(l) for l in open(sys.argv[1]) if l.strip()][1:]  # after the header
+assert len({s["topic"] for s in samples}) == 6, {s["topic"] for s in samples}
+# ClockTick's CDR: a 4-byte encapsulation header, then the tick (uint64, little-endian).
+ticks = [int.from_bytes(bytes.fromhex(s["cdr"])[4:12], "little") for s in samples if s["topic"] == "swarm/tick"]
+assert ticks[0] == 0, f"its first tick is {ticks[0]}"
+print(f"passive: {len(samples)} samples of every topic recorded, ticks from {ticks[0]} to {max(ticks)}; "
+      "the run's files are identical")
+EOF
     # launch/swarm.sh drew the run: one robot element per robot.
     robots=$(grep -o '<circle class="robot" data-robot="[0-9]*"' "$tmp/watched/picture.html" | sort -u | wc -l)
     [ "$robots" -eq 3 ] || fail "launch/swarm.sh's picture.html has $robots robot elements, not 3"

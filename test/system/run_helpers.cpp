@@ -230,7 +230,7 @@ std::map<std::string, pid_t> read_pids(const std::string& run_dir)
     std::string kind, id;
     pid_t pid = 0;
     while (in >> kind >> id >> pid)
-        pids[kind == "world" ? "world" : "node-" + id] = pid;
+        pids[kind == "node" ? "node-" + id : kind] = pid;
     return pids;
 }
 

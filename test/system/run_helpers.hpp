@@ -69,7 +69,8 @@ struct TraceRow {
 };
 std::vector<TraceRow> read_trace(const std::string& path);
 
-/// The pid of each process the launch script started, from RUN/pids ("node K PID" / "world - PID").
+/// The pid of each process the launch script started, from RUN/pids ("node K PID", "world - PID",
+/// "monitor - PID"), by "node-K", "world" or "monitor".
 std::map<std::string, pid_t> read_pids(const std::string& run_dir);
 
 /// A number or a list of numbers from world-summary.json's text by key (world/io/log_fields.hpp's

@@ -17,15 +17,16 @@ sets=(--set swarm.robots=8 --set clock.duration=20)
 for ((i = 1; i <= runs; i++)); do
     run=$tmp/secured-$i
     SWARM_BUILD_DIR=$build "$src/launch/swarm.sh" --runs "$tmp" --name "secured-$i" "${sets[@]}" \
-        --set dds.security=on >"$tmp/out-$i" 2>&1 &
+        --set dds.security=on --start-when "$tmp/go-$i" >"$tmp/out-$i" 2>&1 &
     swarm=$!
-    # Robot 0's maps once its log says it matched its sensors: it then lives until the world's
-    # last tick, which waits for every node's handshakes. tail ends with the launcher at the latest.
+    # Robot 0's maps once its log says it matched its sensors: the world holds its first tick, and
+    # so robot 0's end, until go-i exists. tail ends with the launcher at the latest.
     mapped=
     if grep -q -m1 'start-up: matched its sensors' < <(tail -n +1 -F --pid="$swarm" "$run/logs/node-0.log" 2>/dev/null); then
         pid=$(awk '$1 == "node" && $2 == 0 { print $3 }' "$run/pids")
         ! grep -q '/dev/shm/fastrtps_' "/proc/$pid/maps" 2>/dev/null || mapped=1
     fi
+    touch "$tmp/go-$i"
     rc=0
     wait "$swarm" || rc=$?
     [ "$rc" -eq 0 ] || fail "secured run $i: exit $rc: $(tail -5 "$tmp/out-$i")"

@@ -29,7 +29,10 @@ sets=(swarm.robots=4 arena.area=1 clock.duration=120 seed=1 glbs.r_est=2 glbs.de
       glbs.imposed_delay=2 dds.security=on)
 args=()
 for s in "${sets[@]}"; do args+=(--set "$s"); done
-SWARM_BUILD_DIR=$build "$src/launch/swarm.sh" --runs "$tmp" --name secured "${args[@]}" >"$tmp/secured.out" 2>&1 &
+# The monitor, with its read-only certificate, records from the first tick: the world holds it
+# until the monitor has matched every writer of the run.
+SWARM_BUILD_DIR=$build "$src/launch/swarm.sh" --runs "$tmp" --name secured --record "$tmp/monitor.jsonl" "${args[@]}" \
+    >"$tmp/secured.out" 2>&1 &
 swarm_pid=$!
 pids+=("$swarm_pid")
 run=$tmp/secured
@@ -76,15 +79,12 @@ intruder plain
 intruder outsider --security-dir "$tmp/other/security" --identity world
 intruder robot-1 --security-dir "$run/security" --identity robot-1
 intruder forged --security-dir "$forged" --identity robot-1
-"$build/run/swarm-monitor" record "$tmp/monitor.jsonl" --run-dir "$run" >"$tmp/monitor.out" 2>&1 &
-monitor_pid=$!
-pids+=("$monitor_pid")
 
 wait "$swarm_pid" || fail "the secured swarm failed: $(tail -30 "$tmp/secured.out")"
 sleep 1 # the intruders go on writing after the swarm's last tick
-for pid in "${intruders[@]}" "$monitor_pid"; do kill -TERM "$pid"; done
+for pid in "${intruders[@]}"; do kill -TERM "$pid"; done
 for pid in "${intruders[@]}"; do wait "$pid" || fail "an intruder failed: $(cat "$tmp"/*.err)"; done
-wait "$monitor_pid" || fail "the monitor failed: $(cat "$tmp/monitor.out")"
+grep -q "matched every writer of the run" "$run/logs/monitor.log" || fail "the monitor: $(cat "$run/logs/monitor.log")"
 
 # The fire went out, and every file is swarm-sim's.
 grep -q '"fire_out":true' "$run/fire.jsonl" || fail "the fire did not go out: $(tail -20 "$tmp/secured.out")"
@@ -134,12 +134,16 @@ expect(r["samples_read"] > 0, "it read what robot 1 may read (the clock and the 
 sys.exit(0 if ok else 1)
 EOF
 
-# The monitor read every topic, and may write none.
-python3 - "$tmp/monitor.jsonl" <<'EOF' || fail "the monitor did not record every topic"
+# The monitor read every topic from the first tick on, and may write none.
+python3 - "$tmp/monitor.jsonl" <<'EOF' || fail "the monitor did not record every topic from tick 0"
 import json, sys
-topics = {json.loads(l).get("topic") for l in open(sys.argv[1]) if l.strip()} - {None}  # the header has none
+samples = [json.loads(l) for l in open(sys.argv[1]) if l.strip()][1:]  # after the header
+topics = {s["topic"] for s in samples}
 print("monitor recorded", sorted(topics))
 assert len(topics) == 6, topics
+# ClockTick's CDR: a 4-byte encapsulation header, then the tick (uint64, little-endian).
+first = next(int.from_bytes(bytes.fromhex(s["cdr"])[4:12], "little") for s in samples if s["topic"] == "swarm/tick")
+assert first == 0, f"its first tick is {first}"
 EOF
 if "$build/run/swarm-monitor" replay "$tmp/monitor.jsonl" --run-dir "$run" --wait 1 >"$tmp/replay.out" 2>&1; then
     fail "the monitor's replay was allowed: $(cat "$tmp/replay.out")"

@@ -7,6 +7,7 @@
 #include "msgs/topics.hpp"
 #include "world/dds/world_msgs.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -97,6 +98,7 @@ struct WorldAdapter::Impl {
 
     void publish(const std::vector<swarm_msgs::ChainCount>& chain_counts, bool final_tick);
     void wait_for_nodes();
+    void wait_for_gate(const std::filesystem::path& gate);
     std::vector<Actuation> collect_lockstep(Tick k, RunSummary& summary);
     std::vector<Actuation> collect_realtime(Tick k, RunSummary& summary);
     void declare_dead(RobotId id, Tick k, RunSummary& summary);
@@ -168,6 +170,21 @@ void WorldAdapter::Impl::wait_for_nodes()
             missing += (missing.empty() ? "" : ", ") + std::to_string(id);
     throw StartupError("robots " + missing + " did not come up within " + std::to_string(seconds_since(start)) +
                        " s (clock.startup_timeout)");
+}
+
+void WorldAdapter::Impl::wait_for_gate(const std::filesystem::path& gate)
+{
+    // A file, not DDS: what opens the gate (a monitor) may write no topic of the run.
+    std::fprintf(stderr, "swarm-world: every node is up; the first tick waits for %s\n", gate.c_str());
+    const auto start = WallClock::now();
+    while (!std::filesystem::exists(gate)) {
+        if (dds::stop_requested())
+            return;
+        if (seconds_since(start) > config.clock.startup_timeout)
+            throw StartupError(gate.string() + " did not appear within " + std::to_string(seconds_since(start)) +
+                               " s (clock.startup_timeout)");
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
 }
 
 void WorldAdapter::Impl::declare_dead(RobotId id, Tick k, RunSummary& summary)
@@ -266,13 +283,15 @@ std::vector<Actuation> WorldAdapter::Impl::collect_realtime(Tick k, RunSummary& 
     return out;
 }
 
-RunSummary WorldAdapter::run()
+RunSummary WorldAdapter::run(const std::filesystem::path& start_gate)
 {
     auto& s = *m_impl;
     const auto n = s.world.robot_count();
     RunSummary summary;
     summary.acknowledged.assign(n, 0);
     s.wait_for_nodes();
+    if (!start_gate.empty() && !dds::stop_requested())
+        s.wait_for_gate(start_gate);
 
     const bool lockstep = s.config.clock.mode == ClockMode::lockstep;
     const auto total = s.config.total_ticks();

@@ -6,6 +6,7 @@
 #include "world/io/trace_writer.hpp"
 
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -47,8 +48,10 @@ public:
     WorldAdapter(const WorldAdapter&) = delete;
     WorldAdapter& operator=(const WorldAdapter&) = delete;
 
-    /// Waits for every node, then runs clock.duration of sim time (or until a stop signal).
-    RunSummary run();
+    /// Waits for every node, and for `start_gate` to exist when one is named (a recording that must
+    /// hold the first tick: launch/swarm.sh --record), then runs clock.duration of sim time (or
+    /// until a stop signal). Both waits end at clock.startup_timeout with a StartupError.
+    RunSummary run(const std::filesystem::path& start_gate = {});
 
 private:
     struct Impl;
