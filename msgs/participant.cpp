@@ -24,9 +24,37 @@ namespace {
 using eprosima::fastrtps::rtps::IPLocator;
 using eprosima::fastrtps::rtps::Locator_t;
 
-/// What one participant's shared-memory transport takes of /dev/shm: its segment and its two
-/// ports measured 654 KB (549,408 + 2 × 52,416 bytes); with a margin, 1 MiB.
+/// What one participant's shared-memory transport takes of /dev/shm with Fast DDS's defaults:
+/// its segment and its two ports measured 654 KB (549,408 + 2 × 52,416 bytes, 512 descriptors
+/// a port); with a margin, 1 MiB.
 constexpr std::uint64_t shm_per_participant = std::uint64_t{1} << 20;
+constexpr std::uint32_t shm_default_segment = 512 * 1024;
+constexpr std::uint32_t shm_default_queue = 512;
+constexpr std::uint64_t shm_bytes_per_descriptor = 52'416 / shm_default_queue + 1;
+
+/// A participant's shared-memory segment and port queue. A port that is full drops what
+/// arrives (Fast DDS 2.9.1 SharedMemTransport::send: "Port full. Buffer dropped", at info
+/// level), and a reliable sample then waits for its writer's next heartbeat. A process that
+/// holds many robots receives their readings, the clock and every chain writer's heartbeats
+/// and gaps on one port, and the world sends every robot's readings from one segment: at 336
+/// robots in 4 processes, the default 512 descriptors and 512 KB made each tick wait for
+/// repairs (8 to 11 wall s per sim s; 3.1 to 4.2 with 4096 and 8 MB, issue 25). Beyond 4096
+/// descriptors it was no faster.
+struct ShmSize {
+    std::uint32_t segment = shm_default_segment;
+    std::uint32_t queue = shm_default_queue;
+    /// With the margin that the default's 1 MiB has over its measured 654 KB.
+    std::uint64_t bytes() const { return (segment + 2 * shm_bytes_per_descriptor * queue) * 3 / 2; }
+};
+
+ShmSize shm_size(int hosted_robots)
+{
+    const auto robots = static_cast<std::uint64_t>(std::max(hosted_robots, 1));
+    return ShmSize{
+        .segment =
+            static_cast<std::uint32_t>(std::clamp<std::uint64_t>(robots * 24 * 1024, shm_default_segment, 8u << 20)),
+        .queue = static_cast<std::uint32_t>(std::clamp<std::uint64_t>(robots * 48, shm_default_queue, 4096))};
+}
 
 /// The statistics topics of Fast DDS 2.9 (fastdds/statistics/topic_names.hpp) for dds.statistics:
 /// all but four. NETWORK_LATENCY_TOPIC and RTPS_LOST_TOPIC are written from the transport's
@@ -57,7 +85,11 @@ std::uint64_t shm_free()
 /// overcommit it; one that starts later sees what the others took.
 bool shm_has_room(const ParticipantOptions& options)
 {
-    const std::uint64_t need = shm_per_participant * static_cast<std::uint64_t>(std::max(options.run_participants, 1));
+    // The others' share is counted at the default size: a run has one big participant, the
+    // world, or a few packed ones.
+    const std::uint64_t need =
+        std::max(shm_size(options.hosted_robots).bytes(), shm_per_participant) +
+        shm_per_participant * static_cast<std::uint64_t>(std::max(options.run_participants - 1, 0));
     const std::uint64_t free = shm_free();
     if (free >= need)
         return true;
@@ -190,7 +222,15 @@ fdds::DomainParticipantQos loopback_qos(const ParticipantOptions& options)
     });
     bool has_udp = false;
     for (auto& transport : transports)
-        if (auto given = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(transport)) {
+        if (auto given_shm =
+                std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(transport)) {
+            const auto size = shm_size(options.hosted_robots);
+            auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(*given_shm);
+            shm->segment_size(size.segment);
+            shm->port_queue_capacity(size.queue);
+            transport = shm;
+        } else if (auto given =
+                       std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(transport)) {
             has_udp = true;
             // A copy: the profile's descriptor is shared by every participant of the process.
             auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(*given);

@@ -49,6 +49,9 @@ struct ParticipantOptions {
     /// How many participants the run has (world and nodes): shared memory is used only when
     /// /dev/shm has room for all of theirs, else this participant goes UDP-only (and says so).
     int run_participants = 1;
+    /// Robots whose endpoints this participant holds (the world: every robot's; a packed node
+    /// process: its own). Its shared-memory segment and port queue grow with them.
+    int hosted_robots = 1;
     /// Told of every endpoint discovered on the domain (swarm-monitor list); may be null.
     fdds::DomainParticipantListener* listener = nullptr;
     /// Under DDS Security, whose certificate, key and permissions this participant presents:

@@ -441,6 +441,7 @@ std::unique_ptr<dds::Participant> container_participant(const ScenarioConfig& co
         name += "-" + std::to_string(last);
     const int participant_id = restarted ? restarted_participant_id(config, first) : static_cast<int>(first) + 1;
     dds::ParticipantOptions options{run, name, participant_id, config.swarm.robots + 8, config.swarm.robots + 1};
+    options.hosted_robots = static_cast<int>(last - first) + 1;
     // A participant presents one certificate, and the permissions of one robot: under DDS
     // Security a process holds one robot, or its permissions would let it write for several.
     if (!run.security_dir.empty() && last != first)

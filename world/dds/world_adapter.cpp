@@ -33,6 +33,7 @@ struct Latest {
 dds::ParticipantOptions options(const ScenarioConfig& config, const dds::RunScope& run)
 {
     dds::ParticipantOptions o{run, "swarm-world", 0, config.swarm.robots + 8, config.swarm.robots + 1};
+    o.hosted_robots = config.swarm.robots; // the world reads and writes every robot's state
     o.identity = dds::world_identity;
     o.discovery = dds::ParticipantOptions::Discovery::server;
     return o;
