@@ -359,12 +359,18 @@ TopicQos TopicQos::chain_from(std::uint32_t sender)
     // heartbeat goes to every robot's inbox: at 10 Hz, 84 robot processes spent most of their
     // time on heartbeats and acknowledgements (docs/decisions.md). So inboxes do not acknowledge
     // at all: each heartbeat asked N inboxes for N answers, N² a second in the swarm; a
-    // heartbeat now asks only an inbox that misses a sample, for its repair (issue 25).
+    // heartbeat now asks only an inbox that misses a sample, for its repair (issue 25). Every
+    // inbox of a process still handles each heartbeat (it is sent to the process, not to one
+    // reader), and at 336 robots in 4 processes that load on the receive thread made its port
+    // overflow: every 2 s, not every 1 s, took 50 ticks from 16.5-19.8 wall s to 10 (every 3 s:
+    // 7.7-11.3; 0.25 s: 38-78). A lost sample is repaired within the period, so a period must
+    // stay well under the barrier's give-up (half of clock.dead_robot_timeout), after which a
+    // run's bytes would no longer be swarm-sim's.
     return TopicQos{.depth = 1024,
                     .max_instances = 1,
                     .transient_local = true,
                     .partition = robot_partition(sender),
-                    .heartbeat_s = 1.0,
+                    .heartbeat_s = 2.0,
                     .positive_acks_for_s = 3.0};
 }
 

@@ -101,14 +101,14 @@ TEST(Chain, BadMessagesFromAHostileParticipantAreRejectedAndCountedAndNodesKeepR
     const auto links = write_file(runs + "/links.txt", "0-: all\n");
     const int domain = random_domain();
     std::ostringstream script;
-    // Inside one private namespace: the swarm, and the injector once the run has its id. 600 s of
-    // sim time (about 12 wall s idle, twice that beside stress-ng --cpu 2) outlast the injector's
-    // discovery (up to one 3 s announcement period when it starts before the world), so that its
-    // messages land mid-run. 300 s stopped being enough once a tick took less CPU (issue 25).
+    // Inside one private namespace: the swarm, and the injector once the run has its id. The
+    // world holds its first tick until the injector's writer has matched every inbox, so that its
+    // messages land mid-run however fast the run goes.
     script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '" << runs << "' --name run --links '" << links
-           << "' --set swarm.robots=4 --set arena.area=1 --set clock.duration=600 --set dds.domain=" << domain
-           << " & swarm=$!; while [ ! -f '" << runs << "/run/run-id' ]; do sleep 0.1; done; '" << SWARM_BUILD_DIR
-           << "/test/system/swarm-inject' --run-dir '" << runs << "/run' --target 2 --at 150 > '" << runs
+           << "' --start-when '" << runs << "/matched' --set swarm.robots=4 --set arena.area=1 --set clock.duration=600"
+           << " --set dds.domain=" << domain << " & swarm=$!; while [ ! -f '" << runs
+           << "/run/run-id' ]; do sleep 0.1; done; '" << SWARM_BUILD_DIR << "/test/system/swarm-inject' --run-dir '"
+           << runs << "/run' --target 2 --at 150 --matched-file '" << runs << "/matched' > '" << runs
            << "/inject.log' 2>&1; wait $swarm";
     const auto status = run_script_in_netns(script.str());
     ASSERT_EQ(status, 0) << read_file(runs + "/run/logs/world.log");

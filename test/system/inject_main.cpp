@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -28,7 +29,7 @@ int inject(int argc, char** argv)
 {
     using namespace swarm;
     const auto args = parse_command_line(
-        argc, argv, CommandLineSpec{.options = {"--run-dir", "--target", "--at"}, .scenario = false});
+        argc, argv, CommandLineSpec{.options = {"--run-dir", "--target", "--at", "--matched-file"}, .scenario = false});
     const run::RunDir dir(args.required("--run-dir"));
     Tick at = static_cast<Tick>(args.integer("--at", 0, 1'000'000'000, 50));
     if (std::filesystem::exists(dir.world_summary()))
@@ -83,6 +84,9 @@ int inject(int argc, char** argv)
     wait_for([&] { return out.matched() >= robots; }, // every node's inbox, the target's among them
              [&] { return out.matched(); },
              [&] { return std::to_string(out.matched()) + " of " + std::to_string(robots) + " nodes matched"; });
+    // A run started with --start-when this file holds its first tick until the inboxes matched.
+    if (const auto matched_file = args.option("--matched-file"); !matched_file.empty() && !std::ofstream(matched_file))
+        throw std::runtime_error("cannot create " + matched_file);
     wait_for([&] { return now >= at; }, [&] { return Tick{now}; },
              [&] { return "no tick from the world since tick " + std::to_string(Tick{now}); });
     const Tick k = now;
@@ -122,7 +126,7 @@ int inject(int argc, char** argv)
 }
 
 constexpr const char* usage =
-    "usage: swarm-inject --run-dir DIR [--target K] [--at TICK]\n"
+    "usage: swarm-inject --run-dir DIR [--target K] [--at TICK] [--matched-file M]\n"
     "  joins the running swarm of the run in DIR (of N >= 2 robots), waits for\n"
     "  tick TICK (in [0, 1000000000], default 50; at least 100) and sends robot K (in [0, N), default 0)\n"
     "  six bad chain messages. Without a live swarm (a finished run, or no node or tick for\n"
