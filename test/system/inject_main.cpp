@@ -81,10 +81,14 @@ int inject(int argc, char** argv)
             }
         }
     };
-    wait_for([&] { return out.matched() >= robots; }, // every node's inbox, the target's among them
-             [&] { return out.matched(); },
-             [&] { return std::to_string(out.matched()) + " of " + std::to_string(robots) + " nodes matched"; });
-    // A run started with --start-when this file holds its first tick until the inboxes matched.
+    // Every node's inbox (the target's among them), and the world's clock.
+    wait_for([&] { return out.matched() >= robots && ticks.matched() > 0; },
+             [&] { return out.matched() + ticks.matched(); },
+             [&] {
+                 return std::to_string(out.matched()) + " of " + std::to_string(robots) + " nodes matched, clock " +
+                        (ticks.matched() > 0 ? "matched" : "not matched");
+             });
+    // A run started with --start-when this file holds its first tick until then.
     if (const auto matched_file = args.option("--matched-file"); !matched_file.empty() && !std::ofstream(matched_file))
         throw std::runtime_error("cannot create " + matched_file);
     wait_for([&] { return now >= at; }, [&] { return Tick{now}; },
