@@ -59,7 +59,7 @@ if [ "$mode" = no-world ]; then
         || fail "the message names no timeout or stage: $(cat "$tmp/err")"
     [ $((SECONDS - start)) -lt 30 ] && pass "It gives up in about clock.startup_timeout" \
         || fail "the node took $((SECONDS - start)) s to give up"
-    expect 1 "no live swarm for run $tmp/run: 0 of 21 nodes matched after 2 s (clock.startup_timeout)" \
+    expect 1 "no live swarm for run $tmp/run: 0 of 21 nodes matched, clock not matched after 2 s (clock.startup_timeout)" \
         "swarm-inject without a live swarm says so within clock.startup_timeout" -- \
         bash "$src/test/system/in_netns.sh" "$inject" --run-dir "$tmp/run"
     # Its empty event log is no restart: tried again, it starts afresh (issue 24).
