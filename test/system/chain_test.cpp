@@ -10,6 +10,14 @@
 namespace swarm::systest {
 namespace {
 
+/// Shell that returns once the swarm started as $swarm has every node up and its world holds the
+/// first tick for --start-when (its log says so), or once the swarm has ended.
+std::string await_held_first_tick(const std::string& run_dir)
+{
+    return "grep -q -m1 'the first tick waits for' < <(tail -n +1 -F --pid=$swarm '" + run_dir +
+           "/logs/world.log' 2>/dev/null); ";
+}
+
 std::vector<std::string> eight_robots(double duration, std::uint64_t seed)
 {
     return {"swarm.robots=8", "arena.area=1", "clock.duration=" + std::to_string(duration),
@@ -101,14 +109,14 @@ TEST(Chain, BadMessagesFromAHostileParticipantAreRejectedAndCountedAndNodesKeepR
     const auto links = write_file(runs + "/links.txt", "0-: all\n");
     const int domain = random_domain();
     std::ostringstream script;
-    // Inside one private namespace: the swarm, and the injector once the run has its id. The
+    // Inside one private namespace: the swarm, and the injector once the world holds its first tick. The
     // world holds its first tick until the injector's writer has matched every inbox, so that its
     // messages land mid-run however fast the run goes.
     script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '" << runs << "' --name run --links '" << links
            << "' --start-when '" << runs << "/matched' --set swarm.robots=4 --set arena.area=1 --set clock.duration=600"
-           << " --set dds.domain=" << domain << " & swarm=$!; while [ ! -f '" << runs
-           << "/run/run-id' ]; do sleep 0.1; done; '" << SWARM_BUILD_DIR << "/test/system/swarm-inject' --run-dir '"
-           << runs << "/run' --target 2 --at 150 --matched-file '" << runs << "/matched' > '" << runs
+           << " --set dds.domain=" << domain << " & swarm=$!; " << await_held_first_tick(runs + "/run") << "'"
+           << SWARM_BUILD_DIR << "/test/system/swarm-inject' --run-dir '" << runs
+           << "/run' --target 2 --at 150 --matched-file '" << runs << "/matched' > '" << runs
            << "/inject.log' 2>&1; wait $swarm";
     const auto status = run_script_in_netns(script.str());
     ASSERT_EQ(status, 0) << read_file(runs + "/run/logs/world.log");
@@ -176,7 +184,7 @@ TEST(Chain, AMonitorAttachedToARunningSwarmSeesTheWorldAndTheChainTraffic)
     // of ticks a wall second, and a monitor may take longer than the whole run to discover it.
     script << "'" << SWARM_SOURCE_DIR << "/launch/swarm.sh' --runs '" << runs << "' --start-when '" << runs
            << "/matched' --name run --set swarm.robots=6 --set arena.area=1 --set clock.duration=600 --set dds.domain="
-           << domain << " >/dev/null 2>&1 & swarm=$!; while [ ! -f '" << runs << "/run/run-id' ]; do sleep 0.1; done; '"
+           << domain << " >/dev/null 2>&1 & swarm=$!; " << await_held_first_tick(runs + "/run") << "'"
            << SWARM_BUILD_DIR << "/run/swarm-monitor' --run-dir '" << runs << "/run' --matched-file '" << runs
            << "/matched' --seconds 60 > '" << runs << "/monitor.txt'; wait $swarm";
     const auto status = run_script_in_netns(script.str());
