@@ -13,3 +13,8 @@ set_tests_properties(layering PROPERTIES LABELS unit)
 # One style: .clang-format.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(format PROPERTIES LABELS unit)
+
+# Golden runs: swarm-sim's bytes for a few scenarios, captured before issue 26's refactoring.
+add_test(NAME golden.SwarmSimWritesTheGoldenBytesOfEveryGoldenRun
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(golden.SwarmSimWritesTheGoldenBytesOfEveryGoldenRun PROPERTIES LABELS unit TIMEOUT 300)
