@@ -550,6 +550,14 @@ std::vector<ConfigKey> config_keys()
     return out;
 }
 
+std::optional<std::string> config_value(const ScenarioConfig& config, std::string_view path)
+{
+    for (const Field& f : fields())
+        if (f.path == path)
+            return f.write(config);
+    return std::nullopt;
+}
+
 void write_config_file(const std::string& path, const ScenarioConfig& config)
 {
     write_whole_file(path, to_yaml(config), "config");

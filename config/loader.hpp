@@ -2,8 +2,10 @@
 #include "config/scenario.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace swarm {
@@ -37,6 +39,10 @@ std::string to_yaml(const ScenarioConfig& config);
 
 /// Each key whose value differs between `a` and `b`, as "key.path: A, not B" (snapshot values).
 std::vector<std::string> config_differences(const ScenarioConfig& a, const ScenarioConfig& b);
+
+/// The snapshot's value of key `path`, as to_yaml() writes it; nullopt for a key the loader does
+/// not have. What a script asks for instead of reading YAML itself (swarm-world --print).
+std::optional<std::string> config_value(const ScenarioConfig& config, std::string_view path);
 
 /// Writes to_yaml(config) to `path` (created or replaced); throws FileError "cannot write PATH".
 void write_config_file(const std::string& path, const ScenarioConfig& config);

@@ -31,8 +31,10 @@ run=$1
     echo "security.sh: $run is not a run directory with a config.yaml and a run-id (swarm-keygen writes it)" >&2
     exit 2
 }
-robots=$(awk '/^swarm:/{s=1;next} /^[^ #]/{s=0} s && $1=="robots:"{print $2}' "$run/config.yaml")
-[[ "$robots" =~ ^[1-9][0-9]*$ ]] || { echo "security.sh: no swarm.robots in $run/config.yaml" >&2; exit 1; }
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+world_bin=${SWARM_BUILD_DIR:-$here/build}/run/swarm-world
+[ -x "$world_bin" ] || { echo "security.sh: $world_bin is missing: build first (see README)" >&2; exit 2; }
+robots=$("$world_bin" --config "$run/config.yaml" --print swarm.robots)
 id=$(cat "$run/run-id")
 dir=$run/security
 mkdir "$dir" || { echo "security.sh: $dir exists: a run's identities are made once" >&2; exit 1; }

@@ -84,7 +84,7 @@ mkdir -p "$runs"
 validated=$(mktemp "$runs/.config.XXXXXX")
 trap 'rm -f "$validated"' EXIT
 "$world_bin" --config "$config" ${sets[@]+"${sets[@]}"} ${links:+--links "$links"} --write-config "$validated"
-security=$(awk '/^dds:/{s=1;next} /^[^ #]/{s=0} s && $1=="security:"{print $2}' "$validated")
+security=$("$world_bin" --config "$validated" --print dds.security)
 if [ "$security" = on ]; then
     # A participant presents one robot's permissions: one robot per node process.
     [ -z "$pack" ] || [ "$pack" -eq 1 ] || { echo "swarm.sh: dds.security is on: --pack must be 1 (one robot's permissions per process)" >&2; exit 2; }
@@ -102,7 +102,7 @@ if [ -n "$name" ]; then
             exit 2
         }
         for entry in config.yaml run-id keys genesis.yaml events chain trace.tsv fire.jsonl arena.json security \
-            world-summary.json heads.txt result.json logs pids picture.html frames timeline.png; do
+            world-summary.json heads.txt result.json up logs pids picture.html frames timeline.png; do
             rm -rf "${run:?}/$entry"
         done
     elif ! mkdir "$run" 2>/dev/null; then
@@ -124,12 +124,11 @@ snapshot=$run/config.yaml # run/layout.hpp's RunDir::config()
 chmod 644 "$validated"
 mv "$validated" "$snapshot"
 trap - EXIT
-robots=$(awk '/^swarm:/{s=1;next} /^[^ #]/{s=0} s && $1=="robots:"{print $2}' "$snapshot")
-[ -n "$robots" ] || { echo "swarm.sh: no swarm.robots in $snapshot" >&2; exit 1; }
+robots=$("$world_bin" --config "$snapshot" --print swarm.robots)
 # Every robot's key and the genesis exist before any process starts (node/chain/genesis.hpp).
 "$keygen_bin" --config "$snapshot" --out "$run"
 # dds.security: on: the run's CA, certificates and signed permissions, before any participant.
-[ "$security" != on ] || "$here/launch/security.sh" "$run"
+[ "$security" != on ] || SWARM_BUILD_DIR=$build "$here/launch/security.sh" "$run"
 
 pids=()
 world_pid=
@@ -195,28 +194,36 @@ echo "world - $world_pid" >>"$run/pids"
 "$progress_bin" --run-dir "$run" --world-pid "$world_pid" &
 progress_pid=$!
 
-# Node processes start in waves of 16 per core, each once the one before has matched its sensors,
-# that is, found the world (or once a process of it, or the world, has exited). Every participant
+# Node processes start in waves of 16 per core, each once every robot of the one before has found
+# the world, its clock and its sensors, which its node says by creating RUN/up/node-K (or once a
+# process of it, or the world, has exited). Every participant
 # discovers every other: started all at once, 168 processes starved each other of the
 # acknowledgements discovery waits for, and the world had not heard from 130 of them after 300 s
 # (docs/decisions.md). A node announces ready only once every robot's chain endpoints matched.
 wave=$((16 * cores))
-wave_pids=() wave_logs=() wave_robots=0
+wave_pids=() wave_ups=()
+wave_is_up() {
+    local up
+    for up in "${wave_ups[@]}"; do [ -e "$up" ] || return 1; done
+}
 await_wave() {
     while kill -0 "$world_pid" 2>/dev/null; do
-        [ "$(cat "${wave_logs[@]}" 2>/dev/null | grep -c 'start-up: matched its sensors')" -ge "$wave_robots" ] && break
+        wave_is_up && break
         for pid in "${wave_pids[@]}"; do kill -0 "$pid" 2>/dev/null || break 2; done
         sleep 0.1
     done
-    wave_pids=() wave_logs=() wave_robots=0
+    wave_pids=() wave_ups=()
 }
 for ((first = 0; first < robots; first += per)); do
     last=$((first + per - 1 < robots - 1 ? first + per - 1 : robots - 1))
     if [ "$first" -eq "$last" ]; then ids=(--id "$first") log=node-$first; else ids=(--ids "$first-$last") log=node-$first-$last; fi
     "$node_bin" "${ids[@]}" --config "$snapshot" --run-dir "$run" >"$run/logs/$log.log" 2>&1 &
     pids+=($!)
-    for ((id = first; id <= last; id++)); do echo "node $id $!" >>"$run/pids"; done
-    wave_pids+=($!) wave_logs+=("$run/logs/$log.log") wave_robots=$((wave_robots + last - first + 1))
+    for ((id = first; id <= last; id++)); do
+        echo "node $id $!" >>"$run/pids"
+        wave_ups+=("$run/up/node-$id") # run/layout.hpp's RunDir::found_world
+    done
+    wave_pids+=($!)
     [ "${#wave_pids[@]}" -lt "$wave" ] || await_wave
 done
 echo "swarm.sh: $robots robots, $per per node process, run directory $run" >&2

@@ -470,12 +470,8 @@ template <class Qos> void apply(Qos& q, const TopicQos& t)
 
 } // namespace
 
-fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const TopicQos& qos,
-                                             fdds::DataWriterListener* listener)
+void apply_writer_qos(fdds::DataWriterQos& wq, const TopicQos& qos)
 {
-    std::lock_guard lock(m_mutex);
-    auto* pub = publisher(qos.partition);
-    fdds::DataWriterQos wq = pub->get_default_datawriter_qos();
     apply(wq, qos);
     wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(qos.heartbeat_s);
     wq.reliable_writer_qos().disable_heartbeat_piggyback = true;
@@ -492,6 +488,17 @@ fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const TopicQos&
     // Fast DDS would send the rest every sample and leave them to filter it.
     wq.writer_resource_limits().reader_filters_allocation =
         eprosima::fastrtps::ResourceLimitedContainerConfig::dynamic_allocation_configuration();
+}
+
+void apply_reader_qos(fdds::DataReaderQos& rq, const TopicQos& qos) { apply(rq, qos); }
+
+fdds::DataWriter* Participant::create_writer(fdds::Topic* topic, const TopicQos& qos,
+                                             fdds::DataWriterListener* listener)
+{
+    std::lock_guard lock(m_mutex);
+    auto* pub = publisher(qos.partition);
+    fdds::DataWriterQos wq = pub->get_default_datawriter_qos();
+    apply_writer_qos(wq, qos);
     auto* writer = pub->create_datawriter(topic, wq, listener);
     if (writer == nullptr)
         throw DdsError("cannot create a writer on " + topic->get_name());
@@ -504,7 +511,7 @@ fdds::DataReader* Participant::create_reader(fdds::TopicDescription* topic, cons
     std::lock_guard lock(m_mutex);
     auto* sub = subscriber(qos.partition);
     fdds::DataReaderQos rq = sub->get_default_datareader_qos();
-    apply(rq, qos);
+    apply_reader_qos(rq, qos);
     auto* reader = sub->create_datareader(topic, rq, listener);
     if (reader == nullptr)
         throw DdsError("cannot create a reader on " + topic->get_name());

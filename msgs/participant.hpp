@@ -2,6 +2,7 @@
 // The DDS edge every process shares: a loopback-only participant, the project's QoS, and small
 // typed reader/writer wrappers whose listeners only convert-free enqueue (the main loop does work).
 #include "msgs/keyed_type.hpp"
+#include "msgs/participant_ids.hpp"
 #include "msgs/run_scope.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -40,9 +41,8 @@ public:
 struct ParticipantOptions {
     RunScope run;
     std::string name = "swarm";
-    /// Fixed participant ids give fixed ports, so unicast discovery can find every peer
-    /// (world = 0, robot k = k + 1); -1 lets Fast DDS choose (monitors). A port that another
-    /// run holds (a shared domain) moves to the next free participant id's, still probed.
+    /// One of ParticipantIds; -1 lets Fast DDS choose. A port that another run holds (a shared
+    /// domain) moves to the next free participant id's, still probed.
     int participant_id = -1;
     /// Unicast discovery probes 127.0.0.1 for participant ids 0..max_participant_id.
     int max_participant_id = 16;
@@ -109,6 +109,11 @@ struct TopicQos {
     /// traffic from when it joined rather than each writer's retained history.
     static TopicQos chain_observer();
 };
+
+/// What a TopicQos makes of a Fast DDS writer's or reader's QoS (Participant::create_writer and
+/// create_reader apply them to their publisher's or subscriber's defaults).
+void apply_writer_qos(fdds::DataWriterQos& wq, const TopicQos& qos);
+void apply_reader_qos(fdds::DataReaderQos& rq, const TopicQos& qos);
 
 /// The partition, within a run, that holds what robot `id` alone receives (its sensors) or
 /// sends (its chain messages).

@@ -60,7 +60,6 @@ add_library(swarm::event_fields ALIAS swarm_event_fields)
 target_include_directories(swarm_event_fields INTERFACE ${PROJECT_SOURCE_DIR})
 
 add_library(swarm_robot STATIC
-    byzantine/adversary.cpp
     robot/robot_node.cpp
     robot/event_log.cpp
     robot/run_chain.cpp
@@ -68,6 +67,11 @@ add_library(swarm_robot STATIC
 add_library(swarm::robot ALIAS swarm_robot)
 target_link_libraries(swarm_robot PUBLIC swarm::controller swarm::sync swarm::net swarm::trigger
                       PRIVATE swarm::json swarm::event_fields swarm_warnings)
+
+# Pure core: a Byzantine robot's faulty minds, which act on an honest robot where it is built (run/).
+add_library(swarm_byzantine STATIC byzantine/adversary.cpp)
+add_library(swarm::byzantine ALIAS swarm_byzantine)
+target_link_libraries(swarm_byzantine PUBLIC swarm::robot PRIVATE swarm::event_fields swarm_warnings)
 
 # Pure core of the node's DDS edge: the lockstep barrier (transport completeness, before delivery).
 add_library(swarm_lockstep STATIC dds/lockstep_barrier.cpp)

@@ -14,7 +14,7 @@ add_executable(swarm-world world_main.cpp)
 target_link_libraries(swarm-world PRIVATE swarm::world_dds swarm::identity swarm::config swarm_warnings)
 
 add_executable(swarm-node node_main.cpp)
-target_link_libraries(swarm-node PRIVATE swarm::node_dds swarm::chain_files swarm::identity swarm::config
+target_link_libraries(swarm-node PRIVATE swarm::node_dds swarm::robots swarm::chain_files swarm::identity swarm::config
                       swarm_warnings)
 
 # swarm-keygen --config FILE [--set key=value ...] --out DIR: the run's keys, genesis and id.
@@ -30,10 +30,15 @@ target_link_libraries(swarm_monitor PUBLIC swarm::dds swarm::node_dds PRIVATE sw
 add_executable(swarm-monitor monitor_main.cpp)
 target_link_libraries(swarm-monitor PRIVATE swarm::monitor swarm::identity swarm::config swarm_warnings)
 
+# Where a robot is put together: the honest node and a Byzantine robot's faulty minds.
+add_library(swarm_robots STATIC robots.cpp)
+add_library(swarm::robots ALIAS swarm_robots)
+target_link_libraries(swarm_robots PUBLIC swarm::robot PRIVATE swarm::byzantine swarm_warnings)
+
 # The in-process runner: world core + robot cores + an in-memory bus (no DDS).
 add_library(swarm_sim STATIC sim/in_process_swarm.cpp)
 add_library(swarm::sim ALIAS swarm_sim)
-target_link_libraries(swarm_sim PUBLIC swarm::world_core swarm::robot PRIVATE swarm_warnings)
+target_link_libraries(swarm_sim PUBLIC swarm::world_core swarm::robot PRIVATE swarm::robots swarm_warnings)
 
 # ... one whole run into a run directory (swarm-sim's body, and the in-process scenario tests) ...
 add_library(swarm_sim_run STATIC sim/sim_run.cpp)

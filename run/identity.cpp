@@ -61,7 +61,7 @@ std::string read_run_id(const RunDir& dir)
 int max_domain(int robots)
 {
     constexpr int port_base = 7400, domain_gain = 250, user_unicast_offset = 11, participant_gain = 2;
-    const int highest_participant = 2 * robots + 8;
+    const int highest_participant = dds::ParticipantIds(robots).highest();
     return (65535 - port_base - user_unicast_offset - participant_gain * highest_participant) / domain_gain;
 }
 
@@ -76,11 +76,12 @@ dds::RunScope run_scope(const ScenarioConfig& config, const RunDir& dir)
     const std::string id = read_run_id(dir);
     const int robots = config.swarm.robots;
     if (config.dds.domain != DdsConfig::auto_domain && config.dds.domain > max_domain(robots))
-        throw std::runtime_error("dds.domain: " + std::to_string(config.dds.domain) + " is too high for " +
-                                 std::to_string(robots) +
-                                 " robots: Fast DDS's ports (7400 + 250 x domain + 11 + 2 x "
-                                 "participant id, ids up to 2 x robots + 8) pass 65535; the highest that fits is " +
-                                 std::to_string(max_domain(robots)) + " (or dds.domain: auto)");
+        throw std::runtime_error(
+            "dds.domain: " + std::to_string(config.dds.domain) + " is too high for " + std::to_string(robots) +
+            " robots: Fast DDS's ports (7400 + 250 x domain + 11 + 2 x "
+            "participant id, ids up to " +
+            std::to_string(dds::ParticipantIds(robots).highest()) + ") pass 65535; the highest that fits is " +
+            std::to_string(max_domain(robots)) + " (or dds.domain: auto)");
     const int domain = config.dds.domain == DdsConfig::auto_domain ? domain_of(id, robots) : config.dds.domain;
     dds::RunScope scope;
     scope.domain = domain;

@@ -5,6 +5,7 @@
 // "Run identity").
 #include "config/command_line.hpp"
 #include "config/scenario.hpp"
+#include "msgs/participant_ids.hpp"
 #include "msgs/run_scope.hpp"
 #include "run/layout.hpp"
 
@@ -21,7 +22,7 @@ void write_run_id(const RunDir& dir, const std::string& id);
 std::string read_run_id(const RunDir& dir);
 /// The highest DDS domain whose ports fit in 16 bits for a run of `robots`. Fast DDS's highest
 /// port is its user unicast one, 7400 + 250 × domain + 11 + 2 × participant id, and a run's
-/// participant ids go up to 2 × robots + 8 (a restarted node's, node/dds/node_adapter.cpp): 232
+/// participant ids go up to dds::ParticipantIds::highest(), 2 × robots + 8: 232
 /// up to 27 robots, 229 for 168, 227 for 336.
 int max_domain(int robots);
 /// The DDS domain an `auto` domain stands for: one of [1, max_domain(robots)] named by the id (0

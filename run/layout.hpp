@@ -24,6 +24,8 @@
 //   world-summary.json        ticks, acknowledgements, the dead (swarm-world)
 //   heads.txt                 each robot's final head (swarm-sim, swarm-metrics --heads)
 //   result.json               the GLBS milestones (swarm-metrics)
+//   up/node-K                 exists once robot K's node has found the world: its clock and its
+//                             sensors (swarm-node; launch/swarm.sh's start-up waves wait on it)
 //   logs/, pids               the processes' output and PIDs (launch/swarm.sh, which alone starts them)
 //
 // Header-only. Only run/ (the programs, the in-process runner, the metrics) includes it; the
@@ -60,6 +62,8 @@ public:
     std::filesystem::path world_summary() const { return m_root / "world-summary.json"; }
     std::filesystem::path heads() const { return m_root / "heads.txt"; }
     std::filesystem::path result() const { return m_root / "result.json"; }
+    std::filesystem::path up() const { return m_root / "up"; }
+    std::filesystem::path found_world(RobotId id) const { return up() / node(id); }
     std::filesystem::path logs() const { return m_root / "logs"; }
     std::filesystem::path pids() const { return m_root / "pids"; }
 
@@ -67,9 +71,9 @@ public:
     /// may replace, and nothing else.
     std::vector<std::filesystem::path> written() const
     {
-        std::vector<std::filesystem::path> out{config(),        run_id(), keys(),     genesis(), events(),
-                                               chain(),         trace(),  fire_log(), arena(),   security(),
-                                               world_summary(), heads(),  result(),   logs(),    pids()};
+        std::vector<std::filesystem::path> out{config(), run_id(),   keys(),  genesis(),  events(),        chain(),
+                                               trace(),  fire_log(), arena(), security(), world_summary(), heads(),
+                                               result(), up(),       logs(),  pids()};
         for (const char* picture : {"picture.html", "frames", "timeline.png"})
             out.push_back(m_root / picture);
         return out;

@@ -92,8 +92,8 @@ Target target_of(const CommandLine& args)
 swarm::dds::ParticipantOptions monitor_options(const Target& t,
                                                eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr)
 {
-    // A participant id above every robot's (robot k is k + 1), so that the swarm's probes find it.
-    swarm::dds::ParticipantOptions o{t.scope, "swarm-monitor", t.robots + 3, t.robots + 8, t.robots + 2};
+    const swarm::dds::ParticipantIds ids(t.robots);
+    swarm::dds::ParticipantOptions o{t.scope, "swarm-monitor", ids.monitor(), ids.probed(), ids.with_a_tool()};
     o.listener = listener;
     o.identity = swarm::dds::monitor_identity;
     o.discovery = swarm::dds::ParticipantOptions::Discovery::observer; // list and echo see every endpoint

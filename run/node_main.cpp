@@ -17,6 +17,7 @@
 #include "node/dds/node_adapter.hpp"
 #include "run/identity.hpp"
 #include "run/layout.hpp"
+#include "run/robots.hpp"
 #include "run/run_config.hpp"
 
 #include <algorithm>
@@ -118,6 +119,7 @@ int main(int argc, char** argv)
         const auto scope = swarm::run::run_scope(config, dir, args);
         std::filesystem::create_directories(dir.events());
         std::filesystem::create_directories(dir.chain());
+        std::filesystem::create_directories(dir.up());
 
         swarm::dds::install_stop_handlers();
         // Declared before the robots, so that it outlives their endpoints: an adapter's readers
@@ -128,9 +130,9 @@ int main(int argc, char** argv)
         std::vector<std::optional<swarm::node::Restart>> restarts;
         for (std::size_t i = 0; i < ids.size(); ++i) {
             const auto id = ids[i];
-            robots.push_back({std::make_unique<swarm::robot::RobotNode>(config, genesis, id, std::move(keys[i])), {}});
-            files.push_back(
-                {dir.event_log(id).string(), dir.stats(id).string(), dir.block_store(id).string(), scope.id});
+            robots.push_back({swarm::run::make_robot(config, genesis, id, std::move(keys[i])), {}});
+            files.push_back({dir.event_log(id).string(), dir.stats(id).string(), dir.block_store(id).string(), scope.id,
+                             dir.found_world(id).string()});
             restarts.emplace_back();
             // An empty log is a start that never got going (exit 4 at start-up), not a restart.
             std::error_code ec;

@@ -24,6 +24,7 @@ constexpr const char* usage =
     "usage: swarm-world [--config FILE] [--set key=value ...] --run-dir DIR [--links FILE]\n"
     "                   [--interface ADDR [--peers A,B,...]] [--start-when FILE]\n"
     "       swarm-world [--config FILE] [--set key=value ...] --write-config FILE [--links FILE]\n"
+    "       swarm-world [--config FILE] [--set key=value ...] --print KEY\n"
     "  the world of the run in DIR, with the run's DIR/config.yaml (a --config or --set that contradicts\n"
     "  it is refused), on domain dds.domain (auto: the one DIR/run-id names); --interface and --peers\n"
     "  spread a swarm over hosts: this host's IPv4 address and every host's (UDP only; under\n"
@@ -31,7 +32,8 @@ constexpr const char* usage =
     "  --start-when: the first tick waits, once every node is up, until FILE exists (swarm-monitor\n"
     "  record --matched-file: a recording from tick 0);\n"
     "  or validate --config (default: the shipped config/default.yaml), --set and --links, write the\n"
-    "  effective config and exit. Exit: 0 done, 1 error (also: not every node came up, or FILE did\n"
+    "  effective config and exit; or print the effective value of KEY (e.g. swarm.robots) and exit.\n"
+    "  Exit: 0 done, 1 error (also: not every node came up, or FILE did\n"
     "  not appear, within clock.startup_timeout), 2 usage error.\n";
 
 } // namespace
@@ -40,7 +42,21 @@ int main(int argc, char** argv)
 {
     return swarm::run_tool("swarm-world", usage, [&] {
         const auto args = swarm::parse_command_line(
-            argc, argv, {"--run-dir", "--write-config", "--links", "--interface", "--peers", "--start-when"});
+            argc, argv,
+            {"--run-dir", "--write-config", "--print", "--links", "--interface", "--peers", "--start-when"});
+        if (args.options.contains("--print")) {
+            // launch/swarm.sh asks for a run's values so, rather than reading YAML itself.
+            for (const char* other :
+                 {"--run-dir", "--write-config", "--links", "--interface", "--peers", "--start-when"})
+                if (args.options.contains(other))
+                    throw swarm::UsageError(std::string("--print takes only --config and --set, not ") + other);
+            const std::string key = args.option("--print");
+            const auto value = swarm::config_value(args.load(), key);
+            if (!value)
+                throw swarm::UsageError("--print: '" + key + "' is no key of the config (e.g. swarm.robots)");
+            std::printf("%s\n", value->c_str());
+            return 0;
+        }
         const bool write_only = args.options.contains("--write-config");
         // A live world writes into its run directory only: never into the CWD by default.
         if (!write_only)

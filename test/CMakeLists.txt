@@ -18,3 +18,7 @@ set_tests_properties(format PROPERTIES LABELS unit)
 add_test(NAME golden.SwarmSimWritesTheGoldenBytesOfEveryGoldenRun
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(golden.SwarmSimWritesTheGoldenBytesOfEveryGoldenRun PROPERTIES LABELS unit TIMEOUT 300)
+
+# Every document the tree cites is in the tree (the design is docs/design.md).
+add_test(NAME doc_links COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(doc_links PROPERTIES LABELS unit)

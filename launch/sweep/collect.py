@@ -38,8 +38,13 @@ from __future__ import annotations
 import csv
 import json
 import os
+import sys
 
 import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import experiment  # noqa: E402
+import plan  # noqa: E402
 
 MILESTONES = ("t_a1", "t_a2", "t_a3", "t_s1", "t_s2", "t_s3", "trigger")
 TIMES = ("a_glbs_time", "navigation_time", "dissemination_time", "s_glbs_time")
@@ -108,8 +113,6 @@ def tick_of(run_dir: str) -> float:
 def load_sweep(out: str):
     """(spec, rows) of sweep directory `out` from its sweep-spec.json and finished runs, for
     redrawing or re-reporting without running anything."""
-    import experiment
-    import sweep
     with open(os.path.join(out, "sweep-spec.json"), encoding="utf-8") as f:
         j = json.load(f)
     spec = experiment.Spec(name=j["name"], experiment_path=j["experiment"], base=j["base"],
@@ -118,7 +121,7 @@ def load_sweep(out: str):
                            duration=j["duration"], stop_after_ready=j["stop_after_ready"],
                            stop_margin=j["stop_margin"], overrides=[tuple(o) for o in j["overrides"]])
     n = len(spec.delay_values())
-    runs = [r for r in sweep.plan(spec) if sweep.finished(os.path.join(out, "runs", r.name), n)]
+    runs = [r for r in plan.plan(spec) if plan.finished(os.path.join(out, "runs", r.name), n)]
     return spec, read_rows(out, runs)[0]
 
 

@@ -140,7 +140,7 @@ def draw(out: str, spec, rows) -> None:
 
 
 if __name__ == "__main__":
-    import collect
+    import collect  # only to redraw a sweep by hand: collect does not import figures
     d = sys.argv[1]
     spec, rows = collect.load_sweep(d)
     draw(d, spec, rows)

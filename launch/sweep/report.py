@@ -16,6 +16,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import analysis  # noqa: E402
 import collect  # noqa: E402
+import plan  # noqa: E402
 from experiment import label  # noqa: E402
 
 REPORT_DELAYS = (2.0, 5.0, 10.0, 20.0, 30.0)
@@ -332,9 +333,8 @@ def write(out: str, spec, rows) -> None:
 
 
 def _names(spec, rows):
-    import sweep
     by = {(r["arena"], r["density"], r["rep"]) for r in rows}
-    return [r.name for r in sweep.plan(spec) if (r.area, r.density, r.rep) in by]
+    return [r.name for r in plan.plan(spec) if (r.area, r.density, r.rep) in by]
 
 
 if __name__ == "__main__":

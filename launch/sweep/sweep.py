@@ -21,11 +21,14 @@ import sys
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import collect  # noqa: E402
 import experiment  # noqa: E402
-from experiment import ExperimentError, label  # noqa: E402
+import figures  # noqa: E402
+import report  # noqa: E402
+from experiment import ExperimentError  # noqa: E402
+from plan import Run, finished, plan  # noqa: E402
 
 USAGE = """usage: launch/sweep.sh [EXPERIMENT.yaml] [--arena A,...] [--density D,...] [--reps R]
                       [--set key=value ...] [--jobs J] [--keep-trace] --out DIR
@@ -36,69 +39,8 @@ USAGE = """usage: launch/sweep.sh [EXPERIMENT.yaml] [--arena A,...] [--density D
   --keep-trace     keep each run's trace.tsv (deleted by default: ~10 MB a run, unused by metrics)
   --out DIR        the sweep directory; rerun with the same DIR to resume"""
 
-RESULT_KEYS = ("seed", "robots", "imposed_delay", "milestones", "a_glbs_time", "navigation_time",
-               "dissemination_time", "s_glbs_time", "success", "failure", "per_robot", "by_delay")
-
-
 class UsageError(Exception):
     pass
-
-
-@dataclass
-class Run:
-    area: float
-    density: float
-    rep: int
-    seed: int
-    robots: int
-    duration: float | None   # None: a clock.duration override decides
-
-    @property
-    def name(self) -> str:
-        return f"a{label(self.area)}-d{label(self.density)}-r{self.rep:02d}".replace(".", "p")
-
-    def overrides(self, spec) -> list[tuple[str, str]]:
-        out = [("seed", str(self.seed)), ("arena.area", repr(self.area)), ("swarm.density", repr(self.density))]
-        if self.duration is not None:
-            out.append(("clock.duration", repr(self.duration)))
-        return out + list(spec.overrides)
-
-
-def robots_of(area: float, density: float) -> int:
-    # config/loader: N = round(area × density) (C++ llround: halves away from zero)
-    x = area * density
-    return int(x + 0.5)
-
-
-def plan(spec) -> list[Run]:
-    runs = []
-    for a in spec.arenas:
-        for d in spec.densities:
-            for r in range(spec.repetitions):
-                runs.append(Run(a, d, r, experiment.seed_of(spec.seed, a, d, r), robots_of(a, d),
-                                spec.duration.get(label(a))))
-    return runs
-
-
-def load_result(path: str, n_delays: int):
-    """The run's result.json when it is complete (parses, has every key and every Δt), else None."""
-    try:
-        with open(path, encoding="utf-8") as f:
-            result = json.load(f)
-    except (OSError, ValueError):
-        return None
-    if not isinstance(result, dict) or any(k not in result for k in RESULT_KEYS):
-        return None
-    # A trigger other than the paper's has no Δt to replay (docs/metrics.md): no by_delay.
-    expected = n_delays if result.get("trigger", "paper") == "paper" else 0
-    if not isinstance(result["by_delay"], list) or len(result["by_delay"]) != expected:
-        return None
-    return result
-
-
-def finished(run_dir: str, n_delays: int) -> bool:
-    return os.path.exists(os.path.join(run_dir, "sweep-run.json")) and \
-        load_result(os.path.join(run_dir, "result.json"), n_delays) is not None
 
 
 class Progress:
@@ -418,15 +360,12 @@ def main(argv) -> int:
 
 def finish(out: str, spec, runs, n_delays: int, errors: list[str]) -> int:
     """runs.csv, the figures and the report from the finished runs."""
-    import collect
     rows = collect.write_runs_csv(out, spec, [r for r in runs if finished(os.path.join(out, "runs", r.name), n_delays)])
     if any(r["trigger_kind"] != "paper" for r in rows):
         # Figure 4 and the report are about Δt; launch/sweep/triggers.py compares triggers.
         sys.stderr.write(f"sweep: wrote {out}/runs.csv ({len(rows)} runs); no Δt figures for another trigger "
                          "than the paper's (launch/sweep/triggers.py compares triggers)\n")
     else:
-        import figures
-        import report
         figures.draw(out, spec, rows)
         report.write(out, spec, rows)
         sys.stderr.write(f"sweep: wrote {out}/runs.csv ({len(rows)} runs), fig3.png/.svg, fig4.png/.svg, report.md\n")

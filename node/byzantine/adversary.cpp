@@ -184,4 +184,14 @@ void Adversary::countdown(sync::Countdown& say, Deeds& deeds) const
     deeds.emplace_back("false_countdown", 1);
 }
 
+robot::FaultyMinds faulty_minds(const ScenarioConfig& config, const chain::Genesis& genesis, RobotId id,
+                                const chain::KeyPair& key)
+{
+    robot::FaultyMinds minds;
+    for (const auto& b : config.byzantine)
+        if (b.robot == static_cast<int>(id))
+            minds.push_back(std::make_unique<Adversary>(b.kind, genesis, key));
+    return minds;
+}
+
 } // namespace swarm::byzantine

@@ -1,6 +1,7 @@
 #pragma once
 // A Byzantine robot's faulty mind (issue 13), pure: the robot runs its honest chain node and
-// controller, and the adversary then rewrites what the node sends and adds lies of its own.
+// controller, and the adversary, a robot::FaultyMind given to it where it is built, then
+// rewrites what the node sends and adds lies of its own.
 // Chain-level kinds, by what an honest neighbour sees:
 //   forged_seal  every block it sealed goes out claiming the in-turn sealer, heavier (difficulty
 //                2), but signed with its own key: a seal that does not verify.
@@ -29,8 +30,7 @@
 #include "config/scenario.hpp"
 #include "node/chain/genesis.hpp"
 #include "node/chain/keys.hpp"
-#include "node/controller/glbs_view.hpp"
-#include "node/sync/sync_node.hpp"
+#include "node/robot/faulty_mind.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -40,32 +40,25 @@
 
 namespace swarm::byzantine {
 
-/// What the adversary did in one tick, by name, for the event log ("forged": 2, ...).
-using Deeds = std::vector<std::pair<std::string, std::uint64_t>>;
+using robot::Deeds;
 
-class Adversary {
+class Adversary final : public robot::FaultyMind {
 public:
     Adversary(ByzantineKind kind, chain::Genesis genesis, chain::KeyPair key);
 
     ByzantineKind kind() const { return m_kind; }
 
-    /// Before the node's step: what the adversary submits through it (spam, a false report).
-    /// Returns the lies the controller could have told (a report, an arrival), which the robot
-    /// logs as its requests, as it logs the controller's: the metrics read them.
     std::vector<chain::Call> before_step(sync::SyncNode& node, const SensorReadings& sensors, chain::TimestampMs now,
-                                         Deeds& deeds);
-    /// What the robot's own controller is told of the GLBS: a false arriver's body stays away
-    /// (without it, its honest controller went to the fire anyway and shot there, and the lie
-    /// only moved it up the arrival order).
-    void mislead(controller::GlbsView& view) const;
-    /// What the robot's trigger says to its neighbours, before the node signs it.
-    void countdown(sync::Countdown& say, Deeds& deeds) const;
-    /// After the node's step: rewrites its outbox. `neighbours` are the peers of this tick,
-    /// sorted; `report` says which blocks the node sealed. Added messages take sequence numbers
-    /// from a range of their own, above any an honest node reaches.
+                                         Deeds& deeds) override;
+    /// A false arriver's body stays away (without it, its honest controller went to the fire
+    /// anyway and shot there, and the lie only moved it up the arrival order).
+    void mislead(controller::GlbsView& view) const override;
+    void countdown(sync::Countdown& say, Deeds& deeds) const override;
+    /// Added messages take sequence numbers from a range of their own, above any an honest node
+    /// reaches.
     void after_step(const sync::SyncNode& node, Tick tick, chain::TimestampMs now,
                     const std::vector<RobotId>& neighbours, const sync::StepReport& report,
-                    std::vector<sync::ChainMessage>& outbox, Deeds& deeds);
+                    std::vector<sync::ChainMessage>& outbox, Deeds& deeds) override;
 
 private:
     sync::ChainMessage extra(const sync::SyncNode& node, RobotId to, Tick tick, sync::Payload payload);
@@ -79,5 +72,10 @@ private:
     bool m_lied = false;           ///< false_fire: the report went out
     std::optional<Tick> m_claimed; ///< false_arrival: the tick of its last claim
 };
+
+/// Robot `id`'s faulty minds, one per kind the config's `byzantine` gives it; none for an honest
+/// robot.
+robot::FaultyMinds faulty_minds(const ScenarioConfig& config, const chain::Genesis& genesis, RobotId id,
+                                const chain::KeyPair& key);
 
 } // namespace swarm::byzantine

@@ -59,6 +59,19 @@ Hash seal_hash(const BlockHeader& header);
 /// The block's identity: a tagged hash of the header's encoding and the seal. It commits to the
 /// seal, as geth's header hash does, so two seals of one header are two blocks.
 Hash block_hash(const Block& block);
+/// A block seen with its block_hash(), computed once where the block was sealed or came off the
+/// wire and carried from there into the tree. Made only by hashing, so the hash is the block's;
+/// it refers to a block that outlives it.
+class HashedBlock {
+public:
+    explicit HashedBlock(const Block& block) : m_block(&block), m_hash(block_hash(block)) {}
+    const Block& block() const { return *m_block; }
+    const Hash& hash() const { return m_hash; }
+
+private:
+    const Block* m_block;
+    Hash m_hash;
+};
 /// A tagged hash of the concatenated tx_hash() of `transactions`, in block order.
 Hash tx_root(const std::vector<Transaction>& transactions);
 

@@ -1,5 +1,7 @@
 #include "node/chain/block_tree.hpp"
 
+#include "node/chain/fork_choice.hpp"
+
 #include <algorithm>
 #include <set>
 
@@ -87,9 +89,8 @@ std::vector<Address> BlockTree::recent_sealers(const Hash& hash) const
     return out;
 }
 
-AddResult BlockTree::add(const Block& block, TimestampMs now)
+AddResult BlockTree::add(const Hash& hash, const Block& block, TimestampMs now)
 {
-    const Hash hash = block_hash(block);
     if (contains(hash) || holds(hash))
         return {AddStatus::duplicate, std::nullopt, std::nullopt};
     // Our genesis is built, never received: any other block 0 follows other rules.
@@ -125,9 +126,9 @@ std::vector<AddResult> BlockTree::on_time(TimestampMs now)
     std::sort(due.begin(), due.end());
     std::vector<AddResult> results;
     for (const auto& [stamp, hash] : due) {
-        Block block = std::move(m_future.at(hash).block);
+        const Block block = std::move(m_future.at(hash).block);
         m_future.erase(hash);
-        results.push_back(add(block, now));
+        results.push_back(add(hash, block, now)); // held by its hash: no need to hash it again
     }
     return results;
 }
@@ -185,16 +186,11 @@ void BlockTree::hold(std::map<Hash, Held>& pool, std::size_t limit, const Hash& 
 
 bool BlockTree::better_than_head(const Hash& hash) const
 {
-    // Fork choice: highest total difficulty; then the lower height (more blocks in
-    // turn); then the lower hash, a deterministic stand-in for geth's coin flip.
     const Entry& e = entry(hash);
     const Hash& head = head_hash();
     const Entry& h = entry(head);
-    if (e.total_difficulty != h.total_difficulty)
-        return e.total_difficulty > h.total_difficulty;
-    if (e.number != h.number)
-        return e.number < h.number;
-    return hash < head;
+    return better_head(HeadRank<Hash>{e.total_difficulty, e.number, hash},
+                       HeadRank<Hash>{h.total_difficulty, h.number, head});
 }
 
 void BlockTree::set_head(const Hash& hash)

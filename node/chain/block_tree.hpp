@@ -67,7 +67,12 @@ public:
 
     /// Adds a received or sealed block at local sim time `now`. Connects any held orphans that
     /// were waiting for it.
-    [[nodiscard]] AddResult add(const Block& block, TimestampMs now);
+    [[nodiscard]] AddResult add(const HashedBlock& block, TimestampMs now)
+    {
+        return add(block.hash(), block.block(), now);
+    }
+    /// The same for a block not hashed yet (a store's restore, tests).
+    [[nodiscard]] AddResult add(const Block& block, TimestampMs now) { return add(HashedBlock(block), now); }
     /// The clock moved: adds the held future blocks it has reached, oldest stamp first.
     std::vector<AddResult> on_time(TimestampMs now);
 
@@ -113,6 +118,7 @@ private:
     };
 
     const Entry& entry(const Hash& hash) const { return m_entries.at(hash); }
+    AddResult add(const Hash& hash, const Block& block, TimestampMs now);
     std::optional<Rejection> connect(const Hash& hash, const Block& block);
     void connect_orphans_of(const Hash& parent);
     void hold(std::map<Hash, Held>& pool, std::size_t limit, const Hash& hash, const Block& block);

@@ -2,6 +2,7 @@
 
 #include "SwarmPubSubTypes.h"
 #include "common/line_file.hpp"
+#include "common/whole_file.hpp"
 #include "msgs/convert.hpp"
 #include "msgs/participant.hpp"
 #include "msgs/process.hpp"
@@ -164,6 +165,20 @@ struct NodeAdapter::Impl {
         return NodeExit::declared_dead;
     }
 
+    /// Says, by creating files.found_world, that the world's clock and this robot's sensors have
+    /// matched. A launcher waits on the file, so a write that fails ends the whole process at once
+    /// (in a packed one, the other robots' threads would keep it alive until the start-up
+    /// timeout).
+    void say_found_world() const
+    {
+        try {
+            write_whole_file(files.found_world, "", "found-world marker");
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "%s: %s\n", who.c_str(), e.what());
+            dds::end_process(1);
+        }
+    }
+
     /// Announces readiness once the clock, the own sensors and every robot's chain endpoints
     /// have matched; the world starts tick 0 only when every robot is ready. False when the
     /// clock or the sensors did not within clock.startup_timeout (wall s).
@@ -172,7 +187,7 @@ struct NodeAdapter::Impl {
         const auto& stop = dds::stop_requested();
         const auto since = dds::WallClock::now();
         // Each start-up stage is said as it is reached, so that a start stuck at scale says where.
-        bool clock = false, sensors = false, chain = false;
+        bool clock = false, sensors = false, chain = false, said_found = files.found_world.empty();
         const auto stage = [&](bool& reached, bool now, const char* what) {
             if (reached || !now)
                 return;
@@ -195,6 +210,10 @@ struct NodeAdapter::Impl {
         while (!stop && !(clock && sensors && chain)) {
             stage(clock, tick_reader.matched() > 0, "matched the world's clock");
             stage(sensors, sensors_reader.matched() > 0, "matched its sensors");
+            if (clock && sensors && !said_found) {
+                say_found_world();
+                said_found = true;
+            }
             stage(chain, chain_matched(), "matched every robot's chain endpoints");
             if (clock && sensors && !chain && dds::seconds_since(since) >= config.clock.startup_timeout / 2) {
                 // Seen once in 168 robots packed 42 a process: one inbox short for minutes. The
@@ -417,30 +436,20 @@ NodeAdapter::NodeAdapter(const ScenarioConfig& config, dds::Participant& partici
 
 NodeAdapter::~NodeAdapter() = default;
 
-namespace {
-
-/// A restarted node's DDS participant id: one its killed process did not hold. Fast DDS 2.9's
-/// shared-memory transport names a participant's ports after its id, and a participant that takes
-/// over the ports of a killed one recreates them while its peers may go on writing into the old
-/// ones (eProsima/Fast-DDS#4728, fixed after 2.9): on its old id, a restarted node got no sample
-/// from the world in 5 of 32 starts (docs/decisions.md). This id lies above the ids every
-/// participant probes (0 .. robots + 8): the restarted node probes them, and they learn of it
-/// from its announcements.
-int restarted_participant_id(const ScenarioConfig& config, RobotId first)
-{
-    return config.swarm.robots + 9 + static_cast<int>(first);
-}
-
-} // namespace
-
 std::unique_ptr<dds::Participant> container_participant(const ScenarioConfig& config, const dds::RunScope& run,
                                                         RobotId first, RobotId last, bool restarted)
 {
     std::string name = "swarm-node-" + std::to_string(first);
     if (last != first)
         name += "-" + std::to_string(last);
-    const int participant_id = restarted ? restarted_participant_id(config, first) : static_cast<int>(first) + 1;
-    dds::ParticipantOptions options{run, name, participant_id, config.swarm.robots + 8, config.swarm.robots + 1};
+    // A restarted node takes an id its killed process did not hold. Fast DDS 2.9's shared-memory
+    // transport names a participant's ports after its id, and a participant that takes over the
+    // ports of a killed one recreates them while its peers may go on writing into the old ones
+    // (eProsima/Fast-DDS#4728, fixed after 2.9): on its old id, a restarted node got no sample
+    // from the world in 5 of 32 starts (docs/decisions.md).
+    const dds::ParticipantIds ids(config.swarm.robots);
+    const int participant_id = restarted ? ids.restarted_node(first) : ids.node(first);
+    dds::ParticipantOptions options{run, name, participant_id, ids.probed(), ids.run_participants()};
     options.hosted_robots = static_cast<int>(last - first) + 1;
     // A participant presents one certificate, and the permissions of one robot: under DDS
     // Security a process holds one robot, or its permissions would let it write for several.

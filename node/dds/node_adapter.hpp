@@ -23,6 +23,9 @@ struct NodeFiles {
     std::string stats;       ///< its traffic figures
     std::string block_store; ///< every block its tree accepted (node/chain_files/block_store.hpp)
     std::string run_id;      ///< the run's id, which the block store is stamped with
+    /// Created once the node has matched the world's clock and its sensors: what a launcher that
+    /// starts nodes in waves waits on. Empty: none.
+    std::string found_world;
 };
 
 /// A node that finds its robot's files from an earlier process of the run (issue 10), whose

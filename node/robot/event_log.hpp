@@ -5,11 +5,16 @@
 #include "node/sync/sync_node.hpp"
 #include "node/trigger/trigger.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace swarm::robot {
+
+/// What a faulty mind did in one tick, by name, for the event log ("forged": 2, ...).
+using Deeds = std::vector<std::pair<std::string, std::uint64_t>>;
 
 /// What the robot (rather than its chain node) did in a tick.
 struct RobotEvents {
@@ -35,8 +40,8 @@ struct RobotEvents {
     net::DeliveryReport network;        ///< incoming messages the network lost
     /// The local trigger's countdowns of the tick it would not take, by why (issue 23).
     trigger::Refused countdowns_refused;
-    /// A Byzantine robot's deeds of the tick, by name (node/byzantine/adversary.hpp).
-    std::vector<std::pair<std::string, std::uint64_t>> byzantine;
+    /// A Byzantine robot's deeds of the tick (node/robot/faulty_mind.hpp).
+    Deeds byzantine;
     bool empty() const
     {
         return network.empty() && requests.empty() && glbs.empty() && glbs_lost.empty() && !switch_block &&

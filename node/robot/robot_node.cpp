@@ -39,7 +39,8 @@ trigger::Params trigger_params(const ScenarioConfig& config, const chain::Genesi
 
 } // namespace
 
-RobotNode::RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis, RobotId id, chain::KeyPair key)
+RobotNode::RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis, RobotId id, chain::KeyPair key,
+                     FaultyMinds minds)
     : m_id(id), m_tick_ms(static_cast<chain::TimestampMs>(std::llround(config.clock.tick * 1000.0))),
       m_tick_s(config.clock.tick), m_clock(LocalClock::of(config.clock, config.seed, id)), m_controller(config, id),
       m_network(config.clock.mode == ClockMode::lockstep
@@ -48,11 +49,9 @@ RobotNode::RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis
                     : std::nullopt),
       m_chain(genesis, id, static_cast<std::size_t>(config.swarm.robots), key,
               Rng(config.seed, rng_stream::sealer_base + id), sync_params(config)),
-      m_trigger(trigger_params(config, genesis), m_chain.address()), m_witnesses(genesis.contract.witnesses)
+      m_trigger(trigger_params(config, genesis), m_chain.address()), m_minds(std::move(minds)),
+      m_witnesses(genesis.contract.witnesses)
 {
-    for (const auto& b : config.byzantine)
-        if (b.robot == static_cast<int>(id))
-            m_adversaries.emplace_back(b.kind, genesis, key);
 }
 
 std::optional<sync::RestoreFailure> RobotNode::restore(const std::vector<chain::Block>& blocks)
@@ -241,18 +240,18 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     const chain::TimestampMs now = m_clock ? m_clock->ms(world_s) : world_ms;
     sync::StepReport report;
     RobotStep out;
-    for (auto& adversary : m_adversaries)
-        for (const auto& lie : adversary.before_step(m_chain, sensors, now, events.byzantine))
+    for (auto& mind : m_minds)
+        for (const auto& lie : mind->before_step(m_chain, sensors, now, events.byzantine))
             note_request(lie, events);
     if (m_witnesses > 1)
         m_chain.see(sightings(sensors));
     out.outbox = m_chain.step(sensors.tick, now, neighbours, std::move(inbox), report);
-    for (auto& adversary : m_adversaries)
-        adversary.after_step(m_chain, sensors.tick, now, neighbours, report, out.outbox, events.byzantine);
+    for (auto& mind : m_minds)
+        mind->after_step(m_chain, sensors.tick, now, neighbours, report, out.outbox, events.byzantine);
     auto shot = m_trigger.step(m_chain.tree(), m_clock ? m_clock->seconds(world_s) : world_s, m_chain.countdowns());
     if (shot.say) {
-        for (auto& adversary : m_adversaries)
-            adversary.countdown(*shot.say, events.byzantine);
+        for (auto& mind : m_minds)
+            mind->countdown(*shot.say, events.byzantine);
         for (auto& m : m_chain.tell_neighbours(*shot.say))
             out.outbox.push_back(std::move(m));
     }
@@ -264,10 +263,10 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
         hold_roles(view, held->state, m_chain.address());
     view.triggered = shot.shoot;
     mark_pending(view, m_chain.pool().pending(m_chain.address()));
-    controller::GlbsView mind = view;
-    for (const auto& adversary : m_adversaries)
-        adversary.mislead(mind);
-    auto decision = m_controller.step(sensors, mind);
+    controller::GlbsView told = view;
+    for (const auto& mind : m_minds)
+        mind->mislead(told);
+    auto decision = m_controller.step(sensors, told);
     if (view.arrived || view.sync_ready)
         m_arrival_wanted.reset(); // an arrival now would revert
     send_attested_arrival(now, events);

@@ -4,10 +4,10 @@
 // why their event logs can be byte-identical.
 #include "common/robot_io.hpp"
 #include "config/scenario.hpp"
-#include "node/byzantine/adversary.hpp"
 #include "node/controller/controller.hpp"
 #include "node/net/delivery.hpp"
 #include "node/robot/event_log.hpp"
+#include "node/robot/faulty_mind.hpp"
 #include "node/robot/local_clock.hpp"
 #include "node/sync/sync_node.hpp"
 #include "node/trigger/trigger.hpp"
@@ -34,7 +34,10 @@ void mark_pending(controller::GlbsView& view, const std::vector<chain::Transacti
 
 class RobotNode {
 public:
-    RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis, RobotId id, chain::KeyPair key);
+    /// `minds`: a Byzantine robot's faulty minds, none for an honest one: run::make_robot gives
+    /// each robot those of the config's `byzantine`.
+    RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis, RobotId id, chain::KeyPair key,
+              FaultyMinds minds);
 
     /// Tick `sensors.tick`: the chain messages the transport brought since the last tick (sent
     /// during the previous one) go through the network model; what it delivers now goes to the
@@ -75,8 +78,8 @@ private:
     sync::SyncNode m_chain;
     /// When this robot, an extinguisher, shoots (the genesis's trigger).
     trigger::Trigger m_trigger;
-    /// The faulty mind of a Byzantine robot (config `byzantine`), one per kind; empty: honest.
-    std::vector<byzantine::Adversary> m_adversaries;
+    /// The faulty minds of a Byzantine robot (config `byzantine`), one per kind; empty: honest.
+    FaultyMinds m_minds;
     /// glbs.witnesses (the genesis's): above 1, an arrival goes out only with witnesses − 1
     /// neighbours' attestations, and this robot attests what its own sensor sees.
     std::uint32_t m_witnesses;

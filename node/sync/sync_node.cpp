@@ -1,5 +1,6 @@
 #include "node/sync/sync_node.hpp"
 
+#include "node/chain/fork_choice.hpp"
 #include "node/chain/transaction.hpp"
 
 #include <algorithm>
@@ -343,9 +344,9 @@ void SyncNode::on_status(RobotId from, const Status& status)
 
 void SyncNode::on_new_block(RobotId from, const Block& block, StepReport& report)
 {
-    const Hash hash = chain::block_hash(block);
-    m_peers[from].known.insert(hash);
-    on_add(m_tree.add(block, m_now), hash, block, from, Origin::relay, report);
+    const chain::HashedBlock hashed(block);
+    m_peers[from].known.insert(hashed.hash());
+    on_add(m_tree.add(hashed, m_now), hashed.hash(), block, from, Origin::relay, report);
 }
 
 void SyncNode::on_new_transaction(RobotId from, const Transaction& tx, StepReport& report)
@@ -400,18 +401,19 @@ void SyncNode::on_blocks(RobotId from, const Blocks& answer, StepReport& report)
         return;
     }
     peer.requested_at.reset();
+    std::optional<Hash> last;
     for (const Block& block : answer.blocks) {
-        const Hash hash = chain::block_hash(block);
-        peer.known.insert(hash);
-        on_add(m_tree.add(block, m_now), hash, block, from, Origin::catch_up, report);
+        const chain::HashedBlock hashed(block);
+        peer.known.insert(hashed.hash());
+        on_add(m_tree.add(hashed, m_now), hashed.hash(), block, from, Origin::catch_up, report);
+        last = hashed.hash();
     }
     // An empty answer means the peer has nothing after our locator: wait for its next beacon.
     if (answer.blocks.empty() || !peer.status || !ahead_of_us(*peer.status) || m_tree.contains(peer.status->head))
         return;
     // Resume after the last block of this batch: on a fork our own canonical locator would name
     // the same fork point again and bring back the same batch.
-    const Hash last = chain::block_hash(answer.blocks.back());
-    request_blocks(from, m_tree.contains(last) ? std::optional<Hash>(last) : std::nullopt);
+    request_blocks(from, m_tree.contains(*last) ? last : std::nullopt);
 }
 
 void SyncNode::on_add(const chain::AddResult& result, const Hash& hash, const Block& block, RobotId sender,
@@ -501,14 +503,14 @@ void SyncNode::seal_if_due(StepReport& report)
     const Block block =
         chain::build_block(m_genesis, head.header, m_tree.head_hash(), m_tree.head_state(),
                            m_pool.executable(m_tree.head_state(), chain::max_block_transactions), m_now, m_key);
-    const Hash hash = chain::block_hash(block);
-    const auto result = m_tree.add(block, m_now);
+    const chain::HashedBlock hashed(block);
+    const auto result = m_tree.add(hashed, m_now);
     if (result.status != chain::AddStatus::accepted)
         return;
-    report.sealed.push_back(hash);
+    report.sealed.push_back(hashed.hash());
     if (result.head_change)
         on_head_change(*result.head_change, report);
-    relay_block(hash, block);
+    relay_block(hashed.hash(), block);
 }
 
 void SyncNode::greet_and_beacon(Tick tick)
@@ -539,14 +541,8 @@ void SyncNode::greet_and_beacon(Tick tick)
 
 bool SyncNode::ahead_of_us(const Status& status) const
 {
-    // The tree's fork choice (node/chain/block_tree.cpp): higher total difficulty, then lower height, then
-    // lower hash.
-    const auto td = m_tree.total_difficulty();
-    if (status.total_difficulty != td)
-        return status.total_difficulty > td;
-    if (status.height != m_tree.height())
-        return status.height < m_tree.height();
-    return status.head < m_tree.head_hash();
+    return chain::better_head(chain::HeadRank<Hash>{status.total_difficulty, status.height, status.head},
+                              chain::HeadRank<Hash>{m_tree.total_difficulty(), m_tree.height(), m_tree.head_hash()});
 }
 
 std::vector<Hash> SyncNode::locator(const std::optional<Hash>& resume) const

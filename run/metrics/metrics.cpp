@@ -1,5 +1,6 @@
 #include "run/metrics/metrics.hpp"
 
+#include "node/chain/fork_choice.hpp"
 #include "node/robot/local_clock.hpp"
 #include "node/trigger/trigger.hpp"
 
@@ -285,13 +286,8 @@ std::vector<double> default_delays() { return delay_range(2.0, 30.0, 0.1); }
 
 bool better_head(const FinalHead& a, const FinalHead& b)
 {
-    // Fork choice, as node/chain/block_tree.cpp: equal-length lowercase hex compares
-    // as the bytes do.
-    if (a.td != b.td)
-        return a.td > b.td;
-    if (a.height != b.height)
-        return a.height < b.height;
-    return a.head < b.head;
+    using Rank = chain::HeadRank<std::string>;
+    return chain::better_head(Rank{a.td, a.height, a.head}, Rank{b.td, b.height, b.head});
 }
 
 RunMetrics compute_metrics(const RunInput& in)

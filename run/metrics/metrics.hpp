@@ -232,8 +232,7 @@ struct RunMetrics {
 /// Every metric of one run; throws InconsistentRun (docs/metrics.md "Errors").
 [[nodiscard]] RunMetrics compute_metrics(const RunInput& input);
 
-/// True iff `a` beats `b` by the chain's fork choice (node/chain/block_tree.cpp): the higher total difficulty,
-/// then the lower height, then the lower hash.
+/// True iff `a` beats `b` by the chain's fork choice (node/chain/fork_choice.hpp).
 [[nodiscard]] bool better_head(const FinalHead& a, const FinalHead& b);
 
 /// Δt = from, from+step, ..., to (inclusive, rounded to 1e-9 s so 2.0:30.0:0.1 gives 281 values).

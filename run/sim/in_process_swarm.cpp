@@ -1,5 +1,7 @@
 #include "run/sim/in_process_swarm.hpp"
 
+#include "run/robots.hpp"
+
 namespace swarm::sim {
 
 InProcessSwarm::InProcessSwarm(const ScenarioConfig& config, const chain::Genesis& genesis,
@@ -9,7 +11,7 @@ InProcessSwarm::InProcessSwarm(const ScenarioConfig& config, const chain::Genesi
     if (links)
         m_world.script_links(std::move(*links));
     for (RobotId id = 0; id < keys.size(); ++id)
-        m_robots.push_back(std::make_unique<robot::RobotNode>(config, genesis, id, std::move(keys[id])));
+        m_robots.push_back(run::make_robot(config, genesis, id, std::move(keys[id])));
 }
 
 void InProcessSwarm::step(const TraceFn& trace, const EventFn& events)

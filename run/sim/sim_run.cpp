@@ -2,6 +2,7 @@
 
 #include "common/line_file.hpp"
 #include "config/loader.hpp"
+#include "node/chain/fork_choice.hpp"
 #include "node/robot/event_log.hpp"
 #include "node/robot/run_chain.hpp"
 #include "run/metrics/heads.hpp"
@@ -21,14 +22,11 @@ namespace swarm::sim {
 
 namespace {
 
-/// Fork choice (node/chain/block_tree.cpp): the highest total difficulty, then the lower height, then the lower hash.
 bool better(const chain::BlockTree& a, const chain::BlockTree& b)
 {
-    if (a.total_difficulty() != b.total_difficulty())
-        return a.total_difficulty() > b.total_difficulty();
-    if (a.height() != b.height())
-        return a.height() < b.height();
-    return a.head_hash() < b.head_hash();
+    using Rank = chain::HeadRank<chain::Hash>;
+    return chain::better_head(Rank{a.total_difficulty(), a.height(), a.head_hash()},
+                              Rank{b.total_difficulty(), b.height(), b.head_hash()});
 }
 
 } // namespace

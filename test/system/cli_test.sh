@@ -197,6 +197,15 @@ expect 1 "clock.startup_timeout: must be in (0, 3600]" "A startup timeout beyond
 expect 2 "swarm-world: --run-dir is required" "swarm-world without arguments starts nothing" -- "$world"
 expect 2 "--write-config takes no --run-dir, --interface, --peers or --start-when" "swarm-world refuses --write-config with a run" -- \
     "$world" --write-config "$tmp/c.yaml" --run-dir "$tmp/w"
+expect 2 "--print takes only --config and --set, not --run-dir" "swarm-world refuses --print with a run" -- \
+    "$world" --print swarm.robots --run-dir "$tmp/w"
+expect 2 "--print: 'swarm.robot' is no key of the config" "swarm-world --print names a key it does not have" -- \
+    "$world" --print swarm.robot
+[ "$("$world" --set arena.area=14 --print swarm.robots 2>/dev/null)" = 42 ] \
+    && pass "swarm-world --print gives the effective value (14 m² at 3 robots/m²: 42)" \
+    || fail "swarm-world --print swarm.robots is not 42 for 14 m²"
+[ "$("$world" --set dds.security=on --print dds.security 2>/dev/null)" = on ] \
+    && pass "swarm-world --print gives a value that is no number" || fail "swarm-world --print dds.security"
 
 # 6. The default config from any directory; a given relative one relative to the CWD.
 expect 0 "" "swarm-world --write-config finds the default config from another directory" -- \

@@ -45,8 +45,9 @@ int inject(int argc, char** argv)
     const auto receiver = static_cast<RobotId>(target);
     const RobotId sender = receiver == 0 ? 1 : 0; // a real robot, linked to the target
 
-    swarm::dds::Participant participant(swarm::dds::ParticipantOptions{run::run_scope(config, dir), "swarm-inject",
-                                                                       robots + 2, robots + 8, robots + 2});
+    const swarm::dds::ParticipantIds ids(robots);
+    swarm::dds::Participant participant(swarm::dds::ParticipantOptions{
+        run::run_scope(config, dir), "swarm-inject", ids.injector(), ids.probed(), ids.with_a_tool()});
     std::atomic<Tick> now{0};
     swarm::dds::Reader<swarm_msgs::ClockTick, swarm_msgs::ClockTickPubSubType> ticks(
         participant, topics::tick, swarm::dds::TopicQos{}, [&](swarm_msgs::ClockTick&& t) { now = t.tick(); });

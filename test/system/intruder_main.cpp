@@ -129,7 +129,8 @@ int intrude(int argc, char** argv)
     sdds::install_stop_handlers();
     auto scope = run::run_scope(config, dir);
     scope.security_dir = args.option("--security-dir", "");
-    sdds::ParticipantOptions options{scope, "swarm-intruder", robots + 4, robots + 8, robots + 2};
+    const sdds::ParticipantIds ids(robots);
+    sdds::ParticipantOptions options{scope, "swarm-intruder", ids.intruder(), ids.probed(), ids.with_a_tool()};
     options.identity = args.option("--identity", "");
     std::vector<std::shared_ptr<void>> listeners; // outlive the participant, which deletes its entities
     sdds::Participant participant(options);

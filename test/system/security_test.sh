@@ -43,7 +43,7 @@ for _ in $(seq 300); do [ -s "$run/security/monitor.permissions.p7s" ] && break;
 # The outsider: the same names and grants, from a CA the swarm does not trust.
 mkdir "$tmp/other"
 cp "$run/config.yaml" "$run/run-id" "$tmp/other/"
-"$src/launch/security.sh" "$tmp/other" 2>/dev/null
+SWARM_BUILD_DIR=$build "$src/launch/security.sh" "$tmp/other" 2>/dev/null
 # The forger: robot 1's real identity, and permissions for everything signed by its own CA.
 forged=$tmp/forged
 mkdir "$forged"

@@ -32,7 +32,8 @@ struct Latest {
 
 dds::ParticipantOptions options(const ScenarioConfig& config, const dds::RunScope& run)
 {
-    dds::ParticipantOptions o{run, "swarm-world", 0, config.swarm.robots + 8, config.swarm.robots + 1};
+    const dds::ParticipantIds ids(config.swarm.robots);
+    dds::ParticipantOptions o{run, "swarm-world", ids.world(), ids.probed(), ids.run_participants()};
     o.hosted_robots = config.swarm.robots; // the world reads and writes every robot's state
     o.identity = dds::world_identity;
     o.discovery = dds::ParticipantOptions::Discovery::server;

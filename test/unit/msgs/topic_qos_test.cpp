@@ -57,25 +57,44 @@ TEST(TopicQos, TheObserversPatternMatchesEveryRobotsPartitionAndOnlyThose)
     EXPECT_EQ(TopicQos::per_robot_state(21).partition, every_robot_partition);
 }
 
+// What Fast DDS is given, not what TopicQos says: a late-matching reader gets a writer's past
+// samples only when both ends are transient-local, and only as many as the writer's history and
+// resource limits hold.
+
 TEST(TopicQos, ChainMessagesAreKeptDeepForAReaderThatMatchesLate)
 {
-    // A neighbour's inbox may match a robot's writer after its first samples to it
-    // (msgs/participant.hpp): transient-local, on both sides, with a history deep enough for
-    // several ticks of messages to every neighbour, where a state topic keeps its last one.
+    // A neighbour's inbox may match a robot's writer after its first samples to it: several
+    // ticks of messages to every neighbour must still be in the writer's history then, and
+    // reliably sent, where a state topic keeps its last sample.
     for (const std::uint32_t k : some_robots) {
-        const auto q = TopicQos::chain_from(k);
-        EXPECT_TRUE(q.transient_local) << k;
-        EXPECT_GE(q.depth, 256) << k;
-        EXPECT_GT(q.depth, TopicQos::robot_state(k).depth) << k;
-        EXPECT_EQ(q.max_instances, 1) << k;
+        SCOPED_TRACE(k);
+        fdds::DataWriterQos writer;
+        apply_writer_qos(writer, TopicQos::chain_from(k));
+        EXPECT_EQ(writer.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+        EXPECT_EQ(writer.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+        EXPECT_EQ(writer.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+        EXPECT_GE(writer.history().depth, 256);
+        EXPECT_GE(writer.resource_limits().max_samples, writer.history().depth) << "the history holds its depth";
+        EXPECT_GE(writer.resource_limits().max_samples_per_instance, writer.history().depth);
+
+        fdds::DataWriterQos state;
+        apply_writer_qos(state, TopicQos::robot_state(k));
+        EXPECT_EQ(state.history().depth, 1);
     }
-    EXPECT_TRUE(TopicQos::chain_inbox().transient_local);
-    EXPECT_EQ(TopicQos::chain_inbox().depth, TopicQos::chain_from(0).depth);
+    fdds::DataReaderQos inbox;
+    apply_reader_qos(inbox, TopicQos::chain_inbox());
+    EXPECT_EQ(inbox.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS) << "else it asks for no past sample";
+    EXPECT_EQ(inbox.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+    EXPECT_GE(inbox.resource_limits().max_samples, 256) << "else the past samples overflow it";
 }
 
 TEST(TopicQos, AChainObserverIsVolatileSoItCountsOnlyTheTrafficSinceItJoined)
 {
-    EXPECT_FALSE(TopicQos::chain_observer().transient_local);
+    fdds::DataReaderQos observer;
+    apply_reader_qos(observer, TopicQos::chain_observer());
+    EXPECT_EQ(observer.durability().kind, fdds::VOLATILE_DURABILITY_QOS)
+        << "a transient-local observer is sent every writer's retained history when it joins";
+    EXPECT_EQ(observer.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
 }
 
 TEST(TopicQos, AnObserverOfEveryRobotsStateKeepsOneInstancePerRobotInEveryRobotsPartition)

@@ -45,7 +45,7 @@ protected:
 
     ScenarioConfig config = swarm_of(1);
     RunChain identity = run_chain(config);
-    RobotNode robot{config, identity.genesis, 0, identity.keys[0]};
+    RobotNode robot{config, identity.genesis, 0, identity.keys[0], FaultyMinds{}};
     Tick tick = 0;
 };
 
@@ -107,7 +107,7 @@ TEST(RobotNode, TakesTheBlocksALinkedNeighbourSendsAndSealsInTurnOnTheSameChain)
     const auto identity = run_chain(config);
     std::vector<std::unique_ptr<RobotNode>> robots;
     for (RobotId id = 0; id < 2; ++id)
-        robots.push_back(std::make_unique<RobotNode>(config, identity.genesis, id, identity.keys[id]));
+        robots.push_back(std::make_unique<RobotNode>(config, identity.genesis, id, identity.keys[id], FaultyMinds{}));
     std::array<std::vector<sync::ChainMessage>, 2> inbox;
     std::array<std::size_t, 2> received{};
     for (Tick k = 0; k < 110; ++k) { // block 5 at tick 100 has reached both by 110

@@ -125,11 +125,21 @@ TEST(Step, MissingActuationMeansStandStillExtraIsIgnored)
     EXPECT_EQ(world.tick(), 2u);
 }
 
-TEST(Step, FireKeepsBurning)
+TEST(Step, WaterAwayFromThePatchLeavesTheFireBurning)
 {
     World world(scene(21, 7.0));
+    std::vector<RobotId> on_patch;
+    for (RobotId id = 0; id < world.robot_count(); ++id)
+        if (world.at_patch(id))
+            on_patch.push_back(id);
+    ASSERT_LT(on_patch.size(), static_cast<std::size_t>(scene(21, 7.0).glbs.r_est))
+        << "fewer than glbs.r_est start on the patch";
     const std::vector<Actuation> water(21, Actuation{0.0, 0.0, true});
     world.step(water);
+    ASSERT_TRUE(world.last_water()) << "every robot turned its water on";
+    EXPECT_EQ(world.last_water()->started.size(), 21u);
+    EXPECT_EQ(world.last_water()->at_patch, on_patch);
+    EXPECT_FALSE(world.last_water()->put_out);
     EXPECT_TRUE(world.fire().burning);
 }
 

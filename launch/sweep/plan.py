@@ -1,0 +1,72 @@
+"""A sweep's plan: its runs, each with its seed and overrides, and which of them are finished.
+The executor (sweep.py) runs them; collect.py and report.py read them back."""
+from __future__ import annotations
+
+import json
+import os
+import sys
+from dataclasses import dataclass
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import experiment  # noqa: E402
+from experiment import label  # noqa: E402
+
+RESULT_KEYS = ("seed", "robots", "imposed_delay", "milestones", "a_glbs_time", "navigation_time",
+               "dissemination_time", "s_glbs_time", "success", "failure", "per_robot", "by_delay")
+
+
+@dataclass
+class Run:
+    area: float
+    density: float
+    rep: int
+    seed: int
+    robots: int
+    duration: float | None   # None: a clock.duration override decides
+
+    @property
+    def name(self) -> str:
+        return f"a{label(self.area)}-d{label(self.density)}-r{self.rep:02d}".replace(".", "p")
+
+    def overrides(self, spec) -> list[tuple[str, str]]:
+        out = [("seed", str(self.seed)), ("arena.area", repr(self.area)), ("swarm.density", repr(self.density))]
+        if self.duration is not None:
+            out.append(("clock.duration", repr(self.duration)))
+        return out + list(spec.overrides)
+
+
+def robots_of(area: float, density: float) -> int:
+    # config/loader: N = round(area × density) (C++ llround: halves away from zero)
+    x = area * density
+    return int(x + 0.5)
+
+
+def plan(spec) -> list[Run]:
+    runs = []
+    for a in spec.arenas:
+        for d in spec.densities:
+            for r in range(spec.repetitions):
+                runs.append(Run(a, d, r, experiment.seed_of(spec.seed, a, d, r), robots_of(a, d),
+                                spec.duration.get(label(a))))
+    return runs
+
+
+def load_result(path: str, n_delays: int):
+    """The run's result.json when it is complete (parses, has every key and every Δt), else None."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            result = json.load(f)
+    except (OSError, ValueError):
+        return None
+    if not isinstance(result, dict) or any(k not in result for k in RESULT_KEYS):
+        return None
+    # A trigger other than the paper's has no Δt to replay (docs/metrics.md): no by_delay.
+    expected = n_delays if result.get("trigger", "paper") == "paper" else 0
+    if not isinstance(result["by_delay"], list) or len(result["by_delay"]) != expected:
+        return None
+    return result
+
+
+def finished(run_dir: str, n_delays: int) -> bool:
+    return os.path.exists(os.path.join(run_dir, "sweep-run.json")) and \
+        load_result(os.path.join(run_dir, "result.json"), n_delays) is not None
