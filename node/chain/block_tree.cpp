@@ -89,7 +89,7 @@ std::vector<Address> BlockTree::recent_sealers(const Hash& hash) const
     return out;
 }
 
-AddResult BlockTree::add(const Hash& hash, const Block& block, TimestampMs now)
+AddResult BlockTree::add(const Hash& hash, const Block& block, TimestampMs now, BlockSource from)
 {
     if (contains(hash) || holds(hash))
         return {AddStatus::duplicate, std::nullopt, std::nullopt};
@@ -100,11 +100,11 @@ AddResult BlockTree::add(const Hash& hash, const Block& block, TimestampMs now)
     if (auto e = check(block, m_genesis))
         return {AddStatus::invalid, Rejection{*e}, std::nullopt};
     if (block.header.timestamp > now + future_tolerance_ms) {
-        hold(m_future, m_limits.max_future, hash, block);
+        hold(m_future, m_limits.max_future, hash, block, from);
         return {AddStatus::future, std::nullopt, std::nullopt};
     }
     if (!contains(block.header.parent)) {
-        hold(m_orphans, m_limits.max_orphans, hash, block);
+        hold(m_orphans, m_limits.max_orphans, hash, block, from);
         return {AddStatus::orphan, std::nullopt, std::nullopt};
     }
     const Hash old_head = head_hash();
@@ -117,20 +117,22 @@ AddResult BlockTree::add(const Hash& hash, const Block& block, TimestampMs now)
     return result;
 }
 
-std::vector<AddResult> BlockTree::on_time(TimestampMs now)
+std::vector<Released> BlockTree::on_time(TimestampMs now)
 {
     std::vector<std::pair<TimestampMs, Hash>> due;
     for (const auto& [hash, held] : m_future)
         if (held.block.header.timestamp <= now + future_tolerance_ms)
             due.emplace_back(held.block.header.timestamp, hash);
     std::sort(due.begin(), due.end());
-    std::vector<AddResult> results;
+    std::vector<Released> released;
     for (const auto& [stamp, hash] : due) {
-        const Block block = std::move(m_future.at(hash).block);
+        Held held = std::move(m_future.at(hash));
         m_future.erase(hash);
-        results.push_back(add(hash, block, now)); // held by its hash: no need to hash it again
+        Released r{hash, std::move(held.block), held.from, {}};
+        r.result = add(hash, r.block, now, held.from); // held by its hash: no need to hash it again
+        released.push_back(std::move(r));
     }
-    return results;
+    return released;
 }
 
 std::optional<Rejection> BlockTree::connect(const Hash& hash, const Block& block)
@@ -172,7 +174,8 @@ void BlockTree::connect_orphans_of(const Hash& parent)
     }
 }
 
-void BlockTree::hold(std::map<Hash, Held>& pool, std::size_t limit, const Hash& hash, const Block& block)
+void BlockTree::hold(std::map<Hash, Held>& pool, std::size_t limit, const Hash& hash, const Block& block,
+                     BlockSource from)
 {
     if (limit == 0)
         return;
@@ -181,7 +184,7 @@ void BlockTree::hold(std::map<Hash, Held>& pool, std::size_t limit, const Hash& 
             pool.begin(), pool.end(), [](const auto& a, const auto& b) { return a.second.arrival < b.second.arrival; });
         pool.erase(oldest);
     }
-    pool.emplace(hash, Held{block, m_arrivals++});
+    pool.emplace(hash, Held{block, from, m_arrivals++});
 }
 
 bool BlockTree::better_than_head(const Hash& hash) const

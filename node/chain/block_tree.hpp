@@ -61,20 +61,33 @@ struct BlockTreeLimits {
     std::size_t max_future = 64;
 };
 
+/// Who a block came from, as the tree's caller numbers its peers (sync: the sending robot). The
+/// tree keeps it with a block it holds until its time, and hands it back with it.
+using BlockSource = std::uint32_t;
+
+/// A held block the clock has reached, what adding it did, and who it came from.
+struct Released {
+    Hash hash{};
+    Block block;
+    BlockSource from = 0;
+    AddResult result;
+};
+
 class BlockTree {
 public:
     BlockTree(const Genesis& genesis, BlockTreeLimits limits = {});
 
-    /// Adds a received or sealed block at local sim time `now`. Connects any held orphans that
-    /// were waiting for it.
-    [[nodiscard]] AddResult add(const HashedBlock& block, TimestampMs now)
+    /// Adds a received or sealed block, from `from`, at local sim time `now`. Connects any held
+    /// orphans that were waiting for it.
+    [[nodiscard]] AddResult add(const HashedBlock& block, TimestampMs now, BlockSource from)
     {
-        return add(block.hash(), block.block(), now);
+        return add(block.hash(), block.block(), now, from);
     }
-    /// The same for a block not hashed yet (a store's restore, tests).
-    [[nodiscard]] AddResult add(const Block& block, TimestampMs now) { return add(HashedBlock(block), now); }
-    /// The clock moved: adds the held future blocks it has reached, oldest stamp first.
-    std::vector<AddResult> on_time(TimestampMs now);
+    /// The same for a block not hashed yet, from nobody in particular (a store's restore, tests).
+    [[nodiscard]] AddResult add(const Block& block, TimestampMs now) { return add(HashedBlock(block), now, 0); }
+    /// The clock moved: adds the held future blocks it has reached, oldest stamp first (then by
+    /// hash), each with what adding it did and who it came from.
+    std::vector<Released> on_time(TimestampMs now);
 
     const Genesis& genesis() const { return m_genesis; }
     const Hash& head_hash() const { return m_canonical.back(); }
@@ -114,14 +127,15 @@ private:
     };
     struct Held {
         Block block;
+        BlockSource from = 0;
         std::uint64_t arrival = 0; ///< insertion counter: the oldest is evicted first
     };
 
     const Entry& entry(const Hash& hash) const { return m_entries.at(hash); }
-    AddResult add(const Hash& hash, const Block& block, TimestampMs now);
+    AddResult add(const Hash& hash, const Block& block, TimestampMs now, BlockSource from);
     std::optional<Rejection> connect(const Hash& hash, const Block& block);
     void connect_orphans_of(const Hash& parent);
-    void hold(std::map<Hash, Held>& pool, std::size_t limit, const Hash& hash, const Block& block);
+    void hold(std::map<Hash, Held>& pool, std::size_t limit, const Hash& hash, const Block& block, BlockSource from);
     bool better_than_head(const Hash& hash) const;
     void set_head(const Hash& hash);
     HeadChange change_between(const Hash& old_head, const Hash& new_head) const;

@@ -346,7 +346,7 @@ void SyncNode::on_new_block(RobotId from, const Block& block, StepReport& report
 {
     const chain::HashedBlock hashed(block);
     m_peers[from].known.insert(hashed.hash());
-    on_add(m_tree.add(hashed, m_now), hashed.hash(), block, from, Origin::relay, report);
+    on_add(m_tree.add(hashed, m_now, from), hashed.hash(), block, from, Origin::relay, report);
 }
 
 void SyncNode::on_new_transaction(RobotId from, const Transaction& tx, StepReport& report)
@@ -405,7 +405,7 @@ void SyncNode::on_blocks(RobotId from, const Blocks& answer, StepReport& report)
     for (const Block& block : answer.blocks) {
         const chain::HashedBlock hashed(block);
         peer.known.insert(hashed.hash());
-        on_add(m_tree.add(hashed, m_now), hashed.hash(), block, from, Origin::catch_up, report);
+        on_add(m_tree.add(hashed, m_now, from), hashed.hash(), block, from, Origin::catch_up, report);
         last = hashed.hash();
     }
     // An empty answer means the peer has nothing after our locator: wait for its next beacon.
@@ -440,7 +440,7 @@ void SyncNode::on_add(const chain::AddResult& result, const Hash& hash, const Bl
         report.dropped.push_back({sender, DropReason::invalid_block,
                                   result.rejection ? chain::to_string(*result.rejection) : std::string("invalid")});
         break;
-    case chain::AddStatus::future: m_future.insert_or_assign(hash, HeldFuture{sender, block}); break;
+    case chain::AddStatus::future: // the tree holds it, and its sender, until its time
     case chain::AddStatus::duplicate: break;
     }
 }
@@ -468,30 +468,8 @@ void SyncNode::on_head_change(const chain::HeadChange& change, StepReport& repor
 
 void SyncNode::advance_time(StepReport& report)
 {
-    // BlockTree::on_time releases the held blocks it has reached in (timestamp, hash) order; the
-    // same selection over our mirror of them pairs each result with its block and sender.
-    std::vector<std::pair<chain::TimestampMs, Hash>> due;
-    for (const auto& [hash, held] : m_future)
-        if (m_tree.holds(hash) && held.block.header.timestamp <= m_now + chain::future_tolerance_ms)
-            due.emplace_back(held.block.header.timestamp, hash);
-    std::sort(due.begin(), due.end());
-    const auto results = m_tree.on_time(m_now);
-    std::map<Hash, HeldFuture> released;
-    for (const auto& d : due)
-        released.insert(m_future.extract(d.second));
-    const bool paired = results.size() == due.size();
-    for (std::size_t i = 0; i < results.size(); ++i) {
-        if (paired) {
-            const auto& [hash, held] = *released.find(due[i].second);
-            on_add(results[i], hash, held.block, held.sender, Origin::timed, report);
-        } else if (results[i].head_change) {
-            // Our mirror lost track (it cannot, unless the tree changes its rules): keep the
-            // head's followers right even if the blocks are not relayed.
-            on_head_change(*results[i].head_change, report);
-        }
-    }
-    // Forget what the tree no longer holds (evicted when its future pool was full).
-    std::erase_if(m_future, [&](const auto& e) { return !m_tree.holds(e.first); });
+    for (const auto& released : m_tree.on_time(m_now))
+        on_add(released.result, released.hash, released.block, released.from, Origin::timed, report);
 }
 
 void SyncNode::seal_if_due(StepReport& report)
@@ -504,7 +482,7 @@ void SyncNode::seal_if_due(StepReport& report)
         chain::build_block(m_genesis, head.header, m_tree.head_hash(), m_tree.head_state(),
                            m_pool.executable(m_tree.head_state(), chain::max_block_transactions), m_now, m_key);
     const chain::HashedBlock hashed(block);
-    const auto result = m_tree.add(hashed, m_now);
+    const auto result = m_tree.add(hashed, m_now, m_self);
     if (result.status != chain::AddStatus::accepted)
         return;
     report.sealed.push_back(hashed.hash());

@@ -154,11 +154,6 @@ private:
     };
     // Where a block came from: decides what to do when it is an orphan or accepted.
     enum class Origin { relay, catch_up, timed };
-    struct HeldFuture {
-        RobotId sender = 0;
-        Block block;
-    };
-
     void receive(const std::vector<ChainMessage>& inbox, StepReport& report);
     std::optional<DropReason> admit(const ChainMessage& msg, std::map<RobotId, std::size_t>& per_sender) const;
     bool linked_at(RobotId peer, Tick tick) const;
@@ -200,7 +195,6 @@ private:
     std::deque<std::pair<Tick, std::vector<RobotId>>> m_history; // own neighbour sets, oldest first
     std::vector<RobotId> m_neighbours;                           // this tick's, sorted
     std::vector<RobotId> m_previous_neighbours;                  // the last step's, sorted
-    std::map<Hash, HeldFuture> m_future;                         // blocks the tree holds until their time
     // The first block accepted per parent and sealer. An honest sealer seals once on a head; at
     // one height on two parents it may (after a reorg), so equivocation is two children of one parent.
     std::map<std::pair<Hash, chain::Address>, Hash> m_sealed_at;

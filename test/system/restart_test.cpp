@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <signal.h>
 #include <thread>
@@ -79,12 +80,17 @@ TEST(Restart, ANodeKilledMidRunReloadsItsChainFromItsStoreRejoinsAndEndsOnTheSwa
     const int victim = 1;
     const auto runs = runs_root("restart");
     const auto dir = runs + "/run";
-    // Sealing stops at 60 s of sim time and the run goes on to 120 s, so that the restarted robot
-    // has time to meet the others and the swarm to settle on one head. The world waits 10 s (the
-    // default) for the robot's acknowledgement: the restart must come within that.
+    // Sealing stops at 60 s of sim time and the run goes on to 120 s, so that the swarm settles on
+    // one head. Every robot is linked to every other throughout: the tick the restart lands on
+    // depends on the wall clock, and with the robots' own links, in one run of five here, a robot
+    // other than the restarted one ended on another head of the same height.
+    // The world waits 10 s (the default) for the robot's acknowledgement: the restart must come
+    // within that.
     auto sets = four_robots(120.0, 10.0);
     sets.push_back("chain.seal_until=60");
-    const pid_t swarm = start_swarm(runs, "run", sets);
+    const std::string links = runs + "/all.links";
+    std::ofstream(links) << "0-: all\n";
+    const pid_t swarm = start_swarm(runs, "run", sets, {"--links", links});
     // Tick 300 (30 s): about 15 blocks sealed.
     ASSERT_TRUE(wait_for_file_lines(dir + "/trace.tsv", 1 + 4 * 300, 120.0));
     const auto pids = read_pids(dir);

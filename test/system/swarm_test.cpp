@@ -133,6 +133,12 @@ TEST(Swarm, RealtimeModeTicksOnTheWallClockAndRobotsMove)
     ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
     const auto summary = read_file(run.dir + "/world-summary.json");
     EXPECT_EQ(summary_values(summary, summary_key::ticks), std::vector<double>{50});
+    // The world waited for the wall clock: 5 s of sim time take 5 wall s, where a lockstep run of
+    // 4 robots is over in a fraction of a second. A lower bound only: a busy machine makes it
+    // slower, never faster.
+    const auto wall = summary_values(summary, summary_key::wall_seconds);
+    ASSERT_EQ(wall.size(), 1u) << summary;
+    EXPECT_GE(wall[0], 4.9) << "realtime ran faster than the wall clock: it did not wait for it";
     EXPECT_TRUE(summary_values(summary, summary_key::dead).empty()) << summary;
     const auto ticks = by_tick(read_trace(run.dir + "/trace.tsv"));
     ASSERT_EQ(ticks.size(), 50u);

@@ -93,7 +93,8 @@ TEST_F(Tree, FutureBlocksAreHeldUntilTheClockReachesThem)
     EXPECT_TRUE(tree.on_time(8000).empty());
     const auto released = tree.on_time(8500); // within the tolerance
     ASSERT_EQ(released.size(), 1u);
-    EXPECT_EQ(released[0].status, AddStatus::accepted);
+    EXPECT_EQ(released[0].result.status, AddStatus::accepted);
+    EXPECT_EQ(released[0].hash, block_hash(b1));
     EXPECT_EQ(tree.head_hash(), block_hash(b1));
 }
 

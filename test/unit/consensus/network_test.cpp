@@ -101,7 +101,7 @@ public:
         }
         for (auto& node : nodes)
             for (const auto& r : node.tree.on_time(now))
-                node.on_result(r);
+                node.on_result(r.result);
         if (!sealing)
             return;
         for (std::size_t i = 0; i < nodes.size(); ++i) {
