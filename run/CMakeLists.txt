@@ -64,7 +64,7 @@ add_library(swarm::metrics ALIAS swarm_metrics)
 target_link_libraries(swarm_metrics PUBLIC swarm::scenario PRIVATE swarm_warnings)
 
 # ... the edge that reads a run directory's logs and writes result.json and heads.txt ...
-add_library(swarm_metrics_io STATIC metrics/run_logs.cpp metrics/heads.cpp)
+add_library(swarm_metrics_io STATIC metrics/run_logs.cpp metrics/heads.cpp metrics/result_keys.cpp)
 add_library(swarm::metrics_io ALIAS swarm_metrics_io)
 target_link_libraries(swarm_metrics_io PUBLIC swarm::metrics swarm::json
                       PRIVATE swarm::event_fields swarm::log_fields swarm_warnings)

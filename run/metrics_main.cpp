@@ -15,6 +15,7 @@
 #include "run/layout.hpp"
 #include "run/metrics/heads.hpp"
 #include "run/metrics/metrics.hpp"
+#include "run/metrics/result_keys.hpp"
 #include "run/metrics/run_logs.hpp"
 
 #include <cstdio>
@@ -109,7 +110,9 @@ void print_timeline(const RunMetrics& m)
 constexpr const char* usage =
     "usage: swarm-metrics RUN [--delays A:B:STEP] [--quiet] [--partial]\n"
     "       swarm-metrics --heads RUN\n"
-    "  RUN/result.json and a timeline on stdout (--heads: RUN/heads.txt); --partial: accept an\n"
+    "       swarm-metrics --schema\n"
+    "  RUN/result.json and a timeline on stdout (--heads: RUN/heads.txt; --schema: result.json's\n"
+    "  top-level keys, their types and which a complete result always has); --partial: accept an\n"
     "  incomplete run, listing what is missing; --delays: the\n"
     "  imposed delays, 0 <= A <= B, STEP > 0, at most 10000 values (default 2:30:0.1).\n"
     "  Exit: 0 a result (a failed experiment too), 1 unreadable or contradictory logs,\n"
@@ -125,11 +128,18 @@ int main(int argc, char** argv)
     bool heads = false;
     bool partial = false;
     const int parsed = swarm::run_tool("swarm-metrics", usage, [&] {
-        const auto args = swarm::parse_command_line(argc, argv,
-                                                    swarm::CommandLineSpec{.options = {"--delays"},
-                                                                           .flags = {"--quiet", "--heads", "--partial"},
-                                                                           .max_positionals = 1,
-                                                                           .scenario = false});
+        const auto args =
+            swarm::parse_command_line(argc, argv,
+                                      swarm::CommandLineSpec{.options = {"--delays"},
+                                                             .flags = {"--quiet", "--heads", "--partial", "--schema"},
+                                                             .max_positionals = 1,
+                                                             .scenario = false});
+        if (args.flag("--schema")) {
+            if (!args.positionals.empty() || args.flags.size() > 1 || !args.options.empty())
+                throw swarm::UsageError("--schema takes nothing else");
+            std::fputs(result_keys_json().c_str(), stdout);
+            return 0;
+        }
         if (args.positionals.empty())
             throw swarm::UsageError("RUN is required");
         run = args.positionals.front();

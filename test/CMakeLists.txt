@@ -14,11 +14,18 @@ set_tests_properties(layering PROPERTIES LABELS unit)
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(format PROPERTIES LABELS unit)
 
-# Golden runs: swarm-sim's bytes for a few scenarios, captured before issue 26's refactoring.
+# Golden runs: swarm-sim's bytes for a few scenarios, captured before issue 26's refactoring. Not
+# "unit": it needs the programs, which the sanitized build (unit_tests only) does not make.
 add_test(NAME golden.SwarmSimWritesTheGoldenBytesOfEveryGoldenRun
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(golden.SwarmSimWritesTheGoldenBytesOfEveryGoldenRun PROPERTIES LABELS unit TIMEOUT 300)
+set_tests_properties(golden.SwarmSimWritesTheGoldenBytesOfEveryGoldenRun PROPERTIES LABELS golden TIMEOUT 300)
 
 # Every document the tree cites is in the tree (the design is docs/design.md).
 add_test(NAME doc_links COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(doc_links PROPERTIES LABELS unit)
+
+# The sweep reads result.json's keys from run/metrics/result_keys.json: it must be what
+# swarm-metrics exports (regenerate: build/run/swarm-metrics --schema > run/metrics/result_keys.json).
+add_test(NAME metrics.TheResultKeysTheSweepReadsAreTheOnesSwarmMetricsWrites
+         COMMAND bash -c "diff -u '${PROJECT_SOURCE_DIR}/run/metrics/result_keys.json' <('${PROJECT_BINARY_DIR}/run/swarm-metrics' --schema)")
+set_tests_properties(metrics.TheResultKeysTheSweepReadsAreTheOnesSwarmMetricsWrites PROPERTIES LABELS golden)

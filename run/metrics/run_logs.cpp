@@ -3,6 +3,7 @@
 #include "common/json.hpp"
 #include "node/robot/event_fields.hpp"
 #include "run/layout.hpp"
+#include "run/metrics/result_keys.hpp"
 #include "world/io/log_fields.hpp"
 
 #include <algorithm>
@@ -611,14 +612,15 @@ std::vector<double> parse_delays(std::string_view spec)
 std::string to_json(const RunMetrics& m, const Completeness& check, const std::vector<std::string>& warnings,
                     bool partial)
 {
+    namespace rk = result_key;
     JsonWriter w;
     w.begin_object();
-    w.key("seed").value(m.seed);
-    w.key("robots").value(m.robots);
-    w.key("imposed_delay").value(m.imposed_delay);
-    w.key("trigger").value(m.trigger);
+    w.key(rk::seed).value(m.seed);
+    w.key(rk::robots).value(m.robots);
+    w.key(rk::imposed_delay).value(m.imposed_delay);
+    w.key(rk::trigger).value(m.trigger);
     const FinalChain& c = m.final_chain;
-    w.key("final_chain").begin_object();
+    w.key(rk::final_chain).begin_object();
     w.key("head").value(c.head);
     w.key("height").value(c.height);
     w.key("td").value(c.td);
@@ -636,7 +638,7 @@ std::string to_json(const RunMetrics& m, const Completeness& check, const std::v
     w.key("fire_made_up").value(c.fire_made_up);
     w.end_object();
     const Milestones& ms = m.milestones;
-    w.key("milestones").begin_object();
+    w.key(rk::milestones).begin_object();
     w.key("t_a1").value(ms.t_a1.time);
     w.key("t_a2").value(ms.t_a2.time);
     w.key("t_a3").value(ms.t_a3.time);
@@ -645,11 +647,11 @@ std::string to_json(const RunMetrics& m, const Completeness& check, const std::v
     w.key("t_s3").value(ms.t_s3.time);
     w.key("trigger").value(ms.trigger);
     w.end_object();
-    w.key("a_glbs_time").value(m.a_glbs_time);
-    w.key("navigation_time").value(m.navigation_time);
-    w.key("dissemination_time").value(m.dissemination_time);
-    w.key("s_glbs_time").value(m.s_glbs_time);
-    w.key("success").begin_object();
+    w.key(rk::a_glbs_time).value(m.a_glbs_time);
+    w.key(rk::navigation_time).value(m.navigation_time);
+    w.key(rk::dissemination_time).value(m.dissemination_time);
+    w.key(rk::s_glbs_time).value(m.s_glbs_time);
+    w.key(rk::success).begin_object();
     w.key("criterion").value(m.criterion);
     w.key("ground_truth").value(m.ground_truth);
     w.key("shot_on_final_chain").value(m.shot_on_final_chain);
@@ -657,12 +659,12 @@ std::string to_json(const RunMetrics& m, const Completeness& check, const std::v
     w.key("shooters").value(m.shooters);
     w.key("contradicted").value(m.contradicted);
     w.end_object();
-    w.key("failure");
+    w.key(rk::failure);
     if (m.failure == Failure::none)
         w.null();
     else
         w.value(failure_name(m.failure));
-    w.key("per_robot");
+    w.key(rk::per_robot);
     w.begin_array();
     for (const RobotTimes& r : m.robot_times) {
         w.begin_object();
@@ -680,7 +682,7 @@ std::string to_json(const RunMetrics& m, const Completeness& check, const std::v
         w.end_object();
     }
     w.end_array();
-    w.key("by_delay").begin_array();
+    w.key(rk::by_delay).begin_array();
     for (const DelayResult& d : m.by_delay) {
         w.begin_object();
         w.key("delay").value(d.delay);
@@ -692,9 +694,9 @@ std::string to_json(const RunMetrics& m, const Completeness& check, const std::v
     w.end_array();
     // Only when there is something to say, so that complete runs keep their bytes (issue 10).
     if (!check.dead.empty())
-        w.key("dead").array(check.dead);
+        w.key(rk::dead).array(check.dead);
     if (!m.restarts.empty()) {
-        w.key("restarts").begin_array();
+        w.key(rk::restarts).begin_array();
         for (const RestartTimes& r : m.restarts) {
             w.begin_object().key("robot").value(r.robot).key("tick").value(r.tick).key("t").value(r.t);
             w.key("reloaded_blocks").value(r.reloaded_blocks).end_object();
@@ -702,9 +704,9 @@ std::string to_json(const RunMetrics& m, const Completeness& check, const std::v
         w.end_array();
     }
     if (!warnings.empty())
-        w.key("warnings").array(warnings);
+        w.key(rk::warnings).array(warnings);
     if (partial)
-        w.key("incomplete").array(check.missing);
+        w.key(rk::incomplete).array(check.missing);
     w.end_object();
     return w.str() + "\n";
 }

@@ -139,6 +139,7 @@ expect 2 "--delays: bad number 'x'" "swarm-metrics refuses a --delays that is no
 expect 2 "swarm-inject: --run-dir is required" "The injector without arguments says what it needs" -- "$inject"
 grep -q '^usage: swarm-inject' "$tmp/err" && pass "... and prints its usage" || fail "swarm-inject printed no usage"
 expect 2 "swarm-metrics: RUN is required" "swarm-metrics without a run says so" -- "$metrics"
+expect 2 "--schema takes nothing else" "swarm-metrics --schema refuses a run beside it" -- "$metrics" --schema "$tmp/none"
 expect 2 "swarm-node: give --id K or --ids A-B" "A node without --id or --ids says so" -- "$node" --run-dir "$tmp/four"
 expect 2 "give --id K or --ids A-B" "A node refuses both --id and --ids" -- "$node" --run-dir "$tmp/four" --id 0 --ids 0-1
 expect 2 "--ids: '3' is not a range A-B" "A node refuses --ids that is no range" -- "$node" --run-dir "$tmp/four" --ids 3
