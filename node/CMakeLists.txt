@@ -78,6 +78,12 @@ add_library(swarm_lockstep STATIC dds/lockstep_barrier.cpp)
 add_library(swarm::lockstep ALIAS swarm_lockstep)
 target_link_libraries(swarm_lockstep PUBLIC swarm::sync PRIVATE swarm_warnings)
 
+# A robot's side of a tick, in one order for both transports: the step, its event lines and its
+# block store (no DDS, no threads).
+add_library(swarm_robot_drive STATIC drive/robot_driver.cpp)
+add_library(swarm::robot_drive ALIAS swarm_robot_drive)
+target_link_libraries(swarm_robot_drive PUBLIC swarm::robot swarm::chain_files PRIVATE swarm_warnings)
+
 add_library(swarm_node_dds STATIC
     dds/node_adapter.cpp
     dds/chain_convert.cpp
@@ -85,7 +91,7 @@ add_library(swarm_node_dds STATIC
 )
 add_library(swarm::node_dds ALIAS swarm_node_dds)
 target_link_libraries(swarm_node_dds PUBLIC swarm::robot swarm::lockstep swarm::dds
-                      PRIVATE swarm::chain_files swarm::json swarm::event_fields swarm_warnings)
+                      PRIVATE swarm::robot_drive swarm::json swarm::event_fields swarm_warnings)
 
 # Edge: the chain's files (PEM key files, genesis.yaml, the block store). File I/O and yaml-cpp
 # live here, not in swarm::chain.

@@ -38,12 +38,13 @@ target_link_libraries(swarm_robots PUBLIC swarm::robot PRIVATE swarm::byzantine 
 # The in-process runner: world core + robot cores + an in-memory bus (no DDS).
 add_library(swarm_sim STATIC sim/in_process_swarm.cpp)
 add_library(swarm::sim ALIAS swarm_sim)
-target_link_libraries(swarm_sim PUBLIC swarm::world_core swarm::robot PRIVATE swarm::robots swarm_warnings)
+target_link_libraries(swarm_sim PUBLIC swarm::world_drive swarm::robot_drive PRIVATE swarm::robots swarm_warnings)
 
 # ... one whole run into a run directory (swarm-sim's body, and the in-process scenario tests) ...
 add_library(swarm_sim_run STATIC sim/sim_run.cpp)
 add_library(swarm::sim_run ALIAS swarm_sim_run)
-target_link_libraries(swarm_sim_run PUBLIC swarm::sim PRIVATE swarm::world_io swarm::metrics_io swarm::config swarm_warnings)
+target_link_libraries(swarm_sim_run PUBLIC swarm::sim PRIVATE swarm::world_io swarm::metrics_io swarm::identity swarm::config
+                      swarm_warnings)
 
 # ... and the tool.
 add_executable(swarm-sim sim_main.cpp)

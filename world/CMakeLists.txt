@@ -29,11 +29,17 @@ add_library(swarm_world_io STATIC io/trace_writer.cpp io/link_script_file.cpp io
 add_library(swarm::world_io ALIAS swarm_world_io)
 target_link_libraries(swarm_world_io PUBLIC swarm::world_core PRIVATE swarm::json swarm::log_fields swarm_warnings)
 
+# The world's side of a tick, in one order for both transports (the in-process bus and DDS),
+# with the clock injected: no DDS, no threads.
+add_library(swarm_world_drive STATIC drive/world_driver.cpp)
+add_library(swarm::world_drive ALIAS swarm_world_drive)
+target_link_libraries(swarm_world_drive PUBLIC swarm::world_core swarm::world_io PRIVATE swarm_warnings)
+
 add_library(swarm_world_dds STATIC
     dds/world_adapter.cpp
     dds/world_msgs.cpp
     dds/world_summary.cpp
 )
 add_library(swarm::world_dds ALIAS swarm_world_dds)
-target_link_libraries(swarm_world_dds PUBLIC swarm::world_core swarm::world_io swarm::dds
+target_link_libraries(swarm_world_dds PUBLIC swarm::world_drive swarm::dds
                       PRIVATE swarm::json swarm::log_fields swarm_warnings)

@@ -36,7 +36,8 @@ USAGE = """usage: launch/sweep.sh [EXPERIMENT.yaml] [--arena A,...] [--density D
   --arena, --density, --reps   replace the experiment's grid (comma-separated m², robots/m²)
   --set key=value  a config override for every run (after the experiment's set:; repeatable)
   --jobs J         parallel runs (default: nproc)
-  --keep-trace     keep each run's trace.tsv (deleted by default: ~10 MB a run, unused by metrics)
+  --keep-trace     keep each run's trace.tsv and block stores, chain/ (deleted by default: ~10 MB
+                   and ~0.5 MB a run, unused by metrics)
   --out DIR        the sweep directory; rerun with the same DIR to resume"""
 
 class UsageError(Exception):
@@ -165,6 +166,7 @@ class Runner:
                     ticks = int(line.split(" robots, ")[1].split(" ticks")[0])
         if not self.keep_trace:
             os.remove(os.path.join(run_dir, "trace.tsv"))
+            shutil.rmtree(os.path.join(run_dir, "chain"), ignore_errors=True)
         info = {"name": run.name, "area": run.area, "density": run.density, "rep": run.rep,
                 "seed": run.seed, "robots": run.robots, "overrides": run.overrides(self.spec),
                 "stop_after_ready": self.spec.stop_after_ready, "ticks_run": ticks,

@@ -8,11 +8,10 @@
 #include "msgs/process.hpp"
 #include "msgs/topics.hpp"
 #include "node/chain/genesis.hpp"
-#include "node/chain_files/block_store.hpp"
 #include "node/dds/adapter_lines.hpp"
 #include "node/dds/chain_convert.hpp"
 #include "node/dds/lockstep_barrier.hpp"
-#include "node/robot/event_log.hpp"
+#include "node/drive/robot_driver.hpp"
 
 #include <cstdio>
 #include <map>
@@ -55,12 +54,10 @@ struct Wake {
     std::optional<DueTick> due;        ///< nullopt: nothing to step yet (or a stop is due)
 };
 
-/// A stepped tick: what goes out on the wire and into the event log.
+/// A stepped tick: what goes out on the wire.
 struct TickReport {
     Tick tick = 0;
     robot::RobotStep step;
-    std::vector<RobotId> gave_up_on;
-    std::map<std::string, std::uint64_t> wire_dropped;
 };
 
 } // namespace
@@ -129,18 +126,16 @@ struct NodeAdapter::Impl {
     /// what they hold: the log's whole lines, the store's whole records (a torn tail is cut).
     void open_files()
     {
-        const chain_files::StoreOwner owner{chain::genesis_hash(robot.chain().tree().genesis()), files.run_id};
-        if (!restart) {
-            log.emplace(files.event_log, "event log");
-            store.emplace(files.block_store, owner);
-            return;
-        }
-        log.emplace(files.event_log, "event log", LineFile::Append{});
-        if (log->torn_bytes() != 0)
+        RobotFiles robot_files{files.event_log,
+                               files.block_store,
+                               {chain::genesis_hash(robot.chain().tree().genesis()), files.run_id},
+                               std::nullopt};
+        if (restart)
+            robot_files.restart_store_bytes = restart->store_bytes;
+        driver.emplace(robot, robot_files);
+        if (driver->log().torn_bytes() != 0)
             std::fprintf(stderr, "%s: cut a torn last line (%zu bytes, no newline) off %s\n", who.c_str(),
-                         log->torn_bytes(), log->name().c_str());
-        store.emplace(files.block_store, owner, restart->store_bytes);
-        stored = robot.chain().tree().accepted().size(); // the restored blocks are the store's records
+                         driver->log().torn_bytes(), driver->log().name().c_str());
     }
 
     /// A restarted node's first tick: the world still counts its robot alive, so it rejoins.
@@ -149,7 +144,7 @@ struct NodeAdapter::Impl {
         open_files();
         joined_at = tick;
         const auto& tree = robot.chain().tree();
-        write_line(restart_line(tick, restart->reloaded_blocks, tree.head_hash(), tree.height()));
+        rejoin_line = restart_line(tick, restart->reloaded_blocks, tree.head_hash(), tree.height());
         std::fprintf(stderr, "%s: rejoined at tick %llu with %zu blocks from its store (height %llu)\n", who.c_str(),
                      static_cast<unsigned long long>(tick), restart->reloaded_blocks,
                      static_cast<unsigned long long>(tree.height()));
@@ -255,7 +250,7 @@ struct NodeAdapter::Impl {
         const auto& in = inbox;
         if (!in.tick)
             return false;
-        if (in.tick->final_tick || (restart && !log))
+        if (in.tick->final_tick || (restart && !driver))
             return true;
         return readings_due() && (!lockstep || in.chain.missing(*in.tick).empty());
     }
@@ -277,7 +272,7 @@ struct NodeAdapter::Impl {
         Wake wake;
         mailbox.wait(0.1, [&] {
             auto& in = inbox;
-            if (restart && !log && in.tick && (id >= in.tick->alive.size() || !in.tick->alive[id])) {
+            if (restart && !driver && in.tick && (id >= in.tick->alive.size() || !in.tick->alive[id])) {
                 wake.declared_dead = in.tick->tick;
                 return true;
             }
@@ -314,11 +309,18 @@ struct NodeAdapter::Impl {
         return !lockstep || in.tick->tick == in.sensors->tick;
     }
 
-    /// Runs the robot for one tick.
+    /// Runs the robot for one tick through its driver, which logs it and stores the blocks
+    /// accepted in it (write-ahead: a sealer restarted after a crash knows every block it sent).
     TickReport step(DueTick due)
     {
-        TickReport report{due.readings.tick, robot.step(due.readings, std::move(due.arrived)),
-                          std::move(due.gave_up_on), std::move(due.wire_dropped)};
+        std::vector<std::string> before, after;
+        if (!rejoin_line.empty())
+            before.push_back(std::exchange(rejoin_line, {}));
+        if (!due.gave_up_on.empty())
+            before.push_back(barrier_gave_up_line(due.readings.tick, due.gave_up_on));
+        for (const auto& [reason, count] : due.wire_dropped)
+            after.push_back(wire_dropped_line(due.readings.tick, reason, count));
+        TickReport report{due.readings.tick, driver->tick(due.readings, std::move(due.arrived), before, after)};
         if (last_done < 0)
             cpu_until_first_tick = dds::process_cpu_seconds();
         last_done = static_cast<std::int64_t>(report.tick);
@@ -326,24 +328,9 @@ struct NodeAdapter::Impl {
         return report;
     }
 
-    /// Logs the tick, stores the blocks accepted in it, then sends its chain messages and the
-    /// actuation that acknowledges it.
+    /// Sends the tick's chain messages and the actuation that acknowledges it.
     void publish(const TickReport& report)
     {
-        if (!report.gave_up_on.empty())
-            write_line(barrier_gave_up_line(report.tick, report.gave_up_on));
-        write_line(report.step.event_line);
-        for (const auto& [reason, count] : report.wire_dropped)
-            write_line(wire_dropped_line(report.tick, reason, count));
-        log->flush(); // the tick's lines, whole, in one write: a kill -9 leaves whole lines only
-        // Write-ahead: a block reaches the store before it can leave the node, so that a sealer
-        // restarted after a crash knows every block it ever sent; and after the log lines that
-        // name it, so that its log never misses what its restored chain holds.
-        const auto& accepted = robot.chain().tree().accepted();
-        for (; stored < accepted.size(); ++stored)
-            store->append(*robot.chain().tree().find(accepted[stored]));
-        store->flush();
-
         std::map<RobotId, std::uint32_t> sent;
         for (const auto& m : report.step.outbox) {
             auto msg = to_msg(m);
@@ -361,11 +348,9 @@ struct NodeAdapter::Impl {
     NodeExit lose_world()
     {
         std::fprintf(stderr, "swarm-node %u: lost the world; exiting\n", id);
-        if (!log)
+        if (!driver)
             return NodeExit::world_lost; // a restarted node that never rejoined leaves its files as they were
-        write_line(robot::final_line(last_tick, robot.chain()));
-        log->close();
-        store->close();
+        driver->finish(last_tick);
         return NodeExit::world_lost;
     }
 
@@ -373,13 +358,11 @@ struct NodeAdapter::Impl {
     /// (swarm-sim has no wire to measure, and its log must be the same bytes).
     void finish()
     {
-        if (!log) {
+        if (!driver) {
             std::fprintf(stderr, "%s: the run ended before the restarted node rejoined\n", who.c_str());
             return;
         }
-        write_line(robot::final_line(last_tick, robot.chain()));
-        log->close(); // throws FileError when the log did not reach the disk
-        store->close();
+        driver->finish(last_tick); // throws FileError when the log or the store did not reach the disk
         LineFile stats(files.stats, "traffic figures");
         TrafficStats figures;
         figures.ticks = last_tick + 1;
@@ -393,13 +376,6 @@ struct NodeAdapter::Impl {
         stats.close();
     }
 
-    void write_line(const std::string& line)
-    {
-        if (line.empty())
-            return;
-        log->line(line);
-    }
-
     ScenarioConfig config;
     robot::RobotNode& robot;
     RobotId id;
@@ -407,11 +383,10 @@ struct NodeAdapter::Impl {
     bool lockstep;
     NodeFiles files;
     std::optional<Restart> restart;
-    std::optional<LineFile> log;                  ///< open from the start, or once a restarted node rejoins
-    std::optional<chain_files::BlockStore> store; ///< likewise
-    std::size_t stored = 0;                       ///< blocks of the tree's accepted() in the store
-    Tick joined_at = 0;                           ///< a restarted node's first tick
-    double cpu_until_first_tick = 0;              ///< the process's CPU s when this robot stepped its first
+    std::optional<RobotDriver> driver; ///< with the files: from the start, or once a restarted node rejoins
+    std::string rejoin_line;           ///< a restarted node's first line, logged with its first tick
+    Tick joined_at = 0;                ///< a restarted node's first tick
+    double cpu_until_first_tick = 0;   ///< the process's CPU s when this robot stepped its first
     dds::WallClock::time_point started = dds::WallClock::now(); ///< the barrier's wall clock
     std::int64_t last_done = -1;                                ///< the last tick stepped; -1 before tick 0
     Tick last_tick = 0;
@@ -479,7 +454,7 @@ NodeExit NodeAdapter::run()
             return s.lose_world();
         if (!wake.due)
             continue;
-        if (!s.log)
+        if (!s.driver)
             s.rejoin(wake.due->readings.tick);
         s.publish(s.step(std::move(*wake.due)));
     }

@@ -1,21 +1,13 @@
 #include "run/sim/sim_run.hpp"
 
-#include "common/line_file.hpp"
 #include "config/loader.hpp"
 #include "node/chain/fork_choice.hpp"
-#include "node/robot/event_log.hpp"
-#include "node/robot/run_chain.hpp"
+#include "run/identity.hpp"
 #include "run/metrics/heads.hpp"
 #include "world/io/arena_file.hpp"
-#include "world/io/fire_log.hpp"
-#include "world/io/trace_writer.hpp"
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <memory>
-#include <stdexcept>
 #include <string>
 
 namespace swarm::sim {
@@ -79,32 +71,19 @@ bool Outcome::held(const chain::Address& robot, const chain::Hash& block) const
 
 SimResult run_sim(const ScenarioConfig& config, const run::RunDir& dir, const SimOptions& options)
 {
-    std::filesystem::create_directories(dir.events());
+    std::filesystem::create_directories(dir.root());
     write_config_file(dir.config().string(), config);
+    // Its own id, as a launch has: it stamps the block stores (node/chain_files/block_store.hpp).
+    const std::string run_id = run::new_run_id();
+    run::write_run_id(dir, run_id);
 
-    auto identity = robot::run_chain(config);
-    InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys), options.links);
+    InProcessSwarm swarm(config, dir, run_id, options.links);
     world::write_arena(dir.arena().string(), swarm.world());
-    world::TraceWriter trace(dir.trace().string());
-    world::FireLog fire_log(dir.fire_log().string());
-    std::vector<std::unique_ptr<LineFile>> logs;
-    for (RobotId id = 0; id < swarm.robot_count(); ++id)
-        logs.push_back(std::make_unique<LineFile>(dir.event_log(id).string(), "event log"));
 
     const auto start = std::chrono::steady_clock::now();
-    const auto total = config.total_ticks();
     Outcome outcome(swarm, config.glbs); // only used with stop_after_ready
     SimResult result;
-    while (swarm.world().tick() < total) {
-        swarm.step([&](Tick k, RobotId id, const Pose& p, Behaviour b) { trace.write(k, id, p, b); },
-                   [&](RobotId id, const std::string& line) { logs[id]->line(line); });
-        if (const auto& water = swarm.world().last_water())
-            fire_log.write(*water);
-        // Whole lines, one write per file and tick, as the DDS programs do (issue 10).
-        trace.flush();
-        fire_log.flush();
-        for (auto& log : logs)
-            log->flush();
+    while (swarm.step()) {
         if (options.after_tick)
             options.after_tick(swarm.world().tick());
         if (!options.stop_after_ready)
@@ -116,16 +95,8 @@ SimResult run_sim(const ScenarioConfig& config, const run::RunDir& dir, const Si
             break; // the last tick run is ready_tick + stop_after: S s after t_s2, or t_a3/t_s3 if later
     }
     result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
     result.ticks = swarm.world().tick();
-    const auto last = result.ticks == 0 ? 0 : result.ticks - 1;
-    for (RobotId id = 0; id < swarm.robot_count(); ++id)
-        logs[id]->line(robot::final_line(last, swarm.robot(id).chain()));
-    for (auto& log : logs)
-        log->close(); // a failed write is a FileError; heads.txt is read from them, as after a DDS run
-    logs.clear();
-    trace.close();
-    fire_log.close();
+    swarm.finish(); // heads.txt is read from the event logs, as after a DDS run
     metrics::write_heads(dir, metrics::heads_text(dir, config.swarm.robots));
     return result;
 }

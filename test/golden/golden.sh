@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Golden runs (issue 26): every file swarm-sim writes for the runs of runs.txt, by SHA-256, against
 # the sums in SUMS captured on main before the refactoring of the tick driver and protocols
-# began. A refactoring keeps them byte-identical; the DDS path is held to swarm-sim's bytes by
-# the system tests. A change that means to alter a run's bytes regenerates them with --update
+# began; the block stores, which swarm-sim writes since the tick drivers own them (world/drive,
+# node/drive), were added then, the others unchanged. A refactoring keeps them byte-identical;
+# the DDS path is held to swarm-sim's bytes by the system tests. A change that means to alter a run's bytes regenerates them with --update
 # and says why in its commit.
 #   test/golden/golden.sh SOURCE_DIR BUILD_DIR [--update]
 set -euo pipefail
@@ -27,7 +28,17 @@ while IFS= read -r line; do
         cat "$scratch/$name.out" >&2
         exit 1
     fi
-    (cd "$scratch" && find "$name" -type f | LC_ALL=C sort | xargs sha256sum) >>"$actual"
+    # A run's id is per launch: run-id is left out, and a block store is summed after its header,
+    # which holds that id (node/chain_files/block_store.hpp).
+    (
+        cd "$scratch"
+        find "$name" -type f ! -path "$name/run-id" | LC_ALL=C sort | while IFS= read -r file; do
+            case $file in
+            */chain/*.blocks) echo "$(tail -c +61 "$file" | sha256sum | cut -d' ' -f1)  $file (records)" ;;
+            *) sha256sum "$file" ;;
+            esac
+        done
+    ) >>"$actual"
 done <"$here/runs.txt"
 if [ "$update" = --update ]; then
     cp "$actual" "$sums"

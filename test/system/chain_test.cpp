@@ -1,4 +1,5 @@
 // Robots keep one chain over DDS: the real processes, traffic only between linked robots.
+#include "node/chain_files/block_store.hpp"
 #include "run_helpers.hpp"
 
 #include <gtest/gtest.h>
@@ -151,8 +152,18 @@ void expect_sim_equals_dds(const std::string& name, std::vector<std::string> set
         lines += read_lines(dds.dir + file).size();
     }
     EXPECT_GT(lines, 400u) << "the logs hold real traffic";
-    EXPECT_TRUE(read_file(dds.dir + "/trace.tsv") == read_file(sim_dir + "/trace.tsv"));
-    EXPECT_TRUE(read_file(dds.dir + "/heads.txt") == read_file(sim_dir + "/heads.txt"));
+    for (const char* file : {"/trace.tsv", "/fire.jsonl", "/heads.txt"})
+        EXPECT_TRUE(read_file(dds.dir + file) == read_file(sim_dir + file)) << file << " differs";
+    // The same tick driver stores the blocks on both paths: the same records, after a header
+    // that differs only in the run's id.
+    for (int r = 0; r < 8; ++r) {
+        const auto file = "/chain/node-" + std::to_string(r) + ".blocks";
+        const auto dds_store = read_file(dds.dir + file), sim_store = read_file(sim_dir + file);
+        ASSERT_GT(sim_store.size(), chain_files::block_store_header_size) << "robot " << r << " stored no block";
+        EXPECT_TRUE(dds_store.substr(chain_files::block_store_header_size) ==
+                    sim_store.substr(chain_files::block_store_header_size))
+            << "robot " << r << "'s block stores differ";
+    }
 }
 
 TEST(Chain, SwarmSimAndTheMultiProcessDdsRunWriteByteIdenticalLogs)

@@ -30,7 +30,8 @@ swarm_unit_test(unit_world_core
         world/placement_test.cpp
         world/world_files_test.cpp
         world/fire_log_test.cpp
-    LIBS swarm::world_core swarm::world_io)
+        world/world_driver_test.cpp
+    LIBS swarm::world_core swarm::world_io swarm::world_drive)
 
 swarm_unit_test(unit_controller
     SOURCES controller/random_walk_test.cpp controller/navigator_test.cpp controller/fire_fsm_test.cpp

@@ -6,6 +6,7 @@
 #include "msgs/process.hpp"
 #include "msgs/topics.hpp"
 #include "world/dds/world_msgs.hpp"
+#include "world/drive/world_driver.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -17,8 +18,6 @@
 namespace swarm::world {
 
 using dds::Mailbox;
-using dds::seconds_since;
-using dds::WallClock;
 
 namespace {
 
@@ -26,7 +25,7 @@ namespace {
 struct Latest {
     std::int64_t tick = -2; ///< -2: nothing yet; -1: ready
     swarm_msgs::Actuation msg;
-    WallClock::time_point received{};
+    Clock::time_point received{};
     bool restarted = false; ///< a restarted node's first acknowledgement came, not yet noted
 };
 
@@ -42,9 +41,10 @@ dds::ParticipantOptions options(const ScenarioConfig& config, const dds::RunScop
 
 } // namespace
 
-struct WorldAdapter::Impl {
-    Impl(const ScenarioConfig& cfg, const dds::RunScope& run, World& w, TraceWriter& t, FireLog& f)
-        : config(cfg), world(w), trace(t), fire_log(f), latest(static_cast<std::size_t>(cfg.swarm.robots)),
+/// The DDS transport of the world's ticks (WorldDriver owns their order).
+struct WorldAdapter::Impl final : WorldTransport {
+    Impl(const ScenarioConfig& cfg, const dds::RunScope& run, World& w, TraceWriter& t, FireLog& f, Clock& c)
+        : config(cfg), world(w), trace(t), fire_log(f), clock(c), latest(static_cast<std::size_t>(cfg.swarm.robots)),
           participant(options(cfg, run)), tick_writer(participant, topics::tick, dds::TopicQos{}),
           links_writer(participant, topics::links, dds::TopicQos{}),
           world_writer(participant, topics::world, dds::TopicQos{})
@@ -80,7 +80,7 @@ struct WorldAdapter::Impl {
             const bool answers = slot.tick < awaited && a.tick() >= awaited;
             slot.tick = a.tick();
             slot.msg = std::move(a);
-            slot.received = WallClock::now();
+            slot.received = clock.now();
             // The loop waits for every robot's answer: the last one wakes it, not each one. (A
             // robot declared dead may still answer: then the loop wakes early and waits again.)
             return answers && unanswered > 0 && --unanswered == 0;
@@ -89,7 +89,7 @@ struct WorldAdapter::Impl {
 
     /// Under the mailbox lock: from now on the loop waits until every robot alive has answered
     /// `tick` (-1: is ready).
-    void await_answers(std::int64_t tick)
+    void expect_answers(std::int64_t tick)
     {
         awaited = tick;
         unanswered = 0;
@@ -98,18 +98,24 @@ struct WorldAdapter::Impl {
                 ++unanswered;
     }
 
-    void publish(const std::vector<swarm_msgs::ChainCount>& chain_counts, bool final_tick);
+    void publish(const World&, const std::vector<Behaviour>& behaviour) override { send(behaviour, false); }
+    Answers await_answers(World&, RunSummary& summary) override;
+    Answers newest_answers(World&, RunSummary& summary) override;
+    bool stopping() const override { return dds::stop_requested(); }
+
+    void send(const std::vector<Behaviour>& behaviour, bool final_tick);
     void wait_for_nodes();
     void wait_for_gate(const std::filesystem::path& gate);
-    std::vector<Actuation> collect_lockstep(Tick k, RunSummary& summary);
-    std::vector<Actuation> collect_realtime(Tick k, RunSummary& summary);
     void declare_dead(RobotId id, Tick k, RunSummary& summary);
     void note_restarts(Tick k, RunSummary& summary);
+    /// The lockstep barrier of tick k+1: what every robot that answered tick k sent in it.
+    void count_chain_messages(Tick k, RunSummary& summary);
 
     ScenarioConfig config;
     World& world;
     TraceWriter& trace;
     FireLog& fire_log;
+    Clock& clock;
     Mailbox mailbox;
     std::vector<Latest> latest; ///< guarded by mailbox
     std::int64_t awaited = -1;  ///< the tick whose answers the loop waits for; guarded by mailbox
@@ -123,20 +129,19 @@ struct WorldAdapter::Impl {
     using ActuationReader = dds::Reader<swarm_msgs::Actuation, swarm_msgs::ActuationPubSubType>;
     std::vector<std::unique_ptr<ActuationReader>> actuation_readers; ///< by robot id
     std::uint64_t foreign_actuations = 0; ///< commands in one robot's partition naming another; guarded by mailbox
-    std::vector<Behaviour> behaviour;     ///< last reported per robot, for the trace and monitors
+    std::vector<swarm_msgs::ChainCount> chain_counts; ///< sent in the previous tick, for the barrier
 };
 
 WorldAdapter::WorldAdapter(const ScenarioConfig& config, const dds::RunScope& run, World& world, TraceWriter& trace,
-                           FireLog& fire_log)
-    : m_impl(std::make_unique<Impl>(config, run, world, trace, fire_log))
+                           FireLog& fire_log, Clock& clock)
+    : m_impl(std::make_unique<Impl>(config, run, world, trace, fire_log, clock))
 {
-    m_impl->behaviour.assign(world.robot_count(), Behaviour::detect_fire);
 }
 
 // Here, where Impl is complete.
 WorldAdapter::~WorldAdapter() = default;
 
-void WorldAdapter::Impl::publish(const std::vector<swarm_msgs::ChainCount>& chain_counts, bool final_tick)
+void WorldAdapter::Impl::send(const std::vector<Behaviour>& behaviour, bool final_tick)
 {
     const auto n = static_cast<RobotId>(world.robot_count());
     // Sensors before the tick: a node that sees tick k is about to see its readings of tick k.
@@ -152,10 +157,10 @@ void WorldAdapter::Impl::publish(const std::vector<swarm_msgs::ChainCount>& chai
 
 void WorldAdapter::Impl::wait_for_nodes()
 {
-    const auto start = WallClock::now();
+    const auto start = clock.now();
     {
         std::lock_guard lock(mailbox.mutex());
-        await_answers(-1);
+        expect_answers(-1);
     }
     const bool all_ready = mailbox.wait(config.clock.startup_timeout, [&] {
         for (const auto& l : latest)
@@ -170,7 +175,7 @@ void WorldAdapter::Impl::wait_for_nodes()
     for (std::size_t id = 0; id < latest.size(); ++id)
         if (latest[id].tick < -1)
             missing += (missing.empty() ? "" : ", ") + std::to_string(id);
-    throw StartupError("robots " + missing + " did not come up within " + std::to_string(seconds_since(start)) +
+    throw StartupError("robots " + missing + " did not come up within " + std::to_string(clock.seconds_since(start)) +
                        " s (clock.startup_timeout)");
 }
 
@@ -178,14 +183,14 @@ void WorldAdapter::Impl::wait_for_gate(const std::filesystem::path& gate)
 {
     // A file, not DDS: what opens the gate (a monitor) may write no topic of the run.
     std::fprintf(stderr, "swarm-world: every node is up; the first tick waits for %s\n", gate.c_str());
-    const auto start = WallClock::now();
+    const auto start = clock.now();
     while (!std::filesystem::exists(gate)) {
         if (dds::stop_requested())
             return;
-        if (seconds_since(start) > config.clock.startup_timeout)
-            throw StartupError(gate.string() + " did not appear within " + std::to_string(seconds_since(start)) +
+        if (clock.seconds_since(start) > config.clock.startup_timeout)
+            throw StartupError(gate.string() + " did not appear within " + std::to_string(clock.seconds_since(start)) +
                                " s (clock.startup_timeout)");
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        clock.sleep_until(clock.now() + std::chrono::milliseconds(20));
     }
 }
 
@@ -216,8 +221,9 @@ void WorldAdapter::Impl::note_restarts(Tick k, RunSummary& summary)
     }
 }
 
-std::vector<Actuation> WorldAdapter::Impl::collect_lockstep(Tick k, RunSummary& summary)
+Answers WorldAdapter::Impl::await_answers(World&, RunSummary& summary)
 {
+    const Tick k = world.tick();
     const auto want = static_cast<std::int64_t>(k);
     const auto n = world.robot_count();
     auto all_acked = [&] {
@@ -226,15 +232,15 @@ std::vector<Actuation> WorldAdapter::Impl::collect_lockstep(Tick k, RunSummary& 
                 return false;
         return true;
     };
-    const auto start = WallClock::now();
+    const auto start = clock.now();
     {
         std::lock_guard lock(mailbox.mutex());
-        await_answers(want);
+        expect_answers(want);
     }
     while (!mailbox.wait(0.05, all_acked)) {
         if (dds::stop_requested())
             break;
-        if (seconds_since(start) < config.clock.dead_robot_timeout)
+        if (clock.seconds_since(start) < config.clock.dead_robot_timeout)
             continue;
         std::lock_guard lock(mailbox.mutex());
         for (RobotId id = 0; id < n; ++id)
@@ -242,107 +248,77 @@ std::vector<Actuation> WorldAdapter::Impl::collect_lockstep(Tick k, RunSummary& 
                 declare_dead(id, k, summary);
     }
 
-    std::vector<Actuation> out(n);
-    std::lock_guard lock(mailbox.mutex());
-    for (RobotId id = 0; id < n; ++id) {
-        if (!world.alive(id) || latest[id].tick != want)
-            continue;
-        ++summary.acknowledged[id];
-        if (auto a = dds::from_msg(latest[id].msg)) {
-            out[id] = *a;
-            behaviour[id] = a->behaviour;
-        } else {
-            ++summary.invalid_actuations;
+    Answers out(n);
+    {
+        std::lock_guard lock(mailbox.mutex());
+        for (RobotId id = 0; id < n; ++id) {
+            if (!world.alive(id) || latest[id].tick != want)
+                continue;
+            ++summary.acknowledged[id];
+            out[id] = dds::from_msg(latest[id].msg);
+            if (!out[id])
+                ++summary.invalid_actuations;
         }
     }
+    count_chain_messages(k, summary);
     return out;
 }
 
-std::vector<Actuation> WorldAdapter::Impl::collect_realtime(Tick k, RunSummary& summary)
+Answers WorldAdapter::Impl::newest_answers(World&, RunSummary& summary)
 {
+    const Tick k = world.tick();
     const auto n = world.robot_count();
-    std::vector<Actuation> out(n);
-    std::lock_guard lock(mailbox.mutex());
-    const auto now = WallClock::now();
-    for (RobotId id = 0; id < n; ++id) {
-        if (!world.alive(id))
-            continue;
-        const auto& l = latest[id];
-        if (std::chrono::duration<double>(now - l.received).count() > config.clock.dead_robot_timeout) {
-            declare_dead(id, k, summary);
-            continue;
-        }
-        if (l.tick == static_cast<std::int64_t>(k))
-            ++summary.acknowledged[id];
-        // Realtime: the newest command holds until the node sends another, as on a real robot.
-        if (auto a = dds::from_msg(l.msg)) {
-            out[id] = *a;
-            behaviour[id] = a->behaviour;
-        } else {
-            ++summary.invalid_actuations;
+    Answers out(n);
+    {
+        std::lock_guard lock(mailbox.mutex());
+        const auto now = clock.now();
+        for (RobotId id = 0; id < n; ++id) {
+            if (!world.alive(id))
+                continue;
+            const auto& l = latest[id];
+            if (std::chrono::duration<double>(now - l.received).count() > config.clock.dead_robot_timeout) {
+                declare_dead(id, k, summary);
+                continue;
+            }
+            if (l.tick == static_cast<std::int64_t>(k))
+                ++summary.acknowledged[id];
+            // Realtime: the newest command holds until the node sends another, as on a real robot.
+            out[id] = dds::from_msg(l.msg);
+            if (!out[id])
+                ++summary.invalid_actuations;
         }
     }
+    count_chain_messages(k, summary);
     return out;
+}
+
+void WorldAdapter::Impl::count_chain_messages(Tick k, RunSummary& summary)
+{
+    const auto n = world.robot_count();
+    std::lock_guard lock(mailbox.mutex());
+    note_restarts(k, summary);
+    chain_counts.clear();
+    for (RobotId id = 0; id < n; ++id)
+        if (world.alive(id) && latest[id].tick == static_cast<std::int64_t>(k))
+            for (const auto& c : latest[id].msg.chain_sent())
+                if (c.sender() == id && c.receiver() < n)
+                    chain_counts.push_back(c);
 }
 
 RunSummary WorldAdapter::run(const std::filesystem::path& start_gate)
 {
     auto& s = *m_impl;
-    const auto n = s.world.robot_count();
-    RunSummary summary;
-    summary.acknowledged.assign(n, 0);
     s.wait_for_nodes();
     if (!start_gate.empty() && !dds::stop_requested())
         s.wait_for_gate(start_gate);
 
-    const bool lockstep = s.config.clock.mode == ClockMode::lockstep;
-    const auto total = s.config.total_ticks();
-    const auto start = WallClock::now();
-    std::vector<swarm_msgs::ChainCount> chain_counts;
-    while (s.world.tick() < total) {
-        if (dds::stop_requested()) {
-            summary.interrupted = true;
-            break;
-        }
-        const Tick k = s.world.tick();
-        s.publish(chain_counts, false);
-        std::vector<Actuation> actuation;
-        if (lockstep) {
-            actuation = s.collect_lockstep(k, summary);
-        } else {
-            const auto deadline = start + std::chrono::duration_cast<WallClock::duration>(std::chrono::duration<double>(
-                                              s.config.clock.tick * static_cast<double>(k + 1)));
-            while (WallClock::now() < deadline && !dds::stop_requested())
-                std::this_thread::sleep_until(std::min(deadline, WallClock::now() + std::chrono::milliseconds(50)));
-            actuation = s.collect_realtime(k, summary);
-        }
-        {
-            // The lockstep barrier of tick k+1: what every robot that answered tick k sent in it.
-            std::lock_guard lock(s.mailbox.mutex());
-            s.note_restarts(k, summary);
-            chain_counts.clear();
-            for (RobotId id = 0; id < n; ++id)
-                if (s.world.alive(id) && s.latest[id].tick == static_cast<std::int64_t>(k))
-                    for (const auto& c : s.latest[id].msg.chain_sent())
-                        if (c.sender() == id && c.receiver() < n)
-                            chain_counts.push_back(c);
-        }
-        for (RobotId id = 0; id < n; ++id)
-            s.trace.write(k, id, s.world.pose(id), s.behaviour[id]);
-        s.world.step(actuation);
-        if (const auto& water = s.world.last_water())
-            s.fire_log.write(*water);
-        // The tick's lines, whole, in one write each; a full disk ends the run with a FileError.
-        s.trace.flush();
-        s.fire_log.flush();
-        summary.ticks = s.world.tick();
-    }
-    summary.wall_seconds = seconds_since(start);
+    WorldDriver driver(s.config, s.config.clock.mode, s.world, s.trace, s.fire_log, s.clock);
+    RunSummary summary = driver.run(s);
     {
         std::lock_guard lock(s.mailbox.mutex());
         summary.invalid_actuations += s.foreign_actuations;
     }
-    s.publish(chain_counts, true);
+    s.send(driver.behaviour(), true);
     // Reliable delivery of the final tick (nodes exit on it) and the final state (monitors print
     // it) before the participant goes away.
     s.tick_writer.flush(2.0);

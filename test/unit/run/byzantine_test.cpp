@@ -19,6 +19,7 @@ namespace {
 
 using namespace swarm;
 using swarm::run::test::scenario;
+using swarm::run::test::test_run_id;
 
 struct Attack {
     std::string kind;
@@ -51,14 +52,15 @@ TEST_P(Byzantine, TheFireGoesOutEveryHonestChainIsValidAndTheAttackShows)
     const Attack& attack = GetParam();
     const auto config = scenario({"clock.duration=150", "byzantine=[{robot: 0, kind: " + attack.kind + "}]"});
     auto identity = robot::run_chain(config);
-    sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
-    std::map<RobotId, std::string> logs;
+    const run::test::ScratchDir scratch;
+    const auto dir = scratch.run_dir();
+    sim::InProcessSwarm swarm(config, dir, test_run_id);
     bool fire_out = false;
-    while (swarm.world().tick() < config.total_ticks()) {
-        swarm.step([](Tick, RobotId, const Pose&, Behaviour) {},
-                   [&](RobotId id, const std::string& line) { logs[id] += line + "\n"; });
+    while (swarm.step())
         fire_out = fire_out || (swarm.world().last_water() && swarm.world().last_water()->put_out);
-    }
+    std::map<RobotId, std::string> logs;
+    for (RobotId id = 0; id < swarm.robot_count(); ++id)
+        logs[id] = run::test::read_file(dir.event_log(id));
     EXPECT_TRUE(fire_out) << attack.kind << ": the switch did not complete";
     std::string honest;
     for (RobotId id = 1; id < swarm.robot_count(); ++id) {
@@ -86,9 +88,10 @@ TEST(ByzantineWithhold, NoBlockTheWithholderSealedReachesAnHonestChain)
     const auto config = scenario({"clock.duration=60", "byzantine=[{robot: 0, kind: withhold}]"});
     auto identity = robot::run_chain(config);
     const chain::Address liar = identity.keys[0].address();
-    sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
-    while (swarm.world().tick() < config.total_ticks())
-        swarm.step([](Tick, RobotId, const Pose&, Behaviour) {}, [](RobotId, const std::string&) {});
+    const run::test::ScratchDir scratch;
+    sim::InProcessSwarm swarm(config, scratch.run_dir(), test_run_id);
+    while (swarm.step()) {
+    }
     std::size_t own = 0;
     const auto& its_tree = swarm.robot(0).chain().tree();
     for (chain::BlockNumber n = 1; n <= its_tree.height(); ++n)
@@ -107,13 +110,12 @@ bool fire_out_despite_a_false_report(int witnesses)
 {
     const auto config = scenario({"clock.duration=150", "glbs.witnesses=" + std::to_string(witnesses),
                                   "byzantine=[{robot: 0, kind: false_fire}]"});
-    auto identity = robot::run_chain(config);
-    sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
+    const run::test::ScratchDir scratch("-" + std::to_string(witnesses));
+    sim::InProcessSwarm swarm(config, scratch.run_dir(), test_run_id);
     const Vec2 lie = swarm.world().pose(0).position();
     EXPECT_GT((lie - swarm.world().fire().centre).norm(), 1.0) << "the lie must be far from the fire";
     bool out = false;
-    while (swarm.world().tick() < config.total_ticks()) {
-        swarm.step([](Tick, RobotId, const Pose&, Behaviour) {}, [](RobotId, const std::string&) {});
+    while (swarm.step()) {
         out = out || (swarm.world().last_water() && swarm.world().last_water()->put_out);
     }
     if (witnesses > 1) {
@@ -147,16 +149,13 @@ FalseArrival run_false_arrival(int witnesses)
                                   "byzantine=[{robot: 0, kind: false_arrival}]"});
     auto identity = robot::run_chain(config);
     const chain::Address address = identity.keys[liar].address();
-    sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
+    const run::test::ScratchDir scratch("-" + std::to_string(witnesses));
+    const auto dir = scratch.run_dir();
+    sim::InProcessSwarm swarm(config, dir, test_run_id);
     const RobotId honest = 1;
     FalseArrival out;
     std::optional<double> counted_away; // the liar's distance from the fire when its arrival first counted
-    while (swarm.world().tick() < config.total_ticks()) {
-        swarm.step([](Tick, RobotId, const Pose&, Behaviour) {},
-                   [&](RobotId id, const std::string& line) {
-                       if (id == liar)
-                           out.liar_log += line + "\n";
-                   });
+    while (swarm.step()) {
         out.fire_out = out.fire_out || (swarm.world().last_water() && swarm.world().last_water()->put_out);
         const auto fire = swarm.robot(honest).chain().tree().head_state().contract().counted_fire();
         const bool arrived =
@@ -166,6 +165,7 @@ FalseArrival run_false_arrival(int witnesses)
             counted_away = away;
     }
     out.counted_far = counted_away && *counted_away > 1.0;
+    out.liar_log = run::test::read_file(dir.event_log(liar));
     EXPECT_NE(out.liar_log.find(R"("false_arrival":1)"), std::string::npos) << "the liar never claimed";
     for (RobotId id = 0; id < swarm.robot_count(); ++id) {
         if (id != liar) {

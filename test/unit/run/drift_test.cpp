@@ -27,11 +27,10 @@ struct Shots {
 Shots run(const std::vector<std::string>& sets)
 {
     const auto config = scenario(sets);
-    auto identity = robot::run_chain(config);
-    sim::InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
+    const run::test::ScratchDir scratch; // one run at a time
+    sim::InProcessSwarm swarm(config, scratch.run_dir(), run::test::test_run_id);
     Shots out;
-    while (swarm.world().tick() < config.total_ticks()) {
-        swarm.step([](Tick, RobotId, const Pose&, Behaviour) {}, [](RobotId, const std::string&) {});
+    while (swarm.step()) {
         if (const auto& water = swarm.world().last_water()) {
             out.fire_out = out.fire_out || water->put_out;
             for (const RobotId id : water->started)

@@ -68,23 +68,38 @@ inline JsonValue result_of(const RunDir& dir, const ScenarioConfig& config,
     return parse_json(metrics::to_json(metrics::compute_metrics(in)));
 }
 
-/// A fresh directory for this test's runs, removed afterwards.
-class RunsFixture : public ::testing::Test {
-protected:
-    RunsFixture()
+/// The id an in-process swarm built by a test stamps its block stores with.
+inline const std::string test_run_id = "0123456789abcdef";
+
+/// A fresh directory for the running test's runs (`tag` tells two of one test apart), removed
+/// when it goes.
+class ScratchDir {
+public:
+    explicit ScratchDir(const std::string& tag = "")
     {
         const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-        m_root = std::filesystem::temp_directory_path() /
-                 ("swarm-unit-run-" + std::to_string(getpid()) + "-" + test->test_suite_name() + "." + test->name());
+        m_root = std::filesystem::temp_directory_path() / ("swarm-unit-run-" + std::to_string(getpid()) + "-" +
+                                                           test->test_suite_name() + "." + test->name() + tag);
         std::filesystem::remove_all(m_root);
         std::filesystem::create_directories(m_root);
     }
-    ~RunsFixture() override { std::filesystem::remove_all(m_root); }
+    ~ScratchDir() { std::filesystem::remove_all(m_root); }
+    ScratchDir(const ScratchDir&) = delete;
+    ScratchDir& operator=(const ScratchDir&) = delete;
 
-    RunDir run_dir(const std::string& name) const { return RunDir(m_root / name); }
+    RunDir run_dir(const std::string& name = "run") const { return RunDir(m_root / name); }
 
 private:
     std::filesystem::path m_root;
+};
+
+/// A fresh directory for this test's runs, removed afterwards.
+class RunsFixture : public ::testing::Test {
+protected:
+    RunDir run_dir(const std::string& name) const { return m_scratch.run_dir(name); }
+
+private:
+    ScratchDir m_scratch;
 };
 
 } // namespace swarm::run::test

@@ -53,9 +53,11 @@ TEST_F(RunSim, WritesTheFilesItsRunDirNamesAndNothingElse)
     for (const auto& entry : fs::recursive_directory_iterator(dir.root()))
         if (entry.is_regular_file())
             files.insert(entry.path());
-    std::set<fs::path> expected{dir.config(), dir.trace(), dir.fire_log(), dir.arena(), dir.heads()};
-    for (RobotId id = 0; id < 4; ++id)
+    std::set<fs::path> expected{dir.config(), dir.run_id(), dir.trace(), dir.fire_log(), dir.arena(), dir.heads()};
+    for (RobotId id = 0; id < 4; ++id) {
         expected.insert(dir.event_log(id));
+        expected.insert(dir.block_store(id));
+    }
     EXPECT_EQ(files, expected) << "no keys, genesis or world summary: the chain identity stays in memory";
 
     EXPECT_EQ(to_yaml(load_config(dir.config().string())), to_yaml(config)) << "the effective config";
@@ -97,13 +99,12 @@ TEST_F(RunSim, StoppingAfterReadinessEndsTheRunThatLongAfterTheReadyTickWithTheF
 TEST(Outcome, AFreshSwarmHasNoReadyTickAndASwarmTooSmallForRAsyncNeverSettles)
 {
     const auto config = scenario({"swarm.robots=5", "clock.duration=60"});
-    auto identity = robot::run_chain(config);
-    InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
+    const run::test::ScratchDir scratch;
+    InProcessSwarm swarm(config, scratch.run_dir(), run::test::test_run_id);
     Outcome outcome(swarm, config.glbs);
     EXPECT_FALSE(outcome.update(swarm, 0));
     EXPECT_FALSE(outcome.ready_tick());
-    while (swarm.world().tick() < config.total_ticks()) {
-        swarm.step([](Tick, RobotId, const Pose&, Behaviour) {}, [](RobotId, const std::string&) {});
+    while (swarm.step()) {
         ASSERT_FALSE(outcome.update(swarm, swarm.world().tick() - 1));
         ASSERT_FALSE(outcome.ready_tick());
     }
@@ -112,12 +113,11 @@ TEST(Outcome, AFreshSwarmHasNoReadyTickAndASwarmTooSmallForRAsyncNeverSettles)
 TEST(Outcome, SettlesAtOrAfterTheTickSomeRobotFirstHeldTheReadyBlock)
 {
     const auto config = scenario({"seed=2", "clock.duration=120"});
-    auto identity = robot::run_chain(config);
-    InProcessSwarm swarm(config, identity.genesis, std::move(identity.keys));
+    const run::test::ScratchDir scratch;
+    InProcessSwarm swarm(config, scratch.run_dir(), run::test::test_run_id);
     Outcome outcome(swarm, config.glbs);
     std::optional<Tick> settled_at;
-    while (swarm.world().tick() < config.total_ticks() && !settled_at) {
-        swarm.step([](Tick, RobotId, const Pose&, Behaviour) {}, [](RobotId, const std::string&) {});
+    while (!settled_at && swarm.step()) {
         const Tick k = swarm.world().tick() - 1;
         if (outcome.update(swarm, k))
             settled_at = k;
