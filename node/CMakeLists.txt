@@ -23,10 +23,18 @@ add_library(swarm::chain ALIAS swarm_chain)
 target_include_directories(swarm_chain PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swarm_chain PUBLIC swarm::common OpenSSL::Crypto PRIVATE swarm_warnings)
 
-# Pure core: the chain sync protocol, one robot's node as a state machine (inbox in, outbox out).
+# Pure core: one robot's chain node as a state machine (inbox in, outbox out): the peer layer and
+# its protocols (chain sync, attestation, countdown), each with its messages.
 add_library(swarm_sync STATIC
     sync/known_set.cpp
+    sync/chain_sync_messages.cpp
+    sync/attestation_messages.cpp
+    sync/countdown_messages.cpp
     sync/messages.cpp
+    sync/peer_layer.cpp
+    sync/chain_sync.cpp
+    sync/attestation.cpp
+    sync/countdown.cpp
     sync/sync_node.cpp
 )
 add_library(swarm::sync ALIAS swarm_sync)

@@ -151,11 +151,19 @@ public:
         if (!m_file.empty() && !args.options.contains("--run-dir"))
             throw UsageError("--matched-file needs --run-dir: the run's config says how many writers it has");
     }
-    template <class Matched> void open_if(Matched every_writer_matched)
+    /// Once `every_writer_matched()`, creates the file with the topics the verb reads, one a line:
+    /// the world then also waits for its own writers of them to have matched this monitor (a
+    /// reader's match comes before the writer's, and a volatile reader misses what is written
+    /// in between). Written whole, then renamed, so that the world never reads half of it.
+    template <class Matched> void open_if(Matched every_writer_matched, const std::vector<std::string>& topics)
     {
         if (m_file.empty() || !every_writer_matched())
             return;
-        if (!std::ofstream(m_file))
+        std::string lines;
+        for (const auto& topic : topics)
+            lines += topic + "\n";
+        const std::string partial = m_file + ".partial";
+        if (!(std::ofstream(partial) << lines) || std::rename(partial.c_str(), m_file.c_str()) != 0)
             throw std::runtime_error("cannot create " + m_file);
         std::fprintf(stderr, "swarm-monitor: matched every writer of the run (the world and %d robots)\n", m_robots);
         m_file.clear();
@@ -197,7 +205,8 @@ int summary(const Target& t, const CommandLine& args, double seconds)
         });
     std::uint64_t last_second = ~0ULL;
     loop(seconds, [&](double) {
-        gate.open_if([&] { return world.matched() >= 1 && chain.matched() >= t.robots; });
+        gate.open_if([&] { return world.matched() >= 1 && chain.matched() >= t.robots; },
+                     {topics::world, topics::chain});
         std::lock_guard lock(seen.mutex);
         if (!seen.world)
             return false;
@@ -428,6 +437,14 @@ int chain(const Target& t, double seconds)
 
 /// Whether each subscription has matched every writer a run of `robots` has of its topic: the
 /// world's, and one per robot of a robot's topic.
+std::vector<std::string> all_topics()
+{
+    std::vector<std::string> out;
+    for (const auto& codec : monitor::codecs())
+        out.push_back(codec.topic);
+    return out;
+}
+
 bool every_writer_matched(const std::vector<std::unique_ptr<monitor::Subscription>>& subs, int robots)
 {
     for (std::size_t i = 0; i < subs.size(); ++i)
@@ -448,7 +465,7 @@ int record(const Target& t, const CommandLine& args, double seconds)
     const auto subs = subscribe_all(participant, t.robots, queue);
     // A recording ends where replay's bound on `t` is, so that every one replays.
     loop(seconds > 0 ? seconds : monitor::max_recording_s, [&](double now) {
-        gate.open_if([&] { return every_writer_matched(subs, t.robots); });
+        gate.open_if([&] { return every_writer_matched(subs, t.robots); }, all_topics());
         for (const auto& s : queue.take()) {
             if (file.samples() == count)
                 break;

@@ -66,9 +66,10 @@ struct NodeAdapter::Impl {
     using ChainWriter = dds::Writer<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType>;
 
     Impl(const ScenarioConfig& cfg, dds::Participant& container, robot::RobotNode& r, NodeFiles node_files,
-         std::optional<Restart> restarted)
+         std::optional<Restart> restarted, Clock& clock)
         : config(cfg), robot(r), id(r.id()), who("swarm-node " + std::to_string(id)),
           lockstep(cfg.clock.mode == ClockMode::lockstep), files(std::move(node_files)), restart(restarted),
+          wall(clock), started(clock.now()),
           // A node gives up on a killed peer's unsent messages after half the dead-robot timeout,
           // so that it still answers in time and only the killed robot is declared dead.
           inbox(r.id(), cfg.clock.dead_robot_timeout / 2.0), participant(container),
@@ -180,14 +181,14 @@ struct NodeAdapter::Impl {
     bool announce_ready()
     {
         const auto& stop = dds::stop_requested();
-        const auto since = dds::WallClock::now();
+        const auto since = wall.now();
         // Each start-up stage is said as it is reached, so that a start stuck at scale says where.
         bool clock = false, sensors = false, chain = false, said_found = files.found_world.empty();
         const auto stage = [&](bool& reached, bool now, const char* what) {
             if (reached || !now)
                 return;
             reached = true;
-            std::fprintf(stderr, "%s: start-up: %s after %.2f s\n", who.c_str(), what, dds::seconds_since(since));
+            std::fprintf(stderr, "%s: start-up: %s after %.2f s\n", who.c_str(), what, wall.seconds_since(since));
         };
         // Every robot's chain writer and inbox (this one's own among them) match before tick 0,
         // so that the first ticks do not share the cores with discovery. A restarted node joins
@@ -210,23 +211,23 @@ struct NodeAdapter::Impl {
                 said_found = true;
             }
             stage(chain, chain_matched(), "matched every robot's chain endpoints");
-            if (clock && sensors && !chain && dds::seconds_since(since) >= config.clock.startup_timeout / 2) {
+            if (clock && sensors && !chain && wall.seconds_since(since) >= config.clock.startup_timeout / 2) {
                 // Seen once in 168 robots packed 42 a process: one inbox short for minutes. The
                 // run goes on; a late match still brings the writer's history.
                 std::fprintf(stderr,
                              "%s: start-up: gave up waiting for every robot's chain endpoints after %.0f s (half of "
                              "clock.startup_timeout): %s\n",
-                             who.c_str(), dds::seconds_since(since), chain_counts().c_str());
+                             who.c_str(), wall.seconds_since(since), chain_counts().c_str());
                 chain = true;
             }
             if (clock && sensors && chain)
                 break;
-            if (dds::seconds_since(since) >= next_progress) {
+            if (wall.seconds_since(since) >= next_progress) {
                 next_progress += 30.0;
-                std::fprintf(stderr, "%s: start-up: after %.0f s, chain %s\n", who.c_str(), dds::seconds_since(since),
+                std::fprintf(stderr, "%s: start-up: after %.0f s, chain %s\n", who.c_str(), wall.seconds_since(since),
                              chain_counts().c_str());
             }
-            if (dds::seconds_since(since) >= config.clock.startup_timeout) {
+            if (wall.seconds_since(since) >= config.clock.startup_timeout) {
                 std::fprintf(stderr,
                              "swarm-node %u: %s on domain %d after %g s (clock.startup_timeout): clock %s, "
                              "sensors %s, chain endpoints %s (%s)%s\n",
@@ -238,7 +239,7 @@ struct NodeAdapter::Impl {
             mailbox.wait(0.05, [] { return false; });
         }
         actuation_writer.send(dds::to_msg(id, -1, Actuation{}, {}), who, 0);
-        std::fprintf(stderr, "%s: start-up: announced ready after %.2f s\n", who.c_str(), dds::seconds_since(since));
+        std::fprintf(stderr, "%s: start-up: announced ready after %.2f s\n", who.c_str(), wall.seconds_since(since));
         return true;
     }
 
@@ -284,7 +285,7 @@ struct NodeAdapter::Impl {
                 return false;
             std::vector<RobotId> gave_up_on;
             if (lockstep) {
-                auto verdict = in.chain.check(*in.tick, dds::seconds_since(started));
+                auto verdict = in.chain.check(*in.tick, wall.seconds_since(started));
                 if (!verdict.ready)
                     return false;
                 gave_up_on = std::move(verdict.gave_up_on);
@@ -387,8 +388,9 @@ struct NodeAdapter::Impl {
     std::string rejoin_line;           ///< a restarted node's first line, logged with its first tick
     Tick joined_at = 0;                ///< a restarted node's first tick
     double cpu_until_first_tick = 0;   ///< the process's CPU s when this robot stepped its first
-    dds::WallClock::time_point started = dds::WallClock::now(); ///< the barrier's wall clock
-    std::int64_t last_done = -1;                                ///< the last tick stepped; -1 before tick 0
+    Clock& wall;                       ///< times the start-up and the barrier's give-up
+    Clock::time_point started;         ///< the barrier's
+    std::int64_t last_done = -1;       ///< the last tick stepped; -1 before tick 0
     Tick last_tick = 0;
     Mailbox mailbox;
     Inbox inbox;
@@ -404,8 +406,8 @@ struct NodeAdapter::Impl {
 };
 
 NodeAdapter::NodeAdapter(const ScenarioConfig& config, dds::Participant& participant, robot::RobotNode& robot,
-                         NodeFiles files, std::optional<Restart> restart)
-    : m_impl(std::make_unique<Impl>(config, participant, robot, std::move(files), restart))
+                         NodeFiles files, std::optional<Restart> restart, Clock& clock)
+    : m_impl(std::make_unique<Impl>(config, participant, robot, std::move(files), restart, clock))
 {
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include "common/clock.hpp"
 #include "config/scenario.hpp"
 #include "msgs/run_scope.hpp"
 #include "node/robot/robot_node.hpp"
@@ -45,9 +46,9 @@ public:
     /// `participant`: the process's (container_participant), which may hold other robots' nodes
     /// too; each node has its own endpoints on it. A new node creates (or replaces) its files at
     /// once; a restarted one opens them when it rejoins, or never, when the world has declared
-    /// its robot dead (NodeExit::declared_dead).
+    /// its robot dead (NodeExit::declared_dead). `clock` times the start-up and the barrier.
     NodeAdapter(const ScenarioConfig& config, dds::Participant& participant, robot::RobotNode& robot, NodeFiles files,
-                std::optional<Restart> restart = std::nullopt);
+                std::optional<Restart> restart = std::nullopt, Clock& clock = steady_clock());
     ~NodeAdapter();
     NodeAdapter(const NodeAdapter&) = delete;
     NodeAdapter& operator=(const NodeAdapter&) = delete;

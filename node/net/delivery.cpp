@@ -14,7 +14,6 @@ namespace {
 
 // sender, receiver, tick, sequence and kind, as a fixed-size frame header would carry them.
 constexpr std::size_t header_bytes = 4 + 4 + 8 + 4 + 1;
-constexpr std::size_t hash_bytes = 32;
 
 std::int64_t to_us(double seconds) { return static_cast<std::int64_t>(std::llround(seconds * 1e6)); }
 
@@ -46,35 +45,7 @@ std::vector<sync::ChainMessage> in_sending_order(std::vector<sync::ChainMessage>
 
 } // namespace
 
-std::size_t encoded_size(const sync::ChainMessage& message)
-{
-    return header_bytes + std::visit(
-                              [](const auto& p) -> std::size_t {
-                                  using P = std::decay_t<decltype(p)>;
-                                  if constexpr (std::is_same_v<P, sync::Status>)
-                                      return hash_bytes + 8 + 8;
-                                  else if constexpr (std::is_same_v<P, sync::NewBlock>)
-                                      return chain::encode(p.block).size();
-                                  else if constexpr (std::is_same_v<P, sync::NewTransaction>)
-                                      return chain::encode(p.tx).size();
-                                  else if constexpr (std::is_same_v<P, sync::GetBlocks>)
-                                      return 4 + hash_bytes * p.locator.size() + 4;
-                                  else if constexpr (std::is_same_v<P, sync::AttestationRequest>)
-                                      return 4 + p.subject.size();
-                                  else if constexpr (std::is_same_v<P, sync::AttestationAnswer>)
-                                      return chain::attestation_payload(0, p.attestation).size() +
-                                             p.attestation.signature.size();
-                                  else if constexpr (std::is_same_v<P, sync::Countdown>)
-                                      return 4 + hash_bytes + 4 + (20 + 64) * p.holders.size() + 4 + 20 + 64;
-                                  else {
-                                      std::size_t bytes = 4;
-                                      for (const auto& b : p.blocks)
-                                          bytes += chain::encode(b).size();
-                                      return bytes;
-                                  }
-                              },
-                              message.payload);
-}
+std::size_t encoded_size(const sync::ChainMessage& message) { return header_bytes + sync::wire_bytes(message.payload); }
 
 Delivery::Delivery(const CommConfig& model, double tick_s, std::uint64_t seed, RobotId self, std::size_t robots)
     : m_model(model), m_tick_us(to_us(tick_s)),

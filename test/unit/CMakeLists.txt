@@ -68,7 +68,7 @@ swarm_unit_test(unit_chain_files
     LIBS swarm::chain_files)
 
 swarm_unit_test(unit_sync
-    SOURCES sync/sync_node_test.cpp sync/lossy_network_test.cpp
+    SOURCES sync/sync_node_test.cpp sync/lossy_network_test.cpp sync/peer_layer_test.cpp
     LIBS swarm::sync swarm::net)
 
 swarm_unit_test(unit_net

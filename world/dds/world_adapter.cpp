@@ -10,8 +10,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -184,12 +186,39 @@ void WorldAdapter::Impl::wait_for_gate(const std::filesystem::path& gate)
     // A file, not DDS: what opens the gate (a monitor) may write no topic of the run.
     std::fprintf(stderr, "swarm-world: every node is up; the first tick waits for %s\n", gate.c_str());
     const auto start = clock.now();
+    const auto in_time = [&](const std::string& what) {
+        if (clock.seconds_since(start) > config.clock.startup_timeout)
+            throw StartupError(what + " within " + std::to_string(clock.seconds_since(start)) +
+                               " s (clock.startup_timeout)");
+    };
     while (!std::filesystem::exists(gate)) {
         if (dds::stop_requested())
             return;
-        if (clock.seconds_since(start) > config.clock.startup_timeout)
-            throw StartupError(gate.string() + " did not appear within " + std::to_string(clock.seconds_since(start)) +
-                               " s (clock.startup_timeout)");
+        in_time(gate.string() + " did not appear");
+        clock.sleep_until(clock.now() + std::chrono::milliseconds(20));
+    }
+    // The gate names the topics its opener reads. Its readers have matched the world's writers;
+    // the writers must match them too before tick 0, or a volatile reader misses what is written
+    // in between (seen: a recording whose first tick was 1).
+    std::set<std::string> topics;
+    std::ifstream lines(gate);
+    for (std::string topic; std::getline(lines, topic);)
+        topics.insert(topic);
+    const int robots = config.swarm.robots;
+    const auto matched_the_opener = [&] {
+        if (topics.contains(topics::tick) && tick_writer.matched() <= robots) // past every node's reader
+            return false;
+        if (topics.contains(topics::sensors))
+            for (const auto& w : sensors_writers)
+                if (w->matched() <= 1) // past its robot's reader
+                    return false;
+        return (!topics.contains(topics::links) || links_writer.matched() >= 1) &&
+               (!topics.contains(topics::world) || world_writer.matched() >= 1);
+    };
+    while (!matched_the_opener()) {
+        if (dds::stop_requested())
+            return;
+        in_time("the world's writers did not match the readers of " + gate.string() + "'s topics");
         clock.sleep_until(clock.now() + std::chrono::milliseconds(20));
     }
 }
