@@ -28,6 +28,29 @@ BEHAVIOURS = ["detect_fire", "navigate_to_fire", "at_fire", "extinguish", "done"
 COLOURS = {"detect_fire": "#1f77b4", "navigate_to_fire": "#ff7f0e", "at_fire": "#9467bd", "extinguish": "#d62728",
            "done": "#2ca02c", "dead": "#7f7f7f"}
 MAX_FRAMES = 600  # the page's frames: every k-th tick, so that 168 robots stay a few MB
+# The log lines' fields as swarm-metrics exports them (run/metrics/schema.json, from the records the
+# programs write and read: node/robot/event_record.hpp, world/io/fire_record.hpp). A field the
+# records rename fails here, at once, instead of leaving a picture without it.
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "run", "metrics", "schema.json"),
+          encoding="utf-8") as _f:
+    _SCHEMA = json.load(_f)
+
+
+def field(log: str, *path: str) -> str:
+    """The last name of `path` (a field, then a field of its records ...) of `log`'s lines."""
+    fields = _SCHEMA[log]
+    for name in path:
+        match = [f for f in fields if f["key"] == name]
+        if not match:
+            raise SystemExit(f"picture.py: run/metrics/schema.json has no field {'.'.join(path)} in {log}")
+        fields = match[0].get("fields", [])
+    return path[-1]
+
+
+EVENTS, FIRE = "events/node-K.jsonl", "fire.jsonl"
+TICK, HEAD, HEIGHT = field(EVENTS, "tick"), field(EVENTS, "head"), field(EVENTS, "head", "height")
+GLBS, REQUEST = field(EVENTS, "glbs"), field(EVENTS, "request")
+FIRE_TICK, FIRE_OUT = field(FIRE, "tick"), field(FIRE, "fire_out")
 # The event log's names (node/robot/event_fields.hpp) of the milestones, in GLBS order.
 MILESTONES = [("report_fire", "fire reported"), ("async_switched", "switch block held"),
               ("arrived", "arrived"), ("sync_ready", "ready block held"), ("extinguisher", "extinguishing")]
@@ -81,8 +104,8 @@ class RunFiles:
         with open(path) as f:
             for line in f:
                 event = json.loads(line)
-                if event.get("fire_out"):
-                    return int(event["tick"])
+                if event.get(FIRE_OUT):
+                    return int(event[FIRE_TICK])
         return None
 
     def _events(self):
@@ -99,13 +122,13 @@ class RunFiles:
                     if not line.endswith("\n"):
                         break  # a torn last line: the node was killed while writing it
                     event = json.loads(line)
-                    tick = event.get("tick")
+                    tick = event.get(TICK)
                     if tick is None:
                         continue
-                    for head in event.get("head", []):
-                        series.append((tick * self.tick_s, int(head["height"])))
+                    for head in event.get(HEAD, []):
+                        series.append((tick * self.tick_s, int(head[HEIGHT])))
                     for key, _ in MILESTONES:
-                        if key in event.get("glbs", []) or key in event.get("request", []):
+                        if key in event.get(GLBS, []) or key in event.get(REQUEST, []):
                             if key not in first or tick < first[key][0]:
                                 first[key] = (tick, robot)
         milestones = [(first[key][0], label, first[key][1]) for key, label in MILESTONES if key in first]

@@ -62,10 +62,12 @@ target_link_libraries(swarm_trigger PUBLIC swarm::sync PRIVATE swarm_warnings)
 
 # Pure core: one robot's mind (controller + chain node), its event log lines, and a run's chain
 # identity (keys and genesis) from the config.
-# The event log's field names (header-only): the node writes them, the metrics read them.
+# The event log's field names and typed records (header-only, common/record.hpp): the node writes
+# them, the metrics read them.
 add_library(swarm_event_fields INTERFACE)
 add_library(swarm::event_fields ALIAS swarm_event_fields)
 target_include_directories(swarm_event_fields INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(swarm_event_fields INTERFACE swarm::json)
 
 add_library(swarm_robot STATIC
     robot/robot_node.cpp

@@ -112,7 +112,7 @@ constexpr const char* usage =
     "       swarm-metrics --heads RUN\n"
     "       swarm-metrics --schema\n"
     "  RUN/result.json and a timeline on stdout (--heads: RUN/heads.txt; --schema: result.json's\n"
-    "  top-level keys, their types and which a complete result always has); --partial: accept an\n"
+    "  top-level keys and the fields of the event and fire logs' lines); --partial: accept an\n"
     "  incomplete run, listing what is missing; --delays: the\n"
     "  imposed delays, 0 <= A <= B, STEP > 0, at most 10000 values (default 2:30:0.1).\n"
     "  Exit: 0 a result (a failed experiment too), 1 unreadable or contradictory logs,\n"
@@ -137,7 +137,7 @@ int main(int argc, char** argv)
         if (args.flag("--schema")) {
             if (!args.positionals.empty() || args.flags.size() > 1 || !args.options.empty())
                 throw swarm::UsageError("--schema takes nothing else");
-            std::fputs(result_keys_json().c_str(), stdout);
+            std::fputs(schema_json().c_str(), stdout);
             return 0;
         }
         if (args.positionals.empty())

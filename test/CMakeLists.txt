@@ -24,8 +24,9 @@ set_tests_properties(golden.SwarmSimWritesTheGoldenBytesOfEveryGoldenRun PROPERT
 add_test(NAME doc_links COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(doc_links PROPERTIES LABELS unit)
 
-# The sweep reads result.json's keys from run/metrics/result_keys.json: it must be what
-# swarm-metrics exports (regenerate: build/run/swarm-metrics --schema > run/metrics/result_keys.json).
-add_test(NAME metrics.TheResultKeysTheSweepReadsAreTheOnesSwarmMetricsWrites
-         COMMAND bash -c "diff -u '${PROJECT_SOURCE_DIR}/run/metrics/result_keys.json' <('${PROJECT_BINARY_DIR}/run/swarm-metrics' --schema)")
-set_tests_properties(metrics.TheResultKeysTheSweepReadsAreTheOnesSwarmMetricsWrites PROPERTIES LABELS golden)
+# The sweep and the pictures read result.json's keys and the log lines' fields from
+# run/metrics/schema.json: it must be what swarm-metrics exports (regenerate:
+# build/run/swarm-metrics --schema > run/metrics/schema.json).
+add_test(NAME metrics.TheSchemaThePythonToolsReadIsTheOneSwarmMetricsExports
+         COMMAND bash -c "diff -u '${PROJECT_SOURCE_DIR}/run/metrics/schema.json' <('${PROJECT_BINARY_DIR}/run/swarm-metrics' --schema)")
+set_tests_properties(metrics.TheSchemaThePythonToolsReadIsTheOneSwarmMetricsExports PROPERTIES LABELS golden)

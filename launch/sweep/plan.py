@@ -12,10 +12,10 @@ import experiment  # noqa: E402
 from experiment import label  # noqa: E402
 
 # The keys every complete result.json has, as swarm-metrics writes them: its export
-# (`swarm-metrics --schema`, kept in run/metrics/result_keys.json and held equal to it by a test),
+# (`swarm-metrics --schema`, kept in run/metrics/schema.json and held equal to it by a test),
 # not a list of the sweep's own.
 _RESULT_KEYS_FILE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "run", "metrics",
-                                 "result_keys.json")
+                                 "schema.json")
 with open(_RESULT_KEYS_FILE, encoding="utf-8") as _f:
     RESULT_KEYS = tuple(k["key"] for k in json.load(_f)["result.json"] if k["always"])
 

@@ -1,7 +1,7 @@
 #include "node/dds/adapter_lines.hpp"
 
 #include "common/json.hpp"
-#include "node/robot/event_fields.hpp"
+#include "node/robot/event_record.hpp"
 
 #include <cmath>
 
@@ -11,26 +11,27 @@ namespace f = robot::fields;
 
 std::string barrier_gave_up_line(Tick tick, const std::vector<RobotId>& senders)
 {
-    JsonWriter w;
-    w.begin_object().key(f::tick).value(tick).key(f::barrier_gave_up_on).array(senders).end_object();
-    return w.str();
+    robot::EventRecord line;
+    line.tick = tick;
+    for (const RobotId id : senders)
+        line.barrier_gave_up_on.push_back({id});
+    return record::encode(line);
 }
 
 std::string wire_dropped_line(Tick tick, std::string_view reason, std::uint64_t count)
 {
-    JsonWriter w;
-    w.begin_object().key(f::tick).value(tick).key(f::wire_dropped).begin_object();
-    w.key(f::reason).value(reason).key(f::count).value(count).end_object().end_object();
-    return w.str();
+    robot::EventRecord line;
+    line.tick = tick;
+    line.wire_dropped = robot::WireDroppedRecord{std::string(reason), count};
+    return record::encode(line);
 }
 
 std::string restart_line(Tick tick, std::size_t reloaded_blocks, const chain::Hash& head, std::uint64_t height)
 {
-    JsonWriter w;
-    w.begin_object().key(f::tick).value(tick).key(f::restart).begin_object();
-    w.key(f::reloaded_blocks).value(static_cast<std::uint64_t>(reloaded_blocks));
-    w.key(f::height).value(height).key(f::head).value(chain::to_hex(head)).end_object().end_object();
-    return w.str();
+    robot::EventRecord line;
+    line.tick = tick;
+    line.restart = robot::RestartRecord{reloaded_blocks, height, {chain::to_hex(head)}};
+    return record::encode(line);
 }
 
 std::string stats_json(const TrafficStats& stats)

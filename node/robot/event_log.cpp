@@ -1,36 +1,38 @@
 #include "node/robot/event_log.hpp"
 
-#include "common/json.hpp"
 #include "node/chain/genesis.hpp"
-#include "node/robot/event_fields.hpp"
+#include "node/robot/event_record.hpp"
 #include "node/trigger/ready_hold.hpp"
 
 namespace swarm::robot {
 
 namespace {
 
-namespace f = fields;
+rec::HashHex hex(const chain::Hash& hash) { return {chain::to_hex(hash)}; }
 
-void hash_or_null(JsonWriter& w, const std::optional<chain::Hash>& hash)
+rec::OrNull<rec::HashHex> hex_or_null(const std::optional<chain::Hash>& hash)
 {
-    if (hash)
-        w.value(chain::to_hex(*hash));
-    else
-        w.null();
+    return hash ? rec::OrNull<rec::HashHex>{hex(*hash)} : rec::OrNull<rec::HashHex>{};
 }
 
-template <typename Bytes> void hex_list(JsonWriter& w, const std::vector<Bytes>& items)
+std::optional<rec::OrNull<rec::HashHex>> changed(const std::optional<std::optional<chain::Hash>>& hash)
 {
-    w.begin_array();
-    for (const auto& item : items)
-        w.value(chain::to_hex(item));
-    w.end_array();
+    if (!hash)
+        return std::nullopt;
+    return hex_or_null(*hash);
 }
 
-void string_list(JsonWriter& w, std::string_view key, const std::vector<std::string>& items)
+std::vector<rec::AddressHex> addresses(const std::vector<chain::Address>& items)
 {
-    if (!items.empty())
-        w.key(key).array(items);
+    std::vector<rec::AddressHex> out;
+    for (const auto& a : items)
+        out.push_back({chain::to_hex(a)});
+    return out;
+}
+
+std::optional<std::int64_t> ms(const std::optional<chain::TimestampMs>& t)
+{
+    return t ? std::optional(static_cast<std::int64_t>(*t)) : std::nullopt;
 }
 
 } // namespace
@@ -49,161 +51,83 @@ std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepRep
     if (r.messages_in == 0 && r.messages_out == 0 && r.head_changes.empty() && r.sealed.empty() && r.sent.empty() &&
         r.dropped.empty() && r.reverted.empty() && r.equivocations.empty() && r.pool_refused.empty() && robot.empty())
         return {};
-    JsonWriter w;
-    w.begin_object();
-    w.key(f::tick).value(tick);
-    w.key(f::t_ms).value(now_ms);
-    w.key(f::in).value(r.messages_in);
-    w.key(f::out).value(r.messages_out);
-    if (!r.head_changes.empty()) {
-        w.key(f::head).begin_array();
-        for (const auto& h : r.head_changes) {
-            w.begin_object();
-            w.key(f::hash).value(chain::to_hex(h.head));
-            w.key(f::height).value(h.height);
-            w.key(f::reorg).value(h.reorg);
-            w.end_object();
-        }
-        w.end_array();
-    }
-    if (!r.sealed.empty()) {
-        w.key(f::sealed);
-        hex_list(w, r.sealed);
-    }
-    if (!r.sent.empty()) {
-        w.key(f::tx).begin_array();
-        for (const auto& t : r.sent)
-            w.begin_object().key(f::nonce).value(t.nonce).key(f::call).value(call_name(t.call)).end_object();
-        w.end_array();
-    }
-    if (!r.dropped.empty()) {
-        w.key(f::dropped).begin_array();
-        for (const auto& d : r.dropped) {
-            w.begin_object();
-            w.key(f::from).value(d.sender);
-            w.key(f::reason).value(sync::to_string(d.reason));
-            w.key(f::detail).value(d.detail);
-            w.end_object();
-        }
-        w.end_array();
-    }
-    if (!r.reverted.empty()) {
-        w.key(f::reverted).begin_array();
-        for (const auto& v : r.reverted) {
-            w.begin_object();
-            w.key(f::nonce).value(v.nonce);
-            w.key(f::call).value(call_name(v.call));
-            w.key(f::reason).value(chain::to_string(v.reason));
-            w.end_object();
-        }
-        w.end_array();
-    }
-    if (!robot.network.empty()) {
-        w.key(f::net).begin_object();
-        w.key(f::lost).value(robot.network.lost);
-        w.key(f::cut).value(robot.network.cut);
-        w.key(f::overflow).value(robot.network.overflow);
-        w.end_object();
-    }
-    string_list(w, f::request, robot.requests);
+    EventRecord e;
+    e.tick = tick;
+    e.t_ms = static_cast<std::int64_t>(now_ms);
+    e.in = r.messages_in;
+    e.out = r.messages_out;
+    for (const auto& h : r.head_changes)
+        e.head.push_back({hex(h.head), h.height, h.reorg});
+    for (const auto& hash : r.sealed)
+        e.sealed.push_back(hex(hash));
+    for (const auto& t : r.sent)
+        e.tx.push_back({t.nonce, std::string(call_name(t.call))});
+    for (const auto& d : r.dropped)
+        e.dropped.push_back({d.sender, std::string(sync::to_string(d.reason)), d.detail});
+    for (const auto& v : r.reverted)
+        e.reverted.push_back({v.nonce, std::string(call_name(v.call)), std::string(chain::to_string(v.reason))});
+    if (!robot.network.empty())
+        e.net = NetRecord{robot.network.lost, robot.network.cut, robot.network.overflow};
+    e.request = robot.requests;
     if (robot.report_at)
-        w.key(f::report_at).begin_array().value(robot.report_at->x_mm).value(robot.report_at->y_mm).end_array();
-    string_list(w, f::glbs, robot.glbs);
-    string_list(w, f::glbs_lost, robot.glbs_lost);
-    if (robot.switch_block)
-        hash_or_null(w.key(f::switch_block), *robot.switch_block);
-    if (robot.ready_block)
-        hash_or_null(w.key(f::ready_block), *robot.ready_block);
-    if (robot.ready_ms)
-        w.key(f::ready_ms).value(*robot.ready_ms);
-    if (robot.trigger_ms)
-        w.key(f::trigger_ms).value(*robot.trigger_ms);
-    if (robot.ready_state)
-        hash_or_null(w.key(f::ready_state), *robot.ready_state);
-    if (robot.state_ms)
-        w.key(f::state_ms).value(*robot.state_ms);
-    if (robot.state_block_ms)
-        w.key(f::state_block_ms).value(*robot.state_block_ms);
+        e.report_at = rec::PlaceMm{robot.report_at->x_mm, robot.report_at->y_mm};
+    e.glbs = robot.glbs;
+    e.glbs_lost = robot.glbs_lost;
+    e.switch_block = changed(robot.switch_block);
+    e.ready_block = changed(robot.ready_block);
+    e.ready_ms = ms(robot.ready_ms);
+    e.trigger_ms = ms(robot.trigger_ms);
+    e.ready_state = changed(robot.ready_state);
+    e.state_ms = ms(robot.state_ms);
+    e.state_block_ms = ms(robot.state_block_ms);
     if (robot.behaviour)
-        w.key(f::behaviour).value(to_string(*robot.behaviour));
+        e.behaviour = std::string(to_string(*robot.behaviour));
     if (robot.water)
-        w.key(f::water).value(*robot.water ? "on" : "off");
-    if (!robot.countdowns_refused.empty()) {
-        w.key(f::countdown_refused).begin_object();
-        w.key(f::outsider).value(robot.countdowns_refused.outsider);
-        w.key(f::too_low).value(robot.countdowns_refused.too_low);
-        w.end_object();
-    }
-    if (!robot.byzantine.empty()) {
-        w.key(f::byzantine).begin_object();
-        for (const auto& [deed, count] : robot.byzantine)
-            w.key(deed).value(count);
-        w.end_object();
-    }
-    if (!r.equivocations.empty()) {
-        w.key(f::equivocation).begin_array();
-        for (const auto& e : r.equivocations)
-            w.begin_object().key(f::sealer).value(chain::to_hex(e.sealer)).key(f::height).value(e.height).end_object();
-        w.end_array();
-    }
-    if (!r.pool_refused.empty()) {
-        w.key(f::pool_refused).begin_object();
-        for (const auto& [error, count] : r.pool_refused)
-            w.key(chain::to_string(error)).value(count);
-        w.end_object();
-    }
-    w.end_object();
-    return w.str();
+        e.water = *robot.water ? "on" : "off";
+    if (!robot.countdowns_refused.empty())
+        e.countdown_refused = RefusedRecord{robot.countdowns_refused.outsider, robot.countdowns_refused.too_low};
+    for (const auto& [deed, count] : robot.byzantine)
+        e.byzantine.items.emplace_back(deed, count);
+    for (const auto& q : r.equivocations)
+        e.equivocation.push_back({{chain::to_hex(q.sealer)}, q.height});
+    for (const auto& [error, count] : r.pool_refused)
+        e.pool_refused.items.emplace_back(std::string(chain::to_string(error)), count);
+    return rec::encode(e);
 }
 
 std::string final_line(Tick tick, const sync::SyncNode& chain)
 {
     const auto& tree = chain.tree();
-    JsonWriter w;
-    w.begin_object();
-    w.key(f::tick).value(tick);
-    w.key(f::final_head).begin_object();
-    w.key(f::height).value(tree.height());
-    w.key(f::head).value(chain::to_hex(tree.head_hash()));
-    w.key(f::td).value(tree.total_difficulty());
-    w.key(f::address).value(chain::to_hex(chain.address()));
-    w.key(f::genesis).value(chain::to_hex(chain::genesis_hash(tree.genesis())));
-    w.key(f::fire);
-    const auto fire = tree.head_state().contract().counted_fire();
-    if (!fire) {
-        w.null();
-    } else {
+    FinalRecord f;
+    f.height = tree.height();
+    f.head = hex(tree.head_hash());
+    f.td = tree.total_difficulty();
+    f.address = {chain::to_hex(chain.address())};
+    f.genesis = hex(chain::genesis_hash(tree.genesis()));
+    if (const auto fire = tree.head_state().contract().counted_fire()) {
         const auto head = head_glbs_blocks(tree);
-        w.begin_object();
-        w.key(f::location).begin_array().value(fire->location.x_mm).value(fire->location.y_mm).end_array();
-        hash_or_null(w.key(f::switch_block), head.switch_block);
-        hash_or_null(w.key(f::ready_block), head.ready_block);
-        w.key(f::ready_ms);
+        FinalFireRecord x;
+        x.location = rec::PlaceMm{fire->location.x_mm, fire->location.y_mm};
+        x.switch_block = hex_or_null(head.switch_block);
+        x.ready_block = hex_or_null(head.ready_block);
         if (fire->ready)
-            w.value(fire->ready->timestamp_ms);
-        else
-            w.null();
-        w.key(f::trigger_ms).value(fire->trigger_time_ms);
-        w.key(f::r_async);
-        hex_list(w, fire->r_async);
-        w.key(f::r_sync);
-        hex_list(w, fire->r_sync);
-        w.key(f::extinguishers);
-        hex_list(w, fire->extinguishers);
+            x.ready_ms.value = static_cast<std::int64_t>(fire->ready->timestamp_ms);
+        x.trigger_ms.value = ms(fire->trigger_time_ms);
+        x.r_async = addresses(fire->r_async);
+        x.r_sync = addresses(fire->r_sync);
+        x.extinguishers = addresses(fire->extinguishers);
         if (tree.head_state().contract().params().ready_on == chain::ReadyOn::state) {
             const auto state = trigger::ready_state_of(tree.head_state());
-            hash_or_null(w.key(f::ready_state), state ? std::optional(trigger::digest(*state)) : std::nullopt);
-            w.key(f::state_ms);
-            if (state)
-                w.value(state->since_ms);
-            else
-                w.null();
+            x.ready_state = hex_or_null(state ? std::optional(trigger::digest(*state)) : std::nullopt);
+            x.state_ms = state ? rec::OrNull<std::int64_t>{static_cast<std::int64_t>(state->since_ms)}
+                               : rec::OrNull<std::int64_t>{};
         }
-        w.end_object();
+        f.fire.value = std::move(x);
     }
-    w.end_object();
-    w.end_object();
-    return w.str();
+    EventRecord line;
+    line.tick = tick;
+    line.final = std::move(f);
+    return rec::encode(line);
 }
 
 GlbsBlocks head_glbs_blocks(const chain::BlockTree& tree)

@@ -6,6 +6,7 @@
 #include "node/chain/block_tree.hpp"
 #include "node/chain/tx_pool.hpp"
 #include "node/sync/chain_sync_messages.hpp"
+#include "node/sync/messages.hpp"
 #include "node/sync/protocol.hpp"
 #include "node/sync/step_report.hpp"
 
@@ -22,6 +23,8 @@ struct ChainSyncParams {
     std::uint32_t batch_blocks = 32;   ///< blocks per catch-up answer
     Tick request_timeout = 20;         ///< ticks before an unanswered GetBlocks may be repeated
     std::size_t max_pool_on_meet = 32; ///< pending transactions handed to a neighbour on meeting
+    /// No sealing from this sim time on: ends an experiment cleanly (every block in flight still
+    /// propagates) and lets tests wait for the swarm to settle. Default: never stop.
     chain::TimestampMs seal_until = std::numeric_limits<chain::TimestampMs>::max();
 };
 
@@ -74,8 +77,8 @@ private:
     bool ahead_of_us(const Status& status) const;
     std::vector<Hash> locator(const std::optional<Hash>& resume) const;
     void request_blocks(StepContext& c, RobotId peer, const std::optional<Hash>& resume);
-    void relay_block(StepContext& c, const Hash& hash, const Block& block);
-    void relay_transaction(StepContext& c, const Hash& hash, const Transaction& tx);
+    /// `payload` (a block or a transaction, `hash` its hash) to every neighbour not known to have it.
+    void relay(StepContext& c, const Hash& hash, const Payload& payload);
     Status own_status() const;
 
     ChainSyncParams m_params;

@@ -21,21 +21,10 @@ std::string_view to_string(DropReason r)
     return "unknown";
 }
 
-namespace {
-
-PeerParams peer_params(const SyncParams& p) { return {p.known_per_peer, p.max_inbox_per_peer, p.link_history}; }
-
-ChainSyncParams chain_sync_params(const SyncParams& p)
-{
-    return {p.status_interval, p.batch_blocks, p.request_timeout, p.max_pool_on_meet, p.seal_until};
-}
-
-} // namespace
-
 SyncNode::SyncNode(const chain::Genesis& genesis, RobotId self, std::size_t robots, chain::KeyPair key, Rng rng,
                    SyncParams params)
-    : m_genesis(genesis), m_key(std::move(key)), m_peers(self, robots, peer_params(params)),
-      m_sync(genesis, m_key.address(), robots, rng, chain_sync_params(params))
+    : m_genesis(genesis), m_key(std::move(key)), m_peers(self, robots, params),
+      m_sync(genesis, m_key.address(), robots, rng, params)
 {
 }
 

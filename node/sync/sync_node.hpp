@@ -13,7 +13,6 @@
 #include "node/sync/peer_layer.hpp"
 #include "node/sync/step_report.hpp"
 
-#include <limits>
 #include <map>
 #include <optional>
 #include <utility>
@@ -21,18 +20,8 @@
 
 namespace swarm::sync {
 
-struct SyncParams {
-    Tick status_interval = 10;           ///< ticks between status beacons to each neighbour
-    std::uint32_t batch_blocks = 32;     ///< blocks per catch-up answer
-    Tick request_timeout = 20;           ///< ticks before an unanswered GetBlocks may be repeated
-    std::size_t known_per_peer = 1024;   ///< hashes remembered per peer (sent to or heard from)
-    std::size_t max_inbox_per_peer = 64; ///< messages processed per peer per tick; the rest dropped
-    std::size_t max_pool_on_meet = 32;   ///< pending transactions handed to a neighbour on meeting
-    Tick link_history = 64;              ///< ticks of own neighbour sets kept to check senders
-    /// No sealing from this sim time on: ends an experiment cleanly (every block in flight still
-    /// propagates) and lets tests wait for the swarm to settle. Default: never stop.
-    chain::TimestampMs seal_until = std::numeric_limits<chain::TimestampMs>::max();
-};
+/// A node's parameters: its peer layer's and chain sync's.
+struct SyncParams : PeerParams, ChainSyncParams {};
 
 class SyncNode {
 public:

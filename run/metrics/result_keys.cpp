@@ -1,6 +1,8 @@
 #include "run/metrics/result_keys.hpp"
 
 #include "common/json.hpp"
+#include "node/robot/event_record.hpp"
+#include "world/io/fire_record.hpp"
 
 namespace swarm::metrics {
 
@@ -30,7 +32,7 @@ const std::vector<ResultKey>& result_keys()
     return keys;
 }
 
-std::string result_keys_json()
+std::string schema_json()
 {
     JsonWriter w;
     w.begin_object().key("result.json").begin_array();
@@ -43,7 +45,11 @@ std::string result_keys_json()
             .key("always")
             .value(key.always)
             .end_object();
-    w.end_array().end_object();
+    w.end_array();
+    // The lines of the JSON-lines files, from the records their writers and readers share.
+    record::put_schema(w.key("events/node-K.jsonl"), record::describe<robot::EventRecord>());
+    record::put_schema(w.key("fire.jsonl"), record::describe<world::FireLineRecord>());
+    w.end_object();
     return w.str() + "\n";
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // result.json's top-level keys, written by to_json (run/metrics/run_logs.hpp) and read back by
 // the sweep: launch/sweep/plan.py takes the keys a complete result always has from
-// run/metrics/result_keys.json, which `swarm-metrics --schema` exports from this table (a unit
-// test holds the two equal), instead of keeping a list of its own.
+// run/metrics/schema.json, which `swarm-metrics --schema` exports from this table and the line
+// records (a test holds the two equal), instead of keeping a list of its own.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,7 +41,10 @@ struct ResultKey {
 /// Every top-level key, in the order to_json writes them.
 const std::vector<ResultKey>& result_keys();
 
-/// The table as JSON: what `swarm-metrics --schema` prints, and result_keys.json holds.
-std::string result_keys_json();
+/// The run's record schema as JSON: this table under "result.json", and the fields of an event
+/// log's and the fire log's lines (their records: node/robot/event_record.hpp,
+/// world/io/fire_record.hpp). What `swarm-metrics --schema` prints and run/metrics/schema.json
+/// holds.
+std::string schema_json();
 
 } // namespace swarm::metrics

@@ -1,10 +1,10 @@
 #include "run/metrics/run_logs.hpp"
 
 #include "common/json.hpp"
-#include "node/robot/event_fields.hpp"
+#include "node/robot/event_record.hpp"
 #include "run/layout.hpp"
 #include "run/metrics/result_keys.hpp"
-#include "world/io/log_fields.hpp"
+#include "world/io/fire_record.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -19,7 +19,6 @@ namespace swarm::metrics {
 namespace {
 
 namespace ev = robot::fields;
-namespace fire_f = world::fire_fields;
 namespace summary_f = world::summary_fields;
 
 [[noreturn]] void fail(const std::string& name, std::size_t line, const std::string& reason)
@@ -67,118 +66,38 @@ void for_each_line(std::string_view text, const std::string& name,
     }
 }
 
-std::vector<std::string> strings(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line)
-{
-    std::vector<std::string> out;
-    const JsonValue* a = v.find(key);
-    if (!a)
-        return out;
-    if (a->kind != JsonValue::Kind::array)
-        fail(name, line, quoted(key) + " must be an array");
-    for (const JsonValue& e : a->array) {
-        if (e.kind != JsonValue::Kind::string)
-            fail(name, line, quoted(key) + " must hold strings");
-        out.push_back(e.string);
-    }
-    return out;
-}
-
-std::optional<std::int64_t> integer(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line)
-{
-    const JsonValue* i = v.find(key);
-    if (!i)
-        return std::nullopt;
-    if (i->kind != JsonValue::Kind::integer)
-        fail(name, line, quoted(key) + " must be an integer");
-    return i->integer;
-}
-
 void first(std::optional<Tick>& slot, Tick tick)
 {
     if (!slot)
         slot = tick; // a fact regained after a reorg keeps its first time
 }
 
-bool is_hex(std::string_view s, std::size_t length)
+/// The line as its record; a value that does not fit it fails naming the file and line.
+template <record::Record R> R decode_line(const JsonValue& v, const std::string& name, std::size_t line)
 {
-    return s.size() == length &&
-           std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
-}
-
-constexpr std::size_t hash_hex = 64;    // SHA-256
-constexpr std::size_t address_hex = 40; // 20 bytes
-
-// A block hash or null; `key` names the field in errors.
-std::optional<std::string> block_or_null(const JsonValue& v, std::string_view key, const std::string& name,
-                                         std::size_t line)
-{
-    if (v.kind == JsonValue::Kind::null)
-        return std::nullopt;
-    if (v.kind != JsonValue::Kind::string || !is_hex(v.string, hash_hex))
-        fail(name, line, quoted(key) + " must be a block hash (64 lowercase hex digits) or null");
-    return v.string;
-}
-
-const JsonValue& member(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line,
-                        const char* where)
-{
-    const JsonValue* m = v.find(key);
-    if (!m)
-        fail(name, line, std::string(where) + " has no " + quoted(key));
-    return *m;
-}
-
-std::uint64_t count(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line)
-{
-    if (v.kind != JsonValue::Kind::integer || v.integer < 0)
-        fail(name, line, quoted(key) + " must be a non-negative integer");
-    return static_cast<std::uint64_t>(v.integer);
-}
-
-std::optional<std::int64_t> integer_or_null(const JsonValue& v, std::string_view key, const std::string& name,
-                                            std::size_t line)
-{
-    if (v.kind == JsonValue::Kind::null)
-        return std::nullopt;
-    if (v.kind != JsonValue::Kind::integer)
-        fail(name, line, quoted(key) + " must be an integer or null");
-    return v.integer;
-}
-
-std::vector<std::string> addresses(const JsonValue& v, std::string_view key, const std::string& name, std::size_t line)
-{
-    if (v.kind != JsonValue::Kind::array)
-        fail(name, line, quoted(key) + " must be an array");
-    std::vector<std::string> out;
-    for (const JsonValue& e : v.array) {
-        if (e.kind != JsonValue::Kind::string || !is_hex(e.string, address_hex))
-            fail(name, line, quoted(key) + " must hold addresses (40 lowercase hex digits)");
-        out.push_back(e.string);
+    try {
+        return record::decode<R>(v);
+    } catch (const record::RecordError& e) {
+        fail(name, line, e.what());
     }
+}
+
+std::optional<std::string> text_of(const record::OrNull<record::HashHex>& h)
+{
+    return h.value ? std::optional(h.value->text) : std::nullopt;
+}
+
+std::vector<std::string> texts(const std::vector<record::AddressHex>& items)
+{
+    std::vector<std::string> out;
+    for (const auto& a : items)
+        out.push_back(a.text);
     return out;
 }
 
-// The line names a Byzantine mind's false report among its deeds.
-bool made_up(const JsonValue& v, const std::string& name, std::size_t line)
+std::optional<PlaceMm> place(const std::optional<record::PlaceMm>& p)
 {
-    const JsonValue* deeds = v.find(ev::byzantine);
-    if (!deeds)
-        return false;
-    if (deeds->kind != JsonValue::Kind::object)
-        fail(name, line, quoted(ev::byzantine) + " must be an object");
-    return deeds->find(robot::deeds::false_fire) != nullptr;
-}
-
-// [x_mm, y_mm], or absent (a log written before the key existed).
-std::optional<PlaceMm> place_or_none(const JsonValue* v, std::string_view key, const std::string& name,
-                                     std::size_t line)
-{
-    if (!v)
-        return std::nullopt;
-    if (v->kind != JsonValue::Kind::array || v->array.size() != 2 || v->array[0].kind != JsonValue::Kind::integer ||
-        v->array[1].kind != JsonValue::Kind::integer)
-        fail(name, line, quoted(key) + " must be [x_mm, y_mm], two integers");
-    return PlaceMm{v->array[0].integer, v->array[1].integer};
+    return p ? std::optional(PlaceMm{p->x_mm, p->y_mm}) : std::nullopt;
 }
 
 std::string ready_needs_times()
@@ -186,51 +105,25 @@ std::string ready_needs_times()
     return "a " + quoted(ev::ready_block) + " needs " + quoted(ev::ready_ms) + " and " + quoted(ev::trigger_ms);
 }
 
-// {"height":H,"head":"<hash>","td":TD,"address":"<addr>","fire":F}
-FinalHead parse_final(const JsonValue& f, const std::string& name, std::size_t line)
+FinalHead final_head(const robot::FinalRecord& f, const std::string& name, std::size_t line)
 {
-    if (f.kind != JsonValue::Kind::object)
-        fail(name, line, quoted(ev::final_head) + " must be an object");
-    const auto in_final = [&](std::string_view key) -> const JsonValue& {
-        return member(f, key, name, line, "the final line");
-    };
-    FinalHead h;
-    h.height = count(in_final(ev::height), ev::height, name, line);
-    const JsonValue& head = in_final(ev::head);
-    if (head.kind != JsonValue::Kind::string || !is_hex(head.string, hash_hex))
-        fail(name, line, quoted(ev::head) + " must be a block hash (64 lowercase hex digits)");
-    h.head = head.string;
-    h.td = count(in_final(ev::td), ev::td, name, line);
-    const JsonValue& address = in_final(ev::address);
-    if (address.kind != JsonValue::Kind::string || !is_hex(address.string, address_hex))
-        fail(name, line, quoted(ev::address) + " must be an address (40 lowercase hex digits)");
-    h.address = address.string;
-    const JsonValue& genesis = in_final(ev::genesis);
-    if (genesis.kind != JsonValue::Kind::string || !is_hex(genesis.string, hash_hex))
-        fail(name, line, quoted(ev::genesis) + " must be a block hash (64 lowercase hex digits)");
-    h.genesis = genesis.string;
-    const JsonValue& fire = in_final(ev::fire);
-    if (fire.kind == JsonValue::Kind::null)
+    FinalHead h{f.height, f.head.text, f.td, f.address.text, std::nullopt, f.genesis.text};
+    if (!f.fire.value)
         return h;
-    if (fire.kind != JsonValue::Kind::object)
-        fail(name, line, quoted(ev::fire) + " must be an object or null");
-    const std::string where = "the final line's " + quoted(ev::fire);
-    const auto in_fire = [&](std::string_view key) -> const JsonValue& {
-        return member(fire, key, name, line, where.c_str());
-    };
+    const robot::FinalFireRecord& fire = *f.fire.value;
     FinalFire x;
-    x.location = place_or_none(fire.find(ev::location), ev::location, name, line);
-    x.switch_block = block_or_null(in_fire(ev::switch_block), ev::switch_block, name, line);
-    x.ready_block = block_or_null(in_fire(ev::ready_block), ev::ready_block, name, line);
-    x.ready_ms = integer_or_null(in_fire(ev::ready_ms), ev::ready_ms, name, line);
-    x.trigger_ms = integer_or_null(in_fire(ev::trigger_ms), ev::trigger_ms, name, line);
-    x.r_async = addresses(in_fire(ev::r_async), ev::r_async, name, line);
-    x.r_sync = addresses(in_fire(ev::r_sync), ev::r_sync, name, line);
-    x.extinguishers = addresses(in_fire(ev::extinguishers), ev::extinguishers, name, line);
-    if (const JsonValue* state = fire.find(ev::ready_state))
-        x.ready_state = block_or_null(*state, ev::ready_state, name, line);
-    if (const JsonValue* since = fire.find(ev::state_ms))
-        x.state_ms = integer_or_null(*since, ev::state_ms, name, line);
+    x.location = place(fire.location);
+    x.switch_block = text_of(fire.switch_block);
+    x.ready_block = text_of(fire.ready_block);
+    x.ready_ms = fire.ready_ms.value;
+    x.trigger_ms = fire.trigger_ms.value;
+    x.r_async = texts(fire.r_async);
+    x.r_sync = texts(fire.r_sync);
+    x.extinguishers = texts(fire.extinguishers);
+    if (fire.ready_state)
+        x.ready_state = text_of(*fire.ready_state);
+    if (fire.state_ms)
+        x.state_ms = fire.state_ms->value;
     if (x.ready_block && !x.switch_block)
         fail(name, line, "a " + quoted(ev::ready_block) + " without a " + quoted(ev::switch_block));
     if (x.ready_block && (!x.ready_ms || !x.trigger_ms))
@@ -257,10 +150,9 @@ std::optional<FinalHead> parse_final_line(std::string_view line, const std::stri
     } catch (const JsonError&) {
         return std::nullopt;
     }
-    const JsonValue* final = value.kind == JsonValue::Kind::object ? value.find(ev::final_head) : nullptr;
-    if (final == nullptr)
+    if (value.kind != JsonValue::Kind::object || value.find(ev::final_head) == nullptr)
         return std::nullopt;
-    return parse_final(*final, name, line_no);
+    return final_head(*decode_line<robot::EventRecord>(value, name, line_no).final, name, line_no);
 }
 
 std::size_t torn_line(std::string_view text)
@@ -295,42 +187,39 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
     for_each_line(text, name, [&](const JsonValue& v, Tick tick, std::size_t line) {
         if (final_at)
             fail(name, line, "a line after the final line (line " + std::to_string(final_at) + ")");
-        if (const JsonValue* f = v.find(ev::final_head)) {
-            r.final = parse_final(*f, name, line);
+        const auto e = decode_line<robot::EventRecord>(v, name, line);
+        if (e.final) {
+            r.final = final_head(*e.final, name, line);
             final_at = line;
             return;
         }
-        if (const JsonValue* restart = v.find(ev::restart)) {
-            if (restart->kind != JsonValue::Kind::object)
-                fail(name, line, quoted(ev::restart) + " must be an object");
-            r.restarts.push_back({tick, count(member(*restart, ev::reloaded_blocks, name, line, "a restart line"),
-                                              ev::reloaded_blocks, name, line)});
+        if (e.restart) {
+            r.restarts.push_back({tick, e.restart->reloaded_blocks});
             last_step.reset(); // the tick its killed process logged but did not finish comes again
             return;
         }
         // A node writes one line a step, stamped with the step's time: a second line for a tick, or
         // a time that is not the tick's, is a log edited or spliced after the run (issue 24).
-        if (const auto t_ms = integer(v, ev::t_ms, name, line)) {
+        if (e.t_ms) {
             if (last_step && tick <= last_step->first)
                 fail(name, line,
                      "a second line for tick " + std::to_string(tick) + " (line " + std::to_string(last_step->second) +
                          " has tick " + std::to_string(last_step->first) + "): a node writes one line a tick");
             if (tick_ms > 0 && static_cast<std::int64_t>(tick) > std::numeric_limits<std::int64_t>::max() / tick_ms)
                 fail(name, line, quoted(ev::tick) + " " + std::to_string(tick) + " is beyond any run's length");
-            if (tick_ms > 0 && *t_ms != static_cast<std::int64_t>(tick) * tick_ms)
+            if (tick_ms > 0 && *e.t_ms != static_cast<std::int64_t>(tick) * tick_ms)
                 fail(name, line,
-                     quoted(ev::t_ms) + " " + std::to_string(*t_ms) + " is not tick " + std::to_string(tick) + "'s " +
+                     quoted(ev::t_ms) + " " + std::to_string(*e.t_ms) + " is not tick " + std::to_string(tick) + "'s " +
                          std::to_string(static_cast<std::int64_t>(tick) * tick_ms) + " (clock.tick " +
                          std::to_string(tick_ms) + " ms)");
             last_step = {tick, line};
         }
-        if (const JsonValue* s = v.find(ev::switch_block))
-            change(r.switch_views, tick, block_or_null(*s, ev::switch_block, name, line));
-        const JsonValue* ready_block = v.find(ev::ready_block);
+        if (e.switch_block)
+            change(r.switch_views, tick, text_of(*e.switch_block));
         std::optional<std::string> ready;
-        if (ready_block) {
-            ready = block_or_null(*ready_block, ev::ready_block, name, line);
-            if (ready && (!v.find(ev::ready_ms) || !v.find(ev::trigger_ms)))
+        if (e.ready_block) {
+            ready = text_of(*e.ready_block);
+            if (ready && (!e.ready_ms || !e.trigger_ms))
                 fail(name, line, ready_needs_times());
             change(r.ready_views, tick, ready);
         }
@@ -338,20 +227,20 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
         RobotRecord::ShotView now = shot;
         now.from = tick;
         std::optional<bool> extinguisher;
-        for (const std::string& fact : strings(v, ev::glbs, name, line))
+        for (const std::string& fact : e.glbs)
             if (fact == robot::values::extinguisher)
                 extinguisher = true;
         bool sync_ready_lost = false;
-        for (const std::string& fact : strings(v, ev::glbs_lost, name, line)) {
+        for (const std::string& fact : e.glbs_lost) {
             if (fact == robot::values::extinguisher)
                 extinguisher = false;
             sync_ready_lost = sync_ready_lost || fact == robot::values::sync_ready;
         }
         now.extinguisher = extinguisher.value_or(now.extinguisher);
-        if (sync_ready_lost || (ready_block && !ready))
+        if (sync_ready_lost || (e.ready_block && !ready))
             now.ready_ms.reset();
-        if (const auto ready_ms = integer(v, ev::ready_ms, name, line))
-            now.ready_ms = ready_ms;
+        if (e.ready_ms)
+            now.ready_ms = e.ready_ms;
         if (now.ready_ms != shot.ready_ms || now.extinguisher != shot.extinguisher) {
             r.shot_views.push_back(now);
             shot = now;
@@ -360,10 +249,10 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
         RobotRecord::ShotView state = held;
         state.from = tick;
         state.extinguisher = extinguisher.value_or(state.extinguisher);
-        if (const JsonValue* name_of = v.find(ev::ready_state)) {
-            auto digest = block_or_null(*name_of, ev::ready_state, name, line);
-            state.ready_ms = digest ? integer(v, ev::state_ms, name, line) : std::nullopt;
-            const auto block_ms = digest ? integer(v, ev::state_block_ms, name, line) : std::nullopt;
+        if (e.ready_state) {
+            auto digest = text_of(*e.ready_state);
+            state.ready_ms = digest ? e.state_ms : std::nullopt;
+            const auto block_ms = digest ? e.state_block_ms : std::nullopt;
             if (digest && (!state.ready_ms || !block_ms))
                 fail(name, line,
                      "a " + quoted(ev::ready_state) + " needs " + quoted(ev::state_ms) + " and " +
@@ -375,24 +264,18 @@ RobotRecord parse_robot_events(std::string_view text, int id, const std::string&
             r.state_views.push_back(state);
             held = state;
         }
-        (void)integer(v, ev::trigger_ms, name, line); // type-checked; the final chain's trigger counts
         // A robot reports at most once a tick (the controller waits while its report is pending,
         // and a lie is pending before the controller runs), so the place and the deed are that one's.
-        const auto report_at = place_or_none(v.find(ev::report_at), ev::report_at, name, line);
-        const bool lie = made_up(v, name, line);
-        for (const std::string& req : strings(v, ev::request, name, line)) {
+        const bool lie = e.byzantine.has(robot::deeds::false_fire);
+        for (const std::string& req : e.request) {
             if (req == robot::values::report_fire)
-                r.reports.push_back({tick, report_at, lie});
+                r.reports.push_back({tick, place(e.report_at), lie});
             else if (req == robot::values::confirm_fire)
                 first(r.confirm, tick);
             else if (req == robot::values::confirm_arrival)
                 first(r.arrival, tick);
         }
-        if (const JsonValue* reverted = v.find(ev::reverted)) {
-            if (reverted->kind != JsonValue::Kind::array)
-                fail(name, line, quoted(ev::reverted) + " must be an array");
-            r.reverted += static_cast<int>(reverted->array.size());
-        }
+        r.reverted += static_cast<int>(e.reverted.size());
     });
     if (!r.final && !declared_dead)
         throw LogError(name + ": no final line (the node did not finish, and world-summary.json does not declare "
@@ -404,34 +287,17 @@ FireRecord parse_fire_log(std::string_view text, const std::string& name)
 {
     FireRecord f;
     for_each_line(text, name, [&](const JsonValue& v, Tick tick, std::size_t line) {
+        const auto e = decode_line<world::FireLineRecord>(v, name, line);
         // Only water turned on at the patch counts for the fire (world/core), so only that here.
-        if (const JsonValue* on = v.find(fire_f::at_patch)) {
-            if (on->kind != JsonValue::Kind::array)
-                fail(name, line, quoted(fire_f::at_patch) + " must be an array");
-            for (const JsonValue& e : on->array) {
-                if (e.kind != JsonValue::Kind::integer)
-                    fail(name, line, quoted(fire_f::at_patch) + " must hold robot ids");
-                f.first_water.emplace(static_cast<int>(e.integer), tick);
-            }
-        }
-        const JsonValue* out = v.find(fire_f::fire_out);
-        if (!out)
-            return;
-        if (out->kind != JsonValue::Kind::boolean)
-            fail(name, line, quoted(fire_f::fire_out) + " must be a boolean");
-        if (!out->boolean || f.fire_out)
+        if (e.at_patch)
+            for (const auto& robot : *e.at_patch)
+                f.first_water.emplace(static_cast<int>(robot.id), tick);
+        if (!e.fire_out || !*e.fire_out || f.fire_out)
             return;
         f.fire_out = tick;
-        if (const JsonValue* s = v.find(fire_f::shooters)) {
-            const std::string shooters = quoted(fire_f::shooters);
-            if (s->kind != JsonValue::Kind::array)
-                fail(name, line, shooters + " must be an array");
-            for (const JsonValue& e : s->array) {
-                if (e.kind != JsonValue::Kind::integer)
-                    fail(name, line, shooters + " must hold robot ids");
-                f.shooters.push_back(static_cast<int>(e.integer));
-            }
-        }
+        if (e.shooters)
+            for (const auto& robot : *e.shooters)
+                f.shooters.push_back(static_cast<int>(robot.id));
     });
     return f;
 }

@@ -89,7 +89,7 @@ swarm_unit_test(unit_trigger
 
 swarm_unit_test(unit_node_dds
     SOURCES node_dds/chain_convert_test.cpp node_dds/adapter_lines_test.cpp
-    LIBS swarm::node_dds)
+    LIBS swarm::node_dds swarm::event_fields)
 
 # Links the barrier alone: it needs no DDS.
 swarm_unit_test(unit_lockstep
@@ -106,7 +106,7 @@ target_compile_definitions(unit_metrics PRIVATE SWARM_METRICS_BIN="$<TARGET_FILE
 # The in-process runner and the run layer; the fire scenario tests run whole swarms in-process.
 swarm_unit_test(unit_run
     SOURCES run/in_process_swarm_test.cpp run/sim_run_test.cpp run/heads_test.cpp run/fire_scenario_test.cpp
-        run/byzantine_test.cpp run/drift_test.cpp run/ready_state_test.cpp run/identity_test.cpp
+        run/byzantine_test.cpp run/drift_test.cpp run/ready_state_test.cpp run/identity_test.cpp run/records_test.cpp
     LIBS swarm::sim_run swarm::metrics_io swarm::identity swarm::config)
 target_compile_definitions(unit_run PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,22 +1,34 @@
 #include "world/io/fire_log.hpp"
 
-#include "common/json.hpp"
-#include "world/io/log_fields.hpp"
+#include "world/io/fire_record.hpp"
 
 namespace swarm::world {
 
+namespace {
+
+std::vector<record::RobotNumber> robots(const std::vector<RobotId>& ids)
+{
+    std::vector<record::RobotNumber> out;
+    for (const RobotId id : ids)
+        out.push_back({id});
+    return out;
+}
+
+} // namespace
+
 void FireLog::write(const WaterEvent& e)
 {
-    namespace f = fire_fields;
-    JsonWriter water;
-    water.begin_object().key(f::tick).value(e.tick);
-    water.key(f::water_on).array(e.started).key(f::at_patch).array(e.at_patch).end_object();
-    m_file.line(water.str());
+    FireLineRecord water;
+    water.tick = e.tick;
+    water.water_on = robots(e.started);
+    water.at_patch = robots(e.at_patch);
+    m_file.line(record::encode(water));
     if (e.put_out) {
-        JsonWriter out;
-        out.begin_object().key(f::tick).value(e.tick).key(f::fire_out).value(true);
-        out.key(f::shooters).array(e.shooters).end_object();
-        m_file.line(out.str());
+        FireLineRecord out;
+        out.tick = water.tick;
+        out.fire_out = true;
+        out.shooters = robots(e.shooters);
+        m_file.line(record::encode(out));
     }
 }
 

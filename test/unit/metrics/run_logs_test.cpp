@@ -70,7 +70,7 @@ TEST(RunLogs, UnknownFieldsAreIgnored)
 {
     const RobotRecord r = parse_robot_events(
         "{\"tick\":5,\"whatever\":[{\"a\":null}],\"x\":-2.5,\"s\":\"q\\\"uote\",\"glbs\":[\"fire_known\",\"new_fact\"],"
-        "\"net\":{\"lost\":1}}\n" +
+        "\"net\":{\"lost\":1,\"cut\":0,\"overflow\":0,\"later\":3}}\n" +
             final_line(9),
         0, "n");
     EXPECT_TRUE(r.switch_views.empty());
@@ -121,6 +121,16 @@ TEST(RunLogs, ErrorsNameFileAndLine)
     expect_error("{\"tick\":1,\"ready_block\":" + quoted(block('b')) + "}\n",
                  ":1: a \"ready_block\" needs \"ready_ms\" and \"trigger_ms\"");
     expect_error("{\"tick\":1,\"reverted\":{}}\n", ":1: \"reverted\" must be an array");
+}
+
+TEST(RunLogs, AKnownFieldIsReadAsItsRecordSaysEvenWhereTheMetricsDoNotUseIt)
+{
+    // The line is read through the record the node writes it with (node/robot/event_record.hpp).
+    expect_error("{\"tick\":5,\"net\":{\"lost\":1}}\n", ":1: the \"net\" object has no \"cut\"");
+    expect_error("{\"tick\":5,\"sealed\":[\"ab\"]}\n",
+                 ":1: \"sealed\" must hold block hashes (64 lowercase hex digits)");
+    expect_error("{\"tick\":5,\"head\":[{\"hash\":\"" + std::string(64, 'a') + "\",\"height\":-1,\"reorg\":false}]}\n",
+                 ":1: \"height\" must be a non-negative integer");
 }
 
 // test/fuzz/corpus/event_log/regression-ticks-back: lines out of order were read as if in order.

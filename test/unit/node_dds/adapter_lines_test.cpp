@@ -1,6 +1,8 @@
 // The adapter's own lines, byte for byte: the metrics and the benchmarks read them.
 #include "node/dds/adapter_lines.hpp"
 
+#include "node/robot/event_record.hpp"
+
 #include <gtest/gtest.h>
 
 namespace swarm::node {
@@ -16,6 +18,18 @@ TEST(AdapterLines, AWireDropNamesItsReasonAndCount)
 {
     EXPECT_EQ(wire_dropped_line(12, "unknown_kind", 3),
               R"({"tick":12,"wire_dropped":{"reason":"unknown_kind","count":3}})");
+}
+
+TEST(AdapterLines, EachIsAnEventRecordThatReadsBackToItsBytes)
+{
+    chain::Hash head{};
+    head[5] = 0x7f;
+    for (const std::string& line :
+         {barrier_gave_up_line(7, {1, 4, 2}), wire_dropped_line(12, "unknown_kind", 3), restart_line(478, 10, head, 9)})
+        EXPECT_EQ(record::encode(record::decode<robot::EventRecord>(parse_json(line))), line);
+    const auto restart = record::decode<robot::EventRecord>(parse_json(restart_line(478, 10, head, 9))).restart;
+    ASSERT_TRUE(restart);
+    EXPECT_EQ(restart->reloaded_blocks, 10u);
 }
 
 TEST(AdapterLines, TheStatsAreOneObjectOfThreeCountsAndTheProcesssCpu)

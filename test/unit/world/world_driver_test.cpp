@@ -73,6 +73,8 @@ ScenarioConfig scene()
     return config;
 }
 
+/// A world of scene() driven in `mode` over the scripted transport and a manual clock, writing
+/// into a directory of the test's own.
 class WorldDriverTest : public ::testing::Test {
 protected:
     WorldDriverTest()
@@ -86,65 +88,64 @@ protected:
 
     std::string path(const char* name) const { return (m_dir / name).string(); }
 
+    struct Rig {
+        Rig(ClockMode mode, const std::string& trace_path, const std::string& fire_path)
+            : world(config), trace(trace_path), fire_log(fire_path), transport(clock),
+              driver(config, mode, world, trace, fire_log, clock)
+        {
+        }
+        ScenarioConfig config = scene();
+        World world;
+        TraceWriter trace;
+        FireLog fire_log;
+        ManualClock clock;
+        ScriptedTransport transport;
+        WorldDriver driver;
+    };
+    Rig rig(ClockMode mode) const { return Rig(mode, path("trace.tsv"), path("fire.jsonl")); }
+
 private:
     std::filesystem::path m_dir;
 };
 
 TEST_F(WorldDriverTest, RealtimeTakesEachTicksNewestAnswersAtItsDeadlineOnTheClock)
 {
-    const auto config = scene();
-    World world(config);
-    TraceWriter trace(path("trace.tsv"));
-    FireLog fire_log(path("fire.jsonl"));
-    ManualClock clock;
-    ScriptedTransport transport(clock);
-    WorldDriver driver(config, ClockMode::realtime, world, trace, fire_log, clock);
-    const auto& summary = driver.run(transport);
+    auto r = rig(ClockMode::realtime);
+    const auto& summary = r.driver.run(r.transport);
 
     EXPECT_EQ(summary.ticks, 10u);
-    ASSERT_EQ(transport.how.size(), 10u);
+    ASSERT_EQ(r.transport.how.size(), 10u);
     for (std::size_t k = 0; k < 10; ++k) {
-        EXPECT_EQ(transport.how[k], "realtime") << "tick " << k;
+        EXPECT_EQ(r.transport.how[k], "realtime") << "tick " << k;
         // Had realtime run lockstep, the clock would never have moved.
-        EXPECT_NEAR(transport.taken_at_s[k], 0.1 * static_cast<double>(k + 1), 1e-9) << "tick " << k;
+        EXPECT_NEAR(r.transport.taken_at_s[k], 0.1 * static_cast<double>(k + 1), 1e-9) << "tick " << k;
     }
     EXPECT_NEAR(summary.wall_seconds, 1.0, 1e-9) << "ten ticks of 0.1 s on the clock";
 }
 
 TEST_F(WorldDriverTest, LockstepTakesEveryAnswerAtOnceWithoutWaitingOnTheClock)
 {
-    const auto config = scene();
-    World world(config);
-    TraceWriter trace(path("trace.tsv"));
-    FireLog fire_log(path("fire.jsonl"));
-    ManualClock clock;
-    ScriptedTransport transport(clock);
-    WorldDriver driver(config, ClockMode::lockstep, world, trace, fire_log, clock);
-    driver.run(transport);
+    auto r = rig(ClockMode::lockstep);
+    r.driver.run(r.transport);
 
-    EXPECT_EQ(transport.published, (std::vector<Tick>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}));
-    ASSERT_EQ(transport.how.size(), 10u);
+    EXPECT_EQ(r.transport.published, (std::vector<Tick>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}));
+    ASSERT_EQ(r.transport.how.size(), 10u);
     for (std::size_t k = 0; k < 10; ++k) {
-        EXPECT_EQ(transport.how[k], "lockstep");
-        EXPECT_EQ(transport.taken_at_s[k], 0.0) << "tick " << k;
+        EXPECT_EQ(r.transport.how[k], "lockstep");
+        EXPECT_EQ(r.transport.taken_at_s[k], 0.0) << "tick " << k;
     }
 }
 
 TEST_F(WorldDriverTest, TheTraceHoldsThePoseBeforeTheMoveAndTheLastReportedBehaviour)
 {
-    const auto config = scene();
-    World world(config);
-    const Pose start = world.pose(0);
+    Pose start;
     {
-        TraceWriter trace(path("trace.tsv"));
-        FireLog fire_log(path("fire.jsonl"));
-        ManualClock clock;
-        ScriptedTransport transport(clock);
-        WorldDriver driver(config, ClockMode::lockstep, world, trace, fire_log, clock);
-        ASSERT_TRUE(driver.tick(transport));
-        EXPECT_NE(world.pose(0), start) << "robot 0 drove";
-        EXPECT_EQ(driver.behaviour()[0], Behaviour::navigate_to_fire);
-        EXPECT_EQ(driver.behaviour()[2], Behaviour::detect_fire) << "robot 2 never answered";
+        auto r = rig(ClockMode::lockstep);
+        start = r.world.pose(0);
+        ASSERT_TRUE(r.driver.tick(r.transport));
+        EXPECT_NE(r.world.pose(0), start) << "robot 0 drove";
+        EXPECT_EQ(r.driver.behaviour()[0], Behaviour::navigate_to_fire);
+        EXPECT_EQ(r.driver.behaviour()[2], Behaviour::detect_fire) << "robot 2 never answered";
     }
     std::ifstream in(path("trace.tsv"));
     std::vector<std::string> lines;
