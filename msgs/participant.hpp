@@ -17,7 +17,9 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <functional>
@@ -243,7 +245,8 @@ public:
 
     Reader(Participant& participant, fdds::TopicDescription* topic, const TopicQos& qos, SampleFn on_sample,
            MatchedFn on_matched = {})
-        : m_participant(participant), m_on_sample(std::move(on_sample)), m_on_matched(std::move(on_matched))
+        : m_participant(participant), m_topic(topic), m_qos(qos), m_on_sample(std::move(on_sample)),
+          m_on_matched(std::move(on_matched))
     {
         m_reader = participant.create_reader(topic, qos, this);
     }
@@ -257,14 +260,42 @@ public:
     }
     int matched() const { return m_matched.load(); }
 
+    /// For a reader that joins a running swarm, of a topic written every tick. Fast DDS 2.9
+    /// sometimes never hands such a reader a sample of a writer it has matched: a monitor's chain
+    /// verb, started 25 times in a row beside a live realtime swarm, had matched the world's
+    /// writers and held no sample of them in 2 to 5 of 25 starts, for as long as it ran, whether
+    /// the reader was transient-local or volatile, on shared memory or UDP, on the same or
+    /// another participant id; the same reader deleted and created again 3 s later got the
+    /// world's state in 25 of 25. So a reader that has matched and heard nothing for `silence_s`
+    /// is created anew, and again after twice as long, and so on. True when it was.
+    bool renew_if_silent(double silence_s)
+    {
+        const auto now = std::chrono::steady_clock::now();
+        if (m_samples.load() > 0 || m_matched.load() == 0) {
+            m_quiet_since = now;
+            return false;
+        }
+        const double quiet = std::chrono::duration<double>(now - m_quiet_since).count();
+        if (quiet < silence_s * static_cast<double>(1 << std::min(m_renewals, 4)))
+            return false;
+        m_participant.delete_reader(m_reader);
+        m_matched = 0;
+        m_reader = m_participant.create_reader(m_topic, m_qos, this);
+        ++m_renewals;
+        m_quiet_since = now;
+        return true;
+    }
+
 private:
     void on_data_available(fdds::DataReader* reader) override
     {
         Msg msg;
         fdds::SampleInfo info;
         while (reader->take_next_sample(&msg, &info) == ReturnCode_t::RETCODE_OK) {
-            if (info.valid_data)
+            if (info.valid_data) {
+                ++m_samples;
                 m_on_sample(std::move(msg));
+            }
         }
     }
     void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) override
@@ -275,6 +306,11 @@ private:
     }
 
     Participant& m_participant;
+    fdds::TopicDescription* m_topic;
+    TopicQos m_qos;
+    std::atomic<std::uint64_t> m_samples{0};
+    std::chrono::steady_clock::time_point m_quiet_since = std::chrono::steady_clock::now();
+    int m_renewals = 0;
     SampleFn m_on_sample;
     MatchedFn m_on_matched;
     std::atomic<int> m_matched{0};

@@ -130,6 +130,16 @@ std::vector<std::unique_ptr<monitor::Subscription>> subscribe_all(swarm::dds::Pa
     return subs;
 }
 
+/// How long a reader that joined a running swarm may hear nothing of a topic written every tick
+/// before it is created anew (dds::Reader::renew_if_silent): a few ticks of a slow big swarm.
+constexpr double silent_reader_s = 2.0;
+
+void renew_silent(const std::vector<std::unique_ptr<monitor::Subscription>>& subs)
+{
+    for (const auto& sub : subs)
+        sub->renew_if_silent(silent_reader_s);
+}
+
 /// Runs `step` every 20 ms until Ctrl-C, `seconds` of wall time (0: no limit) or step() says done.
 template <class Step> void loop(double seconds, Step step)
 {
@@ -155,6 +165,9 @@ public:
     /// the world then also waits for its own writers of them to have matched this monitor (a
     /// reader's match comes before the writer's, and a volatile reader misses what is written
     /// in between). Written whole, then renamed, so that the world never reads half of it.
+    /// Whether the world waits for this monitor: then it is there before the first sample, not a
+    /// late joiner whose readers may need renewing.
+    [[nodiscard]] bool gating() const { return !m_file.empty(); }
     template <class Matched> void open_if(Matched every_writer_matched, const std::vector<std::string>& topics)
     {
         if (m_file.empty() || !every_writer_matched())
@@ -207,6 +220,8 @@ int summary(const Target& t, const CommandLine& args, double seconds)
     loop(seconds, [&](double) {
         gate.open_if([&] { return world.matched() >= 1 && chain.matched() >= t.robots; },
                      {topics::world, topics::chain});
+        if (!gate.gating())
+            world.renew_if_silent(silent_reader_s);
         std::lock_guard lock(seen.mutex);
         if (!seen.world)
             return false;
@@ -337,6 +352,7 @@ int echo(const Target& t, const CommandLine& args, double seconds)
     const auto sub = codec->subscribe(participant, t.robots, queue.sink());
     std::uint64_t printed = 0;
     loop(seconds, [&](double) {
+        sub->renew_if_silent(silent_reader_s);
         for (const auto& s : queue.take()) {
             if (printed == count)
                 break;
@@ -376,6 +392,7 @@ int hz(const Target& t, double seconds)
         std::fflush(stdout);
     };
     loop(seconds, [&](double now) {
+        renew_silent(subs);
         for (const auto& s : queue.take()) {
             for (auto* counts : {&window, &total}) {
                 auto& c = (*counts)[s.codec->topic];
@@ -425,6 +442,8 @@ int chain(const Target& t, double seconds)
         if (now - shown < 1.0 && !last)
             return false;
         shown = now;
+        world.renew_if_silent(silent_reader_s);
+        links.renew_if_silent(silent_reader_s);
         std::lock_guard lock(mutex);
         std::printf("%s%s%s", terminal ? "\033[H\033[2J" : "", table.render().c_str(), terminal ? "" : "\n");
         std::fflush(stdout);
@@ -466,6 +485,8 @@ int record(const Target& t, const CommandLine& args, double seconds)
     // A recording ends where replay's bound on `t` is, so that every one replays.
     loop(seconds > 0 ? seconds : monitor::max_recording_s, [&](double now) {
         gate.open_if([&] { return every_writer_matched(subs, t.robots); }, all_topics());
+        if (!gate.gating())
+            renew_silent(subs);
         for (const auto& s : queue.take()) {
             if (file.samples() == count)
                 break;

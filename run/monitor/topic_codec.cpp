@@ -14,15 +14,23 @@ template <class Msg, class PubSub> class TypedSubscription final : public Subscr
 public:
     TypedSubscription(dds::Participant& participant, const TopicCodec& codec, const dds::TopicQos& qos,
                       std::function<void(Sample&&)> on_sample)
-        : m_reader(participant, codec.topic, qos, [codec = &codec, on_sample = std::move(on_sample)](Msg&& msg) {
-              on_sample(Sample{codec, detail::serialize<PubSub>(msg)});
-          })
+        : m_reader(participant, codec.topic, qos,
+                   [codec = &codec, on_sample = std::move(on_sample)](Msg&& msg) {
+                       on_sample(Sample{codec, detail::serialize<PubSub>(msg)});
+                   }),
+          m_every_tick(codec.topic != topics::chain)
     {
     }
     int matched() const override { return m_reader.matched(); }
+    void renew_if_silent(double silence_s) override
+    {
+        if (m_every_tick)
+            m_reader.renew_if_silent(silence_s);
+    }
 
 private:
     dds::Reader<Msg, PubSub> m_reader;
+    bool m_every_tick;
 };
 
 template <class Msg, class PubSub> class TypedRepublisher final : public Republisher {

@@ -30,6 +30,9 @@ class Subscription {
 public:
     virtual ~Subscription() = default;
     virtual int matched() const = 0;
+    /// A reader that joined a running swarm and hears nothing of a topic written every tick is
+    /// created anew (dds::Reader::renew_if_silent); the chain topic is not written every tick.
+    virtual void renew_if_silent(double silence_s) = 0;
 };
 
 /// Publishes samples of one topic again (swarm-monitor replay), one writer per partition.

@@ -82,23 +82,27 @@ EOF
     # A table follows each second's. A monitor that joins a running swarm sees the world's state
     # once the world's writer and its reader have told each other where they stand, which on a
     # busy machine takes a heartbeat or more: the test waits for the first table with three heads.
-    "$monitor" chain --run-dir "$run" --seconds 60 >"$tmp/chain.txt" &
-    chain_pid=$!
+    # Five joins in a row: a reader that Fast DDS leaves deaf to the world (about one join in
+    # eight before dds::Reader::renew_if_silent) shows as behaviour "?" for good.
     head_row='^ +[0-9]+ +[a-z_]+ +[0-9]+ +[0-9a-f]{8} +[0-9]+ +[0-9,]+$'
-    table=$(tail -F --pid=$chain_pid "$tmp/chain.txt" 2>/dev/null | {
-        t='' heads=0
-        while IFS= read -r line; do
-            [[ $line != tick\ * ]] || { t='' heads=0; }
-            t+=$line$'\n'
-            [[ ! $line =~ $head_row ]] || heads=$((heads + 1))
-            [ "$heads" -lt 3 ] || { printf '%s' "$t"; kill $chain_pid; break; }
+    for join in 1 2 3 4 5; do
+        "$monitor" chain --run-dir "$run" --seconds 60 >"$tmp/chain.txt" &
+        chain_pid=$!
+        table=$(tail -F --pid=$chain_pid "$tmp/chain.txt" 2>/dev/null | {
+            t='' heads=0
+            while IFS= read -r line; do
+                [[ $line != tick\ * ]] || { t='' heads=0; }
+                t+=$line$'\n'
+                [[ ! $line =~ $head_row ]] || heads=$((heads + 1))
+                [ "$heads" -lt 3 ] || { printf '%s' "$t"; kill $chain_pid; break; }
+            done
+        }) || true # tail may end on the pipe closed behind it
+        wait $chain_pid 2>/dev/null || true
+        [ -n "$table" ] || table=$(cat "$tmp/chain.txt")
+        for r in 0 1 2; do
+            grep -Eq "^ +$r +[a-z_]+ +[0-9]+ +[0-9a-f]{8} +[0-9]+ +[0-9,]+$" <<<"$table" ||
+                fail "chain (join $join) shows no head for robot $r: $table"
         done
-    }) || true # tail may end on the pipe closed behind it
-    wait $chain_pid 2>/dev/null || true
-    [ -n "$table" ] || table=$(cat "$tmp/chain.txt")
-    for r in 0 1 2; do
-        grep -Eq "^ +$r +[a-z_]+ +[0-9]+ +[0-9a-f]{8} +[0-9]+ +[0-9,]+$" <<<"$table" ||
-            fail "chain shows no head for robot $r: $table"
     done
 
     "$monitor" record "$tmp/live.rec" --run-dir "$run" --seconds 5
