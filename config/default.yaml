@@ -80,6 +80,8 @@ dds:
                               # encrypting with the run's certificates (launch/security.sh, docs/security.md)
   discovery: simple           # simple: every participant announces itself to every other; server: to the
                               # world's participant, the run's discovery server (issue 25)
+  chain: peers                # how chain messages travel: peers (swarm/chain, node to node) or world (inside
+                              # actuations and sensors, relayed by the world; lockstep only; issue 25)
 
 byzantine: []                 # robots with a faulty mind: [{robot: K, kind: NAME}, ...]; NAME is forged_seal,
                               # out_of_turn, spam, withhold, equivocate, false_fire or false_arrival (issue 13)

@@ -593,6 +593,8 @@ const std::vector<Field>& fields()
                std::vector<std::pair<std::string_view, bool>>{{"off", false}, {"on", true}}, "on"),
         choice("dds.discovery", Member{&C::dds, &DdsConfig::discovery_server},
                std::vector<std::pair<std::string_view, bool>>{{"simple", false}, {"server", true}}, "server"),
+        choice("dds.chain", Member{&C::dds, &DdsConfig::chain_via_world},
+               std::vector<std::pair<std::string_view, bool>>{{"peers", false}, {"world", true}}, "world"),
 
         byzantine("[{robot: 0, kind: equivocate}, {robot: 1, kind: spam}]"),
     };

@@ -464,6 +464,13 @@ void Loader::check_consistency(ScenarioConfig& c) const
                  "robot " + std::to_string(c.byzantine[i].robot) + " is not one of the swarm's " +
                      std::to_string(c.swarm.robots) + " robots");
 
+    // The world relays a tick's chain messages with the next tick's sensors: only lockstep has a
+    // next tick that waits for them.
+    if (c.dds.chain_via_world && c.clock.mode != ClockMode::lockstep)
+        fail(where_any({"dds.chain", "clock.mode"}), "dds.chain",
+             "world needs clock.mode lockstep (the world relays a tick's chain messages with the next tick's "
+             "sensors), got realtime");
+
     // A profile that is not there fails here, with its line, rather than in every DDS process.
     std::error_code ec;
     if (!std::filesystem::is_regular_file(dds_profile_path(c.dds.profile), ec))

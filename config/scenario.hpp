@@ -152,6 +152,11 @@ struct DdsConfig {
     /// messages), or `server`, each to the world's participant, which is the run's discovery
     /// server (Fast DDS's server-client discovery; msgs/participant.cpp).
     bool discovery_server = false;
+    /// How chain messages travel: `peers`, on swarm/chain from each node's writer to every other
+    /// robot's inbox (N² matched endpoints), or `world`, inside the robot-state samples: a node's
+    /// outbox in its actuation, the world handing each robot what was sent to it with its next
+    /// sensors (2N endpoints, lockstep only; issue 25).
+    bool chain_via_world = false;
     friend bool operator==(const DdsConfig&, const DdsConfig&) = default;
 };
 

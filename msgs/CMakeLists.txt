@@ -22,6 +22,7 @@ target_link_libraries(swarm_msgs PUBLIC fastrtps fastcdr)
 # conversions, and the typed reader/writer helpers.
 add_library(swarm_dds STATIC
     addressee_filter.cpp
+    chain_bundle.cpp
     participant.cpp
     process.cpp
     convert.cpp

@@ -65,6 +65,7 @@ const std::set<std::string, std::less<>> verbs = {"summary", "list", "echo", "hz
 struct Target {
     swarm::dds::RunScope scope;
     int robots = 16;
+    bool chain_via_world = false; ///< dds.chain: world: the run has no swarm/chain writers to wait for
 };
 
 Target target_of(const CommandLine& args)
@@ -80,6 +81,7 @@ Target target_of(const CommandLine& args)
         const auto config = load_config(dir.config().string());
         t.scope = run::run_scope(config, dir);
         t.robots = config.swarm.robots;
+        t.chain_via_world = config.dds.chain_via_world;
         return t;
     }
     t.scope.domain = static_cast<int>(args.integer("--domain", 0, 232));
@@ -218,7 +220,7 @@ int summary(const Target& t, const CommandLine& args, double seconds)
         });
     std::uint64_t last_second = ~0ULL;
     loop(seconds, [&](double) {
-        gate.open_if([&] { return world.matched() >= 1 && chain.matched() >= t.robots; },
+        gate.open_if([&] { return world.matched() >= 1 && (t.chain_via_world || chain.matched() >= t.robots); },
                      {topics::world, topics::chain});
         if (!gate.gating())
             world.renew_if_silent(silent_reader_s);
@@ -464,11 +466,14 @@ std::vector<std::string> all_topics()
     return out;
 }
 
-bool every_writer_matched(const std::vector<std::unique_ptr<monitor::Subscription>>& subs, int robots)
+bool every_writer_matched(const std::vector<std::unique_ptr<monitor::Subscription>>& subs, const Target& t)
 {
-    for (std::size_t i = 0; i < subs.size(); ++i)
-        if (subs[i]->matched() < (monitor::codecs()[i].per_robot ? robots : 1))
+    for (std::size_t i = 0; i < subs.size(); ++i) {
+        if (t.chain_via_world && monitor::codecs()[i].topic == topics::chain)
+            continue; // the world relays the chain inside the robot-state topics
+        if (subs[i]->matched() < (monitor::codecs()[i].per_robot ? t.robots : 1))
             return false;
+    }
     return true;
 }
 
@@ -484,7 +489,7 @@ int record(const Target& t, const CommandLine& args, double seconds)
     const auto subs = subscribe_all(participant, t.robots, queue);
     // A recording ends where replay's bound on `t` is, so that every one replays.
     loop(seconds > 0 ? seconds : monitor::max_recording_s, [&](double now) {
-        gate.open_if([&] { return every_writer_matched(subs, t.robots); }, all_topics());
+        gate.open_if([&] { return every_writer_matched(subs, t); }, all_topics());
         if (!gate.gating())
             renew_silent(subs);
         for (const auto& s : queue.take()) {

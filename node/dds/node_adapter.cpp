@@ -3,6 +3,7 @@
 #include "SwarmPubSubTypes.h"
 #include "common/line_file.hpp"
 #include "common/whole_file.hpp"
+#include "msgs/chain_bundle.hpp"
 #include "msgs/convert.hpp"
 #include "msgs/participant.hpp"
 #include "msgs/process.hpp"
@@ -33,6 +34,8 @@ struct Inbox {
     std::optional<TickAnnouncement> tick;
     std::optional<SensorReadings> sensors;
     LockstepBarrier chain; ///< the chain messages addressed to us, until their tick is stepped
+    /// dds.chain: world: what the world relayed with `sensors`, sent to us in the tick before.
+    std::vector<sync::ChainMessage> relayed;
     std::map<std::string, std::uint64_t> wire_dropped; ///< by reason, not yet logged
     bool world_seen = false;
     bool world_lost = false;
@@ -97,28 +100,46 @@ struct NodeAdapter::Impl {
                              if (s.robot_id() != id)
                                  return;
                              auto readings = dds::from_msg(s);
+                             std::vector<sync::ChainMessage> relayed;
+                             std::map<std::string, std::uint64_t> dropped;
+                             const auto bundle = dds::unpack(s.inbox());
+                             if (!bundle)
+                                 ++dropped["bad_bundle"];
+                             for (const auto& m : bundle.value_or(std::vector<swarm_msgs::ChainMessage>{})) {
+                                 auto converted = from_msg(m);
+                                 if (!converted)
+                                     ++dropped[std::string(to_string(converted.error()))];
+                                 else
+                                     relayed.push_back(std::move(converted).value());
+                             }
                              mailbox.post([&] {
                                  inbox.sensors = std::move(readings);
+                                 inbox.relayed = std::move(relayed);
+                                 for (const auto& [reason, count] : dropped)
+                                     inbox.wire_dropped[reason] += count;
                                  return wakes_loop();
                              });
                          }),
-          // One reader and one writer for the whole run, whoever the neighbours are: the reader's
-          // filter has the writers send it what is addressed to this robot alone.
-          chain_reader(participant, participant.addressed_to<swarm_msgs::ChainMessagePubSubType>(topics::chain, id),
-                       dds::TopicQos::chain_inbox(),
-                       [this](swarm_msgs::ChainMessage&& m) {
-                           auto converted = from_msg(m);
-                           mailbox.post([&] {
-                               if (!converted)
-                                   ++inbox.wire_dropped[std::string(to_string(converted.error()))];
-                               else
-                                   inbox.chain.arrived(std::move(converted).value());
-                               return wakes_loop();
-                           });
-                       }),
-          chain_writer(participant, topics::chain, dds::TopicQos::chain_from(id)),
+          via_world(cfg.dds.chain_via_world),
           actuation_writer(participant, topics::actuation, dds::TopicQos::robot_state(id))
     {
+        if (!via_world) {
+            // One reader and one writer for the whole run, whoever the neighbours are: the
+            // reader's filter has the writers send it what is addressed to this robot alone.
+            chain_reader.emplace(participant,
+                                 participant.addressed_to<swarm_msgs::ChainMessagePubSubType>(topics::chain, id),
+                                 dds::TopicQos::chain_inbox(), [this](swarm_msgs::ChainMessage&& m) {
+                                     auto converted = from_msg(m);
+                                     mailbox.post([&] {
+                                         if (!converted)
+                                             ++inbox.wire_dropped[std::string(to_string(converted.error()))];
+                                         else
+                                             inbox.chain.arrived(std::move(converted).value());
+                                         return wakes_loop();
+                                     });
+                                 });
+            chain_writer.emplace(participant, topics::chain, dds::TopicQos::chain_from(id));
+        }
         if (!restart)
             open_files();
     }
@@ -196,11 +217,11 @@ struct NodeAdapter::Impl {
         const int robots = config.swarm.robots;
         double next_progress = 30.0; // a start that takes long says how far it got
         const auto chain_matched = [&] {
-            return restart || (chain_writer.matched() >= robots && chain_reader.matched() >= robots);
+            return restart || via_world || (chain_writer->matched() >= robots && chain_reader->matched() >= robots);
         };
         const auto chain_counts = [&] {
-            return "writer matched " + std::to_string(chain_writer.matched()) + " of " + std::to_string(robots) +
-                   " inboxes, inbox " + std::to_string(chain_reader.matched()) + " of " + std::to_string(robots) +
+            return "writer matched " + std::to_string(chain_writer->matched()) + " of " + std::to_string(robots) +
+                   " inboxes, inbox " + std::to_string(chain_reader->matched()) + " of " + std::to_string(robots) +
                    " writers";
         };
         while (!stop && !(clock && sensors && chain)) {
@@ -210,7 +231,9 @@ struct NodeAdapter::Impl {
                 say_found_world();
                 said_found = true;
             }
-            stage(chain, chain_matched(), "matched every robot's chain endpoints");
+            stage(chain, chain_matched(),
+                  via_world ? "no chain endpoints to match (dds.chain: world relays)"
+                            : "matched every robot's chain endpoints");
             if (clock && sensors && !chain && wall.seconds_since(since) >= config.clock.startup_timeout / 2) {
                 // Seen once in 168 robots packed 42 a process: one inbox short for minutes. The
                 // run goes on; a late match still brings the writer's history.
@@ -253,7 +276,7 @@ struct NodeAdapter::Impl {
             return false;
         if (in.tick->final_tick || (restart && !driver))
             return true;
-        return readings_due() && (!lockstep || in.chain.missing(*in.tick).empty());
+        return readings_due() && (!lockstep || via_world || in.chain.missing(*in.tick).empty());
     }
 
     /// For a start that timed out under dds.discovery: server: the world is the server, so a node
@@ -283,6 +306,11 @@ struct NodeAdapter::Impl {
                 return true;
             if (!readings_due())
                 return false;
+            const Tick k = in.sensors->tick;
+            if (via_world) { // complete by construction: the world relayed the tick before's
+                wake.due = DueTick{*in.sensors, std::exchange(in.relayed, {}), {}, std::exchange(in.wire_dropped, {})};
+                return true;
+            }
             std::vector<RobotId> gave_up_on;
             if (lockstep) {
                 auto verdict = in.chain.check(*in.tick, wall.seconds_since(started));
@@ -290,7 +318,6 @@ struct NodeAdapter::Impl {
                     return false;
                 gave_up_on = std::move(verdict.gave_up_on);
             }
-            const Tick k = in.sensors->tick;
             wake.due = DueTick{*in.sensors, in.chain.take_sent_before(k), std::move(gave_up_on),
                                std::exchange(in.wire_dropped, {})};
             return true;
@@ -333,14 +360,19 @@ struct NodeAdapter::Impl {
     void publish(const TickReport& report)
     {
         std::map<RobotId, std::uint32_t> sent;
+        std::vector<swarm_msgs::ChainMessage> outbox;
         for (const auto& m : report.step.outbox) {
             auto msg = to_msg(m);
             bytes_out += chain_type.getSerializedSizeProvider(&msg)();
-            chain_writer.send(msg, who, report.tick);
+            if (via_world)
+                outbox.push_back(std::move(msg));
+            else
+                chain_writer->send(msg, who, report.tick);
             ++sent[m.receiver];
         }
         messages_out += report.step.outbox.size();
         auto actuation = dds::to_msg(id, last_done, report.step.actuation, sent);
+        actuation.outbox(dds::pack(outbox));                   // dds.chain: world: the world relays them
         actuation.rejoin(restart && report.tick == joined_at); // the world records the restart
         actuation_writer.send(actuation, who, report.tick);
     }
@@ -397,8 +429,9 @@ struct NodeAdapter::Impl {
     dds::Participant& participant; ///< the process's, shared by the robots it holds
     dds::Reader<swarm_msgs::ClockTick, swarm_msgs::ClockTickPubSubType> tick_reader;
     dds::Reader<swarm_msgs::Sensors, swarm_msgs::SensorsPubSubType> sensors_reader;
-    dds::Reader<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType> chain_reader;
-    ChainWriter chain_writer;
+    bool via_world; ///< dds.chain: world: no swarm/chain endpoints; the world relays (config/scenario.hpp)
+    std::optional<dds::Reader<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType>> chain_reader;
+    std::optional<ChainWriter> chain_writer;
     dds::Writer<swarm_msgs::Actuation, swarm_msgs::ActuationPubSubType> actuation_writer;
     swarm_msgs::ChainMessagePubSubType chain_type; ///< for the serialized size of what is sent
     std::uint64_t messages_out = 0;

@@ -186,6 +186,21 @@ TEST(Chain, SwarmSimAndDdsStayByteIdenticalOverALossyQueuedDelayedNetwork)
     EXPECT_TRUE(logs.find("\"lost\":") != std::string::npos) << "the network lost nothing: not the model asked for";
 }
 
+TEST(Chain, RelayedByTheWorldTheChainTrafficWritesSwarmSimsBytesWithNoChainTopic)
+{
+    // dds.chain: world: every chain message rides in its sender's actuation and its receiver's
+    // next sensors, and no node creates a swarm/chain endpoint to wait for.
+    auto sets = eight_robots(60.0, 13);
+    for (const char* s : {"dds.chain=world", "comm.profile=radio", "comm.loss=0.1"})
+        sets.emplace_back(s);
+    std::string dds;
+    expect_sim_equals_dds("chain_via_world", sets, dds);
+    for (int r = 0; r < 8; ++r)
+        EXPECT_EQ(read_file(dds + "/logs/node-" + std::to_string(r) + ".log").find("matched every robot's chain"),
+                  std::string::npos)
+            << "robot " << r << " waited for swarm/chain endpoints";
+}
+
 TEST(Chain, AMonitorAttachedToARunningSwarmSeesTheWorldAndTheChainTraffic)
 {
     const auto runs = runs_root("monitor");

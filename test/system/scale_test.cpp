@@ -67,6 +67,42 @@ TEST(Scale, FortyProcessesFindEachOtherThroughTheDiscoveryServerAndWriteSwarmSim
         EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << file << " differs";
 }
 
+/// Runs `sets` over DDS with `extra` launcher options and in swarm-sim: every file both write
+/// must be the same bytes.
+void expect_swarm_sims_bytes(const std::string& runs, const std::vector<std::string>& sets, int robots,
+                             const std::vector<std::string>& extra)
+{
+    const auto run = run_swarm(runs, "dds", sets, extra);
+    ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
+    std::vector<std::string> sim_sets;
+    for (const auto& s : sets)
+        if (s.rfind("dds.", 0) != 0)
+            sim_sets.push_back(s);
+    ASSERT_EQ(run_sim(runs, "sim", sim_sets), 0);
+    for (int r = 0; r < robots; ++r) {
+        const auto file = "/events/node-" + std::to_string(r) + ".jsonl";
+        EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << "robot " << r << "'s log differs";
+    }
+    for (const char* file : {"/trace.tsv", "/fire.jsonl", "/heads.txt"})
+        EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << file << " differs";
+}
+
+TEST(Scale, FortyProcessesWhoseChainTheWorldRelaysWriteSwarmSimsBytesPackedOrNot)
+{
+    // dds.chain: world (issue 25): no swarm/chain endpoints, so discovery is 2N endpoints.
+    for (const char* pack : {"1", "7"}) {
+        const auto runs = runs_root(std::string("scale_chain_via_world_pack") + pack);
+        const std::vector<std::string> sets{"swarm.robots=40",
+                                            "arena.area=13.4",
+                                            "clock.duration=10",
+                                            "seed=6",
+                                            "dds.chain=world",
+                                            "dds.discovery=server",
+                                            "dds.domain=" + std::to_string(random_domain())};
+        expect_swarm_sims_bytes(runs, sets, 40, {"--pack", pack});
+    }
+}
+
 TEST(Scale, TheLauncherPacksRobotsIntoTwoProcessesPerCoreBeyondSixteenRobotsPerCore)
 {
     const int cores = static_cast<int>(std::thread::hardware_concurrency());

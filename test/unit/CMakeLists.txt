@@ -40,7 +40,7 @@ swarm_unit_test(unit_controller
 
 swarm_unit_test(unit_msgs
     SOURCES msgs/convert_test.cpp msgs/topic_qos_test.cpp msgs/process_test.cpp msgs/addressee_filter_test.cpp
-        msgs/type_registration_test.cpp msgs/sample_json_test.cpp msgs/keyed_type_test.cpp
+        msgs/type_registration_test.cpp msgs/sample_json_test.cpp msgs/keyed_type_test.cpp msgs/chain_bundle_test.cpp
     LIBS swarm::dds)
 
 swarm_unit_test(unit_chain

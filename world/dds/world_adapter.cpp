@@ -1,6 +1,7 @@
 #include "world/dds/world_adapter.hpp"
 
 #include "SwarmPubSubTypes.h"
+#include "msgs/chain_bundle.hpp"
 #include "msgs/convert.hpp"
 #include "msgs/participant.hpp"
 #include "msgs/process.hpp"
@@ -132,6 +133,10 @@ struct WorldAdapter::Impl final : WorldTransport {
     std::vector<std::unique_ptr<ActuationReader>> actuation_readers; ///< by robot id
     std::uint64_t foreign_actuations = 0; ///< commands in one robot's partition naming another; guarded by mailbox
     std::vector<swarm_msgs::ChainCount> chain_counts; ///< sent in the previous tick, for the barrier
+    /// dds.chain: world: per receiver, the chain messages sent to it in the previous tick, which go
+    /// out with its next sensors.
+    std::vector<std::vector<swarm_msgs::ChainMessage>> relayed =
+        std::vector<std::vector<swarm_msgs::ChainMessage>>(static_cast<std::size_t>(config.swarm.robots));
 };
 
 WorldAdapter::WorldAdapter(const ScenarioConfig& config, const dds::RunScope& run, World& world, TraceWriter& trace,
@@ -148,9 +153,16 @@ void WorldAdapter::Impl::send(const std::vector<Behaviour>& behaviour, bool fina
     const auto n = static_cast<RobotId>(world.robot_count());
     // Sensors before the tick: a node that sees tick k is about to see its readings of tick k.
     if (!final_tick) {
-        for (RobotId id = 0; id < n; ++id)
-            if (world.alive(id))
-                sensors_writers[id]->send(dds::to_msg(id, world.sense(id)), "swarm-world", world.tick());
+        for (RobotId id = 0; id < n; ++id) {
+            if (!world.alive(id))
+                continue;
+            auto sensors = dds::to_msg(id, world.sense(id));
+            if (config.dds.chain_via_world)
+                sensors.inbox(dds::pack(relayed[id])); // what was sent to it in the tick before
+            sensors_writers[id]->send(sensors, "swarm-world", world.tick());
+        }
+        for (auto& inbox : relayed)
+            inbox.clear(); // a dead robot's too: nobody delivers to it
         links_writer.send(links_msg(world.tick(), world.links()), "swarm-world", world.tick());
     }
     world_writer.send(world_state_msg(world, behaviour), "swarm-world", world.tick());
@@ -327,11 +339,26 @@ void WorldAdapter::Impl::count_chain_messages(Tick k, RunSummary& summary)
     std::lock_guard lock(mailbox.mutex());
     note_restarts(k, summary);
     chain_counts.clear();
-    for (RobotId id = 0; id < n; ++id)
-        if (world.alive(id) && latest[id].tick == static_cast<std::int64_t>(k))
+    for (RobotId id = 0; id < n; ++id) {
+        if (!world.alive(id) || latest[id].tick != static_cast<std::int64_t>(k))
+            continue;
+        if (!config.dds.chain_via_world) {
             for (const auto& c : latest[id].msg.chain_sent())
                 if (c.sender() == id && c.receiver() < n)
                     chain_counts.push_back(c);
+            continue;
+        }
+        // Passed on as they were sent, as swarm/chain carries them: the receiver's node judges
+        // each (its peer layer refuses a misaddressed one or one from a robot not linked to it).
+        auto outbox = dds::unpack(latest[id].msg.outbox());
+        if (!outbox) {
+            ++summary.invalid_actuations; // not a bundle: none of it is relayed
+            continue;
+        }
+        for (auto& m : *outbox)
+            if (m.receiver() < n)
+                relayed[m.receiver()].push_back(std::move(m));
+    }
 }
 
 RunSummary WorldAdapter::run(const std::filesystem::path& start_gate)
