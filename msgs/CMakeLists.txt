@@ -4,8 +4,12 @@ set(SWARM_MSGS_SOURCES
     ${SWARM_MSGS_GEN}/Swarm.cxx
     ${SWARM_MSGS_GEN}/SwarmPubSubTypes.cxx
     ${SWARM_MSGS_GEN}/SwarmTypeObject.cxx)
+# The headers are outputs too: ninja otherwise takes them for plain inputs, judges what includes
+# them before fastddsgen rewrites them, and an IDL change left objects built on the old layout
+# (segfaults in unit_monitor and unit_msgs after an incremental build).
 add_custom_command(
-    OUTPUT ${SWARM_MSGS_SOURCES}
+    OUTPUT ${SWARM_MSGS_SOURCES} ${SWARM_MSGS_GEN}/Swarm.h ${SWARM_MSGS_GEN}/SwarmPubSubTypes.h
+           ${SWARM_MSGS_GEN}/SwarmTypeObject.h
     COMMAND ${CMAKE_COMMAND} -E make_directory ${SWARM_MSGS_GEN}
     COMMAND ${FASTDDSGEN} -typeobject -cs -replace -d ${SWARM_MSGS_GEN} ${CMAKE_CURRENT_SOURCE_DIR}/Swarm.idl
     COMMAND ${CMAKE_COMMAND} -DFILE=${SWARM_MSGS_GEN}/Swarm.cxx -P ${CMAKE_CURRENT_SOURCE_DIR}/register_types_once.cmake

@@ -36,6 +36,7 @@ add_library(swarm_sync STATIC
     sync/attestation.cpp
     sync/countdown.cpp
     sync/sync_node.cpp
+    sync/step_report.cpp
 )
 add_library(swarm::sync ALIAS swarm_sync)
 target_link_libraries(swarm_sync PUBLIC swarm::chain PRIVATE swarm_warnings)

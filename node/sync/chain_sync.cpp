@@ -34,7 +34,7 @@ void ChainSync::after_inbox(StepContext& c, StepReport& report)
             m_peers[p].requested_at.reset();
 
     for (auto& tx : m_submitted) {
-        relay(c, chain::tx_hash(tx), NewTransaction{tx});
+        relay(c, chain::tx_hash(tx), [&] { return Payload{NewTransaction{tx}}; });
         report.sent.push_back(std::move(tx));
     }
     m_submitted.clear();
@@ -109,7 +109,7 @@ void ChainSync::on(StepContext& c, RobotId from, const NewTransaction& m, StepRe
             ++report.pool_refused[*refused]; // a sender or the swarm over the pool's limits: spam shows here
         return;
     }
-    relay(c, hash, NewTransaction{tx});
+    relay(c, hash, [&] { return Payload{NewTransaction{tx}}; });
 }
 
 void ChainSync::on(StepContext& c, RobotId from, const GetBlocks& request, StepReport&)
@@ -174,7 +174,7 @@ void ChainSync::on_add(StepContext& c, const chain::AddResult& result, const Has
         // Catch-up batches are not relayed block by block: the neighbours learn the new head
         // from our beacons and fetch what they miss in batches of their own.
         if (origin != Origin::catch_up)
-            relay(c, hash, NewBlock{block});
+            relay(c, hash, [&] { return Payload{NewBlock{block}}; });
         break;
     }
     case chain::AddStatus::orphan:
@@ -208,7 +208,7 @@ void ChainSync::on_head_change(StepContext& c, const chain::HeadChange& change, 
     // out again, to the neighbours that never had them (a merging partition's other side).
     for (const Transaction& tx : change.abandoned)
         if (m_pool.contains(tx.from, tx.nonce))
-            relay(c, chain::tx_hash(tx), NewTransaction{tx});
+            relay(c, chain::tx_hash(tx), [&] { return Payload{NewTransaction{tx}}; });
 }
 
 void ChainSync::seal_and_beacon(StepContext& c, StepReport& report)
@@ -225,7 +225,7 @@ void ChainSync::seal_and_beacon(StepContext& c, StepReport& report)
             report.sealed.push_back(hashed.hash());
             if (result.head_change)
                 on_head_change(c, *result.head_change, report);
-            relay(c, hashed.hash(), NewBlock{block});
+            relay(c, hashed.hash(), [&] { return Payload{NewBlock{block}}; });
         }
     }
 
@@ -285,13 +285,16 @@ void ChainSync::request_blocks(StepContext& c, RobotId peer_id, const std::optio
     c.peers.send(peer_id, GetBlocks{locator(resume), m_params.batch_blocks});
 }
 
-void ChainSync::relay(StepContext& c, const Hash& hash, const Payload& payload)
+template <class MakePayload> void ChainSync::relay(StepContext& c, const Hash& hash, const MakePayload& make)
 {
+    std::optional<Payload> payload; // a block is copied only for a neighbour that lacks it
     for (const RobotId n : c.peers.neighbours()) {
         auto& known = c.peers.known(n);
         if (known.contains(hash))
             continue;
-        c.peers.send(n, payload);
+        if (!payload)
+            payload = make();
+        c.peers.send(n, *payload);
         known.insert(hash);
     }
 }

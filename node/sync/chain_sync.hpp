@@ -77,8 +77,9 @@ private:
     bool ahead_of_us(const Status& status) const;
     std::vector<Hash> locator(const std::optional<Hash>& resume) const;
     void request_blocks(StepContext& c, RobotId peer, const std::optional<Hash>& resume);
-    /// `payload` (a block or a transaction, `hash` its hash) to every neighbour not known to have it.
-    void relay(StepContext& c, const Hash& hash, const Payload& payload);
+    /// What `make()` returns (a block or a transaction, `hash` its hash) to every neighbour not
+    /// known to have it; made only when one lacks it.
+    template <class MakePayload> void relay(StepContext& c, const Hash& hash, const MakePayload& make);
     Status own_status() const;
 
     ChainSyncParams m_params;

@@ -1,6 +1,7 @@
 #pragma once
 // What one step of a robot's chain node did (SyncNode::step), for the event log: what the peer
 // layer refused and what each protocol did.
+#include "common/robot_io.hpp"
 #include "node/chain/block_tree.hpp"
 #include "node/chain/transaction.hpp"
 #include "node/chain/tx_pool.hpp"
