@@ -163,13 +163,13 @@ public:
         if (!m_file.empty() && !args.options.contains("--run-dir"))
             throw UsageError("--matched-file needs --run-dir: the run's config says how many writers it has");
     }
+    /// Whether the world waits for this monitor: then it is there before the first sample, not a
+    /// late joiner whose readers may need renewing.
+    [[nodiscard]] bool gating() const { return !m_file.empty(); }
     /// Once `every_writer_matched()`, creates the file with the topics the verb reads, one a line:
     /// the world then also waits for its own writers of them to have matched this monitor (a
     /// reader's match comes before the writer's, and a volatile reader misses what is written
     /// in between). Written whole, then renamed, so that the world never reads half of it.
-    /// Whether the world waits for this monitor: then it is there before the first sample, not a
-    /// late joiner whose readers may need renewing.
-    [[nodiscard]] bool gating() const { return !m_file.empty(); }
     template <class Matched> void open_if(Matched every_writer_matched, const std::vector<std::string>& topics)
     {
         if (m_file.empty() || !every_writer_matched())
