@@ -76,53 +76,64 @@ struct NodeAdapter::Impl {
           // A node gives up on a killed peer's unsent messages after half the dead-robot timeout,
           // so that it still answers in time and only the killed robot is declared dead.
           inbox(r.id(), cfg.clock.dead_robot_timeout / 2.0), participant(container),
-          tick_reader(
-              participant, topics::tick, dds::TopicQos{},
-              [this](swarm_msgs::ClockTick&& t) {
-                  auto announced = from_msg(t);
+          // Under dds.chain: world the sensors are the clock: a tick reader would cost every robot
+          // a sample and two thread wake-ups a tick for nothing else (issue 25). A restarted node
+          // keeps it, to read in the alive flags whether its robot was declared dead.
+          clock_in_sensors(cfg.dds.chain_via_world && !restarted),
+          // The world addresses each robot's readings to that robot's partition: no other
+          // robot's sensors cross the wire to this process.
+          sensors_reader(
+              participant, topics::sensors, dds::TopicQos::robot_state(id),
+              [this](swarm_msgs::Sensors&& s) {
+                  if (s.robot_id() != id)
+                      return;
+                  std::optional<TickAnnouncement> announced;
+                  if (clock_in_sensors) {
+                      announced.emplace();
+                      announced->tick = s.tick();
+                      announced->final_tick = s.final_tick();
+                  }
+                  auto readings = dds::from_msg(s);
+                  std::vector<sync::ChainMessage> relayed;
+                  std::map<std::string, std::uint64_t> dropped;
+                  const auto bundle = dds::unpack(s.inbox());
+                  if (!bundle)
+                      ++dropped["bad_bundle"];
+                  for (const auto& m : bundle.value_or(std::vector<swarm_msgs::ChainMessage>{})) {
+                      auto converted = from_msg(m);
+                      if (!converted)
+                          ++dropped[std::string(to_string(converted.error()))];
+                      else
+                          relayed.push_back(std::move(converted).value());
+                  }
                   mailbox.post([&] {
-                      inbox.tick = std::move(announced);
+                      if (announced)
+                          inbox.tick = std::move(announced);
+                      inbox.sensors = std::move(readings);
+                      inbox.relayed = std::move(relayed);
+                      for (const auto& [reason, count] : dropped)
+                          inbox.wire_dropped[reason] += count;
                       return wakes_loop();
                   });
               },
               [this](int matched) {
-                  mailbox.post([&] {
-                      if (matched > 0)
-                          inbox.world_seen = true;
-                      else if (inbox.world_seen)
-                          inbox.world_lost = true;
-                  });
+                  if (clock_in_sensors)
+                      world_matched(matched);
               }),
-          // The world addresses each robot's readings to that robot's partition: no other
-          // robot's sensors cross the wire to this process.
-          sensors_reader(participant, topics::sensors, dds::TopicQos::robot_state(id),
-                         [this](swarm_msgs::Sensors&& s) {
-                             if (s.robot_id() != id)
-                                 return;
-                             auto readings = dds::from_msg(s);
-                             std::vector<sync::ChainMessage> relayed;
-                             std::map<std::string, std::uint64_t> dropped;
-                             const auto bundle = dds::unpack(s.inbox());
-                             if (!bundle)
-                                 ++dropped["bad_bundle"];
-                             for (const auto& m : bundle.value_or(std::vector<swarm_msgs::ChainMessage>{})) {
-                                 auto converted = from_msg(m);
-                                 if (!converted)
-                                     ++dropped[std::string(to_string(converted.error()))];
-                                 else
-                                     relayed.push_back(std::move(converted).value());
-                             }
-                             mailbox.post([&] {
-                                 inbox.sensors = std::move(readings);
-                                 inbox.relayed = std::move(relayed);
-                                 for (const auto& [reason, count] : dropped)
-                                     inbox.wire_dropped[reason] += count;
-                                 return wakes_loop();
-                             });
-                         }),
           via_world(cfg.dds.chain_via_world),
           actuation_writer(participant, topics::actuation, dds::TopicQos::robot_state(id))
     {
+        if (!clock_in_sensors)
+            tick_reader.emplace(
+                participant, topics::tick, dds::TopicQos{},
+                [this](swarm_msgs::ClockTick&& t) {
+                    auto announced = from_msg(t);
+                    mailbox.post([&] {
+                        inbox.tick = std::move(announced);
+                        return wakes_loop();
+                    });
+                },
+                [this](int matched) { world_matched(matched); });
         if (!via_world) {
             // One reader and one writer for the whole run, whoever the neighbours are: the
             // reader's filter has the writers send it what is addressed to this robot alone.
@@ -159,6 +170,20 @@ struct NodeAdapter::Impl {
             std::fprintf(stderr, "%s: cut a torn last line (%zu bytes, no newline) off %s\n", who.c_str(),
                          driver->log().torn_bytes(), driver->log().name().c_str());
     }
+
+    /// The clock's reader matched or lost the world.
+    void world_matched(int matched)
+    {
+        mailbox.post([&] {
+            if (matched > 0)
+                inbox.world_seen = true;
+            else if (inbox.world_seen)
+                inbox.world_lost = true;
+        });
+    }
+
+    /// Whether the reader the clock comes in has matched the world.
+    bool clock_matched() const { return tick_reader ? tick_reader->matched() > 0 : sensors_reader.matched() > 0; }
 
     /// A restarted node's first tick: the world still counts its robot alive, so it rejoins.
     void rejoin(Tick tick)
@@ -225,7 +250,9 @@ struct NodeAdapter::Impl {
                    " writers";
         };
         while (!stop && !(clock && sensors && chain)) {
-            stage(clock, tick_reader.matched() > 0, "matched the world's clock");
+            stage(clock, clock_matched(),
+                  clock_in_sensors ? "matched the world's clock, which its sensors carry (dds.chain: world)"
+                                   : "matched the world's clock");
             stage(sensors, sensors_reader.matched() > 0, "matched its sensors");
             if (clock && sensors && !said_found) {
                 say_found_world();
@@ -427,8 +454,9 @@ struct NodeAdapter::Impl {
     Mailbox mailbox;
     Inbox inbox;
     dds::Participant& participant; ///< the process's, shared by the robots it holds
-    dds::Reader<swarm_msgs::ClockTick, swarm_msgs::ClockTickPubSubType> tick_reader;
+    bool clock_in_sensors;         ///< no swarm/tick reader: the sensors carry the tick (dds.chain: world)
     dds::Reader<swarm_msgs::Sensors, swarm_msgs::SensorsPubSubType> sensors_reader;
+    std::optional<dds::Reader<swarm_msgs::ClockTick, swarm_msgs::ClockTickPubSubType>> tick_reader;
     bool via_world; ///< dds.chain: world: no swarm/chain endpoints; the world relays (config/scenario.hpp)
     std::optional<dds::Reader<swarm_msgs::ChainMessage, swarm_msgs::ChainMessagePubSubType>> chain_reader;
     std::optional<ChainWriter> chain_writer;

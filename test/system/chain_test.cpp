@@ -195,10 +195,14 @@ TEST(Chain, RelayedByTheWorldTheChainTrafficWritesSwarmSimsBytesWithNoChainTopic
         sets.emplace_back(s);
     std::string dds;
     expect_sim_equals_dds("chain_via_world", sets, dds);
-    for (int r = 0; r < 8; ++r)
-        EXPECT_EQ(read_file(dds + "/logs/node-" + std::to_string(r) + ".log").find("matched every robot's chain"),
-                  std::string::npos)
+    for (int r = 0; r < 8; ++r) {
+        const auto log = read_file(dds + "/logs/node-" + std::to_string(r) + ".log");
+        EXPECT_EQ(log.find("matched every robot's chain"), std::string::npos)
             << "robot " << r << " waited for swarm/chain endpoints";
+        // Its sensors are its clock, and they also say when the run is over.
+        EXPECT_NE(log.find("which its sensors carry"), std::string::npos) << "robot " << r << " read swarm/tick";
+        EXPECT_EQ(log.find("lost the world"), std::string::npos) << "robot " << r << " missed the final tick";
+    }
 }
 
 TEST(Chain, AMonitorAttachedToARunningSwarmSeesTheWorldAndTheChainTraffic)

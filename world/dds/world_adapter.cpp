@@ -9,6 +9,7 @@
 #include "world/dds/world_msgs.hpp"
 #include "world/drive/world_driver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -151,20 +152,25 @@ WorldAdapter::~WorldAdapter() = default;
 void WorldAdapter::Impl::send(const std::vector<Behaviour>& behaviour, bool final_tick)
 {
     const auto n = static_cast<RobotId>(world.robot_count());
+    const bool relay = config.dds.chain_via_world;
     // Sensors before the tick: a node that sees tick k is about to see its readings of tick k.
-    if (!final_tick) {
+    // Under dds.chain: world a node steps on its sensors alone, so they also say the run is over.
+    if (!final_tick || relay) {
         for (RobotId id = 0; id < n; ++id) {
             if (!world.alive(id))
                 continue;
             auto sensors = dds::to_msg(id, world.sense(id));
-            if (config.dds.chain_via_world)
+            if (relay) {
                 sensors.inbox(dds::pack(relayed[id])); // what was sent to it in the tick before
+                sensors.final_tick(final_tick);
+            }
             sensors_writers[id]->send(sensors, "swarm-world", world.tick());
         }
         for (auto& inbox : relayed)
             inbox.clear(); // a dead robot's too: nobody delivers to it
-        links_writer.send(links_msg(world.tick(), world.links()), "swarm-world", world.tick());
     }
+    if (!final_tick)
+        links_writer.send(links_msg(world.tick(), world.links()), "swarm-world", world.tick());
     world_writer.send(world_state_msg(world, behaviour), "swarm-world", world.tick());
     tick_writer.send(tick_msg(world, chain_counts, final_tick), "swarm-world", world.tick());
 }
@@ -218,7 +224,8 @@ void WorldAdapter::Impl::wait_for_gate(const std::filesystem::path& gate)
         topics.insert(topic);
     const int robots = config.swarm.robots;
     const auto matched_the_opener = [&] {
-        if (topics.contains(topics::tick) && tick_writer.matched() <= robots) // past every node's reader
+        const int node_clocks = config.dds.chain_via_world ? 0 : robots;           // see send()
+        if (topics.contains(topics::tick) && tick_writer.matched() <= node_clocks) // past every node's reader
             return false;
         if (topics.contains(topics::sensors))
             for (const auto& w : sensors_writers)
@@ -379,6 +386,11 @@ RunSummary WorldAdapter::run(const std::filesystem::path& start_gate)
     // it) before the participant goes away.
     s.tick_writer.flush(2.0);
     s.world_writer.flush(2.0);
+    if (s.config.dds.chain_via_world) { // the nodes' final tick: 2 s for all, as a killed node never answers
+        const auto until = s.clock.now() + std::chrono::seconds(2);
+        for (auto& w : s.sensors_writers)
+            w->flush(std::max(0.0, std::chrono::duration<double>(until - s.clock.now()).count()));
+    }
     return summary;
 }
 
