@@ -244,7 +244,9 @@ struct NodeAdapter::Impl {
         const auto chain_matched = [&] {
             return restart || via_world || (chain_writer->matched() >= robots && chain_reader->matched() >= robots);
         };
-        const auto chain_counts = [&] {
+        const auto chain_counts = [&]() -> std::string {
+            if (via_world) // no chain endpoints exist to count
+                return "none: dds.chain: world relays";
             return "writer matched " + std::to_string(chain_writer->matched()) + " of " + std::to_string(robots) +
                    " inboxes, inbox " + std::to_string(chain_reader->matched()) + " of " + std::to_string(robots) +
                    " writers";
@@ -274,8 +276,9 @@ struct NodeAdapter::Impl {
                 break;
             if (wall.seconds_since(since) >= next_progress) {
                 next_progress += 30.0;
-                std::fprintf(stderr, "%s: start-up: after %.0f s, chain %s\n", who.c_str(), wall.seconds_since(since),
-                             chain_counts().c_str());
+                std::fprintf(stderr, "%s: start-up: after %.0f s, clock %s, sensors %s, chain endpoints %s\n",
+                             who.c_str(), wall.seconds_since(since), clock ? "matched" : "unmatched",
+                             sensors ? "matched" : "unmatched", chain_counts().c_str());
             }
             if (wall.seconds_since(since) >= config.clock.startup_timeout) {
                 std::fprintf(stderr,

@@ -87,7 +87,7 @@ bench_one() { # N PACK DISCOVERY
     status=$(awk '$1 == "status" { print $2 }' "$dir.bench" 2>/dev/null)
     if [ "${status:-1}" != 0 ] || [ ! -s "$dir/world-summary.json" ]; then
         printf "%5d %5s %6s  failed (exit %s): %s\n" "$n" "$pack" "$discovery" "${status:-?}" \
-            "$(grep -m1 -h 'not ready\|error\|cannot' "$dir/logs/world.log" "$dir.out" 2>/dev/null | head -c 120)"
+            "$(grep -m1 -h -o 'did not come up within [0-9.]* s\|not ready.*\|error.*\|cannot.*' "$dir/logs/world.log" "$dir.out" 2>/dev/null | head -c 120)"
         return
     fi
     per=$(awk '$1 == "node" { n[$3]++ } END { for (p in n) if (n[p] > m) m = n[p]; print m }' "$dir/pids")

@@ -62,6 +62,15 @@ if [ "$mode" = no-world ]; then
     expect 1 "no live swarm for run $tmp/run: 0 of 21 nodes matched, clock not matched after 2 s (clock.startup_timeout)" \
         "swarm-inject without a live swarm says so within clock.startup_timeout" -- \
         bash "$src/test/system/in_netns.sh" "$inject" --run-dir "$tmp/run"
+    # Under dds.chain: world no chain endpoint exists: the message says so, counting none.
+    mkdir "$tmp/relay"
+    "$world" --set clock.startup_timeout=2 --set dds.chain=world --write-config "$tmp/relay/config.yaml"
+    "$keygen" --config "$tmp/relay/config.yaml" --out "$tmp/relay" >/dev/null
+    expect 4 "swarm-node 0: no world on domain" "A node under dds.chain: world without a world" -- \
+        bash "$src/test/system/in_netns.sh" "$node" --id 0 --run-dir "$tmp/relay"
+    grep -qF "clock unmatched, sensors unmatched, chain endpoints matched (none: dds.chain: world relays)" "$tmp/err" \
+        && pass "... names no chain endpoint counts, as none exist" \
+        || fail "the message counts chain endpoints that do not exist: $(cat "$tmp/err")"
     # Its empty event log is no restart: tried again, it starts afresh (issue 24).
     expect 4 "swarm-node 0: no world on domain" "A node tried again after a failed start" -- \
         bash "$src/test/system/in_netns.sh" "$node" --id 0 --run-dir "$tmp/run"
