@@ -5,7 +5,9 @@ text and the command line in, a validated `Spec` out, or an `ExperimentError` na
 """
 from __future__ import annotations
 
+import dataclasses
 import hashlib
+import itertools
 import math
 import os
 from dataclasses import dataclass, field
@@ -16,11 +18,19 @@ SPEC_VERSION = 1
 # The sweep's own variables: set per run, never by an experiment's `set:` or --set.
 SWEEP_KEYS = ("seed", "arena.area", "swarm.density", "swarm.robots")
 TOP_KEYS = ("name", "base", "seed", "arenas", "densities", "repetitions", "delays", "duration",
-            "stop_after_ready", "set")
+            "stop_after_ready", "set", "networks")
 
 
 class ExperimentError(Exception):
     """A malformed experiment file or command line; the message names the file and key."""
+
+
+@dataclass(frozen=True)
+class Network:
+    """One point of an experiment's network axes: the overrides that make it, and the name of
+    its sweep directory (networks/<label>/)."""
+    label: str
+    overrides: tuple[tuple[str, str], ...]
 
 
 @dataclass
@@ -38,9 +48,11 @@ class Spec:
     stop_after_ready: float | None          # s passed to swarm-sim, or None (off)
     stop_margin: float | None
     overrides: list[tuple[str, str]] = field(default_factory=list)  # in order, later wins
+    networks: list[Network] = field(default_factory=list)  # empty: one sweep, no network axes
 
     # The parts a resumed sweep must share with the first one: the grid (arenas, densities,
-    # repetitions) may grow or shrink, the experiment's meaning may not.
+    # repetitions) and the network points may grow or shrink, the experiment's meaning may not
+    # (each point's own sweep directory checks its overrides).
     def identity(self) -> dict:
         return {"version": SPEC_VERSION, "name": self.name, "base_sha256": self.base_sha256,
                 "seed": self.seed, "delays": list(self.delays), "duration": self.duration,
@@ -52,7 +64,14 @@ class Spec:
         d.update({"experiment": self.experiment_path, "base": self.base, "arenas": self.arenas,
                   "densities": self.densities, "repetitions": self.repetitions,
                   "stop_margin": self.stop_margin})
+        if self.networks:
+            d["networks"] = [{"label": n.label, "overrides": [list(o) for o in n.overrides]} for n in self.networks]
         return d
+
+    def at(self, network: Network) -> "Spec":
+        """The sweep of one network point: this one's with the point's overrides last (they win)."""
+        return dataclasses.replace(self, name=f"{self.name} / {network.label}",
+                                   overrides=list(self.overrides) + list(network.overrides), networks=[])
 
     def delay_values(self) -> list[float]:
         return delay_values(*self.delays)
@@ -245,4 +264,52 @@ def load(path: str, *, arenas=None, densities=None, reps=None, cli_overrides=())
     return Spec(name=name, experiment_path=os.path.abspath(path), base=base, base_sha256=base_sha,
                 seed=seed, arenas=out_arenas, densities=out_densities, repetitions=out_reps,
                 delays=delays, duration=duration, stop_after_ready=stop_after, stop_margin=margin,
-                overrides=overrides)
+                overrides=overrides, networks=networks(where("networks"), doc.get("networks")))
+
+
+def network_label(overrides) -> str:
+    """comm.latency=0.5, comm.loss=0.1 -> 'latency_0.5-loss_0.1'; no overrides -> 'base'."""
+    if not overrides:
+        return "base"
+    return "-".join(f"{k.rsplit('.', 1)[-1]}_{v}" for k, v in overrides).replace("/", "_")
+
+
+def networks(where: str, designs) -> list[Network]:
+    """`networks:` is a list of designs, each a mapping of config keys to a value or a list of
+    values; a design's lists are crossed (in its keys' order), and the points of all designs are
+    joined in order, a point that an earlier design already has counting once. So one factor at
+    a time around a base is a design per factor, and a full factorial is one design."""
+    if designs is None:
+        return []
+    if not isinstance(designs, list) or not designs:
+        raise ExperimentError(f"{where}: expected a non-empty list of designs, each a mapping "
+                              f"key.path: value or [values] (e.g. - {{comm.latency: [0.1, 0.5]}})")
+    out: list[Network] = []
+    seen: dict[str, tuple] = {}
+    for i, design in enumerate(designs):
+        at = f"{where}[{i}]"
+        if design is None:
+            design = {}
+        if not isinstance(design, dict):
+            raise ExperimentError(f"{at}: expected a mapping key.path: value or [values], got {design!r}")
+        axes = []
+        for key, values in design.items():
+            key = str(key)
+            if key in SWEEP_KEYS:
+                raise ExperimentError(f"{at}: {key}: is the sweep's own variable, not a network axis")
+            values = values if isinstance(values, list) else [values]
+            if not values:
+                raise ExperimentError(f"{at}: {key}: an empty list of values")
+            texts = [set_value(v) for v in values]
+            if len(set(texts)) != len(texts):
+                raise ExperimentError(f"{at}: {key}: repeated value in {values!r}")
+            axes.append([(key, t) for t in texts])
+        for combo in itertools.product(*axes):
+            point = Network(network_label(combo), tuple(combo))
+            if point.label in seen:
+                if seen[point.label] != point.overrides:
+                    raise ExperimentError(f"{at}: two points are both named {point.label}")
+                continue
+            seen[point.label] = point.overrides
+            out.append(point)
+    return out

@@ -8,6 +8,8 @@ Layout of DIR (--out):
                            heads.txt, sim.log, sweep-run.json, result.json; trace.tsv only with
                            --keep-trace)
   runs.csv, fig3.png/.svg, fig4.png/.svg, report.md
+An experiment with network axes (`networks:`) makes DIR/networks/<label>/ such a directory per
+point, and DIR/delta-t.csv, delta-t.md (launch/sweep/delta_t.py).
 """
 from __future__ import annotations
 
@@ -24,6 +26,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import collect  # noqa: E402
+import delta_t  # noqa: E402
 import experiment  # noqa: E402
 import figures  # noqa: E402
 import report  # noqa: E402
@@ -291,14 +294,45 @@ def main(argv) -> int:
         out = os.path.abspath(a.out)
         if os.path.exists(out) and not os.path.isdir(out):
             raise UsageError(f"--out {out} is a file, not a directory: --out names the sweep directory")
-        runner = Runner(spec, out, build, a.keep_trace)
+        if spec.networks:
+            # Every point's config is checked before the first run: a bad value fails at once.
+            for network in spec.networks:
+                point = spec.at(network)
+                preflight(Runner(point, out, build, a.keep_trace), plan(point)[0])
+            check_spec(out, spec)
+    except (UsageError, ExperimentError) as e:
+        return usage_failed(e)
+    if not spec.networks:
+        return sweep(spec, out, build, a.keep_trace, jobs)
+    # One sweep per network point, each a sweep directory of its own (its runs.csv, figures and
+    # report), in networks/<label>/; then Δt_95 and Δt_99 of every point and cell.
+    failed = 0
+    for i, network in enumerate(spec.networks):
+        sys.stderr.write(f"sweep: network {i + 1} of {len(spec.networks)}: {network.label}\n")
+        rc = sweep(spec.at(network), os.path.join(out, "networks", network.label), build, a.keep_trace, jobs)
+        if rc in (2, 130):
+            return rc
+        failed = failed or rc
+    delta_t.write(out)
+    sys.stderr.write(f"sweep: wrote {out}/delta-t.csv and delta-t.md ({len(spec.networks)} networks)\n")
+    return failed
+
+
+def usage_failed(e: Exception) -> int:
+    hint = "\n(launch/sweep.sh --help for usage)" if isinstance(e, UsageError) and "\n" not in str(e) else ""
+    sys.stderr.write(f"sweep: {e}{hint}\n")
+    return 2
+
+
+def sweep(spec, out: str, build: str, keep_trace: bool, jobs: int) -> int:
+    """One sweep directory: its pending runs, then runs.csv, the figures and the report."""
+    try:
+        runner = Runner(spec, out, build, keep_trace)
         runs = plan(spec)
         preflight(runner, runs[0])
         check_spec(out, spec)
     except (UsageError, ExperimentError) as e:
-        hint = "\n(launch/sweep.sh --help for usage)" if isinstance(e, UsageError) and "\n" not in str(e) else ""
-        sys.stderr.write(f"sweep: {e}{hint}\n")
-        return 2
+        return usage_failed(e)
 
     n_delays = len(spec.delay_values())
     todo = [r for r in runs if not finished(os.path.join(out, "runs", r.name), n_delays)]

@@ -4,7 +4,8 @@
 # report; a rerun skips finished runs (their result.json untouched) and redoes a deleted and a
 # half-written one; another experiment into the same DIR and bad arguments fail with a clear
 # message; swarm-sim --stop-after-ready gives the same result.json as the full run; and
-# launch/compare-triggers.sh on one cell writes a sweep per configuration and the comparison.
+# launch/compare-triggers.sh on one cell writes a sweep per configuration and the comparison; an
+# experiment with network axes runs the same seeds at every point and writes delta-t.csv.
 # usage: sweep_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 src=$1
@@ -183,6 +184,53 @@ assert os.path.getsize(os.path.join(d, "triggers.png")) > 10000
 EOF
 then pass "compare-triggers: six sweeps of one seed, triggers.md and triggers.png"
 else fail "compare-triggers: the report or a sweep is wrong"; fi
+
+# 5. Network axes: one sweep per point of the same seeds, then Δt_95 and Δt_99 per point and cell.
+sed -e 's/^name: tiny/name: tiny-net/' -e 's/^densities: \[2, 4\]/densities: [2]/' "$tmp/tiny.yaml" >"$tmp/net.yaml"
+printf 'networks:\n  - {}\n  - {comm.latency: 1.0}\n' >>"$tmp/net.yaml"
+net=("$src/launch/sweep.sh" "$tmp/net.yaml" --jobs 2 --out "$tmp/net")
+"${net[@]}" 2>"$tmp/err-net" || { cat "$tmp/err-net" >&2; fail "the network sweep failed"; }
+if "$py" - "$out" "$tmp/net" <<'EOF'
+import csv, sys
+plain, net = sys.argv[1:]
+read = lambda p: list(csv.DictReader(open(p)))
+base = read(f"{net}/networks/base/runs.csv")
+slow = read(f"{net}/networks/latency_1.0/runs.csv")
+same = [r for r in read(f"{plain}/runs.csv") if r["density"] == "2"]
+drop = lambda r: {k: v for k, v in r.items() if k != "wall_s"}
+# The empty point is the plain sweep: the same seeds and the same bytes but the wall time.
+assert sorted(map(drop, base), key=lambda r: r["rep"]) == sorted(map(drop, same), key=lambda r: r["rep"])
+assert [r["seed"] for r in slow] == [r["seed"] for r in base] and all(r["comm.latency"] == "1.0" for r in slow)
+delays = [c[3:] for c in base[0] if c.startswith("ok_")]
+def threshold(rows, q):
+    done = [r for r in rows if r["t_a3"]]
+    if not done:
+        return ""
+    good = [sum(r[f"ok_{d}"] == "1" for r in done) / len(done) >= q - 1e-12 for d in delays]
+    if not good[-1]:
+        return ""
+    k = len(good)
+    while k > 0 and good[k - 1]:
+        k -= 1
+    return f"{float(delays[k]):g}"
+dt = read(f"{net}/delta-t.csv")
+assert [r["network"] for r in dt] == ["base", "latency_1.0"], dt
+assert list(dt[0])[:8] == ["network", "comm.latency", "arena", "density", "robots", "runs", "a_glbs_completed", "dt95"]
+for row, rows in zip(dt, (base, slow)):
+    assert row["runs"] == "2" and row["a_glbs_completed"] == str(sum(1 for r in rows if r["t_a3"])), row
+    for q in (95, 99):
+        assert row[f"dt{q}"] == threshold(rows, q / 100), (row["network"], q, row[f"dt{q}"], threshold(rows, q / 100))
+md = open(f"{net}/delta-t.md").read()
+assert "| base | 7 | 2 | 14 | 2 |" in md and "| latency_1.0 | 7 | 2 | 14 | 2 |" in md, md
+EOF
+then pass "network axes: the empty point is the plain sweep, Δt_95 and Δt_99 from the points' runs"
+else fail "network axes: the points' sweeps or delta-t.csv are wrong"; fi
+"${net[@]}" 2>"$tmp/err-net2" || fail "the resumed network sweep failed"
+[ "$(grep -c '2 already finished; 0 to run' "$tmp/err-net2")" = 2 ] && pass "network axes: a rerun resumes every point" \
+    || { fail "network axes: a rerun ran again"; cat "$tmp/err-net2" >&2; }
+sed 's/comm.latency: 1.0/comm.latency: fast/' "$tmp/net.yaml" >"$tmp/net-bad.yaml"
+expect_fail "comm.latency" "$src/launch/sweep.sh" "$tmp/net-bad.yaml" --out "$tmp/net-bad"
+[ ! -e "$tmp/net-bad" ] && pass "network axes: a bad point is refused before any run" || fail "a refused network sweep wrote $tmp/net-bad"
 
 if [ "$failures" -ne 0 ]; then
     echo "$failures failed" >&2
