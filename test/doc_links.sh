@@ -5,24 +5,24 @@ set -euo pipefail
 root=${1:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)}
 cd "$root"
 bad=0
-files=$(git ls-files 2>/dev/null || find . -type f -not -path './build*' -not -path './.git/*')
+files=()
 while IFS= read -r file; do
     case $file in build*/* | test/fuzz/corpus/*) continue ;; esac
-    [ -f "$file" ] || continue
-    grep -Iq . "$file" 2>/dev/null || continue
-    dir=$(dirname "$file")
-    while IFS=: read -r line cited; do
-        target=$cited
-        [[ $cited == docs/* ]] || target=$dir/$cited
-        if [ ! -f "$target" ] && [ ! -f "$cited" ]; then
-            echo "doc_links: $file:$line cites $cited, which is not in the tree" >&2
-            bad=1
-        fi
-    done < <(grep -noE '(docs/[A-Za-z0-9_/-]+\.md|\]\([A-Za-z0-9_./-]+\.md)' "$file" | sed -E 's/\]\(//' || true)
-    if grep -nw "DESIGN\.md" "$file" >/dev/null 2>&1; then
-        grep -nw "DESIGN\.md" "$file" | sed "s|^|doc_links: $file:|; s|$| (the design is docs/design.md)|" >&2
+    [ -f "$file" ] && files+=("$file")
+done < <(git ls-files 2>/dev/null || find . -type f -not -path './build*' -not -path './.git/*' | sed 's|^\./||')
+# One grep over every text file (-I skips binary ones), not a few per file: a tenth of the time.
+while IFS=: read -r file line cited; do
+    cited=${cited#](}
+    target=$cited
+    [[ $cited == docs/* ]] || target=$(dirname "$file")/$cited
+    if [ ! -f "$target" ] && [ ! -f "$cited" ]; then
+        echo "doc_links: $file:$line cites $cited, which is not in the tree" >&2
         bad=1
     fi
-done <<<"$files"
+done < <(grep -IHnoE '(docs/[A-Za-z0-9_/-]+\.md|\]\([A-Za-z0-9_./-]+\.md)' -- "${files[@]}" || true)
+if grep -IHnw "DESIGN\.md" -- "${files[@]}" >/dev/null; then
+    grep -IHnw "DESIGN\.md" -- "${files[@]}" | sed "s|^|doc_links: |; s|$| (the design is docs/design.md)|" >&2
+    bad=1
+fi
 [ "$bad" -eq 0 ] && echo "doc_links: every cited document is in the tree"
 exit "$bad"
