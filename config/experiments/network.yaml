@@ -14,9 +14,10 @@ seed: 1                      # the same seeds at every point: the networks are c
 # sim time of 7 m² per run for the same question.
 arenas: [7, 14]
 densities: [2, 4, 6]
-# Δt_99 is the smallest Δt with at most 1 % failures from there on: it needs about a hundred runs
-# per cell that completed the A-GLBS before its bootstrap interval is narrow (delta-t.md says
-# which are not).
+# Δt_99 is the smallest Δt with at most 1 % failures from there on. Even with no failure at all,
+# its interval's upper end is finite only from 381 runs per cell that completed the A-GLBS, Δt_95's
+# from 73 (launch/sweep/delta_t.py): 100 bound Δt_95; --reps 400 bounds Δt_99 too, in four times
+# the time (delta-t.md marks the intervals still too wide).
 repetitions: 100
 
 # Beyond the paper's 30 s: a slow network needs more. Every run runs at the largest Δt.

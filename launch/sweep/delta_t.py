@@ -9,15 +9,17 @@ Usage: /usr/bin/python3 launch/sweep/delta_t.py DIR
 Δt_q of a set of runs: the smallest Δt of the experiment's grid such that at it and at every larger
 Δt of the grid the fire went out (by_delay ground truth) in at least a share q of the runs whose
 A-GLBS completed (t_a3 reached; a run that never got that far says nothing about Δt). None when
-even the largest Δt falls short. Its 95 % confidence interval is a percentile bootstrap over those
-runs (RESAMPLES resamples, from a generator seeded by the point's and the cell's names, so that the
-report is a function of the runs alone); an estimate that is None in a resample counts as above
-every Δt.
+even the largest Δt falls short. Its 95 % interval inverts the Wilson score interval of the success
+share at each Δt: the low end is Δt_q with every share at its interval's upper bound (the most
+favourable shares the runs allow), the high end with every share at its lower bound (None there:
+the runs cannot show q at any Δt; with no failure at all that takes n >= z² q / (1 - q) runs,
+381 for 99 % and 73 for 95 %). Closed form and deterministic. A percentile bootstrap was the first
+choice and was dropped: its upper end can never pass the worst run it resampled, so for Δt_99
+from a hundred runs it reports the tail itself as certain.
 """
 from __future__ import annotations
 
 import csv
-import hashlib
 import json
 import math
 import os
@@ -30,7 +32,7 @@ import collect  # noqa: E402
 from experiment import Network, label  # noqa: E402
 
 SHARES = (0.95, 0.99)
-RESAMPLES = 2000
+Z = 1.959964  # two-sided 95 %
 # The model's goal (issue 27): within 20 % or 1 s, whichever is larger. An interval is narrow
 # enough when its half-width is within that of its own estimate.
 GOAL_SHARE, GOAL_FLOOR_S = 0.20, 1.0
@@ -53,20 +55,25 @@ def _threshold_index(share: np.ndarray, q: float) -> np.ndarray:
     return np.where(from_here[:, -1], first, -1)
 
 
-def interval(ok: np.ndarray, delays: list[float], q: float, name: str) -> tuple[float, float] | None:
-    """The 95 % percentile-bootstrap interval of Δt_q; inf stands for "above every Δt"."""
+def wilson(successes: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """The 95 % Wilson score interval of each success share (successes out of n)."""
+    p = successes / n
+    centre = (p + Z * Z / (2 * n)) / (1 + Z * Z / n)
+    half = Z / (1 + Z * Z / n) * np.sqrt(p * (1 - p) / n + Z * Z / (4 * n * n))
+    return centre - half, centre + half
+
+
+def interval(ok: np.ndarray, delays: list[float], q: float) -> tuple[float, float] | None:
+    """The 95 % interval of Δt_q; inf stands for "above every Δt"."""
     n = ok.shape[0]
     if n == 0:
         return None
-    seed = int.from_bytes(hashlib.sha256(f"swarmswitch-delta-t|{name}|{q}".encode()).digest()[:8], "big")
-    rng = np.random.default_rng(seed)
-    # A resample as counts per run: its success shares are one matrix product.
-    counts = np.zeros((RESAMPLES, n))
-    picks = rng.integers(0, n, size=(RESAMPLES, n))
-    np.add.at(counts, (np.arange(RESAMPLES)[:, np.newaxis], picks), 1.0)
-    index = _threshold_index(counts @ ok.astype(float) / n, q)
-    values = np.where(index < 0, math.inf, np.asarray(delays)[np.maximum(index, 0)])
-    return (float(np.percentile(values, 2.5, method="lower")), float(np.percentile(values, 97.5, method="higher")))
+    low, high = wilson(ok.sum(axis=0).astype(float), n)
+    ends = []
+    for share in (high, low):
+        index = _threshold_index(share[np.newaxis, :], q)[0]
+        ends.append(math.inf if index < 0 else delays[index])
+    return ends[0], ends[1]
 
 
 def narrow_enough(estimate: float | None, ci: tuple[float, float] | None) -> bool:
@@ -87,10 +94,9 @@ def cell_rows(network: Network, spec, rows) -> list[dict]:
             ok = ok.reshape(len(done), len(delays))
             row = {"network": network.label, **dict(network.overrides), "arena": a, "density": d,
                    "robots": cell[0]["robots"] if cell else None, "runs": len(cell), "a_glbs_completed": len(done)}
-            name = f"{network.label}|{label(a)}|{label(d)}"
             for q in SHARES:
                 key = f"dt{round(q * 100)}"
-                est, ci = threshold(ok, delays, q), interval(ok, delays, q, name)
+                est, ci = threshold(ok, delays, q), interval(ok, delays, q)
                 row[key] = est
                 row[f"{key}_lo"], row[f"{key}_hi"] = ci if ci else (None, None)
                 row[f"{key}_narrow"] = narrow_enough(est, ci)
@@ -152,7 +158,8 @@ def write_report(out: str, j: dict, rows: list[dict], to: float) -> None:
         return f"{est:g} [{lo:g}, {hi_text}]" + ("" if r[f"{key}_narrow"] else " (wide)")
 
     lines = [f"# Δt by network: {j['name']}", "",
-             f"Δt_95 and Δt_99 with 95 % bootstrap intervals ({RESAMPLES} resamples), per network point and cell, "
+             "Δt_95 and Δt_99 with 95 % intervals (the Wilson score interval of each Δt's success share, inverted), "
+             "per network point and cell, "
              f"over the runs whose A-GLBS completed; Δt from {j['delays'][0]:g} to {to:g} s in steps of "
              f"{j['delays'][2]:g} s; {j['repetitions']} repetitions per cell. \"(wide)\": the interval's half-width "
              f"is more than {round(GOAL_SHARE * 100)} % of the estimate or {GOAL_FLOOR_S:g} s, whichever is larger "

@@ -1,5 +1,5 @@
 """The network axes of an experiment (config/experiments/README.md, "Network axes") and the Δt_q
-estimates of launch/sweep/delta_t.py. Pure: no swarm-sim. Run by CTest (label sweep) as
+estimates and intervals of launch/sweep/delta_t.py. Pure: no swarm-sim. Run by CTest (label sweep) as
 /usr/bin/python3 -m unittest discover -s test/sweep."""
 import math
 import os
@@ -79,23 +79,33 @@ class Threshold(unittest.TestCase):
         self.assertIsNone(delta_t.threshold(ok("1110", "1111"), DELAYS, 0.95))
         self.assertIsNone(delta_t.threshold(np.zeros((0, 4), dtype=bool), DELAYS, 0.95))
 
-    def test_the_interval_holds_the_estimate_and_is_reproducible(self):
+    def test_the_interval_holds_the_estimate(self):
         runs = ok("0111", "0011", "1111", "0001", "0111", times=6)
         for q in (0.5, 0.8, 0.95):
-            lo, hi = delta_t.interval(runs, DELAYS, q, "p|7|2")
+            lo, hi = delta_t.interval(runs, DELAYS, q)
             self.assertLessEqual(lo, delta_t.threshold(runs, DELAYS, q))
             self.assertGreaterEqual(hi, delta_t.threshold(runs, DELAYS, q))
-            self.assertEqual((lo, hi), delta_t.interval(runs, DELAYS, q, "p|7|2"))
-        # Every run alike: no resample differs.
-        self.assertEqual(delta_t.interval(ok("0011", times=30), DELAYS, 0.99, "x"), (4.0, 4.0))
+
+    def test_no_failure_shows_a_share_only_with_enough_runs(self):
+        # Wilson's lower bound of n successes in n runs is n / (n + z²): 99 % needs 381 runs.
+        self.assertEqual(delta_t.interval(ok("0011", times=381), DELAYS, 0.99), (4.0, 4.0))
+        lo, hi = delta_t.interval(ok("0011", times=380), DELAYS, 0.99)
+        self.assertEqual(lo, 4.0)
+        self.assertTrue(math.isinf(hi))
+        self.assertEqual(delta_t.interval(ok("0011", times=73), DELAYS, 0.95), (4.0, 4.0))
 
     def test_one_run_in_fifty_that_fails_late_makes_the_upper_end_open(self):
         runs = np.vstack([ok("1111", times=50), ok("1110")])
         self.assertEqual(delta_t.threshold(runs, DELAYS, 0.95), 2.0)
-        lo, hi = delta_t.interval(runs, DELAYS, 0.99, "x")
+        lo, hi = delta_t.interval(runs, DELAYS, 0.99)
         self.assertEqual(lo, 2.0)
         self.assertTrue(math.isinf(hi))
         self.assertFalse(delta_t.narrow_enough(delta_t.threshold(runs, DELAYS, 0.99), (lo, hi)))
+
+    def test_the_wilson_interval_is_the_textbook_one(self):
+        low, high = delta_t.wilson(np.array([8.0]), 10)  # 8 of 10: 0.490-0.943 (Wilson 1927)
+        self.assertAlmostEqual(low[0], 0.4902, places=3)
+        self.assertAlmostEqual(high[0], 0.9433, places=3)
 
     def test_narrow_enough_is_within_a_fifth_or_a_second(self):
         self.assertTrue(delta_t.narrow_enough(10.0, (8.0, 12.0)))
