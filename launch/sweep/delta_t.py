@@ -128,7 +128,8 @@ def text(v, to: float) -> str:
     return f"{v:g}" if isinstance(v, float) else str(v)
 
 
-def write(out: str) -> list[dict]:
+def write(out: str):
+    """delta-t.csv and delta-t.md; returns (the spec's JSON, the points, the rows) for the figure."""
     j, points = load(out)
     rows = [r for network, point, found in points for r in cell_rows(network, point, found)]
     keys = []
@@ -145,7 +146,7 @@ def write(out: str) -> list[dict]:
             w.writerow([text(r.get(c), to) for c in cols])
     os.replace(tmp, os.path.join(out, "delta-t.csv"))
     write_report(out, j, rows, to)
-    return rows
+    return j, points, rows
 
 
 def write_report(out: str, j: dict, rows: list[dict], to: float) -> None:

@@ -10,6 +10,7 @@ import math
 import os
 import sys
 import time
+import warnings
 
 import numpy as np
 
@@ -166,7 +167,10 @@ def findings(spec, cs, period: float) -> list[list[str]]:
         if len(ds) < 2:
             return math.nan
         meds = np.array([analysis.s_glbs_curves(analysis.cell(cs, a, d), nd)["median"] for d in ds])
-        with np.errstate(all="ignore"):
+        # A Δt at which no density has a success is a column of NaN: numpy warns (a warning, not
+        # a floating-point error, so errstate does not silence it), and mean_finite skips it.
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
             gap = np.nanmax(meds, axis=0) - np.nanmin(meds, axis=0)
         return mean_finite(list(gap))
     hits, total, notes = 0, 0, []

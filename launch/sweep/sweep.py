@@ -27,6 +27,7 @@ from concurrent.futures import ThreadPoolExecutor
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import collect  # noqa: E402
 import delta_t  # noqa: E402
+import delta_t_figure  # noqa: E402
 import experiment  # noqa: E402
 import figures  # noqa: E402
 import report  # noqa: E402
@@ -313,8 +314,9 @@ def main(argv) -> int:
         if rc in (2, 130):
             return rc
         failed = failed or rc
-    delta_t.write(out)
-    sys.stderr.write(f"sweep: wrote {out}/delta-t.csv and delta-t.md ({len(spec.networks)} networks)\n")
+    drawn = delta_t_figure.draw(out, *delta_t.write(out))
+    sys.stderr.write(f"sweep: wrote {out}/delta-t.csv, delta-t.md{', delta-t.png/.svg' if drawn else ''} "
+                     f"({len(spec.networks)} networks)\n")
     return failed
 
 

@@ -225,6 +225,10 @@ assert "| base | 7 | 2 | 14 | 2 |" in md and "| latency_1.0 | 7 | 2 | 14 | 2 |" 
 EOF
 then pass "network axes: the empty point is the plain sweep, Δt_95 and Δt_99 from the points' runs"
 else fail "network axes: the points' sweeps or delta-t.csv are wrong"; fi
+[ "$(head -c 8 "$tmp/net/delta-t.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] \
+    && [ "$(stat -c %s "$tmp/net/delta-t.png")" -gt 20000 ] && grep -q 'comm.latency (base 0.25)' "$tmp/net/delta-t.svg" \
+    && pass "network axes: delta-t.png/.svg against comm.latency, whose base is geth's 0.25 s" \
+    || fail "network axes: delta-t.png or .svg missing, trivial, or without the factor's base value"
 "${net[@]}" 2>"$tmp/err-net2" || fail "the resumed network sweep failed"
 [ "$(grep -c '2 already finished; 0 to run' "$tmp/err-net2")" = 2 ] && pass "network axes: a rerun resumes every point" \
     || { fail "network axes: a rerun ran again"; cat "$tmp/err-net2" >&2; }
