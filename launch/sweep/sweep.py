@@ -235,18 +235,32 @@ def check_spec(out: str, spec) -> None:
                              f"use a new --out (or remove {out})")
         old_identity = {k: old.get(k) for k in spec.identity()}
         new_identity = json.loads(json.dumps(spec.identity()))
-        if old_identity != new_identity:
-            diffs = [k for k in new_identity if old_identity.get(k) != new_identity[k]]
+        diffs = [k for k in new_identity if old_identity.get(k) != new_identity[k] and
+                 not (k == "duration" and same_durations(old_identity[k], new_identity[k]))]
+        if diffs:
             lines = [f"  {k}: was {json.dumps(old_identity.get(k))}, now {json.dumps(new_identity[k])}" for k in diffs]
             raise UsageError(f"--out {out} holds a sweep of another experiment or other overrides; "
                              f"use a new --out (or remove {out}):\n" + "\n".join(lines))
     elif os.path.isdir(out) and os.listdir(out):
         raise UsageError(f"--out {out} exists and is not a sweep directory (no sweep-spec.json)")
     os.makedirs(out, exist_ok=True)
+    written = spec.to_json()
+    if os.path.exists(path) and isinstance(old.get("duration"), dict) and old["duration"] and written["duration"]:
+        # Arenas this invocation leaves out keep their duration: their runs are still in DIR.
+        written["duration"] = {**old["duration"], **written["duration"]}
     tmp = path + ".tmp"
     with open(tmp, "w", encoding="utf-8") as f:
-        json.dump(spec.to_json(), f, indent=1)
+        json.dump(written, f, indent=1)
     os.replace(tmp, path)
+
+
+def same_durations(old, new) -> bool:
+    """The duration table holds the grid's arenas only, and the grid may grow: two tables agree
+    when every arena both have has the same duration (an empty table, a clock.duration override,
+    agrees only with an empty one)."""
+    if not isinstance(old, dict) or not old or not new:
+        return old == new
+    return all(old[a] == new[a] for a in old.keys() & new.keys())
 
 
 def preflight(runner: Runner, run: Run) -> None:

@@ -114,5 +114,36 @@ class Threshold(unittest.TestCase):
         self.assertFalse(delta_t.narrow_enough(None, None))
 
 
+
+class GrowingTheGrid(unittest.TestCase):
+    """A resumed sweep may add an arena: the duration table holds only the grid's arenas."""
+
+    def spec(self, d, arenas, durations):
+        path = os.path.join(d, "e.yaml")
+        with open(path, "w") as f:
+            f.write(textwrap.dedent(f"""\
+                base: {os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'default.yaml')}
+                arenas: [7, 14]
+                densities: [2]
+                repetitions: 1
+                delays: {{from: 2, to: 3, step: 1}}
+                duration: {durations}
+                """))
+        return experiment.load(path, arenas=arenas)
+
+    def test_an_arena_added_or_left_out_keeps_the_others_durations(self):
+        import sweep
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "out")
+            sweep.check_spec(out, self.spec(d, [7.0], "{7: 100, 14: 200}"))
+            sweep.check_spec(out, self.spec(d, [7.0, 14.0], "{7: 100, 14: 200}"))
+            sweep.check_spec(out, self.spec(d, [7.0], "{7: 100, 14: 200}"))
+            # 14 m² ran at 200 s: it stays in the spec although this invocation left it out.
+            with self.assertRaises(sweep.UsageError) as e:
+                sweep.check_spec(out, self.spec(d, [14.0], "{7: 100, 14: 250}"))
+            self.assertIn("duration", str(e.exception))
+            with self.assertRaises(sweep.UsageError):
+                sweep.check_spec(out, self.spec(d, [7.0], "{7: 120, 14: 200}"))
+
 if __name__ == "__main__":
     unittest.main()
