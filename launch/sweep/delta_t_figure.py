@@ -47,7 +47,7 @@ def factors(networks) -> list[str]:
 
 def draw(out: str, spec_json: dict, points, rows: list[dict]) -> bool:
     """Draws the figure; False (and nothing drawn) without a base point or a factor."""
-    networks = [n for n, _, _ in points]
+    networks = [n for n, _, found in points if found]  # a point with no finished run has no config to read
     keys = factors(networks)
     if not keys or not any(n.label == "base" for n in networks):
         return False

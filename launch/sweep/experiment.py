@@ -300,7 +300,10 @@ def networks(where: str, designs) -> list[Network]:
             values = values if isinstance(values, list) else [values]
             if not values:
                 raise ExperimentError(f"{at}: {key}: an empty list of values")
-            texts = [set_value(v) for v in values]
+            try:
+                texts = [set_value(v) for v in values]
+            except ExperimentError as e:
+                raise ExperimentError(f"{at}: {key}: {e} (a design's keys are whole paths, e.g. comm.latency)") from None
             if len(set(texts)) != len(texts):
                 raise ExperimentError(f"{at}: {key}: repeated value in {values!r}")
             axes.append([(key, t) for t in texts])

@@ -9,7 +9,7 @@ Layout of DIR (--out):
                            --keep-trace)
   runs.csv, fig3.png/.svg, fig4.png/.svg, report.md
 An experiment with network axes (`networks:`) makes DIR/networks/<label>/ such a directory per
-point, and DIR/delta-t.csv, delta-t.md (launch/sweep/delta_t.py).
+point, and DIR/delta-t.csv, delta-t.md, delta-t.png/.svg (launch/sweep/delta_t.py, delta_t_figure.py).
 """
 from __future__ import annotations
 

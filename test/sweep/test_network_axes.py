@@ -37,6 +37,7 @@ class Designs(unittest.TestCase):
                                 ([{"comm.latency": []}], "n[0]: comm.latency: an empty list"),
                                 ([{}, {"comm.loss": [0.1, 0.1]}], "n[1]: comm.loss: repeated value"),
                                 ([{}, "comm.loss"], "n[1]: expected a mapping"),
+                                ([{"comm": {"loss": [0.1]}}], "n[0]: comm: cannot pass"),
                                 ([], "n: expected a non-empty list")):
             with self.assertRaises(ExperimentError) as e:
                 experiment.networks("n", designs)
