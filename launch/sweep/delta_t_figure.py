@@ -27,13 +27,17 @@ from experiment import label  # noqa: E402
 LINESTYLES = ["-", "--", ":", "-."]
 
 
-def effective(out: str, network_label: str, key: str):
-    """The value of config key `key` in the point's first run (its config.yaml)."""
+def effective(out: str, network_label: str, keys: list[str]) -> dict:
+    """The values of config keys `keys` in the point's first run (its config.yaml)."""
     runs = os.path.join(out, "networks", network_label, "runs")
-    value = collect.run_config(os.path.join(runs, sorted(os.listdir(runs))[0]))
-    for part in key.split("."):
-        value = value[part]
-    return value
+    config = collect.run_config(os.path.join(runs, sorted(os.listdir(runs))[0]))
+    values = {}
+    for key in keys:
+        value = config
+        for part in key.split("."):
+            value = value[part]
+        values[key] = value
+    return values
 
 
 def factors(networks) -> list[str]:
@@ -51,7 +55,7 @@ def draw(out: str, spec_json: dict, points, rows: list[dict]) -> bool:
     keys = factors(networks)
     if not keys or not any(n.label == "base" for n in networks):
         return False
-    values = {n.label: {k: effective(out, n.label, k) for k in keys} for n in networks}
+    values = {n.label: effective(out, n.label, keys) for n in networks}
     base = values["base"]
     top = spec_json["delays"][1]
     arenas = sorted({r["arena"] for r in rows})

@@ -318,13 +318,14 @@ def main(argv) -> int:
     except (UsageError, ExperimentError) as e:
         return usage_failed(e)
     if not spec.networks:
-        return sweep(spec, out, build, a.keep_trace, jobs)
+        return sweep(spec, out, build, a.keep_trace, jobs, checked=False)
     # One sweep per network point, each a sweep directory of its own (its runs.csv, figures and
     # report), in networks/<label>/; then Δt_95 and Δt_99 of every point and cell.
     failed = 0
     for i, network in enumerate(spec.networks):
         sys.stderr.write(f"sweep: network {i + 1} of {len(spec.networks)}: {network.label}\n")
-        rc = sweep(spec.at(network), os.path.join(out, "networks", network.label), build, a.keep_trace, jobs)
+        rc = sweep(spec.at(network), os.path.join(out, "networks", network.label), build, a.keep_trace, jobs,
+                   checked=True)
         if rc in (2, 130):
             return rc
         failed = failed or rc
@@ -340,12 +341,14 @@ def usage_failed(e: Exception) -> int:
     return 2
 
 
-def sweep(spec, out: str, build: str, keep_trace: bool, jobs: int) -> int:
-    """One sweep directory: its pending runs, then runs.csv, the figures and the report."""
+def sweep(spec, out: str, build: str, keep_trace: bool, jobs: int, checked: bool) -> int:
+    """One sweep directory: its pending runs, then runs.csv, the figures and the report.
+    `checked`: swarm-sim has already accepted the spec's config (preflight)."""
     try:
         runner = Runner(spec, out, build, keep_trace)
         runs = plan(spec)
-        preflight(runner, runs[0])
+        if not checked:
+            preflight(runner, runs[0])
         check_spec(out, spec)
     except (UsageError, ExperimentError) as e:
         return usage_failed(e)
