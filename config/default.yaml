@@ -59,7 +59,9 @@ glbs:
   r_est: 4                    # robots needed to put the fire out, >= 1; paper, Table 1
   delta_r_sync: 2             # extra robots in R_sync, >= 0; paper, Table 1
   delta_r_async: 1            # extra robots in R_async, >= 0; paper, Table 1
-  imposed_delay: 10.0         # Δt, s, >= 0; paper, Table 1 (2.0-30.0 in steps of 0.1)
+  imposed_delay: 10.0         # Δt, s, >= 0; paper, Table 1 (2.0-30.0 in steps of 0.1); or auto: R_sync's arrivals
+                              # propose it from the chain lags each robot saw (docs/delta-t.md; needs ready_on: state)
+  delay_bounds: [2.0, 120.0]  # s: the least and the largest Δt that auto may choose, whatever R_sync proposes
   witnesses: 1                # robots whose own sensing a claim needs, >= 1: a fire counts once this many reported
                               # it, an arrival only with witnesses - 1 neighbours' signed range-and-bearing
                               # attestations; 1 is the paper's protocol, 2 the defence against lies (issue 13)

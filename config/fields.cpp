@@ -224,6 +224,31 @@ Field integer_or_auto(std::string_view path, At at, int lo, int hi, int automati
                  .example = example};
 }
 
+/// glbs.imposed_delay: seconds >= 0, or auto (R_sync proposes it, GlbsConfig::auto_delay).
+Field delay_or_auto(std::string_view path, std::string_view example)
+{
+    return Field{.path = path,
+                 .read =
+                     [=](const Value& v, ScenarioConfig& c) {
+                         const std::string p(path);
+                         const YAML::Node& node = v.node();
+                         c.glbs.auto_delay = node.IsScalar() && !is_quoted(node) && node.Scalar() == "auto";
+                         if (c.glbs.auto_delay)
+                             return;
+                         const std::string rule = "must be auto or a number of seconds >= 0, got " + describe(node);
+                         double x = 0.0;
+                         if (!node.IsScalar() || is_quoted(node) || yaml::parse_double(node.Scalar(), x) != Parse::ok ||
+                             !non_negative.ok(x))
+                             fail(v.where(), p, rule);
+                         c.glbs.imposed_delay = x;
+                     },
+                 .write =
+                     [](const ScenarioConfig& c) {
+                         return c.glbs.auto_delay ? std::string("auto") : format_double(c.glbs.imposed_delay);
+                     },
+                 .example = example};
+}
+
 /// Any std::uint64_t.
 template <class At> Field unsigned64(std::string_view path, At at, std::string_view example)
 {
@@ -570,7 +595,8 @@ const std::vector<Field>& fields()
         integer("glbs.r_est", Member{&C::glbs, &GlbsConfig::r_est}, 1, max_robots, "5"),
         integer("glbs.delta_r_sync", Member{&C::glbs, &GlbsConfig::delta_r_sync}, 0, max_robots, "3"),
         integer("glbs.delta_r_async", Member{&C::glbs, &GlbsConfig::delta_r_async}, 0, max_robots, "2"),
-        number("glbs.imposed_delay", Member{&C::glbs, &GlbsConfig::imposed_delay}, non_negative, "2.5"),
+        delay_or_auto("glbs.imposed_delay", "2.5"),
+        numbers<2>("glbs.delay_bounds", Member{&C::glbs, &GlbsConfig::delay_bounds}, non_negative, "s", "[5.0, 60.0]"),
         integer("glbs.witnesses", Member{&C::glbs, &GlbsConfig::witnesses}, 1, max_robots, "2"),
         choice("glbs.trigger", Member{&C::glbs, &GlbsConfig::trigger},
                std::vector<std::pair<std::string_view, TriggerKind>>{

@@ -464,6 +464,19 @@ void Loader::check_consistency(ScenarioConfig& c) const
                  "robot " + std::to_string(c.byzantine[i].robot) + " is not one of the swarm's " +
                      std::to_string(c.swarm.robots) + " robots");
 
+    // R_sync's proposals ride on timed arrivals, and only the paper's trigger waits a Δt.
+    if (c.glbs.auto_delay && c.glbs.trigger != TriggerKind::paper)
+        fail(where_any({"glbs.imposed_delay", "glbs.trigger"}), "glbs.imposed_delay",
+             "auto needs glbs.trigger paper (the other triggers have no Δt), got " +
+                 std::string(trigger_name(c.glbs.trigger)));
+    if (c.glbs.auto_delay && c.glbs.ready_on != ReadyOn::state)
+        fail(where_any({"glbs.imposed_delay", "glbs.ready_on"}), "glbs.imposed_delay",
+             "auto needs glbs.ready_on state (the proposals ride on the timed arrivals), got block");
+    if (c.glbs.delay_bounds[0] > c.glbs.delay_bounds[1])
+        fail(where_any({"glbs.delay_bounds"}), "glbs.delay_bounds",
+             "the least Δt must not exceed the largest, got [" + short_number(c.glbs.delay_bounds[0]) + ", " +
+                 short_number(c.glbs.delay_bounds[1]) + "]");
+
     // The world relays a tick's chain messages with the next tick's sensors: only lockstep has a
     // next tick that waits for them.
     if (c.dds.chain_via_world && c.clock.mode != ClockMode::lockstep)

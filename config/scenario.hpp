@@ -119,6 +119,11 @@ struct GlbsConfig {
     int delta_r_sync = 2;
     int delta_r_async = 1;
     double imposed_delay = 10.0; ///< Δt, s
+    /// imposed_delay: auto (issue 27): R_sync's arrivals propose Δt from the chain lags each robot
+    /// saw, and the upper median of their proposals, clamped to delay_bounds, is the fire's Δt
+    /// (node/trigger/chain_lag.hpp, chain::chosen_delay_ms()); imposed_delay is then unused.
+    bool auto_delay = false;
+    std::array<double, 2> delay_bounds{2.0, 120.0}; ///< s: [min, max] of an auto Δt
     /// Robots that must report a fire from their own sighting before it counts (issue 13's
     /// defence against a false report); 1: the paper's protocol.
     int witnesses = 1;
@@ -171,12 +176,13 @@ enum class ByzantineKind : std::uint8_t {
     false_fire,      ///< reports a fire where there is none
     false_arrival,   ///< claims arrival at the fire as soon as it is in R_async, wherever it is, and never goes
     false_countdown, ///< local trigger: says, signed, that the shot is now, from its first countdown on
+    false_delay,     ///< glbs.imposed_delay: auto: its arrival proposes a Δt of 0
 };
 
-inline constexpr ByzantineKind byzantine_kinds[] = {ByzantineKind::forged_seal,   ByzantineKind::out_of_turn,
-                                                    ByzantineKind::spam,          ByzantineKind::withhold,
-                                                    ByzantineKind::equivocate,    ByzantineKind::false_fire,
-                                                    ByzantineKind::false_arrival, ByzantineKind::false_countdown};
+inline constexpr ByzantineKind byzantine_kinds[] = {
+    ByzantineKind::forged_seal,   ByzantineKind::out_of_turn,     ByzantineKind::spam,
+    ByzantineKind::withhold,      ByzantineKind::equivocate,      ByzantineKind::false_fire,
+    ByzantineKind::false_arrival, ByzantineKind::false_countdown, ByzantineKind::false_delay};
 
 /// The kind's name in a config and in the event log.
 inline std::string_view to_string(ByzantineKind k)
@@ -190,6 +196,7 @@ inline std::string_view to_string(ByzantineKind k)
     case ByzantineKind::false_fire: return "false_fire";
     case ByzantineKind::false_arrival: return "false_arrival";
     case ByzantineKind::false_countdown: return "false_countdown";
+    case ByzantineKind::false_delay: return "false_delay";
     }
     return "?";
 }

@@ -65,6 +65,7 @@ void write(JsonWriter& w, const swarm_msgs::TransactionMsg& t)
         .key("attestations");
     write(w, t.attestations());
     w.key("at_ms").value(static_cast<std::int64_t>(t.at_ms()));
+    w.key("delay_ms").value(static_cast<std::int64_t>(t.delay_ms()));
     w.end_object();
 }
 

@@ -57,7 +57,7 @@ add_library(swarm::controller ALIAS swarm_controller)
 target_link_libraries(swarm_controller PUBLIC swarm::scenario PRIVATE swarm_warnings)
 
 # Pure core: when an extinguisher shoots (the paper's trigger, chain-paced, local agreement).
-add_library(swarm_trigger STATIC trigger/ready_hold.cpp trigger/trigger.cpp)
+add_library(swarm_trigger STATIC trigger/chain_lag.cpp trigger/ready_hold.cpp trigger/trigger.cpp)
 add_library(swarm::trigger ALIAS swarm_trigger)
 target_link_libraries(swarm_trigger PUBLIC swarm::sync PRIVATE swarm_warnings)
 

@@ -71,9 +71,14 @@ std::string format_seconds(double s)
 void print_timeline(const RunMetrics& m)
 {
     const Milestones& ms = m.milestones;
-    if (m.trigger == "paper")
+    if (m.trigger == "paper" && m.auto_delay)
+        std::printf("run: seed %llu, %d robots, imposed delay auto: %s\n", static_cast<unsigned long long>(m.seed),
+                    m.robots,
+                    m.imposed_delay ? (format_seconds(*m.imposed_delay) + " chosen by R_sync").c_str()
+                                    : "none chosen (not ready)");
+    else if (m.trigger == "paper")
         std::printf("run: seed %llu, %d robots, imposed delay %.1f s\n", static_cast<unsigned long long>(m.seed),
-                    m.robots, m.imposed_delay);
+                    m.robots, m.imposed_delay.value_or(0.0));
     else
         std::printf("run: seed %llu, %d robots, %s trigger\n", static_cast<unsigned long long>(m.seed), m.robots,
                     m.trigger.c_str());

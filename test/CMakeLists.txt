@@ -31,8 +31,8 @@ add_test(NAME metrics.TheSchemaThePythonToolsReadIsTheOneSwarmMetricsExports
          COMMAND bash -c "diff -u '${PROJECT_SOURCE_DIR}/run/metrics/schema.json' <('${PROJECT_BINARY_DIR}/run/swarm-metrics' --schema)")
 set_tests_properties(metrics.TheSchemaThePythonToolsReadIsTheOneSwarmMetricsExports PROPERTIES LABELS golden)
 
-# The sweep's pure Python parts (network axes, Δt_q estimates): Debian's python3 with numpy and
+# The sweep's pure Python parts (network axes, Δt_q estimates, auto against fixed Δt): Debian's python3 with numpy and
 # python3-yaml, which build.sh installs; no programs, no root.
-add_test(NAME sweep.NetworkAxesAndDeltaTEstimates
+add_test(NAME sweep.NetworkAxesDeltaTEstimatesAndTheAutoDelayComparison
          COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/sweep -v)
-set_tests_properties(sweep.NetworkAxesAndDeltaTEstimates PROPERTIES LABELS sweep TIMEOUT 120)
+set_tests_properties(sweep.NetworkAxesDeltaTEstimatesAndTheAutoDelayComparison PROPERTIES LABELS sweep TIMEOUT 120)

@@ -26,18 +26,27 @@ delays: {from: 0.5, to: 60.0, step: 0.5}
 duration: {7: 400, 14: 700}
 stop_after_ready: {margin: 10}
 
-# The network points. Each design's lists are crossed, the designs are joined. One factor at a
-# time around geth (its value is each list's second), so that a model fitted on them sees each
-# parameter's own effect; the three profiles change every parameter at once and are the points
-# a model must predict without having been fitted on them.
+# The network points. Each design's lists are crossed, the designs are joined; the points run in
+# this order. First the comparison of a swarm that picks its own Δt (glbs.imposed_delay: auto)
+# with the best fixed Δt (launch/sweep/auto_delay.py: DIR/auto-delay.md): five networks, each
+# with its auto twin (the same seeds), the three profiles and two that none of them covers.
+# Then one factor at a time around geth (its value is each list's second), so that a model fitted
+# on them sees each parameter's own effect; the profiles and the two others change several
+# parameters at once and are the points a model must predict without having been fitted on them.
 networks:
   - {}                                            # geth itself: latency 0.25 + U(0, 0.5) s, set-up 1 s
+  - {comm.profile: [ideal, radio]}
+  - {comm.latency: 1.0, comm.jitter: 1.0, comm.loss: 0.2}       # a slow, lossy link
+  - {comm.latency: 0.05, comm.jitter: 0.05, comm.setup_delay: 5.0}  # a fast link with a long set-up
+  - {glbs.imposed_delay: auto}                    # each of the five again, the swarm choosing Δt
+  - {comm.profile: [ideal, radio], glbs.imposed_delay: auto}
+  - {comm.latency: 1.0, comm.jitter: 1.0, comm.loss: 0.2, glbs.imposed_delay: auto}
+  - {comm.latency: 0.05, comm.jitter: 0.05, comm.setup_delay: 5.0, glbs.imposed_delay: auto}
   - {comm.latency: [0.0, 0.5, 1.0, 2.0]}          # s per hop, fixed part
   - {comm.jitter: [0.0, 1.0, 2.0]}                # s per hop, uniform extra
   - {comm.setup_delay: [0.0, 2.0, 4.0]}           # s after contact before a link carries anything
   - {comm.loss: [0.05, 0.1, 0.3]}                 # share of messages lost per hop
   - {comm.bandwidth: [2000.0, 12500.0]}           # bytes/s per link (0: unlimited, geth's TCP)
-  - {comm.profile: [ideal, radio]}
 
 set:
   glbs.r_est: 4              # R_est; paper, Table 1

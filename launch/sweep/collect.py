@@ -27,10 +27,12 @@ Columns (in this order; empty = not reached / unknown; booleans are 1/0):
                       (glbs.ready_on: state: its ready state); empty unless the fire went out
   contradicted        glbs.ready_on: state: robots whose held ready state a reorg took away or
                       replaced (empty under block)
+  imposed_delay       the run's own Δt, s: the one it ran at, or under glbs.imposed_delay: auto the one
+                      its final chain's R_sync chose (empty: none chosen, or another trigger)
   ticks_run, sim_s    how much sim time swarm-sim ran (less than clock.duration with stop_after_ready)
   wall_s              wall seconds of swarm-sim + swarm-metrics for this run
   ok_<Δt>             for each Δt of the experiment: 1 iff the fire went out with that Δt
-                      (by_delay ground_truth: the paper's success)
+                      (by_delay ground_truth: the paper's success); empty under glbs.imposed_delay: auto
   s_glbs_<Δt>         for each Δt: S-GLBS time = dissemination time + Δt (empty if t_s2 not reached)
 """
 from __future__ import annotations
@@ -50,7 +52,8 @@ MILESTONES = ("t_a1", "t_a2", "t_a3", "t_s1", "t_s2", "t_s3", "trigger")
 TIMES = ("a_glbs_time", "navigation_time", "dissemination_time", "s_glbs_time")
 OWN_KEYS = ("seed", "arena.area", "swarm.density")
 TAIL = ("criterion", "ground_truth", "failure", "r_async", "async_completed", "switch_completed",
-        "sync_delay", "trigger_kind", "shot_spread", "shooters", "shot_on_final_chain", "contradicted", "ticks_run",
+        "sync_delay", "trigger_kind", "shot_spread", "shooters", "shot_on_final_chain", "contradicted",
+        "imposed_delay", "ticks_run",
         "sim_s", "wall_s")
 
 
@@ -93,6 +96,7 @@ def row_of(info: dict, result: dict, tick: float) -> dict:
     row["shooters"] = result["success"].get("shooters")
     row["shot_on_final_chain"] = result["success"].get("shot_on_final_chain")
     row["contradicted"] = result["success"].get("contradicted")
+    row["imposed_delay"] = result.get("imposed_delay") if row["trigger_kind"] == "paper" else None
     row["ticks_run"] = info.get("ticks_run")
     row["sim_s"] = round(info["ticks_run"] * tick, 6) if info.get("ticks_run") is not None else None
     row["wall_s"] = info.get("wall_s")

@@ -128,9 +128,10 @@ def text(v, to: float) -> str:
     return f"{v:g}" if isinstance(v, float) else str(v)
 
 
-def write(out: str):
-    """delta-t.csv and delta-t.md; returns (the spec's JSON, the points, the rows) for the figure."""
-    j, points = load(out)
+def write(out: str, j: dict, points):
+    """delta-t.csv and delta-t.md of load()'s points (those with a Δt to replay: not auto's, which
+    launch/sweep/auto_delay.py compares); returns (the spec's JSON, the points, the rows) for the figure."""
+    points = [p for p in points if not p[0].auto_delay()]
     rows = [r for network, point, found in points for r in cell_rows(network, point, found)]
     keys = []
     for network, _, _ in points:
@@ -179,4 +180,4 @@ if __name__ == "__main__":
     if len(sys.argv) != 2:
         sys.stderr.write(__doc__.split("\n\n")[1] + "\n")
         sys.exit(2)
-    write(sys.argv[1])
+    write(sys.argv[1], *load(sys.argv[1]))

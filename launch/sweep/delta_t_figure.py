@@ -100,4 +100,4 @@ if __name__ == "__main__":
         sys.stderr.write(__doc__.split("\n\n")[-1] + "\n")
         sys.exit(2)
     import delta_t
-    draw(sys.argv[1], *delta_t.write(sys.argv[1]))
+    draw(sys.argv[1], *delta_t.write(sys.argv[1], *delta_t.load(sys.argv[1])))

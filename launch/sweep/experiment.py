@@ -32,6 +32,10 @@ class Network:
     label: str
     overrides: tuple[tuple[str, str], ...]
 
+    def auto_delay(self) -> bool:
+        """glbs.imposed_delay: auto: the swarm chooses Δt, and there is none to replay."""
+        return dict(self.overrides).get("glbs.imposed_delay") == "auto"
+
 
 @dataclass
 class Spec:
@@ -120,6 +124,33 @@ def set_value(value) -> str:
     if isinstance(value, list):
         return "[" + ",".join(set_value(v) for v in value) + "]"
     raise ExperimentError(f"cannot pass {value!r} as --set")
+
+
+def effective(spec: Spec, key: str):
+    """The value of config key `key` (a.b) that the spec's runs get: the last override, else the
+    base config's; None when neither has it (the config's built-in default then)."""
+    for k, v in reversed(spec.overrides):
+        if k == key:
+            return v
+    try:
+        with open(spec.base, encoding="utf-8") as f:
+            value = yaml.safe_load(f) or {}
+    except OSError:
+        return None
+    for part in key.split("."):
+        value = value.get(part) if isinstance(value, dict) else None
+    return value
+
+
+def auto_delay_max(spec: Spec) -> float | None:
+    """Under glbs.imposed_delay: auto, the largest Δt the swarm may choose (glbs.delay_bounds,
+    120 s by default, config/default.yaml); None for a Δt set by hand."""
+    if str(effective(spec, "glbs.imposed_delay")) != "auto":
+        return None
+    bounds = effective(spec, "glbs.delay_bounds")
+    if isinstance(bounds, str):
+        bounds = yaml.safe_load(bounds)
+    return float(bounds[1]) if isinstance(bounds, list) and len(bounds) == 2 else 120.0
 
 
 def _flatten(prefix: str, value, out: list[tuple[str, str]]) -> None:

@@ -65,8 +65,9 @@ def load_result(path: str, n_delays: int):
         return None
     if not isinstance(result, dict) or any(k not in result for k in RESULT_KEYS):
         return None
-    # A trigger other than the paper's has no Δt to replay (docs/metrics.md): no by_delay.
-    expected = n_delays if result.get("trigger", "paper") == "paper" else 0
+    # A trigger other than the paper's has no Δt to replay (docs/metrics.md), nor has a swarm that
+    # chose its own (glbs.imposed_delay: auto): no by_delay.
+    expected = n_delays if result.get("trigger", "paper") == "paper" and not result.get("auto_delay") else 0
     if not isinstance(result["by_delay"], list) or len(result["by_delay"]) != expected:
         return None
     return result

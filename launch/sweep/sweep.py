@@ -25,6 +25,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import auto_delay  # noqa: E402
 import collect  # noqa: E402
 import delta_t  # noqa: E402
 import delta_t_figure  # noqa: E402
@@ -111,6 +112,7 @@ class Runner:
     def __init__(self, spec, out: str, build: str, keep_trace: bool):
         self.spec, self.out, self.build, self.keep_trace = spec, out, build, keep_trace
         self.sim = os.path.join(build, "run", "swarm-sim")
+        self.auto_delay = experiment.auto_delay_max(spec)
         self.metrics = os.path.join(build, "run", "swarm-metrics")
         self.delays_arg = "{:g}:{:g}:{:g}".format(*spec.delays)
         self.procs: set[subprocess.Popen] = set()
@@ -127,9 +129,15 @@ class Runner:
         # one run"): a run that shot at 10 s has put the fire out before a 30 s shot would come,
         # so it cannot tell what 30 s would have done. Each run therefore runs at the largest Δt
         # it is replayed at, last, so that no override undercuts it.
-        cmd += ["--set", f"glbs.imposed_delay={self.spec.delays[1]:g}"]
-        if self.spec.stop_after_ready is not None:
-            cmd += ["--stop-after-ready", f"{self.spec.stop_after_ready:g}"]
+        # A swarm that chooses its own Δt (glbs.imposed_delay: auto) has nothing to replay: it runs
+        # as it is, stopped no sooner than its largest Δt allows.
+        if self.auto_delay is None:
+            cmd += ["--set", f"glbs.imposed_delay={self.spec.delays[1]:g}"]
+        stop = self.spec.stop_after_ready
+        if stop is not None and self.auto_delay is not None:
+            stop = self.auto_delay + (self.spec.stop_margin or 0.0)
+        if stop is not None:
+            cmd += ["--stop-after-ready", f"{stop:g}"]
         return cmd
 
     def call(self, cmd: list[str], log: str) -> int:
@@ -329,9 +337,11 @@ def main(argv) -> int:
         if rc in (2, 130):
             return rc
         failed = failed or rc
-    drawn = delta_t_figure.draw(out, *delta_t.write(out))
-    sys.stderr.write(f"sweep: wrote {out}/delta-t.csv, delta-t.md{', delta-t.png/.svg' if drawn else ''} "
-                     f"({len(spec.networks)} networks)\n")
+    j, points = delta_t.load(out)
+    drawn = delta_t_figure.draw(out, *delta_t.write(out, j, points))
+    compared = auto_delay.write(out, j, points)
+    sys.stderr.write(f"sweep: wrote {out}/delta-t.csv, delta-t.md{', delta-t.png/.svg' if drawn else ''}"
+                     f"{', auto-delay.csv, auto-delay.md' if compared else ''} ({len(spec.networks)} networks)\n")
     return failed
 
 
@@ -420,6 +430,9 @@ def finish(out: str, spec, runs, n_delays: int, errors: list[str]) -> int:
         # Figure 4 and the report are about Δt; launch/sweep/triggers.py compares triggers.
         sys.stderr.write(f"sweep: wrote {out}/runs.csv ({len(rows)} runs); no Δt figures for another trigger "
                          "than the paper's (launch/sweep/triggers.py compares triggers)\n")
+    elif experiment.auto_delay_max(spec) is not None:
+        sys.stderr.write(f"sweep: wrote {out}/runs.csv ({len(rows)} runs); no Δt figures for a swarm that chose its "
+                         "own Δt (launch/sweep/auto_delay.py compares it with its fixed twin)\n")
     else:
         figures.draw(out, spec, rows)
         report.write(out, spec, rows)

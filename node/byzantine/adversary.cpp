@@ -172,7 +172,8 @@ void Adversary::after_step(const sync::SyncNode& node, Tick tick, chain::Timesta
     case ByzantineKind::spam:
     case ByzantineKind::false_fire:
     case ByzantineKind::false_arrival:
-    case ByzantineKind::false_countdown: break;
+    case ByzantineKind::false_countdown:
+    case ByzantineKind::false_delay: break;
     }
 }
 
@@ -182,6 +183,14 @@ void Adversary::countdown(sync::Countdown& say, Deeds& deeds) const
         return;
     say.steps = 0;
     deeds.emplace_back("false_countdown", 1);
+}
+
+void Adversary::arrival(chain::ConfirmArrival& arrival, Deeds& deeds) const
+{
+    if (m_kind != ByzantineKind::false_delay || !arrival.delay_ms)
+        return;
+    arrival.delay_ms = 0;
+    deeds.emplace_back("false_delay", 1);
 }
 
 robot::FaultyMinds faulty_minds(const ScenarioConfig& config, const chain::Genesis& genesis, RobotId id,

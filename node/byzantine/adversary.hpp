@@ -26,6 +26,11 @@
 //                before every extinguisher holds the ready block. The defence (node/trigger): a
 //                count only from a member of R_sync, only once the receiver's own gate is open,
 //                and never more than one slow hop below its own gate's count.
+//   false_delay  a member of R_sync under glbs.imposed_delay: auto whose arrival proposes a Δt of
+//                0, to make the robots at the fire shoot the moment the ready block comes, before
+//                it has crossed them. The defence (chain::chosen_delay_ms()): the upper median of
+//                R_sync's proposals, which fewer than half of R_sync can move only within the
+//                honest proposals, clamped to the genesis's bounds.
 #include "common/robot_io.hpp"
 #include "config/scenario.hpp"
 #include "node/chain/genesis.hpp"
@@ -54,6 +59,7 @@ public:
     /// anyway and shot there, and the lie only moved it up the arrival order).
     void mislead(controller::GlbsView& view) const override;
     void countdown(sync::Countdown& say, Deeds& deeds) const override;
+    void arrival(chain::ConfirmArrival& arrival, Deeds& deeds) const override;
     /// Added messages take sequence numbers from a range of their own, above any an honest node
     /// reaches.
     void after_step(const sync::SyncNode& node, Tick tick, chain::TimestampMs now,

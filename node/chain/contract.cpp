@@ -89,6 +89,7 @@ std::string_view to_string(CallError e)
     case CallError::not_corroborated: return "not_corroborated";
     case CallError::not_attested: return "not_attested";
     case CallError::arrival_time_out_of_range: return "arrival_time_out_of_range";
+    case CallError::no_delay_proposal: return "no_delay_proposal";
     }
     return "unknown";
 }
@@ -223,14 +224,19 @@ Result<std::vector<Event>, CallError> GlbsContract::arrive(const Address& from, 
     // time moves the wait's start only when it is R_sync's latest, so at most to the second latest.
     if (timed && (!call.at_ms || *call.at_ms > block.timestamp_ms))
         return CallError::arrival_time_out_of_range;
+    const bool proposing = m_params.auto_delay.has_value();
+    if (proposing && !call.delay_ms)
+        return CallError::no_delay_proposal;
 
     fire.arrivals.push_back(from);
     if (timed)
         fire.arrived_ms.push_back(*call.at_ms);
+    if (proposing)
+        fire.proposed_ms.push_back(*call.delay_ms);
     std::vector<Event> events{ArrivalConfirmed{id, from, count_of(fire.arrivals)}};
     if (count_of(fire.arrivals) >= m_params.r_sync()) {
         fire.ready = block;
-        events.push_back(SyncReady{id, fire.arrivals, extinguishers_of(fire), trigger_of(block), block});
+        events.push_back(SyncReady{id, fire.arrivals, extinguishers_of(fire), trigger_of(fire), block});
     }
     return events;
 }
@@ -250,11 +256,25 @@ std::vector<Address> GlbsContract::extinguishers_of(const Fire& fire) const
     return chosen;
 }
 
-TimestampMs GlbsContract::trigger_of(const BlockStamp& ready) const
+TimestampMs GlbsContract::trigger_of(const Fire& fire) const
 {
     // The ready block's timestamp is when its sealer, the first holder, made it (the paper's
     // t_s2 as the robots can know it); Δt on top gives the others time to receive it.
-    return ready.timestamp_ms + m_params.imposed_delay_ms;
+    return fire.ready->timestamp_ms + delay_of(fire);
+}
+
+TimestampMs GlbsContract::delay_of(const Fire& fire) const
+{
+    return m_params.auto_delay ? chosen_delay_ms(fire.proposed_ms, *m_params.auto_delay) : m_params.imposed_delay_ms;
+}
+
+TimestampMs chosen_delay_ms(std::vector<TimestampMs> proposals, const DelayBounds& bounds)
+{
+    if (proposals.empty())
+        return bounds.min_ms;
+    const auto k = proposals.begin() + static_cast<std::ptrdiff_t>(proposals.size() / 2);
+    std::nth_element(proposals.begin(), k, proposals.end());
+    return std::clamp(*k, bounds.min_ms, bounds.max_ms);
 }
 
 const GlbsContract::Fire* GlbsContract::find(FireId id) const { return id < m_fires.size() ? &m_fires[id] : nullptr; }
@@ -301,11 +321,14 @@ std::optional<FireView> GlbsContract::fire(FireId id) const
         v.r_async = f->confirmations;
     v.arrivals = f->arrivals;
     v.arrived_ms = f->arrived_ms;
+    v.proposed_ms = f->proposed_ms;
     v.ready = f->ready;
     if (f->ready) {
         v.r_sync = f->arrivals;
         v.extinguishers = extinguishers_of(*f);
-        v.trigger_time_ms = trigger_of(*f->ready);
+        v.trigger_time_ms = trigger_of(*f);
+        if (m_params.auto_delay)
+            v.delay_ms = delay_of(*f);
     }
     return v;
 }
@@ -362,7 +385,7 @@ std::optional<TimestampMs> GlbsContract::trigger_time_ms(FireId id) const
     const Fire* f = find(id);
     if (!f || !f->ready)
         return std::nullopt;
-    return trigger_of(*f->ready);
+    return trigger_of(*f);
 }
 
 bool GlbsContract::is_reporter(FireId id, const Address& robot) const
@@ -413,6 +436,8 @@ void GlbsContract::encode(Encoder& out) const
         if (m_params.ready_on == ReadyOn::state) // the paper's encoding stays, byte for byte
             for (const TimestampMs t : f.arrived_ms)
                 out.u64(t);
+        for (const TimestampMs d : f.proposed_ms) // none unless auto: the other encodings stay
+            out.u64(d);
         encode_optional_stamp(out, f.ready);
     }
 }

@@ -36,6 +36,8 @@ enum class CallError {
     not_attested,
     /// ready_on: state: an arrival without its time, or timed after its own block: from the future
     arrival_time_out_of_range,
+    /// imposed_delay: auto: an arrival without its proposed Δt
+    no_delay_proposal,
 };
 std::string_view to_string(CallError e);
 
@@ -101,14 +103,24 @@ struct FireView {
     std::vector<Address> r_async;               ///< empty until switched
     std::vector<Address> arrivals;              ///< in order; equals r_sync once ready
     std::vector<TimestampMs> arrived_ms;        ///< ready_on: state: each arrival's own time, in order
+    std::vector<TimestampMs> proposed_ms;       ///< imposed_delay: auto: each arrival's proposed Δt, in order
     std::optional<BlockStamp> ready;            ///< the block that made the S-GLBS ready
     std::vector<Address> r_sync;                ///< empty until ready
     std::vector<Address> extinguishers;         ///< the first r_est of r_sync; empty until ready
     std::optional<TimestampMs> trigger_time_ms; ///< ready->timestamp_ms + Δt
+    std::optional<TimestampMs> delay_ms;        ///< imposed_delay: auto: the Δt R_sync chose, once ready
     bool async_switched() const { return switched.has_value(); }
     bool sync_ready() const { return ready.has_value(); }
     friend bool operator==(const FireView&, const FireView&) = default;
 };
+
+/// imposed_delay: auto (issue 27): the Δt that R_sync's proposals choose, the upper median
+/// (the ⌊n/2⌋ + 1-th smallest of n) clamped to `bounds`. The k-th smallest of n lies within the
+/// honest proposals' range whenever the liars are fewer than both k and n − k + 1: at the upper
+/// median, fewer than half of R_sync (2 of the paper's 6). Any majority is held by the bounds.
+/// Of the two medians the upper: an honest robot that saw little of the network errs low. None
+/// proposed: the lower bound.
+TimestampMs chosen_delay_ms(std::vector<TimestampMs> proposals, const DelayBounds& bounds);
 
 /// The GLBS contract's state: a copyable value. Applying the same calls with the same block
 /// stamps to equal contracts gives equal contracts (and equal encodings).
@@ -159,8 +171,9 @@ private:
         std::vector<Address> reporters;     // distinct, in order; the primary state only with witnesses > 1
         std::vector<Address> confirmations; // stops growing at r_async: then it is R_async
         std::optional<BlockStamp> switched;
-        std::vector<Address> arrivals;       // stops growing at r_sync: then it is R_sync
-        std::vector<TimestampMs> arrived_ms; // ready_on: state only, with arrivals
+        std::vector<Address> arrivals;        // stops growing at r_sync: then it is R_sync
+        std::vector<TimestampMs> arrived_ms;  // ready_on: state only, with arrivals
+        std::vector<TimestampMs> proposed_ms; // imposed_delay: auto only, with arrivals
         std::optional<BlockStamp> ready;
         friend bool operator==(const Fire&, const Fire&) = default;
     };
@@ -176,7 +189,9 @@ private:
                            std::vector<Event>& events);
     std::vector<Address> extinguishers_of(const Fire& fire) const;
     bool corroborated(const Fire& fire) const;
-    TimestampMs trigger_of(const BlockStamp& ready) const;
+    TimestampMs trigger_of(const Fire& fire) const;
+    /// Δt for a ready fire: the genesis's, or under auto the one R_sync chose.
+    TimestampMs delay_of(const Fire& fire) const;
 
     ContractParams m_params;
     std::vector<Fire> m_fires; // index = FireId

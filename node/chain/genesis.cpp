@@ -33,6 +33,7 @@ std::string_view to_string(GenesisError e)
     case GenesisError::zero_period: return "zero_period";
     case GenesisError::zero_r_est: return "zero_r_est";
     case GenesisError::zero_trigger_blocks: return "zero_trigger_blocks";
+    case GenesisError::bad_auto_delay: return "bad_auto_delay";
     }
     return "unknown";
 }
@@ -76,6 +77,10 @@ std::optional<GenesisError> check(const Genesis& genesis)
     // spread the paper's Δt exists to cover.
     if (genesis.contract.trigger_blocks == 0)
         return GenesisError::zero_trigger_blocks;
+    if (const auto& bounds = genesis.contract.auto_delay;
+        bounds && (genesis.contract.trigger != Trigger::paper || genesis.contract.ready_on != ReadyOn::state ||
+                   bounds->min_ms > bounds->max_ms))
+        return GenesisError::bad_auto_delay;
     return std::nullopt;
 }
 
@@ -83,10 +88,12 @@ Bytes encode(const Genesis& genesis)
 {
     Encoder out;
     const auto& c = genesis.contract;
-    const bool on_state = c.ready_on == ReadyOn::state;
+    const bool automatic = c.auto_delay.has_value();
+    const bool on_state = automatic || c.ready_on == ReadyOn::state;
     const bool triggered = on_state || c.trigger != Trigger::paper;
     const bool witnessed = triggered || c.witnesses != 1;
-    out.u8(on_state    ? genesis_ready_version
+    out.u8(automatic   ? genesis_auto_delay_version
+           : on_state  ? genesis_ready_version
            : triggered ? genesis_trigger_version
            : witnessed ? genesis_witnesses_version
                        : genesis_format_version);
@@ -111,6 +118,10 @@ Bytes encode(const Genesis& genesis)
     }
     if (on_state)
         out.u8(static_cast<std::uint8_t>(c.ready_on));
+    if (automatic) {
+        out.u64(c.auto_delay->min_ms);
+        out.u64(c.auto_delay->max_ms);
+    }
     return out.take();
 }
 
@@ -120,7 +131,8 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
     Genesis g;
     const std::uint8_t version = in.u8();
     if (version != genesis_format_version && version != genesis_witnesses_version &&
-        version != genesis_trigger_version && version != genesis_ready_version) {
+        version != genesis_trigger_version && version != genesis_ready_version &&
+        version != genesis_auto_delay_version) {
         in.fail(DecodeError::unknown_version);
         return *in.error();
     }
@@ -140,7 +152,8 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
     c.delta_r_async = in.u32();
     c.imposed_delay_ms = in.u64();
     c.same_fire_radius_mm = in.u32();
-    const bool on_state = version == genesis_ready_version;
+    const bool automatic = version == genesis_auto_delay_version;
+    const bool on_state = automatic || version == genesis_ready_version;
     const bool triggered = on_state || version == genesis_trigger_version;
     const bool witnessed = triggered || version == genesis_witnesses_version;
     c.witnesses = witnessed ? in.u32() : 1;
@@ -155,6 +168,12 @@ Result<Genesis, DecodeError> decode_genesis(const Bytes& data)
     if (on_state) {
         ready_on = in.u8();
         c.ready_on = static_cast<ReadyOn>(ready_on);
+    }
+    if (automatic) {
+        DelayBounds bounds;
+        bounds.min_ms = in.u64();
+        bounds.max_ms = in.u64();
+        c.auto_delay = bounds;
     }
     if (const auto e = in.finish())
         return *e;
@@ -183,6 +202,7 @@ Hash genesis_hash(const Genesis& genesis)
     consensus.contract.trigger = Trigger::paper; // likewise the trigger (ContractParams::trigger)
     consensus.contract.trigger_blocks = ContractParams::default_trigger_blocks;
     consensus.contract.ready_on = ReadyOn::block; // and what the extinguishers wait on
+    consensus.contract.auto_delay.reset();        // and who chooses Δt
     return tagged_hash(hash_tag, encode(consensus));
 }
 

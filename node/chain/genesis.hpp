@@ -27,6 +27,9 @@ inline constexpr std::uint8_t genesis_trigger_version = 3;
 /// The format of a genesis whose extinguishers wait on the ready state (issue 23): version 3's
 /// fields (its trigger may be the paper's), then ready_on.
 inline constexpr std::uint8_t genesis_ready_version = 4;
+/// The format of a genesis whose Δt R_sync proposes (imposed_delay: auto, issue 27): version 4's
+/// fields, then the bounds a chosen Δt is clamped to (min_ms, max_ms).
+inline constexpr std::uint8_t genesis_auto_delay_version = 5;
 /// At most this many sealers (the config allows at most 1000 robots, every one a sealer).
 inline constexpr std::size_t max_sealers = 1024;
 
@@ -59,6 +62,9 @@ enum class GenesisError {
     zero_period,         ///< period_ms == 0
     zero_r_est,          ///< contract.r_est == 0: a fire nobody needs to put out
     zero_trigger_blocks, ///< contract.trigger_blocks == 0: "past the ready block" needs one block
+    /// imposed_delay: auto with another trigger than the paper's or ready_on: block (the proposals
+    /// ride on timed arrivals, and only the paper's trigger has a Δt), or min_ms > max_ms
+    bad_auto_delay,
 };
 std::string_view to_string(GenesisError e);
 

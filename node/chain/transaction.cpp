@@ -62,9 +62,13 @@ void encode_unsigned(Encoder& out, const Transaction& tx)
         out.u32(c->fire);
     } else if (const auto* a = std::get_if<ConfirmArrival>(&tx.call)) {
         if (a->at_ms) {
-            out.u8(static_cast<std::uint8_t>(CallTag::timed_arrival));
+            // A proposal rides only on a timed arrival (auto needs ready_on: state): an untimed
+            // arrival's encoding has no room for one.
+            out.u8(static_cast<std::uint8_t>(a->delay_ms ? CallTag::proposing_arrival : CallTag::timed_arrival));
             out.u32(a->fire);
             out.u64(*a->at_ms);
+            if (a->delay_ms)
+                out.u64(*a->delay_ms);
             out.count(a->attestations.size());
             for (const auto& att : a->attestations) {
                 encode_unsigned(out, att);
@@ -138,9 +142,12 @@ Transaction decode_transaction(Decoder& in)
         tx.call = std::move(a);
         break;
     }
-    case static_cast<std::uint8_t>(CallTag::timed_arrival): {
+    case static_cast<std::uint8_t>(CallTag::timed_arrival):
+    case static_cast<std::uint8_t>(CallTag::proposing_arrival): {
         ConfirmArrival a{in.u32(), {}};
         a.at_ms = in.u64();
+        if (tag == static_cast<std::uint8_t>(CallTag::proposing_arrival))
+            a.delay_ms = in.u64();
         const auto n = in.count(max_attestations);
         for (std::size_t i = 0; i < n && in.ok(); ++i)
             a.attestations.push_back(decode_attestation(in));

@@ -34,6 +34,7 @@ enum class CallTag : std::uint8_t {
     confirm_arrival = 2,
     attested_arrival = 3,
     timed_arrival = 4,
+    proposing_arrival = 5, ///< timed, with a proposed Δt (imposed_delay: auto)
 };
 
 /// At most this many attestations in one arrival (glbs.witnesses − 1 are needed).

@@ -60,6 +60,10 @@ struct ConfirmArrival {
     /// ready block carries alike; the latest of R_sync's is when the wait starts. None in the
     /// paper's protocol.
     std::optional<TimestampMs> at_ms{};
+    /// Under glbs.imposed_delay: auto (issue 27): the Δt the caller proposes, from the chain lags
+    /// it saw (node/trigger/chain_lag.hpp); R_sync's proposals decide the fire's Δt
+    /// (chosen_delay_ms()). None otherwise. Only with at_ms.
+    std::optional<TimestampMs> delay_ms{};
     friend bool operator==(const ConfirmArrival&, const ConfirmArrival&) = default;
 };
 using Call = std::variant<ReportFire, ConfirmFire, ConfirmArrival>;
@@ -75,6 +79,15 @@ enum class Trigger : std::uint8_t {
 enum class ReadyOn : std::uint8_t {
     block = 0, ///< the head's ready block: a reorg that replaces it starts the wait over (the paper)
     state = 1, ///< the ready decision, whatever block carries it, from the first block that did
+};
+
+/// glbs.imposed_delay: auto (issue 27): the range a fire's Δt is clamped to, whatever R_sync
+/// proposes. A liar who is less than half of R_sync moves the chosen value only within the
+/// honest proposals (chosen_delay_ms()); the bounds hold even against a majority.
+struct DelayBounds {
+    TimestampMs min_ms = 2'000;
+    TimestampMs max_ms = 120'000;
+    friend bool operator==(const DelayBounds&, const DelayBounds&) = default;
 };
 
 /// The GLBS contract's parameters, fixed in the genesis (node/chain/contract.hpp).
@@ -103,6 +116,10 @@ struct ContractParams {
     /// Like the trigger, not consensus: carried by a genesis from format version 4 only when
     /// it is `state`, left out of genesis_hash().
     ReadyOn ready_on = ReadyOn::block;
+    /// imposed_delay: auto: R_sync's arrivals propose Δt and imposed_delay_ms is unused. Carried
+    /// by a genesis from format version 5 only (with ready_on: state and the paper's trigger),
+    /// left out of genesis_hash() like Δt.
+    std::optional<DelayBounds> auto_delay{};
     std::uint32_t r_sync() const { return r_est + delta_r_sync; }
     std::uint32_t r_async() const { return r_sync() + delta_r_async; }
     friend bool operator==(const ContractParams&, const ContractParams&) = default;

@@ -38,6 +38,7 @@ swarm_msgs::TransactionMsg to_msg(const Transaction& tx)
 {
     swarm_msgs::TransactionMsg m;
     m.at_ms(-1);
+    m.delay_ms(-1);
     put(m.from(), tx.from);
     m.nonce(tx.nonce);
     std::visit(
@@ -57,6 +58,8 @@ swarm_msgs::TransactionMsg to_msg(const Transaction& tx)
                     m.attestations().push_back(to_msg(a));
                 if (call.at_ms)
                     m.at_ms(static_cast<std::int64_t>(*call.at_ms));
+                if (call.delay_ms)
+                    m.delay_ms(static_cast<std::int64_t>(*call.delay_ms));
             }
         },
         tx.call);
@@ -72,6 +75,9 @@ Result<Call, WireError> call_of(const swarm_msgs::TransactionMsg& m)
     // Only an arrival carries a time, and none is -1.
     if ((m.call() != 2 && m.at_ms() != -1) || m.at_ms() < -1)
         return WireError::bad_time;
+    // A proposed Δt rides only on a timed arrival (a chain transaction has no encoding for another).
+    if ((m.at_ms() == -1 && m.delay_ms() != -1) || m.delay_ms() < -1)
+        return WireError::bad_time;
     switch (m.call()) {
     case 0: return Call{ReportFire{Location{m.x_mm(), m.y_mm()}}};
     case 1: return Call{ConfirmFire{m.fire()}};
@@ -83,6 +89,8 @@ Result<Call, WireError> call_of(const swarm_msgs::TransactionMsg& m)
             a.attestations.push_back(from_msg(am));
         if (m.at_ms() >= 0)
             a.at_ms = static_cast<chain::TimestampMs>(m.at_ms());
+        if (m.delay_ms() >= 0)
+            a.delay_ms = static_cast<chain::TimestampMs>(m.delay_ms());
         return Call{std::move(a)};
     }
     default: return WireError::unknown_call;

@@ -16,7 +16,8 @@ enum class WireError {
     unknown_call, ///< a transaction's call tag outside 0..2
     oversized,    ///< more blocks, transactions, locator hashes or holders than the protocol allows
     bad_steps,    ///< a countdown's steps below -1 (-1 alone means "not counting")
-    bad_time,     ///< a transaction's at_ms below -1, or on a call other than an arrival
+    bad_time,     ///< a transaction's at_ms or delay_ms below -1, on a call other than an arrival, or a delay without a
+                  ///< time
 };
 std::string_view to_string(WireError e);
 

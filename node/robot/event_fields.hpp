@@ -46,6 +46,10 @@ inline constexpr std::string_view state_ms = "state_ms";
 /// With a held state: the timestamp of the ready block that first brought it (node/trigger:
 /// where a robot that learns the state after its shot time waits from).
 inline constexpr std::string_view state_block_ms = "state_block_ms";
+/// glbs.imposed_delay: auto only (issue 27): with a held state, the Δt its R_sync chose; with the
+/// robot's first arrival, the Δt it proposed.
+inline constexpr std::string_view state_delay_ms = "state_delay_ms";
+inline constexpr std::string_view delay_proposal_ms = "delay_proposal_ms";
 /// The local trigger's countdowns it would not take: {outsider, too_low} (node/trigger).
 inline constexpr std::string_view countdown_refused = "countdown_refused";
 inline constexpr std::string_view outsider = "outsider";

@@ -80,6 +80,8 @@ std::string event_line(Tick tick, chain::TimestampMs now_ms, const sync::StepRep
     e.ready_state = changed(robot.ready_state);
     e.state_ms = ms(robot.state_ms);
     e.state_block_ms = ms(robot.state_block_ms);
+    e.state_delay_ms = ms(robot.state_delay_ms);
+    e.delay_proposal_ms = ms(robot.delay_proposal_ms);
     if (robot.behaviour)
         e.behaviour = std::string(to_string(*robot.behaviour));
     if (robot.water)
@@ -121,6 +123,8 @@ std::string final_line(Tick tick, const sync::SyncNode& chain)
             x.ready_state = hex_or_null(state ? std::optional(trigger::digest(*state)) : std::nullopt);
             x.state_ms = state ? rec::OrNull<std::int64_t>{static_cast<std::int64_t>(state->since_ms)}
                                : rec::OrNull<std::int64_t>{};
+            if (state && state->delay_ms)
+                x.state_delay_ms = static_cast<std::int64_t>(*state->delay_ms);
         }
         f.fire.value = std::move(x);
     }

@@ -35,9 +35,11 @@ struct RobotEvents {
     std::optional<std::optional<chain::Hash>> ready_state;
     std::optional<chain::TimestampMs> state_ms;
     std::optional<chain::TimestampMs> state_block_ms;
-    std::optional<Behaviour> behaviour; ///< the behaviour, when it changed
-    std::optional<bool> water;          ///< the water, when it changed
-    net::DeliveryReport network;        ///< incoming messages the network lost
+    std::optional<chain::TimestampMs> state_delay_ms;    ///< imposed_delay: auto: the held state's Δt
+    std::optional<chain::TimestampMs> delay_proposal_ms; ///< imposed_delay: auto: with its first arrival
+    std::optional<Behaviour> behaviour;                  ///< the behaviour, when it changed
+    std::optional<bool> water;                           ///< the water, when it changed
+    net::DeliveryReport network;                         ///< incoming messages the network lost
     /// The local trigger's countdowns of the tick it would not take, by why (issue 23).
     trigger::Refused countdowns_refused;
     /// A Byzantine robot's deeds of the tick (node/robot/faulty_mind.hpp).

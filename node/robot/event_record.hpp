@@ -158,6 +158,7 @@ struct FinalFireRecord {
     /// glbs.ready_on: state only.
     std::optional<rec::OrNull<rec::HashHex>> ready_state;
     std::optional<rec::OrNull<std::int64_t>> state_ms;
+    std::optional<std::int64_t> state_delay_ms; ///< glbs.imposed_delay: auto, with a ready state
     template <class Self, class Io> static void fields(Self& s, Io& io)
     {
         io.optional(key::location, s.location);
@@ -170,6 +171,7 @@ struct FinalFireRecord {
         io.required(key::extinguishers, s.extinguishers);
         io.optional(key::ready_state, s.ready_state);
         io.optional(key::state_ms, s.state_ms);
+        io.optional(key::state_delay_ms, s.state_delay_ms);
     }
     friend bool operator==(const FinalFireRecord&, const FinalFireRecord&) = default;
 };
@@ -220,6 +222,8 @@ struct EventRecord {
     std::optional<rec::OrNull<rec::HashHex>> ready_state;
     std::optional<std::int64_t> state_ms;
     std::optional<std::int64_t> state_block_ms;
+    std::optional<std::int64_t> state_delay_ms;
+    std::optional<std::int64_t> delay_proposal_ms;
     std::optional<std::string> behaviour;
     std::optional<std::string> water; ///< "on" or "off"
     std::optional<RefusedRecord> countdown_refused;
@@ -253,6 +257,8 @@ struct EventRecord {
         io.optional(key::ready_state, s.ready_state);
         io.optional(key::state_ms, s.state_ms);
         io.optional(key::state_block_ms, s.state_block_ms);
+        io.optional(key::state_delay_ms, s.state_delay_ms);
+        io.optional(key::delay_proposal_ms, s.delay_proposal_ms);
         io.optional(key::behaviour, s.behaviour);
         io.optional(key::water, s.water);
         io.optional(key::countdown_refused, s.countdown_refused);

@@ -26,6 +26,8 @@ public:
     virtual void mislead(controller::GlbsView& view) const = 0;
     /// What the robot's trigger says to its neighbours, before the node signs it.
     virtual void countdown(sync::Countdown& say, Deeds& deeds) const = 0;
+    /// What the robot's arrival says, before the node signs it (its time, its proposed Δt).
+    virtual void arrival(chain::ConfirmArrival& arrival, Deeds& deeds) const = 0;
     /// After the node's step: rewrites its outbox. `neighbours` are the peers of this tick,
     /// sorted; `report` says which blocks the node sealed.
     virtual void after_step(const sync::SyncNode& node, Tick tick, chain::TimestampMs now,

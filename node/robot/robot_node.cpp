@@ -52,6 +52,8 @@ RobotNode::RobotNode(const ScenarioConfig& config, const chain::Genesis& genesis
       m_trigger(trigger_params(config, genesis), m_chain.address()), m_minds(std::move(minds)),
       m_witnesses(genesis.contract.witnesses)
 {
+    if (genesis.contract.auto_delay)
+        m_lag.emplace(trigger::ChainLag::Params{.period_ms = genesis.period_ms});
 }
 
 std::optional<sync::RestoreFailure> RobotNode::restore(const std::vector<chain::Block>& blocks)
@@ -180,18 +182,26 @@ void RobotNode::request(const controller::ChainRequest& r, chain::TimestampMs no
     }
     chain::Call call = to_call(r);
     if (auto* arrival = std::get_if<chain::ConfirmArrival>(&call))
-        arrival->at_ms = arrival_time(arrival->fire, now);
+        stamp_arrival(*arrival, now, events);
     m_chain.submit(call);
     note_request(call, events);
 }
 
-std::optional<chain::TimestampMs> RobotNode::arrival_time(chain::FireId fire, chain::TimestampMs now)
+void RobotNode::stamp_arrival(chain::ConfirmArrival& arrival, chain::TimestampMs now, RobotEvents& events)
 {
     if (m_trigger.params().ready_on != chain::ReadyOn::state)
-        return std::nullopt; // the paper's arrival carries no time
-    // The first time it arrived, in every arrival it sends again: a reorg that dropped one must
-    // not make the same arrivals another state.
-    return m_arrived_at.try_emplace(fire, now).first->second;
+        return; // the paper's arrival carries no time
+    // The first time it arrived, and the Δt it proposed then, in every arrival it sends again: a
+    // reorg that dropped one must not make the same arrivals another state.
+    arrival.at_ms = m_arrived_at.try_emplace(arrival.fire, now).first->second;
+    if (!m_lag)
+        return;
+    const auto [proposal, first] = m_proposed.try_emplace(arrival.fire, m_lag->proposal_ms());
+    arrival.delay_ms = proposal->second;
+    for (const auto& mind : m_minds)
+        mind->arrival(arrival, events.byzantine);
+    if (first)
+        events.delay_proposal_ms = arrival.delay_ms;
 }
 
 void RobotNode::note_request(const chain::Call& call, RobotEvents& events)
@@ -210,8 +220,9 @@ void RobotNode::send_attested_arrival(chain::TimestampMs now, RobotEvents& event
     if (attestations.size() + 1 < m_witnesses)
         return; // the controller asks again after its resend period
     attestations.resize(m_witnesses - 1);
-    const chain::Call call =
-        chain::ConfirmArrival{*m_arrival_wanted, std::move(attestations), arrival_time(*m_arrival_wanted, now)};
+    chain::ConfirmArrival arrival{*m_arrival_wanted, std::move(attestations)};
+    stamp_arrival(arrival, now, events);
+    const chain::Call call = std::move(arrival);
     m_chain.submit(call);
     note_request(call, events);
     m_arrival_wanted.reset();
@@ -246,6 +257,8 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
     if (m_witnesses > 1)
         m_chain.see(sightings(sensors));
     out.outbox = m_chain.step(sensors.tick, now, neighbours, std::move(inbox), report);
+    if (m_lag)
+        m_lag->step(m_chain.tree(), now);
     for (auto& mind : m_minds)
         mind->after_step(m_chain, sensors.tick, now, neighbours, report, out.outbox, events.byzantine);
     auto shot = m_trigger.step(m_chain.tree(), m_clock ? m_clock->seconds(world_s) : world_s, m_chain.countdowns());
@@ -297,6 +310,7 @@ RobotStep RobotNode::step(const SensorReadings& sensors, std::vector<sync::Chain
             events.ready_state = name;
             events.state_ms = since;
             events.state_block_ms = held ? std::optional(held->block_ms) : std::nullopt;
+            events.state_delay_ms = held ? held->state.delay_ms : std::nullopt;
         }
         m_held_state = name;
         m_held_since = since;

@@ -10,6 +10,7 @@
 #include "node/robot/faulty_mind.hpp"
 #include "node/robot/local_clock.hpp"
 #include "node/sync/sync_node.hpp"
+#include "node/trigger/chain_lag.hpp"
 #include "node/trigger/trigger.hpp"
 
 #include <map>
@@ -59,8 +60,9 @@ private:
     /// The controller's request, or for an arrival under glbs.witnesses > 1, a round of asking
     /// neighbours to attest it (sent by send_attested_arrival() once they answered).
     void request(const controller::ChainRequest& request, chain::TimestampMs now, RobotEvents& events);
-    /// ready_on: state: the time an arrival at `fire` carries, its first one's; none otherwise.
-    std::optional<chain::TimestampMs> arrival_time(chain::FireId fire, chain::TimestampMs now);
+    /// ready_on: state: the time an arrival carries, its first one's, and under imposed_delay:
+    /// auto the Δt it proposes, its first one's too; neither otherwise.
+    void stamp_arrival(chain::ConfirmArrival& arrival, chain::TimestampMs now, RobotEvents& events);
     void send_attested_arrival(chain::TimestampMs now, RobotEvents& events);
     /// Logs a call this robot submits as its request (the controller's, or an adversary's lie).
     static void note_request(const chain::Call& call, RobotEvents& events);
@@ -85,6 +87,8 @@ private:
     std::uint32_t m_witnesses;
     std::optional<chain::FireId> m_arrival_wanted;            ///< asked for attestations, not yet sent
     std::map<chain::FireId, chain::TimestampMs> m_arrived_at; ///< ready_on: state: its first arrival at each fire
+    std::optional<trigger::ChainLag> m_lag;                   ///< imposed_delay: auto: what it proposes
+    std::map<chain::FireId, chain::TimestampMs> m_proposed;   ///< imposed_delay: auto: its first proposal at each fire
     controller::GlbsView m_view;                              ///< as of the previous tick
     std::optional<chain::Hash> m_held_state;        ///< glbs.ready_on: state: the held state's digest, previous tick
     std::optional<chain::TimestampMs> m_held_since; ///< and its state_ms

@@ -32,6 +32,8 @@ chain::ContractParams contract_params(const ScenarioConfig& config)
     case TriggerKind::local: p.trigger = chain::Trigger::local; break;
     }
     p.ready_on = config.glbs.ready_on == ReadyOn::state ? chain::ReadyOn::state : chain::ReadyOn::block;
+    if (config.glbs.auto_delay)
+        p.auto_delay = chain::DelayBounds{to_ms(config.glbs.delay_bounds[0]), to_ms(config.glbs.delay_bounds[1])};
     return p;
 }
 

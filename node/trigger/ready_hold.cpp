@@ -32,6 +32,7 @@ std::optional<ReadyState> ready_state_of(const chain::ChainState& head)
     ReadyState state{fire->id, fire->location, sorted(fire->r_sync), sorted(fire->extinguishers)};
     for (std::size_t i = 0; i < fire->r_sync.size() && i < fire->arrived_ms.size(); ++i)
         state.since_ms = std::max(state.since_ms, fire->arrived_ms[i]);
+    state.delay_ms = fire->delay_ms;
     return state;
 }
 
@@ -47,6 +48,8 @@ chain::Hash digest(const ReadyState& state)
             out.fixed(a);
     }
     out.u64(state.since_ms);
+    if (state.delay_ms) // none but under auto: the other states keep their digests
+        out.u64(*state.delay_ms);
     return chain::tagged_hash(digest_tag, out.data());
 }
 

@@ -32,6 +32,9 @@ struct ReadyState {
     std::vector<chain::Address> r_sync;        ///< sorted: the arrival order past the extinguishers decides nothing
     std::vector<chain::Address> extinguishers; ///< sorted
     chain::TimestampMs since_ms = 0;           ///< the latest arrival time of R_sync: the wait starts here
+    /// imposed_delay: auto: the Δt R_sync's proposals chose (chain::chosen_delay_ms()), like the
+    /// time the same on every block with these arrivals.
+    std::optional<chain::TimestampMs> delay_ms{};
     friend bool operator==(const ReadyState&, const ReadyState&) = default;
 };
 

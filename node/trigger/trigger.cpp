@@ -38,9 +38,12 @@ std::optional<Trigger::Ready> Trigger::ready_of(const chain::BlockTree& head)
             return std::nullopt;
         const auto& s = held->state;
         return Ready{
-            s.fire,          held->digest,
-            held->number,    trigger_ms(s.since_ms, held->block_ms, m_params.imposed_delay_ms, m_params.period_ms),
-            s.extinguishers, s.r_sync};
+            s.fire,
+            held->digest,
+            held->number,
+            trigger_ms(s.since_ms, held->block_ms, s.delay_ms.value_or(m_params.imposed_delay_ms), m_params.period_ms),
+            s.extinguishers,
+            s.r_sync};
     }
     const auto fire = head.head_state().contract().counted_fire();
     if (!fire || !fire->ready)

@@ -295,7 +295,9 @@ RunMetrics compute_metrics(const RunInput& in)
     RunMetrics out;
     out.seed = in.seed;
     out.robots = in.robots;
-    out.imposed_delay = in.glbs.imposed_delay;
+    out.auto_delay = in.glbs.auto_delay;
+    if (!in.glbs.auto_delay)
+        out.imposed_delay = in.glbs.imposed_delay;
     out.trigger = std::string(trigger_name(in.glbs.trigger));
     const double tick = in.tick;
 
@@ -476,10 +478,13 @@ RunMetrics compute_metrics(const RunInput& in)
         m.t_s3 = milestone(nth(collect(ready_of, &r_sync), in.glbs.r_est), tick);
         // Another trigger does not wait for a time + Δt; under ready_on: state the final chain's
         // state and ready block give the node's trigger_ms().
-        if (in.glbs.trigger == TriggerKind::paper)
+        // Under imposed_delay: auto the Δt is the one the final chain's R_sync chose.
+        if (in.glbs.auto_delay && fire.delay_ms)
+            out.imposed_delay = static_cast<double>(*fire.delay_ms) / 1000.0;
+        if (in.glbs.trigger == TriggerKind::paper && out.imposed_delay)
             m.trigger =
                 in.glbs.ready_on == ReadyOn::state && fire.state_ms && fire.ready_ms
-                    ? static_cast<double>(state_trigger_ms(in, *fire.state_ms, *fire.ready_ms, in.glbs.imposed_delay)) /
+                    ? static_cast<double>(state_trigger_ms(in, *fire.state_ms, *fire.ready_ms, *out.imposed_delay)) /
                           1000.0
                     : static_cast<double>(*fire.trigger_ms) / 1000.0;
     }
@@ -502,10 +507,10 @@ RunMetrics compute_metrics(const RunInput& in)
         out.shot_spread = static_cast<double>(shots[r_est - 1] - shots.front()) * tick;
 
     const bool paper = in.glbs.trigger == TriggerKind::paper;
-    if (paper) {
-        out.s_glbs_time = s_glbs_time(m, in, in.glbs.imposed_delay);
-        out.criterion = criterion_holds(m, in, in.glbs.imposed_delay);
-    } else {
+    if (paper && out.imposed_delay) {
+        out.s_glbs_time = s_glbs_time(m, in, *out.imposed_delay);
+        out.criterion = criterion_holds(m, in, *out.imposed_delay);
+    } else if (!paper) {
         // No Δt: the S-GLBS took from t_s1 to the first switch. A shot before the final chain's
         // t_s1 came from a fork's ready block: the final chain's S-GLBS has no time then.
         if (m.t_s1.time && !shots.empty() && static_cast<double>(shots.front()) * tick >= *m.t_s1.time)
@@ -556,7 +561,9 @@ RunMetrics compute_metrics(const RunInput& in)
     else if (!out.criterion)
         out.failure = Failure::s_glbs_missed;
 
-    for (const double d : paper ? in.delays : std::vector<double>{}) {
+    // Under auto every robot at the fire waits the Δt its R_sync chose: a replay at another has
+    // nothing to say about this swarm.
+    for (const double d : paper && !in.glbs.auto_delay ? in.delays : std::vector<double>{}) {
         DelayResult r;
         r.delay = d;
         r.criterion = criterion_holds(m, in, d);

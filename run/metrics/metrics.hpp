@@ -46,6 +46,7 @@ struct FinalFire {
     std::vector<std::string> extinguishers;  ///< the first r_est of r_sync
     std::optional<std::string> ready_state;  ///< glbs.ready_on: state: the ready state's digest
     std::optional<std::int64_t> state_ms;    ///< and R_sync's last arrival time in it: the wait's start
+    std::optional<std::int64_t> delay_ms;    ///< glbs.imposed_delay: auto: the Δt R_sync chose in it
 };
 
 /// A node's last line: its head and what that head says.
@@ -203,7 +204,10 @@ struct DelayResult {
 struct RunMetrics {
     std::uint64_t seed = 0;
     int robots = 0;
-    double imposed_delay = 0.0;
+    /// The run's own Δt: the config's, or under glbs.imposed_delay: auto the one the final chain's
+    /// R_sync chose (none before it is ready).
+    std::optional<double> imposed_delay;
+    bool auto_delay = false;
     std::string trigger = "paper"; ///< glbs.trigger
     FinalChain final_chain;
     Milestones milestones;

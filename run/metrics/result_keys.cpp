@@ -12,7 +12,8 @@ const std::vector<ResultKey>& result_keys()
     static const std::vector<ResultKey> keys{
         {k::seed, "integer"},
         {k::robots, "integer"},
-        {k::imposed_delay, "number"},
+        {k::imposed_delay, "number or null"},
+        {k::auto_delay, "boolean", false},
         {k::trigger, "string"},
         {k::final_chain, "object"},
         {k::milestones, "object"},

@@ -13,6 +13,7 @@ namespace result_key {
 inline constexpr std::string_view seed = "seed";
 inline constexpr std::string_view robots = "robots";
 inline constexpr std::string_view imposed_delay = "imposed_delay";
+inline constexpr std::string_view auto_delay = "auto_delay"; ///< only under glbs.imposed_delay: auto
 inline constexpr std::string_view trigger = "trigger";
 inline constexpr std::string_view final_chain = "final_chain";
 inline constexpr std::string_view milestones = "milestones";

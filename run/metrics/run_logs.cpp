@@ -124,6 +124,7 @@ FinalHead final_head(const robot::FinalRecord& f, const std::string& name, std::
         x.ready_state = text_of(*fire.ready_state);
     if (fire.state_ms)
         x.state_ms = fire.state_ms->value;
+    x.delay_ms = fire.state_delay_ms;
     if (x.ready_block && !x.switch_block)
         fail(name, line, "a " + quoted(ev::ready_block) + " without a " + quoted(ev::switch_block));
     if (x.ready_block && (!x.ready_ms || !x.trigger_ms))
@@ -484,6 +485,8 @@ std::string to_json(const RunMetrics& m, const Completeness& check, const std::v
     w.key(rk::seed).value(m.seed);
     w.key(rk::robots).value(m.robots);
     w.key(rk::imposed_delay).value(m.imposed_delay);
+    if (m.auto_delay)
+        w.key(rk::auto_delay).value(true);
     w.key(rk::trigger).value(m.trigger);
     const FinalChain& c = m.final_chain;
     w.key(rk::final_chain).begin_object();

@@ -5,7 +5,8 @@
 # half-written one; another experiment into the same DIR and bad arguments fail with a clear
 # message; swarm-sim --stop-after-ready gives the same result.json as the full run; and
 # launch/compare-triggers.sh on one cell writes a sweep per configuration and the comparison; an
-# experiment with network axes runs the same seeds at every point and writes delta-t.csv.
+# experiment with network axes runs the same seeds at every point and writes delta-t.csv, and a
+# point whose swarm chooses its own Δt runs beside its fixed twin (auto-delay.csv).
 # usage: sweep_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 src=$1
@@ -76,7 +77,7 @@ want = ["arena", "density", "robots", "rep", "seed", "clock.duration", "glbs.r_e
         "t_a1", "t_a2", "t_a3", "t_s1", "t_s2", "t_s3", "trigger", "a_glbs_time", "navigation_time",
         "dissemination_time", "s_glbs_time", "criterion", "ground_truth", "failure", "r_async",
         "async_completed", "switch_completed", "sync_delay", "trigger_kind", "shot_spread", "shooters",
-        "shot_on_final_chain", "contradicted", "ticks_run", "sim_s", "wall_s"]
+        "shot_on_final_chain", "contradicted", "imposed_delay", "ticks_run", "sim_s", "wall_s"]
 delays = [f"{2.0 + i / 10:.1f}" for i in range(281)]
 want += [f"ok_{d}" for d in delays] + [f"s_glbs_{d}" for d in delays]
 assert cols == want, [c for c in want if c not in cols] or [c for c in cols if c not in want]
@@ -235,6 +236,37 @@ else fail "network axes: the points' sweeps or delta-t.csv are wrong"; fi
 sed 's/comm.latency: 1.0/comm.latency: fast/' "$tmp/net.yaml" >"$tmp/net-bad.yaml"
 expect_fail "comm.latency" "$src/launch/sweep.sh" "$tmp/net-bad.yaml" --out "$tmp/net-bad"
 [ ! -e "$tmp/net-bad" ] && pass "network axes: a bad point is refused before any run" || fail "a refused network sweep wrote $tmp/net-bad"
+
+# 6. A swarm that chooses its own Δt: an auto point runs as it is, beside its fixed twin.
+sed -e 's/^name: tiny/name: tiny-auto/' -e 's/^densities: \[2, 4\]/densities: [2]/' "$tmp/tiny.yaml" >"$tmp/auto.yaml"
+printf 'networks:\n  - {}\n  - {glbs.imposed_delay: auto}\n' >>"$tmp/auto.yaml"
+auto=("$src/launch/sweep.sh" "$tmp/auto.yaml" --jobs 2 --out "$tmp/auto")
+"${auto[@]}" 2>"$tmp/err-auto" || { cat "$tmp/err-auto" >&2; fail "the auto sweep failed"; }
+if "$py" - "$tmp/auto" <<'EOF'
+import csv, json, sys
+d = sys.argv[1]
+read = lambda p: list(csv.DictReader(open(p)))
+fixed, auto = read(f"{d}/networks/base/runs.csv"), read(f"{d}/networks/imposed_delay_auto/runs.csv")
+assert [r["seed"] for r in auto] == [r["seed"] for r in fixed], "the twin runs the same seeds"
+assert all(float(r["imposed_delay"]) == 30.0 for r in fixed), "the twin runs at the largest Δt and replays the rest"
+assert any(r["t_s2"] for r in auto), "no auto run got ready: the test says nothing"
+for r in auto:
+    run = json.load(open(f"{d}/networks/imposed_delay_auto/runs/a7-d2-r0{r['rep']}/result.json"))
+    assert run["auto_delay"] is True and run["by_delay"] == []
+    assert all(r[c] == "" for c in r if c.startswith("ok_")), "auto has no Δt to replay"
+    assert (r["imposed_delay"] != "") == bool(r["t_s2"]), r
+    if r["imposed_delay"]:
+        assert 2.0 <= float(r["imposed_delay"]) <= 120.0, r["imposed_delay"]
+assert [r["network"] for r in read(f"{d}/delta-t.csv")] == ["base"], "delta-t.csv is about Δt replayed"
+cmp = read(f"{d}/auto-delay.csv")
+assert [r["network"] for r in cmp] == ["base"] and cmp[0]["auto_runs"] == str(sum(1 for r in auto if r["t_a3"])), cmp
+assert "| base |" in open(f"{d}/auto-delay.md").read()
+EOF
+then pass "auto: the swarm's own Δt in runs.csv, no replay, compared with its fixed twin in auto-delay.csv"
+else fail "auto: the auto point or its comparison is wrong"; fi
+"${auto[@]}" 2>"$tmp/err-auto2" || fail "the resumed auto sweep failed"
+[ "$(grep -c '2 already finished; 0 to run' "$tmp/err-auto2")" = 2 ] && pass "auto: a rerun resumes both points" \
+    || { fail "auto: a rerun ran again"; cat "$tmp/err-auto2" >&2; }
 
 if [ "$failures" -ne 0 ]; then
     echo "$failures failed" >&2

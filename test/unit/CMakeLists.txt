@@ -56,6 +56,7 @@ swarm_unit_test(unit_contract
     SOURCES
         contract/contract_test.cpp
         contract/chain_state_test.cpp
+        contract/auto_delay_test.cpp
     LIBS swarm::chain)
 
 swarm_unit_test(unit_consensus
@@ -84,7 +85,7 @@ swarm_unit_test(unit_robot
     LIBS swarm::robot)
 
 swarm_unit_test(unit_trigger
-    SOURCES trigger/trigger_test.cpp trigger/ready_hold_test.cpp
+    SOURCES trigger/trigger_test.cpp trigger/ready_hold_test.cpp trigger/chain_lag_test.cpp
     LIBS swarm::trigger)
 
 swarm_unit_test(unit_node_dds
@@ -106,7 +107,7 @@ target_compile_definitions(unit_metrics PRIVATE SWARM_METRICS_BIN="$<TARGET_FILE
 # The in-process runner and the run layer; the fire scenario tests run whole swarms in-process.
 swarm_unit_test(unit_run
     SOURCES run/in_process_swarm_test.cpp run/sim_run_test.cpp run/heads_test.cpp run/fire_scenario_test.cpp
-        run/byzantine_test.cpp run/drift_test.cpp run/ready_state_test.cpp run/identity_test.cpp run/records_test.cpp
+        run/auto_delay_test.cpp run/byzantine_test.cpp run/drift_test.cpp run/ready_state_test.cpp run/identity_test.cpp run/records_test.cpp
     LIBS swarm::sim_run swarm::metrics_io swarm::identity swarm::config)
 target_compile_definitions(unit_run PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

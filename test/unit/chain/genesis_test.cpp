@@ -146,6 +146,44 @@ TEST_F(GenesisTest, ReadyOnStateRoundTripsInVersionFourWithThePapersTriggerAndIs
     EXPECT_EQ(genesis_hash(block), genesis_hash(genesis));
 }
 
+TEST_F(GenesisTest, AnAutoDelayRoundTripsInVersionFiveWithItsBoundsAndIsNotConsensus)
+{
+    genesis.contract.ready_on = ReadyOn::state;
+    const Bytes on_state = encode(genesis);
+    const Genesis fixed = genesis;
+    genesis.contract.auto_delay = DelayBounds{3'000, 90'000};
+    const Bytes automatic = encode(genesis);
+    EXPECT_EQ(automatic[0], genesis_auto_delay_version);
+    EXPECT_EQ(automatic.size(), on_state.size() + 8 + 8) << "version 4's fields, then the bounds";
+    for (std::size_t n = 0; n < automatic.size(); ++n)
+        EXPECT_EQ(decode_genesis(prefix(automatic, n)).error(), DecodeError::truncated) << n << " bytes";
+    const auto back = decode_genesis(automatic);
+    ASSERT_TRUE(back) << to_string(back.error());
+    EXPECT_EQ(*back, genesis);
+    // Who chooses Δt changes no block before the first arrival: one chain up to there.
+    EXPECT_EQ(genesis_hash(fixed), genesis_hash(genesis));
+    // Bounds the wrong way round decode to no genesis.
+    Bytes reversed = automatic;
+    std::swap_ranges(reversed.end() - 16, reversed.end() - 8, reversed.end() - 8);
+    EXPECT_EQ(decode_genesis(reversed).error(), DecodeError::invalid_value);
+}
+
+TEST_F(GenesisTest, CheckRefusesAnAutoDelayWithoutTheReadyStateThePapersTriggerOrOrderedBounds)
+{
+    genesis.contract.ready_on = ReadyOn::state;
+    genesis.contract.auto_delay = DelayBounds{};
+    EXPECT_EQ(check(genesis), std::nullopt);
+    Genesis on_block = genesis;
+    on_block.contract.ready_on = ReadyOn::block;
+    EXPECT_EQ(check(on_block), GenesisError::bad_auto_delay);
+    Genesis local = genesis;
+    local.contract.trigger = Trigger::local;
+    EXPECT_EQ(check(local), GenesisError::bad_auto_delay);
+    Genesis reversed = genesis;
+    reversed.contract.auto_delay = DelayBounds{5'000, 4'999};
+    EXPECT_EQ(check(reversed), GenesisError::bad_auto_delay);
+}
+
 TEST_F(GenesisTest, CheckRefusesAChainPacedTriggerOfZeroBlocks)
 {
     genesis.contract.trigger = Trigger::chain_paced;
@@ -173,7 +211,7 @@ TEST_F(GenesisTest, TrailingBytesAreRefused)
 TEST_F(GenesisTest, UnknownVersionIsRefused)
 {
     Bytes b = encode(genesis);
-    b[0] = 5; // 1, 2 (witnesses), 3 (trigger) and 4 (ready_on) are known
+    b[0] = 6; // 1, 2 (witnesses), 3 (trigger), 4 (ready_on) and 5 (auto Δt) are known
     EXPECT_EQ(decode_genesis(b).error(), DecodeError::unknown_version);
 }
 
@@ -336,6 +374,7 @@ TEST(GenesisError, EveryReasonHasAName)
     EXPECT_EQ(to_string(GenesisError::zero_period), "zero_period");
     EXPECT_EQ(to_string(GenesisError::zero_r_est), "zero_r_est");
     EXPECT_EQ(to_string(GenesisError::zero_trigger_blocks), "zero_trigger_blocks");
+    EXPECT_EQ(to_string(GenesisError::bad_auto_delay), "bad_auto_delay");
 }
 
 } // namespace

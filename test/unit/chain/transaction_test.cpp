@@ -70,7 +70,7 @@ TEST_F(TransactionTest, UnknownVersionIsRefused)
 
 TEST_F(TransactionTest, UnknownCallTagIsRefused)
 {
-    for (const std::uint8_t tag : {std::uint8_t{5}, std::uint8_t{0xFF}}) {
+    for (const std::uint8_t tag : {std::uint8_t{6}, std::uint8_t{0xFF}}) {
         Bytes b = encode(tx);
         b[tag_offset] = tag;
         EXPECT_EQ(decode_transaction(b).error(), DecodeError::unknown_tag) << int(tag);
@@ -136,6 +136,27 @@ TEST_F(AttestedArrivalTest, ATimedArrivalRoundTripsUnderItsOwnTagWithOrWithoutAt
         ASSERT_TRUE(back) << to_string(back.error());
         EXPECT_EQ(*back, timed_tx);
         EXPECT_NE(tx_hash(timed_tx), tx_hash(signed_tx(robot_key(0), 4, ConfirmArrival{2, timed.attestations})));
+        for (std::size_t n = 0; n < b.size(); ++n)
+            EXPECT_EQ(decode_transaction(prefix(b, n)).error(), DecodeError::truncated) << n;
+    }
+}
+
+TEST_F(AttestedArrivalTest, AProposingArrivalRoundTripsUnderItsOwnTagAndATimedOneKeepsItsBytes)
+{
+    // glbs.imposed_delay: auto (issue 27): the timed arrival also proposes a Δt.
+    for (const auto& attestations : {std::vector<Attestation>{}, arrival.attestations}) {
+        const ConfirmArrival timed{2, attestations, 41'300};
+        ConfirmArrival proposing = timed;
+        proposing.delay_ms = 17'500;
+        const Transaction proposing_tx = signed_tx(robot_key(0), 4, proposing);
+        const Bytes b = encode(proposing_tx);
+        EXPECT_EQ(b[tag_offset], static_cast<std::uint8_t>(CallTag::proposing_arrival));
+        EXPECT_EQ(b.size(), encode(signed_tx(robot_key(0), 4, timed)).size() + 8)
+            << "the timed arrival's bytes, and Δt";
+        const auto back = decode_transaction(b);
+        ASSERT_TRUE(back) << to_string(back.error());
+        EXPECT_EQ(*back, proposing_tx);
+        EXPECT_NE(tx_hash(proposing_tx), tx_hash(signed_tx(robot_key(0), 4, timed)));
         for (std::size_t n = 0; n < b.size(); ++n)
             EXPECT_EQ(decode_transaction(prefix(b, n)).error(), DecodeError::truncated) << n;
     }

@@ -217,7 +217,8 @@ TEST(LoaderErrors, OutOfRange)
                        "x.yaml:2: dds.domain: must be auto or an integer in [0, 232]");
     EXPECT_STARTS_WITH(error_of("glbs:\n  r_est: 0\n"), "x.yaml:2: glbs.r_est: must be in [1, 1000]");
     EXPECT_STARTS_WITH(error_of("glbs:\n  delta_r_sync: -1\n"), "x.yaml:2: glbs.delta_r_sync: must be in [0, 1000]");
-    EXPECT_STARTS_WITH(error_of("glbs:\n  imposed_delay: -0.1\n"), "x.yaml:2: glbs.imposed_delay: must be >= 0");
+    EXPECT_STARTS_WITH(error_of("glbs:\n  imposed_delay: -0.1\n"),
+                       "x.yaml:2: glbs.imposed_delay: must be auto or a number of seconds >= 0, got '-0.1'");
     EXPECT_STARTS_WITH(error_of("comm:\n  range: 0\n"), "x.yaml:2: comm.range: must be > 0");
     EXPECT_STARTS_WITH(error_of("fire:\n  diameter: -1\n"), "x.yaml:2: fire.diameter: must be > 0");
     EXPECT_STARTS_WITH(error_of("chain:\n  period: 0\n"), "x.yaml:2: chain.period: must be > 0");
@@ -426,6 +427,34 @@ TEST(ConfigDifferences, NameEveryKeyThatDiffersWithBothValuesAndNothingForEqualC
     EXPECT_TRUE(config_differences(a, a).empty());
     const auto b = load_config(default_yaml, {parse_override("chain.period=1.5"), parse_override("seed=9")});
     EXPECT_EQ(config_differences(a, b), (std::vector<std::string>{"seed: 1, not 9", "chain.period: 2.0, not 1.5"}));
+}
+
+TEST(LoaderErrors, AnAutoDelayNeedsThePapersTriggerTheReadyStateAndOrderedBounds)
+{
+    EXPECT_STARTS_WITH(error_of("glbs:\n  imposed_delay: auto\n  trigger: local\n"),
+                       "x.yaml:2: glbs.imposed_delay: auto needs glbs.trigger paper (the other triggers have no Δt), "
+                       "got local");
+    EXPECT_STARTS_WITH(error_of("glbs:\n  ready_on: block\n  imposed_delay: auto\n"),
+                       "x.yaml:3: glbs.imposed_delay: auto needs glbs.ready_on state");
+    EXPECT_STARTS_WITH(error_of("glbs:\n  delay_bounds: [30, 5]\n"),
+                       "x.yaml:2: glbs.delay_bounds: the least Δt must not exceed the largest, got [30, 5]");
+    EXPECT_STARTS_WITH(error_of("glbs:\n  imposed_delay: soon\n"),
+                       "x.yaml:2: glbs.imposed_delay: must be auto or a number of seconds >= 0");
+    EXPECT_STARTS_WITH(error_of("glbs:\n  imposed_delay: \"auto\"\n"),
+                       "x.yaml:2: glbs.imposed_delay: must be auto or a number of seconds >= 0");
+}
+
+TEST(ToYaml, AnAutoDelayRoundTripsAsAutoAndANumberStaysANumber)
+{
+    const auto c = load_config_text("glbs:\n  imposed_delay: auto\n  delay_bounds: [3, 90]\n", "x.yaml");
+    EXPECT_TRUE(c.glbs.auto_delay);
+    EXPECT_EQ(c.glbs.delay_bounds, (std::array<double, 2>{3.0, 90.0}));
+    EXPECT_CONTAINS(to_yaml(c), "  imposed_delay: auto\n");
+    EXPECT_EQ(load_config_text(to_yaml(c), "snap"), c);
+    const auto fixed = load_config_text("glbs:\n  imposed_delay: 12.5\n", "x.yaml");
+    EXPECT_FALSE(fixed.glbs.auto_delay);
+    EXPECT_EQ(fixed.glbs.imposed_delay, 12.5);
+    EXPECT_FALSE(load_config(default_yaml).glbs.auto_delay);
 }
 
 TEST(ToYaml, AnAutomaticDomainIsTheDefaultAndRoundTripsAsAuto)

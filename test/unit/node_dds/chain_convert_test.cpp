@@ -54,6 +54,7 @@ TEST(ChainConvert, EveryPayloadRoundTrips)
         sync::NewTransaction{signed_tx(ConfirmArrival{3, {some_attestation(), some_attestation()}})},
         sync::NewTransaction{signed_tx(ConfirmArrival{3, {}, 0})},
         sync::NewTransaction{signed_tx(ConfirmArrival{3, {some_attestation()}, 71'250})},
+        sync::NewTransaction{signed_tx(ConfirmArrival{3, {}, 71'250, 17'500})},
         sync::AttestationRequest{3, Address{7}},
         sync::AttestationAnswer{some_attestation()},
         sync::Countdown{2,
@@ -105,6 +106,12 @@ TEST(ChainConvert, MalformedSamplesAreRefusedWithAReason)
     auto before_zero = to_msg(message(sync::NewTransaction{signed_tx(ConfirmArrival{1})}));
     before_zero.transactions()[0].at_ms(-2);
     EXPECT_EQ(from_msg(before_zero).error(), WireError::bad_time) << "-1 alone means none";
+    auto untimed_proposal = to_msg(message(sync::NewTransaction{signed_tx(ConfirmArrival{1})}));
+    untimed_proposal.transactions()[0].delay_ms(4000);
+    EXPECT_EQ(from_msg(untimed_proposal).error(), WireError::bad_time) << "a proposal rides on a timed arrival";
+    auto negative_proposal = to_msg(message(sync::NewTransaction{signed_tx(ConfirmArrival{1, {}, 5})}));
+    negative_proposal.transactions()[0].delay_ms(-2);
+    EXPECT_EQ(from_msg(negative_proposal).error(), WireError::bad_time) << "-1 alone means none";
 
     auto bad_call = to_msg(message(sync::NewTransaction{signed_tx(ConfirmFire{1})}));
     bad_call.transactions()[0].call(7);

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -71,6 +72,14 @@ inline JsonValue result_of(const RunDir& dir, const ScenarioConfig& config,
 /// The id an in-process swarm built by a test stamps its block stores with.
 inline const std::string test_run_id = "0123456789abcdef";
 
+/// A test's name as one path component: a parameterised test's suite holds a '/', which would
+/// make the scratch directory a child of a directory nobody removes.
+inline std::string safe_name(std::string name)
+{
+    std::replace(name.begin(), name.end(), '/', '-');
+    return name;
+}
+
 /// A fresh directory for the running test's runs (`tag` tells two of one test apart), removed
 /// when it goes.
 class ScratchDir {
@@ -78,8 +87,9 @@ public:
     explicit ScratchDir(const std::string& tag = "")
     {
         const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-        m_root = std::filesystem::temp_directory_path() / ("swarm-unit-run-" + std::to_string(getpid()) + "-" +
-                                                           test->test_suite_name() + "." + test->name() + tag);
+        m_root = std::filesystem::temp_directory_path() /
+                 ("swarm-unit-run-" + std::to_string(getpid()) + "-" +
+                  safe_name(std::string(test->test_suite_name()) + "." + test->name() + tag));
         std::filesystem::remove_all(m_root);
         std::filesystem::create_directories(m_root);
     }
