@@ -1,6 +1,14 @@
 cmake_minimum_required(VERSION 3.25)
 project(swarmswitch VERSION 0.1.0 LANGUAGES CXX)
 
+# ccache when it is installed (the build scripts install it). Keyed on paths relative to the
+# source tree (CCACHE_BASEDIR, and no working directory in the hash), so a fresh clone elsewhere,
+# as CI makes for every run, reuses the objects an earlier clone compiled.
+find_program(SWARM_CCACHE ccache)
+if(SWARM_CCACHE)
+    set(CMAKE_CXX_COMPILER_LAUNCHER env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${SWARM_CCACHE})
+endif()
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

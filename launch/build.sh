@@ -5,7 +5,7 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${SWARM_BUILD_DIR:-$here/build}
 
-packages=(build-essential cmake ninja-build pkg-config
+packages=(build-essential cmake ninja-build pkg-config ccache
           libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
           libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev
           iproute2 util-linux procps openssl

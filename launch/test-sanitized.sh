@@ -9,7 +9,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${SWARM_ASAN_BUILD_DIR:-$here/build-asan}
 
 # launch/build.sh's build dependencies, and GCC's sanitizer runtimes.
-packages=(build-essential cmake ninja-build pkg-config
+packages=(build-essential cmake ninja-build pkg-config ccache
           libfastrtps-dev libfastcdr-dev fastddsgen
           libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev
           clang-format

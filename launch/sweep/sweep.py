@@ -29,6 +29,7 @@ import auto_delay  # noqa: E402
 import collect  # noqa: E402
 import delta_t  # noqa: E402
 import delta_t_figure  # noqa: E402
+import delta_t_model  # noqa: E402
 import experiment  # noqa: E402
 import figures  # noqa: E402
 import report  # noqa: E402
@@ -339,9 +340,11 @@ def main(argv) -> int:
         failed = failed or rc
     j, points = delta_t.load(out)
     drawn = delta_t_figure.draw(out, *delta_t.write(out, j, points))
+    delta_t_model.write(out, j, points)
     compared = auto_delay.write(out, j, points)
-    sys.stderr.write(f"sweep: wrote {out}/delta-t.csv, delta-t.md{', delta-t.png/.svg' if drawn else ''}"
-                     f"{', auto-delay.csv, auto-delay.md' if compared else ''} ({len(spec.networks)} networks)\n")
+    sys.stderr.write(f"sweep: wrote {out}/delta-t.csv, delta-t.md{', delta-t.png/.svg' if drawn else ''}, "
+                     f"delta-t-model.csv, delta-t-model.md{', auto-delay.csv, auto-delay.md' if compared else ''} "
+                     f"({len(spec.networks)} networks)\n")
     return failed
 
 

@@ -21,7 +21,7 @@ for t in "${targets[@]}"; do
 done
 
 # launch/build.sh's build dependencies, clang 14 and its libFuzzer runtime.
-packages=(cmake ninja-build pkg-config g++
+packages=(cmake ninja-build pkg-config g++ ccache
           libfastrtps-dev libfastcdr-dev fastddsgen
           libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev
           clang-14 libclang-rt-14-dev)
