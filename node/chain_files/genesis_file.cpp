@@ -28,9 +28,9 @@ constexpr std::string_view top_keys[] = {"chain_id", "period_ms", "sealers", "co
 constexpr std::string_view sealer_keys[] = {"address", "public_key"};
 constexpr std::string_view contract_keys[] = {
     "r_est",     "delta_r_sync", "delta_r_async",  "imposed_delay_ms", "same_fire_radius_mm",
-    "witnesses", "trigger",      "trigger_blocks", "ready_on"};
+    "witnesses", "trigger",      "trigger_blocks", "ready_on",         "delay_bounds_ms"};
 /// Keys a genesis may leave out: a parameter at the paper's value is not written.
-constexpr std::string_view optional_keys[] = {"witnesses", "trigger", "trigger_blocks", "ready_on"};
+constexpr std::string_view optional_keys[] = {"witnesses", "trigger", "trigger_blocks", "ready_on", "delay_bounds_ms"};
 constexpr std::pair<std::string_view, chain::Trigger> trigger_names[] = {
     {"paper", chain::Trigger::paper}, {"chain_paced", chain::Trigger::chain_paced}, {"local", chain::Trigger::local}};
 
@@ -197,6 +197,8 @@ std::string genesis_to_yaml(const chain::Genesis& g)
         out << "  trigger_blocks: " << c.trigger_blocks << "\n";
     if (c.ready_on == chain::ReadyOn::state)
         out << "  ready_on: state\n";
+    if (c.auto_delay) // imposed_delay: auto: R_sync proposes Δt, within these bounds
+        out << "  delay_bounds_ms: [" << c.auto_delay->min_ms << ", " << c.auto_delay->max_ms << "]\n";
     return out.str();
 }
 
@@ -280,6 +282,19 @@ chain::Genesis genesis_from_yaml(const std::string& text, const std::string& nam
         if (given != "block" && given != "state")
             r.fail(o, "contract.ready_on", "expected block or state");
         c.ready_on = given == "state" ? chain::ReadyOn::state : chain::ReadyOn::block;
+    }
+    if (const YAML::Node b = contract["delay_bounds_ms"]) {
+        if (!b.IsSequence() || b.size() != 2)
+            r.fail(b, "contract.delay_bounds_ms", "expected [least, largest] in ms");
+        constexpr auto most = std::numeric_limits<std::uint64_t>::max();
+        const chain::DelayBounds bounds{r.unsigned_value(b[0], "contract.delay_bounds_ms[0]", most),
+                                        r.unsigned_value(b[1], "contract.delay_bounds_ms[1]", most)};
+        if (bounds.min_ms > bounds.max_ms)
+            r.fail(b, "contract.delay_bounds_ms", "the least Δt must not exceed the largest");
+        if (c.trigger != chain::Trigger::paper || c.ready_on != chain::ReadyOn::state)
+            r.fail(b, "contract.delay_bounds_ms",
+                   "a Δt that R_sync proposes needs the paper's trigger and ready_on: state");
+        c.auto_delay = bounds;
     }
 
     // Every rule of chain::check() has been reported above with its key and line; this is the

@@ -62,6 +62,8 @@ std::optional<sync::RestoreFailure> RobotNode::restore(const std::vector<chain::
         return failure;
     m_view = glbs_view(m_chain.tree().head_state(), m_chain.address());
     m_blocks = head_glbs_blocks(m_chain.tree());
+    if (m_lag)
+        m_lag->restore(m_chain.tree());
     return std::nullopt;
 }
 

@@ -6,7 +6,7 @@ namespace swarm::trigger {
 
 ChainLag::ChainLag(Params params) : m_params(params) {}
 
-void ChainLag::step(const chain::BlockTree& tree, chain::TimestampMs now_ms)
+template <class Lag> void ChainLag::take(const chain::BlockTree& tree, Lag lag)
 {
     const chain::BlockNumber head = tree.height();
     const chain::BlockNumber lowest = head >= m_params.window ? head - m_params.window + 1 : 1; // block 0 is given
@@ -23,9 +23,18 @@ void ChainLag::step(const chain::BlockTree& tree, chain::TimestampMs now_ms)
         if (it != m_heights.end() && it->second.hash == *hash)
             break;
         const chain::Block* block = tree.find(*hash);
-        const chain::TimestampMs stamp = block ? block->header.timestamp : now_ms;
-        m_heights[n] = Held{*hash, now_ms > stamp ? now_ms - stamp : 0};
+        m_heights[n] = Held{*hash, block ? lag(block->header.timestamp) : 0};
     }
+}
+
+void ChainLag::step(const chain::BlockTree& tree, chain::TimestampMs now_ms)
+{
+    take(tree, [&](chain::TimestampMs stamp) { return now_ms > stamp ? now_ms - stamp : 0; });
+}
+
+void ChainLag::restore(const chain::BlockTree& tree)
+{
+    take(tree, [](chain::TimestampMs) { return chain::TimestampMs{0}; });
 }
 
 chain::TimestampMs ChainLag::lag_ms() const

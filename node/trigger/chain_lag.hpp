@@ -34,6 +34,9 @@ public:
 
     /// One control step: what its head holds now, at `now_ms` on the robot's own clock.
     void step(const chain::BlockTree& tree, chain::TimestampMs now_ms);
+    /// A restarted robot's chain, reloaded from its store: when it got those blocks is lost with
+    /// the process, so they count as on time and only what comes after is measured.
+    void restore(const chain::BlockTree& tree);
 
     /// The largest settle lag over the window, 0 before the first block.
     chain::TimestampMs lag_ms() const;
@@ -45,6 +48,8 @@ private:
         chain::Hash hash{};
         chain::TimestampMs lag_ms = 0;
     };
+    /// Takes the head's chain down to where it joins the last step's; `lag(stamp)` for each new block.
+    template <class Lag> void take(const chain::BlockTree& tree, Lag lag);
     Params m_params;
     std::map<chain::BlockNumber, Held> m_heights; ///< the window's heights of the head's chain
 };

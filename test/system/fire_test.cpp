@@ -90,5 +90,28 @@ TEST(Fire, OverDdsTheLocalTriggerPutsTheFireOutWithDriftedClocksAsSwarmSimDoes)
         EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << file << " differs";
 }
 
+TEST(Fire, OverDdsASwarmThatChoosesItsOwnDelayShootsAtItAsSwarmSimDoes)
+{
+    // glbs.imposed_delay: auto: the arrivals' proposals cross the wire (TransactionMsg::delay_ms),
+    // and every extinguisher shoots at the Δt its R_sync chose, as in one process.
+    const auto runs = runs_root("fire_dds_auto");
+    std::vector<std::string> sets{"seed=" + std::to_string(seed), "clock.duration=120", "glbs.imposed_delay=auto",
+                                  "dds.domain=" + std::to_string(random_domain())};
+    const auto run = run_swarm(runs, "dds", sets);
+    ASSERT_EQ(run.status, 0) << read_file(run.dir + "/logs/world.log");
+    const auto result = result_of(run.dir);
+    EXPECT_TRUE(result.find("auto_delay")->boolean);
+    EXPECT_GT(result.find("imposed_delay")->number, 2.0) << "the swarm measured some lag";
+    EXPECT_TRUE(flag(result, "success", "ground_truth"));
+    sets.pop_back();
+    ASSERT_EQ(run_sim(runs, "sim", sets), 0);
+    for (int r = 0; r < 21; ++r) {
+        const auto file = "/events/node-" + std::to_string(r) + ".jsonl";
+        EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << "robot " << r << "'s log differs";
+    }
+    for (const char* file : {"/trace.tsv", "/fire.jsonl", "/heads.txt"})
+        EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << file << " differs";
+}
+
 } // namespace
 } // namespace swarm::systest

@@ -125,6 +125,32 @@ TEST_F(ChainFilesTest, GenesisYamlRoundTrips)
     EXPECT_NE(yaml_error(bad).find("contract.ready_on: expected block or state"), std::string::npos);
 }
 
+TEST_F(ChainFilesTest, AnAutoDelaysBoundsRoundTripAndAreCheckedWithTheirKey)
+{
+    // Without the key the DDS nodes waited the genesis's fixed Δt while swarm-sim's robots
+    // proposed one (system.Fire.OverDdsASwarmThatChoosesItsOwnDelay... caught it).
+    Genesis g = three_robots();
+    g.contract.ready_on = chain::ReadyOn::state;
+    EXPECT_EQ(genesis_to_yaml(g).find("delay_bounds_ms"), std::string::npos) << "a fixed Δt: no new key";
+    g.contract.auto_delay = chain::DelayBounds{3000, 90'000};
+    EXPECT_NE(genesis_to_yaml(g).find("  delay_bounds_ms: [3000, 90000]\n"), std::string::npos);
+    EXPECT_EQ(genesis_from_yaml(genesis_to_yaml(g), "g.yaml"), g);
+    const std::string text = genesis_to_yaml(g);
+    const auto with = [&](const std::string& bounds) {
+        std::string t = text;
+        t.replace(t.find("[3000, 90000]"), 13, bounds);
+        return yaml_error(t);
+    };
+    EXPECT_NE(with("[5000, 4000]").find("contract.delay_bounds_ms: the least Δt must not exceed the largest"),
+              std::string::npos);
+    EXPECT_NE(with("[5000]").find("contract.delay_bounds_ms: expected [least, largest] in ms"), std::string::npos);
+    EXPECT_NE(with("[-1, 4000]").find("contract.delay_bounds_ms[0]"), std::string::npos);
+    std::string on_block = text;
+    on_block.replace(on_block.find("  ready_on: state\n"), 18, "");
+    EXPECT_NE(yaml_error(on_block).find("contract.delay_bounds_ms: a Δt that R_sync proposes needs"),
+              std::string::npos);
+}
+
 TEST_F(ChainFilesTest, AGenesisTriggerIsOneOfTheThreeAndOnlyChainPacedCountsBlocks)
 {
     Genesis g = three_robots();

@@ -97,6 +97,20 @@ TEST_F(Lag, TheWindowForgetsOldHeights)
     EXPECT_EQ(lag.lag_ms(), 0u);
 }
 
+TEST_F(Lag, ARestoredChainCountsAsOnTimeAndWhatComesAfterIsMeasured)
+{
+    BlockTree t{fixture.genesis};
+    for (int i = 0; i < 3; ++i)
+        next(t);
+    ChainLag lag({.window = 32, .period_ms = period_ms});
+    lag.restore(t); // reloaded at 60 s: when it got blocks 1-3 is lost with the process
+    lag.step(t, 60'000);
+    EXPECT_EQ(lag.lag_ms(), 0u);
+    next(t, 700);
+    lag.step(t, 8000 + 700);
+    EXPECT_EQ(lag.lag_ms(), 700u);
+}
+
 // Seven sealers (|R_async| 7, |R_sync| 6, R_est 4) under imposed_delay: auto. The arrivals of
 // robots 0-5 say 3 s + r × 0.1 s and propose 4-9 s: R_sync chooses 7 s, the upper median.
 class Chosen : public Lag {
