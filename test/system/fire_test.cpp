@@ -18,6 +18,19 @@ constexpr std::uint64_t seed = 2; // R_sync needs 1.2 s to hold the ready block 
 
 JsonValue result_of(const std::string& run_dir) { return swarm::parse_json(read_file(run_dir + "/result.json")); }
 
+/// swarm-sim, run with `sets` (the DDS run's, without its domain) into RUNS/sim, writes every
+/// robot's event log, the trace, the fire's log and the heads as the DDS run in `dds_dir` did.
+void expect_swarm_sims_bytes(const std::string& runs, const std::string& dds_dir, const std::vector<std::string>& sets)
+{
+    ASSERT_EQ(run_sim(runs, "sim", sets), 0);
+    for (int r = 0; r < 21; ++r) {
+        const auto file = "/events/node-" + std::to_string(r) + ".jsonl";
+        EXPECT_TRUE(read_file(dds_dir + file) == read_file(runs + "/sim" + file)) << "robot " << r << "'s log differs";
+    }
+    for (const char* file : {"/trace.tsv", "/fire.jsonl", "/heads.txt"})
+        EXPECT_TRUE(read_file(dds_dir + file) == read_file(runs + "/sim" + file)) << file << " differs";
+}
+
 bool flag(const JsonValue& result, const char* section, const char* key)
 {
     return result.find(section)->find(key)->boolean;
@@ -81,13 +94,7 @@ TEST(Fire, OverDdsTheLocalTriggerPutsTheFireOutWithDriftedClocksAsSwarmSimDoes)
     EXPECT_TRUE(flag(result, "success", "criterion"));
     EXPECT_EQ(result.find("success")->find("shot_spread")->number, 0.0) << "every extinguisher in one tick";
     sets.pop_back();
-    ASSERT_EQ(run_sim(runs, "sim", sets), 0);
-    for (int r = 0; r < 21; ++r) {
-        const auto file = "/events/node-" + std::to_string(r) + ".jsonl";
-        EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << "robot " << r << "'s log differs";
-    }
-    for (const char* file : {"/trace.tsv", "/fire.jsonl", "/heads.txt"})
-        EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << file << " differs";
+    expect_swarm_sims_bytes(runs, run.dir, sets);
 }
 
 TEST(Fire, OverDdsASwarmThatChoosesItsOwnDelayShootsAtItAsSwarmSimDoes)
@@ -104,13 +111,7 @@ TEST(Fire, OverDdsASwarmThatChoosesItsOwnDelayShootsAtItAsSwarmSimDoes)
     EXPECT_GT(result.find("imposed_delay")->number, 2.0) << "the swarm measured some lag";
     EXPECT_TRUE(flag(result, "success", "ground_truth"));
     sets.pop_back();
-    ASSERT_EQ(run_sim(runs, "sim", sets), 0);
-    for (int r = 0; r < 21; ++r) {
-        const auto file = "/events/node-" + std::to_string(r) + ".jsonl";
-        EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << "robot " << r << "'s log differs";
-    }
-    for (const char* file : {"/trace.tsv", "/fire.jsonl", "/heads.txt"})
-        EXPECT_TRUE(read_file(run.dir + file) == read_file(runs + "/sim" + file)) << file << " differs";
+    expect_swarm_sims_bytes(runs, run.dir, sets);
 }
 
 } // namespace
