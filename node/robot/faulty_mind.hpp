@@ -1,5 +1,5 @@
 #pragma once
-// Where a faulty mind acts on an honest robot's tick. RobotNode calls these at four points of its
+// Where a faulty mind acts on an honest robot's tick. RobotNode calls these at five points of its
 // step; an honest robot has no faulty mind, and a Byzantine one gets its minds from the edge that
 // builds it (node/byzantine, composed in run/): the honest robot knows no liar.
 #include "common/robot_io.hpp"
