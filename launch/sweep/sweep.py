@@ -113,7 +113,7 @@ class Runner:
     def __init__(self, spec, out: str, build: str, keep_trace: bool):
         self.spec, self.out, self.build, self.keep_trace = spec, out, build, keep_trace
         self.sim = os.path.join(build, "run", "swarm-sim")
-        self.auto_delay = experiment.auto_delay_max(spec)
+        self.auto_delay_max = experiment.auto_delay_max(spec)  # None: a Δt set by hand
         self.metrics = os.path.join(build, "run", "swarm-metrics")
         self.delays_arg = "{:g}:{:g}:{:g}".format(*spec.delays)
         self.procs: set[subprocess.Popen] = set()
@@ -132,11 +132,11 @@ class Runner:
         # it is replayed at, last, so that no override undercuts it.
         # A swarm that chooses its own Δt (glbs.imposed_delay: auto) has nothing to replay: it runs
         # as it is, stopped no sooner than its largest Δt allows.
-        if self.auto_delay is None:
+        if self.auto_delay_max is None:
             cmd += ["--set", f"glbs.imposed_delay={self.spec.delays[1]:g}"]
         stop = self.spec.stop_after_ready
-        if stop is not None and self.auto_delay is not None:
-            stop = self.auto_delay + (self.spec.stop_margin or 0.0)
+        if stop is not None and self.auto_delay_max is not None:
+            stop = self.auto_delay_max + (self.spec.stop_margin or 0.0)
         if stop is not None:
             cmd += ["--stop-after-ready", f"{stop:g}"]
         return cmd
