@@ -22,7 +22,8 @@ repetitions: 100
 
 # Beyond the paper's 30 s: a slow network needs more. Every run runs at the largest Δt.
 delays: {from: 0.5, to: 60.0, step: 0.5}
-# The paper's caps (paper.yaml) plus the longer largest Δt.
+# The paper's caps (paper.yaml) plus the longer largest Δt; an auto point's runs get the rest of
+# its largest bound on top (config/experiments/README.md).
 duration: {7: 400, 14: 700}
 stop_after_ready: {margin: 10}
 

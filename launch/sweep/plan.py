@@ -47,12 +47,16 @@ def robots_of(area: float, density: float) -> int:
 
 
 def plan(spec) -> list[Run]:
+    # The duration table is sized for the largest Δt replayed. A swarm that picks its own Δt may
+    # pick up to its largest bound: a run cut off before that shot would count as the swarm's
+    # failure, not the cap's, so it gets the difference on top.
+    extra = max(0.0, (experiment.auto_delay_max(spec) or 0.0) - spec.delays[1])
     runs = []
     for a in spec.arenas:
         for d in spec.densities:
             for r in range(spec.repetitions):
                 runs.append(Run(a, d, r, experiment.seed_of(spec.seed, a, d, r), robots_of(a, d),
-                                spec.duration.get(label(a))))
+                                None if label(a) not in spec.duration else spec.duration[label(a)] + extra))
     return runs
 
 

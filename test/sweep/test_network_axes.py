@@ -65,6 +65,25 @@ class Designs(unittest.TestCase):
             self.assertNotIn("networks", spec.identity())  # the points may grow like the grid
             self.assertEqual(spec.to_json()["networks"], [{"label": "latency_0.7", "overrides": [["comm.latency", "0.7"]]}])
 
+    def test_an_auto_point_runs_long_enough_for_its_largest_bound(self):
+        import plan
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "e.yaml")
+            with open(path, "w") as f:
+                f.write(textwrap.dedent(f"""\
+                    base: {os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'default.yaml')}
+                    arenas: [7, 14]
+                    densities: [2]
+                    repetitions: 1
+                    delays: {{from: 2, to: 30, step: 1}}
+                    duration: {{7: 300, 14: 600}}
+                    networks: [{{}}, {{glbs.imposed_delay: auto}}, {{glbs.imposed_delay: auto, glbs.delay_bounds: "[2.0, 20.0]"}}]
+                    """))
+            spec = experiment.load(path)
+            durations = [[r.duration for r in plan.plan(spec.at(n))] for n in spec.networks]
+            # The default bounds reach 120 s, 90 s past the largest Δt replayed; bounds inside it add nothing.
+            self.assertEqual(durations, [[300.0, 600.0], [390.0, 690.0], [300.0, 600.0]])
+
 
 class Threshold(unittest.TestCase):
     def test_the_smallest_delay_from_which_every_larger_one_reaches_the_share(self):
