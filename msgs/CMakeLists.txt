@@ -17,7 +17,16 @@ add_custom_command(
     COMMENT "fastddsgen Swarm.idl"
     VERBATIM)
 
-add_library(swarm_msgs STATIC ${SWARM_MSGS_SOURCES})
+add_custom_command(
+    OUTPUT ${SWARM_MSGS_GEN}/swarm_idl_text.hpp
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SWARM_MSGS_GEN}
+    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/Swarm.idl -DOUT=${SWARM_MSGS_GEN}/swarm_idl_text.hpp
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/idl_text.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Swarm.idl ${CMAKE_CURRENT_SOURCE_DIR}/idl_text.cmake
+    COMMENT "Swarm.idl as text"
+    VERBATIM)
+
+add_library(swarm_msgs STATIC ${SWARM_MSGS_SOURCES} ${SWARM_MSGS_GEN}/swarm_idl_text.hpp)
 add_library(swarm::msgs ALIAS swarm_msgs)
 target_include_directories(swarm_msgs SYSTEM PUBLIC ${SWARM_MSGS_GEN})
 target_link_libraries(swarm_msgs PUBLIC fastrtps fastcdr)

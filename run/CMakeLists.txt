@@ -24,9 +24,15 @@ target_link_libraries(swarm-keygen PRIVATE swarm::robot swarm::chain_files swarm
 
 # swarm-monitor: a passive participant that lists, echoes, measures, tabulates, records and
 # replays what a running swarm sends.
-add_library(swarm_monitor STATIC monitor/topic_codec.cpp monitor/chain_table.cpp monitor/recording.cpp)
+# MCAP's C++ library, header-only and vendored (third_party/mcap/README.md says why), without
+# compression: no lz4 or zstd to link, and no CPU spent on it while a swarm is recorded.
+add_library(swarm_mcap INTERFACE)
+target_include_directories(swarm_mcap SYSTEM INTERFACE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)
+target_compile_definitions(swarm_mcap INTERFACE MCAP_COMPRESSION_NO_LZ4 MCAP_COMPRESSION_NO_ZSTD)
+add_library(swarm_monitor STATIC monitor/topic_codec.cpp monitor/chain_table.cpp monitor/recording.cpp
+                                 monitor/mcap_recording.cpp monitor/bag_info.cpp)
 add_library(swarm::monitor ALIAS swarm_monitor)
-target_link_libraries(swarm_monitor PUBLIC swarm::dds swarm::node_dds PRIVATE swarm_warnings)
+target_link_libraries(swarm_monitor PUBLIC swarm::dds swarm::node_dds PRIVATE swarm_mcap swarm_warnings)
 add_executable(swarm-monitor monitor_main.cpp)
 target_link_libraries(swarm-monitor PRIVATE swarm::monitor swarm::identity swarm::config swarm_warnings)
 

@@ -9,6 +9,7 @@
 #include "config/loader.hpp"
 #include "msgs/process.hpp"
 #include "run/identity.hpp"
+#include "run/monitor/bag_info.hpp"
 #include "run/monitor/chain_table.hpp"
 #include "run/monitor/recording.hpp"
 #include "run/monitor/topic_codec.hpp"
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <deque>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -46,7 +48,9 @@ constexpr const char* usage =
     "    hz                    rate and bandwidth per topic, every wall second\n"
     "    chain                 a live table: robot, behaviour, head height and hash, forks, neighbours\n"
     "    record FILE [--count C]\n"
-    "                          every sample of every topic into FILE (JSON lines; never overwritten)\n"
+    "                          every sample of every topic into FILE, never overwritten: MCAP when\n"
+    "                          FILE ends in .mcap (Foxglove opens it), else JSON lines\n"
+    "    bag-info FILE         what a recording holds: topics, types, counts, duration, run (no run needed)\n"
     "    replay FILE [--rate R] [--wait W]\n"
     "                          publishes FILE's samples again into the run pointed at, at R times\n"
     "                          the recorded pace (0: at once, else at least 0.001; default 1), after waiting up to W "
@@ -59,7 +63,8 @@ constexpr const char* usage =
     "  [0, 1000000], C in [1, 1e12], K in [0, 999], N in [1, 1000]. Exit: 0 done, 1 error, 2 usage\n"
     "  error.\n";
 
-const std::set<std::string, std::less<>> verbs = {"summary", "list", "echo", "hz", "chain", "record", "replay"};
+const std::set<std::string, std::less<>> verbs = {"summary", "list",   "echo",   "hz",
+                                                  "chain",   "record", "replay", "bag-info"};
 
 /// Which run the monitor joins, and how it sizes its discovery.
 struct Target {
@@ -483,24 +488,41 @@ int record(const Target& t, const CommandLine& args, double seconds)
         throw UsageError("record needs one FILE");
     const auto count = static_cast<std::uint64_t>(args.integer("--count", 1, 1'000'000'000'000LL, 1'000'000'000'000LL));
     MatchedGate gate(t, args);
-    monitor::RecordingWriter file(args.positionals[1], t.scope.id, t.scope.domain);
+    const auto file = monitor::create_recording(args.positionals[1], t.scope.id, t.scope.domain);
     swarm::dds::Participant participant(monitor_options(t));
     SampleQueue queue;
     const auto subs = subscribe_all(participant, t.robots, queue);
+    double chunked = 0;
     // A recording ends where replay's bound on `t` is, so that every one replays.
     loop(seconds > 0 ? seconds : monitor::max_recording_s, [&](double now) {
         gate.open_if([&] { return every_writer_matched(subs, t); }, all_topics());
         if (!gate.gating())
             renew_silent(subs);
         for (const auto& s : queue.take()) {
-            if (file.samples() == count)
+            if (file->samples() == count)
                 break;
-            file.add(now, s);
+            file->add(now, s);
         }
-        return file.samples() == count;
+        if (now - chunked >= 1.0) {
+            file->chunk();
+            chunked = now;
+        }
+        return file->samples() == count;
     });
     std::fprintf(stderr, "swarm-monitor: recorded %llu samples into %s\n",
-                 static_cast<unsigned long long>(file.samples()), args.positionals[1].c_str());
+                 static_cast<unsigned long long>(file->samples()), args.positionals[1].c_str());
+    return 0;
+}
+
+int bag_info(const CommandLine& args)
+{
+    if (args.positionals.size() != 2)
+        throw UsageError("bag-info needs one FILE");
+    const std::string& path = args.positionals[1];
+    const auto recording = monitor::read_recording(path);
+    std::error_code error;
+    const auto bytes = std::filesystem::file_size(path, error);
+    std::fputs(monitor::bag_info(path, error ? 0 : bytes, recording).c_str(), stdout);
     return 0;
 }
 
@@ -573,7 +595,9 @@ int main(int argc, char** argv)
                                                .scenario = false});
         const std::string verb = args.positionals.empty() ? "summary" : args.positionals[0];
         if (!verbs.contains(verb))
-            throw UsageError("no verb '" + verb + "': summary, list, echo, hz, chain, record or replay");
+            throw UsageError("no verb '" + verb + "': summary, list, echo, hz, chain, record, replay or bag-info");
+        if (verb == "bag-info")
+            return bag_info(args); // a file, not a run
         if (verb != "echo" && verb != "record" && verb != "replay" && args.positionals.size() > 1)
             throw UsageError(verb + " takes no argument ('" + args.positionals[1] + "')");
         if (verb != "summary" && verb != "record" && args.options.contains("--matched-file"))

@@ -1,5 +1,7 @@
 #include "run/monitor/recording.hpp"
 
+#include "run/monitor/mcap_recording.hpp"
+
 #include "common/file_error.hpp"
 #include "common/hex.hpp"
 #include "common/json.hpp"
@@ -43,6 +45,13 @@ std::string text_of(double seconds)
 
 } // namespace
 
+std::unique_ptr<RecordingSink> create_recording(const std::string& path, const std::string& run, int domain)
+{
+    if (path.size() > 5 && path.ends_with(".mcap"))
+        return std::make_unique<McapRecordingWriter>(path, run, domain);
+    return std::make_unique<RecordingWriter>(path, run, domain);
+}
+
 RecordingWriter::RecordingWriter(const std::string& path, const std::string& run, int domain) : m_path(path)
 {
     m_file = std::fopen(path.c_str(), "wx");
@@ -78,10 +87,13 @@ void RecordingWriter::add(double t, const Sample& sample)
 
 Recording read_recording(const std::string& path)
 {
+    if (is_mcap(path))
+        return read_mcap(path);
     std::ifstream in(path);
     if (!in)
         throw FileError("cannot read " + path);
     Recording recording;
+    recording.format = "jsonl";
     std::string text;
     int number = 0;
     const auto fail = [&](const std::string& reason) {

@@ -59,6 +59,19 @@ foreach(mode_name IN ITEMS "verbs;ListEchoHzChainAndRecordThenReplayWorkOnALiveS
     set_tests_properties(system.Monitor.${name} PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 240)
 endforeach()
 
+# Clients nobody here wrote, from npm (pinned, test/clients/package-lock.json), installed outside
+# the tests' network namespace into the build tree; a test that needs them skips when npm could
+# not be reached.
+set(SWARM_TEST_CLIENTS ${PROJECT_BINARY_DIR}/test/clients)
+add_test(NAME system.Clients.Install COMMAND bash ${PROJECT_SOURCE_DIR}/test/clients/install.sh ${SWARM_TEST_CLIENTS})
+set_tests_properties(system.Clients.Install PROPERTIES LABELS system FIXTURES_SETUP npm_clients TIMEOUT 360)
+add_test(NAME system.Monitor.AnMcapRecordingOfALiveSwarmDecodesInFoxglovesOwnReadersAndReplaysByteForByte
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/monitor_test.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} mcap ${SWARM_TEST_CLIENTS})
+set_tests_properties(system.Monitor.AnMcapRecordingOfALiveSwarmDecodesInFoxglovesOwnReadersAndReplaysByteForByte
+                     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 240 FIXTURES_REQUIRED npm_clients
+                                SKIP_RETURN_CODE 77)
+
 # A subscriber of another DDS implementation (Cyclone DDS) reads a live swarm (test/interop/).
 add_test(NAME system.Interop.ACycloneDdsSubscriberBuiltFromTheIdlReadsEveryTopicOfALiveSwarm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/interop_test.sh

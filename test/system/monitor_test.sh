@@ -6,6 +6,11 @@
 #     hz reports a rate for each; chain tabulates every robot; record then replay round-trips.
 #   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR passive
 #     a lockstep run's files are byte-identical with and without a monitor recording it.
+#   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR mcap CLIENTS
+#     a lockstep run recorded from its first tick into MCAP: the MCAP project's own reader and
+#     Foxglove's IDL decoder (npm, installed into CLIENTS by test/clients/install.sh) decode every
+#     message against the schema in the file, and count what bag-info and record count; replayed
+#     from the MCAP file, the samples come back byte for byte. Skips (77) without the clients.
 #   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR capture
 #     under dds.profile udp, a capture on lo holds user DATA of every topic (tshark decodes it);
 #     with dds.statistics, every participant writes Fast DDS's statistics topics.
@@ -150,6 +155,48 @@ EOF
     robots=$(grep -o '<circle class="robot" data-robot="[0-9]*"' "$tmp/watched/picture.html" | sort -u | wc -l)
     [ "$robots" -eq 3 ] || fail "launch/swarm.sh's picture.html has $robots robot elements, not 3"
     grep -q "swarm.sh: t .* / 200.0 s " "$tmp/watched.out" || fail "launch/swarm.sh showed no progress line"
+    ;;
+mcap)
+    clients=$4
+    [ ! -e "$clients/SKIP" ] || { echo "SKIP: $(cat "$clients/SKIP")"; exit 77; }
+    start_swarm recorded --set clock.duration=60 --set seed=5 --record "$tmp/run.mcap"
+    wait "$swarm_pid" || fail "the recorded run failed: $(cat "$tmp/recorded.out")"
+    recorded=$(sed -nE 's/^swarm-monitor: recorded ([0-9]+) samples.*/\1/p' "$run/logs/monitor.log")
+    [ -n "$recorded" ] || fail "the recorder said nothing: $(cat "$run/logs/monitor.log")"
+    "$monitor" bag-info "$tmp/run.mcap" >"$tmp/info.txt" || fail "bag-info: $(cat "$tmp/info.txt")"
+    cat "$tmp/info.txt"
+    node "$clients/read_mcap.mjs" "$tmp/run.mcap" --cdr >"$tmp/read.json" || fail "@mcap/core could not read it"
+    replay_id=00000000000000ff replay_domain=77
+    "$monitor" record "$tmp/replayed.rec" --domain $replay_domain --run-id $replay_id --seconds 20 &
+    recorder=$!
+    pids+=("$recorder")
+    # At the recorded pace, which the recorder kept up with live (at once, a burst of a thousand
+    # samples overruns the readers' history).
+    "$monitor" replay "$tmp/run.mcap" --domain $replay_domain --run-id $replay_id --rate 1
+    wait "$recorder"
+    python3 - "$tmp/read.json" "$tmp/info.txt" "$recorded" "$(cat "$run/run-id")" "$tmp/replayed.rec" <<'EOF' ||
+import json, re, sys
+read = json.load(open(sys.argv[1]))
+info = open(sys.argv[2]).read()
+recorded, run_id = int(sys.argv[3]), sys.argv[4]
+counts = read["counts"]
+assert len(counts) == 6, f"the recording has only {sorted(counts)}"
+assert sum(counts.values()) == recorded, f"@mcap/core decoded {sum(counts.values())}, record wrote {recorded}"
+listed = {m[0]: int(m[1]) for m in re.findall(r"Topic: (\S+) \| Type: \S+ \| Count: (\d+)", info)}
+assert listed == counts, f"bag-info counts {listed}, @mcap/core {counts}"
+assert f"Messages:          {recorded}\n" in info and f"Run:               {run_id} " in info, info
+assert read["run"]["run"] == run_id, read["run"]
+assert read["types"]["/swarm/tick"] == "swarm_msgs::ClockTick", read["types"]
+assert read["first"]["/swarm/tick"]["tick"] == 0, "recorded from the first tick"
+assert len(read["first"]["/swarm/world"]["robots"]) == 3, read["first"]["/swarm/world"]
+lines = [json.loads(l) for l in open(sys.argv[5])][1:]
+replayed = sorted((s["topic"], s["cdr"]) for s in lines)
+live = sorted((t[1:], c) for t, c in read["cdr"])
+assert live == replayed, f"{len(live)} samples in the MCAP file, {len(replayed)} replayed back"
+print(f"mcap: {recorded} samples of 6 topics decoded by @mcap/core and @foxglove/omgidl-serialization, "
+      "counted alike by bag-info, replayed back byte for byte")
+EOF
+        fail "the MCAP recording does not hold what was recorded"
     ;;
 capture)
     tshark -i lo -w "$tmp/lo.pcapng" -q 2>"$tmp/tshark.err" &

@@ -111,10 +111,11 @@ swarm_unit_test(unit_run
     LIBS swarm::sim_run swarm::metrics_io swarm::identity swarm::config)
 target_compile_definitions(unit_run PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# swarm-monitor's pure parts: the recording format and the chain table.
+# swarm-monitor's pure parts: the recording formats (MCAP files made with the MCAP library itself
+# too), bag-info and the chain table.
 swarm_unit_test(unit_monitor
-    SOURCES run/monitor_test.cpp
-    LIBS swarm::monitor)
+    SOURCES run/monitor_test.cpp run/mcap_recording_test.cpp
+    LIBS swarm::monitor swarm_mcap)
 
 swarm_unit_test(unit_progress
     SOURCES run/progress_test.cpp
