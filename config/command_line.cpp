@@ -148,8 +148,9 @@ int run_tool(std::string_view tool, std::string_view usage, const std::function<
         std::fwrite(usage.data(), 1, usage.size(), stdout);
         return 0;
     } catch (const UsageError& e) {
-        std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());
-        std::fwrite(usage.data(), 1, usage.size(), stderr);
+        // The message and where the usage is, as GNU and ROS 2 tools do: the whole usage would
+        // bury the one line that says what was wrong.
+        std::fprintf(stderr, "%s: %s\nRun '%s --help' for the usage.\n", name.c_str(), e.what(), name.c_str());
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());

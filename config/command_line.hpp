@@ -20,7 +20,7 @@
 
 namespace swarm {
 
-/// An unknown option, a missing value or a bad number; main prints the usage and exits 2.
+/// An unknown option, a missing value or a bad number; main says so, points to --help and exits 2.
 class UsageError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
@@ -81,7 +81,7 @@ long long parse_integer(std::string_view name, std::string_view text, long long 
 double parse_number(std::string_view name, std::string_view text, double lo, double hi);
 
 /// A tool's main around `body`: HelpRequested prints `usage` on stdout and gives 0; UsageError
-/// prints "TOOL: reason" and the usage on stderr and gives 2; any other exception prints
+/// prints "TOOL: reason" and a pointer to --help on stderr and gives 2; any other exception prints
 /// "TOOL: reason" and gives 1. Otherwise what `body` returns.
 int run_tool(std::string_view tool, std::string_view usage, const std::function<int()>& body);
 

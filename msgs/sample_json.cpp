@@ -2,12 +2,23 @@
 
 #include "common/hex.hpp"
 #include "common/json.hpp"
+#include "common/robot_io.hpp"
 
 #include <cstdint>
 
 namespace swarm::dds {
 
 namespace {
+
+/// A behaviour by the name `chain` and the logs use; a value no behaviour has stays its number.
+void write_behaviour(JsonWriter& w, std::uint8_t value)
+{
+    const auto b = static_cast<Behaviour>(value);
+    if (value <= static_cast<std::uint8_t>(Behaviour::done))
+        w.value(to_string(b));
+    else
+        w.value(static_cast<int>(value));
+}
 
 void write(JsonWriter& w, const swarm_msgs::Pose2D& p)
 {
@@ -146,7 +157,8 @@ std::string to_json(const swarm_msgs::Actuation& msg)
     JsonWriter w;
     w.begin_object().key("robot_id").value(msg.robot_id()).key("tick").value(static_cast<std::int64_t>(msg.tick()));
     w.key("left_speed").value(msg.left_speed()).key("right_speed").value(msg.right_speed());
-    w.key("water").value(msg.water()).key("behaviour").value(static_cast<int>(msg.behaviour()));
+    w.key("water").value(msg.water()).key("behaviour");
+    write_behaviour(w, msg.behaviour());
     w.key("chain_sent");
     write(w, msg.chain_sent());
     w.key("rejoin").value(msg.rejoin()).end_object();
@@ -161,7 +173,9 @@ std::string to_json(const swarm_msgs::WorldState& msg)
     for (const auto& r : msg.robots()) {
         w.begin_object().key("id").value(r.id()).key("pose");
         write(w, r.pose());
-        w.key("behaviour").value(static_cast<int>(r.behaviour())).key("alive").value(r.alive()).end_object();
+        w.key("behaviour");
+        write_behaviour(w, r.behaviour());
+        w.key("alive").value(r.alive()).end_object();
     }
     const auto& f = msg.fire();
     w.end_array().key("fire").begin_object();

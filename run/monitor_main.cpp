@@ -11,6 +11,8 @@
 #include "run/identity.hpp"
 #include "run/monitor/bag_info.hpp"
 #include "run/monitor/chain_table.hpp"
+#include "run/monitor/field.hpp"
+#include "run/monitor/rates.hpp"
 #include "run/monitor/recording.hpp"
 #include "run/monitor/topic_codec.hpp"
 
@@ -41,11 +43,12 @@ constexpr const char* usage =
     "  the readers of keyed topics, so it must cover the run). Verbs:\n"
     "    summary               one line per sim second: tick, behaviours, fire, chain traffic (the default)\n"
     "    list                  every topic seen on the domain: type, writers, readers\n"
-    "    echo TOPIC [--robot K] [--count C]\n"
+    "    echo TOPIC [--robot K] [--count C | --once] [--field a.b]\n"
     "                          one JSON object per sample, every field decoded; --robot K: only\n"
     "                          samples from, to or about robot K (swarm/sensors, swarm/actuation,\n"
-    "                          swarm/chain)\n"
-    "    hz                    rate and bandwidth per topic, every wall second\n"
+    "                          swarm/chain); --field: only that field (robots.0.pose.x)\n"
+    "    hz [TOPIC...]         rate and the period's min, max and std dev per topic, every wall second\n"
+    "    bw [TOPIC...]         bytes per second and sample sizes per topic, every wall second\n"
     "    chain                 a live table: robot, behaviour, head height and hash, forks, neighbours\n"
     "    record FILE [--count C]\n"
     "                          every sample of every topic into FILE, never overwritten: MCAP when\n"
@@ -59,11 +62,15 @@ constexpr const char* usage =
     "  summary and record --matched-file M (with --run-dir): create M once every writer of the run\n"
     "  that the verb reads is matched (a world started with --start-when M holds its first tick until\n"
     "  then: launch/swarm.sh --start-when, --record).\n"
-    "  --seconds S: stop after S wall s (0, the default: at Ctrl-C; list: 5). Numbers: S, W, R in\n"
+    "  A TOPIC may have a leading slash (/swarm/tick). --seconds S: stop after S wall s (0, the default:\n"
+    "  at Ctrl-C; list: 5). Numbers: S, W, R in\n"
     "  [0, 1000000], C in [1, 1e12], K in [0, 999], N in [1, 1000]. Exit: 0 done, 1 error, 2 usage\n"
     "  error.\n";
 
-const std::set<std::string, std::less<>> verbs = {"summary", "list",   "echo",   "hz",
+/// hz and bw take up to this many topics: every topic of a run, and a few repeated.
+constexpr std::size_t max_topics = 16;
+
+const std::set<std::string, std::less<>> verbs = {"summary", "list",   "echo",   "hz",      "bw",
                                                   "chain",   "record", "replay", "bag-info"};
 
 /// Which run the monitor joins, and how it sizes its discovery.
@@ -76,13 +83,20 @@ struct Target {
 Target target_of(const CommandLine& args)
 {
     const bool by_dir = args.options.contains("--run-dir"), by_domain = args.options.contains("--domain");
-    if (by_dir == by_domain)
-        throw UsageError("--run-dir or --domain is required, not both");
+    if (!by_dir && !by_domain)
+        throw UsageError("which run? --run-dir DIR (one launch/swarm.sh started) or --domain D [--run-id ID]");
+    if (by_dir && by_domain)
+        throw UsageError("--run-dir and --domain both name a run: give one");
     Target t;
     if (by_dir) {
         if (args.options.contains("--run-id") || args.options.contains("--robots"))
             throw UsageError("--run-id and --robots go with --domain: a run directory names both");
         const run::RunDir dir(args.required("--run-dir"));
+        // Its world writes world-summary.json when it ends: a verb on it would wait for nothing.
+        if (std::filesystem::exists(dir.world_summary()))
+            throw std::runtime_error("run " + dir.root().string() + " has ended (its " +
+                                     dir.world_summary().filename().string() +
+                                     " is written): nothing to watch; bag-info and replay read a recording of it");
         const auto config = load_config(dir.config().string());
         t.scope = run::run_scope(config, dir);
         t.robots = config.swarm.robots;
@@ -113,6 +127,7 @@ public:
     std::function<void(Sample&&)> sink()
     {
         return [this](Sample&& s) {
+            s.at_s = swarm::dds::seconds_since(m_start);
             std::lock_guard lock(m_mutex);
             m_samples.push_back(std::move(s));
         };
@@ -126,6 +141,7 @@ public:
 private:
     std::mutex m_mutex;
     std::deque<Sample> m_samples;
+    swarm::dds::WallClock::time_point m_start = swarm::dds::WallClock::now();
 };
 
 std::vector<std::unique_ptr<monitor::Subscription>> subscribe_all(swarm::dds::Participant& participant, int robots,
@@ -334,17 +350,24 @@ int list(const Target& t, double seconds)
 
 // ---- echo ----------------------------------------------------------------------------------------
 
+std::string topic_names()
+{
+    std::string names;
+    for (const auto& c : monitor::codecs())
+        names += (names.empty() ? "" : ", ") + c.topic;
+    return names;
+}
+
+/// How long echo waits for a writer of its topic before it says it has none yet.
+constexpr double no_writer_s = 5.0;
+
 int echo(const Target& t, const CommandLine& args, double seconds)
 {
     if (args.positionals.size() != 2)
         throw UsageError("echo needs one TOPIC (swarm-monitor list shows them)");
     const auto* codec = monitor::find_codec(args.positionals[1]);
-    if (codec == nullptr) {
-        std::string names;
-        for (const auto& c : monitor::codecs())
-            names += (names.empty() ? "" : ", ") + c.topic;
-        throw UsageError("echo: no topic '" + args.positionals[1] + "' in a run (" + names + ")");
-    }
+    if (codec == nullptr)
+        throw UsageError("echo: no topic '" + args.positionals[1] + "' in a run (" + topic_names() + ")");
     std::optional<std::uint32_t> robot;
     if (args.options.contains("--robot")) {
         if (!codec->involves)
@@ -353,22 +376,41 @@ int echo(const Target& t, const CommandLine& args, double seconds)
                 " carries the whole swarm; --robot applies to swarm/sensors, swarm/actuation and swarm/chain");
         robot = static_cast<std::uint32_t>(args.integer("--robot", 0, config_fields::max_robots - 1));
     }
-    const auto count = static_cast<std::uint64_t>(args.integer("--count", 1, 1'000'000'000'000LL, 1'000'000'000'000LL));
+    if (args.flags.contains("--once") && args.options.contains("--count"))
+        throw UsageError("echo: --once is --count 1: give one of them");
+    const auto count =
+        args.flags.contains("--once")
+            ? std::uint64_t{1}
+            : static_cast<std::uint64_t>(args.integer("--count", 1, 1'000'000'000'000LL, 1'000'000'000'000LL));
+    const std::string field = args.option("--field");
     swarm::dds::Participant participant(monitor_options(t));
     SampleQueue queue;
     const auto sub = codec->subscribe(participant, t.robots, queue.sink());
     std::uint64_t printed = 0;
-    loop(seconds, [&](double) {
+    bool told = false;
+    loop(seconds, [&](double now) {
         sub->renew_if_silent(silent_reader_s);
+        if (!told && now > no_writer_s && sub->matched() == 0) {
+            std::fprintf(stderr, "swarm-monitor: no writer of %s in run %s on domain %d after %.0f s; still waiting\n",
+                         codec->topic.c_str(), t.scope.id.c_str(), t.scope.domain, no_writer_s);
+            told = true;
+        }
         for (const auto& s : queue.take()) {
             if (printed == count)
                 break;
             if (robot && !codec->involves(s.cdr, *robot))
                 continue;
-            if (const auto json = codec->json(s.cdr)) {
-                std::printf("%s\n", json->c_str());
-                ++printed;
+            auto json = codec->json(s.cdr);
+            if (!json)
+                continue;
+            if (!field.empty()) {
+                json = monitor::select_field(*json, field);
+                if (!json)
+                    throw UsageError("echo --field: " + codec->topic + " has no field '" + field + "' (" +
+                                     *codec->json(s.cdr) + ")");
             }
+            std::printf("%s\n", json->c_str());
+            ++printed;
         }
         std::fflush(stdout);
         return printed == count;
@@ -376,46 +418,70 @@ int echo(const Target& t, const CommandLine& args, double seconds)
     return 0;
 }
 
-// ---- hz ------------------------------------------------------------------------------------------
+// ---- hz and bw -----------------------------------------------------------------------------------
 
-int hz(const Target& t, double seconds)
+/// The codecs of hz's and bw's TOPIC arguments, every topic without any.
+std::vector<const monitor::TopicCodec*> topics_of(const CommandLine& args, const char* verb)
 {
+    std::vector<const monitor::TopicCodec*> out;
+    for (std::size_t i = 1; i < args.positionals.size(); ++i) {
+        const auto* codec = monitor::find_codec(args.positionals[i]);
+        if (codec == nullptr)
+            throw UsageError(std::string(verb) + ": no topic '" + args.positionals[i] + "' in a run (" + topic_names() +
+                             ")");
+        out.push_back(codec);
+    }
+    if (out.empty())
+        for (const auto& codec : monitor::codecs())
+            out.push_back(&codec);
+    return out;
+}
+
+/// hz: the rate and the spread of the time between samples, as ros2 topic hz prints them; bw: the
+/// bytes per second and the sizes, as ros2 topic bw. A line per topic every wall second, and the
+/// totals at the end of --seconds.
+int rates(const Target& t, const CommandLine& args, double seconds, bool bandwidth)
+{
+    const auto topics = topics_of(args, bandwidth ? "bw" : "hz");
     swarm::dds::Participant participant(monitor_options(t));
     SampleQueue queue;
-    const auto subs = subscribe_all(participant, t.robots, queue);
-    struct Count {
-        std::uint64_t samples = 0, bytes = 0;
-    };
-    std::map<std::string, Count> window, total;
-    double window_start = 0;
-    const auto print = [&](const std::map<std::string, Count>& counts, double span, const char* label) {
-        for (const auto& codec : monitor::codecs()) {
-            const auto it = counts.find(codec.topic);
-            const Count c = it == counts.end() ? Count{} : it->second;
-            std::printf("%s%-18s %8.2f Hz %10.1f B/s  %llu samples in %.1f s\n", label, codec.topic.c_str(),
-                        static_cast<double>(c.samples) / span, static_cast<double>(c.bytes) / span,
-                        static_cast<unsigned long long>(c.samples), span);
+    std::vector<std::unique_ptr<monitor::Subscription>> subs;
+    for (const auto* codec : topics)
+        subs.push_back(codec->subscribe(participant, t.robots, queue.sink()));
+    std::map<const monitor::TopicCodec*, monitor::TopicRates> rates;
+    const auto line = [&](const char* label, const monitor::TopicCodec& codec, const monitor::RateStats& s,
+                          double span) {
+        if (bandwidth) {
+            std::printf("%s%-18s %10.1f B/s  %llu samples in %.1f s  size mean %.0f B min %zu B max %zu B\n", label,
+                        codec.topic.c_str(), s.bytes_per_s, static_cast<unsigned long long>(s.samples), span,
+                        s.mean_bytes, s.min_bytes, s.max_bytes);
+        } else if (s.min_period_s) {
+            std::printf("%s%-18s %8.2f Hz  %llu samples in %.1f s  period min %.4f s max %.4f s std dev %.5f s\n",
+                        label, codec.topic.c_str(), s.rate_hz, static_cast<unsigned long long>(s.samples), span,
+                        *s.min_period_s, *s.max_period_s, *s.std_dev_period_s);
+        } else {
+            std::printf("%s%-18s %8.2f Hz  %llu samples in %.1f s\n", label, codec.topic.c_str(), s.rate_hz,
+                        static_cast<unsigned long long>(s.samples), span);
         }
-        std::fflush(stdout);
     };
+    double window_start = 0;
     loop(seconds, [&](double now) {
         renew_silent(subs);
-        for (const auto& s : queue.take()) {
-            for (auto* counts : {&window, &total}) {
-                auto& c = (*counts)[s.codec->topic];
-                ++c.samples;
-                c.bytes += s.cdr.size();
-            }
-        }
+        for (const auto& s : queue.take())
+            rates[s.codec].add(s.at_s, s.cdr.size());
         if (now - window_start >= 1.0) {
-            print(window, now - window_start, "");
-            window.clear();
+            for (const auto* codec : topics)
+                line("", *codec, rates[codec].window(now - window_start), now - window_start);
+            std::fflush(stdout);
             window_start = now;
         }
         return false;
     });
-    if (seconds > 0)
-        print(total, seconds, "total ");
+    if (seconds > 0) {
+        for (const auto* codec : topics)
+            line("total ", *codec, rates[codec].total(seconds), seconds);
+        std::fflush(stdout);
+    }
     return 0;
 }
 
@@ -587,19 +653,26 @@ int main(int argc, char** argv)
     // goes while a swarm runs, and one that left without a goodbye stayed a reader the swarm kept
     // writing to until its lease ran out (docs/decisions.md, issue 24).
     return run_tool("swarm-monitor", usage, [&] {
-        const auto args =
-            parse_command_line(argc, argv,
-                               CommandLineSpec{.options = {"--run-dir", "--domain", "--run-id", "--robots", "--seconds",
-                                                           "--robot", "--count", "--rate", "--wait", "--matched-file"},
-                                               .max_positionals = 2,
-                                               .scenario = false});
+        const auto args = parse_command_line(
+            argc, argv,
+            CommandLineSpec{.options = {"--run-dir", "--domain", "--run-id", "--robots", "--seconds", "--robot",
+                                        "--count", "--rate", "--wait", "--matched-file", "--field"},
+                            .flags = {"--once"},
+                            .max_positionals = 1 + max_topics,
+                            .scenario = false});
         const std::string verb = args.positionals.empty() ? "summary" : args.positionals[0];
         if (!verbs.contains(verb))
-            throw UsageError("no verb '" + verb + "': summary, list, echo, hz, chain, record, replay or bag-info");
+            throw UsageError("no verb '" + verb + "': summary, list, echo, hz, bw, chain, record, replay or bag-info");
         if (verb == "bag-info")
             return bag_info(args); // a file, not a run
-        if (verb != "echo" && verb != "record" && verb != "replay" && args.positionals.size() > 1)
+        const bool takes_topics = verb == "hz" || verb == "bw";
+        const bool takes_one = verb == "echo" || verb == "record" || verb == "replay";
+        if (!takes_topics && !takes_one && args.positionals.size() > 1)
             throw UsageError(verb + " takes no argument ('" + args.positionals[1] + "')");
+        if (takes_one && args.positionals.size() > 2)
+            throw UsageError(verb + " takes one argument ('" + args.positionals[2] + "' is a second)");
+        if (verb != "echo" && (args.flags.contains("--once") || args.options.contains("--field")))
+            throw UsageError("--once and --field go with echo");
         if (verb != "summary" && verb != "record" && args.options.contains("--matched-file"))
             throw UsageError("--matched-file goes with summary and record");
         const double seconds = args.number("--seconds", 0.0, 1e6, 0.0);
@@ -609,8 +682,8 @@ int main(int argc, char** argv)
             return list(t, seconds);
         if (verb == "echo")
             return echo(t, args, seconds);
-        if (verb == "hz")
-            return hz(t, seconds);
+        if (verb == "hz" || verb == "bw")
+            return rates(t, args, seconds, verb == "bw");
         if (verb == "chain")
             return chain(t, seconds);
         if (verb == "record")

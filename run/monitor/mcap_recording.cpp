@@ -181,7 +181,7 @@ Recording read_mcap(const std::string& path)
         const std::string where = "message " + std::to_string(number) + " (" + view.channel->topic + ")";
         const std::string& topic = view.channel->topic;
         RecordedSample s;
-        s.codec = find_codec(topic.starts_with('/') ? topic.substr(1) : topic);
+        s.codec = find_codec(topic);
         if (s.codec == nullptr)
             fail(where + ": no topic " + topic + " in a swarm run");
         if (view.channel->messageEncoding != "cdr")

@@ -158,8 +158,10 @@ const std::vector<TopicCodec>& codecs()
 
 const TopicCodec* find_codec(const std::string& topic)
 {
+    // ROS 2 names a topic with a leading slash (/swarm/tick), and so do MCAP's channels.
+    const std::string_view name = topic.starts_with('/') ? std::string_view(topic).substr(1) : topic;
     for (const auto& c : codecs())
-        if (c.topic == topic)
+        if (c.topic == name)
             return &c;
     return nullptr;
 }

@@ -23,6 +23,7 @@ using Bytes = std::vector<std::uint8_t>;
 struct Sample {
     const struct TopicCodec* codec = nullptr;
     Bytes cdr;
+    double at_s = 0; ///< when it reached the monitor: wall s on the monitor's own clock (hz, bw)
 };
 
 /// A subscription that lives as long as this handle.
@@ -66,7 +67,7 @@ struct TopicCodec {
 
 /// Every topic of a run, in the order of msgs/topics.hpp.
 const std::vector<TopicCodec>& codecs();
-/// The codec of `topic`, or nullptr.
+/// The codec of `topic` (with or without a leading slash), or nullptr.
 const TopicCodec* find_codec(const std::string& topic);
 
 namespace detail {

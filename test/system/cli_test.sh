@@ -144,9 +144,13 @@ expect 2 "--stop-after-ready: '1e9' is not a number in [0, 1000000]" "swarm-sim 
 expect 2 "--delays: bad number 'x'" "swarm-metrics refuses a --delays that is no range" -- \
     "$metrics" "$tmp/none" --delays 0:x:1
 
-# 3. No uncaught exception: a message and the usage, exit 2.
+# 3. No uncaught exception: a message and a pointer to --help, not the whole usage, exit 2.
 expect 2 "swarm-inject: --run-dir is required" "The injector without arguments says what it needs" -- "$inject"
-grep -q '^usage: swarm-inject' "$tmp/err" && pass "... and prints its usage" || fail "swarm-inject printed no usage"
+if grep -q "^Run 'swarm-inject --help' for the usage.$" "$tmp/err" && [ "$(wc -l <"$tmp/err")" -eq 2 ]; then
+    pass "... in one line, and points to --help"
+else
+    fail "swarm-inject's usage error is not one line and a pointer to --help: $(cat "$tmp/err")"
+fi
 expect 2 "swarm-metrics: RUN is required" "swarm-metrics without a run says so" -- "$metrics"
 expect 2 "--schema takes nothing else" "swarm-metrics --schema refuses a run beside it" -- "$metrics" --schema "$tmp/none"
 expect 2 "swarm-node: give --id K or --ids A-B" "A node without --id or --ids says so" -- "$node" --run-dir "$tmp/four"
@@ -176,7 +180,7 @@ expect 2 "--seconds: '-1' is not a number in [0, 1000000]" "The monitor refuses 
 expect 2 "unknown option '--bogus'" "The monitor refuses an unknown option" -- "$monitor" --run-dir "$tmp/four" --bogus 1
 expect 2 "unknown option '--config'" "The monitor, which takes its run's scenario, refuses --config" -- \
     "$monitor" --run-dir "$tmp/four" --config x.yaml
-expect 2 "swarm-monitor: --run-dir or --domain is required" "The monitor without a run says what it needs" -- "$monitor"
+expect 2 "swarm-monitor: which run? --run-dir DIR" "The monitor without a run says what it needs" -- "$monitor"
 expect 2 "no verb 'bogus'" "The monitor names its verbs" -- "$monitor" bogus --run-dir "$tmp/four"
 expect 2 "echo: no topic 'swarm/nope'" "The monitor's echo names the topics" -- \
     "$monitor" echo swarm/nope --run-dir "$tmp/four"

@@ -3,14 +3,17 @@
 # every other (so that swarm/chain carries messages). Run inside test/system/in_netns.sh (root).
 #   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR verbs
 #     list shows every topic; echo decodes a sample of every topic (and --robot filters);
-#     hz reports a rate for each; chain tabulates every robot; record then replay round-trips.
+#     hz reports a rate for each; chain tabulates every robot; record then replay round-trips;
+#     ROS 2 habits: /topic, echo --once --field, behaviour names, hz and bw of chosen topics,
+#     one-line usage errors.
 #   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR passive
 #     a lockstep run's files are byte-identical with and without a monitor recording it.
 #   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR mcap CLIENTS
 #     a lockstep run recorded from its first tick into MCAP: the MCAP project's own reader and
 #     Foxglove's IDL decoder (npm, installed into CLIENTS by test/clients/install.sh) decode every
 #     message against the schema in the file, and count what bag-info and record count; replayed
-#     from the MCAP file, the samples come back byte for byte. Skips (77) without the clients.
+#     from the MCAP file, the samples come back byte for byte; echo on the ended run says it has
+#     ended. Skips (77) without the clients.
 #   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR capture
 #     under dds.profile udp, a capture on lo holds user DATA of every topic (tshark decodes it);
 #     with dds.statistics, every participant writes Fast DDS's statistics topics.
@@ -77,6 +80,26 @@ import json, sys
 samples = [json.loads(l) for l in open(sys.argv[1])]
 assert len(samples) == 5 and all(2 in (s["sender"], s["receiver"]) for s in samples), samples
 EOF
+
+    # ROS 2 habits: a leading slash, --once and --field, behaviours by name, hz and bw of chosen
+    # topics with the period's spread and the sizes.
+    "$monitor" echo /swarm/world --once --field robots.1.behaviour --run-dir "$run" --seconds 20 >"$tmp/field.txt"
+    grep -Eqx '"(detect_fire|navigate_to_fire|at_fire|extinguish|done)"' "$tmp/field.txt" ||
+        fail "echo /swarm/world --once --field robots.1.behaviour: $(cat "$tmp/field.txt")"
+    "$monitor" hz /swarm/tick swarm/world --run-dir "$run" --seconds 4 >"$tmp/hz2.txt"
+    grep -Eq "^total swarm/tick +[1-9][0-9.]* Hz  [0-9]+ samples in 4.0 s  period min [0-9.]+ s max [0-9.]+ s std dev [0-9.]+ s$" \
+        "$tmp/hz2.txt" || fail "hz /swarm/tick gives no rate with the period's spread: $(cat "$tmp/hz2.txt")"
+    [ "$(grep -c '^total ' "$tmp/hz2.txt")" -eq 2 ] || fail "hz of two topics printed other totals: $(cat "$tmp/hz2.txt")"
+    "$monitor" bw swarm/sensors --run-dir "$run" --seconds 3 >"$tmp/bw.txt"
+    grep -Eq "^total swarm/sensors +[1-9][0-9.]* B/s  [0-9]+ samples in 3.0 s  size mean [0-9]+ B min [0-9]+ B max [0-9]+ B$" \
+        "$tmp/bw.txt" || fail "bw swarm/sensors: $(cat "$tmp/bw.txt")"
+    rc=0
+    "$monitor" hz --run-dir "$run" --domain 3 2>"$tmp/usage.txt" || rc=$?
+    [ $rc -eq 2 ] && [ "$(wc -l <"$tmp/usage.txt")" -eq 2 ] && grep -q "^Run 'swarm-monitor --help' for the usage.$" "$tmp/usage.txt" ||
+        fail "a usage error is not one line and a pointer to --help: $(cat "$tmp/usage.txt")"
+    rc=0
+    "$monitor" echo swarm/tick 2>"$tmp/usage.txt" || rc=$?
+    [ $rc -eq 2 ] && grep -q "which run? --run-dir DIR" "$tmp/usage.txt" || fail "no run named: $(cat "$tmp/usage.txt")"
 
     "$monitor" hz --run-dir "$run" --seconds 5 >"$tmp/hz.txt"
     for t in "${topics[@]}"; do
@@ -161,6 +184,10 @@ mcap)
     [ ! -e "$clients/SKIP" ] || { echo "SKIP: $(cat "$clients/SKIP")"; exit 77; }
     start_swarm recorded --set clock.duration=60 --set seed=5 --record "$tmp/run.mcap"
     wait "$swarm_pid" || fail "the recorded run failed: $(cat "$tmp/recorded.out")"
+    rc=0
+    "$monitor" echo swarm/tick --run-dir "$run" --seconds 30 2>"$tmp/ended.txt" || rc=$?
+    [ $rc -eq 1 ] && grep -q "has ended (its world-summary.json is written)" "$tmp/ended.txt" ||
+        fail "echo on a run that has ended does not say so: $(cat "$tmp/ended.txt")"
     recorded=$(sed -nE 's/^swarm-monitor: recorded ([0-9]+) samples.*/\1/p' "$run/logs/monitor.log")
     [ -n "$recorded" ] || fail "the recorder said nothing: $(cat "$run/logs/monitor.log")"
     "$monitor" bag-info "$tmp/run.mcap" >"$tmp/info.txt" || fail "bag-info: $(cat "$tmp/info.txt")"

@@ -69,7 +69,14 @@ TEST(SampleJson, EveryStateTopicKeepsItsFields)
 
     swarm_msgs::Actuation a;
     a.tick(-1);
+    a.behaviour(2);
     EXPECT_EQ(parse_json(to_json(a)).find("tick")->integer, -1);
+    EXPECT_EQ(parse_json(to_json(a)).find("behaviour")->string, "at_fire")
+        << "a behaviour by its name, as chain shows it";
+    a.behaviour(200);
+    EXPECT_EQ(parse_json(to_json(a)).find("behaviour")->integer, 200) << "a value no behaviour has stays a number";
+    w.robots()[1].behaviour(3);
+    EXPECT_EQ(parse_json(to_json(w)).find("robots")->array[1].find("behaviour")->string, "extinguish");
 
     swarm_msgs::ClockTick c;
     c.alive({true, false});
