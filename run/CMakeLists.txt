@@ -31,7 +31,7 @@ target_include_directories(swarm_mcap SYSTEM INTERFACE ${PROJECT_SOURCE_DIR}/thi
 target_compile_definitions(swarm_mcap INTERFACE MCAP_COMPRESSION_NO_LZ4 MCAP_COMPRESSION_NO_ZSTD)
 add_library(swarm_monitor STATIC monitor/topic_codec.cpp monitor/chain_table.cpp monitor/recording.cpp
                                  monitor/mcap_recording.cpp monitor/bag_info.cpp monitor/field.cpp
-                                 monitor/rates.cpp)
+                                 monitor/rates.cpp monitor/topic_info.cpp)
 add_library(swarm::monitor ALIAS swarm_monitor)
 target_link_libraries(swarm_monitor PUBLIC swarm::dds swarm::node_dds PRIVATE swarm_mcap swarm_warnings)
 add_executable(swarm-monitor monitor_main.cpp)

@@ -15,6 +15,7 @@
 #include "run/monitor/rates.hpp"
 #include "run/monitor/recording.hpp"
 #include "run/monitor/topic_codec.hpp"
+#include "run/monitor/topic_info.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -43,6 +44,8 @@ constexpr const char* usage =
     "  the readers of keyed topics, so it must cover the run). Verbs:\n"
     "    summary               one line per sim second: tick, behaviours, fire, chain traffic (the default)\n"
     "    list                  every topic seen on the domain: type, writers, readers\n"
+    "    info TOPIC [-v]       its type and how many write and read it; -v: every endpoint, its\n"
+    "                          participant, partitions and QoS (like ros2 topic info -v)\n"
     "    echo TOPIC [--robot K] [--count C | --once] [--field a.b]\n"
     "                          one JSON object per sample, every field decoded; --robot K: only\n"
     "                          samples from, to or about robot K (swarm/sensors, swarm/actuation,\n"
@@ -70,8 +73,8 @@ constexpr const char* usage =
 /// hz and bw take up to this many topics: every topic of a run, and a few repeated.
 constexpr std::size_t max_topics = 16;
 
-const std::set<std::string, std::less<>> verbs = {"summary", "list",   "echo",   "hz",      "bw",
-                                                  "chain",   "record", "replay", "bag-info"};
+const std::set<std::string, std::less<>> verbs = {"summary", "list",  "echo",   "hz",     "bw",
+                                                  "info",    "chain", "record", "replay", "bag-info"};
 
 /// Which run the monitor joins, and how it sizes its discovery.
 struct Target {
@@ -273,70 +276,137 @@ int summary(const Target& t, const CommandLine& args, double seconds)
 
 // ---- list ----------------------------------------------------------------------------------------
 
-/// Every endpoint discovered on the domain, by topic.
+/// A QoS duration as `info` prints it: nothing for infinite.
+std::optional<double> seconds_of(const eprosima::fastrtps::Duration_t& d)
+{
+    if (d == eprosima::fastrtps::c_TimeInfinite)
+        return std::nullopt;
+    return static_cast<double>(d.to_ns()) / 1e9;
+}
+
+/// What discovery told of one endpoint, in info's terms.
+template <class Qos>
+monitor::EndpointInfo endpoint_info(bool writer, const eprosima::fastrtps::rtps::GUID_t& guid, const Qos& qos)
+{
+    namespace f = eprosima::fastrtps;
+    monitor::EndpointInfo e;
+    e.writer = writer;
+    std::ostringstream id;
+    id << guid;
+    e.gid = id.str();
+    e.partitions = qos.m_partition.names();
+    e.reliability = qos.m_reliability.kind == f::RELIABLE_RELIABILITY_QOS ? "RELIABLE" : "BEST_EFFORT";
+    switch (qos.m_durability.kind) {
+    case f::VOLATILE_DURABILITY_QOS: e.durability = "VOLATILE"; break;
+    case f::TRANSIENT_LOCAL_DURABILITY_QOS: e.durability = "TRANSIENT_LOCAL"; break;
+    case f::TRANSIENT_DURABILITY_QOS: e.durability = "TRANSIENT"; break;
+    case f::PERSISTENT_DURABILITY_QOS: e.durability = "PERSISTENT"; break;
+    }
+    switch (qos.m_liveliness.kind) {
+    case f::AUTOMATIC_LIVELINESS_QOS: e.liveliness = "AUTOMATIC"; break;
+    case f::MANUAL_BY_PARTICIPANT_LIVELINESS_QOS: e.liveliness = "MANUAL_BY_PARTICIPANT"; break;
+    case f::MANUAL_BY_TOPIC_LIVELINESS_QOS: e.liveliness = "MANUAL_BY_TOPIC"; break;
+    }
+    e.lease_s = seconds_of(qos.m_liveliness.lease_duration);
+    e.deadline_s = seconds_of(qos.m_deadline.period);
+    e.lifespan_s = seconds_of(qos.m_lifespan.duration);
+    return e;
+}
+
+/// Every endpoint discovered on the domain, by topic, and the names of their participants.
 class EndpointBook : public eprosima::fastdds::dds::DomainParticipantListener {
 public:
     explicit EndpointBook(std::string run_partition) : m_run(std::move(run_partition)) {}
+    void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                  eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override
+    {
+        std::lock_guard lock(m_mutex);
+        m_participants[info.info.m_guid.guidPrefix] = info.info.m_participantName.to_string();
+    }
     void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                 eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override
     {
         using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
-        note(info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid(),
-             info.info.m_qos.m_partition.names(), true,
+        note(info.info.topicName().to_string(), info.info.typeName().to_string(),
+             endpoint_info(true, info.info.guid(), info.info.m_qos),
              info.status == S::DISCOVERED_WRITER || info.status == S::CHANGED_QOS_WRITER);
     }
     void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                  eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override
     {
         using S = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
-        note(info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid(),
-             info.info.m_qos.m_partition.names(), false,
+        note(info.info.topicName().to_string(), info.info.typeName().to_string(),
+             endpoint_info(false, info.info.guid(), info.info.m_qos),
              info.status == S::DISCOVERED_READER || info.status == S::CHANGED_QOS_READER);
     }
     void print() const
     {
         std::lock_guard lock(m_mutex);
         std::printf("%-40s %-28s %7s %7s  %s\n", "topic", "type", "writers", "readers", "partitions");
-        for (const auto& [topic, e] : m_topics) {
+        for (const auto& [topic, t] : m_topics) {
+            std::set<std::string> all;
+            std::size_t writers = 0;
+            for (const auto& [gid, e] : t.endpoints) {
+                all.insert(e.partitions.begin(), e.partitions.end());
+                writers += e.writer ? 1 : 0;
+            }
             std::string partitions;
-            for (const auto& p : e.partitions)
+            for (const auto& p : all)
                 partitions += (partitions.empty() ? "" : " ") + p;
-            std::printf("%-40s %-28s %7zu %7zu  %s\n", topic.c_str(), e.type.c_str(), e.writers.size(),
-                        e.readers.size(), partitions.empty() ? "-" : partitions.c_str());
+            std::printf("%-40s %-28s %7zu %7zu  %s\n", topic.c_str(), t.type.c_str(), writers,
+                        t.endpoints.size() - writers, partitions.empty() ? "-" : partitions.c_str());
         }
         std::fflush(stdout);
     }
+    /// The topic's endpoints, each with its participant's name; nothing when none was discovered.
+    std::optional<monitor::TopicInfo> topic(const std::string& name) const
+    {
+        std::lock_guard lock(m_mutex);
+        const auto it = m_topics.find(name);
+        if (it == m_topics.end())
+            return std::nullopt;
+        monitor::TopicInfo info{name, it->second.type, {}};
+        for (const auto& [gid, e] : it->second.endpoints) {
+            info.endpoints.push_back(e);
+            const auto owner = m_participants.find(e.guid_prefix);
+            if (owner != m_participants.end())
+                info.endpoints.back().participant = owner->second;
+        }
+        return info;
+    }
 
 private:
+    struct Endpoint : monitor::EndpointInfo {
+        eprosima::fastrtps::rtps::GuidPrefix_t guid_prefix;
+    };
     struct Topic {
         std::string type;
-        std::set<std::string> writers, readers, partitions;
+        std::map<std::string, Endpoint> endpoints; ///< by GID
     };
-    void note(const std::string& topic, const std::string& type, const eprosima::fastrtps::rtps::GUID_t& guid,
-              const std::vector<std::string>& partitions, bool writer, bool present)
+    void note(const std::string& topic, const std::string& type, monitor::EndpointInfo&& e, bool present)
     {
         // The run's endpoints, and those without a partition (Fast DDS's statistics topics).
+        const auto& partitions = e.partitions;
         const bool ours = partitions.empty() || std::any_of(partitions.begin(), partitions.end(), [&](const auto& p) {
                               return m_run == "swarm/*" || p == m_run || p.rfind(m_run + "/", 0) == 0;
                           });
         if (!ours)
             return;
-        std::ostringstream id;
-        id << guid;
         std::lock_guard lock(m_mutex);
         Topic& t = m_topics[topic];
         t.type = type;
-        auto& set = writer ? t.writers : t.readers;
-        if (present) {
-            set.insert(id.str());
-            t.partitions.insert(partitions.begin(), partitions.end());
-        } else {
-            set.erase(id.str());
+        if (!present) {
+            t.endpoints.erase(e.gid);
+            return;
         }
+        Endpoint endpoint{std::move(e), {}};
+        std::istringstream(endpoint.gid.substr(0, endpoint.gid.find('|'))) >> endpoint.guid_prefix;
+        t.endpoints[endpoint.gid] = std::move(endpoint);
     }
     std::string m_run;
     mutable std::mutex m_mutex;
     std::map<std::string, Topic> m_topics;
+    std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> m_participants;
 };
 
 int list(const Target& t, double seconds)
@@ -348,7 +418,7 @@ int list(const Target& t, double seconds)
     return 0;
 }
 
-// ---- echo ----------------------------------------------------------------------------------------
+// ---- info ----------------------------------------------------------------------------------------
 
 std::string topic_names()
 {
@@ -357,6 +427,33 @@ std::string topic_names()
         names += (names.empty() ? "" : ", ") + c.topic;
     return names;
 }
+
+int info(const Target& t, const CommandLine& args, double seconds)
+{
+    if (args.positionals.size() != 2)
+        throw UsageError("info needs one TOPIC (swarm-monitor list shows them)");
+    const auto* codec = monitor::find_codec(args.positionals[1]);
+    if (codec == nullptr)
+        throw UsageError("info: no topic '" + args.positionals[1] + "' in a run (" + topic_names() + ")");
+    EndpointBook book("swarm/" + t.scope.id);
+    swarm::dds::Participant participant(monitor_options(t, &book));
+    // Discovery keeps coming for a while: every writer of the run, or the end of --seconds (5).
+    const auto expected = codec->per_robot ? t.robots : 1;
+    loop(seconds > 0 ? seconds : 5.0, [&](double) {
+        const auto found = book.topic(codec->topic);
+        return found && std::count_if(found->endpoints.begin(), found->endpoints.end(),
+                                      [](const auto& e) { return e.writer; }) >= expected;
+    });
+    // The monitor's own participant is not in the book: it does not discover itself.
+    const auto found = book.topic(codec->topic);
+    std::fputs(monitor::topic_info_text(found ? *found : monitor::TopicInfo{codec->topic, codec->type, {}},
+                                        args.flags.contains("-v") || args.flags.contains("--verbose"))
+                   .c_str(),
+               stdout);
+    return 0;
+}
+
+// ---- echo ----------------------------------------------------------------------------------------
 
 /// How long echo waits for a writer of its topic before it says it has none yet.
 constexpr double no_writer_s = 5.0;
@@ -657,22 +754,25 @@ int main(int argc, char** argv)
             argc, argv,
             CommandLineSpec{.options = {"--run-dir", "--domain", "--run-id", "--robots", "--seconds", "--robot",
                                         "--count", "--rate", "--wait", "--matched-file", "--field"},
-                            .flags = {"--once"},
+                            .flags = {"--once", "-v", "--verbose"},
                             .max_positionals = 1 + max_topics,
                             .scenario = false});
         const std::string verb = args.positionals.empty() ? "summary" : args.positionals[0];
         if (!verbs.contains(verb))
-            throw UsageError("no verb '" + verb + "': summary, list, echo, hz, bw, chain, record, replay or bag-info");
+            throw UsageError("no verb '" + verb +
+                             "': summary, list, info, echo, hz, bw, chain, record, replay or bag-info");
         if (verb == "bag-info")
             return bag_info(args); // a file, not a run
         const bool takes_topics = verb == "hz" || verb == "bw";
-        const bool takes_one = verb == "echo" || verb == "record" || verb == "replay";
+        const bool takes_one = verb == "echo" || verb == "info" || verb == "record" || verb == "replay";
         if (!takes_topics && !takes_one && args.positionals.size() > 1)
             throw UsageError(verb + " takes no argument ('" + args.positionals[1] + "')");
         if (takes_one && args.positionals.size() > 2)
             throw UsageError(verb + " takes one argument ('" + args.positionals[2] + "' is a second)");
         if (verb != "echo" && (args.flags.contains("--once") || args.options.contains("--field")))
             throw UsageError("--once and --field go with echo");
+        if (verb != "info" && (args.flags.contains("-v") || args.flags.contains("--verbose")))
+            throw UsageError("-v goes with info");
         if (verb != "summary" && verb != "record" && args.options.contains("--matched-file"))
             throw UsageError("--matched-file goes with summary and record");
         const double seconds = args.number("--seconds", 0.0, 1e6, 0.0);
@@ -682,6 +782,8 @@ int main(int argc, char** argv)
             return list(t, seconds);
         if (verb == "echo")
             return echo(t, args, seconds);
+        if (verb == "info")
+            return info(t, args, seconds);
         if (verb == "hz" || verb == "bw")
             return rates(t, args, seconds, verb == "bw");
         if (verb == "chain")

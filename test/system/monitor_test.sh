@@ -4,8 +4,8 @@
 #   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR verbs
 #     list shows every topic; echo decodes a sample of every topic (and --robot filters);
 #     hz reports a rate for each; chain tabulates every robot; record then replay round-trips;
-#     ROS 2 habits: /topic, echo --once --field, behaviour names, hz and bw of chosen topics,
-#     one-line usage errors.
+#     ROS 2 habits: info -v with every endpoint's QoS, /topic, echo --once --field, behaviour
+#     names, hz and bw of chosen topics, one-line usage errors.
 #   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR passive
 #     a lockstep run's files are byte-identical with and without a monitor recording it.
 #   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR mcap CLIENTS
@@ -81,6 +81,19 @@ samples = [json.loads(l) for l in open(sys.argv[1])]
 assert len(samples) == 5 and all(2 in (s["sender"], s["receiver"]) for s in samples), samples
 EOF
 
+    "$monitor" info /swarm/chain -v --run-dir "$run" --seconds 20 >"$tmp/info.txt"
+    python3 - "$tmp/info.txt" <<'EOF' || fail "info /swarm/chain -v: $(cat "$tmp/info.txt")"
+import re, sys
+text = open(sys.argv[1]).read()
+assert text.startswith("Type: swarm_msgs::ChainMessage\nPublisher count: 3\n"), text[:200]
+blocks = text.split("Participant name: ")[1:]
+writers = [b for b in blocks if "Endpoint type: PUBLISHER" in b]
+assert len(writers) == 3, f"{len(writers)} writers"
+for b in writers:
+    assert re.search(r"  Reliability: (RELIABLE|BEST_EFFORT)\n", b) and "  Durability: " in b, b
+    assert not b.startswith("(not yet discovered)"), b
+print("info:", sorted({b.split(chr(10))[0] for b in writers}))
+EOF
     # ROS 2 habits: a leading slash, --once and --field, behaviours by name, hz and bw of chosen
     # topics with the period's spread and the sizes.
     "$monitor" echo /swarm/world --once --field robots.1.behaviour --run-dir "$run" --seconds 20 >"$tmp/field.txt"

@@ -1,7 +1,9 @@
-// The pure parts of swarm-monitor's ROS 2 verbs: echo --field picks one field of a sample, and hz
-// and bw give the rate, the spread of the period and the sizes of a topic's samples.
+// The pure parts of swarm-monitor's ROS 2 verbs: echo --field picks one field of a sample, hz
+// and bw give the rate, the spread of the period and the sizes of a topic's samples, and info
+// lays a topic's endpoints out as ros2 topic info -v.
 #include "run/monitor/field.hpp"
 #include "run/monitor/rates.hpp"
+#include "run/monitor/topic_info.hpp"
 
 #include <gtest/gtest.h>
 
@@ -60,6 +62,62 @@ TEST(Rates, GivesBytesPerSecondAndTheSizesAsRos2TopicBw)
     EXPECT_EQ(empty.samples, 0u);
     EXPECT_FALSE(empty.min_period_s.has_value()) << "no period without a sample";
     EXPECT_EQ(empty.bytes_per_s, 0.0);
+}
+
+TEST(TopicInfo, CountsWritersAndReadersAndWithVerboseListsEachWithItsQosWritersFirst)
+{
+    TopicInfo info{"swarm/tick", "swarm_msgs::ClockTick", {}};
+    EndpointInfo reader{.writer = false,
+                        .gid = "01.0f.aa|0.0.2.7",
+                        .participant = "",
+                        .partitions = {"swarm/00000000000000aa"},
+                        .reliability = "BEST_EFFORT",
+                        .durability = "VOLATILE",
+                        .liveliness = "AUTOMATIC",
+                        .lease_s = std::nullopt,
+                        .deadline_s = std::nullopt,
+                        .lifespan_s = std::nullopt};
+    EndpointInfo writer = reader;
+    writer.writer = true;
+    writer.gid = "01.0f.bb|0.0.1.3";
+    writer.participant = "swarm-world";
+    writer.reliability = "RELIABLE";
+    writer.lease_s = 2.5;
+    info.endpoints = {reader, writer};
+    EXPECT_EQ(topic_info_text(info, false), "Type: swarm_msgs::ClockTick\nPublisher count: 1\nSubscription count: 1\n");
+    EXPECT_EQ(topic_info_text(info, true), "Type: swarm_msgs::ClockTick\n"
+                                           "Publisher count: 1\n"
+                                           "\n"
+                                           "Participant name: swarm-world\n"
+                                           "Topic type: swarm_msgs::ClockTick\n"
+                                           "Endpoint type: PUBLISHER\n"
+                                           "GID: 01.0f.bb|0.0.1.3\n"
+                                           "Partitions: swarm/00000000000000aa\n"
+                                           "QoS profile:\n"
+                                           "  Reliability: RELIABLE\n"
+                                           "  History (Depth): UNKNOWN\n"
+                                           "  Durability: VOLATILE\n"
+                                           "  Lifespan: Infinite\n"
+                                           "  Deadline: Infinite\n"
+                                           "  Liveliness: AUTOMATIC\n"
+                                           "  Liveliness lease duration: 2500000000 nanoseconds\n"
+                                           "\n"
+                                           "Subscription count: 1\n"
+                                           "\n"
+                                           "Participant name: (not yet discovered)\n"
+                                           "Topic type: swarm_msgs::ClockTick\n"
+                                           "Endpoint type: SUBSCRIPTION\n"
+                                           "GID: 01.0f.aa|0.0.2.7\n"
+                                           "Partitions: swarm/00000000000000aa\n"
+                                           "QoS profile:\n"
+                                           "  Reliability: BEST_EFFORT\n"
+                                           "  History (Depth): UNKNOWN\n"
+                                           "  Durability: VOLATILE\n"
+                                           "  Lifespan: Infinite\n"
+                                           "  Deadline: Infinite\n"
+                                           "  Liveliness: AUTOMATIC\n"
+                                           "  Liveliness lease duration: Infinite\n"
+                                           "\n");
 }
 
 } // namespace
