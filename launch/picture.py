@@ -1,10 +1,12 @@
 """A picture of one run, from its directory's files (run/layout.hpp), into the same directory:
 
   picture.html   a self-contained page: the arena's walls, the fire patch (burning, then out),
-                 every robot coloured by behaviour, the links (comm.range), a time slider and a
-                 play button. The SVG holds the first frame, so it shows without JavaScript too.
+                 every robot coloured by behaviour with its id and heading, the links
+                 (comm.range), a time slider and a play/pause button, and the milestones (with
+                 result.json's). The SVG holds the first frame, so it shows without JavaScript too.
   frames/        a PNG of the arena at each GLBS milestone (the first time any robot reported
-                 the fire, held the switch block, arrived, held the ready block, shot; fire out).
+                 the fire, held the switch block, arrived, held the ready block, shot; fire out),
+                 with a legend beside it.
   timeline.png   each robot's head height over time, with the milestones (and, once
                  swarm-metrics has written result.json, its t_a1 ... t_s3).
 
@@ -142,7 +144,8 @@ class RunFiles:
             return {}
         with open(path) as f:
             result = json.load(f)
-        times = result.get("times", result)
+        # swarm-metrics writes t_a1 ... t_s3 under "milestones" (run/metrics/schema.json).
+        times = result.get("milestones") or {}
         return {k: v for k, v in times.items() if k.startswith("t_") and isinstance(v, (int, float))}
 
     def burning(self, tick: int) -> bool:
@@ -173,10 +176,24 @@ def svg_first_frame(run: RunFiles) -> str:
     for a, b in links(robots, run.range):
         parts.append(f'<line x1="{by_id[a][1]}" y1="{by_id[a][2]}" x2="{by_id[b][1]}" y2="{by_id[b][2]}"/>')
     parts.append("</g>")
-    for robot, x, y, _, behaviour in robots:
+    for robot, x, y, theta, behaviour in robots:
         parts.append(f'<circle class="robot" data-robot="{robot}" cx="{x}" cy="{y}" r="{run.body}" '
                      f'fill="{COLOURS.get(behaviour, "#000")}"><title>robot {robot}</title></circle>')
+        hx, hy = heading_tip(run, x, y, theta)
+        parts.append(f'<line class="heading" data-robot="{robot}" x1="{x}" y1="{y}" x2="{hx:.4f}" y2="{hy:.4f}"/>')
+        # The group flips y; a label flipped back reads upright.
+        parts.append(f'<text class="robot-id" data-robot="{robot}" transform="{label_transform(run, x, y)}">'
+                     f'{robot}</text>')
     return "\n".join(parts)
+
+
+def heading_tip(run: RunFiles, x: float, y: float, theta: float) -> tuple[float, float]:
+    """Where a robot's heading mark ends: twice its radius ahead of its centre."""
+    return x + 2 * run.body * math.cos(theta), y + 2 * run.body * math.sin(theta)
+
+
+def label_transform(run: RunFiles, x: float, y: float) -> str:
+    return f"translate({x + 1.2 * run.body:.4f},{y + 1.2 * run.body:.4f}) scale(1,-1)"
 
 
 PAGE = """<!DOCTYPE html>
@@ -186,6 +203,8 @@ body { font-family: sans-serif; margin: 1em; }
 svg { width: min(90vw, 80vh); height: min(90vw, 80vh); border: 1px solid #ccc; }
 #fire.burning { fill: #222; } #fire.out { fill: #bbb; }
 #links line { stroke: #17becf; stroke-width: %(link_width)s; stroke-opacity: 0.6; }
+line.heading { stroke: #000; stroke-width: %(link_width)s; }
+text.robot-id { font-size: %(label_size)spx; fill: #333; }
 .legend span { display: inline-block; width: 1em; height: 1em; margin: 0 0.3em 0 1em; vertical-align: middle; }
 #slider { width: min(90vw, 80vh); }
 </style></head><body>
@@ -201,15 +220,19 @@ svg { width: min(90vw, 80vh); height: min(90vw, 80vh); border: 1px solid #ccc; }
 <script>
 const data = %(data)s;
 const svg = document.querySelector("svg g");
-const robots = new Map([...document.querySelectorAll(".robot")].map(e => [Number(e.dataset.robot), e]));
+const byRobot = sel => new Map([...document.querySelectorAll(sel)].map(e => [Number(e.dataset.robot), e]));
+const robots = byRobot("circle.robot"), headings = byRobot("line.heading"), ids = byRobot("text.robot-id");
 const linkGroup = document.getElementById("links"), fire = document.getElementById("fire");
 const slider = document.getElementById("slider"), label = document.getElementById("time");
 function draw(i) {
   const f = data.frames[i];
   let lines = "";
-  for (const [id, x, y, b] of f.r) {
-    const e = robots.get(id);
+  for (const [id, x, y, b, theta] of f.r) {
+    const e = robots.get(id), h = headings.get(id);
     e.setAttribute("cx", x); e.setAttribute("cy", y); e.setAttribute("fill", data.colours[b]);
+    h.setAttribute("x1", x); h.setAttribute("y1", y);
+    h.setAttribute("x2", x + 2 * data.body * Math.cos(theta)); h.setAttribute("y2", y + 2 * data.body * Math.sin(theta));
+    ids.get(id).setAttribute("transform", `translate(${x + 1.2 * data.body},${y + 1.2 * data.body}) scale(1,-1)`);
   }
   for (let a = 0; a < f.r.length; ++a) for (let b = a + 1; b < f.r.length; ++b) {
     const p = f.r[a], q = f.r[b];
@@ -222,11 +245,13 @@ function draw(i) {
 }
 slider.oninput = () => draw(Number(slider.value));
 let timer = null;
-document.getElementById("play").onclick = () => {
-  if (timer) { clearInterval(timer); timer = null; return; }
+const play = document.getElementById("play");
+play.onclick = () => {
+  if (timer) { clearInterval(timer); timer = null; play.textContent = "play"; return; }
   timer = setInterval(() => {
     slider.value = (Number(slider.value) + 1) %% data.frames.length; draw(Number(slider.value));
   }, 50);
+  play.textContent = "pause";
 };
 draw(0);
 </script></body></html>
@@ -236,21 +261,24 @@ draw(0);
 def write_page(run: RunFiles, path: str):
     index = {b: i for i, b in enumerate(BEHAVIOURS)}
     data = {
-        "tick": run.tick_s, "range": run.range, "fireOut": run.fire_out_tick,
+        "tick": run.tick_s, "range": run.range, "fireOut": run.fire_out_tick, "body": run.body,
         "behaviours": BEHAVIOURS, "colours": [COLOURS[b] for b in BEHAVIOURS],
-        "frames": [{"t": f["tick"], "r": [[r[0], round(r[1], 4), round(r[2], 4), index.get(r[4], 0)]
+        "frames": [{"t": f["tick"], "r": [[r[0], round(r[1], 4), round(r[2], 4), index.get(r[4], 0), round(r[3], 3)]
                                           for r in f["robots"]]} for f in run.frames],
     }
     h = run.half * 1.05
     legend = " ".join(f'<span style="background:{COLOURS[b]}"></span>{b}' for b in BEHAVIOURS)
     milestones = "<br>".join(f"t {t * run.tick_s:.1f} s: {what}" + (f" (robot {robot})" if robot is not None else "")
                              for t, what, robot in run.milestones)
+    if run.result:
+        milestones += "<br>result.json: " + ", ".join(f'<span class="result">{name} {t:.1f} s</span>'
+                                                      for name, t in sorted(run.result.items(), key=lambda kv: kv[1]))
     with whole_file(path) as tmp, open(tmp, "w") as f:
         f.write(PAGE % {
             "name": os.path.basename(os.path.abspath(run.run)), "robots": run.robots, "legend": legend,
             "view": f"{-h} {-h} {2 * h} {2 * h}", "svg": svg_first_frame(run), "last": max(0, len(run.frames) - 1),
             "milestones": milestones, "data": json.dumps(data, separators=(",", ":")),
-            "link_width": f"{run.half / 200:.4f}",
+            "link_width": f"{run.half / 200:.4f}", "label_size": f"{run.half / 25:.4f}",
         })
 
 
@@ -266,11 +294,32 @@ def draw_arena(ax, run: RunFiles, frame: dict):
         ax.plot([by_id[a][1], by_id[b][1]], [by_id[a][2], by_id[b][2]], color="#17becf", alpha=0.6, lw=0.8)
     for robot, x, y, _, behaviour in robots:
         ax.add_patch(Circle((x, y), run.body, color=COLOURS.get(behaviour, "#000")))
+    legend_of_arena(ax)
     ax.set_xlim(-h * 1.05, h * 1.05)
     ax.set_ylim(-h * 1.05, h * 1.05)
     ax.set_aspect("equal")
     ax.set_xticks([])
     ax.set_yticks([])
+
+
+def legend_of_arena(ax):
+    """What the colours mean, beside the arena so that it hides no robot."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    handles = [Patch(color=COLOURS[b], label=b.replace("_", " ")) for b in BEHAVIOURS]
+    handles += [Patch(color="#222", label="fire burning"), Patch(color="#bbb", label="fire out"),
+                Line2D([], [], color="#17becf", alpha=0.6, label="link")]
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=7, frameon=False)
+
+
+def label_levels(times: list[float], span: float, levels: int = 3) -> list[int]:
+    """For labels at sorted `times` on an axis `span` wide: a level each, 0 at the top, so that two
+    labels closer than 3 % of the span do not print over each other."""
+    out = []
+    for i, t in enumerate(times):
+        near = i > 0 and t - times[i - 1] < 0.03 * span
+        out.append((out[-1] + 1) % levels if near else 0)
+    return out
 
 
 def write_frames(run: RunFiles, folder: str, plt):
@@ -297,12 +346,16 @@ def write_timeline(run: RunFiles, path: str, plt):
         series = run.heights[robot]
         if series:
             ax.step([t for t, _ in series], [h for _, h in series], where="post", lw=0.8, alpha=0.7)
-    for tick, what, _ in run.milestones:
-        ax.axvline(tick * run.tick_s, color="#999", ls=":", lw=0.8)
-        ax.text(tick * run.tick_s, 1.0, " " + what, rotation=90, va="top", fontsize=7, transform=ax.get_xaxis_transform())
-    for name, t in sorted(run.result.items(), key=lambda kv: kv[1]):
+    span = max([run.frames[-1]["tick"] * run.tick_s] + list(run.result.values()) + [1.0])
+    times = [tick * run.tick_s for tick, _, _ in run.milestones]
+    for t, (_, what, _), level in zip(times, run.milestones, label_levels(times, span)):
+        ax.axvline(t, color="#999", ls=":", lw=0.8)
+        ax.text(t, 1.0 - 0.3 * level, " " + what, rotation=90, va="top", fontsize=7,
+                transform=ax.get_xaxis_transform())
+    result = sorted(run.result.items(), key=lambda kv: kv[1])
+    for (name, t), level in zip(result, label_levels([t for _, t in result], span)):
         ax.axvline(t, color="#d62728", lw=0.8, alpha=0.6)
-        ax.text(t, 0.02, " " + name, rotation=90, va="bottom", fontsize=7, color="#d62728",
+        ax.text(t, 0.02 + 0.1 * level, " " + name, rotation=90, va="bottom", fontsize=7, color="#d62728",
                 transform=ax.get_xaxis_transform())
     ax.set_xlabel("sim time (s)")
     ax.set_ylabel("head height (blocks), one line per robot")

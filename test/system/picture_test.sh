@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The picture of a run (launch/picture.py, which swarm-sim runs at its end): a page with one
-# robot element per robot and the fire, a PNG at each milestone, and the timeline plot. No DDS.
+# robot element, id and heading per robot, the fire and result.json's milestones, a PNG at each
+# milestone, and the timeline plot. No DDS.
 #   test/system/picture_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 src=$1 build=$2
@@ -18,6 +19,20 @@ robots=$(grep -o '<circle class="robot" data-robot="[0-9]*"' "$page" | sort -u |
 grep -q '<circle id="fire" class="burning"' "$page" || fail "picture.html has no burning fire at the start"
 grep -q '<rect id="walls"' "$page" || fail "picture.html has no walls"
 grep -q '"fireOut":761' "$page" || fail "picture.html does not know the fire went out at tick 761"
+# Each robot has its id and its heading; the milestones of result.json (written by swarm-metrics
+# before the picture) are listed, t_a1 to t_s3.
+for element in '<line class="heading" data-robot=' '<text class="robot-id" data-robot='; do
+    n=$(grep -o "$element\"[0-9]*\"" "$page" | sort -u | wc -l)
+    [ "$n" -eq 21 ] || fail "picture.html has $n of $element, not 21"
+done
+for m in t_a1 t_a2 t_a3 t_s1 t_s2 t_s3; do
+    grep -q "<span class=\"result\">$m [0-9.]* s</span>" "$page" || fail "picture.html lists no $m of result.json"
+done
+# Labels of milestones closer than 3 % of the timeline's span take the next level down.
+PYTHONPATH=$src/launch /usr/bin/python3 -c '
+import picture
+assert picture.label_levels([0.6, 40.4, 74.3, 74.7, 76.0], 100) == [0, 0, 0, 1, 2]
+assert picture.label_levels([10, 11, 12, 13], 100) == [0, 1, 2, 0]' || fail "label_levels"
 for f in 00-start 01-fire-reported 02-switch-block-held 04-ready-block-held fire-out end; do
     ls "$tmp/run/frames/"*"$f.png" >/dev/null 2>&1 || fail "no frame $f: $(ls "$tmp/run/frames")"
 done
