@@ -395,6 +395,28 @@ JsonWriter& JsonWriter::null()
     return *this;
 }
 
+JsonWriter& JsonWriter::value(const JsonValue& v)
+{
+    switch (v.kind) {
+    case JsonValue::Kind::null: return null();
+    case JsonValue::Kind::boolean: return value(v.boolean);
+    case JsonValue::Kind::integer: return value(v.integer);
+    case JsonValue::Kind::number: return value(v.number);
+    case JsonValue::Kind::string: return value(std::string_view(v.string));
+    case JsonValue::Kind::array:
+        begin_array();
+        for (const JsonValue& e : v.array)
+            value(e);
+        return end_array();
+    case JsonValue::Kind::object:
+        begin_object();
+        for (const auto& [k, e] : v.object)
+            key(k).value(e);
+        return end_object();
+    }
+    return *this;
+}
+
 const std::string& JsonWriter::str() const
 {
     if (!m_open.empty() || m_after_key)

@@ -64,6 +64,8 @@ public:
     /// 12.345678 at 6 is 12.3457. For files whose format predates the codec; null if not finite.
     JsonWriter& value(double number, int precision);
     JsonWriter& null();
+    /// A parsed value written back, every member and element in its order.
+    JsonWriter& value(const JsonValue& v);
     template <typename T> JsonWriter& value(const std::optional<T>& v) { return v ? value(*v) : null(); }
     /// An array of `items`, each written by value().
     template <typename Range> JsonWriter& array(const Range& items)

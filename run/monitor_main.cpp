@@ -428,13 +428,20 @@ std::string topic_names()
     return names;
 }
 
-int info(const Target& t, const CommandLine& args, double seconds)
+/// The one TOPIC of info and echo.
+const monitor::TopicCodec* the_topic(const CommandLine& args, const std::string& verb)
 {
     if (args.positionals.size() != 2)
-        throw UsageError("info needs one TOPIC (swarm-monitor list shows them)");
+        throw UsageError(verb + " needs one TOPIC (swarm-monitor list shows them)");
     const auto* codec = monitor::find_codec(args.positionals[1]);
     if (codec == nullptr)
-        throw UsageError("info: no topic '" + args.positionals[1] + "' in a run (" + topic_names() + ")");
+        throw UsageError(verb + ": no topic '" + args.positionals[1] + "' in a run (" + topic_names() + ")");
+    return codec;
+}
+
+int info(const Target& t, const CommandLine& args, double seconds)
+{
+    const auto* codec = the_topic(args, "info");
     EndpointBook book("swarm/" + t.scope.id);
     swarm::dds::Participant participant(monitor_options(t, &book));
     // Discovery keeps coming for a while: every writer of the run, or the end of --seconds (5).
@@ -460,11 +467,7 @@ constexpr double no_writer_s = 5.0;
 
 int echo(const Target& t, const CommandLine& args, double seconds)
 {
-    if (args.positionals.size() != 2)
-        throw UsageError("echo needs one TOPIC (swarm-monitor list shows them)");
-    const auto* codec = monitor::find_codec(args.positionals[1]);
-    if (codec == nullptr)
-        throw UsageError("echo: no topic '" + args.positionals[1] + "' in a run (" + topic_names() + ")");
+    const auto* codec = the_topic(args, "echo");
     std::optional<std::uint32_t> robot;
     if (args.options.contains("--robot")) {
         if (!codec->involves)

@@ -6,35 +6,6 @@
 
 namespace swarm::monitor {
 
-namespace {
-
-void write(JsonWriter& w, const JsonValue& v)
-{
-    switch (v.kind) {
-    case JsonValue::Kind::null: w.null(); break;
-    case JsonValue::Kind::boolean: w.value(v.boolean); break;
-    case JsonValue::Kind::integer: w.value(v.integer); break;
-    case JsonValue::Kind::number: w.value(v.number); break;
-    case JsonValue::Kind::string: w.value(v.string); break;
-    case JsonValue::Kind::array:
-        w.begin_array();
-        for (const auto& item : v.array)
-            write(w, item);
-        w.end_array();
-        break;
-    case JsonValue::Kind::object:
-        w.begin_object();
-        for (const auto& [key, item] : v.object) {
-            w.key(key);
-            write(w, item);
-        }
-        w.end_object();
-        break;
-    }
-}
-
-} // namespace
-
 std::optional<std::string> select_field(std::string_view json, std::string_view path)
 {
     const JsonValue root = parse_json(json);
@@ -56,7 +27,7 @@ std::optional<std::string> select_field(std::string_view json, std::string_view 
     if (at == nullptr)
         return std::nullopt;
     JsonWriter w;
-    write(w, *at);
+    w.value(*at);
     return w.str();
 }
 

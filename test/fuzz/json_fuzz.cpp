@@ -17,35 +17,10 @@
 namespace swarm::fuzz {
 namespace {
 
-void write(JsonWriter& out, const JsonValue& v)
-{
-    switch (v.kind) {
-    case JsonValue::Kind::null: out.null(); break;
-    case JsonValue::Kind::boolean: out.value(v.boolean); break;
-    case JsonValue::Kind::integer: out.value(v.integer); break;
-    case JsonValue::Kind::number: out.value(v.number); break;
-    case JsonValue::Kind::string: out.value(std::string_view(v.string)); break;
-    case JsonValue::Kind::array:
-        out.begin_array();
-        for (const JsonValue& e : v.array)
-            write(out, e);
-        out.end_array();
-        break;
-    case JsonValue::Kind::object:
-        out.begin_object();
-        for (const auto& [k, e] : v.object) {
-            out.key(k);
-            write(out, e);
-        }
-        out.end_object();
-        break;
-    }
-}
-
 std::string text_of(const JsonValue& v)
 {
     JsonWriter out;
-    write(out, v);
+    out.value(v);
     return out.str();
 }
 

@@ -18,6 +18,15 @@ from experiment import ExperimentError  # noqa: E402
 DELAYS = [2.0, 3.0, 4.0, 5.0]
 
 
+def experiment_file(d: str, body: str) -> str:
+    """d/e.yaml: an experiment on the shipped default config with `body` (YAML) after its base."""
+    path = os.path.join(d, "e.yaml")
+    with open(path, "w") as f:
+        f.write(f"base: {os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'default.yaml')}\n")
+        f.write(textwrap.dedent(body))
+    return path
+
+
 def ok(*rows, times=1):
     return np.array([[c == "1" for c in r] for r in rows] * times, dtype=bool)
 
@@ -45,18 +54,15 @@ class Designs(unittest.TestCase):
 
     def test_a_point_s_overrides_come_last_and_it_has_no_axes_of_its_own(self):
         with tempfile.TemporaryDirectory() as d:
-            path = os.path.join(d, "e.yaml")
-            with open(path, "w") as f:
-                f.write(textwrap.dedent(f"""\
-                    base: {os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'default.yaml')}
-                    arenas: [7]
-                    densities: [2]
-                    repetitions: 1
-                    delays: {{from: 2, to: 3, step: 1}}
-                    duration: 100
-                    set: {{comm.latency: 0.1}}
-                    networks: [{{comm.latency: 0.7}}]
-                    """))
+            path = experiment_file(d, """\
+                arenas: [7]
+                densities: [2]
+                repetitions: 1
+                delays: {from: 2, to: 3, step: 1}
+                duration: 100
+                set: {comm.latency: 0.1}
+                networks: [{comm.latency: 0.7}]
+                """)
             spec = experiment.load(path, cli_overrides=[("comm.jitter", "0")])
             point = spec.at(spec.networks[0])
             self.assertEqual(point.overrides, [("comm.latency", "0.1"), ("comm.jitter", "0"), ("comm.latency", "0.7")])
@@ -68,17 +74,14 @@ class Designs(unittest.TestCase):
     def test_an_auto_point_runs_long_enough_for_its_largest_bound(self):
         import plan
         with tempfile.TemporaryDirectory() as d:
-            path = os.path.join(d, "e.yaml")
-            with open(path, "w") as f:
-                f.write(textwrap.dedent(f"""\
-                    base: {os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'default.yaml')}
-                    arenas: [7, 14]
-                    densities: [2]
-                    repetitions: 1
-                    delays: {{from: 2, to: 30, step: 1}}
-                    duration: {{7: 300, 14: 600}}
-                    networks: [{{}}, {{glbs.imposed_delay: auto}}, {{glbs.imposed_delay: auto, glbs.delay_bounds: "[2.0, 20.0]"}}]
-                    """))
+            path = experiment_file(d, """\
+                arenas: [7, 14]
+                densities: [2]
+                repetitions: 1
+                delays: {from: 2, to: 30, step: 1}
+                duration: {7: 300, 14: 600}
+                networks: [{}, {glbs.imposed_delay: auto}, {glbs.imposed_delay: auto, glbs.delay_bounds: "[2.0, 20.0]"}]
+                """)
             spec = experiment.load(path)
             durations = [[r.duration for r in plan.plan(spec.at(n))] for n in spec.networks]
             # The default bounds reach 120 s, 90 s past the largest Δt replayed; bounds inside it add nothing.
@@ -139,16 +142,13 @@ class GrowingTheGrid(unittest.TestCase):
     """A resumed sweep may add an arena: the duration table holds only the grid's arenas."""
 
     def spec(self, d, arenas, durations):
-        path = os.path.join(d, "e.yaml")
-        with open(path, "w") as f:
-            f.write(textwrap.dedent(f"""\
-                base: {os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'default.yaml')}
-                arenas: [7, 14]
-                densities: [2]
-                repetitions: 1
-                delays: {{from: 2, to: 3, step: 1}}
-                duration: {durations}
-                """))
+        path = experiment_file(d, f"""\
+            arenas: [7, 14]
+            densities: [2]
+            repetitions: 1
+            delays: {{from: 2, to: 3, step: 1}}
+            duration: {durations}
+            """)
         return experiment.load(path, arenas=arenas)
 
     def test_an_arena_added_or_left_out_keeps_the_others_durations(self):

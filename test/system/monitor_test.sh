@@ -46,6 +46,17 @@ start_swarm() {
     fail "the swarm wrote no run id: $(cat "$tmp/$name.out")"
 }
 
+# Replays recording $1 at rate $2 into a run of its own on domain 77, recorded into
+# $tmp/replayed.rec as JSON lines.
+replay_recorded() {
+    local replay_id=00000000000000ff replay_domain=77
+    "$monitor" record "$tmp/replayed.rec" --domain $replay_domain --run-id $replay_id --seconds 20 &
+    local recorder=$!
+    pids+=("$recorder")
+    "$monitor" replay "$1" --domain $replay_domain --run-id $replay_id --rate "$2"
+    wait "$recorder"
+}
+
 case $mode in
 verbs)
     # In real time the swarm runs long enough for every verb, however long a late joiner takes to
@@ -147,12 +158,7 @@ EOF
     done
 
     "$monitor" record "$tmp/live.rec" --run-dir "$run" --seconds 5
-    replay_id=00000000000000ff replay_domain=77
-    "$monitor" record "$tmp/replayed.rec" --domain $replay_domain --run-id $replay_id --seconds 20 &
-    recorder=$!
-    pids+=("$recorder")
-    "$monitor" replay "$tmp/live.rec" --domain $replay_domain --run-id $replay_id --rate 0
-    wait "$recorder"
+    replay_recorded "$tmp/live.rec" 0
     python3 - "$tmp/live.rec" "$tmp/replayed.rec" <<'EOF' || fail "record then replay does not round-trip"
 import json, sys
 def samples(path):
@@ -206,14 +212,9 @@ mcap)
     "$monitor" bag-info "$tmp/run.mcap" >"$tmp/info.txt" || fail "bag-info: $(cat "$tmp/info.txt")"
     cat "$tmp/info.txt"
     node "$clients/read_mcap.mjs" "$tmp/run.mcap" --cdr >"$tmp/read.json" || fail "@mcap/core could not read it"
-    replay_id=00000000000000ff replay_domain=77
-    "$monitor" record "$tmp/replayed.rec" --domain $replay_domain --run-id $replay_id --seconds 20 &
-    recorder=$!
-    pids+=("$recorder")
     # At the recorded pace, which the recorder kept up with live (at once, a burst of a thousand
     # samples overruns the readers' history).
-    "$monitor" replay "$tmp/run.mcap" --domain $replay_domain --run-id $replay_id --rate 1
-    wait "$recorder"
+    replay_recorded "$tmp/run.mcap" 1
     python3 - "$tmp/read.json" "$tmp/info.txt" "$recorded" "$(cat "$run/run-id")" "$tmp/replayed.rec" <<'EOF' ||
 import json, re, sys
 read = json.load(open(sys.argv[1]))
