@@ -7,7 +7,7 @@ build=${SWARM_BUILD_DIR:-$here/build}
 
 packages=(build-essential cmake ninja-build pkg-config ccache
           libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-          libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev
+          libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev libwebsocketpp-dev libasio-dev
           iproute2 util-linux procps openssl
           clang-format
           python3-matplotlib python3-yaml

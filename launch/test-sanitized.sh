@@ -11,7 +11,7 @@ build=${SWARM_ASAN_BUILD_DIR:-$here/build-asan}
 # launch/build.sh's build dependencies, and GCC's sanitizer runtimes.
 packages=(build-essential cmake ninja-build pkg-config ccache
           libfastrtps-dev libfastcdr-dev fastddsgen
-          libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev
+          libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev libwebsocketpp-dev libasio-dev
           clang-format
           libasan8 libubsan1)
 # shellcheck source=launch/packages.sh

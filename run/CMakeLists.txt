@@ -29,11 +29,20 @@ target_link_libraries(swarm-keygen PRIVATE swarm::robot swarm::chain_files swarm
 add_library(swarm_mcap INTERFACE)
 target_include_directories(swarm_mcap SYSTEM INTERFACE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)
 target_compile_definitions(swarm_mcap INTERFACE MCAP_COMPRESSION_NO_LZ4 MCAP_COMPRESSION_NO_ZSTD)
+# The WebSocket server of swarm-monitor foxglove: websocketpp 0.8.2 (Debian) over standalone asio,
+# whose headers compile only as C++17, so it is a target of its own behind a plain interface.
+add_library(swarm_ws STATIC monitor/ws_server.cpp)
+set_target_properties(swarm_ws PROPERTIES CXX_STANDARD 17)
+target_compile_definitions(swarm_ws PRIVATE ASIO_STANDALONE)
+target_include_directories(swarm_ws PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(swarm_ws PRIVATE Threads::Threads swarm_warnings)
 add_library(swarm_monitor STATIC monitor/topic_codec.cpp monitor/chain_table.cpp monitor/recording.cpp
+                                 monitor/foxglove_protocol.cpp monitor/foxglove_scene.cpp
                                  monitor/mcap_recording.cpp monitor/bag_info.cpp monitor/field.cpp
                                  monitor/rates.cpp monitor/topic_info.cpp)
 add_library(swarm::monitor ALIAS swarm_monitor)
-target_link_libraries(swarm_monitor PUBLIC swarm::dds swarm::node_dds PRIVATE swarm_mcap swarm_warnings)
+target_link_libraries(swarm_monitor PUBLIC swarm::dds swarm::node_dds swarm_ws PRIVATE swarm_mcap swarm_warnings)
 add_executable(swarm-monitor monitor_main.cpp)
 target_link_libraries(swarm-monitor PRIVATE swarm::monitor swarm::identity swarm::config swarm_warnings)
 

@@ -12,10 +12,14 @@
 #include "run/monitor/bag_info.hpp"
 #include "run/monitor/chain_table.hpp"
 #include "run/monitor/field.hpp"
+#include "run/monitor/foxglove_protocol.hpp"
+#include "run/monitor/foxglove_scene.hpp"
 #include "run/monitor/rates.hpp"
 #include "run/monitor/recording.hpp"
 #include "run/monitor/topic_codec.hpp"
 #include "run/monitor/topic_info.hpp"
+#include "run/monitor/ws_server.hpp"
+#include "swarm_idl_text.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -56,13 +60,16 @@ constexpr const char* usage =
     "    record FILE [--count C]\n"
     "                          every sample of every topic into FILE, never overwritten: MCAP when\n"
     "                          FILE ends in .mcap (Foxglove opens it), else JSON lines\n"
+    "    foxglove [--port P]   a Foxglove WebSocket server on 127.0.0.1:P (default 8765, 0: any free):\n"
+    "                          every topic with its IDL, and /swarm/scene and /swarm/chain_heads in\n"
+    "                          Foxglove's schemas (open ws://127.0.0.1:P in Foxglove)\n"
     "    bag-info FILE         what a recording holds: topics, types, counts, duration, run (no run needed)\n"
     "    replay FILE [--rate R] [--wait W]\n"
     "                          publishes FILE's samples again into the run pointed at, at R times\n"
     "                          the recorded pace (0: at once, else at least 0.001; default 1), after waiting up to W "
     "s\n"
     "                          (default 10) for a reader of every topic\n"
-    "  summary and record --matched-file M (with --run-dir): create M once every writer of the run\n"
+    "  summary, record and foxglove --matched-file M (with --run-dir): create M once every writer of the run\n"
     "  that the verb reads is matched (a world started with --start-when M holds its first tick until\n"
     "  then: launch/swarm.sh --start-when, --record).\n"
     "  A TOPIC may have a leading slash (/swarm/tick). --seconds S: stop after S wall s (0, the default:\n"
@@ -73,14 +80,15 @@ constexpr const char* usage =
 /// hz and bw take up to this many topics: every topic of a run, and a few repeated.
 constexpr std::size_t max_topics = 16;
 
-const std::set<std::string, std::less<>> verbs = {"summary", "list",  "echo",   "hz",     "bw",
-                                                  "info",    "chain", "record", "replay", "bag-info"};
+const std::set<std::string, std::less<>> verbs = {"summary", "list",   "echo",   "hz",       "bw",      "info",
+                                                  "chain",   "record", "replay", "bag-info", "foxglove"};
 
 /// Which run the monitor joins, and how it sizes its discovery.
 struct Target {
     swarm::dds::RunScope scope;
     int robots = 16;
     bool chain_via_world = false; ///< dds.chain: world: the run has no swarm/chain writers to wait for
+    monitor::SceneShape shape;    ///< for foxglove's scene: the arena's walls only with --run-dir
 };
 
 Target target_of(const CommandLine& args)
@@ -104,6 +112,7 @@ Target target_of(const CommandLine& args)
         t.scope = run::run_scope(config, dir);
         t.robots = config.swarm.robots;
         t.chain_via_world = config.dds.chain_via_world;
+        t.shape = {config.robot.body_radius, config.arena.side() / 2};
         return t;
     }
     t.scope.domain = static_cast<int>(args.integer("--domain", 0, 232));
@@ -648,6 +657,100 @@ bool every_writer_matched(const std::vector<std::unique_ptr<monitor::Subscriptio
     return true;
 }
 
+// ---- foxglove ------------------------------------------------------------------------------------
+
+/// swarm-monitor foxglove: a Foxglove WebSocket server on the loopback. It offers every topic of
+/// the run with its IDL, sends the samples each client subscribed to, and adds the swarm in
+/// Foxglove's own schemas: /swarm/scene (foxglove.SceneUpdate) and /swarm/chain_heads.
+int foxglove(const Target& t, const CommandLine& args, double seconds)
+{
+    const auto port = static_cast<std::uint16_t>(args.integer("--port", 0, 65535, 8765));
+    MatchedGate gate(t, args);
+    std::vector<monitor::FoxgloveChannel> channels;
+    for (const auto& codec : monitor::codecs())
+        channels.push_back({static_cast<std::uint32_t>(channels.size() + 1), "/" + codec.topic, "cdr", codec.type,
+                            "omgidl", msgs::swarm_idl});
+    const auto scene_id = static_cast<std::uint32_t>(channels.size() + 1);
+    channels.push_back(
+        {scene_id, "/swarm/scene", "json", "foxglove.SceneUpdate", "jsonschema", monitor::scene_update_schema});
+    const auto heads_id = scene_id + 1;
+    channels.push_back(
+        {heads_id, "/swarm/chain_heads", "json", "swarm.ChainHeads", "jsonschema", monitor::chain_heads_schema});
+
+    std::mutex mutex; // the subscriptions: the server's thread writes them, the main loop reads them
+    monitor::FoxgloveSubscriptions subscriptions;
+    std::unique_ptr<monitor::WsServer> server;
+    monitor::WsServer::Handlers handlers;
+    handlers.opened = [&](monitor::WsServer::Client client) {
+        server->send_text(client, monitor::server_info("swarm-monitor " + t.scope.id, t.scope.id));
+        server->send_text(client, monitor::advertise(channels));
+    };
+    handlers.closed = [&](monitor::WsServer::Client client) {
+        std::lock_guard lock(mutex);
+        subscriptions.forget(client);
+    };
+    handlers.text = [&](monitor::WsServer::Client client, const std::string& text) {
+        std::optional<std::string> refused;
+        {
+            std::lock_guard lock(mutex);
+            refused = subscriptions.on_text(client, text, channels);
+        }
+        if (refused)
+            server->send_text(client, monitor::status(2, *refused));
+    };
+    server = std::make_unique<monitor::WsServer>(port, monitor::foxglove_subprotocol, handlers);
+    std::fprintf(stderr, "swarm-monitor: Foxglove bridge on ws://127.0.0.1:%u (%zu channels)\n",
+                 static_cast<unsigned>(server->port()), channels.size());
+
+    swarm::dds::Participant participant(monitor_options(t));
+    SampleQueue queue;
+    const auto subs = subscribe_all(participant, t.robots, queue);
+    monitor::ChainTable table;
+    std::optional<swarm_msgs::Links> links;
+    const auto send = [&](std::uint32_t channel, const std::string& payload, std::uint64_t ns) {
+        std::vector<std::pair<monitor::WsServer::Client, std::uint32_t>> to;
+        {
+            std::lock_guard lock(mutex);
+            to = subscriptions.of(channel);
+        }
+        for (const auto& [client, subscription] : to)
+            server->send_binary(client, monitor::message_data(subscription, ns, payload));
+    };
+    const auto wall_ns = [] {
+        return static_cast<std::uint64_t>(
+            std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+                .count());
+    };
+    loop(seconds, [&](double) {
+        gate.open_if([&] { return every_writer_matched(subs, t); }, all_topics());
+        if (!gate.gating())
+            renew_silent(subs);
+        for (const auto& s : queue.take()) {
+            const auto ns = wall_ns();
+            const auto index = static_cast<std::uint32_t>(s.codec - monitor::codecs().data());
+            send(index + 1, std::string(s.cdr.begin(), s.cdr.end()), ns);
+            if (s.codec->topic == topics::links) {
+                swarm_msgs::Links l;
+                if (monitor::detail::deserialize<swarm_msgs::LinksPubSubType>(s.cdr, l))
+                    links = std::move(l);
+            } else if (s.codec->topic == topics::chain) {
+                swarm_msgs::ChainMessage m;
+                if (monitor::detail::deserialize<swarm_msgs::ChainMessagePubSubType>(s.cdr, m))
+                    table.on_chain(m);
+            } else if (s.codec->topic == topics::world) {
+                swarm_msgs::WorldState w;
+                if (!monitor::detail::deserialize<swarm_msgs::WorldStatePubSubType>(s.cdr, w))
+                    continue;
+                table.on_world(w);
+                send(scene_id, monitor::scene_update(w, links ? &*links : nullptr, t.shape, ns), ns);
+                send(heads_id, monitor::chain_heads(w.tick(), table.heights(), w.robots().size()), ns);
+            }
+        }
+        return false;
+    });
+    return 0;
+}
+
 int record(const Target& t, const CommandLine& args, double seconds)
 {
     if (args.positionals.size() != 2)
@@ -756,14 +859,14 @@ int main(int argc, char** argv)
         const auto args = parse_command_line(
             argc, argv,
             CommandLineSpec{.options = {"--run-dir", "--domain", "--run-id", "--robots", "--seconds", "--robot",
-                                        "--count", "--rate", "--wait", "--matched-file", "--field"},
+                                        "--count", "--rate", "--wait", "--matched-file", "--field", "--port"},
                             .flags = {"--once", "-v", "--verbose"},
                             .max_positionals = 1 + max_topics,
                             .scenario = false});
         const std::string verb = args.positionals.empty() ? "summary" : args.positionals[0];
         if (!verbs.contains(verb))
             throw UsageError("no verb '" + verb +
-                             "': summary, list, info, echo, hz, bw, chain, record, replay or bag-info");
+                             "': summary, list, info, echo, hz, bw, chain, record, replay, bag-info or foxglove");
         if (verb == "bag-info")
             return bag_info(args); // a file, not a run
         const bool takes_topics = verb == "hz" || verb == "bw";
@@ -776,8 +879,8 @@ int main(int argc, char** argv)
             throw UsageError("--once and --field go with echo");
         if (verb != "info" && (args.flags.contains("-v") || args.flags.contains("--verbose")))
             throw UsageError("-v goes with info");
-        if (verb != "summary" && verb != "record" && args.options.contains("--matched-file"))
-            throw UsageError("--matched-file goes with summary and record");
+        if (verb != "summary" && verb != "record" && verb != "foxglove" && args.options.contains("--matched-file"))
+            throw UsageError("--matched-file goes with summary, record and foxglove");
         const double seconds = args.number("--seconds", 0.0, 1e6, 0.0);
         const Target t = target_of(args);
         swarm::dds::install_stop_handlers();
@@ -787,6 +890,8 @@ int main(int argc, char** argv)
             return echo(t, args, seconds);
         if (verb == "info")
             return info(t, args, seconds);
+        if (verb == "foxglove")
+            return foxglove(t, args, seconds);
         if (verb == "hz" || verb == "bw")
             return rates(t, args, seconds, verb == "bw");
         if (verb == "chain")

@@ -88,4 +88,13 @@ std::string ChainTable::render() const
     return out;
 }
 
+std::map<std::uint32_t, std::uint64_t> ChainTable::heights() const
+{
+    std::map<std::uint32_t, std::uint64_t> out;
+    for (const auto& [id, robot] : m_robots)
+        if (robot.heard)
+            out[id] = robot.height;
+    return out;
+}
+
 } // namespace swarm::monitor

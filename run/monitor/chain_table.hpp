@@ -24,6 +24,9 @@ public:
     /// One row per robot: robot, behaviour, head height, head hash (8 hex digits), neighbours,
     /// forks; then a line for the swarm.
     std::string render() const;
+    /// Each heard robot's head height.
+    std::map<std::uint32_t, std::uint64_t> heights() const;
+    std::uint64_t tick() const { return m_tick; }
 
 private:
     struct Robot {

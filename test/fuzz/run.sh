@@ -23,7 +23,7 @@ done
 # launch/build.sh's build dependencies, clang 14 and its libFuzzer runtime.
 packages=(cmake ninja-build pkg-config g++ ccache
           libfastrtps-dev libfastcdr-dev fastddsgen
-          libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev
+          libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev libwebsocketpp-dev libasio-dev
           clang-14 libclang-rt-14-dev)
 # shellcheck source=launch/packages.sh
 source "$here/launch/packages.sh"

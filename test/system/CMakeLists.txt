@@ -71,6 +71,12 @@ add_test(NAME system.Monitor.AnMcapRecordingOfALiveSwarmDecodesInFoxglovesOwnRea
 set_tests_properties(system.Monitor.AnMcapRecordingOfALiveSwarmDecodesInFoxglovesOwnReadersAndReplaysByteForByte
                      PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 240 FIXTURES_REQUIRED npm_clients
                                 SKIP_RETURN_CODE 77)
+add_test(NAME system.Monitor.FoxglovesOwnClientDecodesEveryChannelOfTheLiveBridgeAndTheRunStaysByteIdentical
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/monitor_test.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} foxglove ${SWARM_TEST_CLIENTS})
+set_tests_properties(system.Monitor.FoxglovesOwnClientDecodesEveryChannelOfTheLiveBridgeAndTheRunStaysByteIdentical
+                     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 240 FIXTURES_REQUIRED npm_clients
+                                SKIP_RETURN_CODE 77)
 
 # A subscriber of another DDS implementation (Cyclone DDS) reads a live swarm (test/interop/).
 add_test(NAME system.Interop.ACycloneDdsSubscriberBuiltFromTheIdlReadsEveryTopicOfALiveSwarm

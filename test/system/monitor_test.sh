@@ -14,6 +14,11 @@
 #     message against the schema in the file, and count what bag-info and record count; replayed
 #     from the MCAP file, the samples come back byte for byte; echo on the ended run says it has
 #     ended. Skips (77) without the clients.
+#   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR foxglove CLIENTS
+#     swarm-monitor foxglove on a live swarm: Foxglove's own client (@foxglove/ws-protocol, npm)
+#     sees every channel, subscribes to each and decodes what comes, the scene and the chain
+#     heads included; and a lockstep run is byte-identical with the bridge attached. Skips (77)
+#     without the clients.
 #   test/system/monitor_test.sh SOURCE_DIR BUILD_DIR capture
 #     under dds.profile udp, a capture on lo holds user DATA of every topic (tshark decodes it);
 #     with dds.statistics, every participant writes Fast DDS's statistics topics.
@@ -238,6 +243,58 @@ print(f"mcap: {recorded} samples of 6 topics decoded by @mcap/core and @foxglove
       "counted alike by bag-info, replayed back byte for byte")
 EOF
         fail "the MCAP recording does not hold what was recorded"
+    ;;
+foxglove)
+    clients=$4
+    [ ! -e "$clients/SKIP" ] || { echo "SKIP: $(cat "$clients/SKIP")"; exit 77; }
+    # A live swarm, the bridge on a free port, and Foxglove's own client subscribed to everything.
+    start_swarm live --set clock.mode=realtime --set clock.duration=300
+    "$monitor" foxglove --port 0 --run-dir "$run" 2>"$tmp/bridge.err" &
+    bridge=$!
+    pids+=("$bridge")
+    for _ in $(seq 300); do grep -q "Foxglove bridge on" "$tmp/bridge.err" && break; sleep 0.1; done
+    url=$(sed -nE 's/.*Foxglove bridge on (ws:[^ ]+) .*/\1/p' "$tmp/bridge.err")
+    [ -n "$url" ] || fail "the bridge did not say where it listens: $(cat "$tmp/bridge.err")"
+    node "$clients/foxglove_ws.mjs" "$url" 60 >"$tmp/ws.json" || fail "@foxglove/ws-protocol failed: $(cat "$tmp/ws.json")"
+    python3 - "$tmp/ws.json" <<'EOF' || fail "the bridge did not serve what Foxglove needs: $(cat "$tmp/ws.json")"
+import json, sys
+got = json.load(open(sys.argv[1]))
+assert not got["errors"], got["errors"]
+assert got["serverInfo"] and got["serverInfo"]["op"] == "serverInfo", got["serverInfo"]
+topics = {c["topic"]: c for c in got["advertised"]}
+for t in ("tick", "sensors", "links", "actuation", "world", "chain"):
+    c = topics[f"/swarm/{t}"]
+    assert c["encoding"] == "cdr" and c["schemaEncoding"] == "omgidl", c
+assert topics["/swarm/scene"]["schemaName"] == "foxglove.SceneUpdate", topics["/swarm/scene"]
+assert len(topics) == 8, sorted(topics)
+missing = [t for t, n in got["counts"].items() if n == 0]
+assert not missing, f"nothing decoded on {missing}"
+assert len(got["first"]["/swarm/world"]["robots"]) == 3, got["first"]["/swarm/world"]
+scene = got["first"]["/swarm/scene"]["entities"][0]
+assert len(scene["spheres"]) == 3 and len(scene["texts"]) == 3 and len(scene["arrows"]) == 3, scene
+assert len(got["first"]["/swarm/chain_heads"]["heights"]) == 3, got["first"]["/swarm/chain_heads"]
+print("foxglove:", {t: n for t, n in sorted(got["counts"].items())})
+EOF
+    kill -TERM "$bridge"
+    wait "$bridge" || fail "the bridge did not leave cleanly: $(cat "$tmp/bridge.err")"
+    # Passive: a lockstep run is byte-identical with the bridge matched before its first tick and
+    # a client subscribed to every channel.
+    sets=(--set clock.duration=100 --set seed=5)
+    start_swarm alone "${sets[@]}"
+    wait "$swarm_pid" || fail "the run without a bridge failed: $(cat "$tmp/alone.out")"
+    start_swarm bridged "${sets[@]}" --start-when "$tmp/bridge.matched"
+    "$monitor" foxglove --port 0 --run-dir "$run" --matched-file "$tmp/bridge.matched" 2>"$tmp/bridge2.err" &
+    bridge=$!
+    pids+=("$bridge")
+    for _ in $(seq 300); do grep -q "Foxglove bridge on" "$tmp/bridge2.err" && break; sleep 0.1; done
+    url=$(sed -nE 's/.*Foxglove bridge on (ws:[^ ]+) .*/\1/p' "$tmp/bridge2.err")
+    node "$clients/foxglove_ws.mjs" "$url" 120 >"$tmp/ws2.json" &
+    pids+=("$!")
+    wait "$swarm_pid" || fail "the run with a bridge failed: $(cat "$tmp/bridged.out")"
+    for f in trace.tsv fire.jsonl heads.txt result.json events/node-0.jsonl events/node-1.jsonl events/node-2.jsonl; do
+        cmp "$tmp/alone/$f" "$tmp/bridged/$f" || fail "$f differs with the bridge attached"
+    done
+    kill -TERM "$bridge"
     ;;
 capture)
     tshark -i lo -w "$tmp/lo.pcapng" -q 2>"$tmp/tshark.err" &

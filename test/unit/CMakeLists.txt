@@ -114,7 +114,7 @@ target_compile_definitions(unit_run PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_D
 # swarm-monitor's pure parts: the recording formats (MCAP files made with the MCAP library itself
 # too), bag-info and the chain table.
 swarm_unit_test(unit_monitor
-    SOURCES run/monitor_test.cpp run/mcap_recording_test.cpp run/monitor_verbs_test.cpp
+    SOURCES run/monitor_test.cpp run/mcap_recording_test.cpp run/monitor_verbs_test.cpp run/foxglove_test.cpp
     LIBS swarm::monitor swarm_mcap)
 
 swarm_unit_test(unit_progress
