@@ -10,7 +10,7 @@ packages=(build-essential cmake ninja-build pkg-config ccache
           libeigen3-dev libyaml-cpp-dev libssl-dev libgtest-dev libwebsocketpp-dev libasio-dev
           iproute2 util-linux procps openssl
           clang-format
-          python3-matplotlib python3-yaml
+          python3-matplotlib python3-yaml chromium
           cyclonedds-dev cyclonedds-tools tshark)
 # shellcheck source=launch/packages.sh
 source "$here/launch/packages.sh"

@@ -105,6 +105,11 @@ add_test(NAME picture.ThePageHasOneRobotElementPerRobotAndTheFireAndEveryMilesto
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/picture_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(picture.ThePageHasOneRobotElementPerRobotAndTheFireAndEveryMilestoneHasAFrame
                      PROPERTIES LABELS sweep TIMEOUT 120)
+add_test(NAME picture.InHeadlessChromiumThePageFollowsItsSliderAndItsPlayButtonTurnsToPause
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/picture_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} page
+                 ${PROJECT_BINARY_DIR}/test/clients)
+set_tests_properties(picture.InHeadlessChromiumThePageFollowsItsSliderAndItsPlayButtonTurnsToPause
+                     PROPERTIES LABELS sweep TIMEOUT 120 FIXTURES_REQUIRED npm_clients SKIP_RETURN_CODE 77)
 
 # The README's single-host swarm examples, read from README.md and run as a user pastes them.
 add_test(NAME system.Readme.EverySwarmExampleOfTheReadmeEndsWithItsTimelineAndKeepsItsClaim

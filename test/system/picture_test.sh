@@ -3,8 +3,13 @@
 # robot element, id and heading per robot, the fire and result.json's milestones, a PNG at each
 # milestone, and the timeline plot. No DDS.
 #   test/system/picture_test.sh SOURCE_DIR BUILD_DIR
+#   test/system/picture_test.sh SOURCE_DIR BUILD_DIR page CLIENTS
+#     the page in headless Chromium (Debian's, driven by puppeteer-core from npm, installed into
+#     CLIENTS by test/clients/install.sh): moving the slider redraws the robots, their headings
+#     and labels, the clock and the fire; play turns into pause and back. Skips (77) without the
+#     clients.
 set -euo pipefail
-src=$1 build=$2
+src=$1 build=$2 mode=${3:-files}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/picture-test.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -14,6 +19,27 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
     fail "swarm-sim failed: $(cat "$tmp/sim.err")"
 page=$tmp/run/picture.html
 [ -s "$page" ] || fail "no picture.html: $(cat "$tmp/sim.err")"
+if [ "$mode" = page ]; then
+    clients=$4
+    [ ! -e "$clients/SKIP" ] || { echo "SKIP: $(cat "$clients/SKIP")"; exit 77; }
+    command -v chromium >/dev/null || fail "no chromium (launch/build.sh installs it)"
+    node "$clients/picture_page.mjs" "$page" >"$tmp/page.json" || fail "headless chromium: $(cat "$tmp/page.json")"
+    /usr/bin/python3 - "$tmp/page.json" <<'EOF' || fail "the page does not answer: $(cat "$tmp/page.json")"
+import json, sys
+p = json.load(open(sys.argv[1]))
+start, end, playing, paused = p["start"], p["end"], p["playing"], p["paused"]
+assert not p["errors"], p["errors"]
+assert start["time"] == "t 0.0 s (tick 0)" and start["slider"] == 0 and start["fire"] == "burning", start
+assert end["slider"] == end["last"] > 0 and end["time"].startswith("t 99.9 s"), end
+for key in ("robot", "heading", "label"):
+    assert end[key] != start[key], f"the slider did not move the robot's {key}"
+assert end["fire"] == "out", "the fire went out at 76.1 s"
+assert (start["play"], playing["play"], paused["play"]) == ("play", "pause", "play"), (playing, paused)
+print("page:", start["time"], "->", end["time"], "; play -> pause -> play")
+EOF
+    echo "picture_test page: ok"
+    exit 0
+fi
 robots=$(grep -o '<circle class="robot" data-robot="[0-9]*"' "$page" | sort -u | wc -l)
 [ "$robots" -eq 21 ] || fail "picture.html has $robots robot elements, not 21"
 grep -q '<circle id="fire" class="burning"' "$page" || fail "picture.html has no burning fire at the start"
