@@ -91,7 +91,9 @@ struct Target {
     monitor::SceneShape shape;    ///< for foxglove's scene: the arena's walls only with --run-dir
 };
 
-Target target_of(const CommandLine& args)
+/// `watching`: the verb waits for the run's samples, which a run that has ended never sends
+/// (replay writes into a run's scope, which outlives it).
+Target target_of(const CommandLine& args, bool watching)
 {
     const bool by_dir = args.options.contains("--run-dir"), by_domain = args.options.contains("--domain");
     if (!by_dir && !by_domain)
@@ -104,7 +106,7 @@ Target target_of(const CommandLine& args)
             throw UsageError("--run-id and --robots go with --domain: a run directory names both");
         const run::RunDir dir(args.required("--run-dir"));
         // Its world writes world-summary.json when it ends: a verb on it would wait for nothing.
-        if (std::filesystem::exists(dir.world_summary()))
+        if (watching && std::filesystem::exists(dir.world_summary()))
             throw std::runtime_error("run " + dir.root().string() + " has ended (its " +
                                      dir.world_summary().filename().string() +
                                      " is written): nothing to watch; bag-info and replay read a recording of it");
@@ -882,7 +884,7 @@ int main(int argc, char** argv)
         if (verb != "summary" && verb != "record" && verb != "foxglove" && args.options.contains("--matched-file"))
             throw UsageError("--matched-file goes with summary, record and foxglove");
         const double seconds = args.number("--seconds", 0.0, 1e6, 0.0);
-        const Target t = target_of(args);
+        const Target t = target_of(args, verb != "replay");
         swarm::dds::install_stop_handlers();
         if (verb == "list")
             return list(t, seconds);
