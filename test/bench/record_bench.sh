@@ -10,7 +10,7 @@
 # sample may carry several). A benchmark: it prints figures and exits 0; it asserts nothing.
 #
 #   test/bench/record_bench.sh [--sim SIM] [--set key=value ...]     SIM 30 s
-# Needs root (unshare) and a build (launch/build.sh).
+# Needs root (unshare) and a build (launch/build.sh). KEEP=1 keeps its scratch directory.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=${SWARM_BUILD_DIR:-$here/build}
@@ -23,7 +23,7 @@ while [ $# -gt 0 ]; do
     esac
 done
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/record-bench.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
+trap '[ -n "${KEEP:-}" ] || rm -rf "$tmp"' EXIT
 
 timeout 900 "$here/test/system/in_netns.sh" env SWARM_BUILD_DIR="$build" "$here/launch/swarm.sh" --runs "$tmp" \
     --name run --set arena.area=28 --set swarm.density=6 --set clock.mode=realtime --set clock.duration="$sim" \
