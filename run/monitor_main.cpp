@@ -132,6 +132,9 @@ swarm::dds::ParticipantOptions monitor_options(const Target& t,
     o.listener = listener;
     o.identity = swarm::dds::monitor_identity;
     o.discovery = swarm::dds::ParticipantOptions::Discovery::observer; // list and echo see every endpoint
+    // It reads every robot's samples on one shared-memory port, as the world does: a port sized
+    // for one robot overflowed, and a dropped state sample was replaced before its repair.
+    o.hosted_robots = t.robots;
     return o;
 }
 
