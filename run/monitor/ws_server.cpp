@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -23,6 +24,21 @@ struct WsServer::Impl {
     Client next = 1;
     std::uint16_t port = 0;
     std::thread thread;
+
+    /// The connection's client id, or nothing for one not open (any more); `forget`: it closed.
+    std::optional<Client> id_of(const websocketpp::connection_hdl& hdl, bool forget)
+    {
+        std::lock_guard lock(mutex);
+        const auto it = ids.find(hdl.lock().get());
+        if (it == ids.end())
+            return std::nullopt;
+        const Client id = it->second;
+        if (forget) {
+            ids.erase(it);
+            clients.erase(id);
+        }
+        return id;
+    }
 
     void send(Client client, std::string payload, websocketpp::frame::opcode::value opcode)
     {
@@ -70,30 +86,14 @@ WsServer::WsServer(std::uint16_t port, std::string subprotocol, Handlers handler
             m_impl->handlers.opened(id);
     });
     s.set_close_handler([this](websocketpp::connection_hdl hdl) {
-        Client id = 0;
-        {
-            std::lock_guard lock(m_impl->mutex);
-            const auto it = m_impl->ids.find(hdl.lock().get());
-            if (it == m_impl->ids.end())
-                return;
-            id = it->second;
-            m_impl->ids.erase(it);
-            m_impl->clients.erase(id);
-        }
-        if (m_impl->handlers.closed)
-            m_impl->handlers.closed(id);
+        const auto id = m_impl->id_of(hdl, true);
+        if (id && m_impl->handlers.closed)
+            m_impl->handlers.closed(*id);
     });
     s.set_message_handler([this](websocketpp::connection_hdl hdl, Server::message_ptr message) {
-        Client id = 0;
-        {
-            std::lock_guard lock(m_impl->mutex);
-            const auto it = m_impl->ids.find(hdl.lock().get());
-            if (it == m_impl->ids.end())
-                return;
-            id = it->second;
-        }
-        if (message->get_opcode() == websocketpp::frame::opcode::text && m_impl->handlers.text)
-            m_impl->handlers.text(id, message->get_payload());
+        const auto id = m_impl->id_of(hdl, false);
+        if (id && message->get_opcode() == websocketpp::frame::opcode::text && m_impl->handlers.text)
+            m_impl->handlers.text(*id, message->get_payload());
     });
     websocketpp::lib::error_code error;
     s.listen(asio::ip::tcp::endpoint(asio::ip::make_address("127.0.0.1"), port), error);

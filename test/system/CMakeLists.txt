@@ -65,18 +65,16 @@ endforeach()
 set(SWARM_TEST_CLIENTS ${PROJECT_BINARY_DIR}/test/clients)
 add_test(NAME system.Clients.Install COMMAND bash ${PROJECT_SOURCE_DIR}/test/clients/install.sh ${SWARM_TEST_CLIENTS})
 set_tests_properties(system.Clients.Install PROPERTIES LABELS system FIXTURES_SETUP npm_clients TIMEOUT 360)
-add_test(NAME system.Monitor.AnMcapRecordingOfALiveSwarmDecodesInFoxglovesOwnReadersAndReplaysByteForByte
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/monitor_test.sh
-                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} mcap ${SWARM_TEST_CLIENTS})
-set_tests_properties(system.Monitor.AnMcapRecordingOfALiveSwarmDecodesInFoxglovesOwnReadersAndReplaysByteForByte
-                     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 240 FIXTURES_REQUIRED npm_clients
-                                SKIP_RETURN_CODE 77)
-add_test(NAME system.Monitor.FoxglovesOwnClientDecodesEveryChannelOfTheLiveBridgeAndTheRunStaysByteIdentical
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/monitor_test.sh
-                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} foxglove ${SWARM_TEST_CLIENTS})
-set_tests_properties(system.Monitor.FoxglovesOwnClientDecodesEveryChannelOfTheLiveBridgeAndTheRunStaysByteIdentical
-                     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 240 FIXTURES_REQUIRED npm_clients
-                                SKIP_RETURN_CODE 77)
+foreach(mode_name IN ITEMS "mcap;AnMcapRecordingOfALiveSwarmDecodesInFoxglovesOwnReadersAndReplaysByteForByte"
+                           "foxglove;FoxglovesOwnClientDecodesEveryChannelOfTheLiveBridgeAndTheRunStaysByteIdentical")
+    list(GET mode_name 0 mode)
+    list(GET mode_name 1 name)
+    add_test(NAME system.Monitor.${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/monitor_test.sh
+                     ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${mode} ${SWARM_TEST_CLIENTS})
+    set_tests_properties(system.Monitor.${name} PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 240
+                                                           FIXTURES_REQUIRED npm_clients SKIP_RETURN_CODE 77)
+endforeach()
 
 # A subscriber of another DDS implementation (Cyclone DDS) reads a live swarm (test/interop/).
 add_test(NAME system.Interop.ACycloneDdsSubscriberBuiltFromTheIdlReadsEveryTopicOfALiveSwarm

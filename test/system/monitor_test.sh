@@ -51,6 +51,12 @@ start_swarm() {
     fail "the swarm wrote no run id: $(cat "$tmp/$name.out")"
 }
 
+# The URL a bridge (PID $2) says it listens on in its stderr $1, read as the line comes; empty
+# when the bridge exits without saying it.
+bridge_url() {
+    grep -m1 -oE "ws://[^ ]+" < <(tail -n +1 -F --pid="$2" "$1" 2>/dev/null) || true
+}
+
 # Replays recording $1 at rate $2 into a run of its own on domain 77, recorded into
 # $tmp/replayed.rec as JSON lines.
 replay_recorded() {
@@ -252,8 +258,7 @@ foxglove)
     "$monitor" foxglove --port 0 --run-dir "$run" 2>"$tmp/bridge.err" &
     bridge=$!
     pids+=("$bridge")
-    for _ in $(seq 300); do grep -q "Foxglove bridge on" "$tmp/bridge.err" && break; sleep 0.1; done
-    url=$(sed -nE 's/.*Foxglove bridge on (ws:[^ ]+) .*/\1/p' "$tmp/bridge.err")
+    url=$(bridge_url "$tmp/bridge.err" "$bridge")
     [ -n "$url" ] || fail "the bridge did not say where it listens: $(cat "$tmp/bridge.err")"
     node "$clients/foxglove_ws.mjs" "$url" 60 >"$tmp/ws.json" || fail "@foxglove/ws-protocol failed: $(cat "$tmp/ws.json")"
     python3 - "$tmp/ws.json" <<'EOF' || fail "the bridge did not serve what Foxglove needs: $(cat "$tmp/ws.json")"
@@ -286,8 +291,7 @@ EOF
     "$monitor" foxglove --port 0 --run-dir "$run" --matched-file "$tmp/bridge.matched" 2>"$tmp/bridge2.err" &
     bridge=$!
     pids+=("$bridge")
-    for _ in $(seq 300); do grep -q "Foxglove bridge on" "$tmp/bridge2.err" && break; sleep 0.1; done
-    url=$(sed -nE 's/.*Foxglove bridge on (ws:[^ ]+) .*/\1/p' "$tmp/bridge2.err")
+    url=$(bridge_url "$tmp/bridge2.err" "$bridge")
     node "$clients/foxglove_ws.mjs" "$url" 120 >"$tmp/ws2.json" &
     pids+=("$!")
     wait "$swarm_pid" || fail "the run with a bridge failed: $(cat "$tmp/bridged.out")"
