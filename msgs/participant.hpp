@@ -209,13 +209,15 @@ public:
     /// One attempt: a time-out here meant a writer's lock held by a thread that waited for a send
     /// buffer, which the growing pool (participant.cpp) ended; 50 packed 168-robot runs without a
     /// retry refused no write (docs/decisions.md, issue 25).
-    void send(const Msg& msg, std::string_view who, std::uint64_t tick)
+    /// True when DDS took the sample.
+    bool send(const Msg& msg, std::string_view who, std::uint64_t tick)
     {
         const ReturnCode_t code = m_writer->write(const_cast<Msg*>(&msg), fdds::HANDLE_NIL);
         if (code != ReturnCode_t::RETCODE_OK)
             std::fprintf(stderr, "%.*s: tick %llu: DDS refused a sample on %s (return code %d)\n",
                          static_cast<int>(who.size()), who.data(), static_cast<unsigned long long>(tick),
                          m_topic.c_str(), static_cast<int>(code()));
+        return code == ReturnCode_t::RETCODE_OK;
     }
     int matched() const { return m_matched.load(); }
     /// Waits until every matched reader has every sample, or the timeout passes.

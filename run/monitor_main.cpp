@@ -144,8 +144,9 @@ public:
     std::function<void(Sample&&)> sink()
     {
         return [this](Sample&& s) {
-            s.at_s = swarm::dds::seconds_since(m_start);
+            // Stamped under the lock: receive threads push in turn, and a recording's `t` never goes back.
             std::lock_guard lock(m_mutex);
+            s.at_s = swarm::dds::seconds_since(m_start);
             m_samples.push_back(std::move(s));
         };
     }
@@ -775,7 +776,7 @@ int record(const Target& t, const CommandLine& args, double seconds)
         for (const auto& s : queue.take()) {
             if (file->samples() == count)
                 break;
-            file->add(now, s);
+            file->add(s.at_s, s);
         }
         if (now - chunked >= 1.0) {
             file->chunk();

@@ -38,6 +38,7 @@ std::string stats_json(const TrafficStats& stats)
 {
     JsonWriter w;
     w.begin_object().key("ticks").value(stats.ticks);
+    w.key("actuations_out").value(stats.actuations_out);
     w.key("chain_messages_out").value(stats.chain_messages_out);
     w.key("chain_bytes_out").value(stats.chain_bytes_out);
     w.key("process_cpu_s")

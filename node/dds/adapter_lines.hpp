@@ -28,7 +28,10 @@ std::string restart_line(Tick tick, std::size_t reloaded_blocks, const chain::Ha
 
 /// What a node sent over the wire in its run (DDS runs only: swarm-sim has no wire to measure).
 struct TrafficStats {
-    std::uint64_t ticks = 0;
+    std::uint64_t ticks = 0; ///< the last tick stepped, plus one
+    /// Actuation samples written: one when ready and one per tick stepped. A realtime node that
+    /// falls behind steps the latest readings only, so this may be fewer than `ticks`.
+    std::uint64_t actuations_out = 0;
     std::uint64_t chain_messages_out = 0;
     std::uint64_t chain_bytes_out = 0; ///< CDR payload bytes
     struct Restart {
@@ -43,7 +46,7 @@ struct TrafficStats {
     double process_cpu_until_first_tick_s = 0;
     double process_cpu_s = 0;
 };
-/// {"ticks":..,"chain_messages_out":..,"chain_bytes_out":..,"process_cpu_s":{"until_first_tick":..,
+/// {"ticks":..,"actuations_out":..,"chain_messages_out":..,"chain_bytes_out":..,"process_cpu_s":{"until_first_tick":..,
 /// "total":..}}, and for a restarted node "restart":{"tick":..,"reloaded_blocks":..}; no trailing
 /// newline.
 std::string stats_json(const TrafficStats& stats);

@@ -291,7 +291,7 @@ struct NodeAdapter::Impl {
             }
             mailbox.wait(0.05, [] { return false; });
         }
-        actuation_writer.send(dds::to_msg(id, -1, Actuation{}, {}), who, 0);
+        actuations_out += actuation_writer.send(dds::to_msg(id, -1, Actuation{}, {}), who, 0);
         std::fprintf(stderr, "%s: start-up: announced ready after %.2f s\n", who.c_str(), wall.seconds_since(since));
         return true;
     }
@@ -404,7 +404,7 @@ struct NodeAdapter::Impl {
         auto actuation = dds::to_msg(id, last_done, report.step.actuation, sent);
         actuation.outbox(dds::pack(outbox));                   // dds.chain: world: the world relays them
         actuation.rejoin(restart && report.tick == joined_at); // the world records the restart
-        actuation_writer.send(actuation, who, report.tick);
+        actuations_out += actuation_writer.send(actuation, who, report.tick);
     }
 
     /// The world went away before the final tick.
@@ -429,6 +429,7 @@ struct NodeAdapter::Impl {
         LineFile stats(files.stats, "traffic figures");
         TrafficStats figures;
         figures.ticks = last_tick + 1;
+        figures.actuations_out = actuations_out;
         figures.chain_messages_out = messages_out;
         figures.chain_bytes_out = bytes_out;
         if (restart)
@@ -466,7 +467,8 @@ struct NodeAdapter::Impl {
     dds::Writer<swarm_msgs::Actuation, swarm_msgs::ActuationPubSubType> actuation_writer;
     swarm_msgs::ChainMessagePubSubType chain_type; ///< for the serialized size of what is sent
     std::uint64_t messages_out = 0;
-    std::uint64_t bytes_out = 0; ///< CDR payload bytes of chain messages (for the benchmark)
+    std::uint64_t actuations_out = 0; ///< what an observer can count against (test/bench/record_bench.sh)
+    std::uint64_t bytes_out = 0;      ///< CDR payload bytes of chain messages (for the benchmark)
 };
 
 NodeAdapter::NodeAdapter(const ScenarioConfig& config, dds::Participant& participant, robot::RobotNode& robot,

@@ -92,7 +92,7 @@ TopicCodec codec(const char* topic, std::function<dds::TopicQos(int)> reader_qos
 {
     TopicCodec c;
     c.topic = topic;
-    c.type = PubSub().getName();
+    c.type = detail::type_support<PubSub>().getName();
     c.per_robot = static_cast<bool>(involves);
     if (involves)
         c.involves = [involves](const Bytes& cdr, std::uint32_t robot) {

@@ -72,9 +72,20 @@ const TopicCodec* find_codec(const std::string& topic);
 
 namespace detail {
 
+/// One type object per message type. Constructing one computes the type's maximum serialized
+/// size, which fastddsgen's code for nested unbounded sequences does element by element (100 of
+/// each): for a ChainMessage, hundreds of millions of steps, done per sample it cost the
+/// monitor's receive thread more than real time at 84 robots. Fast DDS itself serializes through
+/// one shared object from several threads; these do the same.
+template <class PubSub> PubSub& type_support()
+{
+    static PubSub type;
+    return type;
+}
+
 template <class PubSub, class Msg> Bytes serialize(const Msg& msg)
 {
-    PubSub type;
+    auto& type = type_support<PubSub>();
     eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(const_cast<Msg*>(&msg))());
     if (!type.serialize(const_cast<Msg*>(&msg), &payload))
         return {};
@@ -83,7 +94,7 @@ template <class PubSub, class Msg> Bytes serialize(const Msg& msg)
 
 template <class PubSub, class Msg> bool deserialize(const Bytes& cdr, Msg& msg)
 {
-    PubSub type;
+    auto& type = type_support<PubSub>();
     eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(cdr.size()));
     std::copy(cdr.begin(), cdr.end(), payload.data);
     payload.length = static_cast<std::uint32_t>(cdr.size());

@@ -3,9 +3,9 @@
 # swarm (168 robots: 28 m² at density 6, packed as launch/swarm.sh packs them) in real time,
 # SIM seconds, over Fast DDS in a private network namespace (test/system/in_netns.sh), recorded
 # from its first tick into MCAP (launch/swarm.sh --record). For each topic whose writers publish a
-# known number of samples (a tick, the link mask and the world state per tick; a sensors and an
-# actuation sample per robot per tick), the samples published and recorded, per wall second and
-# in all, and how many the recording lacks. swarm/chain has as many samples as the nodes chose
+# known number of samples (a tick, the link mask and the world state per tick; a sensors sample
+# per robot per tick while the world deems it alive; the actuations the nodes say they wrote), the samples published and
+# recorded, per wall second and in all, and how many the recording lacks. swarm/chain has as many samples as the nodes chose
 # to send; its recorded count is printed beside the chain messages the nodes say they sent (a
 # sample may carry several). A benchmark: it prints figures and exits 0; it asserts nothing.
 #
@@ -36,10 +36,17 @@ world = json.load(open(f"{run}/world-summary.json"))
 ticks, robots, wall = world["ticks"], len(world["acknowledged"]), world["wall_seconds"]
 recorded = {m[0]: int(m[1]) for m in re.findall(r"Topic: /(\S+) \| Type: \S+ \| Count: (\d+)", info)}
 duration = float(re.search(r"Duration: +([0-9.]+)s", info).group(1))
-published = {"swarm/tick": ticks, "swarm/sensors": ticks * robots, "swarm/links": ticks,
-             "swarm/actuation": ticks * robots, "swarm/world": ticks}
-sent = sum(json.load(open(f))["chain_messages_out"] for f in glob.glob(f"{run}/events/node-*.stats.json"))
-print(f"record_bench: {robots} robots, {ticks} ticks in {wall:.1f} wall s; the recording spans {duration:.1f} s")
+stats = [json.load(open(f)) for f in glob.glob(f"{run}/events/node-*.stats.json")]
+# A realtime node that falls behind steps only the latest readings: count what the nodes wrote.
+# The world stops sending a robot's readings after the tick it declared the robot dead at.
+died = dict(zip(world["dead"], world["died_at"]))
+readings = sum(died[r] + 1 if r in died else ticks for r in range(robots))
+# The clock and the world state also go out for the final tick; the link mask does not.
+published = {"swarm/tick": ticks + 1, "swarm/sensors": readings, "swarm/links": ticks,
+             "swarm/actuation": sum(s["actuations_out"] for s in stats), "swarm/world": ticks + 1}
+sent = sum(s["chain_messages_out"] for s in stats)
+print(f"record_bench: {robots} robots ({len(died)} declared dead), {ticks} ticks in {wall:.1f} wall s; "
+      f"the recording spans {duration:.1f} s")
 print(f"{'topic':18} {'published':>10} {'recorded':>10} {'pub/s':>9} {'rec/s':>9} {'missing':>8}")
 for topic, n in published.items():
     r = recorded.get(topic, 0)

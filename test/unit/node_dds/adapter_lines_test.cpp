@@ -32,16 +32,18 @@ TEST(AdapterLines, EachIsAnEventRecordThatReadsBackToItsBytes)
     EXPECT_EQ(restart->reloaded_blocks, 10u);
 }
 
-TEST(AdapterLines, TheStatsAreOneObjectOfThreeCountsAndTheProcesssCpu)
+TEST(AdapterLines, TheStatsAreOneObjectOfFourCountsAndTheProcesssCpu)
 {
-    EXPECT_EQ(stats_json({.ticks = 6001,
-                          .chain_messages_out = 123456,
-                          .chain_bytes_out = 18446744073709551615u,
-                          .restart = std::nullopt,
-                          .process_cpu_until_first_tick_s = 1.25,
-                          .process_cpu_s = 9.5}),
-              R"({"ticks":6001,"chain_messages_out":123456,"chain_bytes_out":18446744073709551615,)"
-              R"("process_cpu_s":{"until_first_tick":1.25,"total":9.5}})");
+    EXPECT_EQ(
+        stats_json({.ticks = 6001,
+                    .actuations_out = 5800,
+                    .chain_messages_out = 123456,
+                    .chain_bytes_out = 18446744073709551615u,
+                    .restart = std::nullopt,
+                    .process_cpu_until_first_tick_s = 1.25,
+                    .process_cpu_s = 9.5}),
+        R"({"ticks":6001,"actuations_out":5800,"chain_messages_out":123456,"chain_bytes_out":18446744073709551615,)"
+        R"("process_cpu_s":{"until_first_tick":1.25,"total":9.5}})");
 }
 
 TEST(AdapterLines, ARestartedNodeSaysSoInItsLogAndItsStats)
@@ -51,12 +53,13 @@ TEST(AdapterLines, ARestartedNodeSaysSoInItsLogAndItsStats)
     head[31] = 0x01;
     EXPECT_EQ(restart_line(478, 10, head, 9), R"({"tick":478,"restart":{"reloaded_blocks":10,"height":9,"head":"ab)" +
                                                   std::string(60, '0') + R"(01"}})");
-    EXPECT_EQ(stats_json({.ticks = 900,
-                          .chain_messages_out = 44,
-                          .chain_bytes_out = 5056,
-                          .restart = TrafficStats::Restart{478, 10}}),
-              R"({"ticks":900,"chain_messages_out":44,"chain_bytes_out":5056,"process_cpu_s":{"until_first_tick":0,)"
-              R"("total":0},"restart":{"tick":478,"reloaded_blocks":10}})");
+    EXPECT_EQ(
+        stats_json({.ticks = 900,
+                    .chain_messages_out = 44,
+                    .chain_bytes_out = 5056,
+                    .restart = TrafficStats::Restart{478, 10}}),
+        R"({"ticks":900,"actuations_out":0,"chain_messages_out":44,"chain_bytes_out":5056,"process_cpu_s":{"until_first_tick":0,)"
+        R"("total":0},"restart":{"tick":478,"reloaded_blocks":10}})");
 }
 
 } // namespace
