@@ -22,7 +22,6 @@ import subprocess
 import sys
 import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import auto_delay  # noqa: E402
@@ -30,21 +29,32 @@ import collect  # noqa: E402
 import delta_t  # noqa: E402
 import delta_t_figure  # noqa: E402
 import delta_t_model  # noqa: E402
+import executors  # noqa: E402
 import experiment  # noqa: E402
 import figures  # noqa: E402
 import report  # noqa: E402
+from executors import ExecutorError  # noqa: E402
 from experiment import ExperimentError  # noqa: E402
 from plan import Run, finished, plan  # noqa: E402
 
 USAGE = """usage: launch/sweep.sh [EXPERIMENT.yaml] [--arena A,...] [--density D,...] [--reps R]
-                      [--set key=value ...] [--jobs J] [--keep-trace] --out DIR
+                      [--set key=value ...] [--jobs J] [--keep-trace] [--executor E [...]] --out DIR
   EXPERIMENT.yaml  default config/experiments/paper.yaml (format: config/experiments/README.md)
   --arena, --density, --reps   replace the experiment's grid (comma-separated m², robots/m²)
   --set key=value  a config override for every run (after the experiment's set:; repeatable)
-  --jobs J         parallel runs (default: nproc)
+  --jobs J         parallel runs (default: nproc); with --executor parallel, on each host
   --keep-trace     keep each run's trace.tsv and block stores, chain/ (deleted by default: ~10 MB
                    and ~0.5 MB a run, unused by metrics)
-  --out DIR        the sweep directory; rerun with the same DIR to resume"""
+  --out DIR        the sweep directory; rerun with the same DIR to resume
+  --executor E     where the runs run (launch/sweep/executors.py; DIR, the source and the build
+                   on a file system the machines share):
+    local          this machine, --jobs at a time (the default)
+    slurm          one Slurm job array, through sbatch; Ctrl-C cancels it (scancel)
+      --task-runs K      runs per array task (default 1, more only past 1000 tasks)
+      --cpus-per-task C  (default 1: a run is one thread)
+      --partition P, --time T, --account A   passed to sbatch
+    parallel       GNU parallel, --jobs at a time on each host
+      --hosts H,...      its --sshlogin entries (default ':', this machine)"""
 
 class UsageError(Exception):
     pass
@@ -110,15 +120,14 @@ def fmt_duration(s: float) -> str:
 
 
 class Runner:
+    """A sweep's runs as jobs (launch/sweep/jobs.py): their commands, seeds and overrides."""
+
     def __init__(self, spec, out: str, build: str, keep_trace: bool):
         self.spec, self.out, self.build, self.keep_trace = spec, out, build, keep_trace
         self.sim = os.path.join(build, "run", "swarm-sim")
         self.auto_delay_max = experiment.auto_delay_max(spec)  # None: a Δt set by hand
         self.metrics = os.path.join(build, "run", "swarm-metrics")
         self.delays_arg = "{:g}:{:g}:{:g}".format(*spec.delays)
-        self.procs: set[subprocess.Popen] = set()
-        self.lock = threading.Lock()
-        self.stopping = False
 
     def sim_command(self, run: Run, run_dir: str) -> list[str]:
         # A sweep's runs are figures' rows, not pictures: --no-picture keeps ~2 s per run off.
@@ -141,62 +150,14 @@ class Runner:
             cmd += ["--stop-after-ready", f"{stop:g}"]
         return cmd
 
-    def call(self, cmd: list[str], log: str) -> int:
-        with open(log, "ab") as f:
-            with self.lock:
-                if self.stopping:
-                    return -signal.SIGINT
-                p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
-                self.procs.add(p)
-            try:
-                return p.wait()
-            finally:
-                with self.lock:
-                    self.procs.discard(p)
-
-    def stop(self) -> None:
-        with self.lock:
-            self.stopping = True
-            for p in self.procs:
-                p.terminate()   # only the processes this sweep started, by pid
-
-    def execute(self, run: Run) -> tuple[bool, str]:
-        """One run from scratch: a half-written directory from an earlier attempt is removed."""
+    def job(self, run: Run) -> dict:
         run_dir = os.path.join(self.out, "runs", run.name)
-        if os.path.exists(run_dir):
-            shutil.rmtree(run_dir)
-        os.makedirs(run_dir)
-        log = os.path.join(run_dir, "sim.log")
-        t0 = time.monotonic()
-        rc = self.call(self.sim_command(run, run_dir), log)
-        t_sim = time.monotonic() - t0
-        if rc != 0:
-            return False, f"{run.name}: swarm-sim exited {rc} (see {log})"
-        ticks = None
-        with open(log, encoding="utf-8", errors="replace") as f:
-            for line in f:
-                if " ticks in " in line and line.startswith("swarm-sim: "):
-                    ticks = int(line.split(" robots, ")[1].split(" ticks")[0])
-        if not self.keep_trace:
-            os.remove(os.path.join(run_dir, "trace.tsv"))
-            shutil.rmtree(os.path.join(run_dir, "chain"), ignore_errors=True)
-        info = {"name": run.name, "area": run.area, "density": run.density, "rep": run.rep,
-                "seed": run.seed, "robots": run.robots, "overrides": run.overrides(self.spec),
-                "stop_after_ready": self.spec.stop_after_ready, "ticks_run": ticks,
-                "sim_wall_s": round(t_sim, 3)}
-        t1 = time.monotonic()
-        rc = self.call([self.metrics, run_dir, "--quiet", "--delays", self.delays_arg],
-                       os.path.join(run_dir, "metrics.log"))
-        info["metrics_wall_s"] = round(time.monotonic() - t1, 3)
-        info["wall_s"] = round(time.monotonic() - t0, 3)
-        if rc != 0:
-            return False, f"{run.name}: swarm-metrics exited {rc} (see {run_dir}/metrics.log)"
-        # sweep-run.json last: with result.json it marks the run finished.
-        tmp = os.path.join(run_dir, "sweep-run.json.tmp")
-        with open(tmp, "w", encoding="utf-8") as f:
-            json.dump(info, f, indent=1)
-        os.replace(tmp, os.path.join(run_dir, "sweep-run.json"))
-        return True, ""
+        return {"name": run.name, "run_dir": run_dir, "keep_trace": self.keep_trace,
+                "sim": self.sim_command(run, run_dir),
+                "metrics": [self.metrics, run_dir, "--quiet", "--delays", self.delays_arg],
+                "info": {"name": run.name, "area": run.area, "density": run.density, "rep": run.rep,
+                         "seed": run.seed, "robots": run.robots, "overrides": run.overrides(self.spec),
+                         "stop_after_ready": self.spec.stop_after_ready}}
 
 
 def parse_args(argv):
@@ -209,12 +170,44 @@ def parse_args(argv):
     p.add_argument("--jobs")
     p.add_argument("--out")
     p.add_argument("--keep-trace", action="store_true")
+    p.add_argument("--executor", choices=("local", "slurm", "parallel"), default="local")
+    for option in SLURM_OPTIONS + PARALLEL_OPTIONS:
+        p.add_argument(option)
     p.add_argument("-h", "--help", action="store_true")
 
     def error(message):
         raise UsageError(message)
     p.error = error
     return p.parse_args(argv)
+
+
+SLURM_OPTIONS = ("--task-runs", "--cpus-per-task", "--partition", "--time", "--account")
+PARALLEL_OPTIONS = ("--hosts",)
+
+
+def make_executor(a, jobs: int):
+    """The executor the command line names, once its options and its programs are checked."""
+    given = {o for o in SLURM_OPTIONS + PARALLEL_OPTIONS if getattr(a, o[2:].replace("-", "_")) is not None}
+    own = {"local": (), "slurm": SLURM_OPTIONS, "parallel": PARALLEL_OPTIONS}[a.executor]
+    stray = sorted(given - set(own))
+    if stray:
+        raise UsageError(f"{', '.join(stray)} {'goes' if len(stray) == 1 else 'go'} with another --executor "
+                         f"than {a.executor}")
+    programs = {"local": (), "slurm": ("sbatch", "squeue", "scancel"), "parallel": ("parallel",)}[a.executor]
+    missing = [p for p in programs if shutil.which(p) is None]
+    if missing:
+        package = "slurm-wlm (or your cluster's Slurm)" if a.executor == "slurm" else "parallel"
+        raise UsageError(f"--executor {a.executor} needs {', '.join(missing)}: install Debian's {package}")
+    if a.executor == "slurm":
+        return executors.Slurm(positive_int("--task-runs", a.task_runs) if a.task_runs else None,
+                               positive_int("--cpus-per-task", a.cpus_per_task) if a.cpus_per_task else 1,
+                               a.partition, a.time, a.account)
+    if a.executor == "parallel":
+        hosts = [h for h in (a.hosts or ":").split(",") if h]
+        if not hosts:
+            raise UsageError("--hosts: name at least one host (':' is this machine)")
+        return executors.Parallel(jobs, hosts)
+    return executors.Local(jobs)
 
 
 def positive_int(option: str, text: str) -> int:
@@ -311,6 +304,7 @@ def main(argv) -> int:
             reps=positive_int("--reps", a.reps) if a.reps is not None else None,
             cli_overrides=[experiment.parse_override(s) for s in a.set])
         jobs = positive_int("--jobs", a.jobs) if a.jobs is not None else len(os.sched_getaffinity(0))  # = nproc
+        executor = make_executor(a, jobs)
         for tool in ("swarm-sim", "swarm-metrics"):
             if not os.access(os.path.join(build, "run", tool), os.X_OK):
                 raise UsageError(f"{build}/run/{tool} not found: build first (launch/build.sh) "
@@ -327,13 +321,13 @@ def main(argv) -> int:
     except (UsageError, ExperimentError) as e:
         return usage_failed(e)
     if not spec.networks:
-        return sweep(spec, out, build, a.keep_trace, jobs, checked=False)
+        return sweep(spec, out, build, a.keep_trace, executor, checked=False)
     # One sweep per network point, each a sweep directory of its own (its runs.csv, figures and
     # report), in networks/<label>/; then Δt_95 and Δt_99 of every point and cell.
     failed = 0
     for i, network in enumerate(spec.networks):
         sys.stderr.write(f"sweep: network {i + 1} of {len(spec.networks)}: {network.label}\n")
-        rc = sweep(spec.at(network), os.path.join(out, "networks", network.label), build, a.keep_trace, jobs,
+        rc = sweep(spec.at(network), os.path.join(out, "networks", network.label), build, a.keep_trace, executor,
                    checked=True)
         if rc in (2, 130):
             return rc
@@ -354,7 +348,7 @@ def usage_failed(e: Exception) -> int:
     return 2
 
 
-def sweep(spec, out: str, build: str, keep_trace: bool, jobs: int, checked: bool) -> int:
+def sweep(spec, out: str, build: str, keep_trace: bool, executor, checked: bool) -> int:
     """One sweep directory: its pending runs, then runs.csv, the figures and the report.
     `checked`: swarm-sim has already accepted the spec's config (preflight)."""
     try:
@@ -374,40 +368,35 @@ def sweep(spec, out: str, build: str, keep_trace: bool, jobs: int, checked: bool
     skipped = len(runs) - len(todo)
     sys.stderr.write(f"sweep: {spec.name}: {len(spec.arenas)} arenas × {len(spec.densities)} densities × "
                      f"{spec.repetitions} reps = {len(runs)} runs; {skipped} already finished; "
-                     f"{len(todo)} to run on {jobs} jobs -> {out}\n")
+                     f"{len(todo)} to run {executor.describe()} -> {out}\n")
     progress = Progress(len(runs), skipped, sum(map(cost, runs)), sum(map(cost, runs)) - sum(map(cost, todo)))
     progress.update(0, True)
     started = time.time()
     errors: list[str] = []
-    interrupted = False
+    by_name = {r.name: r for r in todo}
 
-    def one(run: Run):
-        ok, msg = runner.execute(run)
-        if runner.stopping:
-            return  # interrupted, not failed: a rerun redoes it
+    def done(job, ok: bool, message: str) -> None:
+        if job is None:
+            progress.update(0, True)
+            return
         if not ok:
-            errors.append(msg)
-        progress.update(cost(run), ok)
+            errors.append(message)
+        progress.update(cost(by_name[job["name"]]), ok)
 
-    pool = ThreadPoolExecutor(max_workers=jobs)
-    futures = [pool.submit(one, r) for r in todo]
     try:
-        for f in futures:
-            while not f.done():
-                time.sleep(0.2)
-                progress.update(0, True)
-            f.result()
-    except KeyboardInterrupt:
-        interrupted = True
-        runner.stop()
-        for f in futures:
-            f.cancel()
-    pool.shutdown(wait=True)
+        interrupted = not executor.run(out, [runner.job(r) for r in todo], done,
+                                       lambda job: finished(job["run_dir"], n_delays))
+    except ExecutorError as e:
+        sys.stderr.write(f"sweep: {e}\n")
+        return 1
     progress.update(0, True, force=True)
+    session = {"start": started, "end": time.time(), "wall_s": round(time.time() - started, 3),
+               "runs_run": progress.done - skipped, "jobs": getattr(executor, "jobs", None),
+               "interrupted": interrupted}
+    if not isinstance(executor, executors.Local):
+        session["executor"] = executor.name
     with open(os.path.join(out, "sessions.jsonl"), "a", encoding="utf-8") as f:
-        f.write(json.dumps({"start": started, "end": time.time(), "wall_s": round(time.time() - started, 3),
-                            "runs_run": progress.done - skipped, "jobs": jobs,
-                            "interrupted": interrupted}) + "\n")
+        f.write(json.dumps(session) + "\n")
     if interrupted:
         sys.stderr.write(f"sweep: interrupted; rerun with --out {out} to resume\n")
         return 130

@@ -1,0 +1,248 @@
+"""Where a sweep's pending runs are executed (launch/sweep.sh --executor):
+
+  local     this machine's cores, a pool of --jobs runs in this process (the default)
+  slurm     one Slurm job array (sbatch --array), each task running --task-runs runs in a row
+  parallel  GNU parallel, --jobs runs at a time on each of --hosts (its --sshlogin)
+
+All three run the same job list (launch/sweep/jobs.py). slurm and parallel write it to
+DIR/jobs.jsonl and start launch/sweep/worker.py on its lines; the sweep then follows the runs'
+files for its progress bar, as local does, so DIR must be on a file system that the machines
+share, and so must the build and the source (their paths are in the jobs). Each executor is one
+`run()`; a new one is a few lines: start workers on the lines, say whether they still run, stop
+them.
+"""
+from __future__ import annotations
+
+import math
+import os
+import shlex
+import signal
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from typing import Callable
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import jobs  # noqa: E402
+
+WORKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "worker.py")
+# How often slurm and parallel look at the runs' files, and at whether their workers still run.
+POLL_S = 1.0
+# The default MaxArraySize of a Slurm cluster is 1001 (indexes 0-1000): a larger sweep puts
+# several runs in a task rather than fail on a cluster nobody configured for it.
+SLURM_MAX_TASKS = 1000
+
+
+class ExecutorError(Exception):
+    pass
+
+
+class Local:
+    """A pool of `jobs` runs at a time in this process: the sweep as it always ran."""
+
+    def __init__(self, jobs: int):
+        self.jobs = jobs
+        self.procs: set[subprocess.Popen] = set()
+        self.lock = threading.Lock()
+        self.stopping = False
+
+    def describe(self) -> str:
+        return f"on {self.jobs} jobs"
+
+    def call(self, cmd: list[str], log: str) -> int:
+        with open(log, "ab") as f:
+            with self.lock:
+                if self.stopping:
+                    return -signal.SIGINT
+                p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+                self.procs.add(p)
+            try:
+                return p.wait()
+            finally:
+                with self.lock:
+                    self.procs.discard(p)
+
+    def stop(self) -> None:
+        with self.lock:
+            self.stopping = True
+            for p in self.procs:
+                p.terminate()   # only the processes this sweep started, by pid
+
+    def run(self, out: str, job_list: list[dict], done: Callable[[dict | None, bool, str], None],
+            finished: Callable[[dict], bool]) -> bool:
+        """Runs every job; done(job, ok, message) after each, and done(None, ...) to redraw the
+        progress. False when interrupted (Ctrl-C). (`finished` is for the executors that cannot
+        see their runs end.)"""
+        def one(job: dict):
+            ok, msg = jobs.execute(job, self.call)
+            if not self.stopping:  # interrupted, not failed: a rerun redoes it
+                done(job, ok, msg)
+
+        pool = ThreadPoolExecutor(max_workers=self.jobs)
+        futures = [pool.submit(one, j) for j in job_list]
+        try:
+            for f in futures:
+                while not f.done():
+                    time.sleep(0.2)
+                    done(None, True, "")
+                f.result()
+        except KeyboardInterrupt:
+            self.stop()
+            for f in futures:
+                f.cancel()
+            pool.shutdown(wait=True)
+            return False
+        pool.shutdown(wait=True)
+        return True
+
+
+class External:
+    """An executor whose workers (launch/sweep/worker.py) run elsewhere: it knows a run is over
+    from the run's files, finished() or the worker's sweep-error.txt, as the progress bar does."""
+
+    name = "?"
+
+    def start(self, out: str, jobs_path: str, count: int) -> None:
+        raise NotImplementedError
+
+    def running(self) -> bool:
+        raise NotImplementedError
+
+    def cancel(self) -> None:
+        raise NotImplementedError
+
+    def where(self, index: int) -> str:
+        """Where the output of the worker of job `index` is."""
+        raise NotImplementedError
+
+    def run(self, out: str, job_list: list[dict], done: Callable[[dict | None, bool, str], None],
+            finished: Callable[[dict], bool]) -> bool:
+        for job in job_list:  # a failure of an earlier attempt is not this one's
+            error = os.path.join(job["run_dir"], jobs.ERROR_FILE)
+            if os.path.exists(error):
+                os.remove(error)
+        jobs_path = os.path.join(out, "jobs.jsonl")
+        jobs.write(jobs_path, job_list)
+        pending = dict(enumerate(job_list))
+        try:
+            self.start(out, jobs_path, len(job_list))
+            while pending:
+                ended = not self.running()
+                for i, job in list(pending.items()):
+                    error = os.path.join(job["run_dir"], jobs.ERROR_FILE)
+                    if finished(job):
+                        done(pending.pop(i), True, "")
+                    elif os.path.exists(error):
+                        with open(error, encoding="utf-8", errors="replace") as f:
+                            done(pending.pop(i), False, f.read().strip())
+                if ended:
+                    for i, job in sorted(pending.items()):
+                        done(job, False, f"{job['name']}: its {self.name} worker ended before the run did "
+                                         f"(see {self.where(i)})")
+                    break
+                done(None, True, "")
+                time.sleep(POLL_S)
+        except KeyboardInterrupt:
+            self.cancel()
+            return False
+        return True
+
+
+class Slurm(External):
+    """The pending runs as one job array: task T runs lines T·K .. T·K+K-1 of the job list, K runs a
+    task (--task-runs; by default 1, or as many as keep the array within SLURM_MAX_TASKS)."""
+
+    name = "Slurm"
+
+    def __init__(self, task_runs: int | None, cpus_per_task: int, partition: str | None,
+                 time_limit: str | None, account: str | None):
+        self.task_runs, self.cpus_per_task = task_runs, cpus_per_task
+        self.partition, self.time_limit, self.account = partition, time_limit, account
+        self.job_id: str | None = None
+        self.logs = ""
+
+    def describe(self) -> str:
+        return "as a Slurm job array"
+
+    def per_task(self, count: int) -> int:
+        return self.task_runs or max(1, math.ceil(count / SLURM_MAX_TASKS))
+
+    def start(self, out: str, jobs_path: str, count: int) -> None:
+        per_task = self.per_task(count)
+        tasks = math.ceil(count / per_task)
+        logs = os.path.join(out, "slurm")
+        os.makedirs(logs, exist_ok=True)
+        self.logs = logs
+        cmd = ["sbatch", "--parsable", f"--array=0-{tasks - 1}", f"--job-name=sweep-{os.path.basename(out)}",
+               f"--output={logs}/%A_%a.out", f"--cpus-per-task={self.cpus_per_task}", "--ntasks=1"]
+        for option, value in (("--partition", self.partition), ("--time", self.time_limit),
+                              ("--account", self.account)):
+            if value:
+                cmd.append(f"{option}={value}")
+        cmd += ["--wrap", shlex.join([sys.executable, WORKER, jobs_path, "--slurm-task-runs", str(per_task)])]
+        p = subprocess.run(cmd, capture_output=True, text=True, stdin=subprocess.DEVNULL)
+        if p.returncode != 0:
+            raise ExecutorError(f"sbatch refused the array: {p.stderr.strip() or f'exit {p.returncode}'}")
+        self.job_id = p.stdout.strip().split(";")[0]
+        self.per_task_runs = per_task
+        sys.stderr.write(f"sweep: Slurm job {self.job_id}: {tasks} tasks of {per_task} runs; "
+                         f"their output in {logs}/\n")
+
+    def running(self) -> bool:
+        # squeue lists a job while any of its tasks is pending or running.
+        p = subprocess.run(["squeue", "--noheader", "--jobs", self.job_id, "--format", "%i"],
+                           capture_output=True, text=True, stdin=subprocess.DEVNULL)
+        if p.returncode != 0:
+            if "Invalid job id" in p.stderr:
+                return False  # gone from slurmctld's memory: it ended a while ago
+            raise ExecutorError(f"squeue failed: {p.stderr.strip() or f'exit {p.returncode}'}")
+        return bool(p.stdout.strip())
+
+    def cancel(self) -> None:
+        if self.job_id is None:
+            return
+        subprocess.run(["scancel", self.job_id], stdin=subprocess.DEVNULL)
+        while self.running():
+            time.sleep(POLL_S)
+
+    def where(self, index: int) -> str:
+        return f"{self.logs}/{self.job_id}_{index // self.per_task_runs}.out"
+
+
+class Parallel(External):
+    """GNU parallel: every job a line of its input, --jobs at a time on each of --hosts."""
+
+    name = "GNU parallel"
+
+    def __init__(self, jobs_per_host: int, hosts: list[str]):
+        self.jobs_per_host, self.hosts = jobs_per_host, hosts
+        self.process: subprocess.Popen | None = None
+        self.log = ""
+
+    def describe(self) -> str:
+        return f"with GNU parallel, {self.jobs_per_host} jobs on each of {', '.join(self.hosts)}"
+
+    def start(self, out: str, jobs_path: str, count: int) -> None:
+        self.log = os.path.join(out, "parallel.log")
+        cmd = ["parallel", "--will-cite", "--jobs", str(self.jobs_per_host), "--joblog", self.log]
+        for host in self.hosts:
+            cmd += ["--sshlogin", host]
+        cmd += [sys.executable, WORKER, jobs_path, "{}"]
+        # Its own process group: Ctrl-C reaches it through cancel(), after the sweep has seen it.
+        self.process = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=open(self.log + ".out", "ab"),
+                                        stderr=subprocess.STDOUT, text=True, start_new_session=True)
+        self.process.stdin.write("".join(f"{i}\n" for i in range(count)))
+        self.process.stdin.close()
+
+    def running(self) -> bool:
+        return self.process is not None and self.process.poll() is None
+
+    def cancel(self) -> None:
+        if self.running():
+            self.process.terminate()  # parallel ends its jobs by its --termseq
+            self.process.wait()
+
+    def where(self, index: int) -> str:
+        return f"{self.log} and {self.log}.out"
