@@ -1,7 +1,7 @@
 """Where a sweep's pending runs are executed (launch/sweep.sh --executor):
 
   local     this machine's cores, a pool of --jobs runs in this process (the default)
-  slurm     one Slurm job array (sbatch --array), each task running --task-runs runs in a row
+  slurm     one Slurm job array (sbatch --array), each task running its share of the runs
   parallel  GNU parallel, --jobs runs at a time on each of --hosts (its --sshlogin)
 
 All three run the same job list (launch/sweep/jobs.py). slurm and parallel write it to
@@ -151,44 +151,63 @@ class External:
 
 
 class Slurm(External):
-    """The pending runs as one job array: task T runs lines T·K .. T·K+K-1 of the job list, K runs a
-    task (--task-runs; by default 1, or as many as keep the array within SLURM_MAX_TASKS)."""
+    """The pending runs as one job array. Slurm gives each task about a second that no run uses
+    (on the one-node test cluster, slurmctld starts the next task from its 1 s background loop),
+    and the paper's runs take 5.2 s on average (0.1 to 205 s: docs/results/geth/runs.csv). So a
+    task holds RUNS_PER_TASK runs, which puts that second at ~2 % of a task, and there are at
+    least as many tasks as the partition has CPUs for them, so none idles on a small sweep. The
+    runs are dealt to the tasks like cards, longest first (task t of T runs lines t, t+T, ...), so
+    every task gets long and short ones and the tasks end close together. --task-runs K sets the
+    runs per task instead; either way there are at most SLURM_MAX_TASKS tasks."""
 
     name = "Slurm"
+    RUNS_PER_TASK = 10
 
     def __init__(self, task_runs: int | None, cpus_per_task: int, partition: str | None,
                  time_limit: str | None, account: str | None):
         self.task_runs, self.cpus_per_task = task_runs, cpus_per_task
         self.partition, self.time_limit, self.account = partition, time_limit, account
         self.job_id: str | None = None
+        self.tasks = 1
         self.logs = ""
 
     def describe(self) -> str:
         return "as a Slurm job array"
 
-    def per_task(self, count: int) -> int:
-        return self.task_runs or max(1, math.ceil(count / SLURM_MAX_TASKS))
+    def slots(self) -> int:
+        """How many tasks the partition can run at once: its CPUs over --cpus-per-task."""
+        cmd = ["sinfo", "--noheader", "--format", "%C"] + ([f"--partition={self.partition}"] if self.partition else [])
+        p = subprocess.run(cmd, capture_output=True, text=True, stdin=subprocess.DEVNULL)
+        total = 0
+        for line in p.stdout.split():  # allocated/idle/other/total
+            parts = line.split("/")
+            total += int(parts[3]) if len(parts) == 4 and parts[3].isdigit() else 0
+        return max(1, total // self.cpus_per_task)
+
+    def task_count(self, count: int) -> int:
+        if self.task_runs:
+            tasks = math.ceil(count / self.task_runs)
+        else:
+            tasks = max(math.ceil(count / self.RUNS_PER_TASK), min(count, self.slots()))
+        return max(1, min(tasks, SLURM_MAX_TASKS))
 
     def start(self, out: str, jobs_path: str, count: int) -> None:
-        per_task = self.per_task(count)
-        tasks = math.ceil(count / per_task)
-        logs = os.path.join(out, "slurm")
-        os.makedirs(logs, exist_ok=True)
-        self.logs = logs
-        cmd = ["sbatch", "--parsable", f"--array=0-{tasks - 1}", f"--job-name=sweep-{os.path.basename(out)}",
-               f"--output={logs}/%A_%a.out", f"--cpus-per-task={self.cpus_per_task}", "--ntasks=1"]
+        self.tasks = self.task_count(count)
+        self.logs = os.path.join(out, "slurm")
+        os.makedirs(self.logs, exist_ok=True)
+        cmd = ["sbatch", "--parsable", f"--array=0-{self.tasks - 1}", f"--job-name=sweep-{os.path.basename(out)}",
+               f"--output={self.logs}/%A_%a.out", f"--cpus-per-task={self.cpus_per_task}", "--ntasks=1"]
         for option, value in (("--partition", self.partition), ("--time", self.time_limit),
                               ("--account", self.account)):
             if value:
                 cmd.append(f"{option}={value}")
-        cmd += ["--wrap", shlex.join([sys.executable, WORKER, jobs_path, "--slurm-task-runs", str(per_task)])]
+        cmd += ["--wrap", shlex.join([sys.executable, WORKER, jobs_path, "--slurm-tasks", str(self.tasks)])]
         p = subprocess.run(cmd, capture_output=True, text=True, stdin=subprocess.DEVNULL)
         if p.returncode != 0:
             raise ExecutorError(f"sbatch refused the array: {p.stderr.strip() or f'exit {p.returncode}'}")
         self.job_id = p.stdout.strip().split(";")[0]
-        self.per_task_runs = per_task
-        sys.stderr.write(f"sweep: Slurm job {self.job_id}: {tasks} tasks of {per_task} runs; "
-                         f"their output in {logs}/\n")
+        sys.stderr.write(f"sweep: Slurm job {self.job_id}: {count} runs in {self.tasks} tasks; "
+                         f"their output in {self.logs}/\n")
 
     def running(self) -> bool:
         # squeue lists a job while any of its tasks is pending or running.
@@ -208,7 +227,7 @@ class Slurm(External):
             time.sleep(POLL_S)
 
     def where(self, index: int) -> str:
-        return f"{self.logs}/{self.job_id}_{index // self.per_task_runs}.out"
+        return f"{self.logs}/{self.job_id}_{index % self.tasks}.out"
 
 
 class Parallel(External):

@@ -2,7 +2,7 @@
 started it: a Slurm array task, or a GNU parallel job on another machine over a shared file system.
 
   worker.py JOBS.jsonl INDEX...                 the jobs at these 0-based lines
-  worker.py JOBS.jsonl --slurm-task-runs K      task $SLURM_ARRAY_TASK_ID's: lines T·K .. T·K+K-1
+  worker.py JOBS.jsonl --slurm-tasks T          task $SLURM_ARRAY_TASK_ID's of T: lines t, t+T, ...
 
 A run that fails leaves its message in its directory's sweep-error.txt for the sweep to report,
 and the worker goes on with the next; it exits 1 if any failed. TERM or INT (scancel, parallel's
@@ -45,9 +45,8 @@ def on_signal(signum, frame):
 
 
 def indexes(argv: list[str], count: int) -> list[int]:
-    if len(argv) == 2 and argv[0] == "--slurm-task-runs":
-        per_task, task = int(argv[1]), int(os.environ["SLURM_ARRAY_TASK_ID"])
-        return list(range(task * per_task, min(count, (task + 1) * per_task)))
+    if len(argv) == 2 and argv[0] == "--slurm-tasks":
+        return list(range(int(os.environ["SLURM_ARRAY_TASK_ID"]), count, int(argv[1])))
     return [int(i) for i in argv]
 
 

@@ -1,0 +1,129 @@
+#!/usr/bin/env bash
+# launch/sweep.sh's executors against the local one (issue 29), on a real one-node Slurm cluster
+# (test/cluster/slurm_local.sh) and Debian's GNU parallel. Run inside test/system/in_netns.sh: the
+# cluster's ports are then the namespace's own.
+#   executors_test.sh SOURCE_DIR BUILD_DIR slurm     a sweep through --executor slurm writes the
+#       local executor's runs.csv (wall times aside) and the same result.json for every run, and
+#       refuses to resume a sweep of other overrides as local does
+#   executors_test.sh SOURCE_DIR BUILD_DIR resume    an array cancelled under a waiting sweep
+#       (scancel) and one cancelled by Ctrl-C, each midway, then resumed: the same runs.csv
+#   executors_test.sh SOURCE_DIR BUILD_DIR parallel  the same through --executor parallel
+# Exits 77 (skipped) when the Slurm or parallel binaries are absent, saying which.
+set -euo pipefail
+src=$1 build=$2 mode=$3
+export SWARM_BUILD_DIR=$build SWARM_SWEEP_PROGRESS_EVERY=0
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/executors-test.XXXXXX")
+cluster=$tmp/cluster
+cleanup() {
+    [ "$mode" = parallel ] || "$src/test/cluster/slurm_local.sh" stop "$cluster" || true
+    rm -rf "$tmp"
+}
+trap cleanup EXIT
+failures=0
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+pass() { echo "ok: $*"; }
+
+if [ "$mode" = parallel ]; then
+    command -v parallel >/dev/null || { echo "SKIP: GNU parallel is not installed (Debian's parallel)" >&2; exit 77; }
+else
+    "$src/test/cluster/slurm_local.sh" check || exit 77
+    eval "$("$src/test/cluster/slurm_local.sh" start "$cluster")"
+fi
+
+# A few runs of 0.5 to 2 s each: enough for an array of several tasks to be cut midway.
+reps=$([ "$mode" = resume ] && echo 5 || echo 2)
+cat >"$tmp/tiny.yaml" <<EOF
+name: tiny
+base: $src/config/default.yaml
+seed: 11
+arenas: [7]
+densities: [2, 4]
+repetitions: $reps
+delays: {from: 2.0, to: 30.0, step: 0.1}
+duration: {7: 150}
+stop_after_ready: {margin: 10}
+set:
+  glbs.r_est: 4
+EOF
+sweep() { "$src/launch/sweep.sh" "$tmp/tiny.yaml" "$@"; }
+
+# The runs.csv of DIR without its wall-time column; and every run's result.json, in run order.
+table() { /usr/bin/python3 -c '
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/runs.csv")))
+print(len(rows), "runs")
+for r in rows:
+    r.pop("wall_s")
+    print(",".join(f"{k}={v}" for k, v in r.items()))' "$1"; }
+results() { (cd "$1/runs" && for d in */; do echo "$d"; cat "$d/result.json"; done); }
+same_as_local() {  # same_as_local DIR WHAT
+    if diff <(table "$tmp/local") <(table "$1") >"$tmp/diff"; then pass "$2: runs.csv is the local executor's ($(table "$1" | sed -n 1p))"
+    else fail "$2: runs.csv differs from the local executor's"; head -20 "$tmp/diff" >&2; fi
+    if cmp -s <(results "$tmp/local") <(results "$1"); then pass "$2: every run's result.json is the local one's"
+    else fail "$2: a result.json differs from the local one's"; fi
+}
+
+sweep --jobs 2 --out "$tmp/local" 2>"$tmp/local.err" || { cat "$tmp/local.err" >&2; fail "the local sweep failed"; exit 1; }
+
+case $mode in
+slurm)
+    sweep --executor slurm --out "$tmp/slurm" 2>"$tmp/slurm.err" || { cat "$tmp/slurm.err" >&2; fail "the Slurm sweep failed"; }
+    grep -q "Slurm job [0-9]*: 4 runs in 2 tasks" "$tmp/slurm.err" && pass "one array, a task per CPU" \
+        || { fail "no array of 2 tasks"; cat "$tmp/slurm.err" >&2; }
+    grep -q '4/4 runs' "$tmp/slurm.err" && pass "the progress bar" || fail "no progress line"
+    same_as_local "$tmp/slurm" "slurm"
+    [ -s "$tmp/slurm/report.md" ] && [ -s "$tmp/slurm/fig4.png" ] && pass "the figures and the report" \
+        || fail "no figures or report"
+    rc=0
+    sweep --executor slurm --set comm.line_of_sight=false --out "$tmp/slurm" 2>"$tmp/err" || rc=$?
+    [ $rc -eq 2 ] && grep -q "another experiment or other overrides" "$tmp/err" && [ -z "$(squeue -h)" ] \
+        && pass "another spec is refused before anything is submitted" || { fail "another spec: exit $rc"; cat "$tmp/err" >&2; }
+    rc=0
+    sweep --executor local --partition x --out "$tmp/x" 2>"$tmp/err" || rc=$?
+    [ $rc -eq 2 ] && grep -q -- "--partition goes with another --executor than local" "$tmp/err" \
+        && pass "a Slurm option without the Slurm executor is refused" || { fail "stray option: exit $rc"; cat "$tmp/err" >&2; }
+    ;;
+resume)
+    out=$tmp/slurm
+    finished_runs() { local f=("$out"/runs/*/sweep-run.json); [ -e "${f[0]}" ] && echo ${#f[@]} || echo 0; }
+    # Cut twice: once from outside (scancel, as a cluster's time limit would), once by Ctrl-C.
+    for cut in scancel ctrl-c; do
+        before=$(finished_runs)
+        setsid "$src/launch/sweep.sh" "$tmp/tiny.yaml" --executor slurm --task-runs 1 --out "$out" \
+            >/dev/null 2>"$tmp/$cut.err" &
+        pid=$!
+        # Midway: a run of this attempt has finished, and the array still runs.
+        until [ "$(finished_runs)" -gt "$before" ]; do
+            kill -0 $pid 2>/dev/null || break
+            sleep 0.2
+        done
+        job=$(sed -n 's/^sweep: Slurm job \([0-9]*\):.*/\1/p' "$tmp/$cut.err")
+        if [ -z "$(squeue -h -j "$job" 2>/dev/null)" ]; then fail "$cut: the array had ended before the cut"; continue; fi
+        if [ $cut = scancel ]; then scancel "$job"; else kill -INT $pid; fi
+        rc=0; wait $pid || rc=$?
+        want=$([ $cut = scancel ] && echo 1 || echo 130)
+        [ $rc -eq "$want" ] && pass "$cut midway: the sweep exits $rc" || { fail "$cut: exit $rc, not $want"; cat "$tmp/$cut.err" >&2; }
+        [ -z "$(squeue -h -j "$job" 2>/dev/null)" ] && pass "$cut: no task of the array is left" || fail "$cut: tasks left"
+    done
+    grep -q "its Slurm worker ended before the run did" "$tmp/scancel.err" && grep -q "rerun with --out" "$tmp/scancel.err" \
+        && pass "the cut runs are named, and how to resume" || { fail "no word on the cut runs"; cat "$tmp/scancel.err" >&2; }
+    grep -q "interrupted; rerun with --out" "$tmp/ctrl-c.err" && pass "Ctrl-C: interrupted, rerun to resume" \
+        || { fail "Ctrl-C said nothing of resuming"; cat "$tmp/ctrl-c.err" >&2; }
+    sweep --executor slurm --out "$out" 2>"$tmp/resume.err" || { cat "$tmp/resume.err" >&2; fail "the resumed sweep failed"; }
+    done_before=$(sed -n 's/.*runs; \([0-9]*\) already finished.*/\1/p' "$tmp/resume.err")
+    [ "${done_before:-0}" -ge 2 ] && [ "$done_before" -lt 10 ] && pass "the resume kept the $done_before finished runs" \
+        || fail "the resume kept ${done_before:-no} runs"
+    same_as_local "$out" "resumed"
+    ;;
+parallel)
+    sweep --executor parallel --jobs 2 --hosts : --out "$tmp/parallel" 2>"$tmp/parallel.err" \
+        || { cat "$tmp/parallel.err" >&2; fail "the GNU parallel sweep failed"; }
+    grep -q "with GNU parallel, 2 jobs on each of :" "$tmp/parallel.err" && pass "GNU parallel ran it" || fail "not GNU parallel"
+    same_as_local "$tmp/parallel" "parallel"
+    [ "$(tail -n +2 "$tmp/parallel/parallel.log" | wc -l)" -eq 4 ] && pass "its joblog has the 4 jobs" || fail "joblog"
+    ;;
+*) echo "usage: executors_test.sh SOURCE_DIR BUILD_DIR slurm|resume|parallel" >&2; exit 2 ;;
+esac
+
+[ $failures -eq 0 ] || { echo "$failures failure(s)" >&2; exit 1; }
+echo "executors_test $mode: all passed"
