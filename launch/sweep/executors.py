@@ -28,8 +28,10 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import jobs  # noqa: E402
 
 WORKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "worker.py")
-# How often slurm and parallel look at the runs' files, and at whether their workers still run.
-POLL_S = 1.0
+# How often slurm and parallel look at the runs' files, and how many looks between two asks
+# whether their workers still run (squeue is a call to slurmctld: a few a minute at most).
+POLL_S = 0.25
+ASK_EVERY = 8
 # The default MaxArraySize of a Slurm cluster is 1001 (indexes 0-1000): a larger sweep puts
 # several runs in a task rather than fail on a cluster nobody configured for it.
 SLURM_MAX_TASKS = 1000
@@ -37,6 +39,12 @@ SLURM_MAX_TASKS = 1000
 
 class ExecutorError(Exception):
     pass
+
+
+def snake_task(index: int, tasks: int) -> int:
+    """The task that job `index` of a longest-first list is dealt to: 0..T-1, then T-1..0, ..."""
+    offset = index % tasks
+    return offset if (index // tasks) % 2 == 0 else tasks - 1 - offset
 
 
 class Local:
@@ -128,8 +136,10 @@ class External:
         pending = dict(enumerate(job_list))
         try:
             self.start(out, jobs_path, len(job_list))
+            looks = 0
             while pending:
-                ended = not self.running()
+                looks += 1
+                ended = looks % ASK_EVERY == 0 and not self.running()
                 for i, job in list(pending.items()):
                     error = os.path.join(job["run_dir"], jobs.ERROR_FILE)
                     if finished(job):
@@ -151,17 +161,20 @@ class External:
 
 
 class Slurm(External):
-    """The pending runs as one job array. Slurm gives each task about a second that no run uses
-    (on the one-node test cluster, slurmctld starts the next task from its 1 s background loop),
-    and the paper's runs take 5.2 s on average (0.1 to 205 s: docs/results/geth/runs.csv). So a
-    task holds RUNS_PER_TASK runs, which puts that second at ~2 % of a task, and there are at
-    least as many tasks as the partition has CPUs for them, so none idles on a small sweep. The
-    runs are dealt to the tasks like cards, longest first (task t of T runs lines t, t+T, ...), so
-    every task gets long and short ones and the tasks end close together. --task-runs K sets the
-    runs per task instead; either way there are at most SLURM_MAX_TASKS tasks."""
+    """The pending runs as one job array, in as few tasks as keep every CPU busy. Slurm gives each
+    task about a second that no run uses (on the one-node test cluster slurmctld starts the next
+    task from its 1 s background loop), while the paper's runs take 5.2 s on average (0.1 to
+    205 s: docs/results/geth/runs.csv). So a task holds at least MIN_TASK_RUNS runs (that second
+    is then ~1 % of it), there are as many tasks as the partition has CPUs for, times up to
+    MAX_WAVES (a sweep of thousands of runs still ends on short tasks), and never fewer tasks than
+    CPUs unless there are fewer runs. The runs are dealt to the tasks like a snake draft, longest
+    first (0, 1, .., T-1, T-1, .., 1, 0, 0, 1, ..): every task gets the same mix of long and
+    short runs, so the tasks of a wave end together, as a pool's jobs would. --task-runs K
+    sets the runs per task instead. Either way there are at most SLURM_MAX_TASKS tasks."""
 
     name = "Slurm"
-    RUNS_PER_TASK = 10
+    MIN_TASK_RUNS = 20
+    MAX_WAVES = 4
 
     def __init__(self, task_runs: int | None, cpus_per_task: int, partition: str | None,
                  time_limit: str | None, account: str | None):
@@ -188,7 +201,9 @@ class Slurm(External):
         if self.task_runs:
             tasks = math.ceil(count / self.task_runs)
         else:
-            tasks = max(math.ceil(count / self.RUNS_PER_TASK), min(count, self.slots()))
+            slots = self.slots()
+            waves = min(self.MAX_WAVES, max(1, count // (slots * self.MIN_TASK_RUNS)))
+            tasks = min(count, slots * waves)
         return max(1, min(tasks, SLURM_MAX_TASKS))
 
     def start(self, out: str, jobs_path: str, count: int) -> None:
@@ -224,10 +239,10 @@ class Slurm(External):
             return
         subprocess.run(["scancel", self.job_id], stdin=subprocess.DEVNULL)
         while self.running():
-            time.sleep(POLL_S)
+            time.sleep(POLL_S * ASK_EVERY)
 
     def where(self, index: int) -> str:
-        return f"{self.logs}/{self.job_id}_{index % self.tasks}.out"
+        return f"{self.logs}/{self.job_id}_{snake_task(index, self.tasks)}.out"
 
 
 class Parallel(External):

@@ -50,8 +50,8 @@ USAGE = """usage: launch/sweep.sh [EXPERIMENT.yaml] [--arena A,...] [--density D
                    on a file system the machines share):
     local          this machine, --jobs at a time (the default)
     slurm          one Slurm job array, through sbatch; Ctrl-C cancels it (scancel)
-      --task-runs K      runs per array task (default 10, and a task per CPU at least:
-                         launch/sweep/executors.py says why)
+      --task-runs K      runs per array task (default: a task per CPU, or up to 4 a CPU
+                         on a large sweep: launch/sweep/executors.py says why)
       --cpus-per-task C  (default 1: a run is one thread)
       --partition P, --time T, --account A   passed to sbatch
     parallel       GNU parallel, --jobs at a time on each host

@@ -2,7 +2,8 @@
 started it: a Slurm array task, or a GNU parallel job on another machine over a shared file system.
 
   worker.py JOBS.jsonl INDEX...                 the jobs at these 0-based lines
-  worker.py JOBS.jsonl --slurm-tasks T          task $SLURM_ARRAY_TASK_ID's of T: lines t, t+T, ...
+  worker.py JOBS.jsonl --slurm-tasks T          the lines task $SLURM_ARRAY_TASK_ID of T is dealt
+                                                (executors.snake_task)
 
 A run that fails leaves its message in its directory's sweep-error.txt for the sweep to report,
 and the worker goes on with the next; it exits 1 if any failed. TERM or INT (scancel, parallel's
@@ -17,6 +18,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import executors  # noqa: E402
 import jobs  # noqa: E402
 
 child: subprocess.Popen | None = None
@@ -46,7 +48,8 @@ def on_signal(signum, frame):
 
 def indexes(argv: list[str], count: int) -> list[int]:
     if len(argv) == 2 and argv[0] == "--slurm-tasks":
-        return list(range(int(os.environ["SLURM_ARRAY_TASK_ID"]), count, int(argv[1])))
+        task, tasks = int(os.environ["SLURM_ARRAY_TASK_ID"]), int(argv[1])
+        return [i for i in range(count) if executors.snake_task(i, tasks) == task]
     return [int(i) for i in argv]
 
 
