@@ -11,7 +11,8 @@ packages=(build-essential cmake ninja-build pkg-config ccache
           iproute2 util-linux procps openssl
           clang-format
           python3-matplotlib python3-yaml chromium
-          cyclonedds-dev cyclonedds-tools tshark)
+          cyclonedds-dev cyclonedds-tools tshark
+          slurm-wlm munge parallel)
 # shellcheck source=launch/packages.sh
 source "$here/launch/packages.sh"
 ensure_packages build.sh "${packages[@]}"

@@ -3,6 +3,7 @@
 #
 # usage: launch/swarm.sh [CONFIG] [--set key=value ...] [--name NAME [--force]] [--runs DIR] [--links FILE]
 #                        [--pack P] [--record FILE] [--start-when FILE]
+#                        [--executor slurm [--nodes N] [--partition P] [--time T] [--account A]]
 #
 # --pack P puts P robots in each swarm-node process (swarm-node --ids A-B); logs/node-A-B.log is
 # such a process's output. Default: a process per robot up to 16 robots per core, else two
@@ -17,6 +18,10 @@
 # --record FILE records every sample of the run into FILE (swarm-monitor record, its output in
 # logs/monitor.log), from the first tick: the world holds tick 0 until the monitor has matched
 # every writer of the run.
+# --executor slurm runs the swarm as one Slurm job of N nodes (default 1; launch/cluster/swarm_job.sh):
+# the world on the first, the node processes on the others, over UDP between the nodes' addresses.
+# RUNS must be on a file system the nodes share. --partition, --time and --account go to sbatch;
+# Ctrl-C cancels the job (scancel). Not with --record or --start-when.
 #
 # Creates the run directory RUNS/NAME/ (default runs/<config>-<time>/; its files are listed in
 # run/layout.hpp): the effective config, keys and genesis, one event log per node, the world's
@@ -46,13 +51,18 @@ force=
 pack=
 record=
 start_when=
+executor=local
+slurm_nodes=1
+slurm_options=()
+slurm_job=
 # An option's value, or a usage error naming the option when there is none.
 need_value() {
     [ $# -ge 2 ] || { echo "swarm.sh: $1 needs a value (--help for the usage)" >&2; exit 2; }
 }
 while [ $# -gt 0 ]; do
     case $1 in
-        --set|--name|--runs|--links|--pack|--record|--start-when) need_value "$@" ;;
+        --set|--name|--runs|--links|--pack|--record|--start-when|--executor|--nodes|--partition|--time|--account)
+            need_value "$@" ;;
     esac
     case $1 in
         --set) sets+=(--set "$2"); shift 2 ;;
@@ -68,6 +78,9 @@ while [ $# -gt 0 ]; do
             [ ! -e "$2" ] || { echo "swarm.sh: --record $2: the file exists (a recording is never overwritten)" >&2; exit 2; }
             record=$(cd "$(dirname "$2")" && pwd)/$(basename "$2"); shift 2 ;;
         --start-when) start_when=$(cd "$(dirname "$2")" && pwd)/$(basename "$2"); shift 2 ;;
+        --executor) executor=$2; shift 2 ;;
+        --nodes) slurm_nodes=$2; slurm_options+=(--nodes "$2"); shift 2 ;;
+        --partition|--time|--account) slurm_options+=("$1" "$2"); shift 2 ;;
         -h|--help) awk 'NR == 1 { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$0"; exit 0 ;;
         -*) echo "swarm.sh: unknown option $1" >&2; exit 2 ;;
         *) config=$1; shift ;;
@@ -76,6 +89,16 @@ done
 [ -z "$pack" ] || [[ "$pack" =~ ^[1-9][0-9]{0,3}$ ]] || { echo "swarm.sh: --pack: '$pack' is not a number of robots per process in [1, 9999]" >&2; exit 2; }
 [ -z "$record" ] || [ -z "$start_when" ] || { echo "swarm.sh: --record holds the first tick for its own monitor: no --start-when with it" >&2; exit 2; }
 [ -z "$force" ] || [ -n "$name" ] || { echo "swarm.sh: --force replaces a named run: it needs --name" >&2; exit 2; }
+case $executor in
+    local) [ ${#slurm_options[@]} -eq 0 ] || { echo "swarm.sh: ${slurm_options[0]} goes with --executor slurm" >&2; exit 2; } ;;
+    slurm)
+        [[ "$slurm_nodes" =~ ^[1-9][0-9]{0,3}$ ]] || { echo "swarm.sh: --nodes: '$slurm_nodes' is not a number of nodes in [1, 9999]" >&2; exit 2; }
+        [ -z "$record$start_when" ] || { echo "swarm.sh: --record and --start-when go with the local executor" >&2; exit 2; }
+        for tool in sbatch squeue scancel; do
+            command -v $tool >/dev/null || { echo "swarm.sh: --executor slurm needs $tool: install Debian's slurm-wlm (or your cluster's Slurm)" >&2; exit 2; }
+        done ;;
+    *) echo "swarm.sh: --executor: '$executor' is not local or slurm" >&2; exit 2 ;;
+esac
 for bin in "$world_bin" "$node_bin" "$keygen_bin" "$metrics_bin" "$progress_bin" ${record:+"$monitor_bin"}; do
     [ -x "$bin" ] || { echo "swarm.sh: $bin is missing: build first (see README)" >&2; exit 2; }
 done
@@ -137,6 +160,7 @@ monitor_pid=
 cleanup() {
     trap - INT TERM EXIT
     [ -z "$progress_pid" ] || kill -TERM "$progress_pid" 2>/dev/null || true
+    [ -z "$slurm_job" ] || scancel "$slurm_job" 2>/dev/null || true
     # The world, asked to stop, publishes a final tick so that nodes exit on their own.
     [ -n "$world_pid" ] && kill -TERM "$world_pid" 2>/dev/null || true
     local deadline=$((SECONDS + 10))
@@ -172,71 +196,95 @@ clean_shm() {
 trap 'cleanup; exit 130' INT TERM
 trap cleanup EXIT
 
-# Robots per swarm-node process: --pack, or one each while the machine has at most 16 robots per
-# core; beyond, two processes per core (scale_bench.sh measured fewer, bigger processes faster
-# there: 84 robots on 2 cores ran at 0.27 wall s per sim s one process each, 0.08 in four).
-cores=$(nproc)
-per=${pack:-$(( robots <= 16 * cores ? 1 : (robots + 2 * cores - 1) / (2 * cores) ))}
-# The monitor's readers exist before any writer of the run, and the world's first tick waits for
-# it to have matched every one of them.
-if [ -n "$record" ]; then
-    start_when=$run/logs/monitor.matched
-    "$monitor_bin" record "$record" --run-dir "$run" --matched-file "$start_when" >"$run/logs/monitor.log" 2>&1 &
-    monitor_pid=$!
-    echo "monitor - $monitor_pid" >>"$run/pids"
-fi
-"$world_bin" --config "$snapshot" --run-dir "$run" ${links:+--links "$links"} ${start_when:+--start-when "$start_when"} \
-    >"$run/logs/world.log" 2>&1 &
-world_pid=$!
-pids+=("$world_pid")
-echo "world - $world_pid" >>"$run/pids"
-# Sim time, wall rate, ETA and the GLBS milestones as they happen, from the run's files (stderr).
-"$progress_bin" --run-dir "$run" --world-pid "$world_pid" &
-progress_pid=$!
+if [ "$executor" = slurm ]; then
+    # Two node processes per node (the world's node too when there is one), or --pack robots each.
+    per=${pack:-$(( (robots + 2 * slurm_nodes - 1) / (2 * slurm_nodes) ))}
+    # sbatch --wait exits as the job does, with its status (the world's); --parsable prints its id first.
+    sbatch --wait --parsable --job-name="swarm-$(basename "$run")" --output="$run/logs/slurm-%j.out" \
+        ${slurm_options[@]+"${slurm_options[@]}"} "$here/launch/cluster/swarm_job.sh" "$build" "$run" "$per" \
+        >"$run/logs/slurm.job" 2>"$run/logs/sbatch.log" &
+    sbatch_pid=$!
+    until [ -s "$run/logs/slurm.job" ] || ! kill -0 "$sbatch_pid" 2>/dev/null; do sleep 0.1; done
+    slurm_job=$(head -c 64 "$run/logs/slurm.job" | tr -dc 0-9)
+    [ -n "$slurm_job" ] || { cat "$run/logs/sbatch.log" >&2; echo "swarm.sh: sbatch refused the job" >&2; exit 1; }
+    echo "swarm.sh: Slurm job $slurm_job: $robots robots, $per per node process, on $slurm_nodes node(s), run directory $run" >&2
+    "$progress_bin" --run-dir "$run" &
+    progress_pid=$!
+    status=0
+    wait "$sbatch_pid" || status=$?
+    slurm_job=
+    kill -TERM "$progress_pid" 2>/dev/null || true
+    wait "$progress_pid" 2>/dev/null || true
+    progress_pid=
+    cat "$run/logs/world.log" >&2
+    cleanup
+else
+    # Robots per swarm-node process: --pack, or one each while the machine has at most 16 robots per
+    # core; beyond, two processes per core (scale_bench.sh measured fewer, bigger processes faster
+    # there: 84 robots on 2 cores ran at 0.27 wall s per sim s one process each, 0.08 in four).
+    cores=$(nproc)
+    per=${pack:-$(( robots <= 16 * cores ? 1 : (robots + 2 * cores - 1) / (2 * cores) ))}
+    # The monitor's readers exist before any writer of the run, and the world's first tick waits for
+    # it to have matched every one of them.
+    if [ -n "$record" ]; then
+        start_when=$run/logs/monitor.matched
+        "$monitor_bin" record "$record" --run-dir "$run" --matched-file "$start_when" >"$run/logs/monitor.log" 2>&1 &
+        monitor_pid=$!
+        echo "monitor - $monitor_pid" >>"$run/pids"
+    fi
+    "$world_bin" --config "$snapshot" --run-dir "$run" ${links:+--links "$links"} ${start_when:+--start-when "$start_when"} \
+        >"$run/logs/world.log" 2>&1 &
+    world_pid=$!
+    pids+=("$world_pid")
+    echo "world - $world_pid" >>"$run/pids"
+    # Sim time, wall rate, ETA and the GLBS milestones as they happen, from the run's files (stderr).
+    "$progress_bin" --run-dir "$run" --world-pid "$world_pid" &
+    progress_pid=$!
 
-# Node processes start in waves of 16 per core, each once every robot of the one before has found
-# the world, its clock and its sensors, which its node says by creating RUN/up/node-K (or once a
-# process of it, or the world, has exited). Every participant
-# discovers every other: started all at once, 168 processes starved each other of the
-# acknowledgements discovery waits for, and the world had not heard from 130 of them after 300 s
-# (docs/decisions.md). A node announces ready only once every robot's chain endpoints matched.
-wave=$((16 * cores))
-wave_pids=() wave_ups=()
-wave_is_up() {
-    local up
-    for up in "${wave_ups[@]}"; do [ -e "$up" ] || return 1; done
-}
-await_wave() {
-    while kill -0 "$world_pid" 2>/dev/null; do
-        wave_is_up && break
-        for pid in "${wave_pids[@]}"; do kill -0 "$pid" 2>/dev/null || break 2; done
-        sleep 0.1
-    done
+    # Node processes start in waves of 16 per core, each once every robot of the one before has found
+    # the world, its clock and its sensors, which its node says by creating RUN/up/node-K (or once a
+    # process of it, or the world, has exited). Every participant
+    # discovers every other: started all at once, 168 processes starved each other of the
+    # acknowledgements discovery waits for, and the world had not heard from 130 of them after 300 s
+    # (docs/decisions.md). A node announces ready only once every robot's chain endpoints matched.
+    wave=$((16 * cores))
     wave_pids=() wave_ups=()
-}
-for ((first = 0; first < robots; first += per)); do
-    last=$((first + per - 1 < robots - 1 ? first + per - 1 : robots - 1))
-    if [ "$first" -eq "$last" ]; then ids=(--id "$first") log=node-$first; else ids=(--ids "$first-$last") log=node-$first-$last; fi
-    "$node_bin" "${ids[@]}" --config "$snapshot" --run-dir "$run" >"$run/logs/$log.log" 2>&1 &
-    pids+=($!)
-    for ((id = first; id <= last; id++)); do
-        echo "node $id $!" >>"$run/pids"
-        wave_ups+=("$run/up/node-$id") # run/layout.hpp's RunDir::found_world
+    wave_is_up() {
+        local up
+        for up in "${wave_ups[@]}"; do [ -e "$up" ] || return 1; done
+    }
+    await_wave() {
+        while kill -0 "$world_pid" 2>/dev/null; do
+            wave_is_up && break
+            for pid in "${wave_pids[@]}"; do kill -0 "$pid" 2>/dev/null || break 2; done
+            sleep 0.1
+        done
+        wave_pids=() wave_ups=()
+    }
+    for ((first = 0; first < robots; first += per)); do
+        last=$((first + per - 1 < robots - 1 ? first + per - 1 : robots - 1))
+        if [ "$first" -eq "$last" ]; then ids=(--id "$first") log=node-$first; else ids=(--ids "$first-$last") log=node-$first-$last; fi
+        "$node_bin" "${ids[@]}" --config "$snapshot" --run-dir "$run" >"$run/logs/$log.log" 2>&1 &
+        pids+=($!)
+        for ((id = first; id <= last; id++)); do
+            echo "node $id $!" >>"$run/pids"
+            wave_ups+=("$run/up/node-$id") # run/layout.hpp's RunDir::found_world
+        done
+        wave_pids+=($!)
+        [ "${#wave_pids[@]}" -lt "$wave" ] || await_wave
     done
-    wave_pids+=($!)
-    [ "${#wave_pids[@]}" -lt "$wave" ] || await_wave
-done
-echo "swarm.sh: $robots robots, $per per node process, run directory $run" >&2
+    echo "swarm.sh: $robots robots, $per per node process, run directory $run" >&2
 
-status=0
-wait "$world_pid" || status=$?
-world_pid=
-# It ends by itself once the world's summary is written; a world that failed wrote none.
-kill -TERM "$progress_pid" 2>/dev/null || true
-wait "$progress_pid" 2>/dev/null || true
-progress_pid=
-cat "$run/logs/world.log" >&2
-cleanup
+    status=0
+    wait "$world_pid" || status=$?
+    world_pid=
+    # It ends by itself once the world's summary is written; a world that failed wrote none.
+    kill -TERM "$progress_pid" 2>/dev/null || true
+    wait "$progress_pid" 2>/dev/null || true
+    progress_pid=
+    cat "$run/logs/world.log" >&2
+    cleanup
+fi
 # Each robot's final head (heads.txt), from the last line of its event log.
 "$metrics_bin" --heads "$run" >&2 || status=$?
 # The run's GLBS milestones (result.json) and its timeline, from the logs.

@@ -3,7 +3,8 @@
 # namespace, so its daemons' ports are its own. Skipped (77) only when the binaries are absent.
 foreach(mode_name IN ITEMS "slurm;ASweepThroughASlurmArrayWritesTheLocalExecutorsRunsAndRefusesAnotherSpec"
                            "resume;AnArrayCutMidwayByScancelOrCtrlCResumesToTheLocalExecutorsRuns"
-                           "parallel;ASweepThroughGnuParallelWritesTheLocalExecutorsRuns")
+                           "parallel;ASweepThroughGnuParallelWritesTheLocalExecutorsRuns"
+                           "swarm;ASwarmRunAsOneSlurmJobWritesSwarmSimsBytes")
     list(GET mode_name 0 mode)
     list(GET mode_name 1 name)
     add_test(NAME system.Cluster.${name}

@@ -8,6 +8,8 @@
 #   executors_test.sh SOURCE_DIR BUILD_DIR resume    an array cancelled under a waiting sweep
 #       (scancel) and one cancelled by Ctrl-C, each midway, then resumed: the same runs.csv
 #   executors_test.sh SOURCE_DIR BUILD_DIR parallel  the same through --executor parallel
+#   executors_test.sh SOURCE_DIR BUILD_DIR swarm     launch/swarm.sh --executor slurm: one DDS swarm
+#       as a Slurm job (world and node processes as its steps) writes swarm-sim's bytes
 # Exits 77 (skipped) when the Slurm or parallel binaries are absent, saying which.
 set -euo pipefail
 src=$1 build=$2 mode=$3
@@ -63,7 +65,8 @@ same_as_local() {  # same_as_local DIR WHAT
     else fail "$2: a result.json differs from the local one's"; fi
 }
 
-sweep --jobs 2 --out "$tmp/local" 2>"$tmp/local.err" || { cat "$tmp/local.err" >&2; fail "the local sweep failed"; exit 1; }
+[ "$mode" = swarm ] || sweep --jobs 2 --out "$tmp/local" 2>"$tmp/local.err" \
+    || { cat "$tmp/local.err" >&2; fail "the local sweep failed"; exit 1; }
 
 case $mode in
 slurm)
@@ -122,7 +125,27 @@ parallel)
     same_as_local "$tmp/parallel" "parallel"
     [ "$(tail -n +2 "$tmp/parallel/parallel.log" | wc -l)" -eq 4 ] && pass "its joblog has the 4 jobs" || fail "joblog"
     ;;
-*) echo "usage: executors_test.sh SOURCE_DIR BUILD_DIR slurm|resume|parallel" >&2; exit 2 ;;
+swarm)
+    sets=(--set swarm.robots=4 --set arena.area=2 --set clock.duration=30 --set seed=3)
+    rc=0
+    "$src/launch/swarm.sh" --executor slurm --runs "$tmp/runs" --name run "${sets[@]}" >"$tmp/swarm.out" 2>&1 || rc=$?
+    run=$tmp/runs/run
+    [ $rc -eq 0 ] && pass "the swarm's Slurm job ended with the world's status 0" || { fail "swarm.sh exited $rc"; tail -20 "$tmp/swarm.out" >&2; }
+    grep -q "swarm.sh: Slurm job [0-9]*: 4 robots, 2 per node process, on 1 node(s)" "$tmp/swarm.out" \
+        && [ -s "$run/logs/node-0-1.log" ] && [ -s "$run/logs/node-2-3.log" ] && pass "the world and two node processes as its steps" \
+        || { fail "not one job of a world and two node processes"; cat "$tmp/swarm.out" >&2; }
+    "$build/run/swarm-sim" "${sets[@]}" --run-dir "$tmp/sim" >/dev/null 2>&1
+    for f in events/node-0.jsonl events/node-1.jsonl events/node-2.jsonl events/node-3.jsonl trace.tsv fire.jsonl heads.txt; do
+        cmp -s "$run/$f" "$tmp/sim/$f" && pass "$f is swarm-sim's" || fail "$f differs from swarm-sim's"
+    done
+    [ -s "$run/result.json" ] && [ -s "$run/picture.html" ] && pass "its result and picture, as a local run's" || fail "no result.json or picture"
+    [ -z "$(squeue -h)" ] && pass "no job left" || fail "a job is left"
+    rc=0
+    "$src/launch/swarm.sh" --executor slurm --record "$tmp/r.mcap" --runs "$tmp/runs" >/dev/null 2>"$tmp/err" || rc=$?
+    [ $rc -eq 2 ] && grep -q "go with the local executor" "$tmp/err" && pass "--record is refused with the Slurm executor" \
+        || { fail "--record with slurm: exit $rc"; cat "$tmp/err" >&2; }
+    ;;
+*) echo "usage: executors_test.sh SOURCE_DIR BUILD_DIR slurm|resume|parallel|swarm" >&2; exit 2 ;;
 esac
 
 [ $failures -eq 0 ] || { echo "$failures failure(s)" >&2; exit 1; }

@@ -23,7 +23,7 @@ check() {
         command -v "$b" >/dev/null || [ -x "/usr/sbin/$b" ] || missing+=("$b")
     done
     if [ ${#missing[@]} -gt 0 ]; then
-        echo "slurm_local: ${missing[*]} not installed (Debian's slurm-wlm and munge: launch/packages.sh)" >&2
+        echo "slurm_local: ${missing[*]} not installed (Debian's slurm-wlm and munge, which launch/build.sh installs)" >&2
         return 77
     fi
 }
