@@ -127,6 +127,8 @@ class External:
 
     def run(self, out: str, job_list: list[dict], done: Callable[[dict | None, bool, str], None],
             finished: Callable[[dict], bool]) -> bool:
+        if not job_list:
+            return True  # a resumed sweep with every run finished submits nothing
         for job in job_list:  # a failure of an earlier attempt is not this one's
             error = os.path.join(job["run_dir"], jobs.ERROR_FILE)
             if os.path.exists(error):

@@ -117,6 +117,9 @@ resume)
     [ "${done_before:-0}" -ge 2 ] && [ "$done_before" -lt 10 ] && pass "the resume kept the $done_before finished runs" \
         || fail "the resume kept ${done_before:-no} runs"
     same_as_local "$out" "resumed"
+    sweep --executor slurm --out "$out" 2>"$tmp/again.err" && grep -q "10 already finished; 0 to run" "$tmp/again.err" \
+        && [ "$(grep -c "Slurm job" "$tmp/again.err")" -eq 0 ] && pass "a finished sweep submits nothing" \
+        || { fail "a finished sweep"; cat "$tmp/again.err" >&2; }
     ;;
 parallel)
     sweep --executor parallel --jobs 2 --hosts : --out "$tmp/parallel" 2>"$tmp/parallel.err" \
