@@ -93,7 +93,7 @@ case $executor in
     local) [ ${#slurm_options[@]} -eq 0 ] || { echo "swarm.sh: ${slurm_options[0]} goes with --executor slurm" >&2; exit 2; } ;;
     slurm)
         [[ "$slurm_nodes" =~ ^[1-9][0-9]{0,3}$ ]] || { echo "swarm.sh: --nodes: '$slurm_nodes' is not a number of nodes in [1, 9999]" >&2; exit 2; }
-        [ -z "$record$start_when" ] || { echo "swarm.sh: --record and --start-when go with the local executor" >&2; exit 2; }
+        [ -z "$record$start_when$links" ] || { echo "swarm.sh: --record, --start-when and --links go with the local executor" >&2; exit 2; }
         for tool in sbatch squeue scancel; do
             command -v $tool >/dev/null || { echo "swarm.sh: --executor slurm needs $tool: install Debian's slurm-wlm (or your cluster's Slurm)" >&2; exit 2; }
         done ;;
@@ -197,15 +197,21 @@ trap 'cleanup; exit 130' INT TERM
 trap cleanup EXIT
 
 if [ "$executor" = slurm ]; then
-    # Two node processes per node (the world's node too when there is one), or --pack robots each.
-    per=${pack:-$(( (robots + 2 * slurm_nodes - 1) / (2 * slurm_nodes) ))}
+    # The job's steps find each other through --peers, which dds.discovery: server replaces.
+    [ "$("$world_bin" --config "$snapshot" --print dds.discovery)" = simple ] ||
+        { echo "swarm.sh: --executor slurm needs dds.discovery: simple (its steps are given every node's address)" >&2; exit 2; }
+    # Two node processes on each node but the world's (on it too when the job has one node), or
+    # --pack robots each.
+    hosts=$(( slurm_nodes > 1 ? slurm_nodes - 1 : 1 ))
+    per=${pack:-$(( (robots + 2 * hosts - 1) / (2 * hosts) ))}
     # sbatch --wait exits as the job does, with its status (the world's); --parsable prints its id first.
-    sbatch --wait --parsable --job-name="swarm-$(basename "$run")" --output="$run/logs/slurm-%j.out" \
+    # --exclusive: whole nodes, so that the steps sharing a node (srun --overlap) have all its CPUs.
+    sbatch --wait --parsable --exclusive --job-name="swarm-$(basename "$run")" --output="$run/logs/slurm-%j.out" \
         ${slurm_options[@]+"${slurm_options[@]}"} "$here/launch/cluster/swarm_job.sh" "$build" "$run" "$per" \
         >"$run/logs/slurm.job" 2>"$run/logs/sbatch.log" &
     sbatch_pid=$!
     until [ -s "$run/logs/slurm.job" ] || ! kill -0 "$sbatch_pid" 2>/dev/null; do sleep 0.1; done
-    slurm_job=$(head -c 64 "$run/logs/slurm.job" | tr -dc 0-9)
+    slurm_job=$(head -n 1 "$run/logs/slurm.job" | cut -d';' -f1 | tr -dc 0-9)  # ID or ID;CLUSTER
     [ -n "$slurm_job" ] || { cat "$run/logs/sbatch.log" >&2; echo "swarm.sh: sbatch refused the job" >&2; exit 1; }
     echo "swarm.sh: Slurm job $slurm_job: $robots robots, $per per node process, on $slurm_nodes node(s), run directory $run" >&2
     "$progress_bin" --run-dir "$run" &

@@ -18,11 +18,19 @@ robots=$("$bin/swarm-world" --config "$run/config.yaml" --print swarm.robots)
 
 nodes=()
 while read -r n; do nodes+=("$n"); done < <(scontrol show hostnames "$SLURM_JOB_NODELIST")
-# A node's address as slurmctld knows it (its NodeAddr: 127.0.0.1 on test/cluster/slurm_local.sh's).
-address() { scontrol show node "$1" | sed -n 's/.*NodeAddr=\([^ ]*\).*/\1/p'; }
+# A node's IPv4 address: its NodeAddr as slurmctld knows it (127.0.0.1 on
+# test/cluster/slurm_local.sh's cluster), resolved when it is a host name (by default it is the
+# node's name).
+address() {
+    local a
+    a=$(scontrol show node "$1" | sed -n 's/.*NodeAddr=\([^ ]*\).*/\1/p')
+    [[ "$a" =~ ^[0-9]+\.[0-9]+\.[0-9]+\.[0-9]+$ ]] || a=$(getent ahostsv4 "$a" | awk '{ print $1; exit }')
+    [ -n "$a" ] || { echo "swarm_job: node $1 has no IPv4 address" >&2; exit 1; }
+    echo "$a"
+}
 addresses=() peers=
 for n in "${nodes[@]}"; do
-    a=$(address "$n")
+    a=$(address "$n") || exit 1
     addresses+=("$a")
     [[ ",$peers," == *",$a,"* ]] || peers+=${peers:+,}$a
 done
@@ -36,6 +44,9 @@ step() { # step NODE_INDEX LOG COMMAND...: a job step on that node, its output i
 }
 step 0 world "$bin/swarm-world" --run-dir "$run"
 world=$!
+# All at once: swarm.sh starts a machine's processes in waves of 16 per core, which a few
+# processes per node (its default) never reach; one robot each (dds.security) on a big swarm
+# would want them too.
 steps=()
 k=0
 for ((first = 0; first < robots; first += per)); do

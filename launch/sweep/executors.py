@@ -32,6 +32,8 @@ WORKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "worker.py")
 # whether their workers still run (squeue is a call to slurmctld: a few a minute at most).
 POLL_S = 0.25
 ASK_EVERY = 8
+# How long after its workers ended the sweep still waits for a run's last files.
+SETTLE_S = 5.0
 # The default MaxArraySize of a Slurm cluster is 1001 (indexes 0-1000): a larger sweep puts
 # several runs in a task rather than fail on a cluster nobody configured for it.
 SLURM_MAX_TASKS = 1000
@@ -136,12 +138,14 @@ class External:
         jobs_path = os.path.join(out, "jobs.jsonl")
         jobs.write(jobs_path, job_list)
         pending = dict(enumerate(job_list))
+        ended_at = None
         try:
             self.start(out, jobs_path, len(job_list))
             looks = 0
             while pending:
                 looks += 1
-                ended = looks % ASK_EVERY == 0 and not self.running()
+                if ended_at is None and looks % ASK_EVERY == 0 and not self.running():
+                    ended_at = time.monotonic()
                 for i, job in list(pending.items()):
                     error = os.path.join(job["run_dir"], jobs.ERROR_FILE)
                     if finished(job):
@@ -149,7 +153,8 @@ class External:
                     elif os.path.exists(error):
                         with open(error, encoding="utf-8", errors="replace") as f:
                             done(pending.pop(i), False, f.read().strip())
-                if ended:
+                # A network file system may show another machine's last files a little late.
+                if ended_at is not None and time.monotonic() - ended_at > SETTLE_S:
                     for i, job in sorted(pending.items()):
                         done(job, False, f"{job['name']}: its {self.name} worker ended before the run did "
                                          f"(see {self.where(i)})")
@@ -159,6 +164,9 @@ class External:
         except KeyboardInterrupt:
             self.cancel()
             return False
+        except BaseException:
+            self.cancel()  # no array may outlive the sweep that follows it
+            raise
         return True
 
 
@@ -166,10 +174,10 @@ class Slurm(External):
     """The pending runs as one job array, in as few tasks as keep every CPU busy. Slurm gives each
     task about a second that no run uses (on the one-node test cluster slurmctld starts the next
     task from its 1 s background loop), while the paper's runs take 5.2 s on average (0.1 to
-    205 s: docs/results/geth/runs.csv). So a task holds at least MIN_TASK_RUNS runs (that second
-    is then ~1 % of it), there are as many tasks as the partition has CPUs for, times up to
-    MAX_WAVES (a sweep of thousands of runs still ends on short tasks), and never fewer tasks than
-    CPUs unless there are fewer runs. The runs are dealt to the tasks like a snake draft, longest
+    205 s: docs/results/geth/runs.csv). So there are as many tasks as the partition has CPUs for
+    (fewer only when there are fewer runs), and only a sweep of 2 × MIN_TASK_RUNS runs a CPU or
+    more gets more waves, up to MAX_WAVES, each task then holding MIN_TASK_RUNS runs or more (that
+    second is ~1 % of it), so that a sweep of thousands of runs still ends on short tasks. The runs are dealt to the tasks like a snake draft, longest
     first (0, 1, .., T-1, T-1, .., 1, 0, 0, 1, ..): every task gets the same mix of long and
     short runs, so the tasks of a wave end together, as a pool's jobs would. --task-runs K
     sets the runs per task instead. Either way there are at most SLURM_MAX_TASKS tasks."""
@@ -209,10 +217,18 @@ class Slurm(External):
         return max(1, min(tasks, SLURM_MAX_TASKS))
 
     def start(self, out: str, jobs_path: str, count: int) -> None:
+        self.job_id = None
+        name = f"sweep-{os.path.basename(out)}"
+        # Two arrays on one DIR would remove each other's runs: the last one may still be cancelling.
+        alive = self.squeue(["--name", name, "--me"])
+        if alive:
+            raise ExecutorError(f"Slurm job {alive.split()[0]} ({name}) is still queued or running: wait for it or "
+                                f"scancel it, then rerun")
         self.tasks = self.task_count(count)
         self.logs = os.path.join(out, "slurm")
         os.makedirs(self.logs, exist_ok=True)
-        cmd = ["sbatch", "--parsable", f"--array=0-{self.tasks - 1}", f"--job-name=sweep-{os.path.basename(out)}",
+        # --no-requeue: a requeued task would run its runs again, over the ones it had finished.
+        cmd = ["sbatch", "--parsable", "--no-requeue", f"--array=0-{self.tasks - 1}", f"--job-name={name}",
                f"--output={self.logs}/%A_%a.out", f"--cpus-per-task={self.cpus_per_task}", "--ntasks=1"]
         for option, value in (("--partition", self.partition), ("--time", self.time_limit),
                               ("--account", self.account)):
@@ -226,22 +242,33 @@ class Slurm(External):
         sys.stderr.write(f"sweep: Slurm job {self.job_id}: {count} runs in {self.tasks} tasks; "
                          f"their output in {self.logs}/\n")
 
+    @staticmethod
+    def squeue(selection: list[str]) -> str:
+        """squeue's job ids for `selection`, asked up to 5 times over 20 s: a busy slurmctld may
+        not answer at once."""
+        for attempt in range(5):
+            p = subprocess.run(["squeue", "--noheader", "--format", "%i"] + selection,
+                               capture_output=True, text=True, stdin=subprocess.DEVNULL)
+            if p.returncode == 0:
+                return p.stdout.strip()
+            if "Invalid job id" in p.stderr:
+                return ""  # gone from slurmctld's memory: it ended a while ago
+            time.sleep(5 * attempt)
+        raise ExecutorError(f"squeue failed: {p.stderr.strip() or f'exit {p.returncode}'}")
+
     def running(self) -> bool:
         # squeue lists a job while any of its tasks is pending or running.
-        p = subprocess.run(["squeue", "--noheader", "--jobs", self.job_id, "--format", "%i"],
-                           capture_output=True, text=True, stdin=subprocess.DEVNULL)
-        if p.returncode != 0:
-            if "Invalid job id" in p.stderr:
-                return False  # gone from slurmctld's memory: it ended a while ago
-            raise ExecutorError(f"squeue failed: {p.stderr.strip() or f'exit {p.returncode}'}")
-        return bool(p.stdout.strip())
+        return bool(self.squeue(["--jobs", self.job_id]))
 
     def cancel(self) -> None:
         if self.job_id is None:
             return
         subprocess.run(["scancel", self.job_id], stdin=subprocess.DEVNULL)
         while self.running():
-            time.sleep(POLL_S * ASK_EVERY)
+            try:
+                time.sleep(POLL_S * ASK_EVERY)
+            except KeyboardInterrupt:
+                pass  # a second Ctrl-C: the array is being cancelled; a rerun must not meet it
 
     def where(self, index: int) -> str:
         return f"{self.logs}/{self.job_id}_{snake_task(index, self.tasks)}.out"
@@ -276,9 +303,16 @@ class Parallel(External):
         return self.process is not None and self.process.poll() is None
 
     def cancel(self) -> None:
-        if self.running():
-            self.process.terminate()  # parallel ends its jobs by its --termseq
-            self.process.wait()
+        # parallel ends its jobs by its --termseq on TERM, but ignores TERM until it has started
+        # them (while it probes its hosts, say): then TERM again, and at last KILL.
+        for signum in (signal.SIGTERM, signal.SIGTERM, signal.SIGKILL):
+            if not self.running():
+                return
+            self.process.send_signal(signum)
+            try:
+                self.process.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                pass
 
     def where(self, index: int) -> str:
         return f"{self.log} and {self.log}.out"

@@ -191,6 +191,11 @@ def findings(spec, cs, period: float) -> list[list[str]]:
     return out
 
 
+
+def where(session: dict) -> str:
+    """How the last invocation ran its runs: "2 jobs" here, or the executor (Slurm, GNU parallel)."""
+    return f"through {session['executor']}" if session.get("executor") else f"{session['jobs']} jobs"
+
 def write(out: str, spec, rows) -> None:
     cs = analysis.cells(spec, rows)
     delays = spec.delay_values()
@@ -233,7 +238,7 @@ def write(out: str, spec, rows) -> None:
     if sessions:
         rate = ran / (wall / 3600.0) if wall > 0 else math.nan
         lines.append(f"- wall time: {wall:.0f} s over {len(sessions)} invocation(s) ({ran} runs run, "
-                     f"{sessions[-1]['jobs']} jobs): {rate:.0f} runs per hour; sum of the runs' own wall time "
+                     f"{where(sessions[-1])}): {rate:.0f} runs per hour; sum of the runs' own wall time "
                      f"{run_wall:.0f} s")
     if sim_full > 0:
         lines.append(f"- sim time simulated: {sim_run:.0f} s of the {sim_full:.0f} s the durations allow "

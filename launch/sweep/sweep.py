@@ -289,7 +289,8 @@ def main(argv) -> int:
     signal.signal(signal.SIGTERM, on_term)
     here = os.path.dirname(os.path.abspath(__file__))
     root = os.path.normpath(os.path.join(here, "..", ".."))
-    build = os.environ.get("SWARM_BUILD_DIR", os.path.join(root, "build"))
+    # Absolute: the job list's commands run on other machines, from other directories.
+    build = os.path.abspath(os.environ.get("SWARM_BUILD_DIR", os.path.join(root, "build")))
     try:
         a = parse_args(argv)
         if a.help:
@@ -389,7 +390,7 @@ def sweep(spec, out: str, build: str, keep_trace: bool, executor, checked: bool)
                                        lambda job: finished(job["run_dir"], n_delays))
     except ExecutorError as e:
         sys.stderr.write(f"sweep: {e}\n")
-        return 1
+        return 2  # ends a sweep of network points too: the next would fail alike
     progress.update(0, True, force=True)
     session = {"start": started, "end": time.time(), "wall_s": round(time.time() - started, 3),
                "runs_run": progress.done - skipped, "jobs": getattr(executor, "jobs", None),

@@ -63,13 +63,17 @@ def main(argv: list[str]) -> int:
     failed = 0
     for i in indexes(argv[1:], len(job_list)):
         job = job_list[i]
-        ok, message = jobs.execute(job, call)
+        try:
+            ok, message = jobs.execute(job, call)
+        except Exception as e:  # noqa: BLE001 - the task's other runs still run
+            ok, message = False, f"{job['name']}: the worker failed: {type(e).__name__}: {e}"
         if stopping:
             sys.stderr.write(f"worker: stopped during {job['name']}; a resumed sweep redoes it\n")
             return 143
         if not ok:
             failed += 1
             sys.stderr.write(f"worker: {message}\n")
+            os.makedirs(job["run_dir"], exist_ok=True)
             with open(os.path.join(job["run_dir"], jobs.ERROR_FILE), "w", encoding="utf-8") as f:
                 f.write(message + "\n")
     return 1 if failed else 0

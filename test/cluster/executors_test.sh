@@ -29,7 +29,9 @@ if [ "$mode" = parallel ]; then
     command -v parallel >/dev/null || { echo "SKIP: GNU parallel is not installed (Debian's parallel)" >&2; exit 77; }
 else
     "$src/test/cluster/slurm_local.sh" check || exit 77
-    eval "$("$src/test/cluster/slurm_local.sh" start "$cluster")"
+    # Never the machine's own Slurm: the test stops here unless its cluster is up.
+    started=$("$src/test/cluster/slurm_local.sh" start "$cluster") || { echo "FAIL: the cluster did not start" >&2; exit 1; }
+    eval "$started"
 fi
 
 # A few runs of 0.5 to 2 s each: enough for an array of several tasks to be cut midway.
@@ -70,8 +72,8 @@ same_as_local() {  # same_as_local DIR WHAT
 
 case $mode in
 slurm)
-    sweep --executor slurm --out "$tmp/slurm" 2>"$tmp/slurm.err" || { cat "$tmp/slurm.err" >&2; fail "the Slurm sweep failed"; }
-    grep -q "Slurm job [0-9]*: 4 runs in 2 tasks" "$tmp/slurm.err" && pass "one array, a task per CPU" \
+    sweep --executor slurm --task-runs 2 --out "$tmp/slurm" 2>"$tmp/slurm.err" || { cat "$tmp/slurm.err" >&2; fail "the Slurm sweep failed"; }
+    grep -q "Slurm job [0-9]*: 4 runs in 2 tasks" "$tmp/slurm.err" && pass "one array of 2 tasks" \
         || { fail "no array of 2 tasks"; cat "$tmp/slurm.err" >&2; }
     grep -q '4/4 runs' "$tmp/slurm.err" && pass "the progress bar" || fail "no progress line"
     same_as_local "$tmp/slurm" "slurm"
@@ -79,7 +81,7 @@ slurm)
         || fail "no figures or report"
     rc=0
     sweep --executor slurm --set comm.line_of_sight=false --out "$tmp/slurm" 2>"$tmp/err" || rc=$?
-    [ $rc -eq 2 ] && grep -q "another experiment or other overrides" "$tmp/err" && [ -z "$(squeue -h)" ] \
+    [ $rc -eq 2 ] && grep -q "another experiment or other overrides" "$tmp/err" && ! grep -q "Slurm job" "$tmp/err" \
         && pass "another spec is refused before anything is submitted" || { fail "another spec: exit $rc"; cat "$tmp/err" >&2; }
     rc=0
     sweep --executor local --partition x --out "$tmp/x" 2>"$tmp/err" || rc=$?
@@ -101,7 +103,9 @@ resume)
             sleep 0.2
         done
         job=$(sed -n 's/^sweep: Slurm job \([0-9]*\):.*/\1/p' "$tmp/$cut.err")
-        if [ -z "$(squeue -h -j "$job" 2>/dev/null)" ]; then fail "$cut: the array had ended before the cut"; continue; fi
+        if [ -z "$job" ] || [ -z "$(squeue -h -j "$job" 2>/dev/null)" ]; then
+            fail "$cut: the array had ended before the cut"; kill -INT $pid 2>/dev/null; wait $pid; continue
+        fi
         if [ $cut = scancel ]; then scancel "$job"; else kill -INT $pid; fi
         rc=0; wait $pid || rc=$?
         want=$([ $cut = scancel ] && echo 1 || echo 130)

@@ -2,7 +2,8 @@
 # A one-node Slurm cluster under a scratch directory, from Debian's slurm-wlm and munge (issue 29):
 # munged with a key of its own, slurmctld and slurmd on 127.0.0.1, a generated slurm.conf with one
 # partition (`local`) holding this machine's CPUs. Nothing outside DIR is read or written: no
-# /etc/munge, /etc/slurm or systemd unit is touched, so it runs beside a machine's own Slurm.
+# /etc/munge, /etc/slurm or systemd unit is touched (beside a machine's own Slurm, give it other
+# ports: SLURM_LOCAL_PORT).
 #
 #   test/cluster/slurm_local.sh start DIR   start it; prints `export SLURM_CONF=DIR/slurm.conf`
 #   test/cluster/slurm_local.sh stop DIR    cancel its jobs, stop the daemons (by their pid files)
@@ -123,19 +124,26 @@ EOF
     echo "export SLURM_CONF=$SLURM_CONF"
 }
 
+# Ends process PID: TERM, then KILL if it has not gone within 10 s.
+end() {
+    local pid=$1 i
+    kill "$pid" 2>/dev/null || return 0
+    for i in $(seq 100); do kill -0 "$pid" 2>/dev/null || return 0; sleep 0.1; done
+    kill -KILL "$pid" 2>/dev/null || true
+}
+
 stop() {
-    local dir=$1 f pid
+    local dir=$1 f i
     [ -d "$dir" ] || return 0
     PATH=$PATH:/usr/sbin
     if [ -e "$dir/slurm.conf" ]; then
-        SLURM_CONF=$dir/slurm.conf scancel --full --quiet --user="$(id -un)" 2>/dev/null || true
+        export SLURM_CONF=$dir/slurm.conf
+        scancel --quiet --user="$(id -un)" 2>/dev/null || true
+        # The jobs' processes end before slurmd does (within its KillWait of 5 s, then KILL).
+        for i in $(seq 150); do [ -z "$(squeue -h 2>/dev/null)" ] && break; sleep 0.1; done
     fi
     for f in slurmd.pid slurmctld.pid munge/munged.pid; do
-        [ -s "$dir/$f" ] || continue
-        pid=$(cat "$dir/$f")
-        kill "$pid" 2>/dev/null || continue
-        # Each daemon removes its pid file as it exits; wait for that (tail -F would outlive it).
-        while kill -0 "$pid" 2>/dev/null; do sleep 0.1; done
+        [ -s "$dir/$f" ] && end "$(cat "$dir/$f")"
     done
     rm -rf "$dir"
 }
