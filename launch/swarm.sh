@@ -219,11 +219,6 @@ if [ "$executor" = slurm ]; then
     status=0
     wait "$sbatch_pid" || status=$?
     slurm_job=
-    kill -TERM "$progress_pid" 2>/dev/null || true
-    wait "$progress_pid" 2>/dev/null || true
-    progress_pid=
-    cat "$run/logs/world.log" >&2
-    cleanup
 else
     # Robots per swarm-node process: --pack, or one each while the machine has at most 16 robots per
     # core; beyond, two processes per core (scale_bench.sh measured fewer, bigger processes faster
@@ -284,13 +279,13 @@ else
     status=0
     wait "$world_pid" || status=$?
     world_pid=
-    # It ends by itself once the world's summary is written; a world that failed wrote none.
-    kill -TERM "$progress_pid" 2>/dev/null || true
-    wait "$progress_pid" 2>/dev/null || true
-    progress_pid=
-    cat "$run/logs/world.log" >&2
-    cleanup
 fi
+# The progress ends by itself once the world's summary is written; a world that failed wrote none.
+kill -TERM "$progress_pid" 2>/dev/null || true
+wait "$progress_pid" 2>/dev/null || true
+progress_pid=
+cat "$run/logs/world.log" >&2
+cleanup
 # Each robot's final head (heads.txt), from the last line of its event log.
 "$metrics_bin" --heads "$run" >&2 || status=$?
 # The run's GLBS milestones (result.json) and its timeline, from the logs.

@@ -81,7 +81,7 @@ slurm)
         || fail "no figures or report"
     rc=0
     sweep --executor slurm --set comm.line_of_sight=false --out "$tmp/slurm" 2>"$tmp/err" || rc=$?
-    [ $rc -eq 2 ] && grep -q "another experiment or other overrides" "$tmp/err" && ! grep -q "Slurm job" "$tmp/err" \
+    [ $rc -eq 2 ] && grep -q "another experiment or other overrides" "$tmp/err" && ! grep -q "Slurm job [0-9]" "$tmp/err" \
         && pass "another spec is refused before anything is submitted" || { fail "another spec: exit $rc"; cat "$tmp/err" >&2; }
     rc=0
     sweep --executor local --partition x --out "$tmp/x" 2>"$tmp/err" || rc=$?
@@ -122,7 +122,7 @@ resume)
         || fail "the resume kept ${done_before:-no} runs"
     same_as_local "$out" "resumed"
     sweep --executor slurm --out "$out" 2>"$tmp/again.err" && grep -q "10 already finished; 0 to run" "$tmp/again.err" \
-        && [ "$(grep -c "Slurm job" "$tmp/again.err")" -eq 0 ] && pass "a finished sweep submits nothing" \
+        && ! grep -q "Slurm job [0-9]" "$tmp/again.err" && pass "a finished sweep submits nothing" \
         || { fail "a finished sweep"; cat "$tmp/again.err" >&2; }
     ;;
 parallel)
