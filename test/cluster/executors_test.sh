@@ -97,11 +97,11 @@ resume)
         setsid "$src/launch/sweep.sh" "$tmp/tiny.yaml" --executor slurm --task-runs 1 --out "$out" \
             >/dev/null 2>"$tmp/$cut.err" &
         pid=$!
-        # Midway: a run of this attempt has finished, and the array still runs.
-        until [ "$(finished_runs)" -gt "$before" ]; do
-            kill -0 $pid 2>/dev/null || break
-            sleep 0.2
-        done
+        # Midway: the progress bar counts a run of this attempt (done/10 beyond the finished ones).
+        while read -r done_runs; do
+            [ "$done_runs" -gt "$before" ] && break
+        done < <(tail -n +1 -F --pid=$pid "$tmp/$cut.err" 2>/dev/null | grep --line-buffered -o ' [0-9]*/10 runs' |
+            sed -u 's#/.*##')
         job=$(sed -n 's/^sweep: Slurm job \([0-9]*\):.*/\1/p' "$tmp/$cut.err")
         if [ -z "$job" ] || [ -z "$(squeue -h -j "$job" 2>/dev/null)" ]; then
             fail "$cut: the array had ended before the cut"; kill -INT $pid 2>/dev/null; wait $pid; continue

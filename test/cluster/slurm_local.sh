@@ -29,15 +29,19 @@ check() {
     fi
 }
 
-# The first line of FILE once it exists and holds a pid, within 30 s.
-await_pid() {
-    local file=$1 i
-    for i in $(seq 300); do
-        [ -s "$file" ] && { cat "$file"; return 0; }
-        sleep 0.1
-    done
-    echo "slurm_local: $file did not appear" >&2
-    return 1
+# Runs a daemon in the foreground, in the background of this script, and returns once its log
+# LOG says PATTERN (within 30 s; fails when it exits first). Its pid goes to DIR/pids/NAME.
+daemon() {
+    local name=$1 log=$2 pattern=$3 pid
+    shift 3
+    "$@" >>"$dir/log/$name.out" 2>&1 &
+    pid=$!
+    echo "$pid" >"$dir/pids/$name"
+    # tail ends with the daemon (--pid); grep, at the first line that says it is up.
+    if ! grep -q -m1 -- "$pattern" < <(timeout 30 tail -n +1 -F --pid="$pid" "$log" 2>/dev/null); then
+        echo "slurm_local: $name did not come up (its log: $log)" >&2
+        return 1
+    fi
 }
 
 start() {
@@ -51,16 +55,17 @@ start() {
     if [ -z "$(ip -o -4 addr show scope global 2>/dev/null)" ]; then
         ip addr add 10.253.0.1/32 dev lo || { echo "slurm_local: no network address, and cannot add one" >&2; exit 1; }
     fi
-    mkdir -p "$dir"/{munge,state,spool,log,jobs}
+    mkdir -p "$dir"/{munge,state,spool,log,jobs,pids}
     # A start that fails leaves no daemon behind.
     trap 'stop "$dir"' ERR
     chmod 0700 "$dir" "$dir/munge"
     dir=$(cd "$dir" && pwd)
     mungekey --create --keyfile="$dir/munge/munge.key" --force >/dev/null
     # --force: munged refuses a socket directory below /tmp (world-writable) otherwise.
-    munged --force --socket="$dir/munge/munge.socket" --key-file="$dir/munge/munge.key" \
-        --pid-file="$dir/munge/munged.pid" --log-file="$dir/log/munged.log" --seed-file="$dir/munge/munged.seed"
-    await_pid "$dir/munge/munged.pid" >/dev/null
+    # In the foreground it logs to its stderr, not to --log-file.
+    daemon munged "$dir/log/munged.out" "Created socket" munged --foreground --force \
+        --socket="$dir/munge/munge.socket" --key-file="$dir/munge/munge.key" --pid-file="$dir/munge/munged.pid" \
+        --log-file="$dir/log/munged.log" --seed-file="$dir/munge/munged.seed"
     host=$(hostname -s)
     # This machine as slurmd sees it (CPUs, sockets, cores, memory), under the name slurmctld expects.
     node=$(slurmd -C | head -1 | sed "s/^NodeName=[^ ]*/NodeName=$host NodeAddr=127.0.0.1/")
@@ -104,46 +109,36 @@ $node State=UNKNOWN
 PartitionName=local Nodes=$host Default=YES MaxTime=INFINITE State=UP OverSubscribe=NO
 EOF
     export SLURM_CONF=$dir/slurm.conf
-    slurmctld -f "$SLURM_CONF" -i
-    await_pid "$dir/slurmctld.pid" >/dev/null
-    slurmd -f "$SLURM_CONF" -N "$host"
-    await_pid "$dir/slurmd.pid" >/dev/null
-    # Up when the node is idle: slurmd registered and slurmctld can place a job on it.
-    local i state=
-    for i in $(seq 300); do
-        state=$(sinfo -h -N -o %t 2>/dev/null | head -1)
-        [ "$state" = idle ] && break
-        sleep 0.1
-    done
-    if [ "$state" != idle ]; then
-        echo "slurm_local: the node is '${state:-unknown}', not idle, after 30 s; logs in $dir/log" >&2
-        stop "$dir"
-        exit 1
-    fi
+    daemon slurmctld "$dir/log/slurmctld.log" "Running as primary controller" slurmctld -D -i -f "$SLURM_CONF"
+    # A job submitted before slurmd has registered waits in the queue until it has.
+    daemon slurmd "$dir/log/slurmd.log" "slurmd started on" slurmd -D -f "$SLURM_CONF" -N "$host"
     trap - ERR
     echo "export SLURM_CONF=$SLURM_CONF"
 }
 
+# Waits until process PID has gone, up to S seconds; false if it has not.
+gone_within() { timeout "$2" tail --pid="$1" -f /dev/null 2>/dev/null; }
+
 # Ends process PID: TERM, then KILL if it has not gone within 10 s.
 end() {
-    local pid=$1 i
-    kill "$pid" 2>/dev/null || return 0
-    for i in $(seq 100); do kill -0 "$pid" 2>/dev/null || return 0; sleep 0.1; done
-    kill -KILL "$pid" 2>/dev/null || true
+    kill "$1" 2>/dev/null || return 0
+    gone_within "$1" 10 || kill -KILL "$1" 2>/dev/null || true
 }
 
 stop() {
-    local dir=$1 f i
+    local dir=$1 f pid
     [ -d "$dir" ] || return 0
     PATH=$PATH:/usr/sbin
-    if [ -e "$dir/slurm.conf" ]; then
+    if [ -e "$dir/slurm.conf" ] && [ -s "$dir/pids/slurmd" ]; then
         export SLURM_CONF=$dir/slurm.conf
         scancel --quiet --user="$(id -un)" 2>/dev/null || true
-        # The jobs' processes end before slurmd does (within its KillWait of 5 s, then KILL).
-        for i in $(seq 150); do [ -z "$(squeue -h 2>/dev/null)" ] && break; sleep 0.1; done
+        # The jobs' processes outlive slurmd: wait for each (KillWait is 5 s, then Slurm KILLs).
+        for pid in $(scontrol listpids 2>/dev/null | awk 'NR > 1 && $1 ~ /^[0-9]+$/ { print $1 }'); do
+            gone_within "$pid" 15 || true
+        done
     fi
-    for f in slurmd.pid slurmctld.pid munge/munged.pid; do
-        [ -s "$dir/$f" ] && end "$(cat "$dir/$f")"
+    for f in slurmd slurmctld munged; do
+        [ -s "$dir/pids/$f" ] && end "$(cat "$dir/pids/$f")"
     done
     rm -rf "$dir"
 }
